@@ -1,0 +1,17 @@
+// `additive`: colour += fragment colour, saturating at 1.
+#pragma once
+
+#include "framebuffer_blend.h"
+
+namespace oitref {
+
+struct AdditiveBlend {
+    static glm::vec4 apply(const glm::vec4& destination, const ShadedFragment& f) {
+        return compositing::additive(destination, glm::vec4(f.color, f.alpha));
+    }
+};
+
+using AdditiveBlendStrategy = FramebufferBlendStrategy<AdditiveBlend>;
+extern template class FramebufferBlendStrategy<AdditiveBlend>;
+
+} // namespace oitref

@@ -1,0 +1,17 @@
+// `blend-unsorted`: over blending in submission order, depth write off.
+#pragma once
+
+#include "framebuffer_blend.h"
+
+namespace oitref {
+
+struct OverBlend {
+    static glm::vec4 apply(const glm::vec4& destination, const ShadedFragment& f) {
+        return compositing::over(f.premultiplied(), destination);
+    }
+};
+
+using BlendUnsortedStrategy = FramebufferBlendStrategy<OverBlend>;
+extern template class FramebufferBlendStrategy<OverBlend>;
+
+} // namespace oitref

@@ -1,0 +1,63 @@
+// Compositing operators on premultiplied linear RGBA (Porter & Duff 1984; seed 002 §2.3-2.4).
+// Small pure functions, header only, so that users can include this file in their own unit
+// tests. A premultiplied colour c = (alpha * rgb, alpha).
+//
+//   over(f, b)  = f + (1 - f.a) * b              f in front of b
+//   under(a, n) = a + (1 - a.a) * n              front-to-back step: n behind the accumulator a
+// over is associative, and for layers L0 (nearest) ... Ln-1 the back-to-front fold
+// L0 over (L1 over (... over Ln-1)) equals the front-to-back fold ((L0 under L1) under ...).
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <span>
+
+namespace oitref::compositing {
+
+using Rgba = glm::vec4;
+
+inline Rgba premultiply(const Rgba& straight) {
+    return {glm::vec3(straight) * straight.a, straight.a};
+}
+
+// Inverse of premultiply; a fully transparent colour has no defined hue and maps to zero.
+inline Rgba unpremultiply(const Rgba& premul) {
+    if (premul.a <= 0.0f) return Rgba(0.0f);
+    return {glm::vec3(premul) / premul.a, premul.a};
+}
+
+inline Rgba over(const Rgba& front, const Rgba& back) { return front + (1.0f - front.a) * back; }
+
+inline Rgba under(const Rgba& accumulated, const Rgba& next) {
+    return accumulated + (1.0f - accumulated.a) * next;
+}
+
+// Composites layers ordered nearest first, front to back, onto `background` (behind all).
+inline Rgba compositeFrontToBack(std::span<const Rgba> nearestFirst, const Rgba& background = Rgba(0.0f)) {
+    Rgba acc(0.0f);
+    for (const Rgba& layer : nearestFirst) acc = under(acc, layer);
+    return under(acc, background);
+}
+
+// The same layers, back to front: starts at the background and puts each nearer layer over.
+inline Rgba compositeBackToFront(std::span<const Rgba> nearestFirst, const Rgba& background = Rgba(0.0f)) {
+    Rgba acc = background;
+    for (auto it = nearestFirst.rbegin(); it != nearestFirst.rend(); ++it) acc = over(*it, acc);
+    return acc;
+}
+
+// Additive blending (seed 002 §2.4.1, eq. 2.4): glBlendFunc(GL_ONE, GL_ONE) on the straight
+// fragment colour; alpha does not scale colour. The result saturates at 1 per channel as an
+// 8-bit framebuffer does ("blending multiple fragments reaches this limit quickly"); with
+// non-negative inputs min(1, a + b) stays commutative and associative.
+inline Rgba additive(const Rgba& destination, const Rgba& straightSource) {
+    return glm::min(destination + straightSource, Rgba(1.0f));
+}
+
+// Multiplicative blending (seed 002 §2.4.2, eq. 2.5): glBlendFunc(GL_ZERO, GL_SRC_COLOR), the
+// destination scaled by the straight source colour; alpha does not take part in colour.
+inline Rgba multiplicative(const Rgba& destination, const Rgba& straightSource) {
+    return destination * straightSource;
+}
+
+} // namespace oitref::compositing

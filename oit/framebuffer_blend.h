@@ -1,0 +1,86 @@
+// The machinery shared by the strategies that blend straight into a framebuffer, as fixed-
+// function GPU blending does (seed 002 §2.3-2.4): an opaque pass with depth test and write,
+// then a transparent pass with depth test against the opaque surfaces, depth write off, and a
+// blend operator applied to the tile's colour in submission order.
+#pragma once
+
+#include "compositing.h"
+#include "strategy.h"
+
+#include "raster/depth_order.h"
+#include "raster/limits.h"
+
+#include <algorithm>
+#include <array>
+#include <memory>
+
+namespace oitref {
+
+// One tile's colour, opaque depth and transparent-fragment count.
+struct TileTargets {
+    static constexpr int kPixels = limits::kTileSize * limits::kTileSize;
+    std::array<DepthKey, kPixels> opaque;
+    std::array<glm::vec4, kPixels> color;
+    std::array<std::uint32_t, kPixels> transparentCount;
+
+    explicit TileTargets(const glm::vec4& background) {
+        opaque.fill(DepthKey::farthest());
+        color.fill(background);
+        transparentCount.fill(0);
+    }
+    // Copies the tile into the output image.
+    void store(const TileRect& rect, Image& out) const;
+};
+
+// Depth test and write for opaque fragments. With kAllOpaque every fragment counts as opaque
+// (the `opaque` strategy: alpha ignored); otherwise transparent fragments are left for later.
+template <bool kAllOpaque> struct OpaquePassSink {
+    TileTargets& targets;
+    RasterCounters& counters;
+
+    bool test(int i, const DepthKey& key) const { return precedes(key, targets.opaque[i]); }
+    void write(int i, const DepthKey& key, const FragmentInput&, const ShadedFragment& f) {
+        if (!kAllOpaque && !f.opaque()) return;
+        targets.opaque[i] = key;
+        targets.color[i] = glm::vec4(f.color, 1.0f);
+        ++counters.stored;
+    }
+};
+
+// Blends transparent fragments that lie in front of the opaque surface with Blend::apply.
+template <class Blend> struct BlendPassSink {
+    TileTargets& targets;
+    RasterCounters& counters;
+
+    bool test(int i, const DepthKey& key) const { return precedes(key, targets.opaque[i]); }
+    void write(int i, const DepthKey&, const FragmentInput&, const ShadedFragment& f) {
+        if (f.opaque()) return;
+        targets.color[i] = Blend::apply(targets.color[i], f);
+        ++targets.transparentCount[i];
+        ++counters.stored;
+    }
+};
+
+// A strategy made of the opaque pass and one blend pass with operator Blend.
+template <class Blend> class FramebufferBlendStrategy : public Strategy {
+public:
+    void beginFrame(const FrameSettings& settings) override { settings_ = settings; }
+
+    void renderTile(TileWork& work, Image& out) const override {
+        auto targets = std::make_unique<TileTargets>(settings_.background);
+        OpaquePassSink<false> opaque{*targets, work.counters};
+        work.rasterize(opaque);
+        BlendPassSink<Blend> blend{*targets, work.counters};
+        work.rasterize(blend);
+        targets->store(work.rect, out);
+    }
+
+    std::size_t bufferBytes() const override {
+        return sizeof(TileTargets) * std::size_t(std::max(settings_.threads, 1));
+    }
+
+private:
+    FrameSettings settings_;
+};
+
+} // namespace oitref

@@ -1,0 +1,17 @@
+// `multiplicative`: colour *= fragment colour.
+#pragma once
+
+#include "framebuffer_blend.h"
+
+namespace oitref {
+
+struct MultiplicativeBlend {
+    static glm::vec4 apply(const glm::vec4& destination, const ShadedFragment& f) {
+        return compositing::multiplicative(destination, glm::vec4(f.color, f.alpha));
+    }
+};
+
+using MultiplicativeBlendStrategy = FramebufferBlendStrategy<MultiplicativeBlend>;
+extern template class FramebufferBlendStrategy<MultiplicativeBlend>;
+
+} // namespace oitref

@@ -1,0 +1,66 @@
+#include "binner.h"
+
+#include "limits.h"
+
+namespace oitref {
+
+TileGrid TileGrid::forViewport(int width, int height) {
+    TileGrid g;
+    g.width = width;
+    g.height = height;
+    g.tilesX = (width + limits::kTileSize - 1) / limits::kTileSize;
+    g.tilesY = (height + limits::kTileSize - 1) / limits::kTileSize;
+    return g;
+}
+
+TileRect TileGrid::rect(int tile) const {
+    const int tx = tile % tilesX, ty = tile / tilesX;
+    TileRect r;
+    r.x0 = tx * limits::kTileSize;
+    r.y0 = ty * limits::kTileSize;
+    r.x1 = std::min(r.x0 + limits::kTileSize, width);
+    r.y1 = std::min(r.y0 + limits::kTileSize, height);
+    return r;
+}
+
+bool triangleMayCoverRect(const SetupTriangle& tri, const TileRect& rect) {
+    const int x0 = std::max(rect.x0, tri.minX), x1 = std::min(rect.x1 - 1, tri.maxX);
+    const int y0 = std::max(rect.y0, tri.minY), y1 = std::min(rect.y1 - 1, tri.maxY);
+    if (x0 > x1 || y0 > y1) return false;
+    const auto centre = [](int p) { return std::int64_t{p} * limits::kSubPixelScale + limits::kHalfPixel; };
+    for (const EdgeEquation& e : tri.edge) {
+        // The pixel centre of the rect where this edge function is largest.
+        const std::int64_t px = centre(e.a > 0 ? x1 : x0);
+        const std::int64_t py = centre(e.b > 0 ? y1 : y0);
+        if (e.at(px, py) + e.bias < 0) return false;
+    }
+    return true;
+}
+
+BinnedTriangles binTriangles(std::span<const SetupTriangle> triangles, const TileGrid& grid) {
+    const int ts = limits::kTileSize;
+    std::vector<std::vector<std::uint32_t>> lists(grid.tileCount());
+    for (std::uint32_t i = 0; i < triangles.size(); ++i) {
+        const SetupTriangle& t = triangles[i];
+        const bool small = t.maxX / ts == t.minX / ts && t.maxY / ts == t.minY / ts;
+        for (int ty = t.minY / ts; ty <= t.maxY / ts; ++ty)
+            for (int tx = t.minX / ts; tx <= t.maxX / ts; ++tx) {
+                const int tile = ty * grid.tilesX + tx;
+                if (small || triangleMayCoverRect(t, grid.rect(tile))) lists[tile].push_back(i);
+            }
+    }
+    BinnedTriangles b;
+    b.grid = grid;
+    b.offsets.resize(lists.size() + 1, 0);
+    std::size_t total = 0;
+    for (std::size_t t = 0; t < lists.size(); ++t) {
+        b.offsets[t] = total;
+        total += lists[t].size();
+    }
+    b.offsets.back() = total;
+    b.indices.reserve(total);
+    for (const auto& l : lists) b.indices.insert(b.indices.end(), l.begin(), l.end());
+    return b;
+}
+
+} // namespace oitref

@@ -1,0 +1,46 @@
+// Binning: sorts set-up triangles into the screen tiles they may cover, keeping submission
+// order inside each tile (a tile replays its triangles in the order they were drawn).
+#pragma once
+
+#include "triangle_setup.h"
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace oitref {
+
+struct TileRect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // pixels [x0, x1) x [y0, y1)
+    int width() const { return x1 - x0; }
+    int height() const { return y1 - y0; }
+    int pixelCount() const { return width() * height(); }
+};
+
+struct TileGrid {
+    int width = 0, height = 0;  // framebuffer size
+    int tilesX = 0, tilesY = 0;
+
+    static TileGrid forViewport(int width, int height);
+    int tileCount() const { return tilesX * tilesY; }
+    TileRect rect(int tile) const;
+};
+
+struct BinnedTriangles {
+    TileGrid grid;
+    // Triangles of tile t: indices[offsets[t] .. offsets[t + 1]), ascending.
+    std::vector<std::size_t> offsets;
+    std::vector<std::uint32_t> indices;
+
+    std::span<const std::uint32_t> tile(int t) const {
+        return std::span(indices).subspan(offsets[t], offsets[t + 1] - offsets[t]);
+    }
+};
+
+// True when some pixel centre of `rect` may be inside the triangle: its bounding box meets the
+// rect and no edge has the whole rect on its outer side.
+bool triangleMayCoverRect(const SetupTriangle& tri, const TileRect& rect);
+
+BinnedTriangles binTriangles(std::span<const SetupTriangle> triangles, const TileGrid& grid);
+
+} // namespace oitref

@@ -1,0 +1,36 @@
+// Homogeneous clipping of one triangle. The near and far planes are clipped exactly, so a
+// triangle that passes through the camera plane renders exactly its visible part and no vertex
+// behind the camera reaches the perspective divide. x and y are clipped only against a guard
+// band (limits.h) far outside the viewport: that bounds the fixed-point window coordinates and
+// leaves the viewport edges to the rasterizer, as GPUs do.
+#pragma once
+
+#include "vertex_stage.h"
+
+#include <array>
+
+namespace oitref {
+
+// A convex polygon of at most 3 + 6 vertices (one more per clip plane).
+struct ClippedPolygon {
+    std::array<ClipVertex, 9> vertices;
+    int count = 0;
+};
+
+// The guard band in NDC units for a viewport of `width` x `height` pixels (see limits.h).
+struct GuardBand {
+    float x = 1.0f, y = 1.0f;
+    static GuardBand forViewport(int width, int height);
+};
+
+// Clips triangle (a, b, c) against near, far and the guard band. The result keeps the winding
+// of the input; count < 3 means nothing is left. Vertices on a shared edge are computed from
+// the edge alone, so two triangles sharing an edge get bit-identical new vertices (no cracks).
+ClippedPolygon clipTriangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
+                            const GuardBand& band);
+
+// True when the triangle lies inside every plane and needs no clipping (the common case).
+bool insideAllPlanes(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
+                     const GuardBand& band);
+
+} // namespace oitref

@@ -1,0 +1,44 @@
+#include "executor.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <stdexcept>
+#include <thread>
+
+namespace oitref {
+
+struct Executor::Arena {
+    explicit Arena(int threads) : arena(threads) {}
+    tbb::task_arena arena;
+};
+
+Executor::Executor(int threads) : threads_(threads) {
+    if (threads < 0) throw std::invalid_argument("thread count must be >= 0");
+    if (threads > 0) arena_ = std::make_unique<Arena>(threads);
+}
+
+Executor::~Executor() = default;
+
+void Executor::parallelFor(std::size_t count,
+                           const std::function<void(std::size_t)>& body) const {
+    if (!arena_) {
+        for (std::size_t i = 0; i < count; ++i) body(i);
+        return;
+    }
+    arena_->arena.execute([&] {
+        // Grain 1: items are tiles or chunks, each already thousands of fragments of work.
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1),
+                          [&](const tbb::blocked_range<std::size_t>& r) {
+                              for (std::size_t i = r.begin(); i != r.end(); ++i) body(i);
+                          });
+    });
+}
+
+int Executor::hardwareThreads() {
+    const unsigned n = std::thread::hardware_concurrency();
+    return n == 0 ? 1 : static_cast<int>(n);
+}
+
+} // namespace oitref

@@ -1,0 +1,34 @@
+// Where the pipeline's parallel loops run: synchronously on the calling thread (threads = 0,
+// the debugging path, as llvmpipe renders with zero threads), or in a oneTBB task_arena of a
+// fixed number of threads. Work is always split into items whose results do not depend on
+// which thread runs them, so every thread count gives the same bits.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <memory>
+
+namespace oitref {
+
+class Executor {
+public:
+    // threads = 0: synchronous; threads >= 1: a task arena of that many threads.
+    explicit Executor(int threads);
+    ~Executor();
+    Executor(const Executor&) = delete;
+    Executor& operator=(const Executor&) = delete;
+
+    int threads() const { return threads_; }
+    // Calls body(i) for i in [0, count), in any order and concurrently unless synchronous.
+    void parallelFor(std::size_t count, const std::function<void(std::size_t)>& body) const;
+
+    // The machine's hardware threads, the default thread count.
+    static int hardwareThreads();
+
+private:
+    int threads_;
+    struct Arena;  // wraps tbb::task_arena, kept out of this header
+    std::unique_ptr<Arena> arena_;
+};
+
+} // namespace oitref

@@ -1,0 +1,121 @@
+#include "geometry_stage.h"
+
+#include "executor.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace oitref {
+
+GeometryCounters& GeometryCounters::operator+=(const GeometryCounters& o) {
+    trianglesIn += o.trianglesIn;
+    clipped += o.clipped;
+    culled += o.culled;
+    degenerate += o.degenerate;
+    outsideViewport += o.outsideViewport;
+    nonFinite += o.nonFinite;
+    emitted += o.emitted;
+    return *this;
+}
+
+namespace {
+
+bool finite(const glm::vec4& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
+}
+
+void count(SetupOutcome o, GeometryCounters& c) {
+    switch (o) {
+    case SetupOutcome::Emitted: ++c.emitted; break;
+    case SetupOutcome::Culled: ++c.culled; break;
+    case SetupOutcome::Degenerate: ++c.degenerate; break;
+    case SetupOutcome::OutsideViewport: ++c.outsideViewport; break;
+    }
+}
+
+struct Chunk {
+    std::uint32_t draw;
+    std::size_t firstTriangle, endTriangle;
+    std::vector<SetupTriangle> out;
+    GeometryCounters counters;
+};
+
+void setupChunk(const Draw& draw, std::uint32_t drawIndex, const std::vector<ClipVertex>& verts,
+                const Material& material, int width, int height, const GuardBand& band,
+                Chunk& chunk) {
+    const Mesh& mesh = *draw.mesh;
+    const CullMode cull = base(material).cull;
+    const bool faceNormals = mesh.normals.empty();
+    SetupTriangle tri;
+    tri.drawIndex = drawIndex;
+    tri.materialIndex = draw.materialIndex;
+    tri.objectId = draw.objectId;
+    for (std::size_t t = chunk.firstTriangle; t < chunk.endTriangle; ++t) {
+        ++chunk.counters.trianglesIn;
+        ClipVertex v[3] = {verts[mesh.indices[3 * t]], verts[mesh.indices[3 * t + 1]],
+                           verts[mesh.indices[3 * t + 2]]};
+        if (!finite(v[0].clip) || !finite(v[1].clip) || !finite(v[2].clip)) {
+            ++chunk.counters.nonFinite;
+            continue;
+        }
+        if (faceNormals) {
+            const glm::vec3 n = glm::cross(v[1].world - v[0].world, v[2].world - v[0].world);
+            v[0].normal = v[1].normal = v[2].normal = n;
+        }
+        tri.primitiveIndex = static_cast<std::uint32_t>(t);
+        if (insideAllPlanes(v[0], v[1], v[2], band)) {
+            const SetupOutcome o = setupTriangle(v[0], v[1], v[2], width, height, cull, tri);
+            count(o, chunk.counters);
+            if (o == SetupOutcome::Emitted) chunk.out.push_back(tri);
+            continue;
+        }
+        ++chunk.counters.clipped;
+        const ClippedPolygon poly = clipTriangle(v[0], v[1], v[2], band);
+        if (poly.count == 0) {
+            ++chunk.counters.degenerate;
+            continue;
+        }
+        // A fan over the convex polygon; its inner edges are shared exactly, so the fill rule
+        // covers each pixel of the polygon once.
+        for (int i = 1; i + 1 < poly.count; ++i) {
+            const SetupOutcome o = setupTriangle(poly.vertices[0], poly.vertices[i],
+                                                 poly.vertices[i + 1], width, height, cull, tri);
+            count(o, chunk.counters);
+            if (o == SetupOutcome::Emitted) chunk.out.push_back(tri);
+        }
+    }
+}
+
+} // namespace
+
+std::vector<SetupTriangle> runGeometryStage(std::span<const Draw> draws,
+                                            const std::vector<std::vector<ClipVertex>>& vertices,
+                                            std::span<const Material> materials, int width,
+                                            int height, const Executor& executor,
+                                            GeometryCounters& counters) {
+    // Fixed-size chunks: the split, and so the output order, does not depend on threads.
+    constexpr std::size_t kChunk = 4096;
+    std::vector<Chunk> chunks;
+    for (std::uint32_t d = 0; d < draws.size(); ++d) {
+        const std::size_t n = draws[d].mesh->triangleCount();
+        for (std::size_t b = 0; b < n; b += kChunk) chunks.push_back({d, b, std::min(b + kChunk, n), {}, {}});
+    }
+    const GuardBand band = GuardBand::forViewport(width, height);
+    executor.parallelFor(chunks.size(), [&](std::size_t i) {
+        Chunk& c = chunks[i];
+        const Draw& draw = draws[c.draw];
+        setupChunk(draw, c.draw, vertices[c.draw], materials[draw.materialIndex], width, height,
+                   band, c);
+    });
+    std::size_t total = 0;
+    for (const Chunk& c : chunks) total += c.out.size();
+    std::vector<SetupTriangle> result;
+    result.reserve(total);
+    for (Chunk& c : chunks) {
+        result.insert(result.end(), c.out.begin(), c.out.end());
+        counters += c.counters;
+    }
+    return result;
+}
+
+} // namespace oitref

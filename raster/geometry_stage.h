@@ -1,0 +1,35 @@
+// Primitive assembly, clipping and setup of every triangle of a frame, in parallel, with the
+// output in submission order (draw index, then primitive index): the order the tiles replay.
+#pragma once
+
+#include "triangle_setup.h"
+#include "vertex_stage.h"
+
+#include "shading/material.h"
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace oitref {
+
+struct GeometryCounters {
+    std::uint64_t trianglesIn = 0;
+    std::uint64_t clipped = 0;          // needed clipping against near/far/guard band
+    std::uint64_t culled = 0;           // back- or front-face culling
+    std::uint64_t degenerate = 0;       // zero area after snapping, or fully clipped
+    std::uint64_t outsideViewport = 0;  // no pixel centre inside the bounding box
+    std::uint64_t nonFinite = 0;        // NaN or infinite clip coordinates
+    std::uint64_t emitted = 0;          // set-up triangles handed to binning
+
+    GeometryCounters& operator+=(const GeometryCounters& o);
+};
+
+// Sets up the triangles of all draws. vertices[d] are draw d's shaded vertices.
+std::vector<SetupTriangle> runGeometryStage(std::span<const Draw> draws,
+                                            const std::vector<std::vector<ClipVertex>>& vertices,
+                                            std::span<const Material> materials, int width,
+                                            int height, const Executor& executor,
+                                            GeometryCounters& counters);
+
+} // namespace oitref

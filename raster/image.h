@@ -1,0 +1,27 @@
+// The framebuffer a render produces: premultiplied linear RGBA plus the AOVs every strategy
+// writes. Row 0 is the top row.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace oitref {
+
+struct Image {
+    int width = 0, height = 0;
+    std::vector<glm::vec4> color;                 // premultiplied linear RGBA
+    std::vector<float> depth;                     // window depth of the nearest opaque surface; 1 where none
+    std::vector<std::uint32_t> transparentCount;  // transparent fragments composited in front of it
+
+    Image() = default;
+    Image(int w, int h)
+        : width(w), height(h), color(std::size_t(w) * h, glm::vec4(0.0f)),
+          depth(std::size_t(w) * h, 1.0f), transparentCount(std::size_t(w) * h, 0) {}
+
+    std::size_t index(int x, int y) const { return std::size_t(y) * width + x; }
+    const glm::vec4& at(int x, int y) const { return color[index(x, y)]; }
+};
+
+} // namespace oitref

@@ -1,0 +1,103 @@
+#include "pipeline.h"
+
+#include "executor.h"
+#include "limits.h"
+#include "vertex_stage.h"
+
+#include <chrono>
+#include <stdexcept>
+#include <string>
+
+namespace oitref {
+
+namespace {
+
+class StageTimer {
+public:
+    explicit StageTimer(double& ms) : ms_(ms), start_(std::chrono::steady_clock::now()) {}
+    ~StageTimer() {
+        ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_)
+                   .count();
+    }
+
+private:
+    double& ms_;
+    std::chrono::steady_clock::time_point start_;
+};
+
+} // namespace
+
+void validateFrameInput(const FrameInput& input) {
+    const auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
+    const int w = input.view.width, h = input.view.height;
+    if (w < 1 || h < 1 || w > limits::kMaxViewport || h > limits::kMaxViewport)
+        fail("viewport " + std::to_string(w) + "x" + std::to_string(h) + " is outside 1.." +
+             std::to_string(limits::kMaxViewport));
+    if (!input.lights) fail("frame has no light set");
+    std::uint64_t triangles = 0;
+    for (std::size_t d = 0; d < input.draws.size(); ++d) {
+        const Draw& draw = input.draws[d];
+        const std::string where = "draw " + std::to_string(d);
+        if (!draw.mesh) fail(where + " has no mesh");
+        if (draw.materialIndex >= input.materials.size()) fail(where + ": material index out of range");
+        const Mesh& m = *draw.mesh;
+        if (m.indices.size() % 3 != 0) fail(where + ": index count is not a multiple of 3");
+        if (!m.normals.empty() && m.normals.size() != m.positions.size())
+            fail(where + ": normal count differs from position count");
+        if (!m.uvs.empty() && m.uvs.size() != m.positions.size())
+            fail(where + ": uv count differs from position count");
+        for (const std::uint32_t i : m.indices)
+            if (i >= m.positions.size()) fail(where + ": vertex index " + std::to_string(i) + " out of range");
+        triangles += m.triangleCount();
+    }
+    // The clipper can split one triangle into up to seven.
+    if (triangles * 7 > limits::kMaxTriangles)
+        fail("frame has " + std::to_string(triangles) + " triangles, more than the pipeline's limit");
+}
+
+PreparedFrame prepareFrame(const FrameInput& input, const Executor& executor,
+                           PipelineTimings& timings) {
+    validateFrameInput(input);
+    PreparedFrame frame;
+    std::vector<std::vector<ClipVertex>> vertices;
+    {
+        StageTimer t(timings.vertexMs);
+        vertices = runVertexStage(input.draws, input.view, executor);
+    }
+    {
+        StageTimer t(timings.setupMs);
+        frame.triangles = runGeometryStage(input.draws, vertices, input.materials,
+                                           input.view.width, input.view.height, executor,
+                                           frame.counters);
+    }
+    {
+        StageTimer t(timings.binMs);
+        frame.bins = binTriangles(frame.triangles,
+                                  TileGrid::forViewport(input.view.width, input.view.height));
+    }
+    frame.geometry.triangles = frame.triangles;
+    frame.geometry.materials = input.materials;
+    frame.geometry.lights = input.lights;
+    frame.geometry.eye = input.view.eyeWorld();
+    return frame;
+}
+
+RasterCounters runTiles(const PreparedFrame& frame, const Executor& executor,
+                        const std::function<void(TileWork&)>& program, PipelineTimings& timings) {
+    StageTimer t(timings.tilesMs);
+    const TileGrid& grid = frame.bins.grid;
+    std::vector<TileWork> work(grid.tileCount());
+    executor.parallelFor(work.size(), [&](std::size_t i) {
+        TileWork& w = work[i];
+        w.tileIndex = static_cast<int>(i);
+        w.rect = grid.rect(w.tileIndex);
+        w.triangles = frame.bins.tile(w.tileIndex);
+        w.frame = &frame.geometry;
+        program(w);
+    });
+    RasterCounters total;
+    for (const TileWork& w : work) total += w.counters;
+    return total;
+}
+
+} // namespace oitref

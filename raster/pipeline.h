@@ -1,0 +1,67 @@
+// The frame driver of the raster pipeline: vertex stage -> primitive assembly, clipping and
+// setup -> binning, then the tiles, each handed to a tile program (an OIT strategy) that
+// rasterizes the tile's triangles as often as it needs and writes the tile's final pixels.
+#pragma once
+
+#include "binner.h"
+#include "geometry_stage.h"
+#include "mesh.h"
+#include "tile_rasterizer.h"
+
+#include "shading/lights.h"
+#include "shading/material.h"
+
+#include <functional>
+#include <span>
+#include <vector>
+
+namespace oitref {
+
+class Executor;
+
+struct FrameInput {
+    View view;
+    std::span<const Draw> draws;
+    std::span<const Material> materials;
+    const LightSet* lights = nullptr;
+};
+
+// Throws std::invalid_argument naming the first problem: a viewport outside
+// [1, limits::kMaxViewport], a draw without mesh, an index or material out of range.
+void validateFrameInput(const FrameInput& input);
+
+struct PipelineTimings {
+    double vertexMs = 0, setupMs = 0, binMs = 0, tilesMs = 0;
+};
+
+// The geometry of one frame, set up and binned: what every tile reads.
+struct PreparedFrame {
+    std::vector<SetupTriangle> triangles;
+    BinnedTriangles bins;
+    GeometryCounters counters;
+    FrameGeometry geometry;  // views into `triangles` and the input's materials and lights
+};
+
+PreparedFrame prepareFrame(const FrameInput& input, const Executor& executor,
+                           PipelineTimings& timings);
+
+// One tile's work, as a tile program sees it.
+struct TileWork {
+    int tileIndex = 0;
+    TileRect rect;
+    std::span<const std::uint32_t> triangles;  // submission order
+    const FrameGeometry* frame = nullptr;
+    RasterCounters counters;
+
+    // One raster pass over the tile's triangles into `sink` (see tile_rasterizer.h).
+    template <class Sink> void rasterize(Sink& sink) {
+        rasterizeTile(*frame, triangles, rect, sink, counters);
+    }
+};
+
+// Runs `program` on every tile (concurrently unless the executor is synchronous) and sums the
+// tiles' counters in tile order.
+RasterCounters runTiles(const PreparedFrame& frame, const Executor& executor,
+                        const std::function<void(TileWork&)>& program, PipelineTimings& timings);
+
+} // namespace oitref

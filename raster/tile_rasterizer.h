@@ -1,0 +1,139 @@
+// The fragment stage of one tile: walks the tile's triangles in submission order, evaluates the
+// fixed-point edge functions at each pixel centre, interpolates depth and (perspective-correct)
+// attributes, runs the early depth test the sink asks for, calls the material callback, and
+// hands the shaded fragment to the sink.
+//
+// Dispatch happens once per triangle: std::visit picks the material's type, and the fragment
+// loop below is instantiated for that type, for the sink type, and for whether the material
+// reads interpolated attributes. No fragment pays for a virtual call.
+//
+// A Sink provides
+//   bool test(int local, const DepthKey& key);   // early depth: false drops the fragment
+//   void write(int local, const DepthKey& key, const FragmentInput& in, const ShadedFragment& f);
+// where `local` indexes the tile's pixels row by row with a stride of limits::kTileSize.
+#pragma once
+
+#include "binner.h"
+#include "depth_order.h"
+#include "limits.h"
+#include "triangle_setup.h"
+
+#include "shading/material.h"
+
+#include <cstdint>
+#include <span>
+
+namespace oitref {
+
+struct RasterCounters {
+    std::uint64_t generated = 0;    // covered pixel centres
+    std::uint64_t depthTested = 0;  // early depth tests run
+    std::uint64_t depthPassed = 0;  // fragments that passed and were shaded
+    std::uint64_t discarded = 0;    // fragments the material discarded
+    std::uint64_t stored = 0;       // fragments the strategy kept (blended, written or stored)
+
+    RasterCounters& operator+=(const RasterCounters& o) {
+        generated += o.generated;
+        depthTested += o.depthTested;
+        depthPassed += o.depthPassed;
+        discarded += o.discarded;
+        stored += o.stored;
+        return *this;
+    }
+};
+
+// Everything the tiles of one frame read.
+struct FrameGeometry {
+    std::span<const SetupTriangle> triangles;
+    std::span<const Material> materials;
+    const LightSet* lights = nullptr;
+    glm::vec3 eye{0.0f};
+};
+
+namespace detail {
+
+template <bool kAttributes, class M, class Sink>
+void rasterizeTriangle(const SetupTriangle& t, const M& material, const FrameGeometry& frame,
+                       const TileRect& rect, Sink& sink, RasterCounters& counters) {
+    const int x0 = std::max(rect.x0, t.minX), x1 = std::min(rect.x1 - 1, t.maxX);
+    const int y0 = std::max(rect.y0, t.minY), y1 = std::min(rect.y1 - 1, t.maxY);
+    if (x0 > x1 || y0 > y1) return;
+
+    const std::int64_t s = limits::kSubPixelScale;
+    const std::int64_t px0 = x0 * s + limits::kHalfPixel, py0 = y0 * s + limits::kHalfPixel;
+    std::int64_t row[3], stepX[3], stepY[3], bias[3];
+    for (int k = 0; k < 3; ++k) {
+        row[k] = t.edge[k].at(px0, py0) + t.edge[k].bias;
+        stepX[k] = t.edge[k].a * s;
+        stepY[k] = t.edge[k].b * s;
+        bias[k] = t.edge[k].bias;
+    }
+    const float invArea = 1.0f / static_cast<float>(t.area2);
+    const float z0 = t.windowDepth[0];
+    const float dz1 = t.windowDepth[1] - z0, dz2 = t.windowDepth[2] - z0;
+
+    FragmentInput in;
+    in.frontFacing = t.frontFacing;
+    in.drawIndex = t.drawIndex;
+    in.primitiveIndex = t.primitiveIndex;
+    in.objectId = t.objectId;
+    DepthKey key{0.0f, t.drawIndex, t.primitiveIndex};
+
+    for (int y = y0; y <= y1; ++y) {
+        std::int64_t c0 = row[0], c1 = row[1], c2 = row[2];
+        int local = (y - rect.y0) * limits::kTileSize + (x0 - rect.x0);
+        for (int x = x0; x <= x1; ++x, ++local, c0 += stepX[0], c1 += stepX[1], c2 += stepX[2]) {
+            if ((c0 | c1 | c2) < 0) continue;  // some edge function is negative: outside
+            ++counters.generated;
+            const float l1 = static_cast<float>(c1 - bias[1]) * invArea;
+            const float l2 = static_cast<float>(c2 - bias[2]) * invArea;
+            key.depth = z0 + l1 * dz1 + l2 * dz2;
+            ++counters.depthTested;
+            if (!sink.test(local, key)) continue;
+            ++counters.depthPassed;
+            in.pixel = {x, y};
+            in.windowDepth = key.depth;
+            if constexpr (kAttributes) {
+                // Perspective-correct barycentrics from the screen-space ones and 1/w.
+                const float w1 = l1 * t.invW[1], w2 = l2 * t.invW[2];
+                const float w0 = (1.0f - l1 - l2) * t.invW[0];
+                const float inv = 1.0f / (w0 + w1 + w2);
+                const float m1 = w1 * inv, m2 = w2 * inv, m0 = 1.0f - m1 - m2;
+                in.worldPosition = m0 * t.world[0] + m1 * t.world[1] + m2 * t.world[2];
+                in.normal = m0 * t.normal[0] + m1 * t.normal[1] + m2 * t.normal[2];
+                in.uv = m0 * t.uv[0] + m1 * t.uv[1] + m2 * t.uv[2];
+                in.viewDepth = m0 * t.viewDepth[0] + m1 * t.viewDepth[1] + m2 * t.viewDepth[2];
+            }
+            const ShadedFragment f = shade(material, in, *frame.lights, frame.eye);
+            if (f.discarded) {
+                ++counters.discarded;
+                continue;
+            }
+            sink.write(local, key, in, f);
+        }
+        row[0] += stepY[0];
+        row[1] += stepY[1];
+        row[2] += stepY[2];
+    }
+}
+
+} // namespace detail
+
+// Rasterizes the triangles `indices` of `frame` inside `rect` into `sink`.
+template <class Sink>
+void rasterizeTile(const FrameGeometry& frame, std::span<const std::uint32_t> indices,
+                   const TileRect& rect, Sink& sink, RasterCounters& counters) {
+    for (const std::uint32_t i : indices) {
+        const SetupTriangle& t = frame.triangles[i];
+        std::visit(
+            [&](const auto& material) {
+                if (readsAttributes(material))
+                    detail::rasterizeTriangle<true>(t, material, frame, rect, sink, counters);
+                else
+                    detail::rasterizeTriangle<false>(t, material, frame, rect, sink, counters);
+            },
+            frame.materials[t.materialIndex]);
+    }
+}
+
+} // namespace oitref

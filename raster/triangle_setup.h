@@ -1,0 +1,57 @@
+// Triangle setup: perspective divide, viewport transform, snapping to 8 sub-pixel bits, facing
+// and culling, and the edge functions with the top-left fill rule. Emits what the tile
+// rasterizer walks: integer edge equations plus the planes of depth and 1/w and the vertex
+// attributes for perspective-correct interpolation.
+#pragma once
+
+#include "clipper.h"
+#include "limits.h"
+
+#include "shading/material.h"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <optional>
+
+namespace oitref {
+
+// Edge function E(X, Y) = a * X + b * Y + c over sub-pixel coordinates; a sample is inside when
+// E + bias >= 0, where bias is 0 on top and left edges and -1 elsewhere (the fill rule).
+struct EdgeEquation {
+    std::int64_t a = 0, b = 0, c = 0;
+    std::int64_t bias = 0;
+    std::int64_t at(std::int64_t x, std::int64_t y) const { return a * x + b * y + c; }
+};
+
+struct SetupTriangle {
+    // Snapped window coordinates in sub-pixels, ordered so that the area is positive.
+    std::array<std::int64_t, 3> x{}, y{};
+    // edge[i] is opposite vertex i: edge[i].at(p) / area2 is vertex i's barycentric at p.
+    std::array<EdgeEquation, 3> edge{};
+    std::int64_t area2 = 0;  // twice the area, in sub-pixels squared, > 0
+    // Inclusive pixel range whose centres the triangle's bounding box contains, inside the
+    // viewport.
+    int minX = 0, minY = 0, maxX = -1, maxY = -1;
+    // Per-vertex values in the same (possibly swapped) order.
+    std::array<float, 3> windowDepth{};
+    std::array<float, 3> invW{};
+    std::array<glm::vec3, 3> world{}, normal{};
+    std::array<glm::vec2, 3> uv{};
+    std::array<float, 3> viewDepth{};
+    std::uint32_t drawIndex = 0, primitiveIndex = 0, materialIndex = 0, objectId = 0;
+    bool frontFacing = true;
+};
+
+// What became of a triangle handed to setup.
+enum class SetupOutcome { Emitted, Culled, Degenerate, OutsideViewport };
+
+// Snaps a window coordinate (pixels) to sub-pixels.
+std::int64_t snapToSubPixel(double windowCoord);
+
+// Sets up one clipped triangle. `face` is the facing rule of its material. Returns the outcome
+// and fills `out` when it is Emitted.
+SetupOutcome setupTriangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
+                           int width, int height, CullMode cull, SetupTriangle& out);
+
+} // namespace oitref

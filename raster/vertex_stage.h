@@ -1,0 +1,31 @@
+// Vertex stage: object -> world -> view -> clip, and the per-vertex attributes the fragment
+// stage interpolates. Runs on every vertex of every draw, once per frame.
+#pragma once
+
+#include "mesh.h"
+
+#include <glm/glm.hpp>
+
+#include <span>
+#include <vector>
+
+namespace oitref {
+
+class Executor;
+
+struct ClipVertex {
+    glm::vec4 clip{0.0f};
+    glm::vec3 world{0.0f};
+    glm::vec3 normal{0.0f};  // world space, not normalised (interpolation follows it)
+    glm::vec2 uv{0.0f};
+    float viewDepth = 0.0f;  // -z_view
+};
+
+// Vertex shading of vertices [first, first + out.size()) of one draw.
+void shadeVertices(const Draw& draw, const View& view, std::size_t first, std::span<ClipVertex> out);
+
+// All draws, in parallel; result[i] holds draw i's vertices.
+std::vector<std::vector<ClipVertex>> runVertexStage(std::span<const Draw> draws, const View& view,
+                                                    const Executor& executor);
+
+} // namespace oitref

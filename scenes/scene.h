@@ -1,0 +1,72 @@
+// A scene as loaded from a file or built in: camera (and an optional camera path), meshes,
+// materials, objects, lights, background. Turns into the pipeline's FrameInput per frame.
+#pragma once
+
+#include "raster/mesh.h"
+#include "raster/pipeline.h"
+
+#include "shading/lights.h"
+#include "shading/material.h"
+
+#include <glm/glm.hpp>
+
+#include <deque>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace oitref {
+
+// Bad scene input: the message names the file (or built-in scene) and the key or item.
+class SceneError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct CameraPose {
+    glm::vec3 eye{0.0f, 0.0f, 3.0f};
+    glm::vec3 target{0.0f};
+    glm::vec3 up{0.0f, 1.0f, 0.0f};
+};
+
+struct Camera {
+    // Look-at with a symmetric perspective projection, unless explicit matrices are given.
+    CameraPose pose;
+    float fovYDegrees = 45.0f;
+    float nearPlane = 0.1f;
+    float farPlane = 100.0f;
+    bool explicitMatrices = false;
+    glm::mat4 viewFromWorld{1.0f};
+    glm::mat4 clipFromView{1.0f};
+    int width = 1024;
+    int height = 1024;
+};
+
+struct SceneObject {
+    std::string name;
+    std::size_t mesh = 0;  // index into Scene::meshes
+    std::uint32_t material = 0;
+    glm::mat4 worldFromObject{1.0f};
+    std::uint32_t objectId = 0;
+};
+
+struct Scene {
+    std::string name;    // e.g. "planes" or the file's stem
+    std::string source;  // the file path or the built-in spec it came from
+    Camera camera;
+    std::vector<CameraPose> cameraPath;  // one pose per frame; empty = the camera's own pose
+    std::deque<Mesh> meshes;             // deque: Draw keeps pointers into it while it grows
+    std::vector<Material> materials;
+    std::vector<SceneObject> objects;
+    LightSet lights;
+    glm::vec4 background{0.0f};  // premultiplied linear RGBA
+
+    int frameCount() const { return cameraPath.empty() ? 1 : int(cameraPath.size()); }
+    View view(int frame) const;
+    std::vector<Draw> draws() const;
+};
+
+// The FrameInput of one frame; `draws` must outlive the result (it is a view).
+FrameInput frameInput(const Scene& scene, int frame, const std::vector<Draw>& draws);
+
+} // namespace oitref

@@ -1,0 +1,48 @@
+// The values that flow between the rasterizer (or the ray tracer) and a material: what the
+// material sees of a covered sample, and what it returns. Both paths fill FragmentInput the same
+// way (DESIGN.md "Numeric conventions"), so one material callback serves both.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+
+namespace oitref {
+
+struct FragmentInput {
+    glm::ivec2 pixel{0};       // row 0 is the top row
+    float windowDepth = 0.0f;  // z_w = 0.5 * z_ndc + 0.5, in [0, 1]
+    float viewDepth = 0.0f;    // distance in front of the camera along its view axis (-z_view)
+    glm::vec3 worldPosition{0.0f};
+    glm::vec3 normal{0.0f, 0.0f, 1.0f};  // interpolated world-space normal, not normalised
+    glm::vec2 uv{0.0f};
+    bool frontFacing = true;
+    std::uint32_t drawIndex = 0;       // position of the draw in submission order
+    std::uint32_t primitiveIndex = 0;  // triangle index inside the draw's mesh
+    std::uint32_t objectId = 0;
+};
+
+// What a material says about the surface at a fragment (before lighting).
+struct Surface {
+    glm::vec3 baseColor{1.0f};
+    float alpha = 1.0f;  // opacity; >= 1 means opaque (DESIGN.md)
+    glm::vec3 emissive{0.0f};
+    glm::vec3 normal{0.0f, 0.0f, 1.0f};  // unit world-space shading normal, facing the viewer
+    float roughness = 0.5f;
+    float metallic = 0.0f;
+};
+
+// A shaded fragment: outgoing linear radiance (not premultiplied) and opacity.
+struct ShadedFragment {
+    glm::vec3 color{0.0f};
+    float alpha = 1.0f;
+    bool discarded = false;
+
+    bool opaque() const { return alpha >= 1.0f; }
+    glm::vec4 premultiplied() const {
+        const float a = glm::clamp(alpha, 0.0f, 1.0f);
+        return {color * a, a};
+    }
+};
+
+} // namespace oitref
