@@ -1,0 +1,128 @@
+#include "image_io.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+namespace oitref {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A temporary name next to the target, so that the final rename stays on one file system.
+fs::path temporaryPath(const fs::path& file) {
+    std::random_device rd;
+    return file.parent_path() /
+           ("." + file.filename().string() + ".tmp" + std::to_string(rd() & 0xffffff) +
+            file.extension().string());
+}
+
+// Runs write(tmp), then renames tmp to file; removes tmp if anything fails.
+template <class Write> void writeAtomically(const fs::path& file, Write&& write) {
+    const fs::path tmp = temporaryPath(file);
+    try {
+        write(tmp);
+        fs::rename(tmp, file);
+    } catch (...) {
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        throw;
+    }
+}
+
+void writeOiio(const fs::path& file, const OIIO::ImageSpec& spec, OIIO::TypeDesc type,
+               const void* pixels) {
+    auto out = OIIO::ImageOutput::create(file.string());
+    if (!out) throw std::runtime_error("cannot create image writer for " + file.string() + ": " + OIIO::geterror());
+    if (!out->open(file.string(), spec) || !out->write_image(type, pixels) || !out->close())
+        throw std::runtime_error("cannot write " + file.string() + ": " + out->geterror());
+}
+
+} // namespace
+
+float linearToSrgb(float v) {
+    v = std::clamp(v, 0.0f, 1.0f);
+    return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+}
+
+void writeExr(const fs::path& file, const Image& image) {
+    constexpr int kChannels = 6;
+    OIIO::ImageSpec spec(image.width, image.height, kChannels, OIIO::TypeDesc::FLOAT);
+    spec.channelnames = {"R", "G", "B", "A", "Z", "transparentCount"};
+    spec.alpha_channel = 3;
+    spec.z_channel = 4;
+    spec.attribute("compression", "zip");
+    std::vector<float> pixels(std::size_t(image.width) * image.height * kChannels);
+    for (std::size_t i = 0; i < image.color.size(); ++i) {
+        float* p = &pixels[i * kChannels];
+        p[0] = image.color[i].r;
+        p[1] = image.color[i].g;
+        p[2] = image.color[i].b;
+        p[3] = image.color[i].a;
+        p[4] = image.depth[i];
+        p[5] = static_cast<float>(image.transparentCount[i]);
+    }
+    writeAtomically(file, [&](const fs::path& tmp) {
+        writeOiio(tmp, spec, OIIO::TypeDesc::FLOAT, pixels.data());
+    });
+}
+
+void writePng(const fs::path& file, const Image& image) {
+    OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::UINT8);
+    spec.alpha_channel = 3;
+    std::vector<unsigned char> pixels(std::size_t(image.width) * image.height * 4);
+    const auto quantize = [](float v) {
+        return static_cast<unsigned char>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+    };
+    for (std::size_t i = 0; i < image.color.size(); ++i) {
+        const glm::vec4& c = image.color[i];
+        const float inv = c.a > 0.0f ? 1.0f / c.a : 0.0f;  // PNG stores straight alpha
+        for (int k = 0; k < 3; ++k) pixels[i * 4 + k] = quantize(linearToSrgb(c[k] * inv));
+        pixels[i * 4 + 3] = quantize(c.a);
+    }
+    writeAtomically(file, [&](const fs::path& tmp) {
+        writeOiio(tmp, spec, OIIO::TypeDesc::UINT8, pixels.data());
+    });
+}
+
+void writeTextFile(const fs::path& file, const std::string& text) {
+    writeAtomically(file, [&](const fs::path& tmp) {
+        std::ofstream out(tmp, std::ios::binary);
+        out << text;
+        out.close();
+        if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    });
+}
+
+Image readExr(const fs::path& file) {
+    auto in = OIIO::ImageInput::open(file.string());
+    if (!in) throw std::runtime_error("cannot open " + file.string() + ": " + OIIO::geterror());
+    const OIIO::ImageSpec& spec = in->spec();
+    const int n = spec.nchannels;
+    std::vector<float> pixels(std::size_t(spec.width) * spec.height * n);
+    if (!in->read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, pixels.data()))
+        throw std::runtime_error("cannot read " + file.string() + ": " + in->geterror());
+    Image image(spec.width, spec.height);
+    const auto channel = [&](const char* name) {
+        for (int c = 0; c < n; ++c)
+            if (spec.channelnames[c] == name) return c;
+        return -1;
+    };
+    const int r = channel("R"), g = channel("G"), b = channel("B"), a = channel("A");
+    const int z = channel("Z"), t = channel("transparentCount");
+    if (r < 0 || g < 0 || b < 0 || a < 0) throw std::runtime_error(file.string() + " has no RGBA channels");
+    for (std::size_t i = 0; i < image.color.size(); ++i) {
+        const float* p = &pixels[i * n];
+        image.color[i] = {p[r], p[g], p[b], p[a]};
+        if (z >= 0) image.depth[i] = p[z];
+        if (t >= 0) image.transparentCount[i] = static_cast<std::uint32_t>(p[t]);
+    }
+    return image;
+}
+
+} // namespace oitref

@@ -1,0 +1,28 @@
+// Writing images: EXR (linear float RGBA plus the AOV channels) and PNG (sRGB, for viewing),
+// both atomically: the file appears complete under its name or not at all.
+#pragma once
+
+#include "raster/image.h"
+
+#include <filesystem>
+#include <string>
+
+namespace oitref {
+
+// EXR channels R, G, B, A (premultiplied linear, as EXR expects), Z (opaque window depth) and
+// transparentCount. Throws std::runtime_error on failure, leaving no file behind.
+void writeExr(const std::filesystem::path& file, const Image& image);
+
+// 8-bit sRGB PNG with straight alpha.
+void writePng(const std::filesystem::path& file, const Image& image);
+
+// Writes `text` to `file` atomically.
+void writeTextFile(const std::filesystem::path& file, const std::string& text);
+
+// Reads an EXR written by writeExr back (for tests and the compare tool).
+Image readExr(const std::filesystem::path& file);
+
+// The sRGB transfer function of a linear value in [0, 1].
+float linearToSrgb(float linear);
+
+} // namespace oitref

@@ -1,0 +1,79 @@
+// The `oitref` command line: subcommands render and list.
+// Exit codes: 0 success, 2 bad input (one line on stderr saying what and where), 1 any other
+// failure (for example an unwritable output folder).
+#include "printf.h"
+#include "render_command.h"
+
+#include "oit/registry.h"
+#include "raster/executor.h"
+#include "scenes/scene_loader.h"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <unistd.h>
+
+namespace {
+
+void listAll() {
+    std::cout << "scenes:\n";
+    for (const oitref::SceneListing& s : oitref::listScenes())
+        std::cout << oitref::strprintf("  %-22s %s\n", s.name.c_str(), s.summary.c_str());
+    std::cout << "strategies:\n";
+    for (const oitref::StrategyEntry& e : oitref::strategyRegistry())
+        std::cout << oitref::strprintf("  %-22s %s [%s]\n", std::string(e.id).c_str(),
+                                       std::string(e.summary).c_str(),
+                                       std::string(e.source).c_str());
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"oitref: a CPU reference implementation of order-independent transparency"};
+    app.require_subcommand(1);
+
+    oitref::RenderCommandOptions render;
+    render.threads = oitref::Executor::hardwareThreads();
+    CLI::App* renderCmd = app.add_subcommand("render", "Render a scene with one strategy or all");
+    renderCmd->add_option("--scene", render.scene,
+                          "Scene file, or NAME[:key=value,...] of a built-in or catalogue scene")
+        ->capture_default_str();
+    renderCmd->add_option("--strategy", render.strategy, "Strategy id, or 'all'")->capture_default_str();
+    renderCmd->add_option("--out", render.out, "Output folder")->capture_default_str();
+    renderCmd->add_option("--width", render.width, "Override the scene's width in pixels");
+    renderCmd->add_option("--height", render.height, "Override the scene's height in pixels");
+    renderCmd->add_option("--threads", render.threads,
+                          "Worker threads; 0 = synchronous single-thread path")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 1024));
+    renderCmd->add_option("--frames", render.frames, "Render only the first N frames of a camera path");
+    bool quiet = false;
+    renderCmd->add_flag("--quiet", quiet, "No progress line");
+
+    app.add_subcommand("list", "List built-in scenes, catalogue scene files and strategies");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);
+        return code == 0 ? 0 : 2;
+    }
+
+    try {
+        if (app.got_subcommand("list")) {
+            listAll();
+            return 0;
+        }
+        render.progress = !quiet && isatty(STDERR_FILENO);
+        return oitref::runRender(render, std::cout, std::cerr);
+    } catch (const oitref::InputError& e) {
+        std::cerr << "oitref: error: " << e.what() << "\n";
+        return 2;
+    } catch (const oitref::SceneError& e) {
+        std::cerr << "oitref: error: " << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "oitref: failed: " << e.what() << "\n";
+        return 1;
+    }
+}

@@ -1,0 +1,97 @@
+#include "render_command.h"
+
+#include "image_io.h"
+#include "printf.h"
+#include "stats_json.h"
+
+#include "oit/registry.h"
+#include "oit/renderer.h"
+#include "raster/limits.h"
+#include "scenes/scene_loader.h"
+
+#include <cstdio>
+#include <ostream>
+#include <vector>
+
+namespace oitref {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> selectStrategies(const std::string& spec) {
+    std::vector<std::string> ids;
+    if (spec == "all") {
+        for (const StrategyEntry& e : strategyRegistry()) ids.emplace_back(e.id);
+        return ids;
+    }
+    if (!findStrategy(spec))
+        throw InputError("unknown strategy '" + spec + "' (see `oitref list`)");
+    ids.push_back(spec);
+    return ids;
+}
+
+void applyOverrides(const RenderCommandOptions& o, Scene& scene) {
+    const auto check = [](const char* what, int v) {
+        if (v < 1 || v > limits::kMaxViewport)
+            throw InputError(strprintf("--%s %d is outside 1..%d", what, v, limits::kMaxViewport));
+    };
+    if (o.width) check("width", *o.width), scene.camera.width = *o.width;
+    if (o.height) check("height", *o.height), scene.camera.height = *o.height;
+    if (o.frames && (*o.frames < 1 || *o.frames > scene.frameCount()))
+        throw InputError(strprintf("--frames %d is outside 1..%d (the scene's frames)", *o.frames,
+                                   scene.frameCount()));
+}
+
+std::string fileStem(const std::string& strategy, int frame, int frameCount) {
+    return frameCount == 1 ? strategy : strprintf("%s.%04d", strategy.c_str(), frame);
+}
+
+} // namespace
+
+int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& err) {
+    Scene scene = loadScene(o.scene);
+    applyOverrides(o, scene);
+    const std::vector<std::string> strategies = selectStrategies(o.strategy);
+    const int frames = o.frames.value_or(scene.frameCount());
+    const std::vector<Draw> draws = scene.draws();
+    // Validate every frame before anything is written, so that bad input leaves no output.
+    for (int f = 0; f < frames; ++f) {
+        try {
+            validateFrameInput(frameInput(scene, f, draws));
+        } catch (const std::invalid_argument& e) {
+            throw InputError(o.scene + ": " + e.what());
+        }
+    }
+
+    fs::create_directories(o.out);
+    nlohmann::json summary = {{"scene", o.scene}, {"build", buildJson()}, {"renders", nlohmann::json::array()}};
+    out << strprintf("%-16s %6s %10s %14s %14s\n", "strategy", "frame", "ms", "fragments",
+                     "stored");
+    const int total = int(strategies.size()) * frames;
+    int done = 0;
+    for (const std::string& id : strategies) {
+        for (int f = 0; f < frames; ++f) {
+            if (o.progress) err << strprintf("\r[%d/%d] %s frame %d   ", done + 1, total, id.c_str(), f) << std::flush;
+            const RenderResult r = render(frameInput(scene, f, draws), scene.background, id,
+                                          RenderOptions{o.threads});
+            const std::string stem = fileStem(id, f, frames);
+            const nlohmann::json stats = statsJson({o.scene, f, frames}, r.stats);
+            writeExr(o.out / (stem + ".exr"), r.image);
+            writePng(o.out / (stem + ".png"), r.image);
+            writeTextFile(o.out / (stem + ".json"), stats.dump(2) + "\n");
+            summary["renders"].push_back(stats);
+            out << strprintf("%-16s %6d %10.2f %14llu %14llu\n", id.c_str(), f, r.stats.totalMs,
+                             (unsigned long long)r.stats.raster.generated,
+                             (unsigned long long)r.stats.raster.stored);
+            ++done;
+        }
+    }
+    if (o.progress) err << "\r" << std::string(40, ' ') << "\r" << std::flush;
+    writeTextFile(o.out / "summary.json", summary.dump(2) + "\n");
+    out << strprintf("wrote %d render(s) of %s to %s\n", done, o.scene.c_str(),
+                     fs::absolute(o.out).c_str());
+    return 0;
+}
+
+} // namespace oitref

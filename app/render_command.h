@@ -1,0 +1,31 @@
+// `oitref render`: renders a scene with one strategy or all of them and writes, per strategy
+// and frame, an EXR, a PNG and a JSON stats file, plus summary.json over the whole run.
+#pragma once
+
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+namespace oitref {
+
+struct RenderCommandOptions {
+    std::string scene = "planes";
+    std::string strategy = "all";  // an id from the registry, or "all"
+    std::filesystem::path out = "out";
+    std::optional<int> width, height;  // override the scene's resolution
+    int threads = 0;                   // 0 = synchronous
+    std::optional<int> frames;         // render only the first N frames of a camera path
+    bool progress = false;             // a progress line on stderr
+};
+
+// Bad input found before any output is written; main() maps it to exit code 2.
+class InputError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// Returns the process exit code. Prints where the files went on `out`.
+int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostream& err);
+
+} // namespace oitref

@@ -1,0 +1,17 @@
+# One GoogleTest executable for the whole suite; tests mirror the source folders.
+find_package(GTest CONFIG REQUIRED)
+include(GoogleTest)
+
+file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_executable(oitref_tests ${test_sources} ${support_sources})
+target_include_directories(oitref_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(oitref_tests PRIVATE oitref_app oitref_oit oitref_scenes GTest::gtest_main
+                      oitref_warnings)
+target_compile_definitions(oitref_tests PRIVATE
+    OITREF_BINARY="$<TARGET_FILE:oitref>"
+    OITREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(oitref_tests oitref)
+gtest_discover_tests(oitref_tests DISCOVERY_TIMEOUT 60)
+
+add_subdirectory(consumer)
