@@ -17,7 +17,10 @@ include(cmake/Flags.cmake)
 
 find_package(glm CONFIG REQUIRED)
 find_package(TBB CONFIG REQUIRED)
-find_package(OpenImageIO CONFIG REQUIRED)
+# Debian 12's OpenImageIO CMake config names /usr/include/opencv4 even without OpenCV installed,
+# which CMake rejects; its pkg-config file is correct.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(assimp CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)

@@ -17,9 +17,13 @@ namespace fs = std::filesystem;
 // A temporary name next to the target, so that the final rename stays on one file system.
 fs::path temporaryPath(const fs::path& file) {
     std::random_device rd;
-    return file.parent_path() /
-           ("." + file.filename().string() + ".tmp" + std::to_string(rd() & 0xffffff) +
-            file.extension().string());
+    // Hidden, unique, and with the same extension, which OpenImageIO picks the format by.
+    std::string name = ".";
+    name += file.filename().string();
+    name += ".tmp";
+    name += std::to_string(rd() & 0xffffff);
+    name += file.extension().string();
+    return file.parent_path() / name;
 }
 
 // Runs write(tmp), then renames tmp to file; removes tmp if anything fails.

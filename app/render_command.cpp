@@ -69,21 +69,22 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
     out << strprintf("%-16s %6s %10s %14s %14s\n", "strategy", "frame", "ms", "fragments",
                      "stored");
     const int total = int(strategies.size()) * frames;
+    Image image;  // reused: every render overwrites all of it
     int done = 0;
     for (const std::string& id : strategies) {
         for (int f = 0; f < frames; ++f) {
             if (o.progress) err << strprintf("\r[%d/%d] %s frame %d   ", done + 1, total, id.c_str(), f) << std::flush;
-            const RenderResult r = render(frameInput(scene, f, draws), scene.background, id,
-                                          RenderOptions{o.threads});
+            const RenderStats r = render(frameInput(scene, f, draws), scene.background, id,
+                                         RenderOptions{o.threads}, image);
             const std::string stem = fileStem(id, f, frames);
-            const nlohmann::json stats = statsJson({o.scene, f, frames}, r.stats);
-            writeExr(o.out / (stem + ".exr"), r.image);
-            writePng(o.out / (stem + ".png"), r.image);
+            const nlohmann::json stats = statsJson({o.scene, f, frames}, r);
+            writeExr(o.out / (stem + ".exr"), image);
+            writePng(o.out / (stem + ".png"), image);
             writeTextFile(o.out / (stem + ".json"), stats.dump(2) + "\n");
             summary["renders"].push_back(stats);
-            out << strprintf("%-16s %6d %10.2f %14llu %14llu\n", id.c_str(), f, r.stats.totalMs,
-                             (unsigned long long)r.stats.raster.generated,
-                             (unsigned long long)r.stats.raster.stored);
+            out << strprintf("%-16s %6d %10.2f %14llu %14llu\n", id.c_str(), f, r.totalMs,
+                             (unsigned long long)r.raster.generated,
+                             (unsigned long long)r.raster.stored);
             ++done;
         }
     }

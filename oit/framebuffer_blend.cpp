@@ -1,6 +1,14 @@
 #include "framebuffer_blend.h"
 
+#include <memory>
+
 namespace oitref {
+
+TileTargets& TileTargets::forThisThread(const glm::vec4& background) {
+    thread_local std::unique_ptr<TileTargets> targets = std::make_unique<TileTargets>();
+    targets->clear(background);
+    return *targets;
+}
 
 void TileTargets::store(const TileRect& rect, Image& out) const {
     for (int y = rect.y0; y < rect.y1; ++y)

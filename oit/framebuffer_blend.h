@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <array>
-#include <memory>
 
 namespace oitref {
 
@@ -23,7 +22,11 @@ struct TileTargets {
     std::array<glm::vec4, kPixels> color;
     std::array<std::uint32_t, kPixels> transparentCount;
 
-    explicit TileTargets(const glm::vec4& background) {
+    // This thread's instance, cleared to `background`. Each worker keeps one for its tiles:
+    // allocating 128 KiB per tile costs page faults that showed up as a third of frame time.
+    static TileTargets& forThisThread(const glm::vec4& background);
+
+    void clear(const glm::vec4& background) {
         opaque.fill(DepthKey::farthest());
         color.fill(background);
         transparentCount.fill(0);
@@ -36,28 +39,28 @@ struct TileTargets {
 // (the `opaque` strategy: alpha ignored); otherwise transparent fragments are left for later.
 template <bool kAllOpaque> struct OpaquePassSink {
     TileTargets& targets;
-    RasterCounters& counters;
 
+    bool accepts(Opacity o) const { return kAllOpaque || o != Opacity::NeverOpaque; }
     bool test(int i, const DepthKey& key) const { return precedes(key, targets.opaque[i]); }
-    void write(int i, const DepthKey& key, const FragmentInput&, const ShadedFragment& f) {
-        if (!kAllOpaque && !f.opaque()) return;
+    bool write(int i, const DepthKey& key, const FragmentInput&, const ShadedFragment& f) {
+        if (!kAllOpaque && !f.opaque()) return false;
         targets.opaque[i] = key;
         targets.color[i] = glm::vec4(f.color, 1.0f);
-        ++counters.stored;
+        return true;
     }
 };
 
 // Blends transparent fragments that lie in front of the opaque surface with Blend::apply.
 template <class Blend> struct BlendPassSink {
     TileTargets& targets;
-    RasterCounters& counters;
 
+    bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
     bool test(int i, const DepthKey& key) const { return precedes(key, targets.opaque[i]); }
-    void write(int i, const DepthKey&, const FragmentInput&, const ShadedFragment& f) {
-        if (f.opaque()) return;
+    bool write(int i, const DepthKey&, const FragmentInput&, const ShadedFragment& f) {
+        if (f.opaque()) return false;
         targets.color[i] = Blend::apply(targets.color[i], f);
         ++targets.transparentCount[i];
-        ++counters.stored;
+        return true;
     }
 };
 
@@ -67,12 +70,12 @@ public:
     void beginFrame(const FrameSettings& settings) override { settings_ = settings; }
 
     void renderTile(TileWork& work, Image& out) const override {
-        auto targets = std::make_unique<TileTargets>(settings_.background);
-        OpaquePassSink<false> opaque{*targets, work.counters};
+        TileTargets& targets = TileTargets::forThisThread(settings_.background);
+        OpaquePassSink<false> opaque{targets};
         work.rasterize(opaque);
-        BlendPassSink<Blend> blend{*targets, work.counters};
+        BlendPassSink<Blend> blend{targets};
         work.rasterize(blend);
-        targets->store(work.rect, out);
+        targets.store(work.rect, out);
     }
 
     std::size_t bufferBytes() const override {

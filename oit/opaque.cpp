@@ -7,10 +7,10 @@
 namespace oitref {
 
 void OpaqueStrategy::renderTile(TileWork& work, Image& out) const {
-    auto targets = std::make_unique<TileTargets>(settings_.background);
-    OpaquePassSink<true> sink{*targets, work.counters};
+    TileTargets& targets = TileTargets::forThisThread(settings_.background);
+    OpaquePassSink<true> sink{targets};
     work.rasterize(sink);
-    targets->store(work.rect, out);
+    targets.store(work.rect, out);
 }
 
 std::size_t OpaqueStrategy::bufferBytes() const {

@@ -3,8 +3,6 @@
 
 #include "strategy.h"
 
-#include <memory>
-
 namespace oitref {
 
 class OpaqueStrategy final : public Strategy {

@@ -9,12 +9,11 @@
 
 namespace oitref {
 
-RenderResult render(const FrameInput& input, const glm::vec4& background, Strategy& strategy,
-                    const RenderOptions& options) {
+RenderStats render(const FrameInput& input, const glm::vec4& background, Strategy& strategy,
+                   const RenderOptions& options, Image& image) {
     const auto start = std::chrono::steady_clock::now();
     const Executor executor(options.threads);
-    RenderResult result;
-    RenderStats& stats = result.stats;
+    RenderStats stats;
     stats.width = input.view.width;
     stats.height = input.view.height;
     stats.threads = options.threads;
@@ -22,23 +21,30 @@ RenderResult render(const FrameInput& input, const glm::vec4& background, Strate
     const PreparedFrame frame = prepareFrame(input, executor, stats.timings);
     stats.geometry = frame.counters;
     strategy.beginFrame({input.view.width, input.view.height, background, options.threads});
-    result.image = Image(input.view.width, input.view.height);
+    image.resize(input.view.width, input.view.height);
     stats.raster = runTiles(
-        frame, executor, [&](TileWork& work) { strategy.renderTile(work, result.image); },
+        frame, executor, [&](TileWork& work) { strategy.renderTile(work, image); },
         stats.timings);
     stats.strategyBufferBytes = strategy.bufferBytes();
     stats.totalMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    return result;
+    return stats;
+}
+
+RenderStats render(const FrameInput& input, const glm::vec4& background,
+                   std::string_view strategyId, const RenderOptions& options, Image& image) {
+    const StrategyEntry* entry = findStrategy(strategyId);
+    if (!entry) throw std::invalid_argument("unknown strategy '" + std::string(strategyId) + "'");
+    const auto strategy = entry->create();
+    RenderStats stats = render(input, background, *strategy, options, image);
+    stats.strategy = std::string(strategyId);
+    return stats;
 }
 
 RenderResult render(const FrameInput& input, const glm::vec4& background,
                     std::string_view strategyId, const RenderOptions& options) {
-    const StrategyEntry* entry = findStrategy(strategyId);
-    if (!entry) throw std::invalid_argument("unknown strategy '" + std::string(strategyId) + "'");
-    const auto strategy = entry->create();
-    RenderResult r = render(input, background, *strategy, options);
-    r.stats.strategy = std::string(strategyId);
+    RenderResult r;
+    r.stats = render(input, background, strategyId, options, r.image);
     return r;
 }
 

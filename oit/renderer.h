@@ -32,10 +32,14 @@ struct RenderResult {
 };
 
 // `background` is premultiplied linear RGBA. Throws std::invalid_argument on bad input.
-RenderResult render(const FrameInput& input, const glm::vec4& background, Strategy& strategy,
-                    const RenderOptions& options);
+// Renders into `image`, which is resized if needed; reusing one image across renders saves
+// its allocation.
+RenderStats render(const FrameInput& input, const glm::vec4& background, Strategy& strategy,
+                   const RenderOptions& options, Image& image);
+RenderStats render(const FrameInput& input, const glm::vec4& background,
+                   std::string_view strategyId, const RenderOptions& options, Image& image);
 
-// The same, with the strategy looked up in the registry by id.
+// The same into a new image, with the strategy looked up in the registry by id.
 RenderResult render(const FrameInput& input, const glm::vec4& background,
                     std::string_view strategyId, const RenderOptions& options);
 

@@ -32,7 +32,8 @@ public:
     // Called once before the frame's tiles; a strategy with frame-wide buffers allocates here.
     virtual void beginFrame(const FrameSettings& settings) = 0;
 
-    // Renders and resolves one tile into `out` (its colour and AOVs inside work.rect).
+    // Renders and resolves one tile into `out`: it must write every pixel of work.rect (colour
+    // and AOVs), since the image may hold the previous render.
     virtual void renderTile(TileWork& work, Image& out) const = 0;
 
     // Peak bytes of the strategy's own buffers during the last frame: per-tile scratch times

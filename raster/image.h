@@ -20,6 +20,13 @@ struct Image {
         : width(w), height(h), color(std::size_t(w) * h, glm::vec4(0.0f)),
           depth(std::size_t(w) * h, 1.0f), transparentCount(std::size_t(w) * h, 0) {}
 
+    // Makes the image w x h, keeping the allocation (and stale contents) when the size is
+    // unchanged: a render overwrites every pixel, and fresh pages cost page faults.
+    void resize(int w, int h) {
+        if (w == width && h == height) return;
+        *this = Image(w, h);
+    }
+
     std::size_t index(int x, int y) const { return std::size_t(y) * width + x; }
     const glm::vec4& at(int x, int y) const { return color[index(x, y)]; }
 };

@@ -8,8 +8,10 @@
 // reads interpolated attributes. No fragment pays for a virtual call.
 //
 // A Sink provides
+//   bool accepts(Opacity o);                     // false skips triangles of such materials
 //   bool test(int local, const DepthKey& key);   // early depth: false drops the fragment
-//   void write(int local, const DepthKey& key, const FragmentInput& in, const ShadedFragment& f);
+//   bool write(int local, const DepthKey& key, const FragmentInput& in, const ShadedFragment& f);
+//                                                // true when the strategy kept the fragment
 // where `local` indexes the tile's pixels row by row with a stride of limits::kTileSize.
 #pragma once
 
@@ -54,7 +56,7 @@ namespace detail {
 
 template <bool kAttributes, class M, class Sink>
 void rasterizeTriangle(const SetupTriangle& t, const M& material, const FrameGeometry& frame,
-                       const TileRect& rect, Sink& sink, RasterCounters& counters) {
+                       const TileRect& rect, Sink& sink, RasterCounters& totals) {
     const int x0 = std::max(rect.x0, t.minX), x1 = std::min(rect.x1 - 1, t.maxX);
     const int y0 = std::max(rect.y0, t.minY), y1 = std::min(rect.y1 - 1, t.maxY);
     if (x0 > x1 || y0 > y1) return;
@@ -78,19 +80,20 @@ void rasterizeTriangle(const SetupTriangle& t, const M& material, const FrameGeo
     in.primitiveIndex = t.primitiveIndex;
     in.objectId = t.objectId;
     DepthKey key{0.0f, t.drawIndex, t.primitiveIndex};
+    // Counted locally: increments through the caller's reference would go to memory per pixel.
+    std::uint64_t generated = 0, passed = 0, discarded = 0, stored = 0;
 
     for (int y = y0; y <= y1; ++y) {
         std::int64_t c0 = row[0], c1 = row[1], c2 = row[2];
         int local = (y - rect.y0) * limits::kTileSize + (x0 - rect.x0);
         for (int x = x0; x <= x1; ++x, ++local, c0 += stepX[0], c1 += stepX[1], c2 += stepX[2]) {
             if ((c0 | c1 | c2) < 0) continue;  // some edge function is negative: outside
-            ++counters.generated;
+            ++generated;
             const float l1 = static_cast<float>(c1 - bias[1]) * invArea;
             const float l2 = static_cast<float>(c2 - bias[2]) * invArea;
             key.depth = z0 + l1 * dz1 + l2 * dz2;
-            ++counters.depthTested;
             if (!sink.test(local, key)) continue;
-            ++counters.depthPassed;
+            ++passed;
             in.pixel = {x, y};
             in.windowDepth = key.depth;
             if constexpr (kAttributes) {
@@ -106,15 +109,20 @@ void rasterizeTriangle(const SetupTriangle& t, const M& material, const FrameGeo
             }
             const ShadedFragment f = shade(material, in, *frame.lights, frame.eye);
             if (f.discarded) {
-                ++counters.discarded;
+                ++discarded;
                 continue;
             }
-            sink.write(local, key, in, f);
+            stored += sink.write(local, key, in, f) ? 1 : 0;
         }
         row[0] += stepY[0];
         row[1] += stepY[1];
         row[2] += stepY[2];
     }
+    totals.generated += generated;
+    totals.depthTested += generated;  // every covered sample takes the early test
+    totals.depthPassed += passed;
+    totals.discarded += discarded;
+    totals.stored += stored;
 }
 
 } // namespace detail
@@ -127,6 +135,7 @@ void rasterizeTile(const FrameGeometry& frame, std::span<const std::uint32_t> in
         const SetupTriangle& t = frame.triangles[i];
         std::visit(
             [&](const auto& material) {
+                if (!sink.accepts(opacityOf(material))) return;
                 if (readsAttributes(material))
                     detail::rasterizeTriangle<true>(t, material, frame, rect, sink, counters);
                 else

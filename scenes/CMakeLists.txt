@@ -1,4 +1,18 @@
 # The scene description, its JSON loader, mesh import through Assimp, built-in generators.
-add_library(oitref_scenes STATIC scene.cpp)
+add_library(oitref_scenes STATIC
+    builtin_scenes.cpp generators.cpp json_reader.cpp mesh_check.cpp mesh_import.cpp scene.cpp
+    scene_assembly.cpp scene_file.cpp scene_loader.cpp scene_parameters.cpp)
 add_library(oitref::scenes ALIAS oitref_scenes)
-target_link_libraries(oitref_scenes PUBLIC oitref_raster PRIVATE oitref_warnings oitref_opt)
+target_link_libraries(oitref_scenes
+    PUBLIC oitref_raster
+    PRIVATE assimp::assimp nlohmann_json::nlohmann_json oitref_warnings oitref_opt)
+# Where sceneDirectory() looks after $OITREF_SCENE_DIR: the installed copy, else this folder,
+# so that a build runs its scenes before (and without) an install.
+target_compile_definitions(oitref_scenes PRIVATE
+    OITREF_INSTALL_SCENE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/oitref/scenes"
+    OITREF_SOURCE_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes")
+
+install(FILES scene.h scene_loader.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/oitref/scenes)
+file(GLOB scene_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.json)
+install(FILES ${scene_files} DESTINATION ${CMAKE_INSTALL_DATADIR}/oitref/scenes)
+install(DIRECTORY meshes DESTINATION ${CMAKE_INSTALL_DATADIR}/oitref/scenes)

@@ -51,8 +51,9 @@ struct SceneObject {
 };
 
 struct Scene {
-    std::string name;    // e.g. "planes" or the file's stem
-    std::string source;  // the file path or the built-in spec it came from
+    std::string name;     // e.g. "planes" or the file's stem
+    std::string source;   // the file path or the built-in spec it came from
+    std::string summary;  // one line: what it tests, and what its stand-in meshes stand for
     Camera camera;
     std::vector<CameraPose> cameraPath;  // one pose per frame; empty = the camera's own pose
     std::deque<Mesh> meshes;             // deque: Draw keeps pointers into it while it grows

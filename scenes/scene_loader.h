@@ -11,6 +11,9 @@
 
 namespace oitref {
 
+// The scene the project renders when none is named (DESIGN.md: planes, N = 16, alpha 0.5, b2f).
+inline constexpr std::string_view kDefaultScene = "planes";
+
 // Loads a scene from a spec, which is one of
 //   - a path to a .json scene file;
 //   - NAME or NAME:key=value,key=value, where NAME is a built-in scene (planes, ...) or the stem

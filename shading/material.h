@@ -57,6 +57,15 @@ inline bool readsAttributes(const UnlitMaterial& m) { return !m.alpha.isConstant
 inline bool readsAttributes(const LambertMaterial&) { return true; }
 inline bool readsAttributes(const BlinnPhongMaterial&) { return true; }
 
+// What a material's fragments can be, known before shading: strategies skip whole triangles in
+// passes that would reject all their fragments (an opaque pass over a glass pane).
+enum class Opacity { AlwaysOpaque, NeverOpaque, Varies };
+
+inline Opacity opacityOf(const MaterialBase& m) {
+    if (!m.alpha.isConstant()) return Opacity::Varies;
+    return m.alpha.value >= 1.0f ? Opacity::AlwaysOpaque : Opacity::NeverOpaque;
+}
+
 inline constexpr float kInvPi = 0.31830988618379067f;
 
 // The fragment callbacks. `eye` is the camera position in world space. Unlit is inline because

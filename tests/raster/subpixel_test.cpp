@@ -39,7 +39,7 @@ bool oracleCovers(const SubTri& t, I64 px, I64 py) {
 
 SimpleFrame frameOf(const View& view, const SubTri& t) {
     std::vector<glm::vec3> p;
-    for (int i = 0; i < 3; ++i) p.push_back(ndcFromWindow(view, t.x[i] / 256.0, t.y[i] / 256.0));
+    for (int i = 0; i < 3; ++i) p.push_back(ndcFromWindow(view, double(t.x[i]) / 256.0, double(t.y[i]) / 256.0));
     return simpleFrame(view, p, {0, 1, 2});
 }
 

@@ -9,11 +9,13 @@ namespace {
 struct CountingSink {
     CoverageResult& result;
     const TileRect& rect;
+    bool accepts(Opacity) const { return true; }
     bool test(int, const DepthKey&) const { return true; }
-    void write(int, const DepthKey&, const FragmentInput& in, const ShadedFragment&) {
+    bool write(int, const DepthKey&, const FragmentInput& in, const ShadedFragment&) {
         const std::size_t i = std::size_t(in.pixel.y) * result.width + in.pixel.x;
         ++result.count[i];
         result.last[i] = in;
+        return true;
     }
 };
 

@@ -1,0 +1,7 @@
+# Google Benchmark programs. Run with --benchmark_format=json for machine-readable results;
+# bench/RESULTS.md keeps the latest figures.
+find_package(benchmark CONFIG REQUIRED)
+add_executable(raster_bench raster_bench.cpp)
+target_include_directories(raster_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(raster_bench PRIVATE oitref_oit oitref_scenes benchmark::benchmark
+                      oitref_warnings oitref_opt)

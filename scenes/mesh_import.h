@@ -1,0 +1,18 @@
+// Mesh files through Assimp (glTF/GLB, OBJ, PLY, DAE and whatever else Assimp reads). Every
+// Assimp call of oitref is in mesh_import.cpp.
+#pragma once
+
+#include "raster/mesh.h"
+
+#include <filesystem>
+
+namespace oitref {
+
+// All triangle meshes of the file, each placed by its node's transform, flattened into one mesh
+// in the file's coordinate frame. The file's materials, cameras and lights are ignored (the
+// scene gives its own). Normals missing from the file are generated smooth; points and lines
+// are dropped. Throws SceneError naming the file when the file is missing, Assimp fails, or the
+// result fails checkMesh().
+Mesh importMesh(const std::filesystem::path& file);
+
+}  // namespace oitref

@@ -1,0 +1,78 @@
+#include "scene_loader.h"
+
+#include "builtin_scenes.h"
+#include "scene_file.h"
+#include "scene_parameters.h"
+
+#include <algorithm>
+#include <cstdlib>
+
+namespace oitref {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool looksLikePath(std::string_view name) {
+    return name.find('/') != std::string_view::npos || name.ends_with(".json");
+}
+
+std::vector<fs::path> sceneFiles() {
+    std::vector<fs::path> files;
+    std::error_code ec;
+    for (const fs::directory_entry& e : fs::directory_iterator(sceneDirectory(), ec))
+        if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+std::string knownScenes() {
+    std::string names;
+    for (const SceneListing& s : listScenes()) names += (names.empty() ? "" : ", ") + s.name;
+    return names;
+}
+
+}  // namespace
+
+Scene loadSceneFile(const fs::path& file,
+                    const std::vector<std::pair<std::string, std::string>>& parameters) {
+    return readSceneFile(file, parameters);
+}
+
+Scene loadScene(std::string_view spec) {
+    std::error_code ec;
+    // A whole spec that is a file wins over NAME:params, so a path holding ':' still loads.
+    if (fs::is_regular_file(fs::path(spec), ec)) return loadSceneFile(fs::path(spec));
+    auto [name, overrides] = splitSceneSpec(spec);
+    if (looksLikePath(name)) return loadSceneFile(fs::path(name), overrides);
+    if (const BuiltinScene* builtin = findBuiltinScene(name)) {
+        const Json values = resolveParameters(builtin->defaults(), overrides, name);
+        JsonReader reader(values, "", name);
+        Scene scene = builtin->build(reader);
+        scene.source = std::string(spec);
+        return scene;
+    }
+    const fs::path file = sceneDirectory() / (name + ".json");
+    if (!name.empty() && fs::is_regular_file(file, ec)) return loadSceneFile(file, overrides);
+    throw SceneError("unknown scene '" + name + "' (not a file; scenes: " + knownScenes() +
+                     "; scene directory " + sceneDirectory().string() + ")");
+}
+
+std::vector<SceneListing> listScenes() {
+    std::vector<SceneListing> out;
+    for (const BuiltinScene& s : builtinScenes())
+        out.push_back({std::string(s.name), std::string(s.summary)});
+    for (const fs::path& file : sceneFiles())
+        if (!findBuiltinScene(file.stem().string()))
+            out.push_back({file.stem().string(), readSceneSummary(file)});
+    return out;
+}
+
+fs::path sceneDirectory() {
+    if (const char* env = std::getenv("OITREF_SCENE_DIR"); env && *env) return env;
+    std::error_code ec;
+    if (fs::is_directory(OITREF_INSTALL_SCENE_DIR, ec)) return OITREF_INSTALL_SCENE_DIR;
+    return OITREF_SOURCE_SCENE_DIR;
+}
+
+}  // namespace oitref

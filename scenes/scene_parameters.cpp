@@ -1,0 +1,94 @@
+#include "scene_parameters.h"
+
+#include "scene.h"
+
+#include <charconv>
+
+namespace oitref {
+
+std::pair<std::string, ParameterOverrides> splitSceneSpec(std::string_view spec) {
+    const std::size_t colon = spec.find(':');
+    std::pair<std::string, ParameterOverrides> out{std::string(spec.substr(0, colon)), {}};
+    if (colon == std::string_view::npos) return out;
+    std::string_view rest = spec.substr(colon + 1);
+    while (!rest.empty()) {
+        const std::size_t comma = rest.find(',');
+        const std::string_view item = rest.substr(0, comma);
+        const std::size_t eq = item.find('=');
+        if (eq == std::string_view::npos || eq == 0)
+            throw SceneError(out.first + ": parameter '" + std::string(item) +
+                             "' is not of the form key=value");
+        out.second.emplace_back(std::string(item.substr(0, eq)), std::string(item.substr(eq + 1)));
+        rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 1);
+    }
+    return out;
+}
+
+namespace {
+
+Json convertOverride(const Json& fallback, const std::string& text, const std::string& context) {
+    if (fallback.is_number()) {
+        double d = 0.0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), d);
+        if (ec != std::errc() || end != text.data() + text.size())
+            throw SceneError(context + ": expected a number, got '" + text + "'");
+        if (fallback.is_number_integer() && d == double(std::int64_t(d))) return std::int64_t(d);
+        return d;
+    }
+    if (fallback.is_boolean()) {
+        if (text == "true" || text == "1") return true;
+        if (text == "false" || text == "0") return false;
+        throw SceneError(context + ": expected true or false, got '" + text + "'");
+    }
+    if (fallback.is_string()) return text;
+    Json parsed = Json::parse(text, nullptr, false);
+    if (parsed.is_discarded() || parsed.type() != fallback.type())
+        throw SceneError(context + ": expected JSON of the default's type (" +
+                         std::string(fallback.type_name()) + "), got '" + text + "'");
+    return parsed;
+}
+
+}  // namespace
+
+Json resolveParameters(const Json& defaults, const ParameterOverrides& overrides,
+                       std::string_view where) {
+    Json values = defaults.is_null() ? Json::object() : defaults;
+    for (const auto& [key, text] : overrides) {
+        const std::string context = std::string(where) + ": parameter '" + key + "'";
+        if (!values.contains(key)) {
+            std::string known;
+            for (const auto& [k, v] : values.items()) known += (known.empty() ? "" : ", ") + k;
+            throw SceneError(
+                context + ": unknown parameter (known: " + (known.empty() ? "none" : known) + ")");
+        }
+        values[key] = convertOverride(defaults[key], text, context);
+    }
+    return values;
+}
+
+namespace {
+
+void substitute(Json& node, const Json& values, const std::string& path, std::string_view where) {
+    if (node.is_string()) {
+        const std::string& s = node.get_ref<const std::string&>();
+        if (s.size() < 2 || s[0] != '$') return;
+        const std::string key = s.substr(1);
+        if (!values.contains(key))
+            throw SceneError(std::string(where) + ": " + path + ": unknown parameter '" + s + "'");
+        node = values[key];
+    } else if (node.is_array()) {
+        for (std::size_t i = 0; i < node.size(); ++i)
+            substitute(node[i], values, path + "[" + std::to_string(i) + "]", where);
+    } else if (node.is_object()) {
+        for (auto& [key, value] : node.items())
+            substitute(value, values, path.empty() ? key : path + "." + key, where);
+    }
+}
+
+}  // namespace
+
+void substituteParameters(Json& document, const Json& values, std::string_view where) {
+    substitute(document, values, "", where);
+}
+
+}  // namespace oitref

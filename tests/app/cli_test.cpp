@@ -1,0 +1,122 @@
+// The `oitref` command as a user runs it: exit codes, one-line errors, no output on failure,
+// and the files a render writes.
+#include "app/image_io.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace oitref {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+    int exitCode;
+    std::string out, err;
+};
+
+class Cli : public testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("oitref-cli-" + std::to_string(std::random_device{}()));
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    CommandResult run(const std::string& args) const {
+        const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+        const std::string cmd = std::string(OITREF_BINARY) + " " + args + " >" + out.string() +
+                                " 2>" + err.string() + " </dev/null";
+        const int status = std::system(cmd.c_str());
+        return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read(out), read(err)};
+    }
+    static std::string read(const fs::path& p) {
+        std::ifstream f(p);
+        std::stringstream s;
+        s << f.rdbuf();
+        return s.str();
+    }
+    static int lines(const std::string& s) { return int(std::count(s.begin(), s.end(), '\n')); }
+
+    fs::path dir_;
+};
+
+TEST_F(Cli, HelpExitsZero) {
+    EXPECT_EQ(run("--help").exitCode, 0);
+    const CommandResult r = run("render --help");
+    EXPECT_EQ(r.exitCode, 0);
+    EXPECT_NE(r.out.find("--strategy"), std::string::npos);
+}
+
+TEST_F(Cli, ListShowsScenesAndStrategies) {
+    const CommandResult r = run("list");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    for (const char* name : {"planes", "blend-unsorted", "opaque", "additive", "multiplicative"})
+        EXPECT_NE(r.out.find(name), std::string::npos) << name;
+}
+
+TEST_F(Cli, RenderWritesImagesStatsAndSummary) {
+    const fs::path out = dir_ / "out";
+    const CommandResult r = run("render --scene planes:n=8,width=64,height=32 --strategy all --threads 2 --out " +
+                      out.string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find(fs::absolute(out).string()), std::string::npos) << "says where";
+    for (const char* id : {"opaque", "blend-unsorted", "additive", "multiplicative"}) {
+        for (const char* ext : {".exr", ".png", ".json"})
+            EXPECT_TRUE(fs::exists(out / (std::string(id) + ext))) << id << ext;
+    }
+    const Image img = readExr(out / "blend-unsorted.exr");
+    EXPECT_EQ(img.width, 64);
+    EXPECT_EQ(img.height, 32);
+    EXPECT_EQ(img.transparentCount[5], 8u);
+    const auto stats = nlohmann::json::parse(read(out / "blend-unsorted.json"));
+    EXPECT_EQ(stats["fragments"]["generated"].get<std::uint64_t>(), 64u * 32u * 8u);
+    EXPECT_EQ(stats["threads"].get<int>(), 2);
+    EXPECT_TRUE(stats["build"].contains("version"));
+    const auto summary = nlohmann::json::parse(read(out / "summary.json"));
+    EXPECT_EQ(summary["renders"].size(), 4u);
+    for (const auto& e : fs::directory_iterator(out))
+        EXPECT_EQ(e.path().filename().string().rfind(".", 0), std::string::npos)
+            << "temporary file left: " << e.path();
+}
+
+// Bad input: exit 2, one line on stderr naming the problem, nothing written.
+void expectBadInput(const CommandResult& r, const std::string& mentions, const fs::path& out) {
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(mentions), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << "output folder created on failure";
+}
+
+TEST_F(Cli, BadInputExitsTwoWithOneLineAndNoOutput) {
+    const fs::path out = dir_ / "never";
+    const std::string o = " --out " + out.string();
+    expectBadInput(run("render --strategy nonsense" + o), "nonsense", out);
+    expectBadInput(run("render --scene no-such-scene" + o), "no-such-scene", out);
+    expectBadInput(run("render --scene planes --width 0" + o), "width", out);
+    expectBadInput(run("render --scene planes --height 100000" + o), "height", out);
+    expectBadInput(run("render --scene planes:n=banana" + o), "n", out);
+    expectBadInput(run("render --scene " + (dir_ / "missing.json").string() + o), "missing.json", out);
+    std::ofstream(dir_ / "broken.json") << "{ \"camera\": ";
+    expectBadInput(run("render --scene " + (dir_ / "broken.json").string() + o), "broken.json", out);
+    expectBadInput(run("render --threads -1" + o), "threads", out);
+}
+
+TEST_F(Cli, UnwritableOutputFailsWithoutPartialFiles) {
+    const fs::path blocker = dir_ / "file";
+    std::ofstream(blocker) << "x";
+    const CommandResult r = run("render --scene planes:width=8,height=8 --out " + (blocker / "sub").string());
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+}
+
+} // namespace
+} // namespace oitref

@@ -1,0 +1,110 @@
+// The framebuffer-blending strategies on the planes scene, whose exact answer has a closed
+// form (DESIGN.md "planes"): every pixel is the front-to-back over of quads 0 ... N-1.
+#include "oit/renderer.h"
+#include "scenes/scene_loader.h"
+#include "tests/support/image_compare.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace oitref {
+namespace {
+
+// Quad i's straight colour and alpha, written from DESIGN.md independently of the generator.
+glm::dvec4 planeColor(int i, double alpha) {
+    return {(37 * i % 101) / 100.0, (53 * i % 101) / 100.0, (71 * i % 101) / 100.0, alpha};
+}
+
+glm::dvec4 closedFormOver(int n, double alpha) {
+    glm::dvec4 acc(0.0);
+    for (int i = 0; i < n; ++i) {  // nearest first: quad 0 has the smallest depth
+        const glm::dvec4 c = planeColor(i, alpha);
+        acc += (1.0 - acc.a) * glm::dvec4(glm::dvec3(c) * alpha, alpha);
+    }
+    return acc;
+}
+
+RenderResult renderPlanes(const std::string& params, const std::string& strategy,
+                          glm::vec4 background = glm::vec4(0.0f)) {
+    Scene scene = loadScene("planes:" + params);
+    scene.background = background;
+    const std::vector<Draw> draws = scene.draws();
+    return render(frameInput(scene, 0, draws), scene.background, strategy, RenderOptions{2});
+}
+
+test::ImageDiff diffTo(const Image& image, const glm::dvec4& expected) {
+    return test::compareImage(image, [&](int, int) { return expected; });
+}
+
+void expectWithin(const Image& image, const glm::dvec4& expected, double tolerance,
+                  const std::string& what = "") {
+    const test::ImageDiff d = diffTo(image, expected);
+    EXPECT_LE(d.maxAbs, tolerance) << what << " " << d;
+}
+
+TEST(BlendUnsorted, PlanesBackToFrontMatchesClosedForm) {
+    for (const int n : {1, 4, 16, 64})
+        for (const double a : {0.3, 0.5, 0.8}) {
+            const std::string params = "n=" + std::to_string(n) + ",alpha=" + std::to_string(a) +
+                                       ",order=b2f,width=128,height=96";
+            const RenderResult r = renderPlanes(params, "blend-unsorted");
+            expectWithin(r.image, closedFormOver(n, a), 1e-6, params);
+            EXPECT_EQ(r.stats.raster.stored, std::uint64_t(n) * 128 * 96) << params;
+        }
+}
+
+TEST(BlendUnsorted, PlanesDefaultSceneMatchesClosedFormAtFullSize) {
+    const RenderResult r = renderPlanes("n=16,alpha=0.5,order=b2f", "blend-unsorted");
+    ASSERT_EQ(r.image.width, 1024);
+    ASSERT_EQ(r.image.height, 1024);
+    expectWithin(r.image, closedFormOver(16, 0.5), 1e-6);
+    for (const std::uint32_t c : r.image.transparentCount) ASSERT_EQ(c, 16u);
+}
+
+TEST(BlendUnsorted, PlanesFrontToBackIsWrong) {
+    // Drawn nearest first, over blending puts each farther quad on top: unsorted blending is
+    // order-dependent, and the error is large, not rounding.
+    const RenderResult r = renderPlanes("n=16,alpha=0.5,order=f2b,width=64,height=64", "blend-unsorted");
+    const double err = diffTo(r.image, closedFormOver(16, 0.5)).maxAbs;
+    EXPECT_GT(err, 0.05) << "f2b order should not match the exact composite";
+    std::cout << "[ measured ] blend-unsorted on planes-16 f2b: max error " << err << "\n";
+}
+
+TEST(Additive, PlanesIsOrderIndependentAndSaturates) {
+    const RenderResult b2f = renderPlanes("n=16,alpha=0.5,order=b2f,width=32,height=32", "additive");
+    const RenderResult f2b = renderPlanes("n=16,alpha=0.5,order=f2b,width=32,height=32", "additive");
+    glm::dvec4 sum(0.0);
+    for (int i = 0; i < 16; ++i) sum += planeColor(i, 0.5);
+    const glm::dvec4 expected = glm::min(sum, glm::dvec4(1.0));
+    expectWithin(b2f.image, expected, 1e-6);
+    expectWithin(f2b.image, expected, 1e-6);
+}
+
+TEST(Multiplicative, PlanesOverWhiteIsTheProductOfColours) {
+    const glm::vec4 white(1.0f);
+    const RenderResult b2f = renderPlanes("n=8,alpha=0.5,order=b2f,width=32,height=32", "multiplicative", white);
+    const RenderResult f2b = renderPlanes("n=8,alpha=0.5,order=f2b,width=32,height=32", "multiplicative", white);
+    glm::dvec4 product(1.0);
+    for (int i = 0; i < 8; ++i) product *= planeColor(i, 0.5);
+    expectWithin(b2f.image, product, 1e-6);
+    expectWithin(f2b.image, product, 1e-6);
+}
+
+TEST(Multiplicative, BlackBackgroundStaysBlack) {
+    const RenderResult r = renderPlanes("n=8,width=16,height=16", "multiplicative");
+    expectWithin(r.image, glm::dvec4(0.0), 0.0);
+}
+
+TEST(Opaque, PlanesShowTheNearestQuadWhateverTheOrder) {
+    for (const char* order : {"b2f", "f2b"}) {
+        const RenderResult r = renderPlanes(std::string("n=16,width=32,height=32,order=") + order, "opaque");
+        const glm::dvec4 nearest = planeColor(0, 1.0);
+        expectWithin(r.image, nearest, 0.0, order);
+        const double z0 = 0.5 * (-0.9 + 1.8 * 0.5 / 16) + 0.5;
+        for (const float d : r.image.depth) ASSERT_NEAR(d, z0, 1e-7) << order;
+    }
+}
+
+} // namespace
+} // namespace oitref
