@@ -42,12 +42,14 @@ template <class Write> void writeAtomically(const fs::path& file, Write&& write)
 void writeOiio(const fs::path& file, const OIIO::ImageSpec& spec, OIIO::TypeDesc type,
                const void* pixels) {
     auto out = OIIO::ImageOutput::create(file.string());
-    if (!out) throw std::runtime_error("cannot create image writer for " + file.string() + ": " + OIIO::geterror());
+    if (!out)
+        throw std::runtime_error("cannot create image writer for " + file.string() + ": " +
+                                 OIIO::geterror());
     if (!out->open(file.string(), spec) || !out->write_image(type, pixels) || !out->close())
         throw std::runtime_error("cannot write " + file.string() + ": " + out->geterror());
 }
 
-} // namespace
+}  // namespace
 
 float linearToSrgb(float v) {
     v = std::clamp(v, 0.0f, 1.0f);
@@ -119,7 +121,8 @@ Image readExr(const fs::path& file) {
     };
     const int r = channel("R"), g = channel("G"), b = channel("B"), a = channel("A");
     const int z = channel("Z"), t = channel("transparentCount");
-    if (r < 0 || g < 0 || b < 0 || a < 0) throw std::runtime_error(file.string() + " has no RGBA channels");
+    if (r < 0 || g < 0 || b < 0 || a < 0)
+        throw std::runtime_error(file.string() + " has no RGBA channels");
     for (std::size_t i = 0; i < image.color.size(); ++i) {
         const float* p = &pixels[i * n];
         image.color[i] = {p[r], p[g], p[b], p[a]};
@@ -129,4 +132,4 @@ Image readExr(const fs::path& file) {
     return image;
 }
 
-} // namespace oitref
+}  // namespace oitref

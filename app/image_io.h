@@ -25,4 +25,4 @@ Image readExr(const std::filesystem::path& file);
 // The sRGB transfer function of a linear value in [0, 1].
 float linearToSrgb(float linear);
 
-} // namespace oitref
+}  // namespace oitref

@@ -26,7 +26,7 @@ void listAll() {
                                        std::string(e.source).c_str());
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"oitref: a CPU reference implementation of order-independent transparency"};
@@ -35,18 +35,22 @@ int main(int argc, char** argv) {
     oitref::RenderCommandOptions render;
     render.threads = oitref::Executor::hardwareThreads();
     CLI::App* renderCmd = app.add_subcommand("render", "Render a scene with one strategy or all");
-    renderCmd->add_option("--scene", render.scene,
-                          "Scene file, or NAME[:key=value,...] of a built-in or catalogue scene")
+    renderCmd
+        ->add_option("--scene", render.scene,
+                     "Scene file, or NAME[:key=value,...] of a built-in or catalogue scene")
         ->capture_default_str();
-    renderCmd->add_option("--strategy", render.strategy, "Strategy id, or 'all'")->capture_default_str();
+    renderCmd->add_option("--strategy", render.strategy, "Strategy id, or 'all'")
+        ->capture_default_str();
     renderCmd->add_option("--out", render.out, "Output folder")->capture_default_str();
     renderCmd->add_option("--width", render.width, "Override the scene's width in pixels");
     renderCmd->add_option("--height", render.height, "Override the scene's height in pixels");
-    renderCmd->add_option("--threads", render.threads,
-                          "Worker threads; 0 = synchronous single-thread path")
+    renderCmd
+        ->add_option("--threads", render.threads,
+                     "Worker threads; 0 = synchronous single-thread path")
         ->capture_default_str()
         ->check(CLI::Range(0, 1024));
-    renderCmd->add_option("--frames", render.frames, "Render only the first N frames of a camera path");
+    renderCmd->add_option("--frames", render.frames,
+                          "Render only the first N frames of a camera path");
     bool quiet = false;
     renderCmd->add_flag("--quiet", quiet, "No progress line");
 

@@ -20,4 +20,4 @@ __attribute__((format(printf, 1, 2))) inline std::string strprintf(const char* f
     return s;
 }
 
-} // namespace oitref
+}  // namespace oitref

@@ -47,7 +47,7 @@ std::string fileStem(const std::string& strategy, int frame, int frameCount) {
     return frameCount == 1 ? strategy : strprintf("%s.%04d", strategy.c_str(), frame);
 }
 
-} // namespace
+}  // namespace
 
 int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& err) {
     Scene scene = loadScene(o.scene);
@@ -65,7 +65,8 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
     }
 
     fs::create_directories(o.out);
-    nlohmann::json summary = {{"scene", o.scene}, {"build", buildJson()}, {"renders", nlohmann::json::array()}};
+    nlohmann::json summary = {
+        {"scene", o.scene}, {"build", buildJson()}, {"renders", nlohmann::json::array()}};
     out << strprintf("%-16s %6s %10s %14s %14s\n", "strategy", "frame", "ms", "fragments",
                      "stored");
     const int total = int(strategies.size()) * frames;
@@ -73,7 +74,9 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
     int done = 0;
     for (const std::string& id : strategies) {
         for (int f = 0; f < frames; ++f) {
-            if (o.progress) err << strprintf("\r[%d/%d] %s frame %d   ", done + 1, total, id.c_str(), f) << std::flush;
+            if (o.progress)
+                err << strprintf("\r[%d/%d] %s frame %d   ", done + 1, total, id.c_str(), f)
+                    << std::flush;
             const RenderStats r = render(frameInput(scene, f, draws), scene.background, id,
                                          RenderOptions{o.threads}, image);
             const std::string stem = fileStem(id, f, frames);
@@ -95,4 +98,4 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
     return 0;
 }
 
-} // namespace oitref
+}  // namespace oitref

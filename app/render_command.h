@@ -28,4 +28,4 @@ public:
 // Returns the process exit code. Prints where the files went on `out`.
 int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostream& err);
 
-} // namespace oitref
+}  // namespace oitref

@@ -3,9 +3,8 @@
 namespace oitref {
 
 nlohmann::json buildJson() {
-    return {{"version", OITREF_VERSION},
-            {"build_type", OITREF_BUILD_TYPE},
-            {"compiler", __VERSION__}};
+    return {
+        {"version", OITREF_VERSION}, {"build_type", OITREF_BUILD_TYPE}, {"compiler", __VERSION__}};
 }
 
 nlohmann::json statsJson(const RenderLabel& label, const RenderStats& s) {
@@ -43,4 +42,4 @@ nlohmann::json statsJson(const RenderLabel& label, const RenderStats& s) {
     };
 }
 
-} // namespace oitref
+}  // namespace oitref

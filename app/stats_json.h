@@ -20,4 +20,4 @@ nlohmann::json statsJson(const RenderLabel& label, const RenderStats& stats);
 // Version, build type and compiler of this binary.
 nlohmann::json buildJson();
 
-} // namespace oitref
+}  // namespace oitref

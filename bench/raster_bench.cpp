@@ -53,7 +53,8 @@ Scene smallTriangleScene() {
     Mesh& m = s.meshes.emplace_back();
     for (int j = 0; j <= kCells; ++j)
         for (int i = 0; i <= kCells; ++i)
-            m.positions.push_back({2.0f * float(i) / kCells - 1.0f, 2.0f * float(j) / kCells - 1.0f, 0.0f});
+            m.positions.push_back(
+                {2.0f * float(i) / kCells - 1.0f, 2.0f * float(j) / kCells - 1.0f, 0.0f});
     for (std::uint32_t j = 0; j < kCells; ++j)
         for (std::uint32_t i = 0; i < kCells; ++i) {
             const std::uint32_t a = j * (kCells + 1) + i, b = a + 1, c = a + kCells + 1, d = c + 1;
@@ -77,7 +78,7 @@ BENCHMARK(BM_GridSmallTriangles)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-} // namespace
-} // namespace oitref
+}  // namespace
+}  // namespace oitref
 
 BENCHMARK_MAIN();

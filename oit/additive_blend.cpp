@@ -7,4 +7,4 @@ namespace oitref {
 
 template class FramebufferBlendStrategy<AdditiveBlend>;
 
-} // namespace oitref
+}  // namespace oitref

@@ -14,4 +14,4 @@ struct AdditiveBlend {
 using AdditiveBlendStrategy = FramebufferBlendStrategy<AdditiveBlend>;
 extern template class FramebufferBlendStrategy<AdditiveBlend>;
 
-} // namespace oitref
+}  // namespace oitref

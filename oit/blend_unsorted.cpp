@@ -8,4 +8,4 @@ namespace oitref {
 
 template class FramebufferBlendStrategy<OverBlend>;
 
-} // namespace oitref
+}  // namespace oitref

@@ -14,4 +14,4 @@ struct OverBlend {
 using BlendUnsortedStrategy = FramebufferBlendStrategy<OverBlend>;
 extern template class FramebufferBlendStrategy<OverBlend>;
 
-} // namespace oitref
+}  // namespace oitref

@@ -26,21 +26,25 @@ inline Rgba unpremultiply(const Rgba& premul) {
     return {glm::vec3(premul) / premul.a, premul.a};
 }
 
-inline Rgba over(const Rgba& front, const Rgba& back) { return front + (1.0f - front.a) * back; }
+inline Rgba over(const Rgba& front, const Rgba& back) {
+    return front + (1.0f - front.a) * back;
+}
 
 inline Rgba under(const Rgba& accumulated, const Rgba& next) {
     return accumulated + (1.0f - accumulated.a) * next;
 }
 
 // Composites layers ordered nearest first, front to back, onto `background` (behind all).
-inline Rgba compositeFrontToBack(std::span<const Rgba> nearestFirst, const Rgba& background = Rgba(0.0f)) {
+inline Rgba compositeFrontToBack(std::span<const Rgba> nearestFirst,
+                                 const Rgba& background = Rgba(0.0f)) {
     Rgba acc(0.0f);
     for (const Rgba& layer : nearestFirst) acc = under(acc, layer);
     return under(acc, background);
 }
 
 // The same layers, back to front: starts at the background and puts each nearer layer over.
-inline Rgba compositeBackToFront(std::span<const Rgba> nearestFirst, const Rgba& background = Rgba(0.0f)) {
+inline Rgba compositeBackToFront(std::span<const Rgba> nearestFirst,
+                                 const Rgba& background = Rgba(0.0f)) {
     Rgba acc = background;
     for (auto it = nearestFirst.rbegin(); it != nearestFirst.rend(); ++it) acc = over(*it, acc);
     return acc;
@@ -60,4 +64,4 @@ inline Rgba multiplicative(const Rgba& destination, const Rgba& straightSource) 
     return destination * straightSource;
 }
 
-} // namespace oitref::compositing
+}  // namespace oitref::compositing

@@ -21,4 +21,4 @@ void TileTargets::store(const TileRect& rect, Image& out) const {
         }
 }
 
-} // namespace oitref
+}  // namespace oitref

@@ -86,4 +86,4 @@ private:
     FrameSettings settings_;
 };
 
-} // namespace oitref
+}  // namespace oitref

@@ -7,4 +7,4 @@ namespace oitref {
 
 template class FramebufferBlendStrategy<MultiplicativeBlend>;
 
-} // namespace oitref
+}  // namespace oitref

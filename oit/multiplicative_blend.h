@@ -14,4 +14,4 @@ struct MultiplicativeBlend {
 using MultiplicativeBlendStrategy = FramebufferBlendStrategy<MultiplicativeBlend>;
 extern template class FramebufferBlendStrategy<MultiplicativeBlend>;
 
-} // namespace oitref
+}  // namespace oitref

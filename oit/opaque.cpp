@@ -17,4 +17,4 @@ std::size_t OpaqueStrategy::bufferBytes() const {
     return sizeof(TileTargets) * std::size_t(std::max(settings_.threads, 1));
 }
 
-} // namespace oitref
+}  // namespace oitref

@@ -15,4 +15,4 @@ private:
     FrameSettings settings_;
 };
 
-} // namespace oitref
+}  // namespace oitref

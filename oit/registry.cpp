@@ -11,22 +11,28 @@ namespace oitref {
 
 namespace {
 
-template <class S> std::unique_ptr<Strategy> make() { return std::make_unique<S>(); }
+template <class S> std::unique_ptr<Strategy> make() {
+    return std::make_unique<S>();
+}
 
 constexpr std::array kStrategies = {
     StrategyEntry{"opaque", "z-buffer only, alpha ignored (exact for opaque scenes)",
                   "002 §4 \"None\"", &make<OpaqueStrategy>},
-    StrategyEntry{"blend-unsorted", "over blending in submission order (exact only if drawn back to front)",
+    StrategyEntry{"blend-unsorted",
+                  "over blending in submission order (exact only if drawn back to front)",
                   "002 §2.3, §3.2 \"delayed blend\"", &make<BlendUnsortedStrategy>},
-    StrategyEntry{"additive", "colour += fragment colour, saturating (approximate, order-independent)",
+    StrategyEntry{"additive",
+                  "colour += fragment colour, saturating (approximate, order-independent)",
                   "002 §2.4.1", &make<AdditiveBlendStrategy>},
     StrategyEntry{"multiplicative", "colour *= fragment colour (approximate, order-independent)",
                   "002 §2.4.2", &make<MultiplicativeBlendStrategy>},
 };
 
-} // namespace
+}  // namespace
 
-std::span<const StrategyEntry> strategyRegistry() { return kStrategies; }
+std::span<const StrategyEntry> strategyRegistry() {
+    return kStrategies;
+}
 
 const StrategyEntry* findStrategy(std::string_view id) {
     for (const StrategyEntry& e : kStrategies)
@@ -34,4 +40,4 @@ const StrategyEntry* findStrategy(std::string_view id) {
     return nullptr;
 }
 
-} // namespace oitref
+}  // namespace oitref

@@ -22,4 +22,4 @@ std::span<const StrategyEntry> strategyRegistry();
 // nullptr when no strategy has that id.
 const StrategyEntry* findStrategy(std::string_view id);
 
-} // namespace oitref
+}  // namespace oitref

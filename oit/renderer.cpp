@@ -23,8 +23,7 @@ RenderStats render(const FrameInput& input, const glm::vec4& background, Strateg
     strategy.beginFrame({input.view.width, input.view.height, background, options.threads});
     image.resize(input.view.width, input.view.height);
     stats.raster = runTiles(
-        frame, executor, [&](TileWork& work) { strategy.renderTile(work, image); },
-        stats.timings);
+        frame, executor, [&](TileWork& work) { strategy.renderTile(work, image); }, stats.timings);
     stats.strategyBufferBytes = strategy.bufferBytes();
     stats.totalMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -48,4 +47,4 @@ RenderResult render(const FrameInput& input, const glm::vec4& background,
     return r;
 }
 
-} // namespace oitref
+}  // namespace oitref

@@ -43,4 +43,4 @@ RenderStats render(const FrameInput& input, const glm::vec4& background,
 RenderResult render(const FrameInput& input, const glm::vec4& background,
                     std::string_view strategyId, const RenderOptions& options);
 
-} // namespace oitref
+}  // namespace oitref

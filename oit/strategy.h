@@ -41,4 +41,4 @@ public:
     virtual std::size_t bufferBytes() const = 0;
 };
 
-} // namespace oitref
+}  // namespace oitref

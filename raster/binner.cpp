@@ -27,7 +27,9 @@ bool triangleMayCoverRect(const SetupTriangle& tri, const TileRect& rect) {
     const int x0 = std::max(rect.x0, tri.minX), x1 = std::min(rect.x1 - 1, tri.maxX);
     const int y0 = std::max(rect.y0, tri.minY), y1 = std::min(rect.y1 - 1, tri.maxY);
     if (x0 > x1 || y0 > y1) return false;
-    const auto centre = [](int p) { return std::int64_t{p} * limits::kSubPixelScale + limits::kHalfPixel; };
+    const auto centre = [](int p) {
+        return std::int64_t{p} * limits::kSubPixelScale + limits::kHalfPixel;
+    };
     for (const EdgeEquation& e : tri.edge) {
         // The pixel centre of the rect where this edge function is largest.
         const std::int64_t px = centre(e.a > 0 ? x1 : x0);
@@ -63,4 +65,4 @@ BinnedTriangles binTriangles(std::span<const SetupTriangle> triangles, const Til
     return b;
 }
 
-} // namespace oitref
+}  // namespace oitref

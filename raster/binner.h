@@ -43,4 +43,4 @@ bool triangleMayCoverRect(const SetupTriangle& tri, const TileRect& rect);
 
 BinnedTriangles binTriangles(std::span<const SetupTriangle> triangles, const TileGrid& grid);
 
-} // namespace oitref
+}  // namespace oitref

@@ -11,12 +11,12 @@ constexpr int kPlaneCount = 6;
 // Signed distance of a clip-space point to plane p; >= 0 is inside.
 float planeDistance(const glm::vec4& v, int plane, const GuardBand& band) {
     switch (plane) {
-    case 0: return v.w + v.z;           // near: z_ndc >= -1
-    case 1: return v.w - v.z;           // far: z_ndc <= 1
-    case 2: return band.x * v.w + v.x;  // guard band left
-    case 3: return band.x * v.w - v.x;  // guard band right
-    case 4: return band.y * v.w + v.y;  // guard band bottom
-    default: return band.y * v.w - v.y; // guard band top
+    case 0: return v.w + v.z;            // near: z_ndc >= -1
+    case 1: return v.w - v.z;            // far: z_ndc <= 1
+    case 2: return band.x * v.w + v.x;   // guard band left
+    case 3: return band.x * v.w - v.x;   // guard band right
+    case 4: return band.y * v.w + v.y;   // guard band bottom
+    default: return band.y * v.w - v.y;  // guard band top
     }
 }
 
@@ -36,7 +36,7 @@ ClipVertex intersect(const ClipVertex& in, float dIn, const ClipVertex& out, flo
     return lerp(in, out, dIn / (dIn - dOut));
 }
 
-} // namespace
+}  // namespace
 
 GuardBand GuardBand::forViewport(int width, int height) {
     // x_ndc = band maps to window x = width + margin, and -band to -margin (limits.h).
@@ -71,8 +71,8 @@ ClippedPolygon clipTriangle(const ClipVertex& a, const ClipVertex& b, const Clip
             const float dNxt = planeDistance(nxt.clip, p, band);
             if (dCur >= 0.0f) next.vertices[next.count++] = cur;
             if ((dCur >= 0.0f) != (dNxt >= 0.0f)) {
-                next.vertices[next.count++] =
-                    dCur >= 0.0f ? intersect(cur, dCur, nxt, dNxt) : intersect(nxt, dNxt, cur, dCur);
+                next.vertices[next.count++] = dCur >= 0.0f ? intersect(cur, dCur, nxt, dNxt)
+                                                           : intersect(nxt, dNxt, cur, dCur);
             }
         }
         poly = next;
@@ -81,4 +81,4 @@ ClippedPolygon clipTriangle(const ClipVertex& a, const ClipVertex& b, const Clip
     return poly;
 }
 
-} // namespace oitref
+}  // namespace oitref

@@ -33,4 +33,4 @@ ClippedPolygon clipTriangle(const ClipVertex& a, const ClipVertex& b, const Clip
 bool insideAllPlanes(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
                      const GuardBand& band);
 
-} // namespace oitref
+}  // namespace oitref

@@ -24,4 +24,4 @@ inline bool precedes(const DepthKey& a, const DepthKey& b) {
     return a.primitiveIndex < b.primitiveIndex;
 }
 
-} // namespace oitref
+}  // namespace oitref

@@ -21,8 +21,7 @@ Executor::Executor(int threads) : threads_(threads) {
 
 Executor::~Executor() = default;
 
-void Executor::parallelFor(std::size_t count,
-                           const std::function<void(std::size_t)>& body) const {
+void Executor::parallelFor(std::size_t count, const std::function<void(std::size_t)>& body) const {
     if (!arena_) {
         for (std::size_t i = 0; i < count; ++i) body(i);
         return;
@@ -41,4 +40,4 @@ int Executor::hardwareThreads() {
     return n == 0 ? 1 : static_cast<int>(n);
 }
 
-} // namespace oitref
+}  // namespace oitref

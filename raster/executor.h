@@ -31,4 +31,4 @@ private:
     std::unique_ptr<Arena> arena_;
 };
 
-} // namespace oitref
+}  // namespace oitref

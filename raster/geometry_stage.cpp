@@ -86,7 +86,7 @@ void setupChunk(const Draw& draw, std::uint32_t drawIndex, const std::vector<Cli
     }
 }
 
-} // namespace
+}  // namespace
 
 std::vector<SetupTriangle> runGeometryStage(std::span<const Draw> draws,
                                             const std::vector<std::vector<ClipVertex>>& vertices,
@@ -98,7 +98,8 @@ std::vector<SetupTriangle> runGeometryStage(std::span<const Draw> draws,
     std::vector<Chunk> chunks;
     for (std::uint32_t d = 0; d < draws.size(); ++d) {
         const std::size_t n = draws[d].mesh->triangleCount();
-        for (std::size_t b = 0; b < n; b += kChunk) chunks.push_back({d, b, std::min(b + kChunk, n), {}, {}});
+        for (std::size_t b = 0; b < n; b += kChunk)
+            chunks.push_back({d, b, std::min(b + kChunk, n), {}, {}});
     }
     const GuardBand band = GuardBand::forViewport(width, height);
     executor.parallelFor(chunks.size(), [&](std::size_t i) {
@@ -118,4 +119,4 @@ std::vector<SetupTriangle> runGeometryStage(std::span<const Draw> draws,
     return result;
 }
 
-} // namespace oitref
+}  // namespace oitref

@@ -32,4 +32,4 @@ std::vector<SetupTriangle> runGeometryStage(std::span<const Draw> draws,
                                             int height, const Executor& executor,
                                             GeometryCounters& counters);
 
-} // namespace oitref
+}  // namespace oitref

@@ -11,8 +11,8 @@ namespace oitref {
 
 struct Image {
     int width = 0, height = 0;
-    std::vector<glm::vec4> color;                 // premultiplied linear RGBA
-    std::vector<float> depth;                     // window depth of the nearest opaque surface; 1 where none
+    std::vector<glm::vec4> color;  // premultiplied linear RGBA
+    std::vector<float> depth;      // window depth of the nearest opaque surface; 1 where none
     std::vector<std::uint32_t> transparentCount;  // transparent fragments composited in front of it
 
     Image() = default;
@@ -31,4 +31,4 @@ struct Image {
     const glm::vec4& at(int x, int y) const { return color[index(x, y)]; }
 };
 
-} // namespace oitref
+}  // namespace oitref

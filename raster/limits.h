@@ -30,7 +30,8 @@ static_assert(kGuardBandMargin > 0, "the guard band must extend beyond the large
 inline constexpr int kCoordBits = 15 + kSubPixelBits + 1;  // |X| <= 2^23 sub-pixels
 inline constexpr int kDeltaBits = kCoordBits + 1;          // |X1 - X0| <= 2^24
 inline constexpr int kEdgeBits = 2 * kDeltaBits + 1;       // |E| <= 2^49
-static_assert((std::int64_t{1} << (kCoordBits - 1)) >= std::int64_t{kGuardBandLimit} << kSubPixelBits,
+static_assert((std::int64_t{1} << (kCoordBits - 1)) >= std::int64_t{kGuardBandLimit}
+                                                           << kSubPixelBits,
               "kCoordBits must hold the guard band in sub-pixels");
 static_assert(kEdgeBits < std::numeric_limits<std::int64_t>::digits,
               "edge functions must be exact in 64-bit integers");
@@ -43,4 +44,4 @@ inline constexpr int kTileSize = 64;
 // with room for the clipper's fan triangles.
 inline constexpr std::uint64_t kMaxTriangles = std::uint64_t{1} << 31;
 
-} // namespace oitref::limits
+}  // namespace oitref::limits

@@ -11,8 +11,8 @@ namespace oitref {
 
 struct Mesh {
     std::vector<glm::vec3> positions;
-    std::vector<glm::vec3> normals;  // one per position; empty = flat face normals
-    std::vector<glm::vec2> uvs;      // one per position, or empty
+    std::vector<glm::vec3> normals;      // one per position; empty = flat face normals
+    std::vector<glm::vec2> uvs;          // one per position, or empty
     std::vector<std::uint32_t> indices;  // three per triangle, counter-clockwise = front
 
     std::size_t triangleCount() const { return indices.size() / 3; }
@@ -37,4 +37,4 @@ struct View {
     glm::vec3 eyeWorld() const { return glm::vec3(glm::inverse(viewFromWorld)[3]); }
 };
 
-} // namespace oitref
+}  // namespace oitref

@@ -25,7 +25,7 @@ private:
     std::chrono::steady_clock::time_point start_;
 };
 
-} // namespace
+}  // namespace
 
 void validateFrameInput(const FrameInput& input) {
     const auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
@@ -39,7 +39,8 @@ void validateFrameInput(const FrameInput& input) {
         const Draw& draw = input.draws[d];
         const std::string where = "draw " + std::to_string(d);
         if (!draw.mesh) fail(where + " has no mesh");
-        if (draw.materialIndex >= input.materials.size()) fail(where + ": material index out of range");
+        if (draw.materialIndex >= input.materials.size())
+            fail(where + ": material index out of range");
         const Mesh& m = *draw.mesh;
         if (m.indices.size() % 3 != 0) fail(where + ": index count is not a multiple of 3");
         if (!m.normals.empty() && m.normals.size() != m.positions.size())
@@ -47,12 +48,14 @@ void validateFrameInput(const FrameInput& input) {
         if (!m.uvs.empty() && m.uvs.size() != m.positions.size())
             fail(where + ": uv count differs from position count");
         for (const std::uint32_t i : m.indices)
-            if (i >= m.positions.size()) fail(where + ": vertex index " + std::to_string(i) + " out of range");
+            if (i >= m.positions.size())
+                fail(where + ": vertex index " + std::to_string(i) + " out of range");
         triangles += m.triangleCount();
     }
     // The clipper can split one triangle into up to seven.
     if (triangles * 7 > limits::kMaxTriangles)
-        fail("frame has " + std::to_string(triangles) + " triangles, more than the pipeline's limit");
+        fail("frame has " + std::to_string(triangles) +
+             " triangles, more than the pipeline's limit");
 }
 
 PreparedFrame prepareFrame(const FrameInput& input, const Executor& executor,
@@ -66,9 +69,8 @@ PreparedFrame prepareFrame(const FrameInput& input, const Executor& executor,
     }
     {
         StageTimer t(timings.setupMs);
-        frame.triangles = runGeometryStage(input.draws, vertices, input.materials,
-                                           input.view.width, input.view.height, executor,
-                                           frame.counters);
+        frame.triangles = runGeometryStage(input.draws, vertices, input.materials, input.view.width,
+                                           input.view.height, executor, frame.counters);
     }
     {
         StageTimer t(timings.binMs);
@@ -100,4 +102,4 @@ RasterCounters runTiles(const PreparedFrame& frame, const Executor& executor,
     return total;
 }
 
-} // namespace oitref
+}  // namespace oitref

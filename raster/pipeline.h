@@ -64,4 +64,4 @@ struct TileWork {
 RasterCounters runTiles(const PreparedFrame& frame, const Executor& executor,
                         const std::function<void(TileWork&)>& program, PipelineTimings& timings);
 
-} // namespace oitref
+}  // namespace oitref

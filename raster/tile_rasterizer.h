@@ -125,7 +125,7 @@ void rasterizeTriangle(const SetupTriangle& t, const M& material, const FrameGeo
     totals.stored += stored;
 }
 
-} // namespace detail
+}  // namespace detail
 
 // Rasterizes the triangles `indices` of `frame` inside `rect` into `sink`.
 template <class Sink>
@@ -145,4 +145,4 @@ void rasterizeTile(const FrameGeometry& frame, std::span<const std::uint32_t> in
     }
 }
 
-} // namespace oitref
+}  // namespace oitref

@@ -21,7 +21,9 @@ namespace {
 // Top-left rule for window coordinates with y pointing down and edges walked clockwise on
 // screen (positive area): a top edge is horizontal and runs right (dy == 0, dx > 0); a left
 // edge runs up (dy < 0). Samples exactly on other edges belong to the neighbour.
-bool isTopLeft(std::int64_t dx, std::int64_t dy) { return dy < 0 || (dy == 0 && dx > 0); }
+bool isTopLeft(std::int64_t dx, std::int64_t dy) {
+    return dy < 0 || (dy == 0 && dx > 0);
+}
 
 EdgeEquation makeEdge(std::int64_t xa, std::int64_t ya, std::int64_t xb, std::int64_t yb) {
     // E(p) = (xb - xa)(py - ya) - (yb - ya)(px - xa): positive on the interior side.
@@ -46,7 +48,7 @@ int lastPixelAtOrBefore(std::int64_t v) {
     return static_cast<int>(n >= 0 ? n / s : -((-n + s - 1) / s));
 }
 
-} // namespace
+}  // namespace
 
 SetupOutcome setupTriangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
                            int width, int height, CullMode cull, SetupTriangle& out) {
@@ -106,4 +108,4 @@ SetupOutcome setupTriangle(const ClipVertex& v0, const ClipVertex& v1, const Cli
     return SetupOutcome::Emitted;
 }
 
-} // namespace oitref
+}  // namespace oitref

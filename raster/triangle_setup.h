@@ -54,4 +54,4 @@ std::int64_t snapToSubPixel(double windowCoord);
 SetupOutcome setupTriangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
                            int width, int height, CullMode cull, SetupTriangle& out);
 
-} // namespace oitref
+}  // namespace oitref

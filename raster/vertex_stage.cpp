@@ -31,7 +31,8 @@ void shadeVertices(const Draw& draw, const View& view, std::size_t first,
 std::vector<std::vector<ClipVertex>> runVertexStage(std::span<const Draw> draws, const View& view,
                                                     const Executor& executor) {
     std::vector<std::vector<ClipVertex>> result(draws.size());
-    for (std::size_t d = 0; d < draws.size(); ++d) result[d].resize(draws[d].mesh->positions.size());
+    for (std::size_t d = 0; d < draws.size(); ++d)
+        result[d].resize(draws[d].mesh->positions.size());
     // Chunks of a fixed size keep the work independent of the thread count.
     constexpr std::size_t kChunk = 16384;
     struct Job {
@@ -49,4 +50,4 @@ std::vector<std::vector<ClipVertex>> runVertexStage(std::span<const Draw> draws,
     return result;
 }
 
-} // namespace oitref
+}  // namespace oitref

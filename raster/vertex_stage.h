@@ -22,10 +22,11 @@ struct ClipVertex {
 };
 
 // Vertex shading of vertices [first, first + out.size()) of one draw.
-void shadeVertices(const Draw& draw, const View& view, std::size_t first, std::span<ClipVertex> out);
+void shadeVertices(const Draw& draw, const View& view, std::size_t first,
+                   std::span<ClipVertex> out);
 
 // All draws, in parallel; result[i] holds draw i's vertices.
 std::vector<std::vector<ClipVertex>> runVertexStage(std::span<const Draw> draws, const View& view,
                                                     const Executor& executor);
 
-} // namespace oitref
+}  // namespace oitref

@@ -40,4 +40,4 @@ FrameInput frameInput(const Scene& scene, int frame, const std::vector<Draw>& dr
     return in;
 }
 
-} // namespace oitref
+}  // namespace oitref

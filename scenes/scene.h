@@ -70,4 +70,4 @@ struct Scene {
 // The FrameInput of one frame; `draws` must outlive the result (it is a view).
 FrameInput frameInput(const Scene& scene, int frame, const std::vector<Draw>& draws);
 
-} // namespace oitref
+}  // namespace oitref

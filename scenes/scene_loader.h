@@ -37,4 +37,4 @@ std::vector<SceneListing> listScenes();
 // directory, else the source tree's scenes/ (for a build that has not been installed).
 std::filesystem::path sceneDirectory();
 
-} // namespace oitref
+}  // namespace oitref

@@ -32,8 +32,7 @@ struct AlphaProgram {
 
     float evaluate(const FragmentInput& in) const {
         switch (kind) {
-        case Kind::Constant:
-            return value;
+        case Kind::Constant: return value;
         case Kind::ViewDepthFade: {
             const float span = farDepth - nearDepth;
             const float t = span != 0.0f ? glm::clamp((in.viewDepth - nearDepth) / span, 0.0f, 1.0f)
@@ -52,4 +51,4 @@ struct AlphaProgram {
     }
 };
 
-} // namespace oitref
+}  // namespace oitref

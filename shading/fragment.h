@@ -45,4 +45,4 @@ struct ShadedFragment {
     }
 };
 
-} // namespace oitref
+}  // namespace oitref

@@ -50,4 +50,4 @@ inline LightSample sampleLight(const DirectionalLight& light, const glm::vec3&) 
     return {-glm::normalize(light.direction), light.color * light.intensity};
 }
 
-} // namespace oitref
+}  // namespace oitref

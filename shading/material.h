@@ -53,9 +53,15 @@ inline const MaterialBase& base(const Material& m) {
 
 // Whether shading reads any interpolated attribute (world position, normal, uv, view depth).
 // When it does not, the rasterizer skips perspective-correct interpolation for the triangle.
-inline bool readsAttributes(const UnlitMaterial& m) { return !m.alpha.isConstant(); }
-inline bool readsAttributes(const LambertMaterial&) { return true; }
-inline bool readsAttributes(const BlinnPhongMaterial&) { return true; }
+inline bool readsAttributes(const UnlitMaterial& m) {
+    return !m.alpha.isConstant();
+}
+inline bool readsAttributes(const LambertMaterial&) {
+    return true;
+}
+inline bool readsAttributes(const BlinnPhongMaterial&) {
+    return true;
+}
 
 // What a material's fragments can be, known before shading: strategies skip whole triangles in
 // passes that would reject all their fragments (an opaque pass over a glass pane).
@@ -85,4 +91,4 @@ inline ShadedFragment shade(const Material& m, const FragmentInput& in, const Li
     return std::visit([&](const auto& v) { return shade(v, in, lights, eye); }, m);
 }
 
-} // namespace oitref
+}  // namespace oitref

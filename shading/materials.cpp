@@ -36,34 +36,31 @@ glm::vec3 accumulateLights(const LightSet& lights, const glm::vec3& p, const glm
     return sum;
 }
 
-} // namespace
+}  // namespace
 
-
-ShadedFragment shade(const LambertMaterial& m, const FragmentInput& in,
-                            const LightSet& lights, const glm::vec3&) {
+ShadedFragment shade(const LambertMaterial& m, const FragmentInput& in, const LightSet& lights,
+                     const glm::vec3&) {
     const Surface s = surfaceOf(m, in);
     const glm::vec3 n = shadingNormal(in);
     const glm::vec3 diffuse = s.baseColor * kInvPi;
-    const glm::vec3 lit = accumulateLights(lights, in.worldPosition, n,
-                                                   [&](const glm::vec3&) { return diffuse; });
+    const glm::vec3 lit =
+        accumulateLights(lights, in.worldPosition, n, [&](const glm::vec3&) { return diffuse; });
     return {s.emissive + s.baseColor * lights.ambient + lit, s.alpha, s.alpha < m.alphaCutoff};
 }
 
-ShadedFragment shade(const BlinnPhongMaterial& m, const FragmentInput& in,
-                            const LightSet& lights, const glm::vec3& eye) {
+ShadedFragment shade(const BlinnPhongMaterial& m, const FragmentInput& in, const LightSet& lights,
+                     const glm::vec3& eye) {
     const Surface s = surfaceOf(m, in);
     const glm::vec3 n = shadingNormal(in);
     const glm::vec3 v = glm::normalize(eye - in.worldPosition);
     const glm::vec3 diffuse = s.baseColor * kInvPi;
     const float norm = (m.shininess + 8.0f) * (kInvPi / 8.0f);
-    const glm::vec3 lit = accumulateLights(
-        lights, in.worldPosition, n, [&](const glm::vec3& l) {
-            const glm::vec3 h = glm::normalize(l + v);
-            const float nh = glm::max(glm::dot(n, h), 0.0f);
-            return diffuse + m.specular * (norm * glm::pow(nh, m.shininess));
-        });
+    const glm::vec3 lit = accumulateLights(lights, in.worldPosition, n, [&](const glm::vec3& l) {
+        const glm::vec3 h = glm::normalize(l + v);
+        const float nh = glm::max(glm::dot(n, h), 0.0f);
+        return diffuse + m.specular * (norm * glm::pow(nh, m.shininess));
+    });
     return {s.emissive + s.baseColor * lights.ambient + lit, s.alpha, s.alpha < m.alphaCutoff};
 }
 
-
-} // namespace oitref
+}  // namespace oitref

@@ -65,8 +65,9 @@ TEST_F(Cli, ListShowsScenesAndStrategies) {
 
 TEST_F(Cli, RenderWritesImagesStatsAndSummary) {
     const fs::path out = dir_ / "out";
-    const CommandResult r = run("render --scene planes:n=8,width=64,height=32 --strategy all --threads 2 --out " +
-                      out.string());
+    const CommandResult r =
+        run("render --scene planes:n=8,width=64,height=32 --strategy all --threads 2 --out " +
+            out.string());
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find(fs::absolute(out).string()), std::string::npos) << "says where";
     for (const char* id : {"opaque", "blend-unsorted", "additive", "multiplicative"}) {
@@ -104,19 +105,22 @@ TEST_F(Cli, BadInputExitsTwoWithOneLineAndNoOutput) {
     expectBadInput(run("render --scene planes --width 0" + o), "width", out);
     expectBadInput(run("render --scene planes --height 100000" + o), "height", out);
     expectBadInput(run("render --scene planes:n=banana" + o), "n", out);
-    expectBadInput(run("render --scene " + (dir_ / "missing.json").string() + o), "missing.json", out);
+    expectBadInput(run("render --scene " + (dir_ / "missing.json").string() + o), "missing.json",
+                   out);
     std::ofstream(dir_ / "broken.json") << "{ \"camera\": ";
-    expectBadInput(run("render --scene " + (dir_ / "broken.json").string() + o), "broken.json", out);
+    expectBadInput(run("render --scene " + (dir_ / "broken.json").string() + o), "broken.json",
+                   out);
     expectBadInput(run("render --threads -1" + o), "threads", out);
 }
 
 TEST_F(Cli, UnwritableOutputFailsWithoutPartialFiles) {
     const fs::path blocker = dir_ / "file";
     std::ofstream(blocker) << "x";
-    const CommandResult r = run("render --scene planes:width=8,height=8 --out " + (blocker / "sub").string());
+    const CommandResult r =
+        run("render --scene planes:width=8,height=8 --out " + (blocker / "sub").string());
     EXPECT_EQ(r.exitCode, 1) << r.err;
     EXPECT_EQ(lines(r.err), 1) << r.err;
 }
 
-} // namespace
-} // namespace oitref
+}  // namespace
+}  // namespace oitref

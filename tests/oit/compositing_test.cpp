@@ -84,9 +84,10 @@ TEST(Compositing, AdditiveSumsAndSaturates) {
 TEST(Compositing, MultiplicativeScalesAndCommutes) {
     const vec4 white(1.0f), a(0.5f, 0.25f, 1.0f, 0.5f), b(0.5f, 1.0f, 0.0f, 0.5f);
     EXPECT_EQ(multiplicative(white, a), a);
-    EXPECT_EQ(multiplicative(multiplicative(white, a), b), multiplicative(multiplicative(white, b), a));
+    EXPECT_EQ(multiplicative(multiplicative(white, a), b),
+              multiplicative(multiplicative(white, b), a));
     EXPECT_EQ(multiplicative(vec4(0.0f, 0.0f, 0.0f, 1.0f), a).r, 0.0f) << "black stays black";
 }
 
-} // namespace
-} // namespace oitref::compositing
+}  // namespace
+}  // namespace oitref::compositing

@@ -74,5 +74,5 @@ TEST(DepthTest, EqualDepthsAreOrderedByDrawIndex) {
     EXPECT_EQ(ba.image.at(0, 0), glm::vec4(0, 0, 1, 1));
 }
 
-} // namespace
-} // namespace oitref
+}  // namespace
+}  // namespace oitref

@@ -57,5 +57,5 @@ INSTANTIATE_TEST_SUITE_P(AllStrategies, Determinism, testing::ValuesIn(allStrate
                              return name;
                          });
 
-} // namespace
-} // namespace oitref
+}  // namespace
+}  // namespace oitref

@@ -65,15 +65,18 @@ TEST(BlendUnsorted, PlanesDefaultSceneMatchesClosedFormAtFullSize) {
 TEST(BlendUnsorted, PlanesFrontToBackIsWrong) {
     // Drawn nearest first, over blending puts each farther quad on top: unsorted blending is
     // order-dependent, and the error is large, not rounding.
-    const RenderResult r = renderPlanes("n=16,alpha=0.5,order=f2b,width=64,height=64", "blend-unsorted");
+    const RenderResult r =
+        renderPlanes("n=16,alpha=0.5,order=f2b,width=64,height=64", "blend-unsorted");
     const double err = diffTo(r.image, closedFormOver(16, 0.5)).maxAbs;
     EXPECT_GT(err, 0.05) << "f2b order should not match the exact composite";
     std::cout << "[ measured ] blend-unsorted on planes-16 f2b: max error " << err << "\n";
 }
 
 TEST(Additive, PlanesIsOrderIndependentAndSaturates) {
-    const RenderResult b2f = renderPlanes("n=16,alpha=0.5,order=b2f,width=32,height=32", "additive");
-    const RenderResult f2b = renderPlanes("n=16,alpha=0.5,order=f2b,width=32,height=32", "additive");
+    const RenderResult b2f =
+        renderPlanes("n=16,alpha=0.5,order=b2f,width=32,height=32", "additive");
+    const RenderResult f2b =
+        renderPlanes("n=16,alpha=0.5,order=f2b,width=32,height=32", "additive");
     glm::dvec4 sum(0.0);
     for (int i = 0; i < 16; ++i) sum += planeColor(i, 0.5);
     const glm::dvec4 expected = glm::min(sum, glm::dvec4(1.0));
@@ -83,8 +86,10 @@ TEST(Additive, PlanesIsOrderIndependentAndSaturates) {
 
 TEST(Multiplicative, PlanesOverWhiteIsTheProductOfColours) {
     const glm::vec4 white(1.0f);
-    const RenderResult b2f = renderPlanes("n=8,alpha=0.5,order=b2f,width=32,height=32", "multiplicative", white);
-    const RenderResult f2b = renderPlanes("n=8,alpha=0.5,order=f2b,width=32,height=32", "multiplicative", white);
+    const RenderResult b2f =
+        renderPlanes("n=8,alpha=0.5,order=b2f,width=32,height=32", "multiplicative", white);
+    const RenderResult f2b =
+        renderPlanes("n=8,alpha=0.5,order=f2b,width=32,height=32", "multiplicative", white);
     glm::dvec4 product(1.0);
     for (int i = 0; i < 8; ++i) product *= planeColor(i, 0.5);
     expectWithin(b2f.image, product, 1e-6);
@@ -98,7 +103,8 @@ TEST(Multiplicative, BlackBackgroundStaysBlack) {
 
 TEST(Opaque, PlanesShowTheNearestQuadWhateverTheOrder) {
     for (const char* order : {"b2f", "f2b"}) {
-        const RenderResult r = renderPlanes(std::string("n=16,width=32,height=32,order=") + order, "opaque");
+        const RenderResult r =
+            renderPlanes(std::string("n=16,width=32,height=32,order=") + order, "opaque");
         const glm::dvec4 nearest = planeColor(0, 1.0);
         expectWithin(r.image, nearest, 0.0, order);
         const double z0 = 0.5 * (-0.9 + 1.8 * 0.5 / 16) + 0.5;
@@ -106,5 +112,5 @@ TEST(Opaque, PlanesShowTheNearestQuadWhateverTheOrder) {
     }
 }
 
-} // namespace
-} // namespace oitref
+}  // namespace
+}  // namespace oitref

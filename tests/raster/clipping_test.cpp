@@ -23,8 +23,8 @@ View perspectiveView(int w, int h) {
 // oracle's hit is within a hair of the triangle's edge or of the near/far planes.
 void expectMatchesOracle(const glm::dvec3 v[3], int& covered) {
     const View view = perspectiveView(96, 64);
-    const SimpleFrame f = simpleFrame(view, {glm::vec3(v[0]), glm::vec3(v[1]), glm::vec3(v[2])},
-                                      {0, 1, 2});
+    const SimpleFrame f =
+        simpleFrame(view, {glm::vec3(v[0]), glm::vec3(v[1]), glm::vec3(v[2])}, {0, 1, 2});
     const CoverageResult r = rasterizeCoverage(f.input());
     int strict = 0;
     covered = 0;
@@ -92,5 +92,5 @@ TEST(Clipper, HugeTriangleIsClippedToGuardBandAndCoversViewportOnce) {
         for (int x = 0; x < view.width; ++x) ASSERT_EQ(r.at(x, y), 1) << x << "," << y;
 }
 
-} // namespace
-} // namespace oitref::test
+}  // namespace
+}  // namespace oitref::test

@@ -41,5 +41,5 @@ TEST(Culling, ZeroAreaTrianglesAreDropped) {
     EXPECT_EQ(r.raster.generated, 0u);
 }
 
-} // namespace
-} // namespace oitref::test
+}  // namespace
+}  // namespace oitref::test

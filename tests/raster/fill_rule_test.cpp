@@ -30,8 +30,8 @@ TEST(FillRule, SquareFanCoversEachPixelOnce) {
     // A fan around an off-grid centre; rim points on the square's boundary [8, 56]^2, some of
     // them at pixel centres and some between, so that inner edges cross centres exactly.
     std::vector<glm::vec3> p = {ndcFromWindow(view, 31.3, 27.9)};
-    const double rim[][2] = {{8, 8},    {20.5, 8}, {32, 8},    {56, 8},    {56, 30.5},
-                             {56, 56},  {40.5, 56}, {21, 56},  {8, 56},    {8, 32.5}};
+    const double rim[][2] = {{8, 8},   {20.5, 8},  {32, 8},  {56, 8}, {56, 30.5},
+                             {56, 56}, {40.5, 56}, {21, 56}, {8, 56}, {8, 32.5}};
     for (const auto& q : rim) p.push_back(ndcFromWindow(view, q[0], q[1]));
     std::vector<std::uint32_t> idx;
     const auto n = std::uint32_t(std::size(rim));
@@ -62,8 +62,10 @@ TEST(FillRule, RandomGridMeshesHaveNoHolesOrOverlaps) {
         for (int j = 0; j < n; ++j)
             for (int i = 0; i < n; ++i) {
                 const std::uint32_t a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
-                if (flip(rng)) idx.insert(idx.end(), {a, b, d, a, d, c});  // split one way
-                else idx.insert(idx.end(), {a, b, c, b, d, c});            // or the other
+                if (flip(rng))
+                    idx.insert(idx.end(), {a, b, d, a, d, c});  // split one way
+                else
+                    idx.insert(idx.end(), {a, b, c, b, d, c});  // or the other
             }
         const SimpleFrame f = simpleFrame(view, p, idx);
         SCOPED_TRACE("seed " + std::to_string(seed));
@@ -88,5 +90,5 @@ TEST(FillRule, SameResultWithEveryThreadCount) {
     EXPECT_EQ(r0.raster.generated, r2.raster.generated);
 }
 
-} // namespace
-} // namespace oitref::test
+}  // namespace
+}  // namespace oitref::test

@@ -17,9 +17,9 @@ TEST(Interpolation, PerspectiveCorrectUvAndDepthMatchClosedForm) {
     // A quad receding steeply in depth, so affine interpolation would be visibly wrong.
     const glm::dvec3 q[4] = {{-2, -1.5, -2.5}, {2, -1.5, -2.5}, {2, 1.5, -15}, {-2, 1.5, -15}};
     const glm::vec2 uv[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-    SimpleFrame frame = simpleFrame(
-        view, {glm::vec3(q[0]), glm::vec3(q[1]), glm::vec3(q[2]), glm::vec3(q[3])},
-        {0, 1, 2, 0, 2, 3});
+    SimpleFrame frame =
+        simpleFrame(view, {glm::vec3(q[0]), glm::vec3(q[1]), glm::vec3(q[2]), glm::vec3(q[3])},
+                    {0, 1, 2, 0, 2, 3});
     frame.mesh.uvs.assign(uv, uv + 4);
     // The alpha program reads view depth, so the rasterizer interpolates attributes.
     std::get<UnlitMaterial>(frame.materials[0]).alpha.kind = AlphaProgram::Kind::ViewDepthFade;
@@ -52,11 +52,14 @@ TEST(Interpolation, PerspectiveCorrectUvAndDepthMatchClosedForm) {
             if (!hit || minBarycentric(*hit) < 1e-2) continue;
             const Exact e = exact(t, x, y), ex = exact(t, x + 1, y), ey = exact(t, x, y + 1);
             const double reach = 2.0 / 512.0;
-            const double uvTol = reach * (glm::length(ex.uv - e.uv) + glm::length(ey.uv - e.uv)) + 1e-6;
+            const double uvTol =
+                reach * (glm::length(ex.uv - e.uv) + glm::length(ey.uv - e.uv)) + 1e-6;
             const double zTol = reach * (std::abs(ex.windowDepth - e.windowDepth) +
-                                         std::abs(ey.windowDepth - e.windowDepth)) + 2e-7;
+                                         std::abs(ey.windowDepth - e.windowDepth)) +
+                                2e-7;
             const double vTol = reach * (std::abs(ex.viewDepth - e.viewDepth) +
-                                         std::abs(ey.viewDepth - e.viewDepth)) + 1e-5 * e.viewDepth;
+                                         std::abs(ey.viewDepth - e.viewDepth)) +
+                                1e-5 * e.viewDepth;
             const double uvErr = glm::length(glm::dvec2(in.uv) - e.uv);
             const double zErr = std::abs(in.windowDepth - e.windowDepth);
             const double vErr = std::abs(in.viewDepth - e.viewDepth);
@@ -72,5 +75,5 @@ TEST(Interpolation, PerspectiveCorrectUvAndDepthMatchClosedForm) {
     EXPECT_EQ(bad, 0);
 }
 
-} // namespace
-} // namespace oitref::test
+}  // namespace
+}  // namespace oitref::test

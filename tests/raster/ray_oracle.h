@@ -11,7 +11,7 @@
 namespace oitref::test {
 
 struct RayHit {
-    double viewDepth;  // distance along -z
+    double viewDepth;        // distance along -z
     glm::dvec3 barycentric;  // of vertices 0, 1, 2
 };
 
@@ -38,4 +38,4 @@ inline double minBarycentric(const RayHit& h) {
     return std::min({h.barycentric.x, h.barycentric.y, h.barycentric.z});
 }
 
-} // namespace oitref::test
+}  // namespace oitref::test

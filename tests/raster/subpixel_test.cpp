@@ -18,7 +18,9 @@ struct SubTri {
     I64 x[3], y[3];  // sub-pixels
 };
 
-int sign(I64 v) { return (v > 0) - (v < 0); }
+int sign(I64 v) {
+    return (v > 0) - (v < 0);
+}
 
 bool oracleCovers(const SubTri& t, I64 px, I64 py) {
     const I64 area = (t.x[1] - t.x[0]) * (t.y[2] - t.y[0]) - (t.y[1] - t.y[0]) * (t.x[2] - t.x[0]);
@@ -39,7 +41,8 @@ bool oracleCovers(const SubTri& t, I64 px, I64 py) {
 
 SimpleFrame frameOf(const View& view, const SubTri& t) {
     std::vector<glm::vec3> p;
-    for (int i = 0; i < 3; ++i) p.push_back(ndcFromWindow(view, double(t.x[i]) / 256.0, double(t.y[i]) / 256.0));
+    for (int i = 0; i < 3; ++i)
+        p.push_back(ndcFromWindow(view, double(t.x[i]) / 256.0, double(t.y[i]) / 256.0));
     return simpleFrame(view, p, {0, 1, 2});
 }
 
@@ -95,7 +98,8 @@ TEST(SubPixel, EdgeThroughPixelCentresFollowsTopLeftRule) {
 
     // One sub-pixel step to the right removes the left column and adds the right one.
     const double step = 1.0 / 256.0;
-    const CoverageResult moved = rasterizeCoverage(rect(10.5 + step, 5.5, 20.5 + step, 15.5).input());
+    const CoverageResult moved =
+        rasterizeCoverage(rect(10.5 + step, 5.5, 20.5 + step, 15.5).input());
     EXPECT_EQ(moved.at(10, 8), 0);
     EXPECT_EQ(moved.at(20, 8), 1);
     EXPECT_EQ(moved.raster.generated, 10u * 10u);
@@ -105,5 +109,5 @@ TEST(SubPixel, EdgeThroughPixelCentresFollowsTopLeftRule) {
     EXPECT_EQ(half.count, r.count);
 }
 
-} // namespace
-} // namespace oitref::test
+}  // namespace
+}  // namespace oitref::test

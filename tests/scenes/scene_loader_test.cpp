@@ -89,10 +89,9 @@ TEST(SceneLoader, MissingMeshFileIsAnError) {
 TEST(SceneLoader, AssimpIndexOutOfRangeIsAnError) {
     TempSceneDir dir;
     const auto file = dir.write(
-        "ior.json",
-        sceneWith("", kMaterial,
-                  objectWithMesh(R"({"file": ")" + kModels +
-                                 R"(IndexOutOfRange/IndexOutOfRange.gltf"})")));
+        "ior.json", sceneWith("", kMaterial,
+                              objectWithMesh(R"({"file": ")" + kModels +
+                                             R"(IndexOutOfRange/IndexOutOfRange.gltf"})")));
     expectMentions(errorOf(file), {"IndexOutOfRange.gltf", "out-of-range"});
 }
 
@@ -109,11 +108,11 @@ TEST(SceneLoader, AssimpInfinitePositionsAreAnError) {
 TEST(SceneLoader, NaNPositionInlineIsAnError) {
     // JSON has no NaN literal; 1e39 is finite in JSON and infinite as a float.
     TempSceneDir dir;
-    const auto file = dir.write(
-        "nan.json",
-        sceneWith("", kMaterial,
-                  objectWithMesh(
-                      R"({"positions": [0,0,0, 1e39,0,0, 0,1,0], "indices": [0,1,2]})")));
+    const auto file =
+        dir.write("nan.json",
+                  sceneWith("", kMaterial,
+                            objectWithMesh(
+                                R"({"positions": [0,0,0, 1e39,0,0, 0,1,0], "indices": [0,1,2]})")));
     expectMentions(errorOf(file), {"objects[0].mesh.positions[3]", "float range"});
 }
 

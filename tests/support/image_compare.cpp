@@ -35,12 +35,12 @@ std::ostream& operator<<(std::ostream& os, const ImageDiff& d) {
     const auto v = [&](const glm::dvec4& c) {
         os << "(" << c.r << ", " << c.g << ", " << c.b << ", " << c.a << ")";
     };
-    os << "max abs " << d.maxAbs << ", mean abs " << d.meanAbs << ", worst at (" << d.worstX
-       << ", " << d.worstY << "): got ";
+    os << "max abs " << d.maxAbs << ", mean abs " << d.meanAbs << ", worst at (" << d.worstX << ", "
+       << d.worstY << "): got ";
     v(d.worstActual);
     os << " expected ";
     v(d.worstExpected);
     return os;
 }
 
-} // namespace oitref::test
+}  // namespace oitref::test

@@ -23,4 +23,4 @@ ImageDiff compareImages(const Image& actual, const Image& expected);
 
 std::ostream& operator<<(std::ostream& os, const ImageDiff& d);
 
-} // namespace oitref::test
+}  // namespace oitref::test

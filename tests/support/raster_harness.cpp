@@ -19,7 +19,7 @@ struct CountingSink {
     }
 };
 
-} // namespace
+}  // namespace
 
 CoverageResult rasterizeCoverage(const FrameInput& input, int threads) {
     CoverageResult r;
@@ -74,4 +74,4 @@ SimpleFrame simpleFrame(const View& view, std::vector<glm::vec3> positions,
     return f;
 }
 
-} // namespace oitref::test
+}  // namespace oitref::test

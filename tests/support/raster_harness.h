@@ -13,8 +13,8 @@ namespace oitref::test {
 
 struct CoverageResult {
     int width = 0, height = 0;
-    std::vector<int> count;              // fragments per pixel
-    std::vector<FragmentInput> last;     // inputs of the last fragment at each pixel
+    std::vector<int> count;           // fragments per pixel
+    std::vector<FragmentInput> last;  // inputs of the last fragment at each pixel
     GeometryCounters geometry;
     RasterCounters raster;
 
@@ -43,4 +43,4 @@ struct SimpleFrame {
 SimpleFrame simpleFrame(const View& view, std::vector<glm::vec3> positions,
                         std::vector<std::uint32_t> indices, CullMode cull = CullMode::None);
 
-} // namespace oitref::test
+}  // namespace oitref::test
