@@ -70,6 +70,7 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
     out << strprintf("%-16s %6s %10s %14s %14s\n", "strategy", "frame", "ms", "fragments",
                      "stored");
     const int total = int(strategies.size()) * frames;
+    Renderer renderer(RenderOptions{o.threads});
     Image image;  // reused: every render overwrites all of it
     int done = 0;
     for (const std::string& id : strategies) {
@@ -77,8 +78,8 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
             if (o.progress)
                 err << strprintf("\r[%d/%d] %s frame %d   ", done + 1, total, id.c_str(), f)
                     << std::flush;
-            const RenderStats r = render(frameInput(scene, f, draws), scene.background, id,
-                                         RenderOptions{o.threads}, image);
+            const RenderStats r =
+                renderer.render(frameInput(scene, f, draws), scene.background, id, image);
             const std::string stem = fileStem(id, f, frames);
             const nlohmann::json stats = statsJson({o.scene, f, frames}, r);
             writeExr(o.out / (stem + ".exr"), image);

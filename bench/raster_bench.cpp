@@ -17,9 +17,10 @@ void runFrame(benchmark::State& state, const Scene& scene, const char* strategy,
     const std::vector<Draw> draws = scene.draws();
     const FrameInput in = frameInput(scene, 0, draws);
     RenderStats last;
+    Renderer renderer(RenderOptions{threads});
     Image image;
     for (auto _ : state) {
-        last = render(in, scene.background, strategy, RenderOptions{threads}, image);
+        last = renderer.render(in, scene.background, strategy, image);
         benchmark::DoNotOptimize(image.color.data());
     }
     const double frames = double(state.iterations());

@@ -1,5 +1,6 @@
 #include "framebuffer_blend.h"
 
+#include <algorithm>
 #include <memory>
 
 namespace oitref {
@@ -11,14 +12,15 @@ TileTargets& TileTargets::forThisThread(const glm::vec4& background) {
 }
 
 void TileTargets::store(const TileRect& rect, Image& out) const {
-    for (int y = rect.y0; y < rect.y1; ++y)
-        for (int x = rect.x0; x < rect.x1; ++x) {
-            const int i = (y - rect.y0) * limits::kTileSize + (x - rect.x0);
-            const std::size_t o = out.index(x, y);
-            out.color[o] = color[i];
-            out.depth[o] = opaque[i].depth <= 1.0f ? opaque[i].depth : 1.0f;
-            out.transparentCount[o] = transparentCount[i];
-        }
+    const int w = rect.width();
+    for (int y = rect.y0; y < rect.y1; ++y) {
+        const int row = (y - rect.y0) * limits::kTileSize;
+        const std::size_t o = out.index(rect.x0, y);
+        std::copy_n(&color[row], w, &out.color[o]);
+        std::copy_n(&transparentCount[row], w, &out.transparentCount[o]);
+        for (int x = 0; x < w; ++x)  // infinity (nothing opaque) reads as the far plane
+            out.depth[o + x] = std::min(opaque[row + x].depth, 1.0f);
+    }
 }
 
 }  // namespace oitref

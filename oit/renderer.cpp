@@ -9,33 +9,38 @@
 
 namespace oitref {
 
-RenderStats render(const FrameInput& input, const glm::vec4& background, Strategy& strategy,
-                   const RenderOptions& options, Image& image) {
+Renderer::Renderer(const RenderOptions& options)
+    : options_(options), executor_(std::make_unique<Executor>(options.threads)) {}
+
+Renderer::~Renderer() = default;
+
+RenderStats Renderer::render(const FrameInput& input, const glm::vec4& background,
+                             Strategy& strategy, Image& image) {
     const auto start = std::chrono::steady_clock::now();
-    const Executor executor(options.threads);
     RenderStats stats;
     stats.width = input.view.width;
     stats.height = input.view.height;
-    stats.threads = options.threads;
+    stats.threads = options_.threads;
 
-    const PreparedFrame frame = prepareFrame(input, executor, stats.timings);
-    stats.geometry = frame.counters;
-    strategy.beginFrame({input.view.width, input.view.height, background, options.threads});
+    prepareFrame(input, *executor_, stats.timings, frame_);
+    stats.geometry = frame_.counters;
+    strategy.beginFrame({input.view.width, input.view.height, background, options_.threads});
     image.resize(input.view.width, input.view.height);
     stats.raster = runTiles(
-        frame, executor, [&](TileWork& work) { strategy.renderTile(work, image); }, stats.timings);
+        frame_, *executor_, [&](TileWork& work) { strategy.renderTile(work, image); },
+        stats.timings);
     stats.strategyBufferBytes = strategy.bufferBytes();
     stats.totalMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return stats;
 }
 
-RenderStats render(const FrameInput& input, const glm::vec4& background,
-                   std::string_view strategyId, const RenderOptions& options, Image& image) {
+RenderStats Renderer::render(const FrameInput& input, const glm::vec4& background,
+                             std::string_view strategyId, Image& image) {
     const StrategyEntry* entry = findStrategy(strategyId);
     if (!entry) throw std::invalid_argument("unknown strategy '" + std::string(strategyId) + "'");
     const auto strategy = entry->create();
-    RenderStats stats = render(input, background, *strategy, options, image);
+    RenderStats stats = render(input, background, *strategy, image);
     stats.strategy = std::string(strategyId);
     return stats;
 }
@@ -43,7 +48,7 @@ RenderStats render(const FrameInput& input, const glm::vec4& background,
 RenderResult render(const FrameInput& input, const glm::vec4& background,
                     std::string_view strategyId, const RenderOptions& options) {
     RenderResult r;
-    r.stats = render(input, background, strategyId, options, r.image);
+    r.stats = Renderer(options).render(input, background, strategyId, r.image);
     return r;
 }
 

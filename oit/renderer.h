@@ -7,9 +7,12 @@
 #include "raster/image.h"
 #include "raster/pipeline.h"
 
+#include <memory>
 #include <string>
 
 namespace oitref {
+
+class Executor;
 
 struct RenderOptions {
     int threads = 0;  // 0 = synchronous single-thread path; n >= 1 = a TBB arena of n threads
@@ -31,15 +34,30 @@ struct RenderResult {
     RenderStats stats;
 };
 
-// `background` is premultiplied linear RGBA. Throws std::invalid_argument on bad input.
-// Renders into `image`, which is resized if needed; reusing one image across renders saves
-// its allocation.
-RenderStats render(const FrameInput& input, const glm::vec4& background, Strategy& strategy,
-                   const RenderOptions& options, Image& image);
-RenderStats render(const FrameInput& input, const glm::vec4& background,
-                   std::string_view strategyId, const RenderOptions& options, Image& image);
+// Renders frames with strategies, keeping the pipeline's memory and its worker threads from
+// one render to the next: the way to render many frames or strategies. `background` is
+// premultiplied linear RGBA. render() throws std::invalid_argument on bad input and writes
+// every pixel of `image`, resizing it if needed.
+class Renderer {
+public:
+    explicit Renderer(const RenderOptions& options);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
 
-// The same into a new image, with the strategy looked up in the registry by id.
+    RenderStats render(const FrameInput& input, const glm::vec4& background, Strategy& strategy,
+                       Image& image);
+    // The strategy looked up in the registry by id.
+    RenderStats render(const FrameInput& input, const glm::vec4& background,
+                       std::string_view strategyId, Image& image);
+
+private:
+    RenderOptions options_;
+    std::unique_ptr<Executor> executor_;
+    PreparedFrame frame_;
+};
+
+// One render into a new image, with a Renderer of its own.
 RenderResult render(const FrameInput& input, const glm::vec4& background,
                     std::string_view strategyId, const RenderOptions& options);
 

@@ -4,6 +4,8 @@ add_library(oitref_raster STATIC
     vertex_stage.cpp)
 add_library(oitref::raster ALIAS oitref_raster)
 target_link_libraries(oitref_raster PUBLIC oitref_shading PRIVATE TBB::tbb oitref_warnings oitref_opt)
+set(OITREF_TILE_SIZE 64 CACHE STRING "Screen tile side in pixels (for the tile-size benchmark)")
+target_compile_definitions(oitref_raster PUBLIC OITREF_TILE_SIZE=${OITREF_TILE_SIZE})
 install(FILES binner.h clipper.h depth_order.h executor.h geometry_stage.h image.h limits.h mesh.h
         pipeline.h tile_rasterizer.h triangle_setup.h vertex_stage.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/oitref/raster)

@@ -30,39 +30,32 @@ bool triangleMayCoverRect(const SetupTriangle& tri, const TileRect& rect) {
     const auto centre = [](int p) {
         return std::int64_t{p} * limits::kSubPixelScale + limits::kHalfPixel;
     };
-    for (const EdgeEquation& e : tri.edge) {
+    for (int k = 0; k < 3; ++k) {
         // The pixel centre of the rect where this edge function is largest.
+        const EdgeEquation& e = tri.edge[k];
         const std::int64_t px = centre(e.a > 0 ? x1 : x0);
         const std::int64_t py = centre(e.b > 0 ? y1 : y0);
-        if (e.at(px, py) + e.bias < 0) return false;
+        if (e.at(px, py) + tri.bias[k] < 0) return false;
     }
     return true;
 }
 
-BinnedTriangles binTriangles(std::span<const SetupTriangle> triangles, const TileGrid& grid) {
+void binTriangles(std::span<const SetupTriangle> triangles, const TileGrid& grid,
+                  BinnedTriangles& out) {
     const int ts = limits::kTileSize;
-    std::vector<std::vector<std::uint32_t>> lists(grid.tileCount());
+    out.grid = grid;
+    out.lists.resize(std::size_t(grid.tileCount()));
+    for (auto& list : out.lists) list.clear();
     for (std::uint32_t i = 0; i < triangles.size(); ++i) {
         const SetupTriangle& t = triangles[i];
         const bool small = t.maxX / ts == t.minX / ts && t.maxY / ts == t.minY / ts;
         for (int ty = t.minY / ts; ty <= t.maxY / ts; ++ty)
             for (int tx = t.minX / ts; tx <= t.maxX / ts; ++tx) {
                 const int tile = ty * grid.tilesX + tx;
-                if (small || triangleMayCoverRect(t, grid.rect(tile))) lists[tile].push_back(i);
+                if (small || triangleMayCoverRect(t, grid.rect(tile)))
+                    out.lists[std::size_t(tile)].push_back(i);
             }
     }
-    BinnedTriangles b;
-    b.grid = grid;
-    b.offsets.resize(lists.size() + 1, 0);
-    std::size_t total = 0;
-    for (std::size_t t = 0; t < lists.size(); ++t) {
-        b.offsets[t] = total;
-        total += lists[t].size();
-    }
-    b.offsets.back() = total;
-    b.indices.reserve(total);
-    for (const auto& l : lists) b.indices.insert(b.indices.end(), l.begin(), l.end());
-    return b;
 }
 
 }  // namespace oitref

@@ -28,19 +28,18 @@ struct TileGrid {
 
 struct BinnedTriangles {
     TileGrid grid;
-    // Triangles of tile t: indices[offsets[t] .. offsets[t + 1]), ascending.
-    std::vector<std::size_t> offsets;
-    std::vector<std::uint32_t> indices;
+    // Triangles of each tile, ascending. The lists keep their capacity from frame to frame.
+    std::vector<std::vector<std::uint32_t>> lists;
 
-    std::span<const std::uint32_t> tile(int t) const {
-        return std::span(indices).subspan(offsets[t], offsets[t + 1] - offsets[t]);
-    }
+    std::span<const std::uint32_t> tile(int t) const { return lists[std::size_t(t)]; }
 };
 
 // True when some pixel centre of `rect` may be inside the triangle: its bounding box meets the
 // rect and no edge has the whole rect on its outer side.
 bool triangleMayCoverRect(const SetupTriangle& tri, const TileRect& rect);
 
-BinnedTriangles binTriangles(std::span<const SetupTriangle> triangles, const TileGrid& grid);
+// Bins `triangles` into `out`, reusing its lists' memory.
+void binTriangles(std::span<const SetupTriangle> triangles, const TileGrid& grid,
+                  BinnedTriangles& out);
 
 }  // namespace oitref

@@ -33,19 +33,15 @@ void count(SetupOutcome o, GeometryCounters& c) {
     }
 }
 
-struct Chunk {
-    std::uint32_t draw;
-    std::size_t firstTriangle, endTriangle;
-    std::vector<SetupTriangle> out;
-    GeometryCounters counters;
-};
-
 void setupChunk(const Draw& draw, std::uint32_t drawIndex, const std::vector<ClipVertex>& verts,
                 const Material& material, int width, int height, const GuardBand& band,
-                Chunk& chunk) {
+                GeometryChunk& chunk) {
     const Mesh& mesh = *draw.mesh;
     const CullMode cull = base(material).cull;
     const bool faceNormals = mesh.normals.empty();
+    chunk.out.clear();
+    chunk.counters = {};
+    chunk.out.reserve(chunk.endTriangle - chunk.firstTriangle);  // exact unless clipping adds
     SetupTriangle tri;
     tri.drawIndex = drawIndex;
     tri.materialIndex = draw.materialIndex;
@@ -88,35 +84,40 @@ void setupChunk(const Draw& draw, std::uint32_t drawIndex, const std::vector<Cli
 
 }  // namespace
 
-std::vector<SetupTriangle> runGeometryStage(std::span<const Draw> draws,
-                                            const std::vector<std::vector<ClipVertex>>& vertices,
-                                            std::span<const Material> materials, int width,
-                                            int height, const Executor& executor,
-                                            GeometryCounters& counters) {
+void runGeometryStage(std::span<const Draw> draws,
+                      const std::vector<std::vector<ClipVertex>>& vertices,
+                      std::span<const Material> materials, int width, int height,
+                      const Executor& executor, std::vector<GeometryChunk>& chunks,
+                      std::vector<SetupTriangle>& result, GeometryCounters& counters) {
     // Fixed-size chunks: the split, and so the output order, does not depend on threads.
     constexpr std::size_t kChunk = 4096;
-    std::vector<Chunk> chunks;
+    std::size_t count = 0;
+    for (const Draw& draw : draws) count += (draw.mesh->triangleCount() + kChunk - 1) / kChunk;
+    chunks.resize(count);  // existing chunks keep their output memory
+    std::size_t c = 0;
     for (std::uint32_t d = 0; d < draws.size(); ++d) {
         const std::size_t n = draws[d].mesh->triangleCount();
-        for (std::size_t b = 0; b < n; b += kChunk)
-            chunks.push_back({d, b, std::min(b + kChunk, n), {}, {}});
+        for (std::size_t b = 0; b < n; b += kChunk, ++c) {
+            chunks[c].draw = d;
+            chunks[c].firstTriangle = b;
+            chunks[c].endTriangle = std::min(b + kChunk, n);
+        }
     }
     const GuardBand band = GuardBand::forViewport(width, height);
     executor.parallelFor(chunks.size(), [&](std::size_t i) {
-        Chunk& c = chunks[i];
-        const Draw& draw = draws[c.draw];
-        setupChunk(draw, c.draw, vertices[c.draw], materials[draw.materialIndex], width, height,
-                   band, c);
+        GeometryChunk& chunk = chunks[i];
+        const Draw& draw = draws[chunk.draw];
+        setupChunk(draw, chunk.draw, vertices[chunk.draw], materials[draw.materialIndex], width,
+                   height, band, chunk);
     });
     std::size_t total = 0;
-    for (const Chunk& c : chunks) total += c.out.size();
-    std::vector<SetupTriangle> result;
+    for (const GeometryChunk& chunk : chunks) total += chunk.out.size();
+    result.clear();
     result.reserve(total);
-    for (Chunk& c : chunks) {
-        result.insert(result.end(), c.out.begin(), c.out.end());
-        counters += c.counters;
+    for (const GeometryChunk& chunk : chunks) {
+        result.insert(result.end(), chunk.out.begin(), chunk.out.end());
+        counters += chunk.counters;
     }
-    return result;
 }
 
 }  // namespace oitref

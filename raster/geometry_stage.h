@@ -13,6 +13,8 @@
 
 namespace oitref {
 
+class Executor;
+
 struct GeometryCounters {
     std::uint64_t trianglesIn = 0;
     std::uint64_t clipped = 0;          // needed clipping against near/far/guard band
@@ -25,11 +27,20 @@ struct GeometryCounters {
     GeometryCounters& operator+=(const GeometryCounters& o);
 };
 
-// Sets up the triangles of all draws. vertices[d] are draw d's shaded vertices.
-std::vector<SetupTriangle> runGeometryStage(std::span<const Draw> draws,
-                                            const std::vector<std::vector<ClipVertex>>& vertices,
-                                            std::span<const Material> materials, int width,
-                                            int height, const Executor& executor,
-                                            GeometryCounters& counters);
+// A fixed-size run of one draw's triangles, set up by one task.
+struct GeometryChunk {
+    std::uint32_t draw = 0;
+    std::size_t firstTriangle = 0, endTriangle = 0;
+    std::vector<SetupTriangle> out;
+    GeometryCounters counters;
+};
+
+// Sets up the triangles of all draws into `result`, in submission order. vertices[d] are draw
+// d's shaded vertices. `chunks` is working memory, kept by the caller between frames.
+void runGeometryStage(std::span<const Draw> draws,
+                      const std::vector<std::vector<ClipVertex>>& vertices,
+                      std::span<const Material> materials, int width, int height,
+                      const Executor& executor, std::vector<GeometryChunk>& chunks,
+                      std::vector<SetupTriangle>& result, GeometryCounters& counters);
 
 }  // namespace oitref

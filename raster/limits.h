@@ -37,8 +37,14 @@ static_assert(kEdgeBits < std::numeric_limits<std::int64_t>::digits,
               "edge functions must be exact in 64-bit integers");
 
 // Screen tiles: the unit of binning and of parallel work. 64x64 (llvmpipe's TILE_ORDER 6) was
-// chosen by measurement; see bench/RESULTS.md "Tile size".
-inline constexpr int kTileSize = 64;
+// chosen by measurement (bench/RESULTS.md "Tile size"); the CMake option OITREF_TILE_SIZE
+// exists only to repeat that measurement.
+#ifndef OITREF_TILE_SIZE
+#define OITREF_TILE_SIZE 64
+#endif
+inline constexpr int kTileSize = OITREF_TILE_SIZE;
+static_assert(kTileSize >= 8 && (kTileSize & (kTileSize - 1)) == 0,
+              "tiles are a power of two of at least 8 pixels");
 
 // The ceiling on triangles in one frame after clipping, so that a triangle index fits 32 bits
 // with room for the clipper's fan triangles.

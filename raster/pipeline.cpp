@@ -2,7 +2,6 @@
 
 #include "executor.h"
 #include "limits.h"
-#include "vertex_stage.h"
 
 #include <chrono>
 #include <stdexcept>
@@ -58,30 +57,29 @@ void validateFrameInput(const FrameInput& input) {
              " triangles, more than the pipeline's limit");
 }
 
-PreparedFrame prepareFrame(const FrameInput& input, const Executor& executor,
-                           PipelineTimings& timings) {
+void prepareFrame(const FrameInput& input, const Executor& executor, PipelineTimings& timings,
+                  PreparedFrame& frame) {
     validateFrameInput(input);
-    PreparedFrame frame;
-    std::vector<std::vector<ClipVertex>> vertices;
+    frame.counters = {};
     {
         StageTimer t(timings.vertexMs);
-        vertices = runVertexStage(input.draws, input.view, executor);
+        runVertexStage(input.draws, input.view, executor, frame.vertices);
     }
     {
         StageTimer t(timings.setupMs);
-        frame.triangles = runGeometryStage(input.draws, vertices, input.materials, input.view.width,
-                                           input.view.height, executor, frame.counters);
+        runGeometryStage(input.draws, frame.vertices, input.materials, input.view.width,
+                         input.view.height, executor, frame.chunks, frame.triangles,
+                         frame.counters);
     }
     {
         StageTimer t(timings.binMs);
-        frame.bins = binTriangles(frame.triangles,
-                                  TileGrid::forViewport(input.view.width, input.view.height));
+        binTriangles(frame.triangles, TileGrid::forViewport(input.view.width, input.view.height),
+                     frame.bins);
     }
     frame.geometry.triangles = frame.triangles;
     frame.geometry.materials = input.materials;
     frame.geometry.lights = input.lights;
     frame.geometry.eye = input.view.eyeWorld();
-    return frame;
 }
 
 RasterCounters runTiles(const PreparedFrame& frame, const Executor& executor,

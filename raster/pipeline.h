@@ -34,16 +34,23 @@ struct PipelineTimings {
     double vertexMs = 0, setupMs = 0, binMs = 0, tilesMs = 0;
 };
 
-// The geometry of one frame, set up and binned: what every tile reads.
+// The geometry of one frame, set up and binned: what every tile reads. Keep one from frame to
+// frame: prepareFrame reuses its memory, since fresh pages cost a page fault each, and that
+// was most of the time of a frame of small triangles.
 struct PreparedFrame {
     std::vector<SetupTriangle> triangles;
     BinnedTriangles bins;
     GeometryCounters counters;
     FrameGeometry geometry;  // views into `triangles` and the input's materials and lights
+
+    // Working memory of the stages.
+    std::vector<std::vector<ClipVertex>> vertices;
+    std::vector<GeometryChunk> chunks;
 };
 
-PreparedFrame prepareFrame(const FrameInput& input, const Executor& executor,
-                           PipelineTimings& timings);
+// Runs the geometry stages of `input` into `frame`.
+void prepareFrame(const FrameInput& input, const Executor& executor, PipelineTimings& timings,
+                  PreparedFrame& frame);
 
 // One tile's work, as a tile program sees it.
 struct TileWork {

@@ -65,10 +65,10 @@ void rasterizeTriangle(const SetupTriangle& t, const M& material, const FrameGeo
     const std::int64_t px0 = x0 * s + limits::kHalfPixel, py0 = y0 * s + limits::kHalfPixel;
     std::int64_t row[3], stepX[3], stepY[3], bias[3];
     for (int k = 0; k < 3; ++k) {
-        row[k] = t.edge[k].at(px0, py0) + t.edge[k].bias;
+        row[k] = t.edge[k].at(px0, py0) + t.bias[k];
         stepX[k] = t.edge[k].a * s;
         stepY[k] = t.edge[k].b * s;
-        bias[k] = t.edge[k].bias;
+        bias[k] = t.bias[k];
     }
     const float invArea = 1.0f / static_cast<float>(t.area2);
     const float z0 = t.windowDepth[0];

@@ -29,10 +29,9 @@ EdgeEquation makeEdge(std::int64_t xa, std::int64_t ya, std::int64_t xb, std::in
     // E(p) = (xb - xa)(py - ya) - (yb - ya)(px - xa): positive on the interior side.
     const std::int64_t dx = xb - xa, dy = yb - ya;
     EdgeEquation e;
-    e.a = -dy;
-    e.b = dx;
+    e.a = static_cast<std::int32_t>(-dy);
+    e.b = static_cast<std::int32_t>(dx);
     e.c = dy * xa - dx * ya;
-    e.bias = isTopLeft(dx, dy) ? 0 : -1;
     return e;
 }
 
@@ -82,10 +81,11 @@ SetupOutcome setupTriangle(const ClipVertex& v0, const ClipVertex& v1, const Cli
     }
     out.area2 = area2;
     out.frontFacing = front;
+    std::array<std::int64_t, 3> sx{}, sy{};  // snapped coordinates in edge order
     for (int k = 0; k < 3; ++k) {
         const int i = order[k];
-        out.x[k] = x[i];
-        out.y[k] = y[i];
+        sx[k] = x[i];
+        sy[k] = y[i];
         out.windowDepth[k] = z[i];
         out.invW[k] = invW[i];
         out.world[k] = v[i]->world;
@@ -95,11 +95,12 @@ SetupOutcome setupTriangle(const ClipVertex& v0, const ClipVertex& v1, const Cli
     }
     for (int k = 0; k < 3; ++k) {
         const int a = (k + 1) % 3, b = (k + 2) % 3;
-        out.edge[k] = makeEdge(out.x[a], out.y[a], out.x[b], out.y[b]);
+        out.edge[k] = makeEdge(sx[a], sy[a], sx[b], sy[b]);
+        out.bias[k] = isTopLeft(sx[b] - sx[a], sy[b] - sy[a]) ? 0 : -1;
     }
 
-    const auto [minXs, maxXs] = std::minmax({out.x[0], out.x[1], out.x[2]});
-    const auto [minYs, maxYs] = std::minmax({out.y[0], out.y[1], out.y[2]});
+    const auto [minXs, maxXs] = std::minmax({sx[0], sx[1], sx[2]});
+    const auto [minYs, maxYs] = std::minmax({sy[0], sy[1], sy[2]});
     out.minX = std::max(firstPixelAtOrAfter(minXs), 0);
     out.maxX = std::min(lastPixelAtOrBefore(maxXs), width - 1);
     out.minY = std::max(firstPixelAtOrAfter(minYs), 0);

@@ -18,29 +18,33 @@ namespace oitref {
 
 // Edge function E(X, Y) = a * X + b * Y + c over sub-pixel coordinates; a sample is inside when
 // E + bias >= 0, where bias is 0 on top and left edges and -1 elsewhere (the fill rule).
+// a and b are coordinate differences, which fit 32 bits (limits::kDeltaBits).
 struct EdgeEquation {
-    std::int64_t a = 0, b = 0, c = 0;
-    std::int64_t bias = 0;
-    std::int64_t at(std::int64_t x, std::int64_t y) const { return a * x + b * y + c; }
+    std::int64_t c = 0;
+    std::int32_t a = 0, b = 0;
+    std::int64_t at(std::int64_t x, std::int64_t y) const {
+        return std::int64_t{a} * x + std::int64_t{b} * y + c;
+    }
 };
+static_assert(limits::kDeltaBits < 32, "edge coefficients must fit std::int32_t");
 
+// A set-up triangle as the tiles read it, kept small: a frame holds one per triangle.
 struct SetupTriangle {
-    // Snapped window coordinates in sub-pixels, ordered so that the area is positive.
-    std::array<std::int64_t, 3> x{}, y{};
     // edge[i] is opposite vertex i: edge[i].at(p) / area2 is vertex i's barycentric at p.
     std::array<EdgeEquation, 3> edge{};
+    std::array<std::int8_t, 3> bias{};  // fill-rule bias of each edge: 0 or -1
+    bool frontFacing = true;
     std::int64_t area2 = 0;  // twice the area, in sub-pixels squared, > 0
     // Inclusive pixel range whose centres the triangle's bounding box contains, inside the
     // viewport.
     int minX = 0, minY = 0, maxX = -1, maxY = -1;
-    // Per-vertex values in the same (possibly swapped) order.
+    // Per-vertex values, in the order of the edges (vertices may be swapped for the winding).
     std::array<float, 3> windowDepth{};
     std::array<float, 3> invW{};
     std::array<glm::vec3, 3> world{}, normal{};
     std::array<glm::vec2, 3> uv{};
     std::array<float, 3> viewDepth{};
     std::uint32_t drawIndex = 0, primitiveIndex = 0, materialIndex = 0, objectId = 0;
-    bool frontFacing = true;
 };
 
 // What became of a triangle handed to setup.

@@ -28,9 +28,9 @@ void shadeVertices(const Draw& draw, const View& view, std::size_t first,
     }
 }
 
-std::vector<std::vector<ClipVertex>> runVertexStage(std::span<const Draw> draws, const View& view,
-                                                    const Executor& executor) {
-    std::vector<std::vector<ClipVertex>> result(draws.size());
+void runVertexStage(std::span<const Draw> draws, const View& view, const Executor& executor,
+                    std::vector<std::vector<ClipVertex>>& result) {
+    result.resize(draws.size());
     for (std::size_t d = 0; d < draws.size(); ++d)
         result[d].resize(draws[d].mesh->positions.size());
     // Chunks of a fixed size keep the work independent of the thread count.
@@ -47,7 +47,6 @@ std::vector<std::vector<ClipVertex>> runVertexStage(std::span<const Draw> draws,
         shadeVertices(draws[job.draw], view, job.begin,
                       std::span(result[job.draw]).subspan(job.begin, job.end - job.begin));
     });
-    return result;
 }
 
 }  // namespace oitref

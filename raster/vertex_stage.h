@@ -25,8 +25,8 @@ struct ClipVertex {
 void shadeVertices(const Draw& draw, const View& view, std::size_t first,
                    std::span<ClipVertex> out);
 
-// All draws, in parallel; result[i] holds draw i's vertices.
-std::vector<std::vector<ClipVertex>> runVertexStage(std::span<const Draw> draws, const View& view,
-                                                    const Executor& executor);
+// All draws, in parallel; result[i] receives draw i's vertices (its memory is reused).
+void runVertexStage(std::span<const Draw> draws, const View& view, const Executor& executor,
+                    std::vector<std::vector<ClipVertex>>& result);
 
 }  // namespace oitref

@@ -22,7 +22,8 @@ std::vector<fs::path> sceneFiles() {
     std::error_code ec;
     for (const fs::directory_entry& e : fs::directory_iterator(sceneDirectory(), ec))
         if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path());
-    std::sort(files.begin(), files.end());
+    std::sort(files.begin(), files.end(),
+              [](const fs::path& a, const fs::path& b) { return a.stem() < b.stem(); });
     return files;
 }
 
@@ -70,9 +71,10 @@ std::vector<SceneListing> listScenes() {
 
 fs::path sceneDirectory() {
     if (const char* env = std::getenv("OITREF_SCENE_DIR"); env && *env) return env;
+    // The source tree first: a binary built there must not pick up an older installed copy.
     std::error_code ec;
-    if (fs::is_directory(OITREF_INSTALL_SCENE_DIR, ec)) return OITREF_INSTALL_SCENE_DIR;
-    return OITREF_SOURCE_SCENE_DIR;
+    if (fs::is_directory(OITREF_SOURCE_SCENE_DIR, ec)) return OITREF_SOURCE_SCENE_DIR;
+    return OITREF_INSTALL_SCENE_DIR;
 }
 
 }  // namespace oitref

@@ -33,8 +33,9 @@ struct SceneListing {
 // Built-in scenes first, then the scene files of the scene directory, sorted by name.
 std::vector<SceneListing> listScenes();
 
-// Where scene files are looked up: $OITREF_SCENE_DIR if set, else the installed share
-// directory, else the source tree's scenes/ (for a build that has not been installed).
+// Where scene files are looked up: $OITREF_SCENE_DIR if set, else the source tree's scenes/
+// if it still exists (so a build never reads an older installed copy), else the installed
+// share directory.
 std::filesystem::path sceneDirectory();
 
 }  // namespace oitref

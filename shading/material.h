@@ -10,6 +10,7 @@
 
 #include <glm/glm.hpp>
 
+#include <optional>
 #include <string>
 #include <variant>
 
@@ -74,17 +75,48 @@ inline Opacity opacityOf(const MaterialBase& m) {
 
 inline constexpr float kInvPi = 0.31830988618379067f;
 
-// The fragment callbacks. `eye` is the camera position in world space. Unlit is inline because
-// the analytic scenes and benchmarks run it on every pixel; the lit ones live in materials.cpp.
-inline ShadedFragment shade(const UnlitMaterial& m, const FragmentInput& in, const LightSet&,
-                            const glm::vec3&) {
-    const float a = m.alpha.evaluate(in);
-    return {m.color + m.emissive, a, a < m.alphaCutoff};
+// Shading runs in two steps, as in a deferred pipeline (seed 000 §3): the material callback
+// turns a fragment into a Surface, and the light evaluation turns the Surface into outgoing
+// radiance. A strategy that defers lighting (G-/A-buffer) stores the Surface between them.
+
+// The unit shading normal of a fragment, turned towards the viewer on back faces.
+inline glm::vec3 shadingNormal(const FragmentInput& in) {
+    const float len2 = glm::dot(in.normal, in.normal);
+    const glm::vec3 n = len2 > 0.0f ? in.normal / glm::sqrt(len2) : glm::vec3(0.0f, 0.0f, 1.0f);
+    return in.frontFacing ? n : -n;
 }
-ShadedFragment shade(const LambertMaterial& m, const FragmentInput& in, const LightSet& lights,
-                     const glm::vec3& eye);
-ShadedFragment shade(const BlinnPhongMaterial& m, const FragmentInput& in, const LightSet& lights,
-                     const glm::vec3& eye);
+
+// Step 1, the material callback: the surface at a fragment, or nothing when it discards.
+// roughness and metallic keep their defaults until the physically based model arrives.
+template <class M> std::optional<Surface> evaluateSurface(const M& m, const FragmentInput& in) {
+    Surface s;
+    s.alpha = m.alpha.evaluate(in);
+    if (s.alpha < m.alphaCutoff) return std::nullopt;
+    s.baseColor = m.color;
+    s.emissive = m.emissive;
+    if (readsAttributes(m)) s.normal = shadingNormal(in);
+    return s;
+}
+
+// Step 2, light evaluation: the radiance leaving `s` at `position` towards `eye`. Unlit is
+// inline because the analytic scenes and benchmarks run it on every pixel.
+inline glm::vec3 evaluateLighting(const UnlitMaterial&, const Surface& s, const glm::vec3&,
+                                  const LightSet&, const glm::vec3&) {
+    return s.baseColor + s.emissive;
+}
+glm::vec3 evaluateLighting(const LambertMaterial& m, const Surface& s, const glm::vec3& position,
+                           const LightSet& lights, const glm::vec3& eye);
+glm::vec3 evaluateLighting(const BlinnPhongMaterial& m, const Surface& s, const glm::vec3& position,
+                           const LightSet& lights, const glm::vec3& eye);
+
+// Both steps: what the rasterizer and the reference call for every fragment.
+template <class M>
+ShadedFragment shade(const M& m, const FragmentInput& in, const LightSet& lights,
+                     const glm::vec3& eye) {
+    const std::optional<Surface> s = evaluateSurface(m, in);
+    if (!s) return {glm::vec3(0.0f), 0.0f, true};
+    return {evaluateLighting(m, *s, in.worldPosition, lights, eye), s->alpha, false};
+}
 
 inline ShadedFragment shade(const Material& m, const FragmentInput& in, const LightSet& lights,
                             const glm::vec3& eye) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 
 namespace oitref {
@@ -42,15 +43,14 @@ TEST_P(SceneCatalogue, LoadsWithExpectedObjects) {
 
 INSTANTIATE_TEST_SUITE_P(
     Files, SceneCatalogue,
-    ::testing::Values(CatalogueEntry{"cyclic-triangles", 4, 4},
-                      CatalogueEntry{"intersecting", 2, 2}, CatalogueEntry{"three-objects", 3, 2},
-                      CatalogueEntry{"three-objects:alpha=0.3", 3, 2},
-                      CatalogueEntry{"three-objects:two_sided=true", 3, 2},
-                      CatalogueEntry{"half-moon", 2, 2}, CatalogueEntry{"wide", 10, 10},
-                      CatalogueEntry{"deep", 10, 10}, CatalogueEntry{"deep-occluded", 11, 10},
-                      CatalogueEntry{"hairball:count=50", 1, 1}, CatalogueEntry{"engine", 1, 1},
-                      CatalogueEntry{"engine:material=opaque", 1, 0},
-                      CatalogueEntry{"engine:material=lens", 1, 1}),
+    ::testing::Values(
+        CatalogueEntry{"cyclic-triangles", 4, 4}, CatalogueEntry{"intersecting", 2, 2},
+        CatalogueEntry{"three-objects", 3, 2}, CatalogueEntry{"three-objects:alpha=0.3", 3, 2},
+        CatalogueEntry{"three-objects:two_sided=true", 3, 2}, CatalogueEntry{"half-moon", 2, 2},
+        CatalogueEntry{"wide", 10, 10}, CatalogueEntry{"deep", 10, 10},
+        CatalogueEntry{"deep-occluded", 11, 10}, CatalogueEntry{"hairball:count=50", 1, 1},
+        CatalogueEntry{"engine", 1, 1}, CatalogueEntry{"engine:material=opaque", 1, 0},
+        CatalogueEntry{"engine:material=lens", 1, 1}, CatalogueEntry{"three-meshes-pan", 3, 3}),
     [](const ::testing::TestParamInfo<CatalogueEntry>& p) {
         std::string name = p.param.spec;
         for (char& c : name)
@@ -62,6 +62,17 @@ const Material& materialOf(const Scene& s, const std::string& name) {
     for (const SceneObject& o : s.objects)
         if (o.name == name) return s.materials.at(o.material);
     throw std::runtime_error("no object " + name);
+}
+
+TEST(SceneCatalogue, ThreeMeshesPanStepsFiveDegreesForTenFrames) {
+    const Scene s = loadScene("three-meshes-pan");
+    ASSERT_EQ(s.frameCount(), 10);
+    const auto angle = [&](int f) {
+        const glm::vec3 d = s.cameraPath[std::size_t(f)].eye - s.cameraPath[std::size_t(f)].target;
+        return std::atan2(d.x, d.z);
+    };
+    for (int f = 1; f < 10; ++f)
+        EXPECT_NEAR(std::abs(angle(f) - angle(f - 1)), glm::radians(5.0f), 1e-5f) << "frame " << f;
 }
 
 TEST(SceneCatalogue, ThreeObjectsParametersReachMaterials) {

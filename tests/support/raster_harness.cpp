@@ -29,7 +29,8 @@ CoverageResult rasterizeCoverage(const FrameInput& input, int threads) {
     r.last.assign(r.count.size(), FragmentInput{});
     const Executor executor(threads);
     PipelineTimings timings;
-    const PreparedFrame frame = prepareFrame(input, executor, timings);
+    PreparedFrame frame;
+    prepareFrame(input, executor, timings, frame);
     r.geometry = frame.counters;
     r.raster = runTiles(
         frame, executor,
