@@ -19,7 +19,7 @@ void writePng(const std::filesystem::path& file, const Image& image);
 // Writes `text` to `file` atomically.
 void writeTextFile(const std::filesystem::path& file, const std::string& text);
 
-// Reads an EXR written by writeExr back (for tests and the compare tool).
+// Reads an EXR written by writeExr back: RGBA, and the AOVs where present.
 Image readExr(const std::filesystem::path& file);
 
 // The sRGB transfer function of a linear value in [0, 1].

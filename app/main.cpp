@@ -77,6 +77,11 @@ int main(int argc, char** argv) {
     } catch (const oitref::SceneError& e) {
         std::cerr << "oitref: error: " << e.what() << "\n";
         return 2;
+    } catch (const std::bad_alloc&) {
+        // Too large a scene or resolution for this machine: bad input, not an internal fault.
+        std::cerr << "oitref: error: out of memory: the scene, resolution or strategy buffers "
+                     "need more memory than this machine has\n";
+        return 2;
     } catch (const std::exception& e) {
         std::cerr << "oitref: failed: " << e.what() << "\n";
         return 1;

@@ -2,6 +2,7 @@
 
 #include "image_io.h"
 #include "printf.h"
+#include "staged_output.h"
 #include "stats_json.h"
 
 #include "oit/registry.h"
@@ -36,8 +37,10 @@ void applyOverrides(const RenderCommandOptions& o, Scene& scene) {
         if (v < 1 || v > limits::kMaxViewport)
             throw InputError(strprintf("--%s %d is outside 1..%d", what, v, limits::kMaxViewport));
     };
-    if (o.width) check("width", *o.width), scene.camera.width = *o.width;
-    if (o.height) check("height", *o.height), scene.camera.height = *o.height;
+    if (o.width) check("width", *o.width);
+    if (o.height) check("height", *o.height);
+    scene.setResolution(o.width.value_or(scene.camera.width),
+                        o.height.value_or(scene.camera.height));
     if (o.frames && (*o.frames < 1 || *o.frames > scene.frameCount()))
         throw InputError(strprintf("--frames %d is outside 1..%d (the scene's frames)", *o.frames,
                                    scene.frameCount()));
@@ -64,7 +67,7 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
         }
     }
 
-    fs::create_directories(o.out);
+    StagedOutput output(o.out);
     nlohmann::json summary = {
         {"scene", o.scene}, {"build", buildJson()}, {"renders", nlohmann::json::array()}};
     out << strprintf("%-16s %6s %10s %14s %14s\n", "strategy", "frame", "ms", "fragments",
@@ -82,9 +85,9 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
                 renderer.render(frameInput(scene, f, draws), scene.background, id, image);
             const std::string stem = fileStem(id, f, frames);
             const nlohmann::json stats = statsJson({o.scene, f, frames}, r);
-            writeExr(o.out / (stem + ".exr"), image);
-            writePng(o.out / (stem + ".png"), image);
-            writeTextFile(o.out / (stem + ".json"), stats.dump(2) + "\n");
+            writeExr(output.path(stem + ".exr"), image);
+            writePng(output.path(stem + ".png"), image);
+            writeTextFile(output.path(stem + ".json"), stats.dump(2) + "\n");
             summary["renders"].push_back(stats);
             out << strprintf("%-16s %6d %10.2f %14llu %14llu\n", id.c_str(), f, r.totalMs,
                              (unsigned long long)r.raster.generated,
@@ -93,9 +96,10 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
         }
     }
     if (o.progress) err << "\r" << std::string(40, ' ') << "\r" << std::flush;
-    writeTextFile(o.out / "summary.json", summary.dump(2) + "\n");
+    writeTextFile(output.path("summary.json"), summary.dump(2) + "\n");
+    output.commit();
     out << strprintf("wrote %d render(s) of %s to %s\n", done, o.scene.c_str(),
-                     fs::absolute(o.out).c_str());
+                     output.destination().c_str());
     return 0;
 }
 

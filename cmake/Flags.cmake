@@ -12,5 +12,6 @@ add_library(oitref_opt INTERFACE)
 target_compile_options(oitref_opt INTERFACE
     $<$<CONFIG:Release>:-O3>  # the fragment loops rely on inlining and vectorisation
     -fno-math-errno           # lets sqrt/floor inline; no code reads errno
+    -ffp-contract=off         # no fused multiply-add: the same bits on every x86-64 build
     # No -ffast-math: results must be bit-identical and NaN checks must keep working.
 )

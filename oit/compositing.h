@@ -51,17 +51,24 @@ inline Rgba compositeBackToFront(std::span<const Rgba> nearestFirst,
 }
 
 // Additive blending (seed 002 §2.4.1, eq. 2.4): glBlendFunc(GL_ONE, GL_ONE) on the straight
-// fragment colour; alpha does not scale colour. The result saturates at 1 per channel as an
+// fragment colour, so alpha does not scale colour. The colour saturates at 1 per channel as an
 // 8-bit framebuffer does ("blending multiple fragments reaches this limit quickly"); with
-// non-negative inputs min(1, a + b) stays commutative and associative.
+// non-negative inputs min(1, a + b) stays commutative and associative. Coverage accumulates
+// as with over, 1 - (1 - a_d)(1 - a_s) (glBlendFuncSeparate's alpha factors ONE,
+// ONE_MINUS_SRC_ALPHA), which is also order-independent. The result is premultiplied colour
+// that may exceed its alpha: light added, as in Porter-Duff "plus", not a surface.
 inline Rgba additive(const Rgba& destination, const Rgba& straightSource) {
-    return glm::min(destination + straightSource, Rgba(1.0f));
+    const glm::vec3 rgb =
+        glm::min(glm::vec3(destination) + glm::vec3(straightSource), glm::vec3(1.0f));
+    return {rgb, destination.a + straightSource.a - destination.a * straightSource.a};
 }
 
 // Multiplicative blending (seed 002 §2.4.2, eq. 2.5): glBlendFunc(GL_ZERO, GL_SRC_COLOR), the
-// destination scaled by the straight source colour; alpha does not take part in colour.
+// destination colour scaled by the straight source colour; alpha does not take part. The
+// destination's alpha is kept (alpha factors ZERO, ONE): a filter removes light, it adds no
+// coverage, so the result stays valid premultiplied colour.
 inline Rgba multiplicative(const Rgba& destination, const Rgba& straightSource) {
-    return destination * straightSource;
+    return {glm::vec3(destination) * glm::vec3(straightSource), destination.a};
 }
 
 }  // namespace oitref::compositing

@@ -1,3 +1,5 @@
+// Per-tile colour, opaque depth and transparent-fragment buffers of the framebuffer-blending
+// strategies (seed 002 §2.3-2.4: the GPU framebuffer, with its depth buffer, for one tile).
 #include "framebuffer_blend.h"
 
 #include <algorithm>
@@ -5,7 +7,7 @@
 
 namespace oitref {
 
-TileTargets& TileTargets::forThisThread(const glm::vec4& background) {
+TileTargets& TileTargets::clearedForThisThread(const glm::vec4& background) {
     thread_local std::unique_ptr<TileTargets> targets = std::make_unique<TileTargets>();
     targets->clear(background);
     return *targets;

@@ -24,7 +24,9 @@ struct TileTargets {
 
     // This thread's instance, cleared to `background`. Each worker keeps one for its tiles:
     // allocating 128 KiB per tile costs page faults that showed up as a third of frame time.
-    static TileTargets& forThisThread(const glm::vec4& background);
+    // Safe because a tile runs on one thread from start to end: renderTile starts no nested
+    // parallel work that could interleave another tile on the same thread.
+    static TileTargets& clearedForThisThread(const glm::vec4& background);
 
     void clear(const glm::vec4& background) {
         opaque.fill(DepthKey::farthest());
@@ -42,10 +44,10 @@ template <bool kAllOpaque> struct OpaquePassSink {
 
     bool accepts(Opacity o) const { return kAllOpaque || o != Opacity::NeverOpaque; }
     bool test(int i, const DepthKey& key) const { return precedes(key, targets.opaque[i]); }
-    bool write(int i, const DepthKey& key, const FragmentInput&, const ShadedFragment& f) {
+    template <class F> bool write(int i, const DepthKey& key, const F& f) {
         if (!kAllOpaque && !f.opaque()) return false;
         targets.opaque[i] = key;
-        targets.color[i] = glm::vec4(f.color, 1.0f);
+        targets.color[i] = glm::vec4(f.radiance(), 1.0f);
         return true;
     }
 };
@@ -56,34 +58,37 @@ template <class Blend> struct BlendPassSink {
 
     bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
     bool test(int i, const DepthKey& key) const { return precedes(key, targets.opaque[i]); }
-    bool write(int i, const DepthKey&, const FragmentInput&, const ShadedFragment& f) {
+    template <class F> bool write(int i, const DepthKey&, const F& f) {
         if (f.opaque()) return false;
-        targets.color[i] = Blend::apply(targets.color[i], f);
+        targets.color[i] = Blend::apply(targets.color[i], f.shaded());
         ++targets.transparentCount[i];
         return true;
     }
 };
 
-// A strategy made of the opaque pass and one blend pass with operator Blend.
-template <class Blend> class FramebufferBlendStrategy : public Strategy {
+// The frame settings and memory accounting of the strategies that render into TileTargets.
+class TileTargetsStrategy : public Strategy {
 public:
     void beginFrame(const FrameSettings& settings) override { settings_ = settings; }
+    std::size_t bufferBytes() const override {
+        return sizeof(TileTargets) * std::size_t(std::max(settings_.threads, 1));
+    }
 
+protected:
+    FrameSettings settings_;
+};
+
+// A strategy made of the opaque pass and one blend pass with operator Blend.
+template <class Blend> class FramebufferBlendStrategy : public TileTargetsStrategy {
+public:
     void renderTile(TileWork& work, Image& out) const override {
-        TileTargets& targets = TileTargets::forThisThread(settings_.background);
+        TileTargets& targets = TileTargets::clearedForThisThread(settings_.background);
         OpaquePassSink<false> opaque{targets};
         work.rasterize(opaque);
         BlendPassSink<Blend> blend{targets};
         work.rasterize(blend);
         targets.store(work.rect, out);
     }
-
-    std::size_t bufferBytes() const override {
-        return sizeof(TileTargets) * std::size_t(std::max(settings_.threads, 1));
-    }
-
-private:
-    FrameSettings settings_;
 };
 
 }  // namespace oitref

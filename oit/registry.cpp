@@ -1,3 +1,4 @@
+// The strategy registry: the one table of ids, summaries, seed sections and factories.
 #include "registry.h"
 
 #include "additive_blend.h"

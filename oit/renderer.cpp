@@ -1,3 +1,4 @@
+// The frame driver: the raster pipeline's geometry stages, then the strategy on every tile.
 #include "renderer.h"
 
 #include "registry.h"

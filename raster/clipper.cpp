@@ -65,6 +65,7 @@ ClippedPolygon clipTriangle(const ClipVertex& a, const ClipVertex& b, const Clip
     for (int p = 0; p < kPlaneCount && poly.count >= 3; ++p) {
         next.count = 0;
         for (int i = 0; i < poly.count; ++i) {
+            if (next.count + 2 > ClippedPolygon::kCapacity) return {};
             const ClipVertex& cur = poly.vertices[i];
             const ClipVertex& nxt = poly.vertices[(i + 1) % poly.count];
             const float dCur = planeDistance(cur.clip, p, band);

@@ -11,9 +11,12 @@
 
 namespace oitref {
 
-// A convex polygon of at most 3 + 6 vertices (one more per clip plane).
+// A convex polygon of at most 3 + 6 vertices (one more per clip plane), with room to spare:
+// rounding can make a clipped polygon very slightly non-convex, and a plane could then cut it
+// more than twice. clipTriangle drops a polygon that would overflow (it is a sliver).
 struct ClippedPolygon {
-    std::array<ClipVertex, 9> vertices;
+    static constexpr int kCapacity = 12;
+    std::array<ClipVertex, kCapacity> vertices;
     int count = 0;
 };
 

@@ -20,10 +20,6 @@ GeometryCounters& GeometryCounters::operator+=(const GeometryCounters& o) {
 
 namespace {
 
-bool finite(const glm::vec4& v) {
-    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
-}
-
 void count(SetupOutcome o, GeometryCounters& c) {
     switch (o) {
     case SetupOutcome::Emitted: ++c.emitted; break;
@@ -50,7 +46,7 @@ void setupChunk(const Draw& draw, std::uint32_t drawIndex, const std::vector<Cli
         ++chunk.counters.trianglesIn;
         ClipVertex v[3] = {verts[mesh.indices[3 * t]], verts[mesh.indices[3 * t + 1]],
                            verts[mesh.indices[3 * t + 2]]};
-        if (!finite(v[0].clip) || !finite(v[1].clip) || !finite(v[2].clip)) {
+        if (!allFinite(v[0].clip) || !allFinite(v[1].clip) || !allFinite(v[2].clip)) {
             ++chunk.counters.nonFinite;
             continue;
         }
@@ -91,9 +87,9 @@ void runGeometryStage(std::span<const Draw> draws,
                       std::vector<SetupTriangle>& result, GeometryCounters& counters) {
     // Fixed-size chunks: the split, and so the output order, does not depend on threads.
     constexpr std::size_t kChunk = 4096;
-    std::size_t count = 0;
-    for (const Draw& draw : draws) count += (draw.mesh->triangleCount() + kChunk - 1) / kChunk;
-    chunks.resize(count);  // existing chunks keep their output memory
+    std::size_t chunkCount = 0;
+    for (const Draw& draw : draws) chunkCount += (draw.mesh->triangleCount() + kChunk - 1) / kChunk;
+    chunks.resize(chunkCount);  // existing chunks keep their output memory
     std::size_t c = 0;
     for (std::uint32_t d = 0; d < draws.size(); ++d) {
         const std::size_t n = draws[d].mesh->triangleCount();

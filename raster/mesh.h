@@ -4,10 +4,18 @@
 
 #include <glm/glm.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
 namespace oitref {
+
+// True when no component is NaN or infinite.
+template <int N> bool allFinite(const glm::vec<N, float>& v) {
+    for (int i = 0; i < N; ++i)
+        if (!std::isfinite(v[i])) return false;
+    return true;
+}
 
 struct Mesh {
     std::vector<glm::vec3> positions;

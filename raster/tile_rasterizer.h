@@ -10,9 +10,10 @@
 // A Sink provides
 //   bool accepts(Opacity o);                     // false skips triangles of such materials
 //   bool test(int local, const DepthKey& key);   // early depth: false drops the fragment
-//   bool write(int local, const DepthKey& key, const FragmentInput& in, const ShadedFragment& f);
+//   template <class F> bool write(int local, const DepthKey& key, const F& fragment);
 //                                                // true when the strategy kept the fragment
-// where `local` indexes the tile's pixels row by row with a stride of limits::kTileSize.
+// where `local` indexes the tile's pixels row by row with a stride of limits::kTileSize and
+// `fragment` is a Fragment<M> (below).
 #pragma once
 
 #include "binner.h"
@@ -23,6 +24,7 @@
 #include "shading/material.h"
 
 #include <cstdint>
+#include <optional>
 #include <span>
 
 namespace oitref {
@@ -50,6 +52,22 @@ struct FrameGeometry {
     std::span<const Material> materials;
     const LightSet* lights = nullptr;
     glm::vec3 eye{0.0f};
+};
+
+// One shaded fragment as a sink sees it: inputs and surface, with light evaluation on demand,
+// so that an opaque pass rejects transparent surfaces before lighting them and a deferred
+// strategy can store the surface and light it at resolve.
+template <class M> struct Fragment {
+    const FragmentInput& input;
+    const Surface& surface;
+    const M& material;
+    const FrameGeometry& frame;
+
+    bool opaque() const { return surface.alpha >= 1.0f; }
+    glm::vec3 radiance() const {
+        return evaluateLighting(material, surface, input.worldPosition, *frame.lights, frame.eye);
+    }
+    ShadedFragment shaded() const { return {radiance(), surface.alpha, false}; }
 };
 
 namespace detail {
@@ -107,12 +125,12 @@ void rasterizeTriangle(const SetupTriangle& t, const M& material, const FrameGeo
                 in.uv = m0 * t.uv[0] + m1 * t.uv[1] + m2 * t.uv[2];
                 in.viewDepth = m0 * t.viewDepth[0] + m1 * t.viewDepth[1] + m2 * t.viewDepth[2];
             }
-            const ShadedFragment f = shade(material, in, *frame.lights, frame.eye);
-            if (f.discarded) {
+            const std::optional<Surface> surface = evaluateSurface(material, in);
+            if (!surface) {
                 ++discarded;
                 continue;
             }
-            stored += sink.write(local, key, in, f) ? 1 : 0;
+            stored += sink.write(local, key, Fragment<M>{in, *surface, material, frame}) ? 1 : 0;
         }
         row[0] += stepY[0];
         row[1] += stepY[1];

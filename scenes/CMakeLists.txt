@@ -6,8 +6,8 @@ add_library(oitref::scenes ALIAS oitref_scenes)
 target_link_libraries(oitref_scenes
     PUBLIC oitref_raster
     PRIVATE assimp::assimp nlohmann_json::nlohmann_json oitref_warnings oitref_opt)
-# Where sceneDirectory() looks after $OITREF_SCENE_DIR: the installed copy, else this folder,
-# so that a build runs its scenes before (and without) an install.
+# Where sceneDirectory() looks after $OITREF_SCENE_DIR: this folder while it exists (a build
+# never reads an older installed copy), else the installed copy.
 target_compile_definitions(oitref_scenes PRIVATE
     OITREF_INSTALL_SCENE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/oitref/scenes"
     OITREF_SOURCE_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes")

@@ -14,13 +14,6 @@ void readResolution(JsonReader& p, Camera& camera) {
     camera.height = p.integer("height", camera.height, 1, limits::kMaxViewport);
 }
 
-float unitInterval(JsonReader& p, std::string_view key) {
-    JsonReader r = p.at(key);
-    const float v = r.number();
-    if (v < 0.0f || v > 1.0f) r.fail("expected a value in [0, 1], got " + r.json().dump());
-    return v;
-}
-
 UnlitMaterial twoSidedUnlit(std::string name) {
     UnlitMaterial m;
     m.name = std::move(name);
@@ -38,8 +31,8 @@ Scene buildPlanes(JsonReader& p) {
     Scene scene;
     scene.name = "planes";
     scene.summary = std::string(builtinScenes()[0].summary);
-    const int n = p.at("n").integer(1, 1 << 20);
-    const float alpha = unitInterval(p, "alpha");
+    const int n = p.at("n").integer(1, 4096);
+    const float alpha = p.at("alpha").unitInterval();
     JsonReader order = p.at("order");
     if (order.string() != "b2f" && order.string() != "f2b")
         order.fail("expected \"b2f\" or \"f2b\", got \"" + order.string() + "\"");
@@ -64,9 +57,9 @@ Scene buildSoup(JsonReader& p) {
     scene.name = "soup";
     scene.summary = std::string(builtinScenes()[1].summary);
     const auto seed = std::uint64_t(p.at("seed").integer(0, std::numeric_limits<int>::max()));
-    const int count = p.at("count").integer(1, 10'000'000);
-    const float alphaMin = unitInterval(p, "alpha_min");
-    const float alphaMax = unitInterval(p, "alpha_max");
+    const int count = p.at("count").integer(1, 1'000'000);
+    const float alphaMin = p.at("alpha_min").unitInterval();
+    const float alphaMax = p.at("alpha_max").unitInterval();
     if (alphaMin > alphaMax) p.fail("alpha_min is greater than alpha_max");
     readResolution(p, scene.camera);
     p.finish();

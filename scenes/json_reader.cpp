@@ -82,6 +82,12 @@ float JsonReader::number() const {
     return float(d);
 }
 
+float JsonReader::unitInterval() const {
+    const float v = number();
+    if (v < 0.0f || v > 1.0f) fail("expected a value in [0, 1], got " + value_->dump());
+    return v;
+}
+
 int JsonReader::integer(int min, int max) const {
     if (!value_->is_number()) fail("expected an integer, got " + typeName());
     const double d = value_->get<double>();

@@ -46,7 +46,8 @@ public:
     bool isArray() const { return value_->is_array(); }
 
     void expectObject() const;
-    float number() const;  // finite as a float
+    float number() const;        // finite as a float
+    float unitInterval() const;  // a number in [0, 1]
     int integer(int min, int max) const;
     bool boolean() const;
     std::string string() const;

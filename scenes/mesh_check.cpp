@@ -2,18 +2,11 @@
 
 #include "scene.h"
 
-#include <cmath>
 #include <string>
 
 namespace oitref {
 
 namespace {
-
-template <class Vec> bool finite(const Vec& v) {
-    for (int i = 0; i < Vec::length(); ++i)
-        if (!std::isfinite(v[i])) return false;
-    return true;
-}
 
 template <class Vec>
 void checkAttribute(const std::vector<Vec>& values, std::size_t count, const char* name,
@@ -23,7 +16,7 @@ void checkAttribute(const std::vector<Vec>& values, std::size_t count, const cha
         throw SceneError(at + ": " + std::to_string(values.size()) + " values for " +
                          std::to_string(count) + " positions");
     for (std::size_t i = 0; i < values.size(); ++i)
-        if (!finite(values[i]))
+        if (!allFinite(values[i]))
             throw SceneError(at + "[" + std::to_string(i) + "] is not finite (NaN or infinity)");
 }
 

@@ -23,6 +23,21 @@ View Scene::view(int frame) const {
     return v;
 }
 
+void Scene::setResolution(int width, int height) {
+    const glm::vec2 scale(float(width) / float(camera.width), float(height) / float(camera.height));
+    for (Material& m : materials)
+        std::visit(
+            [&](MaterialBase& b) {
+                if (b.alpha.kind != AlphaProgram::Kind::ScreenLens) return;
+                b.alpha.lensCenter *= scale;
+                b.alpha.lensRadius *= scale.y;
+                b.alpha.lensFeather *= scale.y;
+            },
+            m);
+    camera.width = width;
+    camera.height = height;
+}
+
 std::vector<Draw> Scene::draws() const {
     std::vector<Draw> d;
     d.reserve(objects.size());

@@ -62,6 +62,11 @@ struct Scene {
     LightSet lights;
     glm::vec4 background{0.0f};  // premultiplied linear RGBA
 
+    // Changes the framebuffer size. Screen-space parameters given in the scene's pixels (the
+    // lens of AlphaProgram::Kind::ScreenLens) scale with it, so the lens keeps its place and
+    // its size relative to the image height.
+    void setResolution(int width, int height);
+
     int frameCount() const { return cameraPath.empty() ? 1 : int(cameraPath.size()); }
     View view(int frame) const;
     std::vector<Draw> draws() const;

@@ -62,12 +62,6 @@ struct MeshPart {
     std::optional<float> alpha;
 };
 
-float unitInterval(const JsonReader& r) {
-    const float v = r.number();
-    if (v < 0.0f || v > 1.0f) r.fail("expected a value in [0, 1], got " + r.json().dump());
-    return v;
-}
-
 float positive(const JsonReader& r) {
     const float v = r.number();
     if (!(v > 0.0f)) r.fail("expected a positive number, got " + r.json().dump());
@@ -156,8 +150,8 @@ std::vector<GeneratedPart> readSoup(JsonReader& r) {
     const float size = positive(r, "size", 0.3f);
     const std::optional<JsonReader> lo = r.find("alpha_min");
     const std::optional<JsonReader> hi = r.find("alpha_max");
-    const float alphaMin = lo ? unitInterval(*lo) : 0.2f;
-    const float alphaMax = hi ? unitInterval(*hi) : 0.8f;
+    const float alphaMin = lo ? lo->unitInterval() : 0.2f;
+    const float alphaMax = hi ? hi->unitInterval() : 0.8f;
     if (alphaMin > alphaMax) r.fail("alpha_min is greater than alpha_max");
     return soupParts(s, count, extent, size, alphaMin, alphaMax);
 }
@@ -167,7 +161,7 @@ std::vector<GeneratedPart> readPlanes(JsonReader& r) {
     const std::optional<JsonReader> a = r.find("alpha");
     const std::string order = r.string("order", "b2f");
     if (order != "b2f" && order != "f2b") r.at("order").fail("expected \"b2f\" or \"f2b\"");
-    return planesParts(n, a ? unitInterval(*a) : 0.5f, order == "b2f");
+    return planesParts(n, a ? a->unitInterval() : 0.5f, order == "b2f");
 }
 
 struct GeneratorRow {
@@ -281,7 +275,7 @@ private:
         }
         if (twoSided && twoSided->boolean()) common.cull = CullMode::None;
         if (const std::optional<JsonReader> cutoff = r.find("alpha_cutoff"))
-            common.alphaCutoff = unitInterval(*cutoff);
+            common.alphaCutoff = cutoff->unitInterval();
         const glm::vec3 color = color3(r, "color", glm::vec3(1.0f));
         const glm::vec3 emissive = color3(r, "emissive", glm::vec3(0.0f));
         Material out;
@@ -316,18 +310,18 @@ private:
     AlphaProgram readAlpha(JsonReader& r) const {
         AlphaProgram a;
         if (r.isNumber()) {
-            a.value = unitInterval(r);
+            a.value = r.unitInterval();
             return a;
         }
         const std::string kind = r.at("kind").string();
         if (kind == "constant") {
-            a.value = unitInterval(r.at("value"));
+            a.value = r.at("value").unitInterval();
         } else if (kind == "view-depth-fade") {
             a.kind = AlphaProgram::Kind::ViewDepthFade;
             a.nearDepth = r.at("near_depth").number();
             a.farDepth = r.at("far_depth").number();
-            a.nearAlpha = unitInterval(r.at("near_alpha"));
-            a.farAlpha = unitInterval(r.at("far_alpha"));
+            a.nearAlpha = r.at("near_alpha").unitInterval();
+            a.farAlpha = r.at("far_alpha").unitInterval();
         } else if (kind == "lens") {
             a.kind = AlphaProgram::Kind::ScreenLens;
             const glm::vec2 centre(float(scene_.camera.width), float(scene_.camera.height));
@@ -337,8 +331,8 @@ private:
             if (a.lensFeather < 0.0f) r.at("feather").fail("expected a number >= 0");
             const std::optional<JsonReader> inside = r.find("inside_alpha");
             const std::optional<JsonReader> outside = r.find("outside_alpha");
-            a.lensAlpha = inside ? unitInterval(*inside) : 0.0f;
-            a.value = outside ? unitInterval(*outside) : 1.0f;
+            a.lensAlpha = inside ? inside->unitInterval() : 0.0f;
+            a.value = outside ? outside->unitInterval() : 1.0f;
         } else {
             r.at("kind").fail("expected \"constant\", \"view-depth-fade\" or \"lens\", got \"" +
                               kind + "\"");
@@ -464,7 +458,7 @@ private:
         const glm::vec3 to = color3(r, "color_to", glm::vec3(1, 0, 1));
         const std::optional<JsonReader> a = r.find("alpha");
         const std::optional<float> alpha =
-            a ? std::optional<float>(unitInterval(*a)) : std::nullopt;
+            a ? std::optional<float>(a->unitInterval()) : std::nullopt;
         std::vector<MeshPart> parts;
         const std::vector<CopyLook> looks = copyLooks(count, offset, from, to);
         for (std::size_t i = 0; i < looks.size(); ++i)

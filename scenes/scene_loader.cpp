@@ -42,8 +42,10 @@ Scene loadSceneFile(const fs::path& file,
 
 Scene loadScene(std::string_view spec) {
     std::error_code ec;
-    // A whole spec that is a file wins over NAME:params, so a path holding ':' still loads.
-    if (fs::is_regular_file(fs::path(spec), ec)) return loadSceneFile(fs::path(spec));
+    // A whole spec that is a file path wins over NAME:params, so a path holding ':' still
+    // loads; a bare name (`planes`) is never taken for a file in the current folder.
+    if (looksLikePath(spec) && fs::is_regular_file(fs::path(spec), ec))
+        return loadSceneFile(fs::path(spec));
     auto [name, overrides] = splitSceneSpec(spec);
     if (looksLikePath(name)) return loadSceneFile(fs::path(name), overrides);
     if (const BuiltinScene* builtin = findBuiltinScene(name)) {

@@ -3,6 +3,7 @@
 #include "scene.h"
 
 #include <charconv>
+#include <cmath>
 
 namespace oitref {
 
@@ -30,9 +31,12 @@ Json convertOverride(const Json& fallback, const std::string& text, const std::s
     if (fallback.is_number()) {
         double d = 0.0;
         const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), d);
-        if (ec != std::errc() || end != text.data() + text.size())
-            throw SceneError(context + ": expected a number, got '" + text + "'");
-        if (fallback.is_number_integer() && d == double(std::int64_t(d))) return std::int64_t(d);
+        if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(d))
+            throw SceneError(context + ": expected a finite number, got '" + text + "'");
+        // 2^53: beyond it a double no longer holds every integer, and the cast below would
+        // be undefined for out-of-range values.
+        if (fallback.is_number_integer() && std::abs(d) < 9007199254740992.0 && d == std::trunc(d))
+            return std::int64_t(d);
         return d;
     }
     if (fallback.is_boolean()) {

@@ -57,14 +57,6 @@ TEST(Compositing, OverOfOpaqueFrontHidesBack) {
     EXPECT_EQ(over(front, vec4(0.9f, 0.9f, 0.9f, 1.0f)), front);
 }
 
-TEST(Compositing, UnderIsOverWithArgumentsSwapped) {
-    std::mt19937 rng(3);
-    for (int i = 0; i < 100; ++i) {
-        const auto l = randomLayers(rng, 2);
-        EXPECT_EQ(under(l[0], l[1]), over(l[0], l[1]));
-    }
-}
-
 TEST(Compositing, PremultiplyRoundTrips) {
     const vec4 straight(0.25f, 0.5f, 0.75f, 0.5f);
     EXPECT_EQ(premultiply(straight), vec4(0.125f, 0.25f, 0.375f, 0.5f));
@@ -72,21 +64,28 @@ TEST(Compositing, PremultiplyRoundTrips) {
     EXPECT_EQ(unpremultiply(vec4(0.0f)), vec4(0.0f)) << "zero alpha has no hue";
 }
 
-TEST(Compositing, AdditiveSumsAndSaturates) {
-    EXPECT_EQ(additive(vec4(0.25f, 0.5f, 0.0f, 0.0f), vec4(0.25f, 0.75f, 0.5f, 0.5f)),
-              vec4(0.5f, 1.0f, 0.5f, 0.5f));
+TEST(Compositing, AdditiveSumsColourAndAccumulatesCoverage) {
+    // Colour adds unweighted by alpha; coverage is 1 - (1 - 0.5)(1 - 0.25).
+    const vec4 r = additive(vec4(0.25f, 0.5f, 0.0f, 0.5f), vec4(0.25f, 0.25f, 0.5f, 0.25f));
+    EXPECT_EQ(r, vec4(0.5f, 0.75f, 0.5f, 0.625f));
+    EXPECT_EQ(additive(vec4(0.75f, 0.0f, 0.0f, 0.0f), vec4(0.5f, 0.0f, 0.0f, 0.0f)).r, 1.0f)
+        << "saturates at 1";
     // Order does not matter, saturation included.
     const vec4 a(0.6f, 0.1f, 0.3f, 0.5f), b(0.7f, 0.2f, 0.1f, 0.5f), c(0.1f, 0.9f, 0.2f, 0.5f);
-    EXPECT_EQ(additive(additive(additive(vec4(0.0f), a), b), c),
-              additive(additive(additive(vec4(0.0f), c), a), b));
+    expectNear(additive(additive(additive(vec4(0.0f), a), b), c),
+               additive(additive(additive(vec4(0.0f), c), a), b), 1e-7f);
 }
 
-TEST(Compositing, MultiplicativeScalesAndCommutes) {
-    const vec4 white(1.0f), a(0.5f, 0.25f, 1.0f, 0.5f), b(0.5f, 1.0f, 0.0f, 0.5f);
-    EXPECT_EQ(multiplicative(white, a), a);
+TEST(Compositing, MultiplicativeFiltersColourAndKeepsCoverage) {
+    const vec4 white(1.0f), a(0.5f, 0.25f, 1.0f, 0.5f), b(0.5f, 1.0f, 0.0f, 0.3f);
+    EXPECT_EQ(multiplicative(white, a), vec4(0.5f, 0.25f, 1.0f, 1.0f));
     EXPECT_EQ(multiplicative(multiplicative(white, a), b),
               multiplicative(multiplicative(white, b), a));
-    EXPECT_EQ(multiplicative(vec4(0.0f, 0.0f, 0.0f, 1.0f), a).r, 0.0f) << "black stays black";
+    const vec4 black(0.0f, 0.0f, 0.0f, 1.0f);
+    EXPECT_EQ(multiplicative(black, a), black) << "black stays black";
+    const vec4 r = multiplicative(vec4(0.2f, 0.4f, 0.6f, 0.8f), a);
+    EXPECT_LE(r.r, r.a);
+    EXPECT_LE(r.b, r.a) << "stays valid premultiplied colour";
 }
 
 }  // namespace

@@ -72,18 +72,30 @@ TEST(BlendUnsorted, PlanesFrontToBackIsWrong) {
     std::cout << "[ measured ] blend-unsorted on planes-16 f2b: max error " << err << "\n";
 }
 
+// Quad 0 of planes is black, so two quads show quad 1's colour unweighted by alpha.
+TEST(Additive, PlanesAddColourUnweightedByAlpha) {
+    for (const char* order : {"b2f", "f2b"}) {
+        const RenderResult r = renderPlanes(
+            std::string("n=2,alpha=0.5,width=16,height=16,order=") + order, "additive");
+        const glm::dvec4 c1 = planeColor(1, 0.5);
+        expectWithin(r.image, {c1.r, c1.g, c1.b, 0.75}, 1e-6, order);
+    }
+}
+
 TEST(Additive, PlanesIsOrderIndependentAndSaturates) {
     const RenderResult b2f =
         renderPlanes("n=16,alpha=0.5,order=b2f,width=32,height=32", "additive");
     const RenderResult f2b =
         renderPlanes("n=16,alpha=0.5,order=f2b,width=32,height=32", "additive");
-    glm::dvec4 sum(0.0);
-    for (int i = 0; i < 16; ++i) sum += planeColor(i, 0.5);
-    const glm::dvec4 expected = glm::min(sum, glm::dvec4(1.0));
-    expectWithin(b2f.image, expected, 1e-6);
-    expectWithin(f2b.image, expected, 1e-6);
+    glm::dvec3 sum(0.0);
+    for (int i = 0; i < 16; ++i) sum += glm::dvec3(planeColor(i, 0.5));
+    const glm::dvec4 expected(glm::min(sum, glm::dvec3(1.0)), 1.0 - std::pow(0.5, 16));
+    expectWithin(b2f.image, expected, 1e-6, "b2f");
+    expectWithin(f2b.image, expected, 1e-6, "f2b");
 }
 
+// planes' quad 0 is black, so this product is zero in colour: it checks order independence
+// and coverage; FiltersMultiplyColourAndKeepCoverage checks the colour.
 TEST(Multiplicative, PlanesOverWhiteIsTheProductOfColours) {
     const glm::vec4 white(1.0f);
     const RenderResult b2f =
@@ -91,9 +103,33 @@ TEST(Multiplicative, PlanesOverWhiteIsTheProductOfColours) {
     const RenderResult f2b =
         renderPlanes("n=8,alpha=0.5,order=f2b,width=32,height=32", "multiplicative", white);
     glm::dvec4 product(1.0);
-    for (int i = 0; i < 8; ++i) product *= planeColor(i, 0.5);
-    expectWithin(b2f.image, product, 1e-6);
-    expectWithin(f2b.image, product, 1e-6);
+    for (int i = 0; i < 8; ++i) product *= glm::dvec4(glm::dvec3(planeColor(i, 0.5)), 1.0);
+    expectWithin(b2f.image, product, 1e-6, "b2f");
+    expectWithin(f2b.image, product, 1e-6, "f2b");
+}
+
+TEST(Multiplicative, FiltersMultiplyColourAndKeepCoverage) {
+    Mesh a, b;
+    for (auto [m, z] : {std::pair{&a, -0.5f}, std::pair{&b, 0.5f}}) {
+        m->positions = {{-1, -1, z}, {1, -1, z}, {1, 1, z}, {-1, 1, z}};
+        m->indices = {0, 1, 2, 0, 2, 3};
+    }
+    UnlitMaterial ma, mb;
+    ma.color = {0.5f, 0.8f, 1.0f};
+    ma.alpha.value = 0.5f;
+    mb.color = {0.25f, 0.5f, 0.9f};
+    mb.alpha.value = 0.2f;
+    const std::vector<Material> materials = {ma, mb};
+    const std::vector<Draw> draws = {{&a, glm::mat4(1.0f), 0, 0}, {&b, glm::mat4(1.0f), 1, 1}};
+    const LightSet lights;
+    FrameInput in;
+    in.view.width = 8;
+    in.view.height = 8;
+    in.draws = draws;
+    in.materials = materials;
+    in.lights = &lights;
+    const RenderResult r = render(in, glm::vec4(1.0f), "multiplicative", RenderOptions{0});
+    expectWithin(r.image, {0.5 * 0.25, 0.8 * 0.5, 1.0 * 0.9, 1.0}, 1e-7);
 }
 
 TEST(Multiplicative, BlackBackgroundStaysBlack) {

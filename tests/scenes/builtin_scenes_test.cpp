@@ -106,6 +106,12 @@ TEST(BuiltinPlanes, BadParametersNameTheKey) {
     EXPECT_NE(message("planes:width=100000").find("16384"), std::string::npos)
         << message("planes:width=100000");
     EXPECT_NE(message("planes:n").find("key=value"), std::string::npos);
+    // Non-finite and huge numbers are refused before any conversion to an integer.
+    for (const char* spec : {"planes:n=inf", "planes:n=nan"})
+        EXPECT_NE(message(spec).find("expected a finite number"), std::string::npos)
+            << message(spec);
+    for (const char* spec : {"planes:n=1e30", "planes:n=5000"})
+        EXPECT_NE(message(spec).find("n: "), std::string::npos) << spec << ": " << message(spec);
 }
 
 TEST(BuiltinSoup, OneObjectAndMaterialPerTriangle) {

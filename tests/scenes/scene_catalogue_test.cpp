@@ -64,6 +64,18 @@ const Material& materialOf(const Scene& s, const std::string& name) {
     throw std::runtime_error("no object " + name);
 }
 
+TEST(Scene, SetResolutionKeepsTheLensInPlace) {
+    Scene s = loadScene("engine:material=lens");
+    const AlphaProgram before = base(s.materials.at(s.objects.at(0).material)).alpha;
+    ASSERT_EQ(before.kind, AlphaProgram::Kind::ScreenLens);
+    const glm::vec2 size(float(s.camera.width), float(s.camera.height));
+    s.setResolution(s.camera.width / 2, s.camera.height * 2);
+    const AlphaProgram after = base(s.materials.at(s.objects.at(0).material)).alpha;
+    EXPECT_EQ(after.lensCenter / glm::vec2(float(s.camera.width), float(s.camera.height)),
+              before.lensCenter / size);
+    EXPECT_FLOAT_EQ(after.lensRadius, before.lensRadius * 2.0f);
+}
+
 TEST(SceneCatalogue, ThreeMeshesPanStepsFiveDegreesForTenFrames) {
     const Scene s = loadScene("three-meshes-pan");
     ASSERT_EQ(s.frameCount(), 10);

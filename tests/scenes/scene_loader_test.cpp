@@ -195,7 +195,7 @@ TEST(SceneLoader, UnknownParameterIsAnErrorNamingIt) {
         "materials": {"m": {"alpha": "$alpha"}},
         "objects": [{"material": "m", "mesh": {"generator": "quad"}}]})");
     expectMentions(errorOf(file, {{"beta", "1"}}), {"'beta'", "unknown parameter", "alpha"});
-    expectMentions(errorOf(file, {{"alpha", "x"}}), {"'alpha'", "expected a number"});
+    expectMentions(errorOf(file, {{"alpha", "x"}}), {"'alpha'", "expected a finite number"});
     const auto unset = dir.write("q.json", R"({"materials": {"m": {"alpha": "$gamma"}},
         "objects": [{"material": "m", "mesh": {"generator": "quad"}}]})");
     expectMentions(errorOf(unset), {"materials.m.alpha", "$gamma"});

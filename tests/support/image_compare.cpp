@@ -27,10 +27,6 @@ ImageDiff compareImage(const Image& actual, const std::function<glm::dvec4(int, 
     return d;
 }
 
-ImageDiff compareImages(const Image& actual, const Image& expected) {
-    return compareImage(actual, [&](int x, int y) { return glm::dvec4(expected.at(x, y)); });
-}
-
 std::ostream& operator<<(std::ostream& os, const ImageDiff& d) {
     const auto v = [&](const glm::dvec4& c) {
         os << "(" << c.r << ", " << c.g << ", " << c.b << ", " << c.a << ")";

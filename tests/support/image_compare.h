@@ -19,7 +19,6 @@ struct ImageDiff {
 
 // Compares every pixel's RGBA with expected(x, y).
 ImageDiff compareImage(const Image& actual, const std::function<glm::dvec4(int, int)>& expected);
-ImageDiff compareImages(const Image& actual, const Image& expected);
 
 std::ostream& operator<<(std::ostream& os, const ImageDiff& d);
 

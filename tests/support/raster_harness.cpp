@@ -8,10 +8,10 @@ namespace {
 
 struct CountingSink {
     CoverageResult& result;
-    const TileRect& rect;
     bool accepts(Opacity) const { return true; }
     bool test(int, const DepthKey&) const { return true; }
-    bool write(int, const DepthKey&, const FragmentInput& in, const ShadedFragment&) {
+    template <class F> bool write(int, const DepthKey&, const F& f) {
+        const FragmentInput& in = f.input;
         const std::size_t i = std::size_t(in.pixel.y) * result.width + in.pixel.x;
         ++result.count[i];
         result.last[i] = in;
@@ -35,7 +35,7 @@ CoverageResult rasterizeCoverage(const FrameInput& input, int threads) {
     r.raster = runTiles(
         frame, executor,
         [&](TileWork& work) {
-            CountingSink sink{r, work.rect};
+            CountingSink sink{r};
             work.rasterize(sink);
         },
         timings);
