@@ -7,13 +7,28 @@
 
 namespace oitref {
 
+namespace {
+
+// The first comma of `s` outside brackets, so that `eye=[0,0,3]` stays one item.
+std::size_t topLevelComma(std::string_view s) {
+    int depth = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        if (s[i] == '[' || s[i] == '{') ++depth;
+        if (s[i] == ']' || s[i] == '}') --depth;
+        if (s[i] == ',' && depth == 0) return i;
+    }
+    return std::string_view::npos;
+}
+
+}  // namespace
+
 std::pair<std::string, ParameterOverrides> splitSceneSpec(std::string_view spec) {
     const std::size_t colon = spec.find(':');
     std::pair<std::string, ParameterOverrides> out{std::string(spec.substr(0, colon)), {}};
     if (colon == std::string_view::npos) return out;
     std::string_view rest = spec.substr(colon + 1);
     while (!rest.empty()) {
-        const std::size_t comma = rest.find(',');
+        const std::size_t comma = topLevelComma(rest);
         const std::string_view item = rest.substr(0, comma);
         const std::size_t eq = item.find('=');
         if (eq == std::string_view::npos || eq == 0)

@@ -66,6 +66,26 @@ TEST(DepthTest, TransparentInFrontOfOpaqueBlendsInEitherOrder) {
     }
 }
 
+TEST(DepthTest, LensAlphaRoutesFragmentsPerPixel) {
+    // The front quad is opaque outside a screen-space lens and see-through inside it (seed 000
+    // Fig. 4): the same triangle feeds the opaque pass outside and the blend pass inside.
+    for (const bool aFirst : {true, false}) {
+        TwoQuads q(-0.5f, 1.0f, 0.5f, 1.0f, aFirst);
+        AlphaProgram& lens = std::get<UnlitMaterial>(q.materials[0]).alpha;
+        lens.kind = AlphaProgram::Kind::ScreenLens;
+        lens.value = 1.0f;
+        lens.lensAlpha = 0.25f;
+        lens.lensCenter = {20.0f, 12.0f};
+        lens.lensRadius = 6.0f;
+        const RenderResult r = q.render("blend-unsorted");
+        EXPECT_EQ(r.image.at(20, 12), glm::vec4(0.25f, 0, 0.75f, 1)) << "inside; aFirst=" << aFirst;
+        EXPECT_EQ(r.image.at(2, 2), glm::vec4(1, 0, 0, 1)) << "outside; aFirst=" << aFirst;
+        EXPECT_EQ(r.image.transparentCount[r.image.index(20, 12)], 1u);
+        EXPECT_FLOAT_EQ(r.image.depth[r.image.index(20, 12)], 0.75f);
+        EXPECT_FLOAT_EQ(r.image.depth[r.image.index(2, 2)], 0.25f);
+    }
+}
+
 TEST(DepthTest, EqualDepthsAreOrderedByDrawIndex) {
     // Coplanar opaque quads: the earlier draw is in front by the total order.
     const RenderResult ab = TwoQuads(0.0f, 1.0f, 0.0f, 1.0f, true).render("opaque");

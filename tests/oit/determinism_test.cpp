@@ -30,17 +30,28 @@ void expectSameCounters(const RenderStats& a, const RenderStats& b) {
 
 class Determinism : public testing::TestWithParam<std::string_view> {};
 
+// An unlit random soup; lit two-sided meshes with an opaque one behind; a hairball whose
+// camera sits inside it, so that the near plane clips.
+const char* const kScenes[] = {"soup:count=3000,seed=3,width=256,height=192",
+                               "three-objects:two_sided=true", "hairball:count=300,eye=[0,0,0.3]"};
+
 TEST_P(Determinism, ThreadCountsAndRepeatsGiveIdenticalBits) {
-    const Scene scene = loadScene("soup:count=3000,seed=3,width=256,height=192");
-    const std::vector<Draw> draws = scene.draws();
-    const FrameInput in = frameInput(scene, 0, draws);
-    const RenderResult sync = render(in, scene.background, GetParam(), RenderOptions{0});
-    ASSERT_GT(sync.stats.raster.generated, 10000u) << "the scene should exercise the strategy";
-    for (const int threads : {1, 2, 2}) {
-        const RenderResult r = render(in, scene.background, GetParam(), RenderOptions{threads});
-        EXPECT_TRUE(bitIdentical(sync.image, r.image)) << threads << " threads";
-        expectSameCounters(sync.stats, r.stats);
+    std::uint64_t clipped = 0;
+    for (const char* spec : kScenes) {
+        Scene scene = loadScene(spec);
+        scene.setResolution(std::min(scene.camera.width, 256), std::min(scene.camera.height, 192));
+        const std::vector<Draw> draws = scene.draws();
+        const FrameInput in = frameInput(scene, 0, draws);
+        const RenderResult sync = render(in, scene.background, GetParam(), RenderOptions{0});
+        ASSERT_GT(sync.stats.raster.generated, 10000u) << spec << " should exercise the strategy";
+        clipped += sync.stats.geometry.clipped;
+        for (const int threads : {1, 2, 2}) {
+            const RenderResult r = render(in, scene.background, GetParam(), RenderOptions{threads});
+            EXPECT_TRUE(bitIdentical(sync.image, r.image)) << spec << ", " << threads << " threads";
+            expectSameCounters(sync.stats, r.stats);
+        }
     }
+    EXPECT_GT(clipped, 0u) << "some scene should exercise the clipper";
 }
 
 std::vector<std::string_view> allStrategies() {

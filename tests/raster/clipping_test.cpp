@@ -73,6 +73,50 @@ TEST(Clipper, VertexAtCameraPlaneGivesNoNaN) {
     EXPECT_GT(covered, 50);
 }
 
+TEST(Clipper, SharedEdgesStayWatertightThroughTheNearPlane) {
+    // A floor grid reaching behind the camera: many of its triangles are cut by the near
+    // plane, and their fans' new vertices on shared edges must coincide exactly.
+    const View view = perspectiveView(96, 64);
+    std::vector<glm::vec3> p;
+    std::vector<std::uint32_t> idx;
+    const int n = 12;
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i)
+            p.push_back({-6.0f + 12.0f * float(i) / n, -1.0f, 3.0f - 33.0f * float(j) / n});
+    for (std::uint32_t j = 0; j < n; ++j)
+        for (std::uint32_t i = 0; i < n; ++i) {
+            const std::uint32_t a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+            idx.insert(idx.end(), {a, b, d, a, d, c});
+        }
+    const SimpleFrame f = simpleFrame(view, p, idx);
+    const CoverageResult r = rasterizeCoverage(f.input());
+    EXPECT_GT(r.geometry.clipped, 0u);
+    // The floor's silhouette on screen: every ray below the far edge hits it in range. Count
+    // holes and double coverage strictly inside it, away from its outer boundary.
+    const glm::dvec3 floorA[3] = {{-6, -1, 3}, {6, -1, 3}, {6, -1, -30}};
+    const glm::dvec3 floorB[3] = {{-6, -1, 3}, {6, -1, -30}, {-6, -1, -30}};
+    int holes = 0, doubles = 0, inside = 0;
+    for (int y = 0; y < view.height; ++y)
+        for (int x = 0; x < view.width; ++x) {
+            if (r.at(x, y) > 1) ++doubles;
+            const auto a = castPixelRay(x, y, view.width, view.height, kFovY, floorA);
+            const auto b = castPixelRay(x, y, view.width, view.height, kFovY, floorB);
+            const auto interior = [](const std::optional<RayHit>& h) {
+                return h && minBarycentric(*h) > 1e-3 && h->viewDepth > kNear + 1e-3 &&
+                       h->viewDepth < kFar - 1e-2;
+            };
+            // Inside the floor: interior of one of its two big triangles, or on their shared
+            // diagonal (hit by both with barycentrics >= 0).
+            const bool onDiagonal = a && b && minBarycentric(*a) >= 0 && minBarycentric(*b) >= 0;
+            if (!(interior(a) || interior(b) || onDiagonal)) continue;
+            ++inside;
+            if (r.at(x, y) == 0) ++holes;
+        }
+    EXPECT_GT(inside, 1000);
+    EXPECT_EQ(holes, 0);
+    EXPECT_EQ(doubles, 0);
+}
+
 TEST(Clipper, TriangleEntirelyBehindCameraDrawsNothing) {
     const View view = perspectiveView(64, 64);
     const SimpleFrame f = simpleFrame(view, {{-1, -1, 2}, {1, -1, 2}, {0, 1, 3}}, {0, 1, 2});

@@ -189,6 +189,12 @@ TEST(SceneLoader, ParametersSubstituteAndOverride) {
     EXPECT_EQ(base(viaSpec.materials[0]).alpha.value, 0.75f);
 }
 
+TEST(SceneLoader, ArrayParametersKeepTheirCommas) {
+    const Scene s = loadScene("hairball:count=20,eye=[0,0,0.3],alpha=0.2");
+    EXPECT_EQ(s.camera.pose.eye, glm::vec3(0.0f, 0.0f, 0.3f));
+    EXPECT_EQ(base(s.materials.at(0)).alpha.value, 0.2f);
+}
+
 TEST(SceneLoader, UnknownParameterIsAnErrorNamingIt) {
     TempSceneDir dir;
     const auto file = dir.write("p.json", R"({"parameters": {"alpha": 0.5},
