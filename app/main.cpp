@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <iostream>
 #include <unistd.h>
 
@@ -51,6 +52,10 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(0, 1024));
     renderCmd->add_option("--frames", render.frames,
                           "Render only the first N frames of a camera path");
+    std::string debugPixel;
+    renderCmd->add_option("--debug-pixel", debugPixel,
+                          "x,y: print that pixel's fragments, its exact composite, and each "
+                          "strategy's value and error there");
     bool quiet = false;
     renderCmd->add_flag("--quiet", quiet, "No progress line");
 
@@ -70,6 +75,13 @@ int main(int argc, char** argv) {
             return 0;
         }
         render.progress = !quiet && isatty(STDERR_FILENO);
+        if (!debugPixel.empty()) {
+            int x = 0, y = 0;
+            char end = 0;
+            if (std::sscanf(debugPixel.c_str(), "%d,%d%c", &x, &y, &end) != 2)
+                throw oitref::InputError("--debug-pixel expects x,y, got '" + debugPixel + "'");
+            render.debugPixel = {x, y};
+        }
         return oitref::runRender(render, std::cout, std::cerr);
     } catch (const oitref::InputError& e) {
         std::cerr << "oitref: error: " << e.what() << "\n";

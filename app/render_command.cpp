@@ -5,6 +5,7 @@
 #include "staged_output.h"
 #include "stats_json.h"
 
+#include "oit/pixel_probe.h"
 #include "oit/registry.h"
 #include "oit/renderer.h"
 #include "raster/limits.h"
@@ -46,6 +47,30 @@ void applyOverrides(const RenderCommandOptions& o, Scene& scene) {
                                    scene.frameCount()));
 }
 
+void printProbe(const PixelProbe& p, int x, int y, int frame, std::ostream& out) {
+    out << strprintf("pixel %d,%d frame %d: %zu fragments (%llu discarded); ", x, y, frame,
+                     p.fragments.size(), (unsigned long long)p.discarded);
+    if (p.nearestOpaque.depth <= 1.0f)
+        out << strprintf("nearest opaque: draw %u primitive %u at depth %.8f, %d transparent "
+                         "in front\n",
+                         p.nearestOpaque.drawIndex, p.nearestOpaque.primitiveIndex,
+                         double(p.nearestOpaque.depth), p.transparentInFront);
+    else
+        out << strprintf("no opaque surface, %d transparent over the background\n",
+                         p.transparentInFront);
+    out << strprintf("  %3s %11s %6s %8s %7s %5s %6s  %s\n", "#", "depth", "draw", "prim", "object",
+                     "face", "alpha", "colour (straight, linear)");
+    for (std::size_t i = 0; i < p.fragments.size(); ++i) {
+        const ProbedFragment& f = p.fragments[i];
+        out << strprintf("  %3zu %11.8f %6u %8u %7u %5s %6.3f  (%.6f, %.6f, %.6f)\n", i,
+                         double(f.key.depth), f.key.drawIndex, f.key.primitiveIndex, f.objectId,
+                         f.frontFacing ? "front" : "back", double(f.alpha), double(f.color.r),
+                         double(f.color.g), double(f.color.b));
+    }
+    out << strprintf("  exact composite (premultiplied): (%.6f, %.6f, %.6f, %.6f)\n",
+                     double(p.exact.r), double(p.exact.g), double(p.exact.b), double(p.exact.a));
+}
+
 std::string fileStem(const std::string& strategy, int frame, int frameCount) {
     return frameCount == 1 ? strategy : strprintf("%s.%04d", strategy.c_str(), frame);
 }
@@ -67,14 +92,28 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
         }
     }
 
+    if (o.debugPixel) {
+        const auto [x, y] = *o.debugPixel;
+        if (x < 0 || y < 0 || x >= scene.camera.width || y >= scene.camera.height)
+            throw InputError(strprintf("--debug-pixel %d,%d is outside the %dx%d image", x, y,
+                                       scene.camera.width, scene.camera.height));
+    }
+
     StagedOutput output(o.out);
     nlohmann::json summary = {
         {"scene", o.scene}, {"build", buildJson()}, {"renders", nlohmann::json::array()}};
-    out << strprintf("%-16s %6s %10s %14s %14s\n", "strategy", "frame", "ms", "fragments",
-                     "stored");
     const int total = int(strategies.size()) * frames;
     Renderer renderer(RenderOptions{o.threads});
     Image image;  // reused: every render overwrites all of it
+    std::vector<PixelProbe> probes;
+    if (o.debugPixel)
+        for (int f = 0; f < frames; ++f) {
+            const auto [x, y] = *o.debugPixel;
+            probes.push_back(probePixel(frameInput(scene, f, draws), scene.background, x, y));
+            printProbe(probes.back(), x, y, f, out);
+        }
+    out << strprintf("%-16s %6s %10s %14s %14s\n", "strategy", "frame", "ms", "fragments",
+                     "stored");
     int done = 0;
     for (const std::string& id : strategies) {
         for (int f = 0; f < frames; ++f) {
@@ -89,9 +128,17 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
             writePng(output.path(stem + ".png"), image);
             writeTextFile(output.path(stem + ".json"), stats.dump(2) + "\n");
             summary["renders"].push_back(stats);
-            out << strprintf("%-16s %6d %10.2f %14llu %14llu\n", id.c_str(), f, r.totalMs,
+            out << strprintf("%-16s %6d %10.2f %14llu %14llu", id.c_str(), f, r.totalMs,
                              (unsigned long long)r.raster.generated,
                              (unsigned long long)r.raster.stored);
+            if (o.debugPixel) {
+                const glm::vec4 c = image.at(o.debugPixel->first, o.debugPixel->second);
+                const glm::vec4 d = glm::abs(c - probes[std::size_t(f)].exact);
+                out << strprintf("   pixel (%.6f, %.6f, %.6f, %.6f), max error %.2e", double(c.r),
+                                 double(c.g), double(c.b), double(c.a),
+                                 double(std::max({d.r, d.g, d.b, d.a})));
+            }
+            out << "\n";
             ++done;
         }
     }

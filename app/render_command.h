@@ -5,7 +5,9 @@
 #include <filesystem>
 #include <iosfwd>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace oitref {
 
@@ -17,6 +19,7 @@ struct RenderCommandOptions {
     int threads = 0;                   // 0 = synchronous
     std::optional<int> frames;         // render only the first N frames of a camera path
     bool progress = false;             // a progress line on stderr
+    std::optional<std::pair<int, int>> debugPixel;  // print this pixel's fragments and values
 };
 
 // Bad input found before any output is written; main() maps it to exit code 2.

@@ -89,6 +89,22 @@ TEST_F(Cli, RenderWritesImagesStatsAndSummary) {
             << "temporary file left: " << e.path();
 }
 
+TEST_F(Cli, DebugPixelPrintsFragmentsAndErrors) {
+    const CommandResult r =
+        run("render --scene planes:n=3,width=16,height=16 --strategy blend-unsorted "
+            "--debug-pixel 5,6 --out " +
+            (dir_ / "dbg").string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("pixel 5,6 frame 0: 3 fragments"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("exact composite"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("max error"), std::string::npos) << r.out;
+    const CommandResult bad =
+        run("render --scene planes:width=16,height=16 --debug-pixel 16,0 --out " +
+            (dir_ / "x").string());
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_NE(bad.err.find("--debug-pixel"), std::string::npos) << bad.err;
+}
+
 // Bad input: exit 2, one line on stderr naming the problem, nothing written.
 void expectBadInput(const CommandResult& r, const std::string& mentions, const fs::path& out) {
     EXPECT_EQ(r.exitCode, 2) << r.err;
