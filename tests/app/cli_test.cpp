@@ -78,6 +78,16 @@ TEST_F(Cli, RenderWritesImagesStatsAndSummary) {
     EXPECT_EQ(img.width, 64);
     EXPECT_EQ(img.height, 32);
     EXPECT_EQ(img.transparentCount[5], 8u);
+    // The written EXR holds the closed-form composite of the 8 quads (DESIGN.md planes).
+    glm::dvec4 exact(0.0);
+    for (int i = 0; i < 8; ++i) {
+        const glm::dvec3 c((37 * i % 101) / 100.0, (53 * i % 101) / 100.0, (71 * i % 101) / 100.0);
+        exact += (1.0 - exact.a) * glm::dvec4(c * 0.5, 0.5);
+    }
+    double worst = 0;
+    for (const glm::vec4& c : img.color)
+        for (int k = 0; k < 4; ++k) worst = std::max(worst, std::abs(double(c[k]) - exact[k]));
+    EXPECT_LE(worst, 1e-6);
     const auto stats = nlohmann::json::parse(read(out / "blend-unsorted.json"));
     EXPECT_EQ(stats["fragments"]["generated"].get<std::uint64_t>(), 64u * 32u * 8u);
     EXPECT_EQ(stats["threads"].get<int>(), 2);
