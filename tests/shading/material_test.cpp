@@ -39,6 +39,18 @@ TEST(Lambert, CosineAndInverseSquareFalloff) {
     EXPECT_NEAR(f.color.r, 0.125f, 1e-6f);
 }
 
+TEST(Lambert, DirectionalLightOfIntensityPiGivesRadianceOfBaseColour) {
+    LambertMaterial m;
+    m.color = glm::vec3(0.5f);
+    LightSet lights;
+    // Travelling down onto a surface facing up, then at 60 degrees (cos = 1/2).
+    lights.directionals.push_back({{0.0f, 0.0f, -1.0f}, glm::vec3(1.0f), float(M_PI)});
+    EXPECT_NEAR(shade(m, facingUp(), lights, glm::vec3(0, 0, 5)).color.r, 0.5f, 1e-6f);
+    lights.directionals[0].direction = {-std::sin(float(M_PI) / 3), 0.0f,
+                                        -std::cos(float(M_PI) / 3)};
+    EXPECT_NEAR(shade(m, facingUp(), lights, glm::vec3(0, 0, 5)).color.r, 0.25f, 1e-6f);
+}
+
 TEST(Lambert, LightBehindSurfaceOrBeyondRangeGivesOnlyAmbient) {
     LambertMaterial m;
     LightSet behind = pointLight({0, 0, -1}, 10.0f);
