@@ -10,7 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include <cstdio>
+#include <charconv>
 #include <iostream>
 #include <unistd.h>
 
@@ -25,6 +25,19 @@ void listAll() {
         std::cout << oitref::strprintf("  %-22s %s [%s]\n", std::string(e.id).c_str(),
                                        std::string(e.summary).c_str(),
                                        std::string(e.source).c_str());
+}
+
+// "x,y" with two non-negative integers, or bad input.
+std::pair<int, int> parsePixel(const std::string& text) {
+    int x = 0, y = 0;
+    const char* const end = text.data() + text.size();
+    const auto [p1, e1] = std::from_chars(text.data(), end, x);
+    const bool ok = e1 == std::errc() && p1 != end && *p1 == ',';
+    const auto [p2, e2] = ok ? std::from_chars(p1 + 1, end, y) : std::from_chars_result{end, e1};
+    if (!ok || e2 != std::errc() || p2 != end || x < 0 || y < 0)
+        throw oitref::InputError("--debug-pixel expects x,y (two pixel coordinates), got '" + text +
+                                 "'");
+    return {x, y};
 }
 
 }  // namespace
@@ -75,13 +88,7 @@ int main(int argc, char** argv) {
             return 0;
         }
         render.progress = !quiet && isatty(STDERR_FILENO);
-        if (!debugPixel.empty()) {
-            int x = 0, y = 0;
-            char end = 0;
-            if (std::sscanf(debugPixel.c_str(), "%d,%d%c", &x, &y, &end) != 2)
-                throw oitref::InputError("--debug-pixel expects x,y, got '" + debugPixel + "'");
-            render.debugPixel = {x, y};
-        }
+        if (renderCmd->count("--debug-pixel") > 0) render.debugPixel = parsePixel(debugPixel);
         return oitref::runRender(render, std::cout, std::cerr);
     } catch (const oitref::InputError& e) {
         std::cerr << "oitref: error: " << e.what() << "\n";

@@ -71,8 +71,12 @@ void printProbe(const PixelProbe& p, int x, int y, int frame, std::ostream& out)
                      double(p.exact.r), double(p.exact.g), double(p.exact.b), double(p.exact.a));
 }
 
-std::string fileStem(const std::string& strategy, int frame, int frameCount) {
-    return frameCount == 1 ? strategy : strprintf("%s.%04d", strategy.c_str(), frame);
+// A scene without a camera path gives STRATEGY; one with a path gives STRATEGY.FRAME, the
+// frame number padded to the digits of the scene's frame count (at least 4), so names sort.
+std::string fileStem(const std::string& strategy, int frame, int sceneFrames) {
+    if (sceneFrames == 1) return strategy;
+    const int digits = std::max(4, int(std::to_string(sceneFrames - 1).size()));
+    return strprintf("%s.%0*d", strategy.c_str(), digits, frame);
 }
 
 }  // namespace
@@ -99,7 +103,13 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
                                        scene.camera.width, scene.camera.height));
     }
 
-    StagedOutput output(o.out);
+    std::optional<StagedOutput> staged;
+    try {
+        staged.emplace(o.out);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(std::string("--out: ") + e.what());
+    }
+    StagedOutput& output = *staged;
     nlohmann::json summary = {
         {"scene", o.scene}, {"build", buildJson()}, {"renders", nlohmann::json::array()}};
     const int total = int(strategies.size()) * frames;
@@ -122,8 +132,8 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
                     << std::flush;
             const RenderStats r =
                 renderer.render(frameInput(scene, f, draws), scene.background, id, image);
-            const std::string stem = fileStem(id, f, frames);
-            const nlohmann::json stats = statsJson({o.scene, f, frames}, r);
+            const std::string stem = fileStem(id, f, scene.frameCount());
+            const nlohmann::json stats = statsJson({o.scene, f, scene.frameCount()}, r);
             writeExr(output.path(stem + ".exr"), image);
             writePng(output.path(stem + ".png"), image);
             writeTextFile(output.path(stem + ".json"), stats.dump(2) + "\n");

@@ -1,6 +1,8 @@
 // A run's output folder, filled only when the run succeeds. Files are written into a hidden
-// staging folder beside the destination and moved in by commit(); if the run fails first, the
-// staging folder is removed and the destination is left as it was (or not created at all).
+// staging folder (inside the destination if it exists, else in its nearest existing ancestor)
+// and moved in by commit(); if the run fails first, the staging folder is removed and the
+// destination is left as it was (or not created at all). Files of earlier runs that this run
+// does not write are left in place.
 #pragma once
 
 #include <filesystem>
@@ -10,6 +12,8 @@ namespace oitref {
 
 class StagedOutput {
 public:
+    // Throws std::invalid_argument when `destination` cannot be a folder (empty, or under a
+    // file), before anything is written.
     explicit StagedOutput(std::filesystem::path destination);
     ~StagedOutput();  // removes the staging folder and whatever is still in it
     StagedOutput(const StagedOutput&) = delete;

@@ -36,6 +36,7 @@ nlohmann::json statsJson(const RenderLabel& label, const RenderStats& s) {
           {"setup", s.timings.setupMs},
           {"binning", s.timings.binMs},
           {"tiles", s.timings.tilesMs},
+          {"image_alloc", s.imageAllocMs},
           {"total", s.totalMs}}},
         {"strategy_buffer_bytes", s.strategyBufferBytes},
         {"build", buildJson()},

@@ -26,7 +26,14 @@ RenderStats Renderer::render(const FrameInput& input, const glm::vec4& backgroun
     prepareFrame(input, *executor_, stats.timings, frame_);
     stats.geometry = frame_.counters;
     strategy.beginFrame({input.view.width, input.view.height, background, options_.threads});
-    image.resize(input.view.width, input.view.height);
+    {
+        // Reported apart: a new image's first touch costs page faults that no stage owns.
+        const auto t0 = std::chrono::steady_clock::now();
+        image.resize(input.view.width, input.view.height);
+        stats.imageAllocMs =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
+    }
     stats.raster = runTiles(
         frame_, *executor_, [&](TileWork& work) { strategy.renderTile(work, image); },
         stats.timings);

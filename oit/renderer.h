@@ -25,7 +25,8 @@ struct RenderStats {
     GeometryCounters geometry;
     RasterCounters raster;
     PipelineTimings timings;
-    double totalMs = 0;
+    double imageAllocMs = 0;  // allocating the image (zero when a reused image fits)
+    double totalMs = 0;       // the whole render, stages and image allocation included
     std::size_t strategyBufferBytes = 0;
 };
 

@@ -56,7 +56,8 @@ struct FrameGeometry {
 
 // One shaded fragment as a sink sees it: inputs and surface, with light evaluation on demand,
 // so that an opaque pass rejects transparent surfaces before lighting them and a deferred
-// strategy can store the surface and light it at resolve.
+// strategy can store the surface and light it at resolve. It refers to the rasterizer's
+// per-pixel state and is valid only during write(): a sink that keeps anything copies it.
 template <class M> struct Fragment {
     const FragmentInput& input;
     const Surface& surface;

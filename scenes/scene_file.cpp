@@ -26,6 +26,9 @@ constexpr int kMaxSegments = 4096;
 constexpr int kMaxFrames = 100'000;
 
 std::string readText(const fs::path& file) {
+    std::error_code ec;
+    if (fs::is_directory(file, ec))
+        throw SceneError(file.string() + ": is a folder, not a scene file");
     std::ifstream in(file, std::ios::binary);
     if (!in) throw SceneError(file.string() + ": cannot open the scene file");
     std::ostringstream text;

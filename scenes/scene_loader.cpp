@@ -42,10 +42,19 @@ Scene loadSceneFile(const fs::path& file,
 
 Scene loadScene(std::string_view spec) {
     std::error_code ec;
-    // A whole spec that is a file path wins over NAME:params, so a path holding ':' still
-    // loads; a bare name (`planes`) is never taken for a file in the current folder.
-    if (looksLikePath(spec) && fs::is_regular_file(fs::path(spec), ec))
-        return loadSceneFile(fs::path(spec));
+    // A file path may itself hold ':', so try the whole spec, then each ':' from the right as
+    // the start of the parameters; a bare name (`planes`) is never taken for a file in the
+    // current folder.
+    if (looksLikePath(spec)) {
+        if (fs::is_regular_file(fs::path(spec), ec)) return loadSceneFile(fs::path(spec));
+        for (std::size_t colon = spec.rfind(':'); colon != std::string_view::npos && colon > 0;
+             colon = spec.rfind(':', colon - 1)) {
+            const fs::path file(spec.substr(0, colon));
+            if (looksLikePath(spec.substr(0, colon)) && fs::is_regular_file(file, ec))
+                return loadSceneFile(
+                    file, splitSceneSpec("file:" + std::string(spec.substr(colon + 1))).second);
+        }
+    }
     auto [name, overrides] = splitSceneSpec(spec);
     if (looksLikePath(name)) return loadSceneFile(fs::path(name), overrides);
     if (const BuiltinScene* builtin = findBuiltinScene(name)) {

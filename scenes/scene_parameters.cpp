@@ -34,8 +34,14 @@ std::pair<std::string, ParameterOverrides> splitSceneSpec(std::string_view spec)
         if (eq == std::string_view::npos || eq == 0)
             throw SceneError(out.first + ": parameter '" + std::string(item) +
                              "' is not of the form key=value");
-        out.second.emplace_back(std::string(item.substr(0, eq)), std::string(item.substr(eq + 1)));
-        rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 1);
+        const std::string key(item.substr(0, eq));
+        for (const auto& [k, v] : out.second)
+            if (k == key) throw SceneError(out.first + ": parameter '" + key + "' is given twice");
+        out.second.emplace_back(key, std::string(item.substr(eq + 1)));
+        if (comma == std::string_view::npos) break;
+        rest = rest.substr(comma + 1);
+        if (rest.empty())
+            throw SceneError(out.first + ": a parameter is missing after the last ','");
     }
     return out;
 }

@@ -137,15 +137,39 @@ TEST_F(Cli, BadInputExitsTwoWithOneLineAndNoOutput) {
     expectBadInput(run("render --scene " + (dir_ / "broken.json").string() + o), "broken.json",
                    out);
     expectBadInput(run("render --threads -1" + o), "threads", out);
+    expectBadInput(run("render --scene " + dir_.string() + o), "is a folder", out);
+    expectBadInput(run("render --scene planes:n=3,n=4" + o), "given twice", out);
+    expectBadInput(run("render --scene planes:width=8,height=8 --debug-pixel 1x2" + o),
+                   "--debug-pixel", out);
+    std::ofstream(dir_ / "plain") << "x";
+    expectBadInput(
+        run("render --scene planes:width=8,height=8 --out " + (dir_ / "plain" / "o").string()),
+        "not a folder", dir_ / "plain" / "o");
 }
 
-TEST_F(Cli, UnwritableOutputFailsWithoutPartialFiles) {
-    const fs::path blocker = dir_ / "file";
-    std::ofstream(blocker) << "x";
-    const CommandResult r =
-        run("render --scene planes:width=8,height=8 --out " + (blocker / "sub").string());
+TEST_F(Cli, FolderInTheWayOfAnOutputFileFailsWithoutPartialFiles) {
+    // A folder named like an output file: found at commit, before any file is moved.
+    const fs::path out = dir_ / "out";
+    fs::create_directories(out / "opaque.json");
+    const CommandResult r = run("render --scene planes:width=8,height=8 --out " + out.string());
     EXPECT_EQ(r.exitCode, 1) << r.err;
     EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 1)
+        << "only the folder that was there";
+}
+
+TEST_F(Cli, SceneFileWithColonInItsPathTakesParameters) {
+    const fs::path d = dir_ / "a:b";
+    fs::create_directories(d);
+    std::ofstream(d / "s.json") << R"({"parameters": {"alpha": 0.5},
+        "camera": {"width": 8, "height": 8},
+        "materials": {"m": {"model": "unlit", "alpha": "$alpha", "two_sided": true}},
+        "objects": [{"material": "m", "mesh": {"generator": "quad", "size": 4}}]})";
+    const CommandResult r =
+        run("render --scene " + (d / "s.json").string() +
+            ":alpha=0.25 --strategy blend-unsorted --out " + (dir_ / "o").string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NEAR(readExr(dir_ / "o" / "blend-unsorted.exr").color[0].a, 0.25f, 1e-7f);
 }
 
 }  // namespace

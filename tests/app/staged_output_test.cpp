@@ -55,9 +55,30 @@ TEST_F(StagedOutputTest, CommitReplacesFilesAndKeepsOthers) {
     EXPECT_EQ(entries(root_), 1u) << "only the output folder remains";
 }
 
-TEST_F(StagedOutputTest, DestinationThatIsAFileIsRefused) {
+TEST_F(StagedOutputTest, DestinationThatCannotBeAFolderIsRefusedUpFront) {
     std::ofstream(root_ / "file") << "x";
-    EXPECT_THROW(StagedOutput(root_ / "file"), std::runtime_error);
+    EXPECT_THROW(StagedOutput(root_ / "file"), std::invalid_argument);
+    EXPECT_THROW(StagedOutput(root_ / "file" / "sub"), std::invalid_argument);
+    EXPECT_THROW(StagedOutput(""), std::invalid_argument);
+    EXPECT_EQ(entries(root_), 1u) << "nothing created";
+}
+
+TEST_F(StagedOutputTest, StagesInsideAnExistingDestination) {
+    const fs::path out = root_ / "out";
+    fs::create_directories(out);
+    StagedOutput staged(out);
+    EXPECT_EQ(fs::weakly_canonical(staged.path("x").parent_path().parent_path()),
+              fs::weakly_canonical(out));
+    EXPECT_EQ(entries(root_), 1u) << "the parent is not touched";
+}
+
+TEST_F(StagedOutputTest, RemovesFoldersOfRunsThatNoLongerExist) {
+    // A run killed before it could clean up left this; no process has that id.
+    const fs::path abandoned = root_ / ".oitref-staging-2147483647-42";
+    fs::create_directories(abandoned);
+    std::ofstream(abandoned / "half.exr") << "x";
+    { StagedOutput staged(root_ / "out"); }
+    EXPECT_FALSE(fs::exists(abandoned));
 }
 
 }  // namespace
