@@ -157,6 +157,8 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
     output.commit();
     out << strprintf("wrote %d render(s) of %s to %s\n", done, o.scene.c_str(),
                      output.destination().c_str());
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write the report to standard output");
     return 0;
 }
 
