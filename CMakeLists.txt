@@ -29,6 +29,7 @@ add_subdirectory(shading)
 add_subdirectory(raster)
 add_subdirectory(oit)
 add_subdirectory(scenes)
+add_subdirectory(reference)
 add_subdirectory(app)
 
 if(OITREF_BUILD_TESTS)

@@ -115,17 +115,7 @@ void rasterizeTriangle(const SetupTriangle& t, const M& material, const FrameGeo
             ++passed;
             in.pixel = {x, y};
             in.windowDepth = key.depth;
-            if constexpr (kAttributes) {
-                // Perspective-correct barycentrics from the screen-space ones and 1/w.
-                const float w1 = l1 * t.invW[1], w2 = l2 * t.invW[2];
-                const float w0 = (1.0f - l1 - l2) * t.invW[0];
-                const float inv = 1.0f / (w0 + w1 + w2);
-                const float m1 = w1 * inv, m2 = w2 * inv, m0 = 1.0f - m1 - m2;
-                in.worldPosition = m0 * t.world[0] + m1 * t.world[1] + m2 * t.world[2];
-                in.normal = m0 * t.normal[0] + m1 * t.normal[1] + m2 * t.normal[2];
-                in.uv = m0 * t.uv[0] + m1 * t.uv[1] + m2 * t.uv[2];
-                in.viewDepth = m0 * t.viewDepth[0] + m1 * t.viewDepth[1] + m2 * t.viewDepth[2];
-            }
+            if constexpr (kAttributes) interpolateAttributes(t, l1, l2, in);
             const std::optional<Surface> surface = evaluateSurface(material, in);
             if (!surface) {
                 ++discarded;

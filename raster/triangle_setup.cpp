@@ -86,6 +86,8 @@ SetupOutcome setupTriangle(const ClipVertex& v0, const ClipVertex& v1, const Cli
         const int i = order[k];
         sx[k] = x[i];
         sy[k] = y[i];
+        out.x[k] = static_cast<std::int32_t>(x[i]);
+        out.y[k] = static_cast<std::int32_t>(y[i]);
         out.windowDepth[k] = z[i];
         out.invW[k] = invW[i];
         out.world[k] = v[i]->world;

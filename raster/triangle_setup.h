@@ -7,6 +7,7 @@
 #include "clipper.h"
 #include "limits.h"
 
+#include "shading/fragment.h"
 #include "shading/material.h"
 
 #include <glm/glm.hpp>
@@ -33,6 +34,9 @@ struct SetupTriangle {
     // edge[i] is opposite vertex i: edge[i].at(p) / area2 is vertex i's barycentric at p.
     std::array<EdgeEquation, 3> edge{};
     std::array<std::int8_t, 3> bias{};  // fill-rule bias of each edge: 0 or -1
+    // Snapped window coordinates of the vertices in sub-pixels (edge order). The ground truth
+    // traces exactly this triangle (docs/reference.md); |x|, |y| < 2^23 (limits.h).
+    std::array<std::int32_t, 3> x{}, y{};
     bool frontFacing = true;
     std::int64_t area2 = 0;  // twice the area, in sub-pixels squared, > 0
     // Inclusive pixel range whose centres the triangle's bounding box contains, inside the
@@ -46,6 +50,20 @@ struct SetupTriangle {
     std::array<float, 3> viewDepth{};
     std::uint32_t drawIndex = 0, primitiveIndex = 0, materialIndex = 0, objectId = 0;
 };
+
+// Perspective-correct attributes of `t` at screen-space barycentrics (l1, l2) of vertices 1
+// and 2 (the edge values over twice the area). The rasterizer and the ground truth both call
+// it, so that equal samples get bit-identical FragmentInputs.
+inline void interpolateAttributes(const SetupTriangle& t, float l1, float l2, FragmentInput& in) {
+    const float w1 = l1 * t.invW[1], w2 = l2 * t.invW[2];
+    const float w0 = (1.0f - l1 - l2) * t.invW[0];
+    const float inv = 1.0f / (w0 + w1 + w2);
+    const float m1 = w1 * inv, m2 = w2 * inv, m0 = 1.0f - m1 - m2;
+    in.worldPosition = m0 * t.world[0] + m1 * t.world[1] + m2 * t.world[2];
+    in.normal = m0 * t.normal[0] + m1 * t.normal[1] + m2 * t.normal[2];
+    in.uv = m0 * t.uv[0] + m1 * t.uv[1] + m2 * t.uv[2];
+    in.viewDepth = m0 * t.viewDepth[0] + m1 * t.viewDepth[1] + m2 * t.viewDepth[2];
+}
 
 // What became of a triangle handed to setup.
 enum class SetupOutcome { Emitted, Culled, Degenerate, OutsideViewport };

@@ -6,7 +6,8 @@ file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_t
 file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_executable(oitref_tests ${test_sources} ${support_sources})
 target_include_directories(oitref_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(oitref_tests PRIVATE oitref_app oitref_oit oitref_scenes GTest::gtest_main
+target_link_libraries(oitref_tests PRIVATE oitref_app oitref_oit oitref_scenes oitref_reference
+                      GTest::gtest_main
                       oitref_warnings)
 target_compile_definitions(oitref_tests PRIVATE
     OITREF_BINARY="$<TARGET_FILE:oitref>"

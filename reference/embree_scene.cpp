@@ -1,0 +1,124 @@
+// Embree 3 scene and all-hits traversal. Facts relied on (shared/notes/embree-ground-truth.md,
+// confirmed by tests/reference): a context filter that rejects every candidate sees every hit
+// and needs RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION (Debian's build asserts on it); robust mode
+// is watertight along shared edges but reports both triangles there; hits arrive unsorted.
+#include "embree_scene.h"
+
+#include <embree3/rtcore.h>
+
+#include <mutex>
+#include <string>
+
+namespace oitref {
+
+namespace {
+
+// The device error callback runs inside Embree, where no exception may pass: it records the
+// first message, and the calling code throws it.
+struct ErrorSink {
+    std::mutex mutex;
+    std::string message;
+};
+
+void onDeviceError(void* user, RTCError code, const char* str) {
+    auto* sink = static_cast<ErrorSink*>(user);
+    const std::lock_guard lock(sink->mutex);
+    if (sink->message.empty())
+        sink->message = "Embree error " + std::to_string(int(code)) + ": " + (str ? str : "");
+}
+
+// The intersect context, extended with where the hits go (Embree passes the context pointer
+// to the filter unchanged, so the embedded context must come first).
+struct HitCollector {
+    RTCIntersectContext context;
+    std::vector<EmbreeHit>* hits;
+};
+
+void collectAndReject(const RTCFilterFunctionNArguments* args) {
+    auto* collector = reinterpret_cast<HitCollector*>(args->context);
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] == 0) continue;
+        collector->hits->push_back(
+            {RTCHitN_primID(args->hit, args->N, i), RTCRayN_tfar(args->ray, args->N, i),
+             RTCHitN_u(args->hit, args->N, i), RTCHitN_v(args->hit, args->N, i)});
+        args->valid[i] = 0;  // reject: traversal goes on to the next candidate
+    }
+}
+
+}  // namespace
+
+struct EmbreeScene::State {
+    ErrorSink errors;
+    RTCDevice device = nullptr;
+    RTCScene scene = nullptr;
+
+    void check() {
+        const std::lock_guard lock(errors.mutex);
+        if (!errors.message.empty()) throw EmbreeError(errors.message);
+    }
+    ~State() {
+        if (scene) rtcReleaseScene(scene);
+        if (device) rtcReleaseDevice(device);
+    }
+};
+
+EmbreeScene::EmbreeScene(std::span<const glm::vec3> triangleVertices, int threads)
+    : state_(std::make_unique<State>()) {
+    State& s = *state_;
+    const std::string config = threads > 0 ? "threads=" + std::to_string(threads) : "";
+    s.device = rtcNewDevice(config.c_str());
+    if (!s.device) throw EmbreeError("cannot create an Embree device");
+    rtcSetDeviceErrorFunction(s.device, onDeviceError, &s.errors);
+    s.scene = rtcNewScene(s.device);
+    rtcSetSceneFlags(s.scene, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
+    rtcSetSceneBuildQuality(s.scene, RTC_BUILD_QUALITY_MEDIUM);
+    const std::size_t triangles = triangleVertices.size() / 3;
+    if (triangles > 0) {
+        RTCGeometry geometry = rtcNewGeometry(s.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+        // Embree allocates the buffers with the padding its SIMD loads need.
+        auto* vertices = static_cast<float*>(
+            rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                    3 * sizeof(float), triangleVertices.size()));
+        auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+            geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), triangles));
+        s.check();
+        for (std::size_t i = 0; i < triangleVertices.size(); ++i) {
+            vertices[3 * i] = triangleVertices[i].x;
+            vertices[3 * i + 1] = triangleVertices[i].y;
+            vertices[3 * i + 2] = triangleVertices[i].z;
+            indices[i] = unsigned(i);
+        }
+        rtcCommitGeometry(geometry);
+        rtcAttachGeometry(s.scene, geometry);
+        rtcReleaseGeometry(geometry);
+    }
+    rtcCommitScene(s.scene);
+    s.check();
+}
+
+EmbreeScene::~EmbreeScene() = default;
+
+void EmbreeScene::allHits(const glm::vec3& origin, const glm::vec3& direction, float tfar,
+                          std::vector<EmbreeHit>& hits) const {
+    HitCollector collector;
+    rtcInitIntersectContext(&collector.context);
+    collector.context.filter = collectAndReject;
+    collector.hits = &hits;
+    alignas(16) RTCRayHit rh{};
+    rh.ray.org_x = origin.x;
+    rh.ray.org_y = origin.y;
+    rh.ray.org_z = origin.z;
+    rh.ray.dir_x = direction.x;
+    rh.ray.dir_y = direction.y;
+    rh.ray.dir_z = direction.z;
+    rh.ray.tnear = 0.0f;
+    rh.ray.tfar = tfar;
+    rh.ray.mask = ~0u;
+    rh.ray.flags = 0;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(state_->scene, &collector.context, &rh);
+    state_->check();
+}
+
+}  // namespace oitref

@@ -1,0 +1,282 @@
+#include "reference_renderer.h"
+
+#include "embree_scene.h"
+
+#include "raster/binner.h"
+#include "raster/depth_order.h"
+#include "raster/executor.h"
+#include "raster/limits.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace oitref {
+
+namespace {
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The world-space triangle the rasterizer actually draws: each snapped window vertex, at its
+// window depth and clip w, mapped back through the inverse view-projection. A projective map
+// keeps lines straight, so it projects exactly onto the snapped screen triangle
+// (shared/notes/coverage-agreement.md).
+std::vector<glm::vec3> snappedWorldTriangles(std::span<const SetupTriangle> triangles,
+                                             const View& view) {
+    const glm::dmat4 worldFromClip = glm::inverse(glm::dmat4(view.clipFromWorld()));
+    const double s = double(limits::kSubPixelScale);
+    std::vector<glm::vec3> out(triangles.size() * 3);
+    for (std::size_t i = 0; i < triangles.size(); ++i)
+        for (int k = 0; k < 3; ++k) {
+            const SetupTriangle& t = triangles[i];
+            const double w = 1.0 / double(t.invW[k]);
+            const glm::dvec4 ndc(2.0 * (t.x[k] / s) / view.width - 1.0,
+                                 1.0 - 2.0 * (t.y[k] / s) / view.height,
+                                 2.0 * double(t.windowDepth[k]) - 1.0, 1.0);
+            const glm::dvec4 world = worldFromClip * glm::dvec4(glm::dvec3(ndc) * w, w);
+            out[3 * i + std::size_t(k)] = glm::vec3(glm::dvec3(world) / world.w);
+        }
+    return out;
+}
+
+// A pixel centre within this many sub-pixels of an edge of a reported triangle may be owned by
+// a neighbour that Embree did not report: robust mode is watertight, so the ray meets one of
+// the two triangles of an edge, but which one depends on float rounding, not on the fill rule
+// (and at vertices it can miss; shared/notes/embree-ground-truth.md §2).
+constexpr double kEdgeBand = 1.0;
+
+// Distance in sub-pixels from the sample to the nearest edge line of t.
+double edgeDistance(const SetupTriangle& t, const std::int64_t e[3]) {
+    double d = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k)
+        d = std::min(d,
+                     std::abs(double(e[k])) / std::hypot(double(t.edge[k].a), double(t.edge[k].b)));
+    return d;
+}
+
+struct HitSurface {
+    DepthKey key;
+    glm::dvec4 premultiplied;
+    bool opaque;
+};
+
+struct PixelTracer {
+    const FrameInput& input;
+    const std::vector<SetupTriangle>& triangles;
+    const BinnedTriangles& bins;
+    const EmbreeScene& scene;
+    const glm::dmat4 worldFromClip;
+    const glm::vec4 background;
+    const ReferenceOptions& options;
+    Image& image;
+    std::vector<std::uint8_t>& ambiguous;
+
+    struct Counters {
+        std::uint64_t hits = 0, duplicates = 0, rejected = 0, surfaces = 0, ambiguous = 0;
+        std::uint64_t edgeSamples = 0, completed = 0;
+        double worstBarycentric = 0;
+    };
+
+    void pixel(int x, int y, std::vector<EmbreeHit>& hits, std::vector<HitSurface>& surfaces,
+               Counters& c) const {
+        // The ray through the pixel centre, from the near plane (t = 0) to the far plane (1).
+        const double nx = 2.0 * (x + 0.5) / input.view.width - 1.0;
+        const double ny = 1.0 - 2.0 * (y + 0.5) / input.view.height;
+        const glm::dvec4 n = worldFromClip * glm::dvec4(nx, ny, -1.0, 1.0);
+        const glm::dvec4 f = worldFromClip * glm::dvec4(nx, ny, 1.0, 1.0);
+        const glm::dvec3 origin = glm::dvec3(n) / n.w, end = glm::dvec3(f) / f.w;
+        hits.clear();
+        // A little past the far plane: the depth test below, not Embree's tfar, clips.
+        scene.allHits(glm::vec3(origin), glm::vec3(end - origin), 1.0f + 1e-4f, hits);
+        c.hits += hits.size();
+        std::sort(hits.begin(), hits.end(), [](const EmbreeHit& a, const EmbreeHit& b) {
+            return a.primitive != b.primitive ? a.primitive < b.primitive : a.t < b.t;
+        });
+
+        const std::int64_t px = std::int64_t{x} * limits::kSubPixelScale + limits::kHalfPixel;
+        const std::int64_t py = std::int64_t{y} * limits::kSubPixelScale + limits::kHalfPixel;
+        surfaces.clear();
+        bool nearEdge = false;
+        for (std::size_t h = 0; h < hits.size(); ++h) {
+            if (h > 0 && hits[h].primitive == hits[h - 1].primitive) {
+                ++c.duplicates;
+                continue;
+            }
+            const SetupTriangle& t = triangles[hits[h].primitive];
+            // Ownership by the rasterizer's own fixed-point test and top-left rule, so that a
+            // sample on a shared edge belongs to exactly one of the two triangles.
+            std::int64_t e[3];
+            bool covered = true;
+            for (int k = 0; k < 3; ++k) {
+                e[k] = t.edge[k].at(px, py);
+                covered &= e[k] + t.bias[k] >= 0;
+            }
+            nearEdge |= edgeDistance(t, e) <= kEdgeBand;
+            if (!covered) {
+                ++c.rejected;
+                continue;
+            }
+            shade(t, x, y, e, &hits[h], surfaces, c);
+        }
+        if (nearEdge) completeNearEdge(x, y, px, py, hits, surfaces, c);
+        c.surfaces += surfaces.size();
+        composite(x, y, surfaces);
+    }
+
+    // Near an edge, the owner of the sample may be a triangle Embree did not report: test the
+    // other triangles of the pixel's tile (the rasterizer's bin) with the same fixed-point rule
+    // and add those that own it. A pixel where that found a surface is edge-ambiguous for
+    // Embree alone; the answer is still exact.
+    void completeNearEdge(int x, int y, std::int64_t px, std::int64_t py,
+                          const std::vector<EmbreeHit>& hits, std::vector<HitSurface>& surfaces,
+                          Counters& c) const {
+        ++c.edgeSamples;
+        const TileGrid& grid = bins.grid;
+        const int tile = (y / limits::kTileSize) * grid.tilesX + x / limits::kTileSize;
+        bool added = false;
+        for (const std::uint32_t i : bins.tile(tile)) {
+            const SetupTriangle& t = triangles[i];
+            if (x < t.minX || x > t.maxX || y < t.minY || y > t.maxY) continue;
+            std::int64_t e[3];
+            bool covered = true;
+            for (int k = 0; k < 3; ++k) {
+                e[k] = t.edge[k].at(px, py);
+                covered &= e[k] + t.bias[k] >= 0;
+            }
+            if (!covered) continue;
+            const bool reported = std::any_of(hits.begin(), hits.end(),
+                                              [&](const EmbreeHit& h) { return h.primitive == i; });
+            if (reported) continue;
+            shade(t, x, y, e, nullptr, surfaces, c);
+            ++c.completed;
+            added = true;
+        }
+        if (added) {
+            ambiguous[image.index(x, y)] = 1;
+            ++c.ambiguous;
+        }
+    }
+
+    // `hit` is Embree's record of the sample, or nullptr for a surface found by the bins.
+    void shade(const SetupTriangle& t, int x, int y, const std::int64_t e[3], const EmbreeHit* hit,
+               std::vector<HitSurface>& surfaces, Counters& c) const {
+        FragmentInput in;
+        in.pixel = {x, y};
+        // Window depth from the same screen-space plane the rasterizer evaluates, so that both
+        // sides sort by identical keys.
+        const float invArea = 1.0f / static_cast<float>(t.area2);
+        const float l1 = static_cast<float>(e[1]) * invArea,
+                    l2 = static_cast<float>(e[2]) * invArea;
+        const float z0 = t.windowDepth[0];
+        in.windowDepth = z0 + l1 * (t.windowDepth[1] - z0) + l2 * (t.windowDepth[2] - z0);
+        if (in.windowDepth < 0.0f || in.windowDepth > 1.0f) return;
+        // The same attributes as the rasterizer (bit for bit); Embree's own barycentrics of the
+        // hit must agree with them, which checks that the ray met the snapped triangle where
+        // the sample is.
+        interpolateAttributes(t, l1, l2, in);
+        if (hit) {
+            const float w1 = l1 * t.invW[1], w2 = l2 * t.invW[2];
+            const float sum = (1.0f - l1 - l2) * t.invW[0] + w1 + w2;
+            c.worstBarycentric = std::max({c.worstBarycentric, double(std::abs(hit->u - w1 / sum)),
+                                           double(std::abs(hit->v - w2 / sum))});
+        }
+        in.frontFacing = t.frontFacing;
+        in.drawIndex = t.drawIndex;
+        in.primitiveIndex = t.primitiveIndex;
+        in.objectId = t.objectId;
+        const ShadedFragment f = oitref::shade(input.materials[t.materialIndex], in, *input.lights,
+                                               input.view.eyeWorld());
+        if (f.discarded) return;
+        const bool opaque = options.allOpaque || f.opaque();
+        const double a = opaque ? 1.0 : std::clamp(double(f.alpha), 0.0, 1.0);
+        surfaces.push_back({{in.windowDepth, t.drawIndex, t.primitiveIndex},
+                            glm::dvec4(glm::dvec3(f.color) * a, a),
+                            opaque});
+    }
+
+    void composite(int x, int y, std::vector<HitSurface>& surfaces) const {
+        std::sort(surfaces.begin(), surfaces.end(),
+                  [](const HitSurface& a, const HitSurface& b) { return precedes(a.key, b.key); });
+        glm::dvec4 acc(0.0);
+        std::uint32_t transparent = 0;
+        float opaqueDepth = 1.0f;
+        for (const HitSurface& s : surfaces) {
+            acc += (1.0 - acc.a) * s.premultiplied;
+            if (s.opaque) {
+                opaqueDepth = s.key.depth;
+                break;
+            }
+            ++transparent;
+        }
+        acc += (1.0 - acc.a) * glm::dvec4(background);
+        const std::size_t i = image.index(x, y);
+        image.color[i] = glm::vec4(acc);
+        image.depth[i] = opaqueDepth;
+        image.transparentCount[i] = transparent;
+    }
+};
+
+}  // namespace
+
+ReferenceResult renderReference(const FrameInput& input, const glm::vec4& background,
+                                const ReferenceOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    const Executor executor(options.threads);
+    ReferenceResult result;
+    ReferenceStats& stats = result.stats;
+    stats.width = input.view.width;
+    stats.height = input.view.height;
+    stats.threads = options.threads;
+
+    // The rasterizer's own geometry stages give the triangles to trace: clipped, culled and
+    // snapped exactly as the strategies see them.
+    PipelineTimings timings;
+    PreparedFrame frame;
+    prepareFrame(input, executor, timings, frame);
+    stats.triangles = frame.triangles.size();
+    const auto buildStart = std::chrono::steady_clock::now();
+    const EmbreeScene scene(snappedWorldTriangles(frame.triangles, input.view), options.threads);
+    stats.buildMs = msSince(buildStart);
+
+    result.image = Image(input.view.width, input.view.height);
+    result.edgeAmbiguous.assign(result.image.color.size(), 0);
+    const PixelTracer tracer{input,
+                             frame.triangles,
+                             frame.bins,
+                             scene,
+                             glm::inverse(glm::dmat4(input.view.clipFromWorld())),
+                             background,
+                             options,
+                             result.image,
+                             result.edgeAmbiguous};
+    const TileGrid grid = TileGrid::forViewport(input.view.width, input.view.height);
+    std::vector<PixelTracer::Counters> counters(std::size_t(grid.tileCount()));
+    const auto traceStart = std::chrono::steady_clock::now();
+    executor.parallelFor(counters.size(), [&](std::size_t tile) {
+        const TileRect r = grid.rect(int(tile));
+        std::vector<EmbreeHit> hits;
+        std::vector<HitSurface> surfaces;
+        for (int y = r.y0; y < r.y1; ++y)
+            for (int x = r.x0; x < r.x1; ++x) tracer.pixel(x, y, hits, surfaces, counters[tile]);
+    });
+    stats.traceMs = msSince(traceStart);
+    stats.rays = std::uint64_t(input.view.width) * std::uint64_t(input.view.height);
+    for (const PixelTracer::Counters& c : counters) {
+        stats.hits += c.hits;
+        stats.duplicateHits += c.duplicates;
+        stats.rejectedHits += c.rejected;
+        stats.surfaces += c.surfaces;
+        stats.edgeAmbiguousPixels += c.ambiguous;
+        stats.edgeSamples += c.edgeSamples;
+        stats.completedSurfaces += c.completed;
+        stats.worstBarycentricDifference =
+            std::max(stats.worstBarycentricDifference, c.worstBarycentric);
+    }
+    stats.totalMs = msSince(start);
+    return result;
+}
+
+}  // namespace oitref

@@ -1,0 +1,162 @@
+// The ground truth against closed forms and against the rasterizer.
+#include "reference/reference_renderer.h"
+
+#include "oit/renderer.h"
+#include "scenes/scene_loader.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+namespace oitref {
+namespace {
+
+struct Loaded {
+    Scene scene;
+    std::vector<Draw> draws;
+    explicit Loaded(const std::string& spec, int maxSide = 0) : scene(loadScene(spec)) {
+        if (maxSide > 0)
+            scene.setResolution(std::min(scene.camera.width, maxSide),
+                                std::min(scene.camera.height, maxSide));
+        draws = scene.draws();
+    }
+    FrameInput input() const { return frameInput(scene, 0, draws); }
+};
+
+glm::dvec4 closedFormPlanes(int n, double alpha) {
+    glm::dvec4 acc(0.0);
+    for (int i = 0; i < n; ++i) {
+        const glm::dvec3 c((37 * i % 101) / 100.0, (53 * i % 101) / 100.0, (71 * i % 101) / 100.0);
+        acc += (1.0 - acc.a) * glm::dvec4(c * alpha, alpha);
+    }
+    return acc;
+}
+
+TEST(Reference, PlanesMatchClosedFormWithExactlyNSurfacesPerPixel) {
+    for (const int n : {1, 7, 64, 200})
+        for (const double alpha : {0.05, 0.5}) {
+            const std::string spec = "planes:n=" + std::to_string(n) +
+                                     ",alpha=" + std::to_string(alpha) + ",width=40,height=24";
+            const Loaded l(spec);
+            const ReferenceResult r = renderReference(l.input(), l.scene.background, {});
+            const glm::dvec4 exact = closedFormPlanes(n, alpha);
+            double worst = 0;
+            for (const glm::vec4& c : r.image.color)
+                for (int k = 0; k < 4; ++k)
+                    worst = std::max(worst, std::abs(double(c[k]) - exact[k]));
+            EXPECT_LE(worst, 1e-7) << spec;
+            for (const std::uint32_t count : r.image.transparentCount)
+                ASSERT_EQ(count, std::uint32_t(n)) << spec << ": every surface once";
+            EXPECT_EQ(r.stats.surfaces, std::uint64_t(n) * 40 * 24) << spec;
+        }
+}
+
+// Five stacked planes, each a grid of triangles whose edges and vertices lie on pixel
+// centres: Embree reports both triangles of every edge there (and several at vertices), and
+// only the fill-rule ownership keeps each surface once.
+TEST(Reference, SharedEdgesThroughPixelCentresCountEachSurfaceOnce) {
+    Scene scene;
+    scene.camera.explicitMatrices = true;  // identity: positions are NDC
+    scene.camera.width = scene.camera.height = 32;
+    UnlitMaterial m;
+    m.alpha.value = 0.5f;
+    m.cull = CullMode::None;
+    scene.materials.push_back(m);
+    const int cells = 9;  // 4-pixel cells from -1.5 to 34.5 px; vertices on pixel centres
+    for (int layer = 0; layer < 5; ++layer) {
+        Mesh& mesh = scene.meshes.emplace_back();
+        const float z = -0.5f + 0.2f * float(layer);
+        for (int j = 0; j <= cells; ++j)
+            for (int i = 0; i <= cells; ++i) {
+                const float px = 0.5f + 4.0f * float(i) - 2.0f, py = 0.5f + 4.0f * float(j) - 2.0f;
+                mesh.positions.push_back({px / 16.0f - 1.0f, 1.0f - py / 16.0f, z});
+            }
+        for (std::uint32_t j = 0; j < cells; ++j)
+            for (std::uint32_t i = 0; i < cells; ++i) {
+                const std::uint32_t a = j * (cells + 1) + i, b = a + 1, c = a + cells + 1,
+                                    d = c + 1;
+                mesh.indices.insert(mesh.indices.end(), {a, b, d, a, d, c});
+            }
+        scene.objects.push_back(
+            {"layer", std::size_t(layer), 0, glm::mat4(1.0f), std::uint32_t(layer)});
+    }
+    const std::vector<Draw> draws = scene.draws();
+    const ReferenceResult r = renderReference(frameInput(scene, 0, draws), glm::vec4(0.0f), {});
+    EXPECT_GT(r.stats.duplicateHits + r.stats.rejectedHits, 0u)
+        << "the test must put samples on shared edges";
+    // The grid covers every pixel centre of the 32x32 image.
+    int wrong = 0;
+    for (std::size_t i = 0; i < r.image.transparentCount.size(); ++i)
+        if (r.image.transparentCount[i] != 5 && ++wrong <= 5)
+            ADD_FAILURE() << "pixel " << i % 32 << "," << i / 32 << " counts "
+                          << r.image.transparentCount[i]
+                          << (r.edgeAmbiguous[i] ? " (edge-ambiguous)" : "");
+    EXPECT_EQ(wrong, 0) << "pixels that do not count 5 surfaces";
+    std::cout << "[ measured ] shared-edge grid: " << r.stats.hits << " hits, "
+              << r.stats.duplicateHits << " duplicates, " << r.stats.rejectedHits << " not owned, "
+              << r.stats.edgeAmbiguousPixels << " edge-ambiguous pixels\n";
+}
+
+class ReferenceVsOpaque : public testing::TestWithParam<const char*> {};
+
+// The opaque rasterizer and the all-opaque reference see the same nearest surface everywhere
+// but on edge-ambiguous pixels.
+TEST_P(ReferenceVsOpaque, AgreeExceptOnEdgeAmbiguousPixels) {
+    const Loaded l(GetParam(), 160);
+    ReferenceOptions o;
+    o.allOpaque = true;
+    const ReferenceResult ref = renderReference(l.input(), l.scene.background, o);
+    const RenderResult ras = render(l.input(), l.scene.background, "opaque", {0});
+    int differ = 0, differAmbiguous = 0;
+    for (std::size_t i = 0; i < ref.image.color.size(); ++i) {
+        const glm::vec4 d = glm::abs(ref.image.color[i] - ras.image.color[i]);
+        if (std::max({d.r, d.g, d.b, d.a}) <= 1e-5f) continue;
+        (ref.edgeAmbiguous[i] ? differAmbiguous : differ)++;
+    }
+    EXPECT_EQ(differ, 0) << GetParam();
+    std::cout << "[ measured ] " << GetParam() << ": " << ref.stats.edgeAmbiguousPixels
+              << " edge-ambiguous pixels of " << ref.image.color.size() << ", " << differAmbiguous
+              << " of them differ\n";
+    EXPECT_LE(ref.stats.edgeAmbiguousPixels, ref.image.color.size() / 100) << "should stay small";
+    EXPECT_LT(ref.stats.worstBarycentricDifference, 1e-3)
+        << "Embree's hit point and the rasterizer's sample should coincide";
+    std::cout << "[ measured ] " << GetParam() << ": worst barycentric difference "
+              << ref.stats.worstBarycentricDifference << "\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalogue, ReferenceVsOpaque,
+                         testing::Values("planes", "soup", "cyclic-triangles", "intersecting",
+                                         "three-objects", "three-objects:two_sided=true",
+                                         "half-moon", "wide", "deep", "deep-occluded",
+                                         "hairball:count=400", "engine", "three-meshes-pan"),
+                         [](const auto& p) {
+                             std::string name = p.param;
+                             for (char& c : name)
+                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                             return name;
+                         });
+
+TEST(Reference, MatchesBlendUnsortedOnPlanesBackToFront) {
+    const Loaded l("planes:n=32,alpha=0.3,order=b2f,width=64,height=48");
+    const ReferenceResult ref = renderReference(l.input(), l.scene.background, {});
+    const RenderResult ras = render(l.input(), l.scene.background, "blend-unsorted", {2});
+    for (std::size_t i = 0; i < ref.image.color.size(); ++i)
+        for (int k = 0; k < 4; ++k)
+            ASSERT_NEAR(ref.image.color[i][k], ras.image.color[i][k], 1e-5f) << i;
+}
+
+TEST(Reference, IsBitIdenticalForEveryThreadCount) {
+    const Loaded l("three-objects", 128);
+    const ReferenceResult a = renderReference(l.input(), l.scene.background, {0, false});
+    for (const int threads : {1, 2}) {
+        const ReferenceResult b = renderReference(l.input(), l.scene.background, {threads, false});
+        EXPECT_EQ(0, std::memcmp(a.image.color.data(), b.image.color.data(),
+                                 a.image.color.size() * sizeof(glm::vec4)));
+        EXPECT_EQ(a.image.transparentCount, b.image.transparentCount);
+        EXPECT_EQ(a.edgeAmbiguous, b.edgeAmbiguous);
+        EXPECT_EQ(a.stats.hits, b.stats.hits);
+    }
+}
+
+}  // namespace
+}  // namespace oitref
