@@ -63,12 +63,18 @@ struct HitSurface {
     bool opaque;
 };
 
+// The ray as Embree received it (float), kept in double for the depth check.
+struct Ray {
+    glm::dvec3 origin, direction;
+};
+
 struct PixelTracer {
     const FrameInput& input;
     const std::vector<SetupTriangle>& triangles;
     const BinnedTriangles& bins;
     const EmbreeScene& scene;
     const glm::dmat4 worldFromClip;
+    const glm::dmat4 clipFromWorld;
     const glm::vec4 background;
     const ReferenceOptions& options;
     Image& image;
@@ -77,7 +83,7 @@ struct PixelTracer {
     struct Counters {
         std::uint64_t hits = 0, duplicates = 0, rejected = 0, surfaces = 0, ambiguous = 0;
         std::uint64_t edgeSamples = 0, completed = 0;
-        double worstBarycentric = 0;
+        double worstDepth = 0;
     };
 
     void pixel(int x, int y, std::vector<EmbreeHit>& hits, std::vector<HitSurface>& surfaces,
@@ -87,10 +93,12 @@ struct PixelTracer {
         const double ny = 1.0 - 2.0 * (y + 0.5) / input.view.height;
         const glm::dvec4 n = worldFromClip * glm::dvec4(nx, ny, -1.0, 1.0);
         const glm::dvec4 f = worldFromClip * glm::dvec4(nx, ny, 1.0, 1.0);
-        const glm::dvec3 origin = glm::dvec3(n) / n.w, end = glm::dvec3(f) / f.w;
+        const glm::vec3 origin(glm::dvec3(n) / n.w),
+            direction(glm::dvec3(f) / f.w - glm::dvec3(n) / n.w);
+        const Ray ray{origin, direction};
         hits.clear();
         // A little past the far plane: the depth test below, not Embree's tfar, clips.
-        scene.allHits(glm::vec3(origin), glm::vec3(end - origin), 1.0f + 1e-4f, hits);
+        scene.allHits(origin, direction, 1.0f + 1e-4f, hits);
         c.hits += hits.size();
         std::sort(hits.begin(), hits.end(), [](const EmbreeHit& a, const EmbreeHit& b) {
             return a.primitive != b.primitive ? a.primitive < b.primitive : a.t < b.t;
@@ -119,9 +127,9 @@ struct PixelTracer {
                 ++c.rejected;
                 continue;
             }
-            shade(t, x, y, e, &hits[h], surfaces, c);
+            shade(t, x, y, e, &hits[h], ray, surfaces, c);
         }
-        if (nearEdge) completeNearEdge(x, y, px, py, hits, surfaces, c);
+        if (nearEdge) completeNearEdge(x, y, px, py, hits, ray, surfaces, c);
         c.surfaces += surfaces.size();
         composite(x, y, surfaces);
     }
@@ -131,8 +139,8 @@ struct PixelTracer {
     // and add those that own it. A pixel where that found a surface is edge-ambiguous for
     // Embree alone; the answer is still exact.
     void completeNearEdge(int x, int y, std::int64_t px, std::int64_t py,
-                          const std::vector<EmbreeHit>& hits, std::vector<HitSurface>& surfaces,
-                          Counters& c) const {
+                          const std::vector<EmbreeHit>& hits, const Ray& ray,
+                          std::vector<HitSurface>& surfaces, Counters& c) const {
         ++c.edgeSamples;
         const TileGrid& grid = bins.grid;
         const int tile = (y / limits::kTileSize) * grid.tilesX + x / limits::kTileSize;
@@ -150,7 +158,7 @@ struct PixelTracer {
             const bool reported = std::any_of(hits.begin(), hits.end(),
                                               [&](const EmbreeHit& h) { return h.primitive == i; });
             if (reported) continue;
-            shade(t, x, y, e, nullptr, surfaces, c);
+            shade(t, x, y, e, nullptr, ray, surfaces, c);
             ++c.completed;
             added = true;
         }
@@ -162,7 +170,7 @@ struct PixelTracer {
 
     // `hit` is Embree's record of the sample, or nullptr for a surface found by the bins.
     void shade(const SetupTriangle& t, int x, int y, const std::int64_t e[3], const EmbreeHit* hit,
-               std::vector<HitSurface>& surfaces, Counters& c) const {
+               const Ray& ray, std::vector<HitSurface>& surfaces, Counters& c) const {
         FragmentInput in;
         in.pixel = {x, y};
         // Window depth from the same screen-space plane the rasterizer evaluates, so that both
@@ -178,10 +186,11 @@ struct PixelTracer {
         // the sample is.
         interpolateAttributes(t, l1, l2, in);
         if (hit) {
-            const float w1 = l1 * t.invW[1], w2 = l2 * t.invW[2];
-            const float sum = (1.0f - l1 - l2) * t.invW[0] + w1 + w2;
-            c.worstBarycentric = std::max({c.worstBarycentric, double(std::abs(hit->u - w1 / sum)),
-                                           double(std::abs(hit->v - w2 / sum))});
+            // Embree's distance along the ray, turned into window depth, against the plane.
+            const glm::dvec4 clip =
+                clipFromWorld * glm::dvec4(ray.origin + double(hit->t) * ray.direction, 1.0);
+            const double depth = 0.5 * clip.z / clip.w + 0.5;
+            c.worstDepth = std::max(c.worstDepth, std::abs(depth - double(in.windowDepth)));
         }
         in.frontFacing = t.frontFacing;
         in.drawIndex = t.drawIndex;
@@ -248,6 +257,7 @@ ReferenceResult renderReference(const FrameInput& input, const glm::vec4& backgr
                              frame.bins,
                              scene,
                              glm::inverse(glm::dmat4(input.view.clipFromWorld())),
+                             glm::dmat4(input.view.clipFromWorld()),
                              background,
                              options,
                              result.image,
@@ -272,8 +282,7 @@ ReferenceResult renderReference(const FrameInput& input, const glm::vec4& backgr
         stats.edgeAmbiguousPixels += c.ambiguous;
         stats.edgeSamples += c.edgeSamples;
         stats.completedSurfaces += c.completed;
-        stats.worstBarycentricDifference =
-            std::max(stats.worstBarycentricDifference, c.worstBarycentric);
+        stats.worstDepthDifference = std::max(stats.worstDepthDifference, c.worstDepth);
     }
     stats.totalMs = msSince(start);
     return result;

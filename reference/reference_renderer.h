@@ -27,9 +27,9 @@ struct ReferenceStats {
     std::uint64_t edgeSamples = 0;          // samples within a sub-pixel of a reported edge
     std::uint64_t completedSurfaces = 0;    // owners found by the fixed-point rule, not by Embree
     std::uint64_t edgeAmbiguousPixels = 0;  // pixels with a completed surface
-    // Largest difference between Embree's barycentrics of a hit and the rasterizer's
-    // perspective-correct ones at the same sample: an independent check of both.
-    double worstBarycentricDifference = 0;
+    // Largest difference between the window depth of Embree's hit (from its distance along the
+    // ray) and the rasterizer's depth plane at the same sample: an independent check of both.
+    double worstDepthDifference = 0;
     double buildMs = 0, traceMs = 0, totalMs = 0;
 };
 

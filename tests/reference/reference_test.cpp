@@ -118,10 +118,10 @@ TEST_P(ReferenceVsOpaque, AgreeExceptOnEdgeAmbiguousPixels) {
               << " edge-ambiguous pixels of " << ref.image.color.size() << ", " << differAmbiguous
               << " of them differ\n";
     EXPECT_LE(ref.stats.edgeAmbiguousPixels, ref.image.color.size() / 100) << "should stay small";
-    EXPECT_LT(ref.stats.worstBarycentricDifference, 1e-3)
-        << "Embree's hit point and the rasterizer's sample should coincide";
-    std::cout << "[ measured ] " << GetParam() << ": worst barycentric difference "
-              << ref.stats.worstBarycentricDifference << "\n";
+    EXPECT_LT(ref.stats.worstDepthDifference, 1e-5)
+        << "Embree's hit and the rasterizer's sample should be the same point";
+    std::cout << "[ measured ] " << GetParam() << ": worst depth difference "
+              << ref.stats.worstDepthDifference << "\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, ReferenceVsOpaque,
