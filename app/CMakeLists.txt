@@ -2,7 +2,7 @@
 add_library(oitref_app STATIC image_io.cpp render_command.cpp staged_output.cpp stats_json.cpp)
 target_include_directories(oitref_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(oitref_app
-    PUBLIC oitref_oit oitref_scenes nlohmann_json::nlohmann_json
+    PUBLIC oitref_oit oitref_scenes oitref_reference nlohmann_json::nlohmann_json
     PRIVATE PkgConfig::OpenImageIO oitref_warnings oitref_opt)
 target_compile_definitions(oitref_app PRIVATE
     OITREF_VERSION="${PROJECT_VERSION}" OITREF_BUILD_TYPE="$<CONFIG>")

@@ -56,22 +56,26 @@ float linearToSrgb(float v) {
     return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
 }
 
-void writeExr(const fs::path& file, const Image& image) {
-    constexpr int kChannels = 6;
-    OIIO::ImageSpec spec(image.width, image.height, kChannels, OIIO::TypeDesc::FLOAT);
+void writeExr(const fs::path& file, const Image& image,
+              std::span<const std::uint8_t> edgeAmbiguous) {
+    const bool mask = !edgeAmbiguous.empty();
+    const int channels = mask ? 7 : 6;
+    OIIO::ImageSpec spec(image.width, image.height, channels, OIIO::TypeDesc::FLOAT);
     spec.channelnames = {"R", "G", "B", "A", "Z", "transparentCount"};
+    if (mask) spec.channelnames.push_back("edgeAmbiguous");
     spec.alpha_channel = 3;
     spec.z_channel = 4;
     spec.attribute("compression", "zip");
-    std::vector<float> pixels(std::size_t(image.width) * image.height * kChannels);
+    std::vector<float> pixels(std::size_t(image.width) * image.height * channels);
     for (std::size_t i = 0; i < image.color.size(); ++i) {
-        float* p = &pixels[i * kChannels];
+        float* p = &pixels[i * channels];
         p[0] = image.color[i].r;
         p[1] = image.color[i].g;
         p[2] = image.color[i].b;
         p[3] = image.color[i].a;
         p[4] = image.depth[i];
         p[5] = static_cast<float>(image.transparentCount[i]);
+        if (mask) p[6] = static_cast<float>(edgeAmbiguous[i]);
     }
     writeAtomically(file, [&](const fs::path& tmp) {
         writeOiio(tmp, spec, OIIO::TypeDesc::FLOAT, pixels.data());

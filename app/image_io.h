@@ -4,14 +4,18 @@
 
 #include "raster/image.h"
 
+#include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 
 namespace oitref {
 
 // EXR channels R, G, B, A (premultiplied linear, as EXR expects), Z (opaque window depth) and
-// transparentCount. Throws std::runtime_error on failure, leaving no file behind.
-void writeExr(const std::filesystem::path& file, const Image& image);
+// transparentCount, plus edgeAmbiguous (0/1) when a mask is given (the reference's). Throws
+// std::runtime_error on failure, leaving no file behind.
+void writeExr(const std::filesystem::path& file, const Image& image,
+              std::span<const std::uint8_t> edgeAmbiguous = {});
 
 // 8-bit sRGB PNG with straight alpha.
 void writePng(const std::filesystem::path& file, const Image& image);

@@ -1,4 +1,4 @@
-// The `oitref` command line: subcommands render and list.
+// The `oitref` command line: subcommands render, reference and list.
 // Exit codes: 0 success, 2 bad input (one line on stderr saying what and where), 1 any other
 // failure (for example an unwritable output folder).
 #include "printf.h"
@@ -46,31 +46,38 @@ int main(int argc, char** argv) {
     CLI::App app{"oitref: a CPU reference implementation of order-independent transparency"};
     app.require_subcommand(1);
 
+    // render and reference take the same options (reference has no --strategy); one set of
+    // option values, filled by whichever subcommand runs.
     oitref::RenderCommandOptions render;
     render.threads = oitref::Executor::hardwareThreads();
+    std::string debugPixel;
+    bool quiet = false;
+    const auto addCommon = [&](CLI::App* cmd, const char* debugHelp) {
+        cmd->add_option("--scene", render.scene,
+                        "Scene file, or NAME[:key=value,...] of a built-in or catalogue scene")
+            ->capture_default_str();
+        cmd->add_option("--out", render.out, "Output folder")->capture_default_str();
+        cmd->add_option("--width", render.width, "Override the scene's width in pixels");
+        cmd->add_option("--height", render.height, "Override the scene's height in pixels");
+        cmd->add_option("--threads", render.threads,
+                        "Worker threads; 0 = synchronous single-thread path")
+            ->capture_default_str()
+            ->check(CLI::Range(0, 1024));
+        cmd->add_option("--frames", render.frames,
+                        "Render only the first N frames of a camera path");
+        cmd->add_option("--debug-pixel", debugPixel, debugHelp);
+        cmd->add_flag("--quiet", quiet, "No progress line");
+    };
     CLI::App* renderCmd = app.add_subcommand("render", "Render a scene with one strategy or all");
-    renderCmd
-        ->add_option("--scene", render.scene,
-                     "Scene file, or NAME[:key=value,...] of a built-in or catalogue scene")
-        ->capture_default_str();
     renderCmd->add_option("--strategy", render.strategy, "Strategy id, or 'all'")
         ->capture_default_str();
-    renderCmd->add_option("--out", render.out, "Output folder")->capture_default_str();
-    renderCmd->add_option("--width", render.width, "Override the scene's width in pixels");
-    renderCmd->add_option("--height", render.height, "Override the scene's height in pixels");
-    renderCmd
-        ->add_option("--threads", render.threads,
-                     "Worker threads; 0 = synchronous single-thread path")
-        ->capture_default_str()
-        ->check(CLI::Range(0, 1024));
-    renderCmd->add_option("--frames", render.frames,
-                          "Render only the first N frames of a camera path");
-    std::string debugPixel;
-    renderCmd->add_option("--debug-pixel", debugPixel,
-                          "x,y: print that pixel's fragments, its exact composite, and each "
-                          "strategy's value and error there");
-    bool quiet = false;
-    renderCmd->add_flag("--quiet", quiet, "No progress line");
+    addCommon(renderCmd, "x,y: print that pixel's fragments, its exact composite, and each "
+                         "strategy's value and error there");
+    CLI::App* referenceCmd = app.add_subcommand(
+        "reference", "Render the ground truth: every surface along each pixel's ray (Embree), "
+                     "composited exactly");
+    addCommon(referenceCmd, "x,y: print that pixel's fragments and exact composite, and the "
+                            "reference's value there");
 
     app.add_subcommand("list", "List built-in scenes, catalogue scene files and strategies");
 
@@ -87,8 +94,10 @@ int main(int argc, char** argv) {
             listAll();
             return 0;
         }
+        render.reference = app.got_subcommand("reference");
+        CLI::App* cmd = render.reference ? referenceCmd : renderCmd;
         render.progress = !quiet && isatty(STDERR_FILENO);
-        if (renderCmd->count("--debug-pixel") > 0) render.debugPixel = parsePixel(debugPixel);
+        if (cmd->count("--debug-pixel") > 0) render.debugPixel = parsePixel(debugPixel);
         return oitref::runRender(render, std::cout, std::cerr);
     } catch (const oitref::InputError& e) {
         std::cerr << "oitref: error: " << e.what() << "\n";

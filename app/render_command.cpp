@@ -9,6 +9,7 @@
 #include "oit/registry.h"
 #include "oit/renderer.h"
 #include "raster/limits.h"
+#include "reference/reference_renderer.h"
 #include "scenes/scene_loader.h"
 
 #include <cstdio>
@@ -84,7 +85,8 @@ std::string fileStem(const std::string& strategy, int frame, int sceneFrames) {
 int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& err) {
     Scene scene = loadScene(o.scene);
     applyOverrides(o, scene);
-    const std::vector<std::string> strategies = selectStrategies(o.strategy);
+    const std::vector<std::string> strategies =
+        o.reference ? std::vector<std::string>{"reference"} : selectStrategies(o.strategy);
     const int frames = o.frames.value_or(scene.frameCount());
     const std::vector<Draw> draws = scene.draws();
     // Validate every frame before anything is written, so that bad input leaves no output.
@@ -130,17 +132,34 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
             if (o.progress)
                 err << strprintf("\r[%d/%d] %s frame %d   ", done + 1, total, id.c_str(), f)
                     << std::flush;
-            const RenderStats r =
-                renderer.render(frameInput(scene, f, draws), scene.background, id, image);
+            const RenderLabel label{o.scene, f, scene.frameCount()};
             const std::string stem = fileStem(id, f, scene.frameCount());
-            const nlohmann::json stats = statsJson({o.scene, f, scene.frameCount()}, r);
-            writeExr(output.path(stem + ".exr"), image);
+            nlohmann::json stats;
+            double ms = 0;
+            std::uint64_t fragments = 0, stored = 0;
+            if (o.reference) {
+                ReferenceResult ref = renderReference(frameInput(scene, f, draws), scene.background,
+                                                      {o.threads, false});
+                image = std::move(ref.image);
+                stats = referenceStatsJson(label, ref.stats);
+                writeExr(output.path(stem + ".exr"), image, ref.edgeAmbiguous);
+                ms = ref.stats.totalMs;
+                fragments = ref.stats.hits;
+                stored = ref.stats.surfaces;
+            } else {
+                const RenderStats r =
+                    renderer.render(frameInput(scene, f, draws), scene.background, id, image);
+                stats = statsJson(label, r);
+                writeExr(output.path(stem + ".exr"), image);
+                ms = r.totalMs;
+                fragments = r.raster.generated;
+                stored = r.raster.stored;
+            }
             writePng(output.path(stem + ".png"), image);
             writeTextFile(output.path(stem + ".json"), stats.dump(2) + "\n");
             summary["renders"].push_back(stats);
-            out << strprintf("%-16s %6d %10.2f %14llu %14llu", id.c_str(), f, r.totalMs,
-                             (unsigned long long)r.raster.generated,
-                             (unsigned long long)r.raster.stored);
+            out << strprintf("%-16s %6d %10.2f %14llu %14llu", id.c_str(), f, ms,
+                             (unsigned long long)fragments, (unsigned long long)stored);
             if (o.debugPixel) {
                 const glm::vec4 c = image.at(o.debugPixel->first, o.debugPixel->second);
                 const glm::vec4 d = glm::abs(c - probes[std::size_t(f)].exact);

@@ -1,5 +1,6 @@
-// `oitref render`: renders a scene with one strategy or all of them and writes, per strategy
-// and frame, an EXR, a PNG and a JSON stats file, plus summary.json over the whole run.
+// `oitref render` and `oitref reference`: render a scene with one strategy, all of them, or
+// the Embree ground truth, and write, per strategy and frame, an EXR, a PNG and a JSON stats
+// file, plus summary.json over the whole run.
 #pragma once
 
 #include <filesystem>
@@ -13,7 +14,8 @@ namespace oitref {
 
 struct RenderCommandOptions {
     std::string scene = "planes";
-    std::string strategy = "all";  // an id from the registry, or "all"
+    std::string strategy = "all";  // an id from the registry, or "all"; ignored for reference
+    bool reference = false;        // render the Embree ground truth instead of strategies
     std::filesystem::path out = "out";
     std::optional<int> width, height;  // override the scene's resolution
     int threads = 0;                   // 0 = synchronous

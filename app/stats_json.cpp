@@ -43,4 +43,31 @@ nlohmann::json statsJson(const RenderLabel& label, const RenderStats& s) {
     };
 }
 
+nlohmann::json referenceStatsJson(const RenderLabel& label, const ReferenceStats& s) {
+    const double seconds = s.traceMs / 1000.0;
+    return {
+        {"scene", label.scene},
+        {"strategy", "reference"},
+        {"frame", label.frame},
+        {"frame_count", label.frameCount},
+        {"resolution", {s.width, s.height}},
+        {"threads", s.threads},
+        {"triangles", s.triangles},
+        {"rays", s.rays},
+        {"hits",
+         {{"reported", s.hits},
+          {"duplicates", s.duplicateHits},
+          {"not_owned", s.rejectedHits},
+          {"completed_by_fill_rule", s.completedSurfaces}}},
+        {"surfaces", s.surfaces},
+        {"edge_samples", s.edgeSamples},
+        {"edge_ambiguous_pixels", s.edgeAmbiguousPixels},
+        {"worst_depth_difference", s.worstDepthDifference},
+        {"rays_per_s", seconds > 0 ? double(s.rays) / seconds : 0.0},
+        {"hits_per_s", seconds > 0 ? double(s.hits) / seconds : 0.0},
+        {"ms", {{"bvh_build", s.buildMs}, {"trace", s.traceMs}, {"total", s.totalMs}}},
+        {"build", buildJson()},
+    };
+}
+
 }  // namespace oitref

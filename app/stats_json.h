@@ -2,6 +2,7 @@
 #pragma once
 
 #include "oit/renderer.h"
+#include "reference/reference_renderer.h"
 
 #include <nlohmann/json.hpp>
 
@@ -16,6 +17,7 @@ struct RenderLabel {
 };
 
 nlohmann::json statsJson(const RenderLabel& label, const RenderStats& stats);
+nlohmann::json referenceStatsJson(const RenderLabel& label, const ReferenceStats& stats);
 
 // Version, build type and compiler of this binary.
 nlohmann::json buildJson();

@@ -99,6 +99,27 @@ TEST_F(Cli, RenderWritesImagesStatsAndSummary) {
             << "temporary file left: " << e.path();
 }
 
+TEST_F(Cli, ReferenceWritesTheGroundTruth) {
+    const fs::path out = dir_ / "ref";
+    const CommandResult r =
+        run("reference --scene planes:n=8,width=64,height=32 --threads 2 --out " + out.string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const Image img = readExr(out / "reference.exr");
+    glm::dvec4 exact(0.0);
+    for (int i = 0; i < 8; ++i) {
+        const glm::dvec3 c((37 * i % 101) / 100.0, (53 * i % 101) / 100.0, (71 * i % 101) / 100.0);
+        exact += (1.0 - exact.a) * glm::dvec4(c * 0.5, 0.5);
+    }
+    for (const glm::vec4& c : img.color)
+        for (int k = 0; k < 4; ++k) ASSERT_NEAR(c[k], exact[k], 1e-7);
+    const auto stats = nlohmann::json::parse(read(out / "reference.json"));
+    EXPECT_EQ(stats["rays"].get<std::uint64_t>(), 64u * 32u);
+    EXPECT_EQ(stats["surfaces"].get<std::uint64_t>(), 64u * 32u * 8u);
+    EXPECT_TRUE(stats.contains("hits_per_s"));
+    EXPECT_EQ(run("reference --strategy opaque --out " + out.string()).exitCode, 2)
+        << "reference takes no --strategy";
+}
+
 TEST_F(Cli, DebugPixelPrintsFragmentsAndErrors) {
     const CommandResult r =
         run("render --scene planes:n=3,width=16,height=16 --strategy blend-unsorted "
