@@ -8,6 +8,8 @@
 #include "raster/limits.h"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -48,14 +50,39 @@ std::vector<glm::vec3> snappedWorldTriangles(std::span<const SetupTriangle> tria
 // (and at vertices it can miss; shared/notes/embree-ground-truth.md §2).
 constexpr double kEdgeBand = 1.0;
 
-// Distance in sub-pixels from the sample to the nearest edge line of t.
-double edgeDistance(const SetupTriangle& t, const std::int64_t e[3]) {
-    double d = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < 3; ++k)
-        d = std::min(d,
-                     std::abs(double(e[k])) / std::hypot(double(t.edge[k].a), double(t.edge[k].b)));
-    return d;
-}
+// The set-up triangles around each vertex. Vertices a mesh shares are bit-identical after setup
+// (one clip vertex), so (x, y, depth, 1/w) identifies them; a sorted table keeps lookups
+// deterministic.
+class VertexAdjacency {
+public:
+    explicit VertexAdjacency(const std::vector<SetupTriangle>& triangles) {
+        entries_.reserve(triangles.size() * 3);
+        for (std::uint32_t i = 0; i < triangles.size(); ++i)
+            for (int k = 0; k < 3; ++k) entries_.push_back({keyOf(triangles[i], k), i});
+        std::sort(entries_.begin(), entries_.end());
+    }
+
+    // Appends the triangles around vertex k of t to `out`.
+    void around(const SetupTriangle& t, int k, std::vector<std::uint32_t>& out) const {
+        const Key key = keyOf(t, k);
+        auto it = std::lower_bound(entries_.begin(), entries_.end(), Entry{key, 0});
+        for (; it != entries_.end() && it->key == key; ++it) out.push_back(it->triangle);
+    }
+
+private:
+    using Key = std::array<std::uint32_t, 4>;
+    struct Entry {
+        Key key;
+        std::uint32_t triangle;
+        auto operator<=>(const Entry&) const = default;
+    };
+    static Key keyOf(const SetupTriangle& t, int k) {
+        return {std::bit_cast<std::uint32_t>(t.x[k]), std::bit_cast<std::uint32_t>(t.y[k]),
+                std::bit_cast<std::uint32_t>(t.windowDepth[k]),
+                std::bit_cast<std::uint32_t>(t.invW[k])};
+    }
+    std::vector<Entry> entries_;
+};
 
 struct HitSurface {
     DepthKey key;
@@ -71,10 +98,11 @@ struct Ray {
 struct PixelTracer {
     const FrameInput& input;
     const std::vector<SetupTriangle>& triangles;
-    const BinnedTriangles& bins;
+    const VertexAdjacency& adjacency;
     const EmbreeScene& scene;
     const glm::dmat4 worldFromClip;
     const glm::dmat4 clipFromWorld;
+    const glm::vec3 eye;
     const glm::vec4 background;
     const ReferenceOptions& options;
     Image& image;
@@ -87,7 +115,7 @@ struct PixelTracer {
     };
 
     void pixel(int x, int y, std::vector<EmbreeHit>& hits, std::vector<HitSurface>& surfaces,
-               Counters& c) const {
+               std::vector<std::uint32_t>& neighbours, Counters& c) const {
         // The ray through the pixel centre, from the near plane (t = 0) to the far plane (1).
         const double nx = 2.0 * (x + 0.5) / input.view.width - 1.0;
         const double ny = 1.0 - 2.0 * (y + 0.5) / input.view.height;
@@ -107,7 +135,7 @@ struct PixelTracer {
         const std::int64_t px = std::int64_t{x} * limits::kSubPixelScale + limits::kHalfPixel;
         const std::int64_t py = std::int64_t{y} * limits::kSubPixelScale + limits::kHalfPixel;
         surfaces.clear();
-        bool nearEdge = false;
+        neighbours.clear();
         for (std::size_t h = 0; h < hits.size(); ++h) {
             if (h > 0 && hits[h].primitive == hits[h - 1].primitive) {
                 ++c.duplicates;
@@ -122,32 +150,43 @@ struct PixelTracer {
                 e[k] = t.edge[k].at(px, py);
                 covered &= e[k] + t.bias[k] >= 0;
             }
-            nearEdge |= edgeDistance(t, e) <= kEdgeBand;
+            // Near an edge, the triangles around its two vertices may own the sample.
+            for (int k = 0; k < 3; ++k)
+                if (double(e[k]) * double(e[k]) <=
+                    kEdgeBand * kEdgeBand *
+                        (double(t.edge[k].a) * t.edge[k].a + double(t.edge[k].b) * t.edge[k].b)) {
+                    adjacency.around(t, (k + 1) % 3, neighbours);
+                    adjacency.around(t, (k + 2) % 3, neighbours);
+                }
             if (!covered) {
                 ++c.rejected;
                 continue;
             }
             shade(t, x, y, e, &hits[h], ray, surfaces, c);
         }
-        if (nearEdge) completeNearEdge(x, y, px, py, hits, ray, surfaces, c);
+        if (!neighbours.empty()) completeNearEdge(x, y, px, py, hits, neighbours, ray, surfaces, c);
         c.surfaces += surfaces.size();
         composite(x, y, surfaces);
     }
 
     // Near an edge, the owner of the sample may be a triangle Embree did not report: test the
-    // other triangles of the pixel's tile (the rasterizer's bin) with the same fixed-point rule
-    // and add those that own it. A pixel where that found a surface is edge-ambiguous for
-    // Embree alone; the answer is still exact.
+    // triangles around that edge's vertices with the same fixed-point rule and add those that
+    // own it. A pixel where that found a surface is edge-ambiguous for Embree alone; the
+    // answer is still exact.
     void completeNearEdge(int x, int y, std::int64_t px, std::int64_t py,
-                          const std::vector<EmbreeHit>& hits, const Ray& ray,
+                          const std::vector<EmbreeHit>& hits,
+                          std::vector<std::uint32_t>& neighbours, const Ray& ray,
                           std::vector<HitSurface>& surfaces, Counters& c) const {
         ++c.edgeSamples;
-        const TileGrid& grid = bins.grid;
-        const int tile = (y / limits::kTileSize) * grid.tilesX + x / limits::kTileSize;
+        std::sort(neighbours.begin(), neighbours.end());
+        neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
         bool added = false;
-        for (const std::uint32_t i : bins.tile(tile)) {
+        for (const std::uint32_t i : neighbours) {
+            const bool reported = std::binary_search(
+                hits.begin(), hits.end(), EmbreeHit{i, 0, 0, 0},
+                [](const EmbreeHit& a, const EmbreeHit& b) { return a.primitive < b.primitive; });
+            if (reported) continue;
             const SetupTriangle& t = triangles[i];
-            if (x < t.minX || x > t.maxX || y < t.minY || y > t.maxY) continue;
             std::int64_t e[3];
             bool covered = true;
             for (int k = 0; k < 3; ++k) {
@@ -155,9 +194,6 @@ struct PixelTracer {
                 covered &= e[k] + t.bias[k] >= 0;
             }
             if (!covered) continue;
-            const bool reported = std::any_of(hits.begin(), hits.end(),
-                                              [&](const EmbreeHit& h) { return h.primitive == i; });
-            if (reported) continue;
             shade(t, x, y, e, nullptr, ray, surfaces, c);
             ++c.completed;
             added = true;
@@ -196,8 +232,8 @@ struct PixelTracer {
         in.drawIndex = t.drawIndex;
         in.primitiveIndex = t.primitiveIndex;
         in.objectId = t.objectId;
-        const ShadedFragment f = oitref::shade(input.materials[t.materialIndex], in, *input.lights,
-                                               input.view.eyeWorld());
+        const ShadedFragment f =
+            oitref::shade(input.materials[t.materialIndex], in, *input.lights, eye);
         if (f.discarded) return;
         const bool opaque = options.allOpaque || f.opaque();
         const double a = opaque ? 1.0 : std::clamp(double(f.alpha), 0.0, 1.0);
@@ -252,12 +288,14 @@ ReferenceResult renderReference(const FrameInput& input, const glm::vec4& backgr
 
     result.image = Image(input.view.width, input.view.height);
     result.edgeAmbiguous.assign(result.image.color.size(), 0);
+    const VertexAdjacency adjacency(frame.triangles);
     const PixelTracer tracer{input,
                              frame.triangles,
-                             frame.bins,
+                             adjacency,
                              scene,
                              glm::inverse(glm::dmat4(input.view.clipFromWorld())),
                              glm::dmat4(input.view.clipFromWorld()),
+                             input.view.eyeWorld(),
                              background,
                              options,
                              result.image,
@@ -269,8 +307,10 @@ ReferenceResult renderReference(const FrameInput& input, const glm::vec4& backgr
         const TileRect r = grid.rect(int(tile));
         std::vector<EmbreeHit> hits;
         std::vector<HitSurface> surfaces;
+        std::vector<std::uint32_t> neighbours;
         for (int y = r.y0; y < r.y1; ++y)
-            for (int x = r.x0; x < r.x1; ++x) tracer.pixel(x, y, hits, surfaces, counters[tile]);
+            for (int x = r.x0; x < r.x1; ++x)
+                tracer.pixel(x, y, hits, surfaces, neighbours, counters[tile]);
     });
     stats.traceMs = msSince(traceStart);
     stats.rays = std::uint64_t(input.view.width) * std::uint64_t(input.view.height);
