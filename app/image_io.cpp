@@ -1,5 +1,7 @@
 #include "image_io.h"
 
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
 #include <cmath>
@@ -95,6 +97,23 @@ void writePng(const fs::path& file, const Image& image) {
         for (int k = 0; k < 3; ++k) pixels[i * 4 + k] = quantize(linearToSrgb(c[k] * inv));
         pixels[i * 4 + 3] = quantize(c.a);
     }
+    writeAtomically(file, [&](const fs::path& tmp) {
+        writeOiio(tmp, spec, OIIO::TypeDesc::UINT8, pixels.data());
+    });
+}
+
+void writeHeatMapPng(const fs::path& file, int width, int height, std::span<const float> values,
+                     float maxValue) {
+    OIIO::ImageBuf src(OIIO::ImageSpec(width, height, 1, OIIO::TypeDesc::FLOAT));
+    const float scale = maxValue > 0.0f ? 1.0f / maxValue : 0.0f;
+    std::vector<float> scaled(values.size());
+    for (std::size_t i = 0; i < values.size(); ++i) scaled[i] = std::min(values[i] * scale, 1.0f);
+    src.set_pixels(src.roi(), OIIO::TypeDesc::FLOAT, scaled.data());
+    const OIIO::ImageBuf mapped = OIIO::ImageBufAlgo::color_map(src, 0, "inferno");
+    if (mapped.has_error()) throw std::runtime_error("heat map: " + mapped.geterror());
+    std::vector<unsigned char> pixels(std::size_t(width) * height * 3);
+    mapped.get_pixels(mapped.roi(), OIIO::TypeDesc::UINT8, pixels.data());
+    const OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
     writeAtomically(file, [&](const fs::path& tmp) {
         writeOiio(tmp, spec, OIIO::TypeDesc::UINT8, pixels.data());
     });

@@ -20,6 +20,11 @@ void writeExr(const std::filesystem::path& file, const Image& image,
 // 8-bit sRGB PNG with straight alpha.
 void writePng(const std::filesystem::path& file, const Image& image);
 
+// A heat map PNG of one value per pixel (row 0 on top), mapped through the perceptually
+// uniform "inferno" colour map with 0 black and maxValue (or above) bright yellow.
+void writeHeatMapPng(const std::filesystem::path& file, int width, int height,
+                     std::span<const float> values, float maxValue);
+
 // Writes `text` to `file` atomically.
 void writeTextFile(const std::filesystem::path& file, const std::string& text);
 

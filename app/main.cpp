@@ -1,6 +1,7 @@
 // The `oitref` command line: subcommands render, reference and list.
-// Exit codes: 0 success, 2 bad input (one line on stderr saying what and where), 1 any other
-// failure (for example an unwritable output folder).
+// Exit codes: 0 success, 2 bad input (one line on stderr saying what and where), 3 images differ
+// beyond the tolerance (compare), 1 any other failure (for example an unwritable output folder).
+#include "compare_command.h"
 #include "printf.h"
 #include "render_command.h"
 
@@ -79,6 +80,17 @@ int main(int argc, char** argv) {
     addCommon(referenceCmd, "x,y: print that pixel's fragments and exact composite, and the "
                             "reference's value there");
 
+    oitref::CompareCommandOptions compare;
+    CLI::App* compareCmd = app.add_subcommand(
+        "compare", "Error figures between two images (RGBA): max, mean, RMSE, PSNR, pixels over "
+                   "the tolerance, the worst pixel; exit 3 when some pixel is over");
+    compareCmd->add_option("A", compare.a, "First image (EXR)")->required();
+    compareCmd->add_option("B", compare.b, "Second image (EXR)")->required();
+    compareCmd->add_option("--tolerance", compare.tolerance, "Per-channel tolerance")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    compareCmd->add_option("--diff", compare.diff, "Write an error heat map (PNG) here");
+
     app.add_subcommand("list", "List built-in scenes, catalogue scene files and strategies");
 
     try {
@@ -94,6 +106,7 @@ int main(int argc, char** argv) {
             listAll();
             return 0;
         }
+        if (app.got_subcommand("compare")) return oitref::runCompare(compare, std::cout);
         render.reference = app.got_subcommand("reference");
         CLI::App* cmd = render.reference ? referenceCmd : renderCmd;
         render.progress = !quiet && isatty(STDERR_FILENO);

@@ -1,0 +1,90 @@
+#include "compare_command.h"
+
+#include "image_io.h"
+#include "printf.h"
+#include "render_command.h"
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <cmath>
+#include <ostream>
+#include <vector>
+
+namespace oitref {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+OIIO::ImageBuf readRgba(const fs::path& file) {
+    if (!fs::is_regular_file(file)) throw InputError(file.string() + ": no such image file");
+    OIIO::ImageBuf buf(file.string());
+    // RGBA only: the images may carry different AOV channels (the reference's edgeAmbiguous).
+    if (!buf.read(0, 0, 0, 4, true, OIIO::TypeDesc::FLOAT) || buf.nchannels() != 4)
+        throw InputError(file.string() + ": cannot read it as an RGBA image" +
+                         (buf.has_error() ? ": " + buf.geterror() : std::string()));
+    return buf;
+}
+
+glm::vec4 pixelAt(const OIIO::ImageBuf& buf, int x, int y) {
+    float p[4];
+    buf.getpixel(x, y, 0, p, 4);
+    return {p[0], p[1], p[2], p[3]};
+}
+
+}  // namespace
+
+ImageComparison compareImageFiles(const fs::path& a, const fs::path& b, double tolerance,
+                                  const std::optional<fs::path>& heatMap) {
+    const OIIO::ImageBuf A = readRgba(a), B = readRgba(b);
+    const OIIO::ROI rgba(0, A.spec().width, 0, A.spec().height, 0, 1, 0, 4);
+    if (A.spec().width != B.spec().width || A.spec().height != B.spec().height)
+        throw InputError(strprintf("%s is %dx%d but %s is %dx%d", a.c_str(), A.spec().width,
+                                   A.spec().height, b.c_str(), B.spec().width, B.spec().height));
+    // (CompareResults::error is also set when values differ beyond the threshold, so it is not
+    // an error here; reading already checked the files.)
+    const auto r = OIIO::ImageBufAlgo::compare(A, B, float(tolerance), float(tolerance), rgba);
+
+    ImageComparison c;
+    c.width = A.spec().width;
+    c.height = A.spec().height;
+    c.maxAbs = r.maxerror;
+    c.meanAbs = r.meanerror;
+    c.rmse = r.rms_error;
+    c.psnr = r.PSNR;
+    c.worstX = r.maxx;
+    c.worstY = r.maxy;
+    c.worstA = pixelAt(A, r.maxx, r.maxy);
+    c.worstB = pixelAt(B, r.maxx, r.maxy);
+    // Per-pixel maximum channel error: counts the pixels over the tolerance, and is the heat map.
+    const OIIO::ImageBuf perPixel =
+        OIIO::ImageBufAlgo::maxchan(OIIO::ImageBufAlgo::absdiff(A, B, rgba));
+    std::vector<float> errors(std::size_t(c.width) * c.height);
+    perPixel.get_pixels(perPixel.roi(), OIIO::TypeDesc::FLOAT, errors.data());
+    for (const float e : errors) c.pixelsOverTolerance += e > tolerance;
+    c.shareOverTolerance = double(c.pixelsOverTolerance) / double(errors.size());
+    if (heatMap) writeHeatMapPng(*heatMap, c.width, c.height, errors, float(c.maxAbs));
+    return c;
+}
+
+int runCompare(const CompareCommandOptions& o, std::ostream& out) {
+    const ImageComparison c = compareImageFiles(o.a, o.b, o.tolerance, o.diff);
+    const auto v = [](const glm::vec4& p) {
+        return strprintf("(%.7g, %.7g, %.7g, %.7g)", double(p.r), double(p.g), double(p.b),
+                         double(p.a));
+    };
+    out << strprintf("%dx%d, RGBA\n", c.width, c.height);
+    out << strprintf("max abs error   %.6e at (%d, %d): %s vs %s\n", c.maxAbs, c.worstX, c.worstY,
+                     v(c.worstA).c_str(), v(c.worstB).c_str());
+    out << strprintf("mean abs error  %.6e\nRMSE            %.6e\nPSNR            %.2f dB\n",
+                     c.meanAbs, c.rmse, c.psnr);
+    out << strprintf("over %.1e     %llu pixels (%.4f %%)\n", o.tolerance,
+                     (unsigned long long)c.pixelsOverTolerance, 100.0 * c.shareOverTolerance);
+    if (o.diff)
+        out << strprintf("heat map        %s (black 0 to yellow %.3e, inferno)\n",
+                         fs::absolute(*o.diff).c_str(), c.maxAbs);
+    return c.pixelsOverTolerance == 0 ? 0 : 3;
+}
+
+}  // namespace oitref

@@ -1,0 +1,74 @@
+// The compare tool on synthetic images with known figures.
+#include "app/compare_command.h"
+#include "app/image_io.h"
+#include "app/render_command.h"
+
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <cmath>
+#include <random>
+
+namespace oitref {
+namespace {
+
+namespace fs = std::filesystem;
+
+class CompareTest : public testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() /
+               ("oitref-compare-" + std::to_string(std::random_device{}()));
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+    fs::path dir_;
+};
+
+TEST_F(CompareTest, FiguresMatchTheKnownDifferences) {
+    Image a(4, 2);
+    for (glm::vec4& c : a.color) c = glm::vec4(0.5f, 0.5f, 0.5f, 1.0f);
+    Image b = a;
+    b.color[b.index(3, 1)].r += 0.25f;    // over any small tolerance
+    b.color[b.index(0, 0)].g += 1.0e-6f;  // under it
+    writeExr(dir_ / "a.exr", a);
+    writeExr(dir_ / "b.exr", b);
+    const ImageComparison c =
+        compareImageFiles(dir_ / "a.exr", dir_ / "b.exr", 1e-5, dir_ / "diff.png");
+    EXPECT_NEAR(c.maxAbs, 0.25, 1e-7);
+    EXPECT_EQ(c.worstX, 3);
+    EXPECT_EQ(c.worstY, 1);
+    EXPECT_FLOAT_EQ(c.worstA.r, 0.5f);
+    EXPECT_FLOAT_EQ(c.worstB.r, 0.75f);
+    const double sum = 0.25 + 1e-6, sumSq = 0.0625 + 1e-12;
+    EXPECT_NEAR(c.meanAbs, sum / 32.0, 1e-8);
+    EXPECT_NEAR(c.rmse, std::sqrt(sumSq / 32.0), 1e-7);
+    EXPECT_NEAR(c.psnr, 20.0 * std::log10(1.0 / std::sqrt(sumSq / 32.0)), 1e-3);
+    EXPECT_EQ(c.pixelsOverTolerance, 1u);
+    EXPECT_DOUBLE_EQ(c.shareOverTolerance, 1.0 / 8.0);
+    auto in = OIIO::ImageInput::open((dir_ / "diff.png").string());
+    ASSERT_TRUE(in);
+    EXPECT_EQ(in->spec().width, 4);
+    EXPECT_EQ(in->spec().nchannels, 3);
+}
+
+TEST_F(CompareTest, IdenticalImagesAreWithinAnyTolerance) {
+    Image a(3, 3);
+    writeExr(dir_ / "a.exr", a);
+    const ImageComparison c = compareImageFiles(dir_ / "a.exr", dir_ / "a.exr", 0.0);
+    EXPECT_EQ(c.maxAbs, 0.0);
+    EXPECT_EQ(c.pixelsOverTolerance, 0u);
+}
+
+TEST_F(CompareTest, BadInputIsAnInputError) {
+    writeExr(dir_ / "a.exr", Image(4, 2));
+    writeExr(dir_ / "b.exr", Image(2, 4));
+    EXPECT_THROW(compareImageFiles(dir_ / "a.exr", dir_ / "b.exr", 1e-5), InputError);
+    EXPECT_THROW(compareImageFiles(dir_ / "a.exr", dir_ / "missing.exr", 1e-5), InputError);
+    std::ofstream(dir_ / "junk.exr") << "not an image";
+    EXPECT_THROW(compareImageFiles(dir_ / "junk.exr", dir_ / "a.exr", 1e-5), InputError);
+}
+
+}  // namespace
+}  // namespace oitref
