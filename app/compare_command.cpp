@@ -2,6 +2,7 @@
 
 #include "image_io.h"
 #include "printf.h"
+#include "raster/image.h"
 #include "render_command.h"
 
 #include <OpenImageIO/imagebuf.h>
@@ -33,19 +34,14 @@ glm::vec4 pixelAt(const OIIO::ImageBuf& buf, int x, int y) {
     return {p[0], p[1], p[2], p[3]};
 }
 
-}  // namespace
-
-ImageComparison compareImageFiles(const fs::path& a, const fs::path& b, double tolerance,
-                                  const std::optional<fs::path>& heatMap) {
-    const OIIO::ImageBuf A = readRgba(a), B = readRgba(b);
+// The figures of two RGBA float buffers of equal size (see compareImages).
+ImageComparison compareBuffers(const OIIO::ImageBuf& A, const OIIO::ImageBuf& B, double tolerance,
+                               std::span<const std::uint8_t> exclude,
+                               const std::optional<fs::path>& heatMap) {
     const OIIO::ROI rgba(0, A.spec().width, 0, A.spec().height, 0, 1, 0, 4);
-    if (A.spec().width != B.spec().width || A.spec().height != B.spec().height)
-        throw InputError(strprintf("%s is %dx%d but %s is %dx%d", a.c_str(), A.spec().width,
-                                   A.spec().height, b.c_str(), B.spec().width, B.spec().height));
     // (CompareResults::error is also set when values differ beyond the threshold, so it is not
-    // an error here; reading already checked the files.)
+    // an error here.)
     const auto r = OIIO::ImageBufAlgo::compare(A, B, float(tolerance), float(tolerance), rgba);
-
     ImageComparison c;
     c.width = A.spec().width;
     c.height = A.spec().height;
@@ -62,10 +58,37 @@ ImageComparison compareImageFiles(const fs::path& a, const fs::path& b, double t
         OIIO::ImageBufAlgo::maxchan(OIIO::ImageBufAlgo::absdiff(A, B, rgba));
     std::vector<float> errors(std::size_t(c.width) * c.height);
     perPixel.get_pixels(perPixel.roi(), OIIO::TypeDesc::FLOAT, errors.data());
-    for (const float e : errors) c.pixelsOverTolerance += e > tolerance;
+    for (std::size_t i = 0; i < errors.size(); ++i)
+        c.pixelsOverTolerance += errors[i] > tolerance && (exclude.empty() || !exclude[i]);
     c.shareOverTolerance = double(c.pixelsOverTolerance) / double(errors.size());
     if (heatMap) writeHeatMapPng(*heatMap, c.width, c.height, errors, float(c.maxAbs));
     return c;
+}
+
+OIIO::ImageBuf toImageBuf(const Image& image) {
+    OIIO::ImageBuf buf(OIIO::ImageSpec(image.width, image.height, 4, OIIO::TypeDesc::FLOAT));
+    buf.set_pixels(buf.roi(), OIIO::TypeDesc::FLOAT, image.color.data());
+    return buf;
+}
+
+}  // namespace
+
+ImageComparison compareImages(const Image& a, const Image& b, double tolerance,
+                              std::span<const std::uint8_t> exclude,
+                              const std::optional<fs::path>& heatMap) {
+    if (a.width != b.width || a.height != b.height)
+        throw InputError(
+            strprintf("images of %dx%d and %dx%d", a.width, a.height, b.width, b.height));
+    return compareBuffers(toImageBuf(a), toImageBuf(b), tolerance, exclude, heatMap);
+}
+
+ImageComparison compareImageFiles(const fs::path& a, const fs::path& b, double tolerance,
+                                  const std::optional<fs::path>& heatMap) {
+    const OIIO::ImageBuf A = readRgba(a), B = readRgba(b);
+    if (A.spec().width != B.spec().width || A.spec().height != B.spec().height)
+        throw InputError(strprintf("%s is %dx%d but %s is %dx%d", a.c_str(), A.spec().width,
+                                   A.spec().height, b.c_str(), B.spec().width, B.spec().height));
+    return compareBuffers(A, B, tolerance, {}, heatMap);
 }
 
 int runCompare(const CompareCommandOptions& o, std::ostream& out) {

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iosfwd>
 #include <optional>
+#include <span>
 
 namespace oitref {
 
@@ -19,6 +20,15 @@ struct ImageComparison {
     int worstX = 0, worstY = 0;
     glm::vec4 worstA{0.0f}, worstB{0.0f};
 };
+
+struct Image;  // raster/image.h
+
+// Compares two images of the same size; pixels marked in `exclude` (if given) still enter the
+// figures but not pixelsOverTolerance. Writes the heat map of the per-pixel maximum channel
+// error (scaled to the maximum) when `heatMap` is given.
+ImageComparison compareImages(const Image& a, const Image& b, double tolerance,
+                              std::span<const std::uint8_t> exclude = {},
+                              const std::optional<std::filesystem::path>& heatMap = {});
 
 // Throws InputError when a file cannot be read or the sizes differ. Writes the heat map of
 // the per-pixel maximum channel error (scaled to the maximum) when `heatMap` is given.

@@ -4,6 +4,7 @@
 #include "compare_command.h"
 #include "printf.h"
 #include "render_command.h"
+#include "validate_command.h"
 
 #include "oit/registry.h"
 #include "raster/executor.h"
@@ -91,6 +92,25 @@ int main(int argc, char** argv) {
         ->check(CLI::NonNegativeNumber);
     compareCmd->add_option("--diff", compare.diff, "Write an error heat map (PNG) here");
 
+    oitref::ValidateCommandOptions validate;
+    validate.threads = render.threads;
+    CLI::App* validateCmd = app.add_subcommand(
+        "validate",
+        "Compare strategies with the ground truth; exit 3 when an exact strategy fails");
+    validateCmd->add_option("--scene", validate.scene, "Scene file or NAME[:key=value,...]")
+        ->capture_default_str();
+    validateCmd->add_option("--strategy", validate.strategy, "Strategy id, or 'all'")
+        ->capture_default_str();
+    validateCmd->add_option("--out", validate.out, "Write images and error heat maps here");
+    validateCmd->add_option("--width", validate.width, "Override the scene's width in pixels");
+    validateCmd->add_option("--height", validate.height, "Override the scene's height in pixels");
+    validateCmd->add_option("--threads", validate.threads, "Worker threads; 0 = synchronous")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 1024));
+    validateCmd->add_option("--tolerance", validate.tolerance, "Tolerance of the exact class")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+
     app.add_subcommand("list", "List built-in scenes, catalogue scene files and strategies");
 
     try {
@@ -107,6 +127,7 @@ int main(int argc, char** argv) {
             return 0;
         }
         if (app.got_subcommand("compare")) return oitref::runCompare(compare, std::cout);
+        if (app.got_subcommand("validate")) return oitref::runValidate(validate, std::cout);
         render.reference = app.got_subcommand("reference");
         CLI::App* cmd = render.reference ? referenceCmd : renderCmd;
         render.progress = !quiet && isatty(STDERR_FILENO);

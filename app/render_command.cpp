@@ -22,27 +22,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> selectStrategies(const std::string& spec) {
-    std::vector<std::string> ids;
-    if (spec == "all") {
-        for (const StrategyEntry& e : strategyRegistry()) ids.emplace_back(e.id);
-        return ids;
-    }
-    if (!findStrategy(spec))
-        throw InputError("unknown strategy '" + spec + "' (see `oitref list`)");
-    ids.push_back(spec);
-    return ids;
-}
-
 void applyOverrides(const RenderCommandOptions& o, Scene& scene) {
-    const auto check = [](const char* what, int v) {
-        if (v < 1 || v > limits::kMaxViewport)
-            throw InputError(strprintf("--%s %d is outside 1..%d", what, v, limits::kMaxViewport));
-    };
-    if (o.width) check("width", *o.width);
-    if (o.height) check("height", *o.height);
-    scene.setResolution(o.width.value_or(scene.camera.width),
-                        o.height.value_or(scene.camera.height));
+    applyResolution(o.width, o.height, scene);
     if (o.frames && (*o.frames < 1 || *o.frames > scene.frameCount()))
         throw InputError(strprintf("--frames %d is outside 1..%d (the scene's frames)", *o.frames,
                                    scene.frameCount()));
@@ -81,6 +62,29 @@ std::string fileStem(const std::string& strategy, int frame, int sceneFrames) {
 }
 
 }  // namespace
+
+std::vector<std::string> selectStrategies(const std::string& spec) {
+    std::vector<std::string> ids;
+    if (spec == "all") {
+        for (const StrategyEntry& e : strategyRegistry()) ids.emplace_back(e.id);
+        return ids;
+    }
+    if (!findStrategy(spec))
+        throw InputError("unknown strategy '" + spec + "' (see `oitref list`)");
+    ids.push_back(spec);
+    return ids;
+}
+
+void applyResolution(const std::optional<int>& width, const std::optional<int>& height,
+                     Scene& scene) {
+    const auto check = [](const char* what, int v) {
+        if (v < 1 || v > limits::kMaxViewport)
+            throw InputError(strprintf("--%s %d is outside 1..%d", what, v, limits::kMaxViewport));
+    };
+    if (width) check("width", *width);
+    if (height) check("height", *height);
+    scene.setResolution(width.value_or(scene.camera.width), height.value_or(scene.camera.height));
+}
 
 int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& err) {
     Scene scene = loadScene(o.scene);

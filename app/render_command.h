@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace oitref {
 
@@ -29,6 +30,14 @@ class InputError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
+
+struct Scene;
+
+// Shared by the commands: the strategy ids of `spec` ("all" or one id), and --width/--height
+// applied to a loaded scene (checked against the limits). Both throw InputError.
+std::vector<std::string> selectStrategies(const std::string& spec);
+void applyResolution(const std::optional<int>& width, const std::optional<int>& height,
+                     Scene& scene);
 
 // Returns the process exit code. Prints where the files went on `out`.
 int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostream& err);

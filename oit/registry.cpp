@@ -18,15 +18,17 @@ template <class S> std::unique_ptr<Strategy> make() {
 
 constexpr std::array kStrategies = {
     StrategyEntry{"opaque", "z-buffer only, alpha ignored (exact for opaque scenes)",
-                  "002 §4 \"None\"", &make<OpaqueStrategy>},
+                  "002 §4 \"None\"", ToleranceClass::Exact, true, &make<OpaqueStrategy>},
     StrategyEntry{"blend-unsorted",
                   "over blending in submission order (exact only if drawn back to front)",
-                  "002 §2.3, §3.2 \"delayed blend\"", &make<BlendUnsortedStrategy>},
+                  "002 §2.3, §3.2 \"delayed blend\"", ToleranceClass::Approximate, false,
+                  &make<BlendUnsortedStrategy>},
     StrategyEntry{"additive",
                   "colour += fragment colour, saturating (approximate, order-independent)",
-                  "002 §2.4.1", &make<AdditiveBlendStrategy>},
+                  "002 §2.4.1", ToleranceClass::Approximate, false, &make<AdditiveBlendStrategy>},
     StrategyEntry{"multiplicative", "colour *= fragment colour (approximate, order-independent)",
-                  "002 §2.4.2", &make<MultiplicativeBlendStrategy>},
+                  "002 §2.4.2", ToleranceClass::Approximate, false,
+                  &make<MultiplicativeBlendStrategy>},
 };
 
 }  // namespace

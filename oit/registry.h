@@ -10,10 +10,18 @@
 
 namespace oitref {
 
+// How `oitref validate` judges a strategy against the ground truth.
+enum class ToleranceClass {
+    Exact,        // max abs error <= 1e-5 on every pixel that is not edge-ambiguous, or it fails
+    Approximate,  // its error figures are reported; regression thresholds live in the tests
+};
+
 struct StrategyEntry {
     std::string_view id;       // the command-line name (DESIGN.md's catalogue)
     std::string_view summary;  // one line: what it does and whether it is exact
     std::string_view source;   // the seed section it follows
+    ToleranceClass tolerance;
+    bool ignoresAlpha;  // its exact answer is the all-opaque reference (the `opaque` strategy)
     std::unique_ptr<Strategy> (*create)();
 };
 

@@ -120,6 +120,48 @@ TEST_F(Cli, ReferenceWritesTheGroundTruth) {
         << "reference takes no --strategy";
 }
 
+TEST_F(Cli, ValidatePassesOnPlanesAndWritesHeatMaps) {
+    const fs::path out = dir_ / "val";
+    const CommandResult r = run("validate --scene planes:n=8,width=64,height=48 --strategy all "
+                                "--threads 2 --out " +
+                                out.string());
+    ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("opaque           exact"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("pass"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("FAIL"), std::string::npos) << r.out;
+    for (const char* f : {"reference.exr", "depth-complexity.png", "opaque.error.png",
+                          "blend-unsorted.error.png", "additive.exr"})
+        EXPECT_TRUE(fs::exists(out / f)) << f;
+    const CommandResult bad = run("validate --scene planes --strategy nonsense");
+    EXPECT_EQ(bad.exitCode, 2);
+}
+
+TEST_F(Cli, CompareReportsFiguresAndExitsThreeWhenOver) {
+    const fs::path a = dir_ / "a", b = dir_ / "b";
+    ASSERT_EQ(
+        run("render --scene planes:n=4,order=f2b,width=16,height=16 --strategy blend-unsorted "
+            "--out " +
+            a.string())
+            .exitCode,
+        0);
+    ASSERT_EQ(run("reference --scene planes:n=4,order=f2b,width=16,height=16 --out " + b.string())
+                  .exitCode,
+              0);
+    const CommandResult r =
+        run("compare " + (a / "blend-unsorted.exr").string() + " " +
+            (b / "reference.exr").string() + " --diff " + (dir_ / "d.png").string());
+    EXPECT_EQ(r.exitCode, 3) << r.out << r.err;
+    EXPECT_NE(r.out.find("max abs error"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("256 pixels"), std::string::npos) << r.out;
+    EXPECT_TRUE(fs::exists(dir_ / "d.png"));
+    const CommandResult same =
+        run("compare " + (b / "reference.exr").string() + " " + (b / "reference.exr").string());
+    EXPECT_EQ(same.exitCode, 0) << same.out;
+    EXPECT_EQ(run("compare " + (dir_ / "none.exr").string() + " " + (b / "reference.exr").string())
+                  .exitCode,
+              2);
+}
+
 TEST_F(Cli, DebugPixelPrintsFragmentsAndErrors) {
     const CommandResult r =
         run("render --scene planes:n=3,width=16,height=16 --strategy blend-unsorted "

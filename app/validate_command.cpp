@@ -1,0 +1,98 @@
+#include "validate_command.h"
+
+#include "compare_command.h"
+#include "image_io.h"
+#include "printf.h"
+#include "render_command.h"
+#include "staged_output.h"
+
+#include "oit/registry.h"
+#include "oit/renderer.h"
+#include "reference/reference_renderer.h"
+#include "scenes/scene_loader.h"
+
+#include <algorithm>
+#include <ostream>
+
+namespace oitref {
+
+int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
+    Scene scene = loadScene(o.scene);
+    applyResolution(o.width, o.height, scene);
+    const std::vector<std::string> ids = selectStrategies(o.strategy);
+    const std::vector<Draw> draws = scene.draws();
+    const FrameInput input = frameInput(scene, 0, draws);
+    try {
+        validateFrameInput(input);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(o.scene + ": " + e.what());
+    }
+    std::optional<StagedOutput> staged;
+    if (o.out) {
+        try {
+            staged.emplace(*o.out);
+        } catch (const std::invalid_argument& e) {
+            throw InputError(std::string("--out: ") + e.what());
+        }
+    }
+    const auto path = [&](const std::string& name) -> std::optional<std::filesystem::path> {
+        if (!staged) return std::nullopt;
+        return staged->path(name);
+    };
+
+    // The ground truth, and its all-opaque variant for strategies that ignore alpha.
+    const ReferenceResult reference = renderReference(input, scene.background, {o.threads, false});
+    std::optional<ReferenceResult> opaqueReference;
+    out << strprintf("scene %s, %dx%d, %d threads: reference %.2f ms, %llu edge-ambiguous pixels\n",
+                     o.scene.c_str(), scene.camera.width, scene.camera.height, o.threads,
+                     reference.stats.totalMs,
+                     (unsigned long long)reference.stats.edgeAmbiguousPixels);
+    out << strprintf("%-16s %-11s %11s %11s %11s %8s %10s %10s %8s  %s\n", "strategy", "class",
+                     "max abs", "mean abs", "RMSE", "PSNR", "over tol", "ms", "x ref", "result");
+    Renderer renderer(RenderOptions{o.threads});
+    Image image;
+    bool failed = false;
+    for (const std::string& id : ids) {
+        const StrategyEntry& entry = *findStrategy(id);
+        if (entry.ignoresAlpha && !opaqueReference)
+            opaqueReference = renderReference(input, scene.background, {o.threads, true});
+        const ReferenceResult& truth = entry.ignoresAlpha ? *opaqueReference : reference;
+        const RenderStats stats = renderer.render(input, scene.background, id, image);
+        const ImageComparison c = compareImages(image, truth.image, o.tolerance,
+                                                truth.edgeAmbiguous, path(id + ".error.png"));
+        const bool exact = entry.tolerance == ToleranceClass::Exact;
+        const bool fail = exact && c.pixelsOverTolerance > 0;
+        failed |= fail;
+        out << strprintf("%-16s %-11s %11.3e %11.3e %11.3e %8.2f %10llu %10.2f %8.2f  %s\n",
+                         id.c_str(), exact ? "exact" : "approximate", c.maxAbs, c.meanAbs, c.rmse,
+                         c.psnr, (unsigned long long)c.pixelsOverTolerance, stats.totalMs,
+                         stats.totalMs / truth.stats.totalMs,
+                         fail    ? "FAIL"
+                         : exact ? "pass"
+                                 : "reported");
+        if (fail)
+            out << strprintf(
+                "  worst pixel %d,%d; reproduce: oitref render --scene '%s' --strategy "
+                "%s --width %d --height %d --debug-pixel %d,%d\n",
+                c.worstX, c.worstY, o.scene.c_str(), id.c_str(), scene.camera.width,
+                scene.camera.height, c.worstX, c.worstY);
+        if (staged) writeExr(staged->path(id + ".exr"), image);
+    }
+    if (staged) {
+        writeExr(staged->path("reference.exr"), reference.image, reference.edgeAmbiguous);
+        // Depth complexity: transparent surfaces in front of the first opaque one (seed 000
+        // Fig. 9, seed 001 Fig. 4.2d).
+        std::vector<float> layers(reference.image.transparentCount.begin(),
+                                  reference.image.transparentCount.end());
+        const float most = layers.empty() ? 0.0f : *std::max_element(layers.begin(), layers.end());
+        writeHeatMapPng(staged->path("depth-complexity.png"), scene.camera.width,
+                        scene.camera.height, layers, most);
+        staged->commit();
+        out << strprintf("heat maps (inferno, black 0 to yellow = maximum) in %s; depth complexity "
+                         "up to %.0f layers\n",
+                         staged->destination().c_str(), double(most));
+    }
+    return failed ? 3 : 0;
+}
+
+}  // namespace oitref

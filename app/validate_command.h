@@ -1,0 +1,26 @@
+// `oitref validate`: renders strategies and the ground truth of a scene, compares each strategy
+// with it, prints one row per strategy, writes error heat maps, and fails when a strategy of
+// the exact class is off by more than the tolerance on a pixel that is not edge-ambiguous.
+#pragma once
+
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+namespace oitref {
+
+struct ValidateCommandOptions {
+    std::string scene = "planes";
+    std::string strategy = "all";
+    std::optional<std::filesystem::path> out;  // heat maps and images, if given
+    std::optional<int> width, height;
+    int threads = 0;
+    double tolerance = 1e-5;  // of the exact class
+};
+
+// Exit code 0 when every exact strategy passes, 3 when one fails (its row says FAIL, and the
+// command that shows its worst pixel is printed).
+int runValidate(const ValidateCommandOptions& options, std::ostream& out);
+
+}  // namespace oitref
