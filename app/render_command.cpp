@@ -49,6 +49,12 @@ void printProbe(const PixelProbe& p, int x, int y, int frame, std::ostream& out)
                          f.frontFacing ? "front" : "back", double(f.alpha), double(f.color.r),
                          double(f.color.g), double(f.color.b));
     }
+    out << "  front to back (premultiplied accumulation):\n";
+    for (const PixelProbe::Step& s : p.steps)
+        out << strprintf("    %-10s -> (%.6f, %.6f, %.6f, %.6f)\n",
+                         s.fragment < 0 ? "background" : strprintf("#%d", s.fragment).c_str(),
+                         double(s.accumulated.r), double(s.accumulated.g), double(s.accumulated.b),
+                         double(s.accumulated.a));
     out << strprintf("  exact composite (premultiplied): (%.6f, %.6f, %.6f, %.6f)\n",
                      double(p.exact.r), double(p.exact.g), double(p.exact.b), double(p.exact.a));
 }

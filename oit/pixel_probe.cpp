@@ -49,21 +49,27 @@ PixelProbe probePixel(const FrameInput& input, const glm::vec4& background, int 
     ProbeSink sink{(y - work.rect.y0) * limits::kTileSize + (x - work.rect.x0), probe.fragments};
     work.rasterize(sink);
     probe.discarded = work.counters.discarded;  // only this pixel passes the sink's test
-    std::vector<ProbedFragment> sorted = probe.fragments;
-    std::sort(sorted.begin(), sorted.end(), [](const ProbedFragment& a, const ProbedFragment& b) {
-        return precedes(a.key, b.key);
+    std::vector<int> order(probe.fragments.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = int(i);
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+        return precedes(probe.fragments[std::size_t(a)].key, probe.fragments[std::size_t(b)].key);
     });
     glm::vec4 acc(0.0f);
-    for (const ProbedFragment& f : sorted) {
-        if (f.alpha >= 1.0f) {
+    for (const int i : order) {
+        const ProbedFragment& f = probe.fragments[std::size_t(i)];
+        const bool opaque = f.alpha >= 1.0f;
+        acc = compositing::under(acc,
+                                 opaque ? glm::vec4(f.color, 1.0f)
+                                        : ShadedFragment{f.color, f.alpha, false}.premultiplied());
+        probe.steps.push_back({i, acc});
+        if (opaque) {
             probe.nearestOpaque = f.key;
-            acc = compositing::under(acc, glm::vec4(f.color, 1.0f));
             break;
         }
-        acc = compositing::under(acc, ShadedFragment{f.color, f.alpha, false}.premultiplied());
         ++probe.transparentInFront;
     }
     probe.exact = compositing::under(acc, background);
+    probe.steps.push_back({-1, probe.exact});
     return probe;
 }
 

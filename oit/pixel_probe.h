@@ -28,6 +28,13 @@ struct PixelProbe {
     // then that surface, then the background: the exact answer.
     glm::vec4 exact{0.0f};
     int transparentInFront = 0;
+    // The exact composite step by step, nearest first: which fragment (index into
+    // `fragments`) and the premultiplied accumulation after it; the last step is the background.
+    struct Step {
+        int fragment;  // -1 for the background
+        glm::vec4 accumulated;
+    };
+    std::vector<Step> steps;
 };
 
 // Throws std::invalid_argument if (x, y) is outside the viewport.

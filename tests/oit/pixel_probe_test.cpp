@@ -18,6 +18,11 @@ TEST(PixelProbe, PlanesListsEveryQuadAndItsExactComposite) {
         EXPECT_LT(p.fragments[i].key.depth, p.fragments[i + 1].key.depth) << "f2b: nearest first";
     EXPECT_EQ(p.transparentInFront, 6);
     EXPECT_GT(p.nearestOpaque.depth, 1.0f) << "no opaque surface";
+    ASSERT_EQ(p.steps.size(), 7u) << "six fragments, then the background";
+    EXPECT_EQ(p.steps.front().fragment, 0) << "f2b: the first drawn is the nearest";
+    EXPECT_EQ(p.steps.back().fragment, -1);
+    EXPECT_EQ(p.steps.back().accumulated, p.exact);
+    EXPECT_FLOAT_EQ(p.steps.front().accumulated.a, 0.4f);
     // The same pixel of the b2f render, which is exact, matches the probe's composite.
     const Scene b2f = loadScene("planes:n=6,alpha=0.4,order=b2f,width=40,height=30");
     const std::vector<Draw> d2 = b2f.draws();

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <random>
 
 namespace oitref {
 namespace {
@@ -143,6 +144,43 @@ TEST(Reference, MatchesBlendUnsortedOnPlanesBackToFront) {
     for (std::size_t i = 0; i < ref.image.color.size(); ++i)
         for (int k = 0; k < 4; ++k)
             ASSERT_NEAR(ref.image.color[i][k], ras.image.color[i][k], 1e-5f) << i;
+}
+
+// Screen-parallel triangles at distinct depths, drawn far to near: back to front at every
+// pixel, so blend-unsorted is exact by construction and must equal the reference.
+TEST(Reference, MatchesBlendUnsortedOnADepthSortedSoup) {
+    Scene scene;
+    scene.camera.explicitMatrices = true;  // identity: positions are NDC
+    scene.camera.width = 96;
+    scene.camera.height = 80;
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(-1.2f, 1.2f), c(0.0f, 1.0f), a(0.1f, 0.9f);
+    const int count = 300;
+    for (int i = 0; i < count; ++i) {
+        const float z = 0.9f - 1.8f * float(i) / count;  // far to near in draw order
+        Mesh& m = scene.meshes.emplace_back();
+        m.positions = {{u(rng), u(rng), z}, {u(rng), u(rng), z}, {u(rng), u(rng), z}};
+        m.indices = {0, 1, 2};
+        UnlitMaterial mat;
+        mat.cull = CullMode::None;
+        mat.color = {c(rng), c(rng), c(rng)};
+        mat.alpha.value = a(rng);
+        scene.materials.push_back(mat);
+        scene.objects.push_back(
+            {"t", std::size_t(i), std::uint32_t(i), glm::mat4(1.0f), std::uint32_t(i)});
+    }
+    const std::vector<Draw> draws = scene.draws();
+    const FrameInput in = frameInput(scene, 0, draws);
+    const ReferenceResult ref = renderReference(in, glm::vec4(0.0f), {});
+    const RenderResult ras = render(in, glm::vec4(0.0f), "blend-unsorted", {2});
+    ASSERT_GT(ref.stats.surfaces, 100000u) << "many layers per pixel";
+    double worst = 0;
+    for (std::size_t i = 0; i < ref.image.color.size(); ++i)
+        for (int k = 0; k < 4; ++k)
+            worst =
+                std::max(worst, double(std::abs(ref.image.color[i][k] - ras.image.color[i][k])));
+    EXPECT_LE(worst, 1e-5);
+    EXPECT_EQ(ref.image.transparentCount, ras.image.transparentCount);
 }
 
 TEST(Reference, IsBitIdenticalForEveryThreadCount) {
