@@ -90,9 +90,11 @@ struct HitSurface {
     bool opaque;
 };
 
-// The ray as Embree received it (float), kept in double for the depth check.
+// The ray as Embree received it, with its clip-space z and w as linear functions of t (for
+// the depth check): clip(t) = clipFromWorld * (origin + t * direction).
 struct Ray {
-    glm::dvec3 origin, direction;
+    double z0, zt, w0, wt;
+    double windowDepth(double t) const { return 0.5 * (z0 + t * zt) / (w0 + t * wt) + 0.5; }
 };
 
 struct PixelTracer {
@@ -123,7 +125,9 @@ struct PixelTracer {
         const glm::dvec4 f = worldFromClip * glm::dvec4(nx, ny, 1.0, 1.0);
         const glm::vec3 origin(glm::dvec3(n) / n.w),
             direction(glm::dvec3(f) / f.w - glm::dvec3(n) / n.w);
-        const Ray ray{origin, direction};
+        const glm::dvec4 c0 = clipFromWorld * glm::dvec4(glm::dvec3(origin), 1.0);
+        const glm::dvec4 ct = clipFromWorld * glm::dvec4(glm::dvec3(direction), 0.0);
+        const Ray ray{c0.z, ct.z, c0.w, ct.w};
         hits.clear();
         // A little past the far plane: the depth test below, not Embree's tfar, clips.
         scene.allHits(origin, direction, 1.0f + 1e-4f, hits);
@@ -220,20 +224,17 @@ struct PixelTracer {
         // The same attributes as the rasterizer (bit for bit); Embree's own barycentrics of the
         // hit must agree with them, which checks that the ray met the snapped triangle where
         // the sample is.
-        interpolateAttributes(t, l1, l2, in);
-        if (hit) {
-            // Embree's distance along the ray, turned into window depth, against the plane.
-            const glm::dvec4 clip =
-                clipFromWorld * glm::dvec4(ray.origin + double(hit->t) * ray.direction, 1.0);
-            const double depth = 0.5 * clip.z / clip.w + 0.5;
-            c.worstDepth = std::max(c.worstDepth, std::abs(depth - double(in.windowDepth)));
-        }
+        const Material& material = input.materials[t.materialIndex];
+        if (std::visit([](const auto& m) { return readsAttributes(m); }, material))
+            interpolateAttributes(t, l1, l2, in);
+        if (hit)  // Embree's distance along the ray, turned into window depth, against the plane
+            c.worstDepth =
+                std::max(c.worstDepth, std::abs(ray.windowDepth(hit->t) - double(in.windowDepth)));
         in.frontFacing = t.frontFacing;
         in.drawIndex = t.drawIndex;
         in.primitiveIndex = t.primitiveIndex;
         in.objectId = t.objectId;
-        const ShadedFragment f =
-            oitref::shade(input.materials[t.materialIndex], in, *input.lights, eye);
+        const ShadedFragment f = oitref::shade(material, in, *input.lights, eye);
         if (f.discarded) return;
         const bool opaque = options.allOpaque || f.opaque();
         const double a = opaque ? 1.0 : std::clamp(double(f.alpha), 0.0, 1.0);
