@@ -59,6 +59,18 @@ void printProbe(const PixelProbe& p, int x, int y, int frame, std::ostream& out)
                      double(p.exact.r), double(p.exact.g), double(p.exact.b), double(p.exact.a));
 }
 
+// The reference's candidates at the debug pixel: what Embree reported and what the fill rule
+// made of it.
+void printDebugHits(const std::vector<DebugHit>& hits, std::ostream& out) {
+    static const char* const kFate[] = {"owned", "not owned (fill rule)", "duplicate",
+                                        "completed near an edge"};
+    out << strprintf("  reference candidates: %zu\n  %3s %9s %6s %8s %10s  %s\n", hits.size(), "#",
+                     "triangle", "draw", "prim", "t", "fate");
+    for (std::size_t i = 0; i < hits.size(); ++i)
+        out << strprintf("  %3zu %9u %6u %8u %10.7f  %s\n", i, hits[i].triangle, hits[i].drawIndex,
+                         hits[i].primitiveIndex, double(hits[i].t), kFate[int(hits[i].fate)]);
+}
+
 // A scene without a camera path gives STRATEGY; one with a path gives STRATEGY.FRAME, the
 // frame number padded to the digits of the scene's frame count (at least 4), so names sort.
 std::string fileStem(const std::string& strategy, int frame, int sceneFrames) {
@@ -148,8 +160,11 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
             double ms = 0;
             std::uint64_t fragments = 0, stored = 0;
             if (o.reference) {
+                std::optional<glm::ivec2> debug;
+                if (o.debugPixel) debug = glm::ivec2(o.debugPixel->first, o.debugPixel->second);
                 ReferenceResult ref = renderReference(frameInput(scene, f, draws), scene.background,
-                                                      {o.threads, false});
+                                                      {o.threads, false, debug});
+                if (debug) printDebugHits(ref.debugHits, out);
                 image = std::move(ref.image);
                 stats = referenceStatsJson(label, ref.stats);
                 writeExr(output.path(stem + ".exr"), image, ref.edgeAmbiguous);

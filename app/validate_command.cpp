@@ -41,7 +41,8 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
     };
 
     // The ground truth, and its all-opaque variant for strategies that ignore alpha.
-    const ReferenceResult reference = renderReference(input, scene.background, {o.threads, false});
+    const ReferenceResult reference =
+        renderReference(input, scene.background, {o.threads, false, std::nullopt});
     std::optional<ReferenceResult> opaqueReference;
     out << strprintf("scene %s, %dx%d, %d threads: reference %.2f ms, %llu edge-ambiguous pixels\n",
                      o.scene.c_str(), scene.camera.width, scene.camera.height, o.threads,
@@ -55,7 +56,8 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
     for (const std::string& id : ids) {
         const StrategyEntry& entry = *findStrategy(id);
         if (entry.ignoresAlpha && !opaqueReference)
-            opaqueReference = renderReference(input, scene.background, {o.threads, true});
+            opaqueReference =
+                renderReference(input, scene.background, {o.threads, true, std::nullopt});
         const ReferenceResult& truth = entry.ignoresAlpha ? *opaqueReference : reference;
         const RenderStats stats = renderer.render(input, scene.background, id, image);
         const ImageComparison c = compareImages(image, truth.image, o.tolerance,

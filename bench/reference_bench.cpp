@@ -19,7 +19,7 @@ void BM_Reference(benchmark::State& state) {
     ReferenceStats last;
     for (auto _ : state) {
         const ReferenceResult r =
-            renderReference(in, scene.background, {int(state.range(1)), false});
+            renderReference(in, scene.background, {int(state.range(1)), false, std::nullopt});
         benchmark::DoNotOptimize(r.image.color.data());
         last = r.stats;
     }

@@ -109,6 +109,7 @@ struct PixelTracer {
     const ReferenceOptions& options;
     Image& image;
     std::vector<std::uint8_t>& ambiguous;
+    std::vector<DebugHit>& debugHits;  // written only for options.debugPixel, by one task
 
     struct Counters {
         std::uint64_t hits = 0, duplicates = 0, rejected = 0, surfaces = 0, ambiguous = 0;
@@ -140,9 +141,16 @@ struct PixelTracer {
         const std::int64_t py = std::int64_t{y} * limits::kSubPixelScale + limits::kHalfPixel;
         surfaces.clear();
         neighbours.clear();
+        const bool debug = options.debugPixel && *options.debugPixel == glm::ivec2(x, y);
+        const auto record = [&](std::uint32_t i, float tHit, DebugHit::Fate fate) {
+            if (debug)
+                debugHits.push_back(
+                    {i, triangles[i].drawIndex, triangles[i].primitiveIndex, tHit, fate});
+        };
         for (std::size_t h = 0; h < hits.size(); ++h) {
             if (h > 0 && hits[h].primitive == hits[h - 1].primitive) {
                 ++c.duplicates;
+                record(hits[h].primitive, hits[h].t, DebugHit::Fate::Duplicate);
                 continue;
             }
             const SetupTriangle& t = triangles[hits[h].primitive];
@@ -164,11 +172,14 @@ struct PixelTracer {
                 }
             if (!covered) {
                 ++c.rejected;
+                record(hits[h].primitive, hits[h].t, DebugHit::Fate::NotOwned);
                 continue;
             }
+            record(hits[h].primitive, hits[h].t, DebugHit::Fate::Owned);
             shade(t, x, y, e, &hits[h], ray, surfaces, c);
         }
-        if (!neighbours.empty()) completeNearEdge(x, y, px, py, hits, neighbours, ray, surfaces, c);
+        if (!neighbours.empty())
+            completeNearEdge(x, y, px, py, hits, neighbours, ray, surfaces, c, debug);
         c.surfaces += surfaces.size();
         composite(x, y, surfaces);
     }
@@ -180,7 +191,7 @@ struct PixelTracer {
     void completeNearEdge(int x, int y, std::int64_t px, std::int64_t py,
                           const std::vector<EmbreeHit>& hits,
                           std::vector<std::uint32_t>& neighbours, const Ray& ray,
-                          std::vector<HitSurface>& surfaces, Counters& c) const {
+                          std::vector<HitSurface>& surfaces, Counters& c, bool debug) const {
         ++c.edgeSamples;
         std::sort(neighbours.begin(), neighbours.end());
         neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
@@ -200,6 +211,9 @@ struct PixelTracer {
             if (!covered) continue;
             shade(t, x, y, e, nullptr, ray, surfaces, c);
             ++c.completed;
+            if (debug)
+                debugHits.push_back(
+                    {i, t.drawIndex, t.primitiveIndex, 0.0f, DebugHit::Fate::Completed});
             added = true;
         }
         if (added) {
@@ -300,7 +314,8 @@ ReferenceResult renderReference(const FrameInput& input, const glm::vec4& backgr
                              background,
                              options,
                              result.image,
-                             result.edgeAmbiguous};
+                             result.edgeAmbiguous,
+                             result.debugHits};
     const TileGrid grid = TileGrid::forViewport(input.view.width, input.view.height);
     std::vector<PixelTracer::Counters> counters(std::size_t(grid.tileCount()));
     const auto traceStart = std::chrono::steady_clock::now();

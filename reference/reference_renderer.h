@@ -7,6 +7,7 @@
 #include "raster/pipeline.h"
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace oitref {
@@ -14,6 +15,15 @@ namespace oitref {
 struct ReferenceOptions {
     int threads = 0;         // 0 = synchronous; n = a TBB arena of n threads
     bool allOpaque = false;  // every surface opaque, alpha ignored: the `opaque` strategy's answer
+    std::optional<glm::ivec2> debugPixel;  // record that pixel's hits (ReferenceResult::debugHits)
+};
+
+// One candidate of the debug pixel, in the order Embree reported them (sorted by triangle).
+struct DebugHit {
+    enum class Fate { Owned, NotOwned, Duplicate, Completed };  // Completed: found near an edge
+    std::uint32_t triangle = 0, drawIndex = 0, primitiveIndex = 0;
+    float t = 0;  // Embree's ray parameter (0 for completed ones)
+    Fate fate = Fate::Owned;
 };
 
 struct ReferenceStats {
@@ -38,6 +48,7 @@ struct ReferenceResult {
     // 1 where Embree's hits alone missed an owner of the sample (found near an edge by the
     // rasterizer's fixed-point rule over the tile's triangles; the pixel is still exact).
     std::vector<std::uint8_t> edgeAmbiguous;
+    std::vector<DebugHit> debugHits;  // of options.debugPixel
     ReferenceStats stats;
 };
 

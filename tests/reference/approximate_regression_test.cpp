@@ -37,7 +37,7 @@ TEST_P(ApproximateError, StaysAtItsMeasuredValue) {
     scene.setResolution(256, 256);
     const std::vector<Draw> draws = scene.draws();
     const FrameInput in = frameInput(scene, 0, draws);
-    const ReferenceResult ref = renderReference(in, scene.background, {1, false});
+    const ReferenceResult ref = renderReference(in, scene.background, {1, false, std::nullopt});
     const RenderResult r = render(in, scene.background, m.strategy, {1});
     const ImageComparison c = compareImages(r.image, ref.image, 1e-5);
     EXPECT_NEAR(c.meanAbs, m.meanAbs, 0.05 * m.meanAbs) << m.scene << " " << m.strategy;

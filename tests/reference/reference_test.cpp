@@ -183,11 +183,28 @@ TEST(Reference, MatchesBlendUnsortedOnADepthSortedSoup) {
     EXPECT_EQ(ref.image.transparentCount, ras.image.transparentCount);
 }
 
+TEST(Reference, DebugPixelRecordsEveryCandidateAndItsFate) {
+    // (5, 5) lies on the diagonal shared by each quad's two triangles.
+    const Loaded l("planes:n=3,width=16,height=16");
+    ReferenceOptions o;
+    o.debugPixel = glm::ivec2(5, 5);
+    const ReferenceResult r = renderReference(l.input(), l.scene.background, o);
+    int owned = 0;
+    for (const DebugHit& h : r.debugHits)
+        owned += h.fate == DebugHit::Fate::Owned || h.fate == DebugHit::Fate::Completed;
+    EXPECT_EQ(owned, 3) << "one owner per quad";
+    EXPECT_GE(r.debugHits.size(), 3u);
+    const ReferenceResult none = renderReference(l.input(), l.scene.background, {});
+    EXPECT_TRUE(none.debugHits.empty());
+}
+
 TEST(Reference, IsBitIdenticalForEveryThreadCount) {
     const Loaded l("three-objects", 128);
-    const ReferenceResult a = renderReference(l.input(), l.scene.background, {0, false});
+    const ReferenceResult a =
+        renderReference(l.input(), l.scene.background, {0, false, std::nullopt});
     for (const int threads : {1, 2}) {
-        const ReferenceResult b = renderReference(l.input(), l.scene.background, {threads, false});
+        const ReferenceResult b =
+            renderReference(l.input(), l.scene.background, {threads, false, std::nullopt});
         EXPECT_EQ(0, std::memcmp(a.image.color.data(), b.image.color.data(),
                                  a.image.color.size() * sizeof(glm::vec4)));
         EXPECT_EQ(a.image.transparentCount, b.image.transparentCount);
