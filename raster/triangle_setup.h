@@ -51,6 +51,19 @@ struct SetupTriangle {
     std::uint32_t drawIndex = 0, primitiveIndex = 0, materialIndex = 0, objectId = 0;
 };
 
+// The fill-rule test of one sample (sub-pixel coordinates): fills e with the unbiased edge
+// values and returns whether t owns the sample. The tile rasterizer evaluates the same test
+// incrementally; the ground truth calls this one.
+inline bool ownsSample(const SetupTriangle& t, std::int64_t px, std::int64_t py,
+                       std::int64_t e[3]) {
+    bool covered = true;
+    for (int k = 0; k < 3; ++k) {
+        e[k] = t.edge[k].at(px, py);
+        covered &= e[k] + t.bias[k] >= 0;
+    }
+    return covered;
+}
+
 // Perspective-correct attributes of `t` at screen-space barycentrics (l1, l2) of vertices 1
 // and 2 (the edge values over twice the area). The rasterizer and the ground truth both call
 // it, so that equal samples get bit-identical FragmentInputs.

@@ -157,11 +157,7 @@ struct PixelTracer {
             // Ownership by the rasterizer's own fixed-point test and top-left rule, so that a
             // sample on a shared edge belongs to exactly one of the two triangles.
             std::int64_t e[3];
-            bool covered = true;
-            for (int k = 0; k < 3; ++k) {
-                e[k] = t.edge[k].at(px, py);
-                covered &= e[k] + t.bias[k] >= 0;
-            }
+            const bool covered = ownsSample(t, px, py, e);
             // Near an edge, the triangles around its two vertices may own the sample.
             for (int k = 0; k < 3; ++k)
                 if (double(e[k]) * double(e[k]) <=
@@ -203,11 +199,7 @@ struct PixelTracer {
             if (reported) continue;
             const SetupTriangle& t = triangles[i];
             std::int64_t e[3];
-            bool covered = true;
-            for (int k = 0; k < 3; ++k) {
-                e[k] = t.edge[k].at(px, py);
-                covered &= e[k] + t.bias[k] >= 0;
-            }
+            const bool covered = ownsSample(t, px, py, e);
             if (!covered) continue;
             shade(t, x, y, e, nullptr, ray, surfaces, c);
             ++c.completed;
