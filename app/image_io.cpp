@@ -5,6 +5,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <random>
 #include <stdexcept>
@@ -49,6 +50,15 @@ void writeOiio(const fs::path& file, const OIIO::ImageSpec& spec, OIIO::TypeDesc
                                  OIIO::geterror());
     if (!out->open(file.string(), spec) || !out->write_image(type, pixels) || !out->close())
         throw std::runtime_error("cannot write " + file.string() + ": " + out->geterror());
+}
+
+std::string legendText(float maxValue) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "oitref heat map (inferno): black = 0, yellow = %.6g; legend strip below, ticks "
+                  "at quarters",
+                  double(maxValue));
+    return text;
 }
 
 }  // namespace
@@ -104,16 +114,31 @@ void writePng(const fs::path& file, const Image& image) {
 
 void writeHeatMapPng(const fs::path& file, int width, int height, std::span<const float> values,
                      float maxValue) {
-    OIIO::ImageBuf src(OIIO::ImageSpec(width, height, 1, OIIO::TypeDesc::FLOAT));
+    // The map, then a legend strip: the colour ramp from 0 (left) to maxValue (right) with
+    // white ticks at quarters. The numbers go into the PNG's description.
+    constexpr int kGap = 4, kBar = 12, kTick = 3;
+    const int total = height + kGap + kBar;
+    std::vector<float> scaled(std::size_t(width) * total, 0.0f);
     const float scale = maxValue > 0.0f ? 1.0f / maxValue : 0.0f;
-    std::vector<float> scaled(values.size());
     for (std::size_t i = 0; i < values.size(); ++i) scaled[i] = std::min(values[i] * scale, 1.0f);
+    for (int y = height + kGap; y < total; ++y)
+        for (int x = 0; x < width; ++x)
+            scaled[std::size_t(y) * width + x] = width > 1 ? float(x) / float(width - 1) : 0.0f;
+    OIIO::ImageBuf src(OIIO::ImageSpec(width, total, 1, OIIO::TypeDesc::FLOAT));
     src.set_pixels(src.roi(), OIIO::TypeDesc::FLOAT, scaled.data());
     const OIIO::ImageBuf mapped = OIIO::ImageBufAlgo::color_map(src, 0, "inferno");
     if (mapped.has_error()) throw std::runtime_error("heat map: " + mapped.geterror());
-    std::vector<unsigned char> pixels(std::size_t(width) * height * 3);
+    std::vector<unsigned char> pixels(std::size_t(width) * total * 3);
     mapped.get_pixels(mapped.roi(), OIIO::TypeDesc::UINT8, pixels.data());
-    const OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
+    for (int y = height; y < height + kGap; ++y)  // the gap stays black
+        std::fill_n(&pixels[std::size_t(y) * width * 3], width * 3, 0);
+    for (int q = 0; q <= 4; ++q) {
+        const int x = std::min(width - 1, q * (width - 1) / 4);
+        for (int y = total - kTick; y < total; ++y)
+            std::fill_n(&pixels[(std::size_t(y) * width + x) * 3], 3, 255);
+    }
+    OIIO::ImageSpec spec(width, total, 3, OIIO::TypeDesc::UINT8);
+    spec.attribute("ImageDescription", legendText(maxValue));
     writeAtomically(file, [&](const fs::path& tmp) {
         writeOiio(tmp, spec, OIIO::TypeDesc::UINT8, pixels.data());
     });
