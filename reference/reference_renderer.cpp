@@ -12,7 +12,6 @@
 #include <bit>
 #include <chrono>
 #include <cmath>
-#include <limits>
 
 namespace oitref {
 
