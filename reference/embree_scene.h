@@ -32,11 +32,12 @@ public:
     EmbreeScene(const EmbreeScene&) = delete;
     EmbreeScene& operator=(const EmbreeScene&) = delete;
 
-    // Appends to `hits` every triangle the ray origin + t * direction crosses for t in
-    // [0, tfar], in BVH order, with duplicates: robust mode reports both triangles of a shared
-    // edge, and may report one triangle more than once. The caller sorts and deduplicates.
-    void allHits(const glm::vec3& origin, const glm::vec3& direction, float tfar,
-                 std::vector<EmbreeHit>& hits) const;
+    // For up to 8 rays at once (a coherent Embree packet: neighbouring pixels), appends to
+    // hits[i] every triangle ray i = origins[i] + t * directions[i] crosses for t in [0, tfar],
+    // in BVH order, with duplicates: robust mode reports both triangles of a shared edge and
+    // may report one triangle more than once. The caller sorts and deduplicates.
+    void allHits(const glm::vec3 origins[8], const glm::vec3 directions[8], int count, float tfar,
+                 std::vector<EmbreeHit> hits[8]) const;
 
 private:
     struct State;

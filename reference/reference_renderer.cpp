@@ -116,21 +116,23 @@ struct PixelTracer {
         double worstDepth = 0;
     };
 
-    void pixel(int x, int y, std::vector<EmbreeHit>& hits, std::vector<HitSurface>& surfaces,
-               std::vector<std::uint32_t>& neighbours, Counters& c) const {
-        // The ray through the pixel centre, from the near plane (t = 0) to the far plane (1).
+    // The ray through the pixel centre, from the near plane (t = 0) to the far plane (1).
+    void primaryRay(int x, int y, glm::vec3& origin, glm::vec3& direction) const {
         const double nx = 2.0 * (x + 0.5) / input.view.width - 1.0;
         const double ny = 1.0 - 2.0 * (y + 0.5) / input.view.height;
         const glm::dvec4 n = worldFromClip * glm::dvec4(nx, ny, -1.0, 1.0);
         const glm::dvec4 f = worldFromClip * glm::dvec4(nx, ny, 1.0, 1.0);
-        const glm::vec3 origin(glm::dvec3(n) / n.w),
-            direction(glm::dvec3(f) / f.w - glm::dvec3(n) / n.w);
+        origin = glm::vec3(glm::dvec3(n) / n.w);
+        direction = glm::vec3(glm::dvec3(f) / f.w - glm::dvec3(n) / n.w);
+    }
+
+    // Everything after traversal for pixel (x, y), whose ray gave `hits`.
+    void resolve(int x, int y, const glm::vec3& origin, const glm::vec3& direction,
+                 std::vector<EmbreeHit>& hits, std::vector<HitSurface>& surfaces,
+                 std::vector<std::uint32_t>& neighbours, Counters& c) const {
         const glm::dvec4 c0 = clipFromWorld * glm::dvec4(glm::dvec3(origin), 1.0);
         const glm::dvec4 ct = clipFromWorld * glm::dvec4(glm::dvec3(direction), 0.0);
         const Ray ray{c0.z, ct.z, c0.w, ct.w};
-        hits.clear();
-        // A little past the far plane: the depth test below, not Embree's tfar, clips.
-        scene.allHits(origin, direction, 1.0f + 1e-4f, hits);
         c.hits += hits.size();
         std::sort(hits.begin(), hits.end(), [](const EmbreeHit& a, const EmbreeHit& b) {
             return a.primitive != b.primitive ? a.primitive < b.primitive : a.t < b.t;
@@ -312,12 +314,24 @@ ReferenceResult renderReference(const FrameInput& input, const glm::vec4& backgr
     const auto traceStart = std::chrono::steady_clock::now();
     executor.parallelFor(counters.size(), [&](std::size_t tile) {
         const TileRect r = grid.rect(int(tile));
-        std::vector<EmbreeHit> hits;
+        std::vector<EmbreeHit> hits[8];
         std::vector<HitSurface> surfaces;
         std::vector<std::uint32_t> neighbours;
+        glm::vec3 origins[8], directions[8];
+        // Packets of 8 neighbouring rays along a row (Embree's coherent packet traversal).
         for (int y = r.y0; y < r.y1; ++y)
-            for (int x = r.x0; x < r.x1; ++x)
-                tracer.pixel(x, y, hits, surfaces, neighbours, counters[tile]);
+            for (int x0 = r.x0; x0 < r.x1; x0 += 8) {
+                const int count = std::min(8, r.x1 - x0);
+                for (int i = 0; i < count; ++i) {
+                    tracer.primaryRay(x0 + i, y, origins[i], directions[i]);
+                    hits[i].clear();
+                }
+                // A little past the far plane: window depth, not Embree's tfar, clips.
+                scene.allHits(origins, directions, count, 1.0f + 1e-4f, hits);
+                for (int i = 0; i < count; ++i)
+                    tracer.resolve(x0 + i, y, origins[i], directions[i], hits[i], surfaces,
+                                   neighbours, counters[tile]);
+            }
     });
     stats.traceMs = msSince(traceStart);
     stats.rays = std::uint64_t(input.view.width) * std::uint64_t(input.view.height);
