@@ -282,26 +282,23 @@ private:
         const glm::vec3 color = color3(r, "color", glm::vec3(1.0f));
         const glm::vec3 emissive = color3(r, "emissive", glm::vec3(0.0f));
         Material out;
-        if (model == "blinn-phong") {
-            BlinnPhongMaterial m;
+        // The fields every model has, on a material of type M.
+        const auto make = [&]<class M>() {
+            M m;
             static_cast<MaterialBase&>(m) = common;
             m.color = color;
             m.emissive = emissive;
+            return m;
+        };
+        if (model == "blinn-phong") {
+            BlinnPhongMaterial m = make.template operator()<BlinnPhongMaterial>();
             m.specular = color3(r, "specular", m.specular);
             m.shininess = positive(r, "shininess", m.shininess);
             out = m;
         } else if (model == "lambert") {
-            LambertMaterial m;
-            static_cast<MaterialBase&>(m) = common;
-            m.color = color;
-            m.emissive = emissive;
-            out = m;
+            out = make.template operator()<LambertMaterial>();
         } else if (model == "unlit") {
-            UnlitMaterial m;
-            static_cast<MaterialBase&>(m) = common;
-            m.color = color;
-            m.emissive = emissive;
-            out = m;
+            out = make.template operator()<UnlitMaterial>();
         } else {
             r.at("model").fail("expected \"unlit\", \"lambert\" or \"blinn-phong\", got \"" +
                                model + "\"");
