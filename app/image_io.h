@@ -22,7 +22,8 @@ void writePng(const std::filesystem::path& file, const Image& image);
 
 // A heat map PNG of one value per pixel (row 0 on top), mapped through the perceptually
 // uniform "inferno" colour map with 0 black and maxValue (or above) bright yellow, with a
-// legend strip below the map (the ramp, ticks at quarters) and the scale in the description.
+// legend below the map (the ramp, ticks at quarters, the values at 0, the middle and the end,
+// 26 rows in all) and the scale in the description.
 void writeHeatMapPng(const std::filesystem::path& file, int width, int height,
                      std::span<const float> values, float maxValue);
 

@@ -110,6 +110,9 @@ int main(int argc, char** argv) {
     validateCmd->add_option("--tolerance", validate.tolerance, "Tolerance of the exact class")
         ->capture_default_str()
         ->check(CLI::NonNegativeNumber);
+    validateCmd->add_flag("--exact", validate.exact,
+                          "Hold every selected strategy to the exact class (e.g. blend-unsorted on "
+                          "a scene drawn back to front)");
 
     app.add_subcommand("list", "List built-in scenes, catalogue scene files and strategies");
 

@@ -62,7 +62,7 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
         const RenderStats stats = renderer.render(input, scene.background, id, image);
         const ImageComparison c = compareImages(image, truth.image, o.tolerance,
                                                 truth.edgeAmbiguous, path(id + ".error.png"));
-        const bool exact = entry.tolerance == ToleranceClass::Exact;
+        const bool exact = o.exact || entry.tolerance == ToleranceClass::Exact;
         const bool fail = exact && c.pixelsOverTolerance > 0;
         failed |= fail;
         out << strprintf("%-16s %-11s %11.3e %11.3e %11.3e %8.2f %10llu %10.2f %8.2f  %s\n",

@@ -17,6 +17,9 @@ struct ValidateCommandOptions {
     std::optional<int> width, height;
     int threads = 0;
     double tolerance = 1e-5;  // of the exact class
+    // Holds approximate strategies to the exact class too: for scenes where one is exact by
+    // construction (blend-unsorted on geometry submitted back to front).
+    bool exact = false;
 };
 
 // Exit code 0 when every exact strategy passes, 3 when one fails (its row says FAIL, and the

@@ -136,6 +136,31 @@ TEST_F(Cli, ValidatePassesOnPlanesAndWritesHeatMaps) {
     EXPECT_EQ(bad.exitCode, 2);
 }
 
+TEST_F(Cli, ValidateFailsAnExactStrategyOffTheTruthAndPrintsTheReproducer) {
+    // blend-unsorted is exact on planes drawn back to front, and wrong front to back: held to
+    // the exact class, the first passes and the second fails with exit 3.
+    const std::string scene = "planes:n=6,alpha=0.5,width=32,height=24,order=";
+    const CommandResult b2f =
+        run("validate --scene " + scene + "b2f --strategy blend-unsorted --exact");
+    EXPECT_EQ(b2f.exitCode, 0) << b2f.out << b2f.err;
+    EXPECT_NE(b2f.out.find("blend-unsorted   exact"), std::string::npos) << b2f.out;
+
+    const CommandResult f2b =
+        run("validate --scene " + scene + "f2b --strategy blend-unsorted --exact");
+    EXPECT_EQ(f2b.exitCode, 3) << f2b.out << f2b.err;
+    EXPECT_NE(f2b.out.find("FAIL"), std::string::npos) << f2b.out;
+    EXPECT_NE(f2b.out.find("reproduce: oitref render --scene '" + scene +
+                           "f2b' --strategy blend-unsorted --width 32 --height 24 "
+                           "--debug-pixel "),
+              std::string::npos)
+        << f2b.out;
+    // Without --exact the same run only reports the error.
+    const CommandResult reported =
+        run("validate --scene " + scene + "f2b --strategy blend-unsorted");
+    EXPECT_EQ(reported.exitCode, 0) << reported.out;
+    EXPECT_NE(reported.out.find("reported"), std::string::npos) << reported.out;
+}
+
 TEST_F(Cli, CompareReportsFiguresAndExitsThreeWhenOver) {
     const fs::path a = dir_ / "a", b = dir_ / "b";
     ASSERT_EQ(

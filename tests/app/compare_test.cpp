@@ -50,7 +50,7 @@ TEST_F(CompareTest, FiguresMatchTheKnownDifferences) {
     auto in = OIIO::ImageInput::open((dir_ / "diff.png").string());
     ASSERT_TRUE(in);
     EXPECT_EQ(in->spec().width, 4);
-    EXPECT_EQ(in->spec().height, 2 + 16) << "the map, then the legend strip";
+    EXPECT_EQ(in->spec().height, 2 + 26) << "the map, then the legend";
     EXPECT_EQ(in->spec().nchannels, 3);
     EXPECT_NE(in->spec().get_string_attribute("ImageDescription").find("0.25"), std::string::npos);
 }
