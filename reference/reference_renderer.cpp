@@ -83,8 +83,10 @@ private:
     std::vector<Entry> entries_;
 };
 
+// A shaded surface along the ray.
 struct HitSurface {
     DepthKey key;
+    float t;  // Embree's ray parameter of the hit, negative for a surface completed near an edge
     glm::dvec4 premultiplied;
     bool opaque;
 };
@@ -129,7 +131,8 @@ struct PixelTracer {
     // Everything after traversal for pixel (x, y), whose ray gave `hits`.
     void resolve(int x, int y, const glm::vec3& origin, const glm::vec3& direction,
                  std::vector<EmbreeHit>& hits, std::vector<HitSurface>& surfaces,
-                 std::vector<std::uint32_t>& neighbours, Counters& c) const {
+                 std::vector<std::uint32_t>& neighbours, std::vector<std::uint64_t>& order,
+                 Counters& c) const {
         const glm::dvec4 c0 = clipFromWorld * glm::dvec4(glm::dvec3(origin), 1.0);
         const glm::dvec4 ct = clipFromWorld * glm::dvec4(glm::dvec3(direction), 0.0);
         const Ray ray{c0.z, ct.z, c0.w, ct.w};
@@ -173,12 +176,13 @@ struct PixelTracer {
                 continue;
             }
             record(hits[h].primitive, hits[h].t, DebugHit::Fate::Owned);
-            shade(t, x, y, e, &hits[h], ray, surfaces, c);
+            shade(hits[h].primitive, x, y, e, &hits[h], surfaces);
         }
         if (!neighbours.empty())
-            completeNearEdge(x, y, px, py, hits, neighbours, ray, surfaces, c, debug);
+            completeNearEdge(x, y, px, py, hits, neighbours, surfaces, c, debug);
         c.surfaces += surfaces.size();
-        composite(x, y, surfaces);
+        c.worstDepth = std::max(c.worstDepth, worstDepthDifference(surfaces, ray));
+        composite(x, y, surfaces, order);
     }
 
     // Near an edge, the owner of the sample may be a triangle Embree did not report: test the
@@ -187,8 +191,8 @@ struct PixelTracer {
     // answer is still exact.
     void completeNearEdge(int x, int y, std::int64_t px, std::int64_t py,
                           const std::vector<EmbreeHit>& hits,
-                          std::vector<std::uint32_t>& neighbours, const Ray& ray,
-                          std::vector<HitSurface>& surfaces, Counters& c, bool debug) const {
+                          std::vector<std::uint32_t>& neighbours, std::vector<HitSurface>& surfaces,
+                          Counters& c, bool debug) const {
         ++c.edgeSamples;
         std::sort(neighbours.begin(), neighbours.end());
         neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
@@ -202,7 +206,7 @@ struct PixelTracer {
             std::int64_t e[3];
             const bool covered = ownsSample(t, px, py, e);
             if (!covered) continue;
-            shade(t, x, y, e, nullptr, ray, surfaces, c);
+            shade(i, x, y, e, nullptr, surfaces);
             ++c.completed;
             if (debug)
                 debugHits.push_back(
@@ -216,8 +220,9 @@ struct PixelTracer {
     }
 
     // `hit` is Embree's record of the sample, or nullptr for a surface found by the bins.
-    void shade(const SetupTriangle& t, int x, int y, const std::int64_t e[3], const EmbreeHit* hit,
-               const Ray& ray, std::vector<HitSurface>& surfaces, Counters& c) const {
+    void shade(std::uint32_t index, int x, int y, const std::int64_t e[3], const EmbreeHit* hit,
+               std::vector<HitSurface>& surfaces) const {
+        const SetupTriangle& t = triangles[index];
         FragmentInput in;
         in.pixel = {x, y};
         // Window depth from the same screen-space plane the rasterizer evaluates, so that both
@@ -228,43 +233,82 @@ struct PixelTracer {
         const float z0 = t.windowDepth[0];
         in.windowDepth = z0 + l1 * (t.windowDepth[1] - z0) + l2 * (t.windowDepth[2] - z0);
         if (in.windowDepth < 0.0f || in.windowDepth > 1.0f) return;
-        // The same attributes as the rasterizer (bit for bit); Embree's own barycentrics of the
-        // hit must agree with them, which checks that the ray met the snapped triangle where
-        // the sample is.
-        const Material& material = input.materials[t.materialIndex];
-        if (std::visit([](const auto& m) { return readsAttributes(m); }, material))
-            interpolateAttributes(t, l1, l2, in);
-        if (hit)  // Embree's distance along the ray, turned into window depth, against the plane
-            c.worstDepth =
-                std::max(c.worstDepth, std::abs(ray.windowDepth(hit->t) - double(in.windowDepth)));
+        // The same attributes as the rasterizer, bit for bit.
         in.frontFacing = t.frontFacing;
         in.drawIndex = t.drawIndex;
         in.primitiveIndex = t.primitiveIndex;
         in.objectId = t.objectId;
-        const ShadedFragment f = oitref::shade(material, in, *input.lights, eye);
+        const ShadedFragment f = std::visit(
+            [&](const auto& m) {
+                if (readsAttributes(m)) interpolateAttributes(t, l1, l2, in);
+                return oitref::shade(m, in, *input.lights, eye);
+            },
+            input.materials[t.materialIndex]);
         if (f.discarded) return;
         const bool opaque = options.allOpaque || f.opaque();
         const double a = opaque ? 1.0 : std::clamp(double(f.alpha), 0.0, 1.0);
         surfaces.push_back({{in.windowDepth, t.drawIndex, t.primitiveIndex},
+                            hit ? hit->t : -1.0f,
                             glm::dvec4(glm::dvec3(f.color) * a, a),
                             opaque});
     }
 
-    void composite(int x, int y, std::vector<HitSurface>& surfaces) const {
-        std::sort(surfaces.begin(), surfaces.end(),
-                  [](const HitSurface& a, const HitSurface& b) { return precedes(a.key, b.key); });
-        glm::dvec4 acc(0.0);
+    // Embree's distance along the ray, turned into window depth, against the plane's depth:
+    // checks that the ray met the snapped triangle where the sample is.
+    static double worstDepthDifference(const std::vector<HitSurface>& surfaces, const Ray& ray) {
+        double worst = 0;
+        for (const HitSurface& s : surfaces)
+            if (s.t >= 0.0f)
+                worst = std::max(worst, std::abs(ray.windowDepth(s.t) - double(s.key.depth)));
+        return worst;
+    }
+
+    // Sorts the surfaces by the design's total order, through 64-bit keys (depth bits, index):
+    // window depths are in [0, 1], whose float bits order as unsigned integers (+ 0.0f turns
+    // -0 into +0), and sorting integers costs a fraction of sorting the surfaces (10 % of the
+    // reference's time on planes-64). Runs of equal depth are then ordered by the full key.
+    void sortByDepth(const std::vector<HitSurface>& surfaces,
+                     std::vector<std::uint64_t>& order) const {
+        order.resize(surfaces.size());
+        for (std::size_t i = 0; i < surfaces.size(); ++i)
+            order[i] =
+                std::uint64_t{std::bit_cast<std::uint32_t>(surfaces[i].key.depth + 0.0f)} << 32 | i;
+        std::sort(order.begin(), order.end());
+        const auto depthBits = [](std::uint64_t k) { return k >> 32; };
+        for (auto run = order.begin(); run != order.end();) {
+            auto end = run + 1;
+            while (end != order.end() && depthBits(*end) == depthBits(*run)) ++end;
+            if (end - run > 1)
+                std::sort(run, end, [&](std::uint64_t a, std::uint64_t b) {
+                    return precedes(surfaces[a & 0xffffffffu].key, surfaces[b & 0xffffffffu].key);
+                });
+            run = end;
+        }
+    }
+
+    void composite(int x, int y, const std::vector<HitSurface>& surfaces,
+                   std::vector<std::uint64_t>& order) const {
+        sortByDepth(surfaces, order);
+        // Front to back (`under`, oit/compositing.h) in its transmittance form: colour +=
+        // T * premultiplied, T *= 1 - alpha. The only chain from one surface to the next is one
+        // multiply, where accumulating alpha costs a subtract, a multiply and an add.
+        glm::dvec3 color(0.0);
+        double transmittance = 1.0;
         std::uint32_t transparent = 0;
         float opaqueDepth = 1.0f;
-        for (const HitSurface& s : surfaces) {
-            acc += (1.0 - acc.a) * s.premultiplied;
+        for (const std::uint64_t k : order) {
+            const HitSurface& s = surfaces[k & 0xffffffffu];
+            color += transmittance * glm::dvec3(s.premultiplied);
             if (s.opaque) {
+                transmittance = 0.0;
                 opaqueDepth = s.key.depth;
                 break;
             }
+            transmittance *= 1.0 - s.premultiplied.a;
             ++transparent;
         }
-        acc += (1.0 - acc.a) * glm::dvec4(background);
+        const glm::dvec4 acc =
+            glm::dvec4(color, 1.0 - transmittance) + transmittance * glm::dvec4(background);
         const std::size_t i = image.index(x, y);
         image.color[i] = glm::vec4(acc);
         image.depth[i] = opaqueDepth;
@@ -317,6 +361,7 @@ ReferenceResult renderReference(const FrameInput& input, const glm::vec4& backgr
         std::vector<EmbreeHit> hits[8];
         std::vector<HitSurface> surfaces;
         std::vector<std::uint32_t> neighbours;
+        std::vector<std::uint64_t> order;
         glm::vec3 origins[8], directions[8];
         // Packets of 8 neighbouring rays along a row (Embree's coherent packet traversal).
         for (int y = r.y0; y < r.y1; ++y)
@@ -330,7 +375,7 @@ ReferenceResult renderReference(const FrameInput& input, const glm::vec4& backgr
                 scene.allHits(origins, directions, count, 1.0f + 1e-4f, hits);
                 for (int i = 0; i < count; ++i)
                     tracer.resolve(x0 + i, y, origins[i], directions[i], hits[i], surfaces,
-                                   neighbours, counters[tile]);
+                                   neighbours, order, counters[tile]);
             }
     });
     stats.traceMs = msSince(traceStart);
