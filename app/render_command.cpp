@@ -74,9 +74,10 @@ void printDebugHits(const std::vector<DebugHit>& hits, std::ostream& out) {
 // A scene without a camera path gives STRATEGY; one with a path gives STRATEGY.FRAME, the
 // frame number padded to the digits of the scene's frame count (at least 4), so names sort.
 std::string fileStem(const std::string& strategy, int frame, int sceneFrames) {
-    if (sceneFrames == 1) return strategy;
+    const std::string name = strategyFileStem(strategy);
+    if (sceneFrames == 1) return name;
     const int digits = std::max(4, int(std::to_string(sceneFrames - 1).size()));
-    return strprintf("%s.%0*d", strategy.c_str(), digits, frame);
+    return strprintf("%s.%0*d", name.c_str(), digits, frame);
 }
 
 }  // namespace
@@ -175,6 +176,8 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
                 const RenderStats r =
                     renderer.render(frameInput(scene, f, draws), scene.background, id, image);
                 stats = statsJson(label, r);
+                for (const std::string& w : r.report.warnings)
+                    err << "\r" << id << " frame " << f << ": warning: " << w << "\n";
                 writeExr(output.path(stem + ".exr"), image);
                 ms = r.totalMs;
                 fragments = r.raster.generated;

@@ -10,6 +10,8 @@ nlohmann::json buildJson() {
 nlohmann::json statsJson(const RenderLabel& label, const RenderStats& s) {
     const GeometryCounters& g = s.geometry;
     const RasterCounters& r = s.raster;
+    nlohmann::json own = nlohmann::json::object();
+    for (const auto& [name, value] : s.report.counters) own[name] = value;
     return {
         {"scene", label.scene},
         {"strategy", s.strategy},
@@ -39,6 +41,9 @@ nlohmann::json statsJson(const RenderLabel& label, const RenderStats& s) {
           {"image_alloc", s.imageAllocMs},
           {"total", s.totalMs}}},
         {"strategy_buffer_bytes", s.strategyBufferBytes},
+        {"passes", s.passes},
+        {"strategy_counters", own},
+        {"warnings", s.report.warnings},
         {"build", buildJson()},
     };
 }

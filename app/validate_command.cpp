@@ -60,8 +60,9 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
                 renderReference(input, scene.background, {o.threads, true, std::nullopt});
         const ReferenceResult& truth = entry.ignoresAlpha ? *opaqueReference : reference;
         const RenderStats stats = renderer.render(input, scene.background, id, image);
-        const ImageComparison c = compareImages(image, truth.image, o.tolerance,
-                                                truth.edgeAmbiguous, path(id + ".error.png"));
+        const ImageComparison c =
+            compareImages(image, truth.image, o.tolerance, truth.edgeAmbiguous,
+                          path(strategyFileStem(id) + ".error.png"));
         const bool exact = o.exact || entry.tolerance == ToleranceClass::Exact;
         const bool fail = exact && c.pixelsOverTolerance > 0;
         failed |= fail;
@@ -78,7 +79,7 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
                 "%s --width %d --height %d --debug-pixel %d,%d\n",
                 c.worstX, c.worstY, o.scene.c_str(), id.c_str(), scene.camera.width,
                 scene.camera.height, c.worstX, c.worstY);
-        if (staged) writeExr(staged->path(id + ".exr"), image);
+        if (staged) writeExr(staged->path(strategyFileStem(id) + ".exr"), image);
     }
     if (staged) {
         writeExr(staged->path("reference.exr"), reference.image, reference.edgeAmbiguous);

@@ -10,3 +10,8 @@ add_executable(reference_bench reference_bench.cpp)
 target_include_directories(reference_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(reference_bench PRIVATE oitref_reference oitref_scenes benchmark::benchmark
                       oitref_warnings oitref_opt)
+
+add_executable(abuffer_bench abuffer_bench.cpp)
+target_include_directories(abuffer_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(abuffer_bench PRIVATE oitref_oit oitref_scenes benchmark::benchmark
+                      oitref_warnings oitref_opt)

@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <span>
+#include <string>
 #include <string_view>
 
 namespace oitref {
@@ -22,12 +23,16 @@ struct StrategyEntry {
     std::string_view source;   // the seed section it follows
     ToleranceClass tolerance;
     bool ignoresAlpha;  // its exact answer is the all-opaque reference (the `opaque` strategy)
-    std::unique_ptr<Strategy> (*create)();
+    std::unique_ptr<Strategy> (*create)(const StrategyOptions&);
 };
 
 std::span<const StrategyEntry> strategyRegistry();
 
 // nullptr when no strategy has that id.
 const StrategyEntry* findStrategy(std::string_view id);
+
+// The id as a file name: '*' (the early-termination variants) becomes "-star", so that output
+// files need no quoting in a shell.
+std::string strategyFileStem(std::string_view id);
 
 }  // namespace oitref

@@ -5,13 +5,23 @@
 
 #include "raster/executor.h"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
+#include <string>
 
 namespace oitref {
 
+namespace {
+
+// A strategy that keeps asking for another pass is broken; the renderer stops it.
+constexpr int kMaxPasses = 8;
+
+}  // namespace
+
 Renderer::Renderer(const RenderOptions& options)
-    : options_(options), executor_(std::make_unique<Executor>(options.threads)) {}
+    : options_(options), executor_(std::make_unique<Executor>(options.threads)),
+      inOrder_(std::make_unique<Executor>(0)) {}
 
 Renderer::~Renderer() = default;
 
@@ -25,7 +35,11 @@ RenderStats Renderer::render(const FrameInput& input, const glm::vec4& backgroun
 
     prepareFrame(input, *executor_, stats.timings, frame_);
     stats.geometry = frame_.counters;
-    strategy.beginFrame({input.view.width, input.view.height, background, options_.threads});
+    if (options_.mode == ExecutionMode::Contended && !strategy.supportsContended())
+        throw std::invalid_argument("this strategy has no contended mode (only the A-buffer "
+                                    "strategies insert with atomics or locks)");
+    strategy.beginFrame(
+        {input.view.width, input.view.height, background, options_.threads, options_.mode});
     {
         // Reported apart: a new image's first touch costs page faults that no stage owns.
         const auto t0 = std::chrono::steady_clock::now();
@@ -34,9 +48,25 @@ RenderStats Renderer::render(const FrameInput& input, const glm::vec4& backgroun
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                 .count();
     }
-    stats.raster = runTiles(
-        frame_, *executor_, [&](TileWork& work) { strategy.renderTile(work, image); },
-        stats.timings);
+    const Executor* executor = executor_.get();
+    for (;;) {
+        if (options_.mode == ExecutionMode::Contended)
+            stats.raster = runTilesContended(
+                frame_, *executor, std::max(options_.threads, 1),
+                [&](TileWork& work) { strategy.insertTile(work); },
+                [&](TileWork& work) { strategy.resolveTile(work, image); }, stats.timings);
+        else
+            stats.raster = runTiles(
+                frame_, *executor, [&](TileWork& work) { strategy.renderTile(work, image); },
+                stats.timings);
+        const FrameEnd end = strategy.endFrame();
+        if (end == FrameEnd::Done) break;
+        if (++stats.passes > kMaxPasses)
+            throw std::logic_error("a strategy asked for more than " + std::to_string(kMaxPasses) +
+                                   " passes over one frame");
+        if (end == FrameEnd::RenderAgainInTileOrder) executor = inOrder_.get();
+    }
+    stats.report = strategy.report();
     stats.strategyBufferBytes = strategy.bufferBytes();
     stats.totalMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -47,8 +77,11 @@ RenderStats Renderer::render(const FrameInput& input, const glm::vec4& backgroun
                              std::string_view strategyId, Image& image) {
     const StrategyEntry* entry = findStrategy(strategyId);
     if (!entry) throw std::invalid_argument("unknown strategy '" + std::string(strategyId) + "'");
-    const auto strategy = entry->create();
-    RenderStats stats = render(input, background, *strategy, image);
+    auto cached = strategies_.find(strategyId);
+    if (cached == strategies_.end())
+        cached =
+            strategies_.emplace(std::string(strategyId), entry->create(options_.strategy)).first;
+    RenderStats stats = render(input, background, *cached->second, image);
     stats.strategy = std::string(strategyId);
     return stats;
 }

@@ -7,6 +7,7 @@
 #include "raster/image.h"
 #include "raster/pipeline.h"
 
+#include <map>
 #include <memory>
 #include <string>
 
@@ -15,7 +16,14 @@ namespace oitref {
 class Executor;
 
 struct RenderOptions {
+    RenderOptions() = default;
+    RenderOptions(int threadCount, ExecutionMode executionMode = ExecutionMode::TileParallel,
+                  const StrategyOptions& strategyOptions = {})
+        : threads(threadCount), mode(executionMode), strategy(strategyOptions) {}
+
     int threads = 0;  // 0 = synchronous single-thread path; n >= 1 = a TBB arena of n threads
+    ExecutionMode mode = ExecutionMode::TileParallel;
+    StrategyOptions strategy;  // for the strategies looked up by id
 };
 
 struct RenderStats {
@@ -28,6 +36,8 @@ struct RenderStats {
     double imageAllocMs = 0;  // allocating the image (zero when a reused image fits)
     double totalMs = 0;       // the whole render, stages and image allocation included
     std::size_t strategyBufferBytes = 0;
+    int passes = 1;  // times the tiles ran (a strategy may ask for another, Strategy::endFrame)
+    StrategyReport report;  // the strategy's own counters and warnings
 };
 
 struct RenderResult {
@@ -48,14 +58,17 @@ public:
 
     RenderStats render(const FrameInput& input, const glm::vec4& background, Strategy& strategy,
                        Image& image);
-    // The strategy looked up in the registry by id.
+    // The strategy looked up in the registry by id, created with options.strategy on first
+    // use and kept, with its buffers, for the next render.
     RenderStats render(const FrameInput& input, const glm::vec4& background,
                        std::string_view strategyId, Image& image);
 
 private:
     RenderOptions options_;
     std::unique_ptr<Executor> executor_;
+    std::unique_ptr<Executor> inOrder_;  // synchronous: tiles one after another, in order
     PreparedFrame frame_;
+    std::map<std::string, std::unique_ptr<Strategy>, std::less<>> strategies_;
 };
 
 // One render into a new image, with a Renderer of its own.

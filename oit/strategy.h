@@ -15,14 +15,58 @@
 #include <glm/glm.hpp>
 
 #include <cstddef>
+#include <cstdint>
+#include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace oitref {
+
+// How the tiles' raster work is spread over threads.
+enum class ExecutionMode {
+    // Each tile is rendered start to finish by one thread: deterministic, bit-identical for
+    // every thread count.
+    TileParallel,
+    // The GPU's situation (seed 000 §5): every tile's triangles are split among all threads,
+    // which insert into the same pixels at once, then the tiles resolve. Only strategies built
+    // on atomics or locks support it (Strategy::supportsContended).
+    Contended,
+};
+
+// Settings of the strategies that keep per-pixel fragment lists (oit/abuffer_storage.h).
+struct ABufferOptions {
+    std::size_t budgetBytes = 0;  // pool + per-pixel buffers; 0 = the default for the resolution
+    bool grow = false;            // on overflow, render again with a pool that fits
+    int postsortArray = 64;       // ppll-postsort's local array: 16, 32 or 64 fragments
+    float saturation = 0.98f;     // early termination threshold of the * variants, in (0, 1)
+};
+
+struct StrategyOptions {
+    ABufferOptions abuffer;
+};
 
 struct FrameSettings {
     int width = 0, height = 0;
     glm::vec4 background{0.0f};  // premultiplied, behind everything
     int threads = 0;             // concurrency the tiles run with (0 = synchronous)
+    ExecutionMode mode = ExecutionMode::TileParallel;
+};
+
+// What a strategy says about its last frame beyond the pipeline's counters: named counters
+// (the stats JSON's "strategy" object, in this order) and warnings for the user.
+struct StrategyReport {
+    std::vector<std::pair<std::string, double>> counters;
+    std::vector<std::string> warnings;
+};
+
+// What the renderer does after the frame's tiles.
+enum class FrameEnd {
+    Done,
+    RenderAgain,             // the strategy changed its buffers (grew): run the tiles again
+    RenderAgainInTileOrder,  // run them again one after another in tile order: a result that
+                             // depends on which tile came first (an overflowing pool) is then
+                             // the same for every thread count
 };
 
 class Strategy {
@@ -39,6 +83,17 @@ public:
     // Peak bytes of the strategy's own buffers during the last frame: per-tile scratch times
     // the tiles in flight, plus frame-wide buffers.
     virtual std::size_t bufferBytes() const = 0;
+
+    // Called after every tile has rendered (or resolved).
+    virtual FrameEnd endFrame() { return FrameEnd::Done; }
+    virtual StrategyReport report() const { return {}; }
+
+    // ExecutionMode::Contended: insertTile runs the geometry pass over `work.triangles` (a share
+    // of the tile's triangles) concurrently with other threads' shares of the same tile; once
+    // all have finished, resolveTile writes the tile's pixels.
+    virtual bool supportsContended() const { return false; }
+    virtual void insertTile(TileWork& work) const;
+    virtual void resolveTile(TileWork& work, Image& out) const;
 };
 
 }  // namespace oitref

@@ -3,6 +3,7 @@
 #include "executor.h"
 #include "limits.h"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 #include <string>
@@ -97,6 +98,46 @@ RasterCounters runTiles(const PreparedFrame& frame, const Executor& executor,
     });
     RasterCounters total;
     for (const TileWork& w : work) total += w.counters;
+    return total;
+}
+
+RasterCounters runTilesContended(const PreparedFrame& frame, const Executor& executor, int shares,
+                                 const std::function<void(TileWork&)>& insert,
+                                 const std::function<void(TileWork&)>& resolve,
+                                 PipelineTimings& timings) {
+    StageTimer t(timings.tilesMs);
+    const TileGrid& grid = frame.bins.grid;
+    const std::size_t tiles = std::size_t(grid.tileCount());
+    shares = std::max(shares, 1);
+    // Share k holds the triangles [k n / shares, (k + 1) n / shares) of the frame; every share
+    // walks the tiles in the same order, so the threads meet in the same pixels.
+    const std::size_t n = frame.triangles.size();
+    std::vector<RasterCounters> shareCounters(static_cast<std::size_t>(shares));
+    executor.parallelFor(std::size_t(shares), [&](std::size_t k) {
+        const std::uint32_t first = std::uint32_t(k * n / std::size_t(shares));
+        const std::uint32_t last = std::uint32_t((k + 1) * n / std::size_t(shares));
+        for (std::size_t i = 0; i < tiles; ++i) {
+            const std::span<const std::uint32_t> all = frame.bins.tile(int(i));
+            const auto begin = std::lower_bound(all.begin(), all.end(), first);
+            const auto end = std::lower_bound(begin, all.end(), last);
+            TileWork w;
+            w.tileIndex = int(i);
+            w.rect = grid.rect(w.tileIndex);
+            w.triangles = std::span<const std::uint32_t>(begin, end);
+            w.frame = &frame.geometry;
+            insert(w);
+            shareCounters[k] += w.counters;
+        }
+    });
+    executor.parallelFor(tiles, [&](std::size_t i) {
+        TileWork w;
+        w.tileIndex = int(i);
+        w.rect = grid.rect(w.tileIndex);
+        w.frame = &frame.geometry;
+        resolve(w);
+    });
+    RasterCounters total;
+    for (const RasterCounters& c : shareCounters) total += c;
     return total;
 }
 

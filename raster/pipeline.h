@@ -71,4 +71,12 @@ struct TileWork {
 RasterCounters runTiles(const PreparedFrame& frame, const Executor& executor,
                         const std::function<void(TileWork&)>& program, PipelineTimings& timings);
 
+// The contended mode: the frame's triangles are split into `shares` runs, one task each; every
+// task calls insert() on each tile with its run's triangles of that tile, concurrently with
+// the others. Then resolve() runs once per tile (work.triangles empty).
+RasterCounters runTilesContended(const PreparedFrame& frame, const Executor& executor, int shares,
+                                 const std::function<void(TileWork&)>& insert,
+                                 const std::function<void(TileWork&)>& resolve,
+                                 PipelineTimings& timings);
+
 }  // namespace oitref

@@ -63,6 +63,10 @@ template <class M> struct Fragment {
     const Surface& surface;
     const M& material;
     const FrameGeometry& frame;
+    // Index of the set-up triangle in frame.triangles. Set-up triangles are in submission
+    // order, so (depth, triangle) orders samples as DepthKey does: two set-up triangles of one
+    // clipped primitive never own the same sample.
+    std::uint32_t triangle;
 
     bool opaque() const { return surface.alpha >= 1.0f; }
     glm::vec3 radiance() const {
@@ -74,8 +78,9 @@ template <class M> struct Fragment {
 namespace detail {
 
 template <bool kAttributes, class M, class Sink>
-void rasterizeTriangle(const SetupTriangle& t, const M& material, const FrameGeometry& frame,
+void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeometry& frame,
                        const TileRect& rect, Sink& sink, RasterCounters& totals) {
+    const SetupTriangle& t = frame.triangles[index];
     const int x0 = std::max(rect.x0, t.minX), x1 = std::min(rect.x1 - 1, t.maxX);
     const int y0 = std::max(rect.y0, t.minY), y1 = std::min(rect.y1 - 1, t.maxY);
     if (x0 > x1 || y0 > y1) return;
@@ -121,7 +126,8 @@ void rasterizeTriangle(const SetupTriangle& t, const M& material, const FrameGeo
                 ++discarded;
                 continue;
             }
-            stored += sink.write(local, key, Fragment<M>{in, *surface, material, frame}) ? 1 : 0;
+            stored +=
+                sink.write(local, key, Fragment<M>{in, *surface, material, frame, index}) ? 1 : 0;
         }
         row[0] += stepY[0];
         row[1] += stepY[1];
@@ -141,16 +147,15 @@ template <class Sink>
 void rasterizeTile(const FrameGeometry& frame, std::span<const std::uint32_t> indices,
                    const TileRect& rect, Sink& sink, RasterCounters& counters) {
     for (const std::uint32_t i : indices) {
-        const SetupTriangle& t = frame.triangles[i];
         std::visit(
             [&](const auto& material) {
                 if (!sink.accepts(opacityOf(material))) return;
                 if (readsAttributes(material))
-                    detail::rasterizeTriangle<true>(t, material, frame, rect, sink, counters);
+                    detail::rasterizeTriangle<true>(i, material, frame, rect, sink, counters);
                 else
-                    detail::rasterizeTriangle<false>(t, material, frame, rect, sink, counters);
+                    detail::rasterizeTriangle<false>(i, material, frame, rect, sink, counters);
             },
-            frame.materials[t.materialIndex]);
+            frame.materials[frame.triangles[i].materialIndex]);
     }
 }
 

@@ -1,6 +1,7 @@
 // The `oitref` command as a user runs it: exit codes, one-line errors, no output on failure,
 // and the files a render writes.
 #include "app/image_io.h"
+#include "oit/registry.h"
 
 #include <gtest/gtest.h>
 
@@ -70,10 +71,11 @@ TEST_F(Cli, RenderWritesImagesStatsAndSummary) {
             out.string());
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find(fs::absolute(out).string()), std::string::npos) << "says where";
-    for (const char* id : {"opaque", "blend-unsorted", "additive", "multiplicative"}) {
+    for (const StrategyEntry& e : strategyRegistry()) {
         for (const char* ext : {".exr", ".png", ".json"})
-            EXPECT_TRUE(fs::exists(out / (std::string(id) + ext))) << id << ext;
+            EXPECT_TRUE(fs::exists(out / (strategyFileStem(e.id) + ext))) << e.id << ext;
     }
+    EXPECT_TRUE(fs::exists(out / "presort-lf-star.exr")) << "'*' is spelled -star in file names";
     const Image img = readExr(out / "blend-unsorted.exr");
     EXPECT_EQ(img.width, 64);
     EXPECT_EQ(img.height, 32);
@@ -93,7 +95,7 @@ TEST_F(Cli, RenderWritesImagesStatsAndSummary) {
     EXPECT_EQ(stats["threads"].get<int>(), 2);
     EXPECT_TRUE(stats["build"].contains("version"));
     const auto summary = nlohmann::json::parse(read(out / "summary.json"));
-    EXPECT_EQ(summary["renders"].size(), 4u);
+    EXPECT_EQ(summary["renders"].size(), strategyRegistry().size());
     for (const auto& e : fs::directory_iterator(out))
         EXPECT_EQ(e.path().filename().string().rfind(".", 0), std::string::npos)
             << "temporary file left: " << e.path();

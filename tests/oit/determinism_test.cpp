@@ -26,6 +26,14 @@ void expectSameCounters(const RenderStats& a, const RenderStats& b) {
     EXPECT_EQ(a.raster.stored, b.raster.stored);
     EXPECT_EQ(a.geometry.emitted, b.geometry.emitted);
     EXPECT_EQ(a.geometry.clipped, b.geometry.clipped);
+    // The strategy's own counters too, except timings and the pool pages touched, which in the
+    // tile-parallel mode are the tiles in flight and so grow with the thread count.
+    ASSERT_EQ(a.report.counters.size(), b.report.counters.size());
+    for (std::size_t i = 0; i < a.report.counters.size(); ++i) {
+        const std::string& name = a.report.counters[i].first;
+        if (name.ends_with("_ms") || name == "pool_bytes_touched") continue;
+        EXPECT_EQ(a.report.counters[i].second, b.report.counters[i].second) << name;
+    }
 }
 
 class Determinism : public testing::TestWithParam<std::string_view> {};
@@ -63,9 +71,10 @@ std::vector<std::string_view> allStrategies() {
 INSTANTIATE_TEST_SUITE_P(AllStrategies, Determinism, testing::ValuesIn(allStrategies()),
                          [](const auto& p) {
                              std::string name(p.param);
-                             for (char& c : name)
-                                 if (c == '-') c = '_';
-                             return name;
+                             std::string out;
+                             for (const char c : name)
+                                 out += c == '-' ? "_" : c == '*' ? "_star" : std::string(1, c);
+                             return out;
                          });
 
 }  // namespace

@@ -1,0 +1,186 @@
+// How a fragment enters its pixel's list: the insertion algorithms compared in seed 000 §5.
+//   pushFront      - PPLL gathering (Yang et al. 2010; seed 001 §3.4): one atomic exchange on
+//                    the head, unsorted; sorted at resolve.
+//   insertSorted   - insertion sort during gathering. Lock-free ([LHL14], GPU Pro 5): walk the
+//                    links, which carry their target's depth, to the first one behind the
+//                    fragment, and compare-and-swap the new link in; a failed swap means another
+//                    thread inserted right there, so compare again from the same place. Or under
+//                    a per-pixel critical section ([VF14]) with plain stores.
+// With early termination (the * variants, seed 000 Fig. 6) the walk accumulates the opacity of
+// the fragments it passes; once 1 - transmittance reaches the saturation threshold the
+// fragment is hidden enough to drop, and the caller writes its depth for manual Z-cull.
+//
+// kAtomic selects the memory operations. In the contended mode threads meet in a pixel, and
+// links change by atomic exchange and compare-and-swap with acquire/release ordering. In the
+// tile-parallel mode one thread owns the tile, the same operations are plain loads and stores
+// (a swap that cannot fail is a store), and locks are not taken: a locked instruction waits
+// for the record's stores to reach the cache, and that wait was most of the insertion time
+// (bench/RESULTS.md "A-buffer").
+#pragma once
+
+#include "abuffer_storage.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cstdint>
+#include <vector>
+
+namespace oitref {
+
+enum class InsertResult { Stored, Saturated, Overflow };
+
+struct InsertCounters {
+    std::uint64_t steps = 0;      // links walked past during sorted insertion
+    std::uint64_t retries = 0;    // failed compare-and-swaps (contention)
+    std::uint64_t abandoned = 0;  // records allocated, then not linked (saturated on a retry)
+};
+
+// The records one thread hands out, page by page. In the tile-parallel mode a worker keeps the
+// pages it claimed and reuses them for its next tile once this one is resolved (`reuse`): the
+// memory a frame touches is then the tiles in flight, not the whole frame, and stays in cache.
+// In the contended mode every share of a tile claims fresh pages (reuse = nullptr).
+struct PoolCursor {
+    std::vector<std::uint32_t>* reuse = nullptr;  // page indices, kept from tile to tile
+    std::size_t reused = 0;                       // pages of `reuse` taken by this tile
+    std::uint32_t next = 0, end = 0;
+    std::uint32_t pages = 0;  // pages this tile used
+    bool exhausted = false;
+
+    std::uint32_t allocate(ABufferStorage& storage) {
+        if (next == end) {
+            std::uint32_t first;
+            if (reuse && reused < reuse->size()) {
+                first = (*reuse)[reused++] * ABufferStorage::kPageRecords;
+            } else {
+                first = exhausted ? kNullRecord : storage.claimPage();
+                if (first == kNullRecord) {
+                    exhausted = true;
+                    return kNullRecord;
+                }
+                if (reuse) {
+                    reuse->push_back(first / ABufferStorage::kPageRecords);
+                    ++reused;
+                }
+            }
+            ++pages;
+            next = first;
+            end = first + ABufferStorage::kPageRecords;
+        }
+        return next++;
+    }
+};
+
+inline void spinPause() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+}
+
+// Loads and stores of a word threads may share (kAtomic) or that one thread owns.
+template <bool kAtomic> struct Memory {
+    template <class T> static T load(T& word, std::memory_order order) {
+        if constexpr (kAtomic)
+            return std::atomic_ref(word).load(order);
+        else
+            return word;
+    }
+    template <class T> static void store(T& word, T value, std::memory_order order) {
+        if constexpr (kAtomic)
+            std::atomic_ref(word).store(value, order);
+        else
+            word = value;
+    }
+    template <class T> static T exchange(T& word, T value) {
+        if constexpr (kAtomic) {
+            return std::atomic_ref(word).exchange(value, std::memory_order_acq_rel);
+        } else {
+            const T old = word;
+            word = value;
+            return old;
+        }
+    }
+    // Compare-and-swap; on failure `expected` receives the current value.
+    template <class T> static bool swap(T& word, T& expected, T value) {
+        if constexpr (kAtomic) {
+            return std::atomic_ref(word).compare_exchange_weak(
+                expected, value, std::memory_order_release, std::memory_order_acquire);
+        } else {
+            word = value;  // one owner: the value is still `expected`
+            return true;
+        }
+    }
+};
+
+// A per-pixel spin lock (test and test-and-set).
+class PixelLock {
+public:
+    explicit PixelLock(std::uint32_t& word) : word_(word) {
+        while (word_.exchange(1, std::memory_order_acquire) != 0)
+            while (word_.load(std::memory_order_relaxed) != 0) spinPause();
+    }
+    ~PixelLock() { word_.store(0, std::memory_order_release); }
+    PixelLock(const PixelLock&) = delete;
+    PixelLock& operator=(const PixelLock&) = delete;
+
+private:
+    std::atomic_ref<std::uint32_t> word_;
+};
+
+// True when the fragment `key` goes before the record `link` points to.
+inline bool goesBefore(FragmentKey key, Link link, ABufferStorage& storage) {
+    const std::uint32_t depth = std::uint32_t(key >> 32), linkDepth = linkDepthBits(link);
+    if (depth != linkDepth) return depth < linkDepth;
+    return std::uint32_t(key) < storage.record(linkRecord(link)).stored.triangle;
+}
+
+template <bool kAtomic>
+InsertResult pushFront(ABufferStorage& storage, Link& head, FragmentKey key,
+                       const StoredSurface& surface, PoolCursor& cursor) {
+    using M = Memory<kAtomic>;
+    const std::uint32_t r = cursor.allocate(storage);
+    if (r == kNullRecord) return InsertResult::Overflow;
+    FragmentRecord& record = storage.record(r);
+    record.stored = surface;
+    const Link old = M::exchange(head, makeLink(keyDepth(key), r));
+    M::store(record.next, old, std::memory_order_relaxed);
+    return InsertResult::Stored;
+}
+
+// kAtomic: links are swapped in lock-free; otherwise stored (the caller owns the pixel, or holds
+// its lock). kEarly: early termination at `saturation`.
+template <bool kAtomic, bool kEarly>
+InsertResult insertSorted(ABufferStorage& storage, Link& head, FragmentKey key,
+                          const StoredSurface& surface, PoolCursor& cursor, float saturation,
+                          InsertCounters& c) {
+    using M = Memory<kAtomic>;
+    Link* at = &head;
+    Link current = M::load(*at, std::memory_order_acquire);
+    float transmittance = 1.0f;
+    std::uint32_t r = kNullRecord;
+    for (;;) {
+        if (goesBefore(key, current, storage)) {
+            if (r == kNullRecord) {
+                r = cursor.allocate(storage);
+                if (r == kNullRecord) return InsertResult::Overflow;
+                storage.record(r).stored = surface;
+            }
+            M::store(storage.record(r).next, current, std::memory_order_relaxed);
+            if (M::swap(*at, current, makeLink(keyDepth(key), r))) return InsertResult::Stored;
+            ++c.retries;  // `current` now holds what another thread put here
+            continue;
+        }
+        FragmentRecord& passed = storage.record(linkRecord(current));
+        if constexpr (kEarly) {
+            transmittance *= 1.0f - std::clamp(passed.stored.surface.alpha, 0.0f, 1.0f);
+            if (1.0f - transmittance >= saturation) {
+                if (r != kNullRecord) ++c.abandoned;
+                return InsertResult::Saturated;
+            }
+        }
+        at = &passed.next;
+        current = M::load(*at, std::memory_order_acquire);
+        ++c.steps;
+    }
+}
+
+}  // namespace oitref

@@ -1,0 +1,165 @@
+// The A-buffer as a GPU builds it (seed 000 §4.2, seed 001 §3.4): a fragment pool allocated up
+// front and handed out through an atomic counter, per-pixel head links updated with atomics,
+// and the G-buffer of the deferred pipeline (seed 000 §3-4): each pixel's nearest opaque
+// surface and the depth that manual Z-cull tests against.
+//
+// Layout. Per-pixel buffers are tile-major (slot = tile * kTileSize^2 + local), so that a tile
+// touches one contiguous range. The pool is handed out in pages of kPageRecords records: a
+// tile (or, in the contended mode, each thread's share of a tile) claims a page with one
+// atomic add and fills it alone, so records of one pixel's list sit close together and the
+// counter is not a point of contention.
+//
+// Memory is plain storage allocated without initialisation (pages cost nothing until
+// touched) and accessed through std::atomic_ref where threads may meet.
+#pragma once
+
+#include "shading/fragment.h"
+
+#include "raster/binner.h"
+#include "raster/limits.h"
+
+#include <algorithm>
+#include <atomic>
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <new>
+
+namespace oitref {
+
+// A fragment's place in the total order (DESIGN.md): window depth, then the set-up triangle
+// (in submission order, so the same order as DepthKey's draw and primitive). Depths are in
+// [0, 1], where float bits order as unsigned integers; + 0.0f turns -0 into +0.
+using FragmentKey = std::uint64_t;
+inline constexpr FragmentKey kFarthestKey = ~FragmentKey{0};
+
+inline std::uint32_t depthBits(float depth) {
+    return std::bit_cast<std::uint32_t>(depth + 0.0f);
+}
+inline FragmentKey fragmentKey(float depth, std::uint32_t triangle) {
+    return FragmentKey{depthBits(depth)} << 32 | triangle;
+}
+inline float keyDepth(FragmentKey k) {
+    return std::bit_cast<float>(std::uint32_t(k >> 32));
+}
+
+// A list link: the depth bits of the record it points to, and the record's index. Keeping the
+// target's depth in the link lets an insertion walk compare without reading the record, and
+// lets one 64-bit compare-and-swap check both ([LHL14], seed 000 §4.2).
+using Link = std::uint64_t;
+inline constexpr std::uint32_t kNullRecord = ~std::uint32_t{0};
+inline constexpr Link kEndLink = ~Link{0};  // depth bits above every real depth, null index
+
+inline Link makeLink(float depth, std::uint32_t record) {
+    return Link{depthBits(depth)} << 32 | record;
+}
+inline std::uint32_t linkRecord(Link l) {
+    return std::uint32_t(l);
+}
+inline std::uint32_t linkDepthBits(Link l) {
+    return std::uint32_t(l >> 32);
+}
+
+// What shading needs of a stored fragment: the material's Surface, the world position (for
+// lights and the view vector) and the set-up triangle (its material, and the tie-break of the
+// order). Kept in full precision, so that deferred shading gives the bits forward shading
+// gives.
+struct StoredSurface {
+    Surface surface;           // 48 bytes
+    glm::vec3 position{0.0f};  // 12
+    std::uint32_t triangle = 0;
+};
+
+// One pool entry: 72 bytes. Seed 000 stores 48 bytes per fragment (packed normal and colour)
+// and seed 001 24 (a shaded colour, depth and next pointer); oitref stores the whole Surface
+// unpacked, because its point is to match the ground truth to 1e-5, and lighting at resolve
+// (seed 000's deferred shade-compositing) needs normal, position and material.
+struct FragmentRecord {
+    Link next;  // accessed through std::atomic_ref
+    StoredSurface stored;
+};
+static_assert(sizeof(FragmentRecord) == 72);
+
+// An array whose elements are left uninitialised: make_unique_for_overwrite still runs default
+// member initialisers, which would touch every page of a pool that may be mostly unused. The
+// element types are implicit-lifetime aggregates, so storage from operator new holds them.
+template <class T> class UninitializedArray {
+public:
+    UninitializedArray() = default;
+    explicit UninitializedArray(std::size_t n)
+        : data_(static_cast<T*>(::operator new(n * sizeof(T), kAlignment))) {}
+    T& operator[](std::size_t i) { return data_.get()[i]; }
+    T* get() { return data_.get(); }
+
+private:
+    // Cache-line aligned, so that pool pages (whole lines) of different threads share no line.
+    static constexpr std::align_val_t kAlignment{std::max<std::size_t>(alignof(T), 64)};
+    struct Free {
+        void operator()(T* p) const { ::operator delete(p, kAlignment); }
+    };
+    std::unique_ptr<T, Free> data_;
+};
+
+class ABufferStorage {
+public:
+    static constexpr std::uint32_t kPageRecords = 256;
+    static constexpr int kTilePixels = limits::kTileSize * limits::kTileSize;
+
+    // Bytes per pixel of the per-pixel buffers with `lists` head links per pixel: heads, G-buffer
+    // key and cull key (8 each), G-buffer surface (64), list length and lock (4 each).
+    static std::size_t perPixelBytes(int lists);
+
+    // Sizes the buffers for `grid`: the per-pixel buffers, and a pool of `records` records
+    // (rounded down to whole pages). Keeps the allocations when the sizes did not change.
+    void configure(const TileGrid& grid, int lists, std::size_t records);
+
+    // Starts a frame (or a new attempt at one): no page handed out yet, and a new pass id. With
+    // clearPixels, also clears every pixel's buffers (the contended mode, where no single
+    // thread owns a tile).
+    void beginPass(bool clearPixels);
+    // Unique over all storages and passes: pages a worker kept belong to this pass only.
+    std::uint64_t pass() const { return pass_; }
+    // Clears the per-pixel buffers of one tile.
+    void clearTile(int tile);
+
+    // The first record of a fresh page, or kNullRecord when the pool is exhausted.
+    std::uint32_t claimPage() {
+        const std::uint32_t page = nextPage_.fetch_add(1, std::memory_order_relaxed);
+        return page < poolPages_ ? page * kPageRecords : kNullRecord;
+    }
+    std::uint32_t pagesClaimed() const {
+        return std::min(nextPage_.load(std::memory_order_relaxed), poolPages_);
+    }
+    std::uint32_t poolPages() const { return poolPages_; }
+    std::size_t poolRecords() const { return std::size_t(poolPages_) * kPageRecords; }
+    std::size_t bytes() const;
+
+    static std::size_t slot(int tile, int local) {
+        return std::size_t(tile) * kTilePixels + std::size_t(local);
+    }
+    Link& head(std::size_t slot, int list) { return heads_[slot * std::size_t(lists_) + list]; }
+    FragmentKey& opaqueKey(std::size_t slot) { return opaqueKeys_[slot]; }
+    FragmentKey& cullKey(std::size_t slot) { return cullKeys_[slot]; }
+    StoredSurface& opaqueSurface(std::size_t slot) { return opaqueSurfaces_[slot]; }
+    std::uint32_t& listLength(std::size_t slot) { return lengths_[slot]; }
+    std::uint32_t& lock(std::size_t slot) { return locks_[slot]; }
+    FragmentRecord& record(std::uint32_t i) { return pool_[i]; }
+
+private:
+    std::size_t slots_ = 0;
+    int lists_ = 1;
+    std::uint32_t poolPages_ = 0;
+    std::atomic<std::uint32_t> nextPage_{0};
+    std::uint64_t pass_ = 0;
+    UninitializedArray<Link> heads_;
+    UninitializedArray<FragmentKey> opaqueKeys_, cullKeys_;
+    UninitializedArray<StoredSurface> opaqueSurfaces_;
+    UninitializedArray<std::uint32_t> lengths_;
+    std::unique_ptr<std::uint32_t[]> locks_;  // zeroed: a lock is free at 0, and left at 0
+    UninitializedArray<FragmentRecord> pool_;
+    std::size_t allocatedSlots_ = 0, allocatedRecords_ = 0;
+    int allocatedLists_ = 0;
+};
+
+}  // namespace oitref

@@ -1,0 +1,543 @@
+#include "abuffer_strategy.h"
+
+#include "abuffer_insert.h"
+#include "abuffer_storage.h"
+#include "compositing.h"
+
+#include "raster/limits.h"
+#include "raster/tile_rasterizer.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace oitref {
+
+namespace {
+
+// Average fragments per pixel the default budget leaves room for (seed 000 ran with 1 GB at
+// 1024x1024, room for 18).
+constexpr std::size_t kDefaultRecordsPerPixel = 16;
+// Render attempts --abuffer-grow makes before it reports the overflow anyway.
+constexpr int kMaxGrowPasses = 4;
+
+// Counters of one tile (summed over the threads that worked on it in the contended mode).
+struct TileCounters {
+    std::uint64_t generated = 0, zCulled = 0, opaqueWritten = 0, stored = 0, saturated = 0;
+    std::uint64_t overflow = 0, steps = 0, retries = 0, abandoned = 0, arrayDropped = 0;
+    std::uint64_t composited = 0, maxList = 0, pagesWanted = 0, maxTilePages = 0;
+    std::uint64_t insertNs = 0, resolveNs = 0;
+
+    void add(const TileCounters& o, bool atomically) {
+        const auto sum = [atomically](std::uint64_t& to, std::uint64_t v) {
+            if (atomically)
+                std::atomic_ref(to).fetch_add(v, std::memory_order_relaxed);
+            else
+                to += v;
+        };
+        sum(generated, o.generated);
+        sum(zCulled, o.zCulled);
+        sum(opaqueWritten, o.opaqueWritten);
+        sum(stored, o.stored);
+        sum(saturated, o.saturated);
+        sum(overflow, o.overflow);
+        sum(steps, o.steps);
+        sum(retries, o.retries);
+        sum(abandoned, o.abandoned);
+        sum(arrayDropped, o.arrayDropped);
+        sum(composited, o.composited);
+        sum(pagesWanted, o.pagesWanted);
+        sum(insertNs, o.insertNs);
+        sum(resolveNs, o.resolveNs);
+        const auto max = [atomically](std::uint64_t& to, std::uint64_t v) {
+            if (atomically) {
+                std::atomic_ref ref(to);
+                std::uint64_t seen = ref.load(std::memory_order_relaxed);
+                while (seen < v && !ref.compare_exchange_weak(seen, v)) {
+                }
+            } else {
+                to = std::max(to, v);
+            }
+        };
+        max(maxList, o.maxList);
+        max(maxTilePages, o.maxTilePages);
+    }
+};
+
+std::uint64_t nsSince(std::chrono::steady_clock::time_point t0) {
+    return std::uint64_t(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0)
+            .count());
+}
+
+// Which of the two merge2 lists a fragment joins: a multiplicative hash of its triangle, so
+// that neighbouring triangles (the two halves of a quad) land in different lists.
+int listOf(std::uint32_t triangle) {
+    return int((triangle * 0x9E3779B1u) >> 31);
+}
+
+// a < b where both are atomic in the contended mode: keeps the smaller key.
+template <bool kAtomic> void lowerKey(FragmentKey& slot, FragmentKey key) {
+    if constexpr (kAtomic) {
+        std::atomic_ref ref(slot);
+        FragmentKey seen = ref.load(std::memory_order_relaxed);
+        while (key < seen && !ref.compare_exchange_weak(seen, key, std::memory_order_relaxed)) {
+        }
+    } else {
+        slot = std::min(slot, key);
+    }
+}
+
+template <bool kAtomic> FragmentKey loadKey(FragmentKey& slot) {
+    if constexpr (kAtomic)
+        return std::atomic_ref(slot).load(std::memory_order_relaxed);
+    else
+        return slot;
+}
+
+// The geometry pass of one tile (or one thread's share of it): seed 000 Fig. 6's
+// submit_fragment. kContended: other threads write the same pixels at the same time.
+template <ABufferVariant V, bool kContended> struct GeometrySink {
+    ABufferStorage& storage;
+    const int tile;
+    const int offset;  // of the rasterized rect's first pixel in the tile's slots
+    const float saturation;
+    PoolCursor cursor;
+    InsertCounters insert;
+    TileCounters counters;
+
+    bool accepts(Opacity) const { return true; }
+
+    // Manual conservative Z-cull, before the material runs: depth alone against the cull
+    // depth (the G-buffer's, or a saturated fragment's). Equal depths pass; write() orders them.
+    bool test(int local, const DepthKey& key) {
+        const FragmentKey cull =
+            loadKey<kContended>(storage.cullKey(ABufferStorage::slot(tile, offset + local)));
+        return depthBits(key.depth) <= std::uint32_t(cull >> 32);
+    }
+
+    template <class F> bool write(int local, const DepthKey& depthKey, const F& f) {
+        const std::size_t slot = ABufferStorage::slot(tile, offset + local);
+        const FragmentKey key = fragmentKey(depthKey.depth, f.triangle);
+        if (key >= loadKey<kContended>(storage.cullKey(slot))) {
+            ++counters.zCulled;
+            return false;
+        }
+        const StoredSurface surface{f.surface, f.input.worldPosition, f.triangle};
+        if (f.opaque()) return writeOpaque(slot, key, surface);
+        InsertResult r;
+        if constexpr (V.insertion == ListInsertion::PushFront) {
+            r = pushFront<kContended>(storage, storage.head(slot, 0), key, surface, cursor);
+        } else if constexpr (V.insertion == ListInsertion::LockFree) {
+            const int list = V.lists == 2 ? listOf(f.triangle) : 0;
+            r = insertSorted<kContended, V.earlyTermination>(storage, storage.head(slot, list), key,
+                                                             surface, cursor, saturation, insert);
+        } else if constexpr (kContended) {
+            const PixelLock lock(storage.lock(slot));
+            r = insertSorted<false, V.earlyTermination>(storage, storage.head(slot, 0), key,
+                                                        surface, cursor, saturation, insert);
+        } else {
+            r = insertSorted<false, V.earlyTermination>(storage, storage.head(slot, 0), key,
+                                                        surface, cursor, saturation, insert);
+        }
+        switch (r) {
+        case InsertResult::Stored:
+            ++counters.stored;
+            if constexpr (kContended)
+                std::atomic_ref(storage.listLength(slot)).fetch_add(1, std::memory_order_relaxed);
+            else
+                ++storage.listLength(slot);
+            return true;
+        case InsertResult::Saturated:
+            // Seed 000 Fig. 6: instead of just discarding, write the depth, so that later
+            // fragments behind it are culled before insertion and allocate nothing.
+            ++counters.saturated;
+            lowerKey<kContended>(storage.cullKey(slot), key);
+            return false;
+        case InsertResult::Overflow: ++counters.overflow; return false;
+        }
+        return false;
+    }
+
+    // The G-buffer: depth test and write. In the contended mode the key and the surface must
+    // change together, under the pixel's lock.
+    bool writeOpaque(std::size_t slot, FragmentKey key, const StoredSurface& surface) {
+        const auto update = [&] {
+            if (key >= storage.opaqueKey(slot)) return false;
+            storage.opaqueKey(slot) = key;
+            storage.opaqueSurface(slot) = surface;
+            lowerKey<kContended>(storage.cullKey(slot), key);
+            return true;
+        };
+        bool written;
+        if constexpr (kContended) {
+            const PixelLock lock(storage.lock(slot));
+            written = update();
+        } else {
+            written = update();
+        }
+        counters.opaqueWritten += written ? 1 : 0;
+        return written;
+    }
+};
+
+// The pool pages this thread claimed in the storage's current pass (PoolCursor::reuse). Safe
+// because a tile runs on one thread from start to end and starts no nested parallel work.
+std::vector<std::uint32_t>& workerPages(const ABufferStorage& storage) {
+    thread_local std::uint64_t pass = 0;
+    thread_local std::vector<std::uint32_t> pages;
+    if (pass != storage.pass()) {
+        pass = storage.pass();
+        pages.clear();
+    }
+    return pages;
+}
+
+// The radiance leaving a stored surface: light evaluation deferred to resolve.
+glm::vec3 radiance(const FrameGeometry& frame, const StoredSurface& s) {
+    const Material& material = frame.materials[frame.triangles[s.triangle].materialIndex];
+    return std::visit(
+        [&](const auto& m) {
+            return evaluateLighting(m, s.surface, s.position, *frame.lights, frame.eye);
+        },
+        material);
+}
+
+// A fragment of a pixel's list, in the order the resolve composites.
+struct Entry {
+    FragmentKey key;
+    std::uint32_t record;
+    bool operator<(const Entry& o) const { return key < o.key; }
+};
+
+void insertionSort(Entry* first, Entry* last) {
+    for (Entry* i = first + 1; i < last; ++i) {
+        const Entry e = *i;
+        Entry* j = i;
+        for (; j > first && e < *(j - 1); --j) *j = *(j - 1);
+        *j = e;
+    }
+}
+
+template <ABufferVariant V> class ABufferStrategy final : public Strategy {
+public:
+    explicit ABufferStrategy(const ABufferOptions& options)
+        : options_(options), storage_(std::make_unique<ABufferStorage>()) {
+        if (V.resolve == ListResolve::PostSort && options.postsortArray != 16 &&
+            options.postsortArray != 32 && options.postsortArray != 64)
+            throw std::invalid_argument("the post-sort array holds 16, 32 or 64 fragments, not " +
+                                        std::to_string(options.postsortArray));
+        if (!(options.saturation > 0.0f && options.saturation < 1.0f))
+            throw std::invalid_argument("the saturation threshold must lie in (0, 1)");
+    }
+
+    void beginFrame(const FrameSettings& settings) override {
+        settings_ = settings;
+        grid_ = TileGrid::forViewport(settings.width, settings.height);
+        const std::size_t slots = std::size_t(grid_.tileCount()) * ABufferStorage::kTilePixels;
+        const std::size_t perPixel = slots * ABufferStorage::perPixelBytes(V.lists);
+        const std::size_t budget =
+            options_.budgetBytes
+                ? options_.budgetBytes
+                : perPixel + slots * kDefaultRecordsPerPixel * sizeof(FragmentRecord);
+        const std::size_t minimum =
+            perPixel + ABufferStorage::kPageRecords * sizeof(FragmentRecord);
+        if (budget < minimum)
+            throw std::invalid_argument(
+                "A-buffer budget of " + std::to_string(budget >> 20) + " MiB cannot hold the " +
+                std::to_string(settings.width) + "x" + std::to_string(settings.height) +
+                " per-pixel buffers and one page of fragments: it needs at least " +
+                std::to_string((minimum + (1 << 20) - 1) >> 20) + " MiB");
+        storage_->configure(grid_, V.lists, (budget - perPixel) / sizeof(FragmentRecord));
+        initialRecords_ = storage_->poolRecords();
+        passes_ = 1;
+        inTileOrder_ = false;
+        beginPass();
+    }
+
+    // Tile-parallel: the geometry pass, then the shade-compositing pass, with the worker's pool
+    // pages reused by its next tile.
+    void renderTile(TileWork& work, Image& out) const override {
+        storage_->clearTile(work.tileIndex);
+        insert<false>(work, work.rect, work.triangles);
+        resolve(work, work.rect, out);
+    }
+
+    bool supportsContended() const override { return true; }
+    void insertTile(TileWork& work) const override {
+        insert<true>(work, work.rect, work.triangles);
+    }
+    void resolveTile(TileWork& work, Image& out) const override { resolve(work, work.rect, out); }
+
+    FrameEnd endFrame() override {
+        totals_ = TileCounters{};
+        for (const TileCounters& t : tiles_) totals_.add(t, false);
+        if (totals_.overflow == 0) return FrameEnd::Done;
+        if (options_.grow && passes_ < kMaxGrowPasses) {
+            // In the contended mode what the shares want varies from run to run: at least
+            // double.
+            const std::size_t pages =
+                settings_.mode == ExecutionMode::Contended
+                    ? std::max(neededPages(), 2 * std::size_t(storage_->poolPages()))
+                    : neededPages();
+            storage_->configure(grid_, V.lists, pages * ABufferStorage::kPageRecords);
+            ++passes_;
+            beginPass();
+            return FrameEnd::RenderAgain;
+        }
+        // Which tiles got pages first depends on the threads' timing: render again one tile
+        // after another, so that the dropped fragments are those of the last tiles, always.
+        if (settings_.mode == ExecutionMode::TileParallel && settings_.threads > 0 &&
+            !inTileOrder_) {
+            inTileOrder_ = true;
+            ++passes_;
+            beginPass();
+            return FrameEnd::RenderAgainInTileOrder;
+        }
+        return FrameEnd::Done;
+    }
+
+    StrategyReport report() const override {
+        const TileCounters& t = totals_;
+        const double pixels = double(settings_.width) * double(settings_.height);
+        const double threads = double(std::max(settings_.threads, 1));
+        StrategyReport r;
+        r.counters = {
+            {"fragments_generated", double(t.generated)},
+            {"rejected_zcull", double(t.zCulled)},
+            {"rejected_saturation", double(t.saturated)},
+            {"stored", double(t.stored)},
+            {"dropped_overflow", double(t.overflow)},
+            {"opaque_written", double(t.opaqueWritten)},
+            {"max_list_length", double(t.maxList)},
+            {"mean_list_length", pixels > 0 ? double(t.stored) / pixels : 0.0},
+            {"insert_steps", double(t.steps)},
+            {"steps_per_insertion",
+             t.stored + t.saturated > 0 ? double(t.steps) / double(t.stored + t.saturated) : 0.0},
+            {"cas_retries", double(t.retries)},
+            {"abandoned_records", double(t.abandoned)},
+            {"composited", double(t.composited)},
+            {"postsort_array_dropped", double(t.arrayDropped)},
+            {"record_bytes", double(sizeof(FragmentRecord))},
+            {"pool_records", double(storage_->poolRecords())},
+            // What the frame's lists hold at once on a GPU (seed 000's budget question).
+            {"pool_bytes_frame", double(t.stored * sizeof(FragmentRecord))},
+            // What this run touched: in the tile-parallel mode the tiles in flight (workers
+            // reuse their pages), so it depends on the thread count.
+            {"pool_bytes_touched", double(std::size_t(storage_->pagesClaimed()) *
+                                          ABufferStorage::kPageRecords * sizeof(FragmentRecord))},
+            {"buffer_bytes", double(storage_->bytes())},
+            // CPU time of each stage summed over tiles, over the thread count: comparable to
+            // wall time when the threads were busy (seed 000 Table 1's 1st and 2nd stage).
+            {"stage1_ms", double(t.insertNs) * 1e-6 / threads},
+            {"stage2_ms", double(t.resolveNs) * 1e-6 / threads},
+            {"passes", double(passes_)},
+        };
+        if (t.overflow > 0) {
+            const double needMiB =
+                double(storage_->bytes() - storage_->poolRecords() * sizeof(FragmentRecord) +
+                       neededPages() * ABufferStorage::kPageRecords * sizeof(FragmentRecord)) /
+                double(1 << 20);
+            r.warnings.push_back("A-buffer overflow: " + std::to_string(t.overflow) +
+                                 " fragments did not fit the pool of " +
+                                 std::to_string(storage_->poolRecords()) +
+                                 " and were dropped; the frame needs about " +
+                                 std::to_string(int(std::ceil(needMiB))) +
+                                 " MiB (--abuffer-mb), or use --abuffer-grow");
+        }
+        if (storage_->poolRecords() != initialRecords_ && t.overflow == 0)
+            r.warnings.push_back("A-buffer grew from " + std::to_string(initialRecords_) + " to " +
+                                 std::to_string(storage_->poolRecords()) + " records");
+        if (t.arrayDropped > 0)
+            r.warnings.push_back(std::to_string(t.arrayDropped) +
+                                 " fragments lay beyond the post-sort array of " +
+                                 std::to_string(options_.postsortArray) +
+                                 " and were ignored: pixels with more fragments are wrong");
+        return r;
+    }
+
+    std::size_t bufferBytes() const override { return storage_->bytes(); }
+
+private:
+    // Pages that would have held the last pass. Tile-parallel: each worker reuses its pages tile
+    // after tile, so the largest tile's pages per thread always fit. Contended: every thread's
+    // share of every tile claims its own pages.
+    std::size_t neededPages() const {
+        const std::size_t threads = std::size_t(std::max(settings_.threads, 1));
+        if (settings_.mode == ExecutionMode::Contended)
+            return totals_.pagesWanted + std::size_t(grid_.tileCount()) * threads;
+        return threads * totals_.maxTilePages;
+    }
+
+    void beginPass() {
+        tiles_.assign(std::size_t(grid_.tileCount()), TileCounters{});
+        storage_->beginPass(settings_.mode == ExecutionMode::Contended);
+    }
+
+    // The geometry pass over `triangles` in `rect`, a part of the work's tile.
+    template <bool kContended>
+    void insert(TileWork& work, const TileRect& rect,
+                std::span<const std::uint32_t> triangles) const {
+        const auto start = std::chrono::steady_clock::now();
+        const RasterCounters before = work.counters;
+        const int offset = (rect.y0 - work.rect.y0) * limits::kTileSize + (rect.x0 - work.rect.x0);
+        GeometrySink<V, kContended> sink{
+            *storage_, work.tileIndex, offset, options_.saturation, {}, {}, {}};
+        if constexpr (!kContended) sink.cursor.reuse = &workerPages(*storage_);
+        rasterizeTile(*work.frame, triangles, rect, sink, work.counters);
+        TileCounters& c = sink.counters;
+        c.generated = work.counters.generated - before.generated;
+        c.zCulled += (work.counters.generated - before.generated) -
+                     (work.counters.depthPassed - before.depthPassed);
+        c.steps = sink.insert.steps;
+        c.retries = sink.insert.retries;
+        c.abandoned = sink.insert.abandoned;
+        c.pagesWanted = sink.cursor.pages + (c.overflow + ABufferStorage::kPageRecords - 1) /
+                                                ABufferStorage::kPageRecords;
+        c.maxTilePages = c.pagesWanted;
+        c.insertNs = nsSince(start);
+        tiles_[std::size_t(work.tileIndex)].add(c, kContended);
+    }
+
+    // The shade-compositing pass over `rect`, a part of the work's tile.
+    void resolve(TileWork& work, const TileRect& r, Image& out) const {
+        const auto start = std::chrono::steady_clock::now();
+        const FrameGeometry& frame = *work.frame;
+        const glm::vec4 background = settings_.background;
+        const bool early = V.earlyTermination;
+        const float saturation = options_.saturation;
+        thread_local std::vector<Entry> entries;
+        TileCounters c;
+        for (int y = r.y0; y < r.y1; ++y)
+            for (int x = r.x0; x < r.x1; ++x) {
+                const int local = (y - work.rect.y0) * limits::kTileSize + (x - work.rect.x0);
+                const std::size_t slot = ABufferStorage::slot(work.tileIndex, local);
+                const FragmentKey opaque = storage_->opaqueKey(slot);
+                c.maxList = std::max<std::uint64_t>(c.maxList, storage_->listLength(slot));
+                compositing::Rgba acc(0.0f);
+                std::uint64_t composited = 0;
+                // Blends one fragment; false once compositing should stop.
+                const auto blend = [&](FragmentKey key, std::uint32_t record) {
+                    if (key >= opaque) return false;
+                    const StoredSurface& s = storage_->record(record).stored;
+                    const ShadedFragment f{radiance(frame, s), s.surface.alpha, false};
+                    acc = compositing::under(acc, f.premultiplied());
+                    ++composited;
+                    return !(early && acc.a >= saturation);
+                };
+                gatherAndBlend(slot, entries, c, blend);
+                if (opaque != kFarthestKey)
+                    acc = compositing::under(
+                        acc, glm::vec4(radiance(frame, storage_->opaqueSurface(slot)), 1.0f));
+                acc = compositing::under(acc, background);
+                const std::size_t i = out.index(x, y);
+                out.color[i] = acc;
+                out.depth[i] = opaque != kFarthestKey ? keyDepth(opaque) : 1.0f;
+                out.transparentCount[i] = std::uint32_t(composited);
+                c.composited += composited;
+            }
+        c.resolveNs = nsSince(start);
+        tiles_[std::size_t(work.tileIndex)].add(c, settings_.mode == ExecutionMode::Contended);
+    }
+
+    // Visits the pixel's fragments nearest first, calling blend(key, record) until it returns
+    // false.
+    template <class Blend>
+    void gatherAndBlend(std::size_t slot, std::vector<Entry>& entries, TileCounters& c,
+                        const Blend& blend) const {
+        ABufferStorage& st = *storage_;
+        const auto keyOf = [&](Link l) {
+            return FragmentKey{linkDepthBits(l)} << 32 | st.record(linkRecord(l)).stored.triangle;
+        };
+        if constexpr (V.resolve == ListResolve::Walk && V.lists == 1) {
+            for (Link l = st.head(slot, 0); l != kEndLink; l = st.record(linkRecord(l)).next)
+                if (!blend(keyOf(l), linkRecord(l))) return;
+        } else if constexpr (V.resolve == ListResolve::Walk) {
+            Link a = st.head(slot, 0), b = st.head(slot, 1);
+            while (a != kEndLink || b != kEndLink) {
+                const bool takeA = b == kEndLink || (a != kEndLink && keyOf(a) < keyOf(b));
+                Link& l = takeA ? a : b;
+                const Link taken = l;
+                l = st.record(linkRecord(l)).next;
+                if (!blend(keyOf(taken), linkRecord(taken))) return;
+            }
+        } else if constexpr (V.resolve == ListResolve::PostSort) {
+            // Yang et al. 2010: copy into a fixed local array, insertion sort, composite. The
+            // list is newest first, so what lies beyond the array is what was drawn first.
+            std::array<Entry, 64> local;
+            const int capacity = options_.postsortArray;
+            int n = 0;
+            for (Link l = st.head(slot, 0); l != kEndLink; l = st.record(linkRecord(l)).next) {
+                if (n == capacity) {
+                    ++c.arrayDropped;
+                    continue;
+                }
+                local[std::size_t(n++)] = {keyOf(l), linkRecord(l)};
+            }
+            insertionSort(local.data(), local.data() + n);
+            for (int i = 0; i < n; ++i)
+                if (!blend(local[std::size_t(i)].key, local[std::size_t(i)].record)) return;
+        } else {
+            // Knowles et al.: sort chunks of 16 in place, then merge the chunks through a heap
+            // of their heads; no limit on the list length.
+            entries.clear();
+            for (Link l = st.head(slot, 0); l != kEndLink; l = st.record(linkRecord(l)).next)
+                entries.push_back({keyOf(l), linkRecord(l)});
+            constexpr std::size_t kChunk = 16;
+            const std::size_t n = entries.size();
+            thread_local std::vector<std::pair<Entry, std::size_t>> heads;  // (head, its index)
+            heads.clear();
+            for (std::size_t k = 0; k < n; k += kChunk) {
+                insertionSort(entries.data() + k, entries.data() + std::min(n, k + kChunk));
+                heads.push_back({entries[k], k});
+            }
+            const auto later = [](const auto& a, const auto& b) { return b.first < a.first; };
+            std::make_heap(heads.begin(), heads.end(), later);
+            while (!heads.empty()) {
+                std::pop_heap(heads.begin(), heads.end(), later);
+                auto& [e, index] = heads.back();
+                if (!blend(e.key, e.record)) return;
+                if (++index % kChunk != 0 && index < n) {
+                    e = entries[index];
+                    std::push_heap(heads.begin(), heads.end(), later);
+                } else {
+                    heads.pop_back();
+                }
+            }
+        }
+    }
+
+    ABufferOptions options_;
+    FrameSettings settings_;
+    TileGrid grid_;
+    std::unique_ptr<ABufferStorage> storage_;
+    // Per-tile counters, written by the tiles' tasks (one slot each, or atomically).
+    mutable std::vector<TileCounters> tiles_;
+    TileCounters totals_;
+    std::size_t initialRecords_ = 0;
+    int passes_ = 1;
+    bool inTileOrder_ = false;
+};
+
+}  // namespace
+
+template <ABufferVariant V>
+std::unique_ptr<Strategy> makeABufferStrategy(const StrategyOptions& options) {
+    return std::make_unique<ABufferStrategy<V>>(options.abuffer);
+}
+
+template std::unique_ptr<Strategy> makeABufferStrategy<kPpllPostSort>(const StrategyOptions&);
+template std::unique_ptr<Strategy> makeABufferStrategy<kPpllPostMerge16>(const StrategyOptions&);
+template std::unique_ptr<Strategy> makeABufferStrategy<kPresortLf>(const StrategyOptions&);
+template std::unique_ptr<Strategy> makeABufferStrategy<kPresortLfEarly>(const StrategyOptions&);
+template std::unique_ptr<Strategy> makeABufferStrategy<kPresortLfMerge2>(const StrategyOptions&);
+template std::unique_ptr<Strategy>
+makeABufferStrategy<kPresortLfMerge2Early>(const StrategyOptions&);
+template std::unique_ptr<Strategy> makeABufferStrategy<kPresortCs>(const StrategyOptions&);
+template std::unique_ptr<Strategy> makeABufferStrategy<kPresortCsEarly>(const StrategyOptions&);
+
+}  // namespace oitref

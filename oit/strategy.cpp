@@ -1,0 +1,15 @@
+#include "strategy.h"
+
+#include <stdexcept>
+
+namespace oitref {
+
+void Strategy::insertTile(TileWork&) const {
+    throw std::logic_error("this strategy has no contended mode");
+}
+
+void Strategy::resolveTile(TileWork&, Image&) const {
+    throw std::logic_error("this strategy has no contended mode");
+}
+
+}  // namespace oitref
