@@ -14,6 +14,7 @@
 
 #include <charconv>
 #include <iostream>
+#include <map>
 #include <unistd.h>
 
 namespace {
@@ -40,6 +41,33 @@ std::pair<int, int> parsePixel(const std::string& text) {
         throw oitref::InputError("--debug-pixel expects x,y (two pixel coordinates), got '" + text +
                                  "'");
     return {x, y};
+}
+
+// The options of the strategies and of the execution mode, for render and validate.
+void addStrategyOptions(CLI::App* cmd, oitref::StrategyOptions& s, oitref::ExecutionMode& mode) {
+    const std::map<std::string, oitref::ExecutionMode> modes{
+        {"tile", oitref::ExecutionMode::TileParallel},
+        {"contended", oitref::ExecutionMode::Contended}};
+    cmd->add_option("--mode", mode,
+                    "tile: each tile on one thread, deterministic (default); contended: the "
+                    "threads insert into the same pixels at once (A-buffer strategies only)")
+        ->transform(CLI::CheckedTransformer(modes, CLI::ignore_case));
+    cmd->add_option_function<double>(
+           "--abuffer-mb",
+           [&s](double mb) { s.abuffer.budgetBytes = std::size_t(mb * double(1 << 20)); },
+           "A-buffer memory budget in MiB: per-pixel buffers and fragment pool (default: room "
+           "for 16 fragments per pixel, and at least for 4 tiles of 256 layers)")
+        ->check(CLI::Range(1.0, 1.0e7));
+    cmd->add_flag("--abuffer-grow", s.abuffer.grow,
+                  "When the fragment pool overflows, render again with a pool that fits");
+    cmd->add_option("--postsort-array", s.abuffer.postsortArray,
+                    "ppll-postsort's local array: 16, 32 or 64 fragments")
+        ->capture_default_str()
+        ->check(CLI::IsMember({16, 32, 64}));
+    cmd->add_option("--saturation", s.abuffer.saturation,
+                    "Early termination threshold of the * variants, in (0, 1)")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0f, 1.0f));
 }
 
 }  // namespace
@@ -75,6 +103,7 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     addCommon(renderCmd, "x,y: print that pixel's fragments, its exact composite, and each "
                          "strategy's value and error there");
+    addStrategyOptions(renderCmd, render.strategyOptions, render.mode);
     CLI::App* referenceCmd = app.add_subcommand(
         "reference", "Render the ground truth: every surface along each pixel's ray (Embree), "
                      "composited exactly");
@@ -110,6 +139,7 @@ int main(int argc, char** argv) {
     validateCmd->add_option("--tolerance", validate.tolerance, "Tolerance of the exact class")
         ->capture_default_str()
         ->check(CLI::NonNegativeNumber);
+    addStrategyOptions(validateCmd, validate.strategyOptions, validate.mode);
     validateCmd->add_flag("--exact", validate.exact,
                           "Hold every selected strategy to the exact class (e.g. blend-unsorted on "
                           "a scene drawn back to front)");

@@ -138,7 +138,7 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
     nlohmann::json summary = {
         {"scene", o.scene}, {"build", buildJson()}, {"renders", nlohmann::json::array()}};
     const int total = int(strategies.size()) * frames;
-    Renderer renderer(RenderOptions{o.threads});
+    Renderer renderer(RenderOptions{o.threads, o.mode, o.strategyOptions});
     Image image;  // reused: every render overwrites all of it
     std::vector<PixelProbe> probes;
     if (o.debugPixel)
@@ -173,8 +173,12 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
                 fragments = ref.stats.hits;
                 stored = ref.stats.surfaces;
             } else {
-                const RenderStats r =
-                    renderer.render(frameInput(scene, f, draws), scene.background, id, image);
+                RenderStats r;
+                try {
+                    r = renderer.render(frameInput(scene, f, draws), scene.background, id, image);
+                } catch (const std::invalid_argument& e) {
+                    throw InputError(id + ": " + e.what());
+                }
                 stats = statsJson(label, r);
                 for (const std::string& w : r.report.warnings)
                     err << "\r" << id << " frame " << f << ": warning: " << w << "\n";

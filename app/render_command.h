@@ -3,6 +3,8 @@
 // file, plus summary.json over the whole run.
 #pragma once
 
+#include "oit/strategy.h"
+
 #include <filesystem>
 #include <iosfwd>
 #include <optional>
@@ -23,6 +25,8 @@ struct RenderCommandOptions {
     std::optional<int> frames;         // render only the first N frames of a camera path
     bool progress = false;             // a progress line on stderr
     std::optional<std::pair<int, int>> debugPixel;  // print this pixel's fragments and values
+    ExecutionMode mode = ExecutionMode::TileParallel;
+    StrategyOptions strategyOptions;  // A-buffer budget, growth, post-sort array, saturation
 };
 
 // Bad input found before any output is written; main() maps it to exit code 2.

@@ -50,7 +50,7 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
                      (unsigned long long)reference.stats.edgeAmbiguousPixels);
     out << strprintf("%-16s %-11s %11s %11s %11s %8s %10s %10s %8s  %s\n", "strategy", "class",
                      "max abs", "mean abs", "RMSE", "PSNR", "over tol", "ms", "x ref", "result");
-    Renderer renderer(RenderOptions{o.threads});
+    Renderer renderer(RenderOptions{o.threads, o.mode, o.strategyOptions});
     Image image;
     bool failed = false;
     for (const std::string& id : ids) {
@@ -59,7 +59,14 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
             opaqueReference =
                 renderReference(input, scene.background, {o.threads, true, std::nullopt});
         const ReferenceResult& truth = entry.ignoresAlpha ? *opaqueReference : reference;
-        const RenderStats stats = renderer.render(input, scene.background, id, image);
+        RenderStats stats;
+        try {
+            stats = renderer.render(input, scene.background, id, image);
+        } catch (const std::invalid_argument& e) {
+            throw InputError(id + ": " + e.what());
+        }
+        for (const std::string& w : stats.report.warnings)
+            out << strprintf("  %s: warning: %s\n", id.c_str(), w.c_str());
         const ImageComparison c =
             compareImages(image, truth.image, o.tolerance, truth.edgeAmbiguous,
                           path(strategyFileStem(id) + ".error.png"));

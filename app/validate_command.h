@@ -3,6 +3,8 @@
 // the exact class is off by more than the tolerance on a pixel that is not edge-ambiguous.
 #pragma once
 
+#include "oit/strategy.h"
+
 #include <filesystem>
 #include <iosfwd>
 #include <optional>
@@ -20,6 +22,8 @@ struct ValidateCommandOptions {
     // Holds approximate strategies to the exact class too: for scenes where one is exact by
     // construction (blend-unsorted on geometry submitted back to front).
     bool exact = false;
+    ExecutionMode mode = ExecutionMode::TileParallel;
+    StrategyOptions strategyOptions;
 };
 
 // Exit code 0 when every exact strategy passes, 3 when one fails (its row says FAIL, and the

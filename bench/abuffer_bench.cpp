@@ -18,12 +18,6 @@ const char* const kVariants[] = {"ppll-postsort", "ppll-postmerge16",  "presort-
                                  "presort-cs",    "presort-cs*",       "blend-unsorted"};
 const char* const kOrders[] = {"b2f", "f2b"};
 
-double counter(const StrategyReport& r, const std::string& name) {
-    for (const auto& [key, value] : r.counters)
-        if (key == name) return value;
-    return 0.0;
-}
-
 void runFrames(benchmark::State& state, const Scene& scene, const char* strategy, int threads) {
     const std::vector<Draw> draws = scene.draws();
     const FrameInput in = frameInput(scene, 0, draws);
@@ -40,7 +34,7 @@ void runFrames(benchmark::State& state, const Scene& scene, const char* strategy
     state.counters["fragments"] = double(last.raster.generated);
     for (const char* name : {"stored", "rejected_zcull", "rejected_saturation", "stage1_ms",
                              "stage2_ms", "steps_per_insertion", "max_list_length"})
-        state.counters[name] = counter(last.report, name);
+        state.counters[name] = last.report.counter(name);
     state.SetLabel(std::string(strategy) + " threads=" + std::to_string(threads));
 }
 

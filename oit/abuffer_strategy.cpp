@@ -19,9 +19,13 @@ namespace oitref {
 
 namespace {
 
-// Average fragments per pixel the default budget leaves room for (seed 000 ran with 1 GB at
-// 1024x1024, room for 18).
+// The default pool: room for 16 fragments per pixel of the frame (seed 000 ran with 1 GB at
+// 1024x1024, room for 18), and at least for 4 tiles of 256 layers (4 threads on deep scenes,
+// since in the tile-parallel mode the pool holds the tiles in flight). Pages cost nothing
+// until touched.
 constexpr std::size_t kDefaultRecordsPerPixel = 16;
+constexpr std::size_t kDefaultMinRecords =
+    4 * 256 * std::size_t(limits::kTileSize) * std::size_t(limits::kTileSize);
 // Render attempts --abuffer-grow makes before it reports the overflow anyway.
 constexpr int kMaxGrowPasses = 4;
 
@@ -243,7 +247,8 @@ public:
         const std::size_t budget =
             options_.budgetBytes
                 ? options_.budgetBytes
-                : perPixel + slots * kDefaultRecordsPerPixel * sizeof(FragmentRecord);
+                : perPixel + std::max(slots * kDefaultRecordsPerPixel, kDefaultMinRecords) *
+                                 sizeof(FragmentRecord);
         const std::size_t minimum =
             perPixel + ABufferStorage::kPageRecords * sizeof(FragmentRecord);
         if (budget < minimum)

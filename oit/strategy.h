@@ -58,6 +58,13 @@ struct FrameSettings {
 struct StrategyReport {
     std::vector<std::pair<std::string, double>> counters;
     std::vector<std::string> warnings;
+
+    // The counter's value; 0 when the strategy has no counter of that name.
+    double counter(std::string_view name) const {
+        for (const auto& [key, value] : counters)
+            if (key == name) return value;
+        return 0.0;
+    }
 };
 
 // What the renderer does after the frame's tiles.

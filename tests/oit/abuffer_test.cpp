@@ -1,0 +1,218 @@
+// The A-buffer strategies' own behaviour: counters with the shape seed 000 Fig. 10 describes,
+// the post-sort array's limit, pool overflow and growth, and the contended mode.
+#include "oit/abuffer_storage.h"
+#include "oit/compositing.h"
+#include "oit/registry.h"
+#include "oit/renderer.h"
+#include "scenes/scene_loader.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace oitref {
+namespace {
+
+struct Frame {
+    Scene scene;
+    std::vector<Draw> draws;
+    explicit Frame(const std::string& spec, int maxSide = 0) : scene(loadScene(spec)) {
+        if (maxSide > 0)
+            scene.setResolution(std::min(scene.camera.width, maxSide),
+                                std::min(scene.camera.height, maxSide));
+        draws = scene.draws();
+    }
+    FrameInput input() const { return frameInput(scene, 0, draws); }
+};
+
+RenderResult renderWith(const Frame& f, const std::string& id, const RenderOptions& options) {
+    RenderResult r;
+    Renderer renderer(options);
+    r.stats = renderer.render(f.input(), f.scene.background, id, r.image);
+    return r;
+}
+
+bool bitIdentical(const Image& a, const Image& b) {
+    return a.color.size() == b.color.size() &&
+           std::memcmp(a.color.data(), b.color.data(), a.color.size() * sizeof(glm::vec4)) == 0 &&
+           a.depth == b.depth && a.transparentCount == b.transparentCount;
+}
+
+// The composite of planes `first` .. `last` - 1 (nearest first, DESIGN.md's planes colours).
+glm::dvec4 planesComposite(int first, int last, double alpha) {
+    glm::dvec4 acc(0.0);
+    for (int i = first; i < last; ++i) {
+        const glm::dvec3 c((37 * i % 101) / 100.0, (53 * i % 101) / 100.0, (71 * i % 101) / 100.0);
+        acc += (1.0 - acc.a) * glm::dvec4(c * alpha, alpha);
+    }
+    return acc;
+}
+
+double worstAgainst(const Image& image, const glm::dvec4& expected) {
+    double worst = 0;
+    for (const glm::vec4& c : image.color)
+        for (int k = 0; k < 4; ++k) worst = std::max(worst, std::abs(double(c[k]) - expected[k]));
+    return worst;
+}
+
+TEST(ABufferRecord, LayoutIsAsDocumented) {
+    EXPECT_EQ(sizeof(FragmentRecord), 72u);
+    EXPECT_EQ(sizeof(StoredSurface), 64u);
+    EXPECT_EQ(ABufferStorage::perPixelBytes(1), 8u + 16u + 64u + 8u);
+}
+
+TEST(ABufferKeys, OrderAsDepthThenTriangle) {
+    EXPECT_LT(fragmentKey(0.25f, 9), fragmentKey(0.5f, 1));
+    EXPECT_LT(fragmentKey(0.5f, 1), fragmentKey(0.5f, 2));
+    EXPECT_EQ(fragmentKey(-0.0f, 3), fragmentKey(0.0f, 3)) << "-0 and +0 are one depth";
+    EXPECT_LT(fragmentKey(1.0f, ~0u - 1), kFarthestKey);
+    EXPECT_EQ(keyDepth(fragmentKey(0.375f, 7)), 0.375f);
+    EXPECT_LT(linkDepthBits(makeLink(1.0f, 5)), linkDepthBits(kEndLink));
+}
+
+// Seed 000 Fig. 10: full-screen planes drawn front to back make every insertion walk the whole
+// list (n (n - 1) / 2 steps per pixel); back to front every fragment goes at the head. With
+// early termination front to back, a pixel stores fragments until their opacity reaches the
+// threshold, drops the next one and writes its depth, and culls the rest before shading.
+TEST(ABufferCounters, FollowFigure10) {
+    const int w = 32, h = 16;
+    const double pixels = w * h;
+    for (const double alpha : {0.5, 0.8}) {
+        // The smallest k with 1 - (1 - alpha)^k >= 0.98.
+        const int k = int(std::ceil(std::log(0.02) / std::log(1.0 - alpha) - 1e-9));
+        for (const int n : {1, 4, 16, 64}) {
+            const std::string planes = "planes:width=32,height=16,alpha=" + std::to_string(alpha) +
+                                       ",n=" + std::to_string(n) + ",order=";
+            const Frame f2b(planes + "f2b"), b2f(planes + "b2f");
+            const StrategyReport lfF = renderWith(f2b, "presort-lf", {0}).stats.report;
+            const StrategyReport lfB = renderWith(b2f, "presort-lf", {0}).stats.report;
+            EXPECT_EQ(lfF.counter("insert_steps"), pixels * n * (n - 1) / 2) << n;
+            EXPECT_EQ(lfB.counter("insert_steps"), 0.0) << n;
+            EXPECT_EQ(lfF.counter("stored"), pixels * n);
+            EXPECT_EQ(lfF.counter("max_list_length"), n);
+
+            const StrategyReport early = renderWith(f2b, "presort-lf*", {0}).stats.report;
+            EXPECT_EQ(early.counter("stored"), pixels * std::min(n, k)) << alpha << " " << n;
+            EXPECT_EQ(early.counter("rejected_saturation"), n > k ? pixels : 0.0);
+            EXPECT_EQ(early.counter("rejected_zcull"), pixels * std::max(0, n - k - 1));
+            const StrategyReport earlyB = renderWith(b2f, "presort-lf*", {0}).stats.report;
+            EXPECT_EQ(earlyB.counter("stored"), pixels * n) << "back to front nothing is culled";
+        }
+    }
+}
+
+// Yang et al.'s array holds N fragments; the list is newest first, so beyond N the first drawn
+// are left out: back to front those are the farthest, front to back the nearest.
+TEST(PostSort, BeyondTheArrayKeepsTheLastDrawn) {
+    StrategyOptions o;
+    o.abuffer.postsortArray = 16;
+    const RenderOptions options{2, ExecutionMode::TileParallel, o};
+    const std::string planes = "planes:width=24,height=16,n=20,alpha=0.5,order=";
+    const RenderResult b2f = renderWith(Frame(planes + "b2f"), "ppll-postsort", options);
+    EXPECT_LE(worstAgainst(b2f.image, planesComposite(0, 16, 0.5)), 1e-6);
+    const RenderResult f2b = renderWith(Frame(planes + "f2b"), "ppll-postsort", options);
+    EXPECT_LE(worstAgainst(f2b.image, planesComposite(4, 20, 0.5)), 1e-6);
+    EXPECT_EQ(f2b.stats.report.counter("postsort_array_dropped"), 24.0 * 16.0 * 4.0);
+    ASSERT_EQ(f2b.stats.report.warnings.size(), 1u);
+    EXPECT_NE(f2b.stats.report.warnings[0].find("post-sort array of 16"), std::string::npos);
+    // Within the array it is exact.
+    const RenderResult fits = renderWith(Frame(planes + "f2b"), "ppll-postsort", {2});
+    EXPECT_LE(worstAgainst(fits.image, planesComposite(0, 20, 0.5)), 1e-6);
+    EXPECT_TRUE(fits.stats.report.warnings.empty());
+}
+
+TEST(PostSort, ArraySizeAndSaturationAreChecked) {
+    StrategyOptions o;
+    o.abuffer.postsortArray = 24;
+    EXPECT_THROW(findStrategy("ppll-postsort")->create(o), std::invalid_argument);
+    o.abuffer.postsortArray = 32;
+    o.abuffer.saturation = 1.0f;
+    EXPECT_THROW(findStrategy("presort-lf*")->create(o), std::invalid_argument);
+}
+
+// A pool too small for the frame: the image is still produced, the dropped fragments are
+// counted and reported, and the result is the same for every thread count (the renderer
+// runs an overflowing frame again in tile order). --abuffer-grow renders it again with a pool
+// that fits, and then it is exact.
+TEST(ABufferPool, OverflowIsCountedDeterministicAndGrowFixesIt) {
+    const Frame f("planes:width=200,height=150,n=40,alpha=0.2");
+    const std::size_t perPixel = ABufferStorage::perPixelBytes(1) * 4 * 3 * 4096;
+    for (const char* id : {"presort-lf", "ppll-postmerge16", "presort-cs*"}) {
+        StrategyOptions small;
+        small.abuffer.budgetBytes = perPixel + 8 * ABufferStorage::kPageRecords * 72;
+        const RenderResult sync = renderWith(f, id, {0, ExecutionMode::TileParallel, small});
+        EXPECT_GT(sync.stats.report.counter("dropped_overflow"), 0.0) << id;
+        ASSERT_FALSE(sync.stats.report.warnings.empty()) << id;
+        EXPECT_NE(sync.stats.report.warnings[0].find("overflow"), std::string::npos);
+        for (const int threads : {1, 2}) {
+            const RenderResult r = renderWith(f, id, {threads, ExecutionMode::TileParallel, small});
+            EXPECT_TRUE(bitIdentical(sync.image, r.image)) << id << ", " << threads << " threads";
+            EXPECT_EQ(r.stats.report.counter("dropped_overflow"),
+                      sync.stats.report.counter("dropped_overflow"));
+            EXPECT_EQ(r.stats.passes, 2) << "the run in tile order";
+        }
+        StrategyOptions grow = small;
+        grow.abuffer.grow = true;
+        const RenderResult grown = renderWith(f, id, {2, ExecutionMode::TileParallel, grow});
+        const RenderResult roomy = renderWith(f, id, {2});
+        EXPECT_EQ(grown.stats.report.counter("dropped_overflow"), 0.0) << id;
+        EXPECT_EQ(grown.stats.passes, 2);
+        EXPECT_TRUE(bitIdentical(grown.image, roomy.image)) << id;
+        EXPECT_NE(grown.stats.report.warnings.at(0).find("grew"), std::string::npos);
+    }
+}
+
+TEST(ABufferPool, BudgetBelowThePerPixelBuffersIsRejected) {
+    StrategyOptions o;
+    o.abuffer.budgetBytes = 1 << 20;
+    const Frame f("planes:width=512,height=512");
+    EXPECT_THROW(renderWith(f, "presort-lf", {0, ExecutionMode::TileParallel, o}),
+                 std::invalid_argument);
+}
+
+// Several threads insert into the same pixels at once; after resolve every exact variant gives
+// the tile-parallel image bit for bit (the sort key is a total order). More threads than cores,
+// so that threads are preempted in the middle of an insertion. Run under ThreadSanitizer in CI.
+TEST(Contended, ExactVariantsEqualTheTileParallelImage) {
+    for (const char* spec : {"planes:width=16,height=16,n=64,alpha=0.3,order=f2b",
+                             "planes:width=16,height=16,n=64,alpha=0.3,order=b2f",
+                             "soup:count=600,width=48,height=32", "three-objects"}) {
+        const Frame f(spec, 64);
+        for (const char* id : {"ppll-postsort", "ppll-postmerge16", "presort-lf",
+                               "presort-lf-merge2", "presort-cs"}) {
+            const RenderResult tiles = renderWith(f, id, {2});
+            double retries = 0;
+            for (int attempt = 0; attempt < 3; ++attempt) {
+                const RenderResult c = renderWith(f, id, {4, ExecutionMode::Contended});
+                // (What gets stored may differ: a transparent fragment arriving before the
+                // opaque one in front of it is stored, and skipped at resolve.)
+                EXPECT_TRUE(bitIdentical(tiles.image, c.image)) << spec << ", " << id;
+                retries += c.stats.report.counter("cas_retries");
+            }
+            std::cout << "[ measured ] contended " << spec << " " << id << ": " << retries
+                      << " failed compare-and-swaps in 3 runs\n";
+        }
+    }
+}
+
+TEST(Contended, EarlyTerminationStaysWithinItsBound) {
+    const Frame f("planes:width=16,height=16,n=64,alpha=0.3,order=f2b");
+    const glm::dvec4 exact = planesComposite(0, 64, 0.3) +
+                             (1.0 - planesComposite(0, 64, 0.3).a) * glm::dvec4(f.scene.background);
+    for (const char* id : {"presort-lf*", "presort-lf-merge2*", "presort-cs*"}) {
+        const RenderResult c = renderWith(f, id, {4, ExecutionMode::Contended});
+        EXPECT_LE(worstAgainst(c.image, exact), 0.02 + 1e-5) << id;
+    }
+}
+
+TEST(Contended, StrategiesWithoutAtomicsRefuse) {
+    const Frame f("planes:width=16,height=16");
+    EXPECT_THROW(renderWith(f, "blend-unsorted", {2, ExecutionMode::Contended}),
+                 std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace oitref
