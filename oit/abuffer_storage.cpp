@@ -41,12 +41,13 @@ void ABufferStorage::beginPass(bool clearPixels) {
         for (int t = 0; t < int(slots_ / kTilePixels); ++t) clearTile(t);
 }
 
-void ABufferStorage::clearTile(int tile) {
+void ABufferStorage::clearTile(int tile, bool lists) {
     const std::size_t first = slot(tile, 0), last = first + kTilePixels;
-    std::fill(heads_.get() + first * std::size_t(lists_), heads_.get() + last * std::size_t(lists_),
-              kEndLink);
     std::fill(opaqueKeys_.get() + first, opaqueKeys_.get() + last, kFarthestKey);
     std::fill(cullKeys_.get() + first, cullKeys_.get() + last, kFarthestKey);
+    if (!lists) return;
+    std::fill(heads_.get() + first * std::size_t(lists_), heads_.get() + last * std::size_t(lists_),
+              kEndLink);
     std::fill(lengths_.get() + first, lengths_.get() + last, 0u);
 }
 

@@ -120,8 +120,8 @@ public:
     void beginPass(bool clearPixels);
     // Unique over all storages and passes: pages a worker kept belong to this pass only.
     std::uint64_t pass() const { return pass_; }
-    // Clears the per-pixel buffers of one tile.
-    void clearTile(int tile);
+    // Clears the per-pixel buffers of one tile; the list heads and lengths only with `lists`.
+    void clearTile(int tile, bool lists = true);
 
     // The first record of a fresh page, or kNullRecord when the pool is exhausted.
     std::uint32_t claimPage() {

@@ -201,6 +201,14 @@ std::vector<std::uint32_t>& workerPages(const ABufferStorage& storage) {
     return pages;
 }
 
+// False when no material of the frame can give a transparent fragment: the A-buffer path is
+// then left out (no list heads to clear or walk), seed 000's "path removed" case.
+bool mayBeTransparent(const FrameGeometry& frame) {
+    return std::any_of(frame.materials.begin(), frame.materials.end(), [](const Material& m) {
+        return opacityOf(base(m)) != Opacity::AlwaysOpaque;
+    });
+}
+
 // The radiance leaving a stored surface: light evaluation deferred to resolve.
 glm::vec3 radiance(const FrameGeometry& frame, const StoredSurface& s) {
     const Material& material = frame.materials[frame.triangles[s.triangle].materialIndex];
@@ -267,7 +275,7 @@ public:
     // Tile-parallel: the geometry pass, then the shade-compositing pass, with the worker's pool
     // pages reused by its next tile.
     void renderTile(TileWork& work, Image& out) const override {
-        storage_->clearTile(work.tileIndex);
+        storage_->clearTile(work.tileIndex, mayBeTransparent(*work.frame));
         insert<false>(work, work.rect, work.triangles);
         resolve(work, work.rect, out);
     }
@@ -416,13 +424,15 @@ private:
         const bool early = V.earlyTermination;
         const float saturation = options_.saturation;
         thread_local std::vector<Entry> entries;
+        const bool lists = mayBeTransparent(frame);
         TileCounters c;
         for (int y = r.y0; y < r.y1; ++y)
             for (int x = r.x0; x < r.x1; ++x) {
                 const int local = (y - work.rect.y0) * limits::kTileSize + (x - work.rect.x0);
                 const std::size_t slot = ABufferStorage::slot(work.tileIndex, local);
                 const FragmentKey opaque = storage_->opaqueKey(slot);
-                c.maxList = std::max<std::uint64_t>(c.maxList, storage_->listLength(slot));
+                if (lists)
+                    c.maxList = std::max<std::uint64_t>(c.maxList, storage_->listLength(slot));
                 compositing::Rgba acc(0.0f);
                 std::uint64_t composited = 0;
                 // Blends one fragment; false once compositing should stop.
@@ -434,7 +444,7 @@ private:
                     ++composited;
                     return !(early && acc.a >= saturation);
                 };
-                gatherAndBlend(slot, entries, c, blend);
+                if (lists) gatherAndBlend(slot, entries, c, blend);
                 if (opaque != kFarthestKey)
                     acc = compositing::under(
                         acc, glm::vec4(radiance(frame, storage_->opaqueSurface(slot)), 1.0f));

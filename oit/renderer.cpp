@@ -33,13 +33,16 @@ RenderStats Renderer::render(const FrameInput& input, const glm::vec4& backgroun
     stats.height = input.view.height;
     stats.threads = options_.threads;
 
-    prepareFrame(input, *executor_, stats.timings, frame_);
-    stats.geometry = frame_.counters;
     if (options_.mode == ExecutionMode::Contended && !strategy.supportsContended())
         throw std::invalid_argument("this strategy has no contended mode (only the A-buffer "
                                     "strategies insert with atomics or locks)");
-    strategy.beginFrame(
-        {input.view.width, input.view.height, background, options_.threads, options_.mode});
+    prepareFrame(input, *executor_, stats.timings, frame_);
+    stats.geometry = frame_.counters;
+    const bool contended = options_.mode == ExecutionMode::Contended;
+    const int contendedThreads =
+        options_.contendedThreads > 0 ? options_.contendedThreads : std::max(options_.threads, 1);
+    strategy.beginFrame({input.view.width, input.view.height, background,
+                         contended ? contendedThreads : options_.threads, options_.mode});
     {
         // Reported apart: a new image's first touch costs page faults that no stage owns.
         const auto t0 = std::chrono::steady_clock::now();
@@ -50,10 +53,9 @@ RenderStats Renderer::render(const FrameInput& input, const glm::vec4& backgroun
     }
     const Executor* executor = executor_.get();
     for (;;) {
-        if (options_.mode == ExecutionMode::Contended)
+        if (contended)
             stats.raster = runTilesContended(
-                frame_, *executor, std::max(options_.threads, 1),
-                [&](TileWork& work) { strategy.insertTile(work); },
+                frame_, contendedThreads, [&](TileWork& work) { strategy.insertTile(work); },
                 [&](TileWork& work) { strategy.resolveTile(work, image); }, stats.timings);
         else
             stats.raster = runTiles(

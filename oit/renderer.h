@@ -23,6 +23,11 @@ struct RenderOptions {
 
     int threads = 0;  // 0 = synchronous single-thread path; n >= 1 = a TBB arena of n threads
     ExecutionMode mode = ExecutionMode::TileParallel;
+    // Contended mode: the threads that insert at once (0 = max(threads, 1)). Apart from
+    // `threads` so that a test can run the geometry stages synchronously, without TBB, and
+    // still insert from several threads (under ThreadSanitizer, which does not see the
+    // synchronisation inside an uninstrumented TBB).
+    int contendedThreads = 0;
     StrategyOptions strategy;  // for the strategies looked up by id
 };
 

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 namespace oitref {
 
@@ -101,21 +102,21 @@ RasterCounters runTiles(const PreparedFrame& frame, const Executor& executor,
     return total;
 }
 
-RasterCounters runTilesContended(const PreparedFrame& frame, const Executor& executor, int shares,
+RasterCounters runTilesContended(const PreparedFrame& frame, int threads,
                                  const std::function<void(TileWork&)>& insert,
                                  const std::function<void(TileWork&)>& resolve,
                                  PipelineTimings& timings) {
     StageTimer t(timings.tilesMs);
     const TileGrid& grid = frame.bins.grid;
     const std::size_t tiles = std::size_t(grid.tileCount());
-    shares = std::max(shares, 1);
+    const std::size_t shares = std::size_t(std::max(threads, 1));
     // Share k holds the triangles [k n / shares, (k + 1) n / shares) of the frame; every share
     // walks the tiles in the same order, so the threads meet in the same pixels.
     const std::size_t n = frame.triangles.size();
-    std::vector<RasterCounters> shareCounters(static_cast<std::size_t>(shares));
-    executor.parallelFor(std::size_t(shares), [&](std::size_t k) {
-        const std::uint32_t first = std::uint32_t(k * n / std::size_t(shares));
-        const std::uint32_t last = std::uint32_t((k + 1) * n / std::size_t(shares));
+    std::vector<RasterCounters> shareCounters(shares);
+    const auto insertShare = [&](std::size_t k) {
+        const std::uint32_t first = std::uint32_t(k * n / shares);
+        const std::uint32_t last = std::uint32_t((k + 1) * n / shares);
         for (std::size_t i = 0; i < tiles; ++i) {
             const std::span<const std::uint32_t> all = frame.bins.tile(int(i));
             const auto begin = std::lower_bound(all.begin(), all.end(), first);
@@ -128,14 +129,26 @@ RasterCounters runTilesContended(const PreparedFrame& frame, const Executor& exe
             insert(w);
             shareCounters[k] += w.counters;
         }
-    });
-    executor.parallelFor(tiles, [&](std::size_t i) {
-        TileWork w;
-        w.tileIndex = int(i);
-        w.rect = grid.rect(w.tileIndex);
-        w.frame = &frame.geometry;
-        resolve(w);
-    });
+    };
+    const auto resolveShare = [&](std::size_t k) {
+        for (std::size_t i = k; i < tiles; i += shares) {
+            TileWork w;
+            w.tileIndex = int(i);
+            w.rect = grid.rect(w.tileIndex);
+            w.frame = &frame.geometry;
+            resolve(w);
+        }
+    };
+    // Plain threads, started for the frame: each share really runs at the same time as the
+    // others (a task scheduler may run them one after another), and ThreadSanitizer sees every
+    // synchronisation (start and join).
+    for (const auto& phase : {std::function<void(std::size_t)>(insertShare),
+                              std::function<void(std::size_t)>(resolveShare)}) {
+        std::vector<std::thread> workers;
+        for (std::size_t k = 1; k < shares; ++k) workers.emplace_back(phase, k);
+        phase(0);
+        for (std::thread& w : workers) w.join();
+    }
     RasterCounters total;
     for (const RasterCounters& c : shareCounters) total += c;
     return total;

@@ -71,10 +71,11 @@ struct TileWork {
 RasterCounters runTiles(const PreparedFrame& frame, const Executor& executor,
                         const std::function<void(TileWork&)>& program, PipelineTimings& timings);
 
-// The contended mode: the frame's triangles are split into `shares` runs, one task each; every
-// task calls insert() on each tile with its run's triangles of that tile, concurrently with
-// the others. Then resolve() runs once per tile (work.triangles empty).
-RasterCounters runTilesContended(const PreparedFrame& frame, const Executor& executor, int shares,
+// The contended mode: the frame's triangles are split into `threads` runs, one thread each;
+// every thread calls insert() on each tile with its run's triangles of that tile, concurrently
+// with the others. Once all have finished, resolve() runs once per tile (work.triangles
+// empty), the tiles spread over the threads.
+RasterCounters runTilesContended(const PreparedFrame& frame, int threads,
                                  const std::function<void(TileWork&)>& insert,
                                  const std::function<void(TileWork&)>& resolve,
                                  PipelineTimings& timings);

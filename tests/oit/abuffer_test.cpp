@@ -165,6 +165,21 @@ TEST(ABufferPool, OverflowIsCountedDeterministicAndGrowFixesIt) {
     }
 }
 
+// Nothing transparent: every fragment lands in the G-buffer, lit at resolve, and the image is
+// the forward-shaded `opaque` strategy's bit for bit, with the A-buffer path left out (every
+// material opaque) or present (a lens whose alpha could vary, of radius 0.5: no pixel centre inside).
+TEST(ABufferPool, AllOpaqueScenesGiveTheOpaqueImage) {
+    for (const char* spec :
+         {"engine:material=opaque", "engine:material=lens,lens_radius=0.5,lens_feather=0"}) {
+        const Frame f(spec, 96);
+        const RenderResult opaque = renderWith(f, "opaque", {2});
+        const RenderResult lf = renderWith(f, "presort-lf", {2});
+        EXPECT_TRUE(bitIdentical(opaque.image, lf.image)) << spec;
+        EXPECT_EQ(lf.stats.report.counter("stored"), 0.0) << spec;
+        EXPECT_GT(lf.stats.report.counter("opaque_written"), 0.0) << spec;
+    }
+}
+
 TEST(ABufferPool, BudgetBelowThePerPixelBuffersIsRejected) {
     StrategyOptions o;
     o.abuffer.budgetBytes = 1 << 20;
@@ -175,7 +190,15 @@ TEST(ABufferPool, BudgetBelowThePerPixelBuffersIsRejected) {
 
 // Several threads insert into the same pixels at once; after resolve every exact variant gives
 // the tile-parallel image bit for bit (the sort key is a total order). More threads than cores,
-// so that threads are preempted in the middle of an insertion. Run under ThreadSanitizer in CI.
+// so that threads are preempted in the middle of an insertion. The geometry stages run
+// synchronously (threads 0): CI runs these tests under ThreadSanitizer, which cannot see the
+// synchronisation inside the uninstrumented TBB library.
+RenderOptions contendedOptions() {
+    RenderOptions o{0, ExecutionMode::Contended};
+    o.contendedThreads = 4;
+    return o;
+}
+
 TEST(Contended, ExactVariantsEqualTheTileParallelImage) {
     for (const char* spec : {"planes:width=16,height=16,n=64,alpha=0.3,order=f2b",
                              "planes:width=16,height=16,n=64,alpha=0.3,order=b2f",
@@ -183,10 +206,10 @@ TEST(Contended, ExactVariantsEqualTheTileParallelImage) {
         const Frame f(spec, 64);
         for (const char* id : {"ppll-postsort", "ppll-postmerge16", "presort-lf",
                                "presort-lf-merge2", "presort-cs"}) {
-            const RenderResult tiles = renderWith(f, id, {2});
+            const RenderResult tiles = renderWith(f, id, {0});
             double retries = 0;
             for (int attempt = 0; attempt < 3; ++attempt) {
-                const RenderResult c = renderWith(f, id, {4, ExecutionMode::Contended});
+                const RenderResult c = renderWith(f, id, contendedOptions());
                 // (What gets stored may differ: a transparent fragment arriving before the
                 // opaque one in front of it is stored, and skipped at resolve.)
                 EXPECT_TRUE(bitIdentical(tiles.image, c.image)) << spec << ", " << id;
@@ -203,15 +226,14 @@ TEST(Contended, EarlyTerminationStaysWithinItsBound) {
     const glm::dvec4 exact = planesComposite(0, 64, 0.3) +
                              (1.0 - planesComposite(0, 64, 0.3).a) * glm::dvec4(f.scene.background);
     for (const char* id : {"presort-lf*", "presort-lf-merge2*", "presort-cs*"}) {
-        const RenderResult c = renderWith(f, id, {4, ExecutionMode::Contended});
+        const RenderResult c = renderWith(f, id, contendedOptions());
         EXPECT_LE(worstAgainst(c.image, exact), 0.02 + 1e-5) << id;
     }
 }
 
 TEST(Contended, StrategiesWithoutAtomicsRefuse) {
     const Frame f("planes:width=16,height=16");
-    EXPECT_THROW(renderWith(f, "blend-unsorted", {2, ExecutionMode::Contended}),
-                 std::invalid_argument);
+    EXPECT_THROW(renderWith(f, "blend-unsorted", contendedOptions()), std::invalid_argument);
 }
 
 }  // namespace
