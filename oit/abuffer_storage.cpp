@@ -6,9 +6,8 @@
 
 namespace oitref {
 
-std::size_t ABufferStorage::perPixelBytes(int lists) {
-    return std::size_t(lists) * sizeof(Link) + 2 * sizeof(FragmentKey) + sizeof(StoredSurface) +
-           2 * sizeof(std::uint32_t);
+std::size_t ABufferStorage::perPixelBytes() {
+    return sizeof(PixelState) + sizeof(StoredSurface);
 }
 
 void ABufferStorage::configure(const TileGrid& grid, int lists, std::size_t records) {
@@ -18,12 +17,9 @@ void ABufferStorage::configure(const TileGrid& grid, int lists, std::size_t reco
     const std::size_t maxPages = (std::size_t(kNullRecord) - 1) / kPageRecords;
     poolPages_ = std::uint32_t(std::min(records / kPageRecords, maxPages));
     if (slots_ != allocatedSlots_ || lists_ != allocatedLists_) {
-        heads_ = UninitializedArray<Link>(slots_ * std::size_t(lists_));
-        opaqueKeys_ = UninitializedArray<FragmentKey>(slots_);
-        cullKeys_ = UninitializedArray<FragmentKey>(slots_);
+        pixels_ = UninitializedArray<PixelState>(slots_);
         opaqueSurfaces_ = UninitializedArray<StoredSurface>(slots_);
-        lengths_ = UninitializedArray<std::uint32_t>(slots_);
-        locks_ = std::make_unique<std::uint32_t[]>(slots_);
+        for (std::size_t i = 0; i < slots_; ++i) pixels_[i].lock = 0;
         allocatedSlots_ = slots_;
         allocatedLists_ = lists_;
     }
@@ -43,16 +39,18 @@ void ABufferStorage::beginPass(bool clearPixels) {
 
 void ABufferStorage::clearTile(int tile, bool lists) {
     const std::size_t first = slot(tile, 0), last = first + kTilePixels;
-    std::fill(opaqueKeys_.get() + first, opaqueKeys_.get() + last, kFarthestKey);
-    std::fill(cullKeys_.get() + first, cullKeys_.get() + last, kFarthestKey);
-    if (!lists) return;
-    std::fill(heads_.get() + first * std::size_t(lists_), heads_.get() + last * std::size_t(lists_),
-              kEndLink);
-    std::fill(lengths_.get() + first, lengths_.get() + last, 0u);
+    for (std::size_t i = first; i < last; ++i) {
+        PixelState& p = pixels_[i];
+        p.cull = p.opaque = kFarthestKey;
+        if (lists) {
+            p.heads[0] = p.heads[1] = kEndLink;
+            p.length = 0;
+        }
+    }
 }
 
 std::size_t ABufferStorage::bytes() const {
-    return slots_ * perPixelBytes(lists_) + poolRecords() * sizeof(FragmentRecord);
+    return slots_ * perPixelBytes() + poolRecords() * sizeof(FragmentRecord);
 }
 
 }  // namespace oitref

@@ -106,9 +106,9 @@ public:
     static constexpr std::uint32_t kPageRecords = 256;
     static constexpr int kTilePixels = limits::kTileSize * limits::kTileSize;
 
-    // Bytes per pixel of the per-pixel buffers with `lists` head links per pixel: heads, G-buffer
-    // key and cull key (8 each), G-buffer surface (64), list length and lock (4 each).
-    static std::size_t perPixelBytes(int lists);
+    // Bytes per pixel of the per-pixel buffers: G-buffer key, cull key and two head links (8
+    // each; merge2 uses the second head), list length and lock (4 each), G-buffer surface (64).
+    static std::size_t perPixelBytes();
 
     // Sizes the buffers for `grid`: the per-pixel buffers, and a pool of `records` records
     // (rounded down to whole pages). Keeps the allocations when the sizes did not change.
@@ -138,12 +138,12 @@ public:
     static std::size_t slot(int tile, int local) {
         return std::size_t(tile) * kTilePixels + std::size_t(local);
     }
-    Link& head(std::size_t slot, int list) { return heads_[slot * std::size_t(lists_) + list]; }
-    FragmentKey& opaqueKey(std::size_t slot) { return opaqueKeys_[slot]; }
-    FragmentKey& cullKey(std::size_t slot) { return cullKeys_[slot]; }
+    Link& head(std::size_t slot, int list) { return pixels_[slot].heads[list]; }
+    FragmentKey& opaqueKey(std::size_t slot) { return pixels_[slot].opaque; }
+    FragmentKey& cullKey(std::size_t slot) { return pixels_[slot].cull; }
     StoredSurface& opaqueSurface(std::size_t slot) { return opaqueSurfaces_[slot]; }
-    std::uint32_t& listLength(std::size_t slot) { return lengths_[slot]; }
-    std::uint32_t& lock(std::size_t slot) { return locks_[slot]; }
+    std::uint32_t& listLength(std::size_t slot) { return pixels_[slot].length; }
+    std::uint32_t& lock(std::size_t slot) { return pixels_[slot].lock; }
     FragmentRecord& record(std::uint32_t i) { return pool_[i]; }
 
 private:
@@ -152,11 +152,18 @@ private:
     std::uint32_t poolPages_ = 0;
     std::atomic<std::uint32_t> nextPage_{0};
     std::uint64_t pass_ = 0;
-    UninitializedArray<Link> heads_;
-    UninitializedArray<FragmentKey> opaqueKeys_, cullKeys_;
+    // What a fragment touches of its pixel, side by side: one cache line serves the cull test,
+    // the insertion and the length, where separate arrays cost a line each (and, being
+    // multiples of 4 KiB apart, stalled loads behind stores to the other arrays).
+    struct PixelState {
+        FragmentKey cull;    // G-buffer key, or a saturated fragment's: manual Z-cull
+        FragmentKey opaque;  // G-buffer key
+        Link heads[2];       // the second only for merge2
+        std::uint32_t length;
+        std::uint32_t lock;  // 0 = free; left at 0 between frames
+    };
+    UninitializedArray<PixelState> pixels_;
     UninitializedArray<StoredSurface> opaqueSurfaces_;
-    UninitializedArray<std::uint32_t> lengths_;
-    std::unique_ptr<std::uint32_t[]> locks_;  // zeroed: a lock is free at 0, and left at 0
     UninitializedArray<FragmentRecord> pool_;
     std::size_t allocatedSlots_ = 0, allocatedRecords_ = 0;
     int allocatedLists_ = 0;

@@ -251,7 +251,7 @@ public:
         settings_ = settings;
         grid_ = TileGrid::forViewport(settings.width, settings.height);
         const std::size_t slots = std::size_t(grid_.tileCount()) * ABufferStorage::kTilePixels;
-        const std::size_t perPixel = slots * ABufferStorage::perPixelBytes(V.lists);
+        const std::size_t perPixel = slots * ABufferStorage::perPixelBytes();
         const std::size_t budget =
             options_.budgetBytes
                 ? options_.budgetBytes

@@ -6,6 +6,8 @@
 #include "oit/renderer.h"
 #include "scenes/scene_loader.h"
 
+#include "tests/support/loaded_scene.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,17 +18,7 @@
 namespace oitref {
 namespace {
 
-struct Frame {
-    Scene scene;
-    std::vector<Draw> draws;
-    explicit Frame(const std::string& spec, int maxSide = 0) : scene(loadScene(spec)) {
-        if (maxSide > 0)
-            scene.setResolution(std::min(scene.camera.width, maxSide),
-                                std::min(scene.camera.height, maxSide));
-        draws = scene.draws();
-    }
-    FrameInput input() const { return frameInput(scene, 0, draws); }
-};
+using Frame = test::LoadedScene;
 
 RenderResult renderWith(const Frame& f, const std::string& id, const RenderOptions& options) {
     RenderResult r;
@@ -61,7 +53,7 @@ double worstAgainst(const Image& image, const glm::dvec4& expected) {
 TEST(ABufferRecord, LayoutIsAsDocumented) {
     EXPECT_EQ(sizeof(FragmentRecord), 72u);
     EXPECT_EQ(sizeof(StoredSurface), 64u);
-    EXPECT_EQ(ABufferStorage::perPixelBytes(1), 8u + 16u + 64u + 8u);
+    EXPECT_EQ(ABufferStorage::perPixelBytes(), 8u + 8u + 16u + 8u + 64u);
 }
 
 TEST(ABufferKeys, OrderAsDepthThenTriangle) {
@@ -139,7 +131,7 @@ TEST(PostSort, ArraySizeAndSaturationAreChecked) {
 // that fits, and then it is exact.
 TEST(ABufferPool, OverflowIsCountedDeterministicAndGrowFixesIt) {
     const Frame f("planes:width=200,height=150,n=40,alpha=0.2");
-    const std::size_t perPixel = ABufferStorage::perPixelBytes(1) * 4 * 3 * 4096;
+    const std::size_t perPixel = ABufferStorage::perPixelBytes() * 4 * 3 * 4096;
     for (const char* id : {"presort-lf", "ppll-postmerge16", "presort-cs*"}) {
         StrategyOptions small;
         small.abuffer.budgetBytes = perPixel + 8 * ABufferStorage::kPageRecords * 72;
@@ -167,7 +159,8 @@ TEST(ABufferPool, OverflowIsCountedDeterministicAndGrowFixesIt) {
 
 // Nothing transparent: every fragment lands in the G-buffer, lit at resolve, and the image is
 // the forward-shaded `opaque` strategy's bit for bit, with the A-buffer path left out (every
-// material opaque) or present (a lens whose alpha could vary, of radius 0.5: no pixel centre inside).
+// material opaque) or present (a lens whose alpha could vary, of radius 0.5: no pixel centre
+// inside).
 TEST(ABufferPool, AllOpaqueScenesGiveTheOpaqueImage) {
     for (const char* spec :
          {"engine:material=opaque", "engine:material=lens,lens_radius=0.5,lens_feather=0"}) {

@@ -5,6 +5,8 @@
 #include "reference/reference_renderer.h"
 #include "scenes/scene_loader.h"
 
+#include "tests/support/loaded_scene.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,16 +17,7 @@
 namespace oitref {
 namespace {
 
-struct Loaded {
-    Scene scene;
-    std::vector<Draw> draws;
-    explicit Loaded(const std::string& spec, int maxSide) : scene(loadScene(spec)) {
-        scene.setResolution(std::min(scene.camera.width, maxSide),
-                            std::min(scene.camera.height, maxSide));
-        draws = scene.draws();
-    }
-    FrameInput input() const { return frameInput(scene, 0, draws); }
-};
+using Loaded = test::LoadedScene;
 
 struct Error {
     double maxAbs = 0;  // over pixels that are not edge-ambiguous

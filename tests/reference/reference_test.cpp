@@ -4,6 +4,8 @@
 #include "oit/renderer.h"
 #include "scenes/scene_loader.h"
 
+#include "tests/support/loaded_scene.h"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -12,17 +14,7 @@
 namespace oitref {
 namespace {
 
-struct Loaded {
-    Scene scene;
-    std::vector<Draw> draws;
-    explicit Loaded(const std::string& spec, int maxSide = 0) : scene(loadScene(spec)) {
-        if (maxSide > 0)
-            scene.setResolution(std::min(scene.camera.width, maxSide),
-                                std::min(scene.camera.height, maxSide));
-        draws = scene.draws();
-    }
-    FrameInput input() const { return frameInput(scene, 0, draws); }
-};
+using Loaded = test::LoadedScene;
 
 glm::dvec4 closedFormPlanes(int n, double alpha) {
     glm::dvec4 acc(0.0);
