@@ -27,12 +27,11 @@ const char* const kVariants[] = {"ppll-postsort", "ppll-postmerge16",  "presort-
 const char* const kOrders[] = {"b2f", "f2b"};
 
 void runFrames(benchmark::State& state, const Scene& scene, const char* strategy, int threads,
-               float saturation = 0.98f) {
+               const StrategyOptions& options = {},
+               ExecutionMode mode = ExecutionMode::TileParallel) {
     const std::vector<Draw> draws = scene.draws();
     const FrameInput in = frameInput(scene, 0, draws);
-    StrategyOptions options;
-    options.abuffer.saturation = saturation;
-    Renderer renderer(RenderOptions{threads, ExecutionMode::TileParallel, options});
+    Renderer renderer(RenderOptions{threads, mode, options});
     Image image;
     RenderStats last = renderer.render(in, scene.background, strategy, image);  // warm buffers
     for (auto _ : state) {
@@ -45,7 +44,7 @@ void runFrames(benchmark::State& state, const Scene& scene, const char* strategy
     state.counters["fragments"] = double(last.raster.generated);
     for (const char* name :
          {"stored", "rejected_zcull", "rejected_saturation", "dropped_overflow", "stage1_ms",
-          "stage2_ms", "steps_per_insertion", "max_list_length", "pool_bytes_frame"})
+          "stage2_ms", "steps_per_insertion", "max_list_length", "pool_bytes_frame", "cas_retries"})
         state.counters[name] = last.report.counter(name);
     state.SetLabel(std::string(strategy) + " threads=" + std::to_string(threads));
 }
@@ -85,7 +84,9 @@ void BM_Figure10(benchmark::State& state) {
     const Scene scene = loadScene("planes:n=" + std::to_string(state.range(2)) +
                                   ",alpha=" + std::to_string(kFigure10Alpha[state.range(1)]) +
                                   ",order=" + kOrders[state.range(0)]);
-    runFrames(state, scene, "presort-lf*", 2, 0.99f);
+    StrategyOptions options;
+    options.abuffer.saturation = 0.99f;
+    runFrames(state, scene, "presort-lf*", 2, options);
     state.SetLabel(std::string("presort-lf* ") + kOrders[state.range(0)] +
                    " alpha=" + std::to_string(kFigure10Alpha[state.range(1)]) +
                    " n=" + std::to_string(state.range(2)));
@@ -96,11 +97,30 @@ BENCHMARK(BM_Figure10)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// The contended mode, where the insertion algorithms meet real races (atomics and locks): two
+// threads split planes-16's triangles and insert into the same pixels. args: variant index,
+// order index.
+void BM_Contended(benchmark::State& state) {
+    const Scene scene = loadScene(std::string("planes:n=16,order=") + kOrders[state.range(1)]);
+    // The frame-wide pool, and every thread's share of a tile claims pages of its own: grow
+    // (during the warm-up frame) rather than overflow.
+    StrategyOptions options;
+    options.abuffer.grow = true;
+    runFrames(state, scene, kVariants[state.range(0)], 2, options, ExecutionMode::Contended);
+    state.SetLabel(std::string(kVariants[state.range(0)]) + " contended " +
+                   kOrders[state.range(1)]);
+}
+BENCHMARK(BM_Contended)
+    ->ArgsProduct({{0, 2, 3, 6, 7}, {0, 1}})
+    ->ArgNames({"variant", "order"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 // Seed 000 measured the A-buffer's cost when nothing is transparent: 0 % with the path removed
 // (every material opaque: oitref then clears and walks no lists), 4 % with it present (a
-// material whose alpha could vary, here a see-through lens of radius 0.5 pixel between pixel centres, so that every fragment
-// is opaque). args: case (0 opaque materials, 1 lens of radius 0), strategy (0 opaque, 1
-// presort-lf), threads.
+// material whose alpha could vary, here a see-through lens of radius 0.5 pixel between pixel
+// centres, so that every fragment is opaque). args: case (0 opaque materials, 1 lens of radius 0),
+// strategy (0 opaque, 1 presort-lf), threads.
 void BM_AllOpaque(benchmark::State& state) {
     const char* const scenes[] = {"engine:material=opaque",
                                   "engine:material=lens,lens_radius=0.5,lens_feather=0"};

@@ -122,8 +122,8 @@ def write_svg(points, path):
         series = sorted((p[2], p[3]) for p in points if (p[0], p[1]) == key)
         if not series:
             continue
-        path = " ".join(f"{x:.1f},{y:.1f}" for x, y in (xy(n, ms) for n, ms in series))
-        parts.append(f'<polyline points="{path}" fill="none" stroke="{colour}" '
+        line = " ".join(f"{x:.1f},{y:.1f}" for x, y in (xy(n, ms) for n, ms in series))
+        parts.append(f'<polyline points="{line}" fill="none" stroke="{colour}" '
                      'stroke-width="2"/>')
         parts.append(f'<text x="{pad + 10}" y="{pad + 14 * i}" fill="{colour}">'
                      f'{key[0]}, opacity {int(key[1] * 100)} %</text>')

@@ -265,7 +265,12 @@ public:
                 std::to_string(settings.width) + "x" + std::to_string(settings.height) +
                 " per-pixel buffers and one page of fragments: it needs at least " +
                 std::to_string((minimum + (1 << 20) - 1) >> 20) + " MiB");
-        storage_->configure(grid_, V.lists, (budget - perPixel) / sizeof(FragmentRecord));
+        // A pool grown for an earlier frame of this size stays grown: a camera path grows once.
+        const std::size_t records = (budget - perPixel) / sizeof(FragmentRecord);
+        const bool keepGrown = options_.grow && grown_.width == settings.width &&
+                               grown_.height == settings.height && grown_.mode == settings.mode;
+        storage_->configure(grid_, V.lists,
+                            keepGrown ? std::max(records, grown_.records) : records);
         initialRecords_ = storage_->poolRecords();
         passes_ = 1;
         inTileOrder_ = false;
@@ -298,6 +303,7 @@ public:
                     ? std::max(neededPages(), 2 * std::size_t(storage_->poolPages()))
                     : neededPages();
             storage_->configure(grid_, V.lists, pages * ABufferStorage::kPageRecords);
+            grown_ = {settings_.width, settings_.height, settings_.mode, storage_->poolRecords()};
             ++passes_;
             beginPass();
             return FrameEnd::RenderAgain;
@@ -534,6 +540,11 @@ private:
     mutable std::vector<TileCounters> tiles_;
     TileCounters totals_;
     std::size_t initialRecords_ = 0;
+    struct Grown {
+        int width = 0, height = 0;
+        ExecutionMode mode = ExecutionMode::TileParallel;
+        std::size_t records = 0;
+    } grown_;  // the pool --abuffer-grow reached, and for which frames
     int passes_ = 1;
     bool inTileOrder_ = false;
 };

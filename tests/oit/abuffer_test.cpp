@@ -155,6 +155,16 @@ TEST(ABufferPool, OverflowIsCountedDeterministicAndGrowFixesIt) {
         EXPECT_TRUE(bitIdentical(grown.image, roomy.image)) << id;
         EXPECT_NE(grown.stats.report.warnings.at(0).find("grew"), std::string::npos);
     }
+    // A renderer keeps the grown pool for the next frames of the same size: it grows once.
+    StrategyOptions grow;
+    grow.abuffer.budgetBytes = perPixel + 8 * ABufferStorage::kPageRecords * 72;
+    grow.abuffer.grow = true;
+    Renderer renderer(RenderOptions{2, ExecutionMode::TileParallel, grow});
+    Image image;
+    EXPECT_EQ(renderer.render(f.input(), f.scene.background, "presort-lf", image).passes, 2);
+    const RenderStats again = renderer.render(f.input(), f.scene.background, "presort-lf", image);
+    EXPECT_EQ(again.passes, 1);
+    EXPECT_TRUE(again.report.warnings.empty());
 }
 
 // Nothing transparent: every fragment lands in the G-buffer, lit at resolve, and the image is
