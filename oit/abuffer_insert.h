@@ -31,7 +31,7 @@ enum class InsertResult { Stored, Saturated, Overflow };
 
 struct InsertCounters {
     std::uint64_t steps = 0;      // links walked past during sorted insertion
-    std::uint64_t retries = 0;    // failed compare-and-swaps (contention)
+    std::uint64_t retries = 0;    // failed compare-and-swaps (contention; spurious on some ISAs)
     std::uint64_t abandoned = 0;  // records allocated, then not linked (saturated on a retry)
 };
 
@@ -166,7 +166,8 @@ InsertResult insertSorted(ABufferStorage& storage, Link& head, FragmentKey key,
             }
             M::store(storage.record(r).next, current, std::memory_order_relaxed);
             if (M::swap(*at, current, makeLink(keyDepth(key), r))) return InsertResult::Stored;
-            ++c.retries;  // `current` now holds what another thread put here
+            ++c.retries;  // `current` now holds what another thread put here (or the swap
+                          // failed spuriously, which x86 does not do)
             continue;
         }
         FragmentRecord& passed = storage.record(linkRecord(current));

@@ -1,8 +1,6 @@
 #include "abuffer_storage.h"
 
 #include <algorithm>
-#include <limits>
-#include <stdexcept>
 
 namespace oitref {
 
@@ -10,18 +8,16 @@ std::size_t ABufferStorage::perPixelBytes() {
     return sizeof(PixelState) + sizeof(StoredSurface);
 }
 
-void ABufferStorage::configure(const TileGrid& grid, int lists, std::size_t records) {
+void ABufferStorage::configure(const TileGrid& grid, std::size_t records) {
     slots_ = std::size_t(grid.tileCount()) * kTilePixels;
-    lists_ = lists;
     // Record indices are 32 bits with one value reserved for null.
     const std::size_t maxPages = (std::size_t(kNullRecord) - 1) / kPageRecords;
     poolPages_ = std::uint32_t(std::min(records / kPageRecords, maxPages));
-    if (slots_ != allocatedSlots_ || lists_ != allocatedLists_) {
+    if (slots_ != allocatedSlots_) {
         pixels_ = UninitializedArray<PixelState>(slots_);
         opaqueSurfaces_ = UninitializedArray<StoredSurface>(slots_);
         for (std::size_t i = 0; i < slots_; ++i) pixels_[i].lock = 0;
         allocatedSlots_ = slots_;
-        allocatedLists_ = lists_;
     }
     if (poolRecords() != allocatedRecords_) {
         pool_ = UninitializedArray<FragmentRecord>(poolRecords());

@@ -112,7 +112,7 @@ public:
 
     // Sizes the buffers for `grid`: the per-pixel buffers, and a pool of `records` records
     // (rounded down to whole pages). Keeps the allocations when the sizes did not change.
-    void configure(const TileGrid& grid, int lists, std::size_t records);
+    void configure(const TileGrid& grid, std::size_t records);
 
     // Starts a frame (or a new attempt at one): no page handed out yet, and a new pass id. With
     // clearPixels, also clears every pixel's buffers (the contended mode, where no single
@@ -148,7 +148,6 @@ public:
 
 private:
     std::size_t slots_ = 0;
-    int lists_ = 1;
     std::uint32_t poolPages_ = 0;
     std::atomic<std::uint32_t> nextPage_{0};
     std::uint64_t pass_ = 0;
@@ -166,7 +165,6 @@ private:
     UninitializedArray<StoredSurface> opaqueSurfaces_;
     UninitializedArray<FragmentRecord> pool_;
     std::size_t allocatedSlots_ = 0, allocatedRecords_ = 0;
-    int allocatedLists_ = 0;
 };
 
 }  // namespace oitref

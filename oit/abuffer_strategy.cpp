@@ -108,7 +108,6 @@ template <bool kAtomic> FragmentKey loadKey(FragmentKey& slot) {
 template <ABufferVariant V, bool kContended> struct GeometrySink {
     ABufferStorage& storage;
     const int tile;
-    const int offset;  // of the rasterized rect's first pixel in the tile's slots
     const float saturation;
     PoolCursor cursor;
     InsertCounters insert;
@@ -120,12 +119,12 @@ template <ABufferVariant V, bool kContended> struct GeometrySink {
     // depth (the G-buffer's, or a saturated fragment's). Equal depths pass; write() orders them.
     bool test(int local, const DepthKey& key) {
         const FragmentKey cull =
-            loadKey<kContended>(storage.cullKey(ABufferStorage::slot(tile, offset + local)));
+            loadKey<kContended>(storage.cullKey(ABufferStorage::slot(tile, local)));
         return depthBits(key.depth) <= std::uint32_t(cull >> 32);
     }
 
     template <class F> bool write(int local, const DepthKey& depthKey, const F& f) {
-        const std::size_t slot = ABufferStorage::slot(tile, offset + local);
+        const std::size_t slot = ABufferStorage::slot(tile, local);
         const FragmentKey key = fragmentKey(depthKey.depth, f.triangle);
         if (key >= loadKey<kContended>(storage.cullKey(slot))) {
             ++counters.zCulled;
@@ -269,8 +268,7 @@ public:
         const std::size_t records = (budget - perPixel) / sizeof(FragmentRecord);
         const bool keepGrown = options_.grow && grown_.width == settings.width &&
                                grown_.height == settings.height && grown_.mode == settings.mode;
-        storage_->configure(grid_, V.lists,
-                            keepGrown ? std::max(records, grown_.records) : records);
+        storage_->configure(grid_, keepGrown ? std::max(records, grown_.records) : records);
         initialRecords_ = storage_->poolRecords();
         passes_ = 1;
         inTileOrder_ = false;
@@ -281,35 +279,37 @@ public:
     // pages reused by its next tile.
     void renderTile(TileWork& work, Image& out) const override {
         storage_->clearTile(work.tileIndex, mayBeTransparent(*work.frame));
-        insert<false>(work, work.rect, work.triangles);
-        resolve(work, work.rect, out);
+        insert<false>(work);
+        resolve(work, out);
     }
 
     bool supportsContended() const override { return true; }
-    void insertTile(TileWork& work) const override {
-        insert<true>(work, work.rect, work.triangles);
-    }
-    void resolveTile(TileWork& work, Image& out) const override { resolve(work, work.rect, out); }
+    void insertTile(TileWork& work) const override { insert<true>(work); }
+    void resolveTile(TileWork& work, Image& out) const override { resolve(work, out); }
 
     FrameEnd endFrame() override {
         totals_ = TileCounters{};
         for (const TileCounters& t : tiles_) totals_.add(t, false);
         if (totals_.overflow == 0) return FrameEnd::Done;
         if (options_.grow && passes_ < kMaxGrowPasses) {
-            // In the contended mode what the shares want varies from run to run: at least
-            // double.
+            // neededPages() is an upper bound in the tile-parallel mode, unless more distinct
+            // threads than settings_.threads claimed pages (a task arena may change its
+            // workers); in the contended mode what the shares want varies from run to run.
+            // Where it is not above the pool, double.
+            const std::size_t pool = storage_->poolPages();
             const std::size_t pages =
-                settings_.mode == ExecutionMode::Contended
-                    ? std::max(neededPages(), 2 * std::size_t(storage_->poolPages()))
+                settings_.mode == ExecutionMode::Contended || neededPages() <= pool
+                    ? std::max(neededPages(), 2 * pool)
                     : neededPages();
-            storage_->configure(grid_, V.lists, pages * ABufferStorage::kPageRecords);
+            storage_->configure(grid_, pages * ABufferStorage::kPageRecords);
             grown_ = {settings_.width, settings_.height, settings_.mode, storage_->poolRecords()};
             ++passes_;
             beginPass();
             return FrameEnd::RenderAgain;
         }
-        // Which tiles got pages first depends on the threads' timing: render again one tile
-        // after another, so that the dropped fragments are those of the last tiles, always.
+        // Which worker had how many pages depended on the threads' timing: render again with
+        // one thread, tile after tile, each tile then reusing the whole pool, so that a tile
+        // overflows exactly when it alone needs more than the pool, for every thread count.
         if (settings_.mode == ExecutionMode::TileParallel && settings_.threads > 0 &&
             !inTileOrder_) {
             inTileOrder_ = true;
@@ -323,7 +323,8 @@ public:
     StrategyReport report() const override {
         const TileCounters& t = totals_;
         const double pixels = double(settings_.width) * double(settings_.height);
-        const double threads = double(std::max(settings_.threads, 1));
+        // The tile-order pass runs on one thread.
+        const double threads = inTileOrder_ ? 1.0 : double(std::max(settings_.threads, 1));
         StrategyReport r;
         r.counters = {
             {"fragments_generated", double(t.generated)},
@@ -397,17 +398,14 @@ private:
         storage_->beginPass(settings_.mode == ExecutionMode::Contended);
     }
 
-    // The geometry pass over `triangles` in `rect`, a part of the work's tile.
-    template <bool kContended>
-    void insert(TileWork& work, const TileRect& rect,
-                std::span<const std::uint32_t> triangles) const {
+    // The geometry pass over the work's triangles (in the contended mode, one thread's share).
+    template <bool kContended> void insert(TileWork& work) const {
         const auto start = std::chrono::steady_clock::now();
         const RasterCounters before = work.counters;
-        const int offset = (rect.y0 - work.rect.y0) * limits::kTileSize + (rect.x0 - work.rect.x0);
-        GeometrySink<V, kContended> sink{
-            *storage_, work.tileIndex, offset, options_.saturation, {}, {}, {}};
+        GeometrySink<V, kContended> sink{*storage_, work.tileIndex, options_.saturation, {}, {},
+                                         {}};
         if constexpr (!kContended) sink.cursor.reuse = &workerPages(*storage_);
-        rasterizeTile(*work.frame, triangles, rect, sink, work.counters);
+        work.rasterize(sink);
         TileCounters& c = sink.counters;
         c.generated = work.counters.generated - before.generated;
         c.zCulled += (work.counters.generated - before.generated) -
@@ -422,8 +420,9 @@ private:
         tiles_[std::size_t(work.tileIndex)].add(c, kContended);
     }
 
-    // The shade-compositing pass over `rect`, a part of the work's tile.
-    void resolve(TileWork& work, const TileRect& r, Image& out) const {
+    // The shade-compositing pass over the work's tile.
+    void resolve(TileWork& work, Image& out) const {
+        const TileRect& r = work.rect;
         const auto start = std::chrono::steady_clock::now();
         const FrameGeometry& frame = *work.frame;
         const glm::vec4 background = settings_.background;
@@ -434,7 +433,7 @@ private:
         TileCounters c;
         for (int y = r.y0; y < r.y1; ++y)
             for (int x = r.x0; x < r.x1; ++x) {
-                const int local = (y - work.rect.y0) * limits::kTileSize + (x - work.rect.x0);
+                const int local = (y - r.y0) * limits::kTileSize + (x - r.x0);
                 const std::size_t slot = ABufferStorage::slot(work.tileIndex, local);
                 const FragmentKey opaque = storage_->opaqueKey(slot);
                 if (lists)

@@ -12,7 +12,8 @@ namespace oitref {
 struct Image {
     int width = 0, height = 0;
     std::vector<glm::vec4> color;  // premultiplied linear RGBA
-    std::vector<float> depth;      // window depth of the nearest opaque surface; 1 where none
+    std::vector<float> depth;      // window depth of the nearest opaque surface; 1 where none (for
+                                   // early-termination strategies: in front of saturation)
     std::vector<std::uint32_t> transparentCount;  // transparent fragments composited in front of it
 
     Image() = default;
