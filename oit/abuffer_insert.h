@@ -46,26 +46,30 @@ struct PoolCursor {
     std::uint32_t pages = 0;  // pages this tile used
     bool exhausted = false;
 
-    std::uint32_t allocate(ABufferStorage& storage) {
-        if (next == end) {
-            std::uint32_t first;
-            if (reuse && reused < reuse->size()) {
-                first = (*reuse)[reused++] * ABufferStorage::kPageRecords;
-            } else {
-                first = exhausted ? kNullRecord : storage.claimPage();
-                if (first == kNullRecord) {
-                    exhausted = true;
-                    return kNullRecord;
-                }
-                if (reuse) {
-                    reuse->push_back(first / ABufferStorage::kPageRecords);
-                    ++reused;
-                }
+    [[gnu::always_inline]] std::uint32_t allocate(ABufferStorage& storage) {
+        if (next != end) [[likely]]
+            return next++;
+        return allocateFromNewPage(storage);
+    }
+
+    std::uint32_t allocateFromNewPage(ABufferStorage& storage) {
+        std::uint32_t first;
+        if (reuse && reused < reuse->size()) {
+            first = (*reuse)[reused++] * ABufferStorage::kPageRecords;
+        } else {
+            first = exhausted ? kNullRecord : storage.claimPage();
+            if (first == kNullRecord) {
+                exhausted = true;
+                return kNullRecord;
             }
-            ++pages;
-            next = first;
-            end = first + ABufferStorage::kPageRecords;
+            if (reuse) {
+                reuse->push_back(first / ABufferStorage::kPageRecords);
+                ++reused;
+            }
         }
+        ++pages;
+        next = first;
+        end = first + ABufferStorage::kPageRecords;
         return next++;
     }
 };
@@ -133,14 +137,16 @@ inline bool goesBefore(FragmentKey key, Link link, ABufferStorage& storage) {
     return std::uint32_t(key) < storage.record(linkRecord(link)).stored.triangle;
 }
 
-template <bool kAtomic>
-InsertResult pushFront(ABufferStorage& storage, Link& head, FragmentKey key,
-                       const StoredSurface& surface, PoolCursor& cursor) {
+// `fill(StoredSurface&)` writes the fragment into its record: straight from the rasterizer's
+// values, since a copy through a temporary cost a store-forwarding stall per fragment.
+template <bool kAtomic, class Fill>
+InsertResult pushFront(ABufferStorage& storage, Link& head, FragmentKey key, const Fill& fill,
+                       PoolCursor& cursor) {
     using M = Memory<kAtomic>;
     const std::uint32_t r = cursor.allocate(storage);
     if (r == kNullRecord) return InsertResult::Overflow;
     FragmentRecord& record = storage.record(r);
-    record.stored = surface;
+    fill(record.stored);
     const Link old = M::exchange(head, makeLink(keyDepth(key), r));
     M::store(record.next, old, std::memory_order_relaxed);
     return InsertResult::Stored;
@@ -148,10 +154,9 @@ InsertResult pushFront(ABufferStorage& storage, Link& head, FragmentKey key,
 
 // kAtomic: links are swapped in lock-free; otherwise stored (the caller owns the pixel, or holds
 // its lock). kEarly: early termination at `saturation`.
-template <bool kAtomic, bool kEarly>
-InsertResult insertSorted(ABufferStorage& storage, Link& head, FragmentKey key,
-                          const StoredSurface& surface, PoolCursor& cursor, float saturation,
-                          InsertCounters& c) {
+template <bool kAtomic, bool kEarly, class Fill>
+InsertResult insertSorted(ABufferStorage& storage, Link& head, FragmentKey key, const Fill& fill,
+                          PoolCursor& cursor, float saturation, InsertCounters& c) {
     using M = Memory<kAtomic>;
     Link* at = &head;
     Link current = M::load(*at, std::memory_order_acquire);
@@ -162,7 +167,7 @@ InsertResult insertSorted(ABufferStorage& storage, Link& head, FragmentKey key,
             if (r == kNullRecord) {
                 r = cursor.allocate(storage);
                 if (r == kNullRecord) return InsertResult::Overflow;
-                storage.record(r).stored = surface;
+                fill(storage.record(r).stored);
             }
             M::store(storage.record(r).next, current, std::memory_order_relaxed);
             if (M::swap(*at, current, makeLink(keyDepth(key), r))) return InsertResult::Stored;

@@ -130,7 +130,11 @@ template <ABufferVariant V, bool kContended> struct GeometrySink {
             ++counters.zCulled;
             return false;
         }
-        const StoredSurface surface{f.surface, f.input.worldPosition, f.triangle};
+        const auto surface = [&f](StoredSurface& s) {
+            s.surface = f.surface;
+            s.position = f.input.worldPosition;
+            s.triangle = f.triangle;
+        };
         if (f.opaque()) return writeOpaque(slot, key, surface);
         InsertResult r;
         if constexpr (V.insertion == ListInsertion::PushFront) {
@@ -168,11 +172,11 @@ template <ABufferVariant V, bool kContended> struct GeometrySink {
 
     // The G-buffer: depth test and write. In the contended mode the key and the surface must
     // change together, under the pixel's lock.
-    bool writeOpaque(std::size_t slot, FragmentKey key, const StoredSurface& surface) {
+    template <class Fill> bool writeOpaque(std::size_t slot, FragmentKey key, const Fill& fill) {
         const auto update = [&] {
             if (key >= storage.opaqueKey(slot)) return false;
             storage.opaqueKey(slot) = key;
-            storage.opaqueSurface(slot) = surface;
+            fill(storage.opaqueSurface(slot));
             lowerKey<kContended>(storage.cullKey(slot), key);
             return true;
         };
