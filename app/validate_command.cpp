@@ -48,7 +48,7 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
                      o.scene.c_str(), scene.camera.width, scene.camera.height, o.threads,
                      reference.stats.totalMs,
                      (unsigned long long)reference.stats.edgeAmbiguousPixels);
-    out << strprintf("%-16s %-11s %11s %11s %11s %8s %10s %10s %8s  %s\n", "strategy", "class",
+    out << strprintf("%-18s %-11s %11s %11s %11s %8s %10s %10s %8s  %s\n", "strategy", "class",
                      "max abs", "mean abs", "RMSE", "PSNR", "over tol", "ms", "x ref", "result");
     Renderer renderer(RenderOptions{o.threads, o.mode, o.strategyOptions});
     Image image;
@@ -73,7 +73,7 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
         const bool exact = o.exact || entry.tolerance == ToleranceClass::Exact;
         const bool fail = exact && c.pixelsOverTolerance > 0;
         failed |= fail;
-        out << strprintf("%-16s %-11s %11.3e %11.3e %11.3e %8.2f %10llu %10.2f %8.2f  %s\n",
+        out << strprintf("%-18s %-11s %11.3e %11.3e %11.3e %8.2f %10llu %10.2f %8.2f  %s\n",
                          id.c_str(), exact ? "exact" : "approximate", c.maxAbs, c.meanAbs, c.rmse,
                          c.psnr, (unsigned long long)c.pixelsOverTolerance, stats.totalMs,
                          stats.totalMs / truth.stats.totalMs,

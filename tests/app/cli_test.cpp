@@ -128,7 +128,7 @@ TEST_F(Cli, ValidatePassesOnPlanesAndWritesHeatMaps) {
                                 "--threads 2 --out " +
                                 out.string());
     ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
-    EXPECT_NE(r.out.find("opaque           exact"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("opaque             exact"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("pass"), std::string::npos) << r.out;
     EXPECT_EQ(r.out.find("FAIL"), std::string::npos) << r.out;
     for (const char* f : {"reference.exr", "depth-complexity.png", "opaque.error.png",
@@ -145,7 +145,7 @@ TEST_F(Cli, ValidateFailsAnExactStrategyOffTheTruthAndPrintsTheReproducer) {
     const CommandResult b2f =
         run("validate --scene " + scene + "b2f --strategy blend-unsorted --exact");
     EXPECT_EQ(b2f.exitCode, 0) << b2f.out << b2f.err;
-    EXPECT_NE(b2f.out.find("blend-unsorted   exact"), std::string::npos) << b2f.out;
+    EXPECT_NE(b2f.out.find("blend-unsorted     exact"), std::string::npos) << b2f.out;
 
     const CommandResult f2b =
         run("validate --scene " + scene + "f2b --strategy blend-unsorted --exact");
