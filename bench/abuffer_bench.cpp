@@ -21,9 +21,9 @@
 namespace oitref {
 namespace {
 
-const char* const kVariants[] = {"ppll-postsort", "ppll-postmerge16",  "presort-lf",
-                                 "presort-lf*",   "presort-lf-merge2", "presort-lf-merge2*",
-                                 "presort-cs",    "presort-cs*",       "blend-unsorted"};
+const char* const kVariants[] = {
+    "ppll-postsort",      "ppll-postmerge16", "presort-lf",  "presort-lf*",    "presort-lf-merge2",
+    "presort-lf-merge2*", "presort-cs",       "presort-cs*", "blend-unsorted", "presort-lf-bp"};
 const char* const kOrders[] = {"b2f", "f2b"};
 
 void runFrames(benchmark::State& state, const Scene& scene, const char* strategy, int threads,
@@ -56,7 +56,7 @@ void BM_ABufferPlanes(benchmark::State& state) {
     runFrames(state, scene, kVariants[state.range(0)], int(state.range(3)));
 }
 BENCHMARK(BM_ABufferPlanes)
-    ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6, 7, 8}, {16, 64}, {0, 1}, {1, 2}})
+    ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, {16, 64}, {0, 1}, {1, 2}})
     ->ArgNames({"variant", "n", "order", "threads"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

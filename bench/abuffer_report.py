@@ -12,7 +12,7 @@ import re
 
 VARIANTS = ["ppll-postsort", "ppll-postmerge16", "presort-lf", "presort-lf*",
             "presort-lf-merge2", "presort-lf-merge2*", "presort-cs", "presort-cs*",
-            "blend-unsorted"]
+            "blend-unsorted", "presort-lf-bp"]
 ORDERS = ["b2f", "f2b"]
 TABLE1_SCENES = ["Dragons (wide)", "Sponza stand-in (engine)", "Hairball, view 1",
                  "Hairball, view 2 (inside)"]

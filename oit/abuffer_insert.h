@@ -42,13 +42,17 @@ struct InsertCounters {
 struct PoolCursor {
     std::vector<std::uint32_t>* reuse = nullptr;  // page indices, kept from tile to tile
     std::size_t reused = 0;                       // pages of `reuse` taken by this tile
-    std::uint32_t next = 0, end = 0;
+    // Pointers, not indices: the compiler may then keep them in registers across the record
+    // stores of a fragment loop (an integer could alias the records' integer fields), where a
+    // cursor reloaded per fragment made the insertion wait on its own previous store.
+    FragmentRecord* next = nullptr;
+    FragmentRecord* end = nullptr;
     std::uint32_t pages = 0;  // pages this tile used
     bool exhausted = false;
 
     [[gnu::always_inline]] std::uint32_t allocate(ABufferStorage& storage) {
         if (next != end) [[likely]]
-            return next++;
+            return storage.indexOf(next++);
         return allocateFromNewPage(storage);
     }
 
@@ -68,9 +72,9 @@ struct PoolCursor {
             }
         }
         ++pages;
-        next = first;
-        end = first + ABufferStorage::kPageRecords;
-        return next++;
+        next = &storage.record(first) + 1;
+        end = &storage.record(first) + ABufferStorage::kPageRecords;
+        return first;
     }
 };
 
@@ -140,8 +144,9 @@ inline bool goesBefore(FragmentKey key, Link link, ABufferStorage& storage) {
 // `fill(StoredSurface&)` writes the fragment into its record: straight from the rasterizer's
 // values, since a copy through a temporary cost a store-forwarding stall per fragment.
 template <bool kAtomic, class Fill>
-InsertResult pushFront(ABufferStorage& storage, Link& head, FragmentKey key, const Fill& fill,
-                       PoolCursor& cursor) {
+[[gnu::always_inline]] inline InsertResult pushFront(ABufferStorage& storage, Link& head,
+                                                     FragmentKey key, const Fill& fill,
+                                                     PoolCursor& cursor) {
     using M = Memory<kAtomic>;
     const std::uint32_t r = cursor.allocate(storage);
     if (r == kNullRecord) return InsertResult::Overflow;
@@ -154,9 +159,11 @@ InsertResult pushFront(ABufferStorage& storage, Link& head, FragmentKey key, con
 
 // kAtomic: links are swapped in lock-free; otherwise stored (the caller owns the pixel, or holds
 // its lock). kEarly: early termination at `saturation`.
+// `stored` receives the record of a stored fragment.
 template <bool kAtomic, bool kEarly, class Fill>
-InsertResult insertSorted(ABufferStorage& storage, Link& head, FragmentKey key, const Fill& fill,
-                          PoolCursor& cursor, float saturation, InsertCounters& c) {
+[[gnu::always_inline]] inline InsertResult
+insertSorted(ABufferStorage& storage, Link& head, FragmentKey key, const Fill& fill,
+             PoolCursor& cursor, float saturation, InsertCounters& c, std::uint32_t& stored) {
     using M = Memory<kAtomic>;
     Link* at = &head;
     Link current = M::load(*at, std::memory_order_acquire);
@@ -170,7 +177,10 @@ InsertResult insertSorted(ABufferStorage& storage, Link& head, FragmentKey key, 
                 fill(storage.record(r).stored);
             }
             M::store(storage.record(r).next, current, std::memory_order_relaxed);
-            if (M::swap(*at, current, makeLink(keyDepth(key), r))) return InsertResult::Stored;
+            if (M::swap(*at, current, makeLink(keyDepth(key), r))) {
+                stored = r;
+                return InsertResult::Stored;
+            }
             ++c.retries;  // `current` now holds what another thread put here (or the swap
                           // failed spuriously, which x86 does not do)
             continue;
@@ -187,6 +197,35 @@ InsertResult insertSorted(ABufferStorage& storage, Link& head, FragmentKey key, 
         current = M::load(*at, std::memory_order_acquire);
         ++c.steps;
     }
+}
+
+// presort-lf with the back pointer seed 000 §6 proposes for front-to-back submission: each pixel
+// also links its list's last record (`tail`). A fragment behind that record is inserted from
+// there, in O(1) when geometry arrives front to back, instead of after a walk of the whole list;
+// any other starts from the head. Records are never removed and the list is sorted, so every
+// record in front of the fragment is a valid place to start: in the contended mode a tail that
+// another thread has appended past is still one, and the walk goes on from it.
+template <bool kAtomic, class Fill>
+[[gnu::always_inline]] inline InsertResult
+insertWithTail(ABufferStorage& storage, Link& head, Link& tail, FragmentKey key, const Fill& fill,
+               PoolCursor& cursor, InsertCounters& c) {
+    using M = Memory<kAtomic>;
+    const Link last = M::load(tail, std::memory_order_acquire);
+    Link& start = last != kEndLink && !goesBefore(key, last, storage)
+                      ? storage.record(linkRecord(last)).next
+                      : head;
+    std::uint32_t r = kNullRecord;
+    const InsertResult result =
+        insertSorted<kAtomic, false>(storage, start, key, fill, cursor, 1.0f, c, r);
+    if (result != InsertResult::Stored) return result;
+    // Raise the tail to the new record if it is the last one: only ever to a later record, so
+    // racing raises keep the latest.
+    const Link link = makeLink(keyDepth(key), r);
+    Link seen = M::load(tail, std::memory_order_relaxed);
+    while (M::load(storage.record(r).next, std::memory_order_acquire) == kEndLink &&
+           (seen == kEndLink || !goesBefore(key, seen, storage)) && !M::swap(tail, seen, link)) {
+    }
+    return result;
 }
 
 }  // namespace oitref

@@ -139,12 +139,14 @@ public:
         return std::size_t(tile) * kTilePixels + std::size_t(local);
     }
     Link& head(std::size_t slot, int list) { return pixels_[slot].heads[list]; }
+    Link& tail(std::size_t slot) { return pixels_[slot].heads[1]; }
     FragmentKey& opaqueKey(std::size_t slot) { return pixels_[slot].opaque; }
     FragmentKey& cullKey(std::size_t slot) { return pixels_[slot].cull; }
     StoredSurface& opaqueSurface(std::size_t slot) { return opaqueSurfaces_[slot]; }
     std::uint32_t& listLength(std::size_t slot) { return pixels_[slot].length; }
     std::uint32_t& lock(std::size_t slot) { return pixels_[slot].lock; }
     FragmentRecord& record(std::uint32_t i) { return pool_[i]; }
+    std::uint32_t indexOf(const FragmentRecord* r) { return std::uint32_t(r - pool_.get()); }
 
 private:
     std::size_t slots_ = 0;
@@ -157,7 +159,7 @@ private:
     struct PixelState {
         FragmentKey cull;    // G-buffer key, or a saturated fragment's: manual Z-cull
         FragmentKey opaque;  // G-buffer key
-        Link heads[2];       // the second only for merge2
+        Link heads[2];       // the second: merge2's second list, or presort-lf-bp's last record
         std::uint32_t length;
         std::uint32_t lock;  // 0 = free; left at 0 between frames
     };

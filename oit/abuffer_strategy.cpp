@@ -137,23 +137,27 @@ template <ABufferVariant V, bool kContended> struct GeometrySink {
         };
         if (f.opaque()) return writeOpaque(slot, key, surface);
         InsertResult r;
+        std::uint32_t record;
         if constexpr (V.insertion == ListInsertion::PushFront) {
             r = pushFront<kContended>(storage, storage.head(slot, 0), key, surface, cursor);
+        } else if constexpr (V.backPointer) {
+            r = insertWithTail<kContended>(storage, storage.head(slot, 0), storage.tail(slot), key,
+                                           surface, cursor, insert);
         } else if constexpr (V.insertion == ListInsertion::LockFree) {
             const int list = V.lists == 2 ? listOf(f.triangle) : 0;
             r = insertSorted<kContended, V.earlyTermination>(storage, storage.head(slot, list), key,
-                                                             surface, cursor, saturation, insert);
+                                                             surface, cursor, saturation, insert,
+                                                             record);
         } else if constexpr (kContended) {
             const PixelLock lock(storage.lock(slot));
-            r = insertSorted<false, V.earlyTermination>(storage, storage.head(slot, 0), key,
-                                                        surface, cursor, saturation, insert);
+            r = insertSorted<false, V.earlyTermination>(
+                storage, storage.head(slot, 0), key, surface, cursor, saturation, insert, record);
         } else {
-            r = insertSorted<false, V.earlyTermination>(storage, storage.head(slot, 0), key,
-                                                        surface, cursor, saturation, insert);
+            r = insertSorted<false, V.earlyTermination>(
+                storage, storage.head(slot, 0), key, surface, cursor, saturation, insert, record);
         }
         switch (r) {
         case InsertResult::Stored:
-            ++counters.stored;
             if constexpr (kContended)
                 std::atomic_ref(storage.listLength(slot)).fetch_add(1, std::memory_order_relaxed);
             else
@@ -412,6 +416,9 @@ private:
         work.rasterize(sink);
         TileCounters& c = sink.counters;
         c.generated = work.counters.generated - before.generated;
+        // write() returns true for stored and for opaque fragments written: counted by the
+        // rasterizer in a register, where a count in the sink would be a chain through memory.
+        c.stored = work.counters.stored - before.stored - c.opaqueWritten;
         c.zCulled += (work.counters.generated - before.generated) -
                      (work.counters.depthPassed - before.depthPassed);
         c.steps = sink.insert.steps;
@@ -566,6 +573,7 @@ template std::unique_ptr<Strategy> makeABufferStrategy<kPresortLfEarly>(const St
 template std::unique_ptr<Strategy> makeABufferStrategy<kPresortLfMerge2>(const StrategyOptions&);
 template std::unique_ptr<Strategy>
 makeABufferStrategy<kPresortLfMerge2Early>(const StrategyOptions&);
+template std::unique_ptr<Strategy> makeABufferStrategy<kPresortLfBp>(const StrategyOptions&);
 template std::unique_ptr<Strategy> makeABufferStrategy<kPresortCs>(const StrategyOptions&);
 template std::unique_ptr<Strategy> makeABufferStrategy<kPresortCsEarly>(const StrategyOptions&);
 

@@ -15,6 +15,8 @@
 //   presort-lf-merge2*  ... with early termination        merge until saturated
 //   presort-cs          insertion sort under a lock       walk the sorted list
 //   presort-cs*         ... with early termination        walk until saturated
+//   presort-lf-bp       presort-lf with a back pointer    walk the sorted list
+//                       (seed 000 §6's proposal: O(1) insertion front to back)
 #pragma once
 
 #include "strategy.h"
@@ -31,6 +33,7 @@ struct ABufferVariant {
     int lists;              // 1, or 2 for merge2 (fragments split by a hash of their triangle)
     bool earlyTermination;  // the * variants
     ListResolve resolve;
+    bool backPointer = false;  // presort-lf-bp: each pixel also links its list's last record
 };
 
 inline constexpr ABufferVariant kPpllPostSort{ListInsertion::PushFront, 1, false,
@@ -44,6 +47,8 @@ inline constexpr ABufferVariant kPresortLfMerge2{ListInsertion::LockFree, 2, fal
                                                  ListResolve::Walk};
 inline constexpr ABufferVariant kPresortLfMerge2Early{ListInsertion::LockFree, 2, true,
                                                       ListResolve::Walk};
+inline constexpr ABufferVariant kPresortLfBp{ListInsertion::LockFree, 1, false, ListResolve::Walk,
+                                             true};
 inline constexpr ABufferVariant kPresortCs{ListInsertion::Locked, 1, false, ListResolve::Walk};
 inline constexpr ABufferVariant kPresortCsEarly{ListInsertion::Locked, 1, true, ListResolve::Walk};
 

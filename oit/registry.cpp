@@ -51,6 +51,11 @@ constexpr std::array kStrategies = {
     StrategyEntry{"presort-lf-merge2*", "presort-lf-merge2 with early termination (bounded error)",
                   "000 §5 PreSortLFMerge2*", ToleranceClass::Approximate, false,
                   &makeABufferStrategy<kPresortLfMerge2Early>},
+    StrategyEntry{"presort-lf-bp",
+                  "presort-lf with a back pointer to the last record: O(1) insertion front to "
+                  "back (exact)",
+                  "000 §6 (future work: back-pointer semantics)", ToleranceClass::Exact, false,
+                  &makeABufferStrategy<kPresortLfBp>},
     StrategyEntry{"presort-cs", "insertion sort under a per-pixel spin lock (exact)",
                   "000 §5 PreSortCS", ToleranceClass::Exact, false,
                   &makeABufferStrategy<kPresortCs>},

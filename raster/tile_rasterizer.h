@@ -24,7 +24,6 @@
 #include "shading/material.h"
 
 #include <cstdint>
-#include <optional>
 #include <span>
 
 namespace oitref {
@@ -121,13 +120,13 @@ void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeomet
             in.pixel = {x, y};
             in.windowDepth = key.depth;
             if constexpr (kAttributes) interpolateAttributes(t, l1, l2, in);
-            const std::optional<Surface> surface = evaluateSurface(material, in);
-            if (!surface) {
+            const Surface surface = evaluateSurface(material, in);
+            if (discards(material, surface)) {
                 ++discarded;
                 continue;
             }
             stored +=
-                sink.write(local, key, Fragment<M>{in, *surface, material, frame, index}) ? 1 : 0;
+                sink.write(local, key, Fragment<M>{in, surface, material, frame, index}) ? 1 : 0;
         }
         row[0] += stepY[0];
         row[1] += stepY[1];

@@ -85,6 +85,13 @@ TEST(ABufferCounters, FollowFigure10) {
             EXPECT_EQ(lfB.counter("insert_steps"), 0.0) << n;
             EXPECT_EQ(lfF.counter("stored"), pixels * n);
             EXPECT_EQ(lfF.counter("max_list_length"), n);
+            // The back pointer (seed 000 §6) appends front to back without a walk; back to
+            // front the fragment goes at the head, in front of the last record.
+            const StrategyReport bpF = renderWith(f2b, "presort-lf-bp", {0}).stats.report;
+            const StrategyReport bpB = renderWith(b2f, "presort-lf-bp", {0}).stats.report;
+            EXPECT_EQ(bpF.counter("insert_steps"), 0.0) << n;
+            EXPECT_EQ(bpB.counter("insert_steps"), 0.0) << n;
+            EXPECT_EQ(bpF.counter("stored"), pixels * n);
 
             const StrategyReport early = renderWith(f2b, "presort-lf*", {0}).stats.report;
             EXPECT_EQ(early.counter("stored"), pixels * std::min(n, k)) << alpha << " " << n;
@@ -208,7 +215,7 @@ TEST(Contended, ExactVariantsEqualTheTileParallelImage) {
                              "soup:count=600,width=48,height=32", "three-objects"}) {
         const Frame f(spec, 64);
         for (const char* id : {"ppll-postsort", "ppll-postmerge16", "presort-lf",
-                               "presort-lf-merge2", "presort-cs"}) {
+                               "presort-lf-merge2", "presort-lf-bp", "presort-cs"}) {
             const RenderResult tiles = renderWith(f, id, {0});
             double retries = 0;
             for (int attempt = 0; attempt < 3; ++attempt) {

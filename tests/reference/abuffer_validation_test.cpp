@@ -53,8 +53,8 @@ const char* const kScenes[] = {"planes",
                                "engine:material=lens",
                                "three-meshes-pan"};
 
-const char* const kExact[] = {"ppll-postsort", "ppll-postmerge16", "presort-lf",
-                              "presort-lf-merge2", "presort-cs"};
+const char* const kExact[] = {"ppll-postsort",     "ppll-postmerge16", "presort-lf",
+                              "presort-lf-merge2", "presort-lf-bp",    "presort-cs"};
 
 std::string testName(std::string name) {
     for (char& c : name)
