@@ -221,7 +221,7 @@ insertWithTail(ABufferStorage& storage, Link& head, Link& tail, FragmentKey key,
     // Raise the tail to the new record if it is the last one: only ever to a later record, so
     // racing raises keep the latest.
     const Link link = makeLink(keyDepth(key), r);
-    Link seen = M::load(tail, std::memory_order_relaxed);
+    Link seen = M::load(tail, std::memory_order_acquire);  // goesBefore reads its record
     while (M::load(storage.record(r).next, std::memory_order_acquire) == kEndLink &&
            (seen == kEndLink || !goesBefore(key, seen, storage)) && !M::swap(tail, seen, link)) {
     }
