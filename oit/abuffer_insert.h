@@ -159,11 +159,12 @@ template <bool kAtomic, class Fill>
 
 // kAtomic: links are swapped in lock-free; otherwise stored (the caller owns the pixel, or holds
 // its lock). kEarly: early termination at `saturation`.
-// `stored` receives the record of a stored fragment.
+// `stored`, where given, receives the record of a stored fragment.
 template <bool kAtomic, bool kEarly, class Fill>
 [[gnu::always_inline]] inline InsertResult
 insertSorted(ABufferStorage& storage, Link& head, FragmentKey key, const Fill& fill,
-             PoolCursor& cursor, float saturation, InsertCounters& c, std::uint32_t& stored) {
+             PoolCursor& cursor, float saturation, InsertCounters& c,
+             std::uint32_t* stored = nullptr) {
     using M = Memory<kAtomic>;
     Link* at = &head;
     Link current = M::load(*at, std::memory_order_acquire);
@@ -178,7 +179,7 @@ insertSorted(ABufferStorage& storage, Link& head, FragmentKey key, const Fill& f
             }
             M::store(storage.record(r).next, current, std::memory_order_relaxed);
             if (M::swap(*at, current, makeLink(keyDepth(key), r))) {
-                stored = r;
+                if (stored) *stored = r;
                 return InsertResult::Stored;
             }
             ++c.retries;  // `current` now holds what another thread put here (or the swap
@@ -216,7 +217,7 @@ insertWithTail(ABufferStorage& storage, Link& head, Link& tail, FragmentKey key,
                       : head;
     std::uint32_t r = kNullRecord;
     const InsertResult result =
-        insertSorted<kAtomic, false>(storage, start, key, fill, cursor, 1.0f, c, r);
+        insertSorted<kAtomic, false>(storage, start, key, fill, cursor, 1.0f, c, &r);
     if (result != InsertResult::Stored) return result;
     // Raise the tail to the new record if it is the last one: only ever to a later record, so
     // racing raises keep the latest.

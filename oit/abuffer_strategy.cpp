@@ -137,7 +137,6 @@ template <ABufferVariant V, bool kContended> struct GeometrySink {
         };
         if (f.opaque()) return writeOpaque(slot, key, surface);
         InsertResult r;
-        std::uint32_t record;
         if constexpr (V.insertion == ListInsertion::PushFront) {
             r = pushFront<kContended>(storage, storage.head(slot, 0), key, surface, cursor);
         } else if constexpr (V.backPointer) {
@@ -146,15 +145,14 @@ template <ABufferVariant V, bool kContended> struct GeometrySink {
         } else if constexpr (V.insertion == ListInsertion::LockFree) {
             const int list = V.lists == 2 ? listOf(f.triangle) : 0;
             r = insertSorted<kContended, V.earlyTermination>(storage, storage.head(slot, list), key,
-                                                             surface, cursor, saturation, insert,
-                                                             record);
+                                                             surface, cursor, saturation, insert);
         } else if constexpr (kContended) {
             const PixelLock lock(storage.lock(slot));
-            r = insertSorted<false, V.earlyTermination>(
-                storage, storage.head(slot, 0), key, surface, cursor, saturation, insert, record);
+            r = insertSorted<false, V.earlyTermination>(storage, storage.head(slot, 0), key,
+                                                        surface, cursor, saturation, insert);
         } else {
-            r = insertSorted<false, V.earlyTermination>(
-                storage, storage.head(slot, 0), key, surface, cursor, saturation, insert, record);
+            r = insertSorted<false, V.earlyTermination>(storage, storage.head(slot, 0), key,
+                                                        surface, cursor, saturation, insert);
         }
         switch (r) {
         case InsertResult::Stored:
