@@ -40,6 +40,7 @@ struct InsertCounters {
 // memory a frame touches is then the tiles in flight, not the whole frame, and stays in cache.
 // In the contended mode every share of a tile claims fresh pages (reuse = nullptr).
 struct PoolCursor {
+    ABufferStorage* storage = nullptr;            // where fresh pages come from
     std::vector<std::uint32_t>* reuse = nullptr;  // page indices, kept from tile to tile
     std::size_t reused = 0;                       // pages of `reuse` taken by this tile
     // Pointers, not indices: the compiler may then keep them in registers across the record
@@ -50,18 +51,18 @@ struct PoolCursor {
     std::uint32_t pages = 0;  // pages this tile used
     bool exhausted = false;
 
-    [[gnu::always_inline]] std::uint32_t allocate(ABufferStorage& storage) {
+    [[gnu::always_inline]] std::uint32_t allocate(const ABufferView& view) {
         if (next != end) [[likely]]
-            return storage.indexOf(next++);
-        return allocateFromNewPage(storage);
+            return view.indexOf(next++);
+        return allocateFromNewPage(view);
     }
 
-    std::uint32_t allocateFromNewPage(ABufferStorage& storage) {
+    std::uint32_t allocateFromNewPage(const ABufferView& view) {
         std::uint32_t first;
         if (reuse && reused < reuse->size()) {
             first = (*reuse)[reused++] * ABufferStorage::kPageRecords;
         } else {
-            first = exhausted ? kNullRecord : storage.claimPage();
+            first = exhausted ? kNullRecord : storage->claimPage();
             if (first == kNullRecord) {
                 exhausted = true;
                 return kNullRecord;
@@ -72,8 +73,8 @@ struct PoolCursor {
             }
         }
         ++pages;
-        next = &storage.record(first) + 1;
-        end = &storage.record(first) + ABufferStorage::kPageRecords;
+        next = &view.record(first) + 1;
+        end = &view.record(first) + ABufferStorage::kPageRecords;
         return first;
     }
 };
@@ -135,22 +136,22 @@ private:
 };
 
 // True when the fragment `key` goes before the record `link` points to.
-inline bool goesBefore(FragmentKey key, Link link, ABufferStorage& storage) {
+inline bool goesBefore(FragmentKey key, Link link, const ABufferView& view) {
     const std::uint32_t depth = std::uint32_t(key >> 32), linkDepth = linkDepthBits(link);
     if (depth != linkDepth) return depth < linkDepth;
-    return std::uint32_t(key) < storage.record(linkRecord(link)).stored.triangle;
+    return std::uint32_t(key) < view.record(linkRecord(link)).stored.triangle;
 }
 
 // `fill(StoredSurface&)` writes the fragment into its record: straight from the rasterizer's
 // values, since a copy through a temporary cost a store-forwarding stall per fragment.
 template <bool kAtomic, class Fill>
-[[gnu::always_inline]] inline InsertResult pushFront(ABufferStorage& storage, Link& head,
+[[gnu::always_inline]] inline InsertResult pushFront(const ABufferView& view, Link& head,
                                                      FragmentKey key, const Fill& fill,
                                                      PoolCursor& cursor) {
     using M = Memory<kAtomic>;
-    const std::uint32_t r = cursor.allocate(storage);
+    const std::uint32_t r = cursor.allocate(view);
     if (r == kNullRecord) return InsertResult::Overflow;
-    FragmentRecord& record = storage.record(r);
+    FragmentRecord& record = view.record(r);
     fill(record.stored);
     const Link old = M::exchange(head, makeLink(keyDepth(key), r));
     M::store(record.next, old, std::memory_order_relaxed);
@@ -162,7 +163,7 @@ template <bool kAtomic, class Fill>
 // `stored`, where given, receives the record of a stored fragment.
 template <bool kAtomic, bool kEarly, class Fill>
 [[gnu::always_inline]] inline InsertResult
-insertSorted(ABufferStorage& storage, Link& head, FragmentKey key, const Fill& fill,
+insertSorted(const ABufferView& view, Link& head, FragmentKey key, const Fill& fill,
              PoolCursor& cursor, float saturation, InsertCounters& c,
              std::uint32_t* stored = nullptr) {
     using M = Memory<kAtomic>;
@@ -171,13 +172,13 @@ insertSorted(ABufferStorage& storage, Link& head, FragmentKey key, const Fill& f
     float transmittance = 1.0f;
     std::uint32_t r = kNullRecord;
     for (;;) {
-        if (goesBefore(key, current, storage)) {
+        if (goesBefore(key, current, view)) {
             if (r == kNullRecord) {
-                r = cursor.allocate(storage);
+                r = cursor.allocate(view);
                 if (r == kNullRecord) return InsertResult::Overflow;
-                fill(storage.record(r).stored);
+                fill(view.record(r).stored);
             }
-            M::store(storage.record(r).next, current, std::memory_order_relaxed);
+            M::store(view.record(r).next, current, std::memory_order_relaxed);
             if (M::swap(*at, current, makeLink(keyDepth(key), r))) {
                 if (stored) *stored = r;
                 return InsertResult::Stored;
@@ -186,7 +187,7 @@ insertSorted(ABufferStorage& storage, Link& head, FragmentKey key, const Fill& f
                           // failed spuriously, which x86 does not do)
             continue;
         }
-        FragmentRecord& passed = storage.record(linkRecord(current));
+        FragmentRecord& passed = view.record(linkRecord(current));
         if constexpr (kEarly) {
             transmittance *= 1.0f - std::clamp(passed.stored.surface.alpha, 0.0f, 1.0f);
             if (1.0f - transmittance >= saturation) {
@@ -208,23 +209,23 @@ insertSorted(ABufferStorage& storage, Link& head, FragmentKey key, const Fill& f
 // another thread has appended past is still one, and the walk goes on from it.
 template <bool kAtomic, class Fill>
 [[gnu::always_inline]] inline InsertResult
-insertWithTail(ABufferStorage& storage, Link& head, Link& tail, FragmentKey key, const Fill& fill,
+insertWithTail(const ABufferView& view, Link& head, Link& tail, FragmentKey key, const Fill& fill,
                PoolCursor& cursor, InsertCounters& c) {
     using M = Memory<kAtomic>;
     const Link last = M::load(tail, std::memory_order_acquire);
-    Link& start = last != kEndLink && !goesBefore(key, last, storage)
-                      ? storage.record(linkRecord(last)).next
+    Link& start = last != kEndLink && !goesBefore(key, last, view)
+                      ? view.record(linkRecord(last)).next
                       : head;
     std::uint32_t r = kNullRecord;
     const InsertResult result =
-        insertSorted<kAtomic, false>(storage, start, key, fill, cursor, 1.0f, c, &r);
+        insertSorted<kAtomic, false>(view, start, key, fill, cursor, 1.0f, c, &r);
     if (result != InsertResult::Stored) return result;
     // Raise the tail to the new record if it is the last one: only ever to a later record, so
     // racing raises keep the latest.
     const Link link = makeLink(keyDepth(key), r);
     Link seen = M::load(tail, std::memory_order_acquire);  // goesBefore reads its record
-    while (M::load(storage.record(r).next, std::memory_order_acquire) == kEndLink &&
-           (seen == kEndLink || !goesBefore(key, seen, storage)) && !M::swap(tail, seen, link)) {
+    while (M::load(view.record(r).next, std::memory_order_acquire) == kEndLink &&
+           (seen == kEndLink || !goesBefore(key, seen, view)) && !M::swap(tail, seen, link)) {
     }
     return result;
 }

@@ -101,6 +101,40 @@ private:
     std::unique_ptr<T, Free> data_;
 };
 
+// What a fragment touches of its pixel, side by side: one cache line serves the cull test, the
+// insertion and the length, where separate arrays cost a line each (and, being multiples of 4 KiB
+// apart, stalled loads behind stores to the other arrays).
+struct PixelState {
+    FragmentKey cull;    // G-buffer key, or a saturated fragment's: manual Z-cull
+    FragmentKey opaque;  // G-buffer key
+    Link heads[2];       // the second: merge2's second list, or presort-lf-bp's last record
+    std::uint32_t length;
+    std::uint32_t lock;  // 0 = free; left at 0 between frames
+};
+
+// The per-pixel buffers and the pool of an ABufferStorage, as the fragment path and the resolve
+// address them. A copy lives in each thread's sink: with the pointers read from the shared
+// storage object, another thread writing a neighbour on the same cache line made every fragment
+// wait for the line (2 threads ran stage 1 at half the speed of one).
+class ABufferView {
+public:
+    Link& head(std::size_t slot, int list) const { return pixels_[slot].heads[list]; }
+    Link& tail(std::size_t slot) const { return pixels_[slot].heads[1]; }
+    FragmentKey& opaqueKey(std::size_t slot) const { return pixels_[slot].opaque; }
+    FragmentKey& cullKey(std::size_t slot) const { return pixels_[slot].cull; }
+    StoredSurface& opaqueSurface(std::size_t slot) const { return opaqueSurfaces_[slot]; }
+    std::uint32_t& listLength(std::size_t slot) const { return pixels_[slot].length; }
+    std::uint32_t& lock(std::size_t slot) const { return pixels_[slot].lock; }
+    FragmentRecord& record(std::uint32_t i) const { return pool_[i]; }
+    std::uint32_t indexOf(const FragmentRecord* r) const { return std::uint32_t(r - pool_); }
+
+private:
+    friend class ABufferStorage;
+    PixelState* pixels_ = nullptr;
+    StoredSurface* opaqueSurfaces_ = nullptr;
+    FragmentRecord* pool_ = nullptr;
+};
+
 class ABufferStorage {
 public:
     static constexpr std::uint32_t kPageRecords = 256;
@@ -138,35 +172,25 @@ public:
     static std::size_t slot(int tile, int local) {
         return std::size_t(tile) * kTilePixels + std::size_t(local);
     }
-    Link& head(std::size_t slot, int list) { return pixels_[slot].heads[list]; }
-    Link& tail(std::size_t slot) { return pixels_[slot].heads[1]; }
-    FragmentKey& opaqueKey(std::size_t slot) { return pixels_[slot].opaque; }
-    FragmentKey& cullKey(std::size_t slot) { return pixels_[slot].cull; }
-    StoredSurface& opaqueSurface(std::size_t slot) { return opaqueSurfaces_[slot]; }
-    std::uint32_t& listLength(std::size_t slot) { return pixels_[slot].length; }
-    std::uint32_t& lock(std::size_t slot) { return pixels_[slot].lock; }
-    FragmentRecord& record(std::uint32_t i) { return pool_[i]; }
-    std::uint32_t indexOf(const FragmentRecord* r) { return std::uint32_t(r - pool_.get()); }
+    // Valid until the next configure().
+    ABufferView view() {
+        ABufferView v;
+        v.pixels_ = pixels_.get();
+        v.opaqueSurfaces_ = opaqueSurfaces_.get();
+        v.pool_ = pool_.get();
+        return v;
+    }
 
 private:
     std::size_t slots_ = 0;
     std::uint32_t poolPages_ = 0;
-    std::atomic<std::uint32_t> nextPage_{0};
     std::uint64_t pass_ = 0;
-    // What a fragment touches of its pixel, side by side: one cache line serves the cull test,
-    // the insertion and the length, where separate arrays cost a line each (and, being
-    // multiples of 4 KiB apart, stalled loads behind stores to the other arrays).
-    struct PixelState {
-        FragmentKey cull;    // G-buffer key, or a saturated fragment's: manual Z-cull
-        FragmentKey opaque;  // G-buffer key
-        Link heads[2];       // the second: merge2's second list, or presort-lf-bp's last record
-        std::uint32_t length;
-        std::uint32_t lock;  // 0 = free; left at 0 between frames
-    };
     UninitializedArray<PixelState> pixels_;
     UninitializedArray<StoredSurface> opaqueSurfaces_;
     UninitializedArray<FragmentRecord> pool_;
     std::size_t allocatedSlots_ = 0, allocatedRecords_ = 0;
+    // Last and aligned: the object then ends with this line, which nothing else shares.
+    alignas(64) std::atomic<std::uint32_t> nextPage_{0};
 };
 
 }  // namespace oitref

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -29,8 +30,9 @@ constexpr std::size_t kDefaultMinRecords =
 // Render attempts --abuffer-grow makes before it reports the overflow anyway.
 constexpr int kMaxGrowPasses = 4;
 
-// Counters of one tile (summed over the threads that worked on it in the contended mode).
-struct TileCounters {
+// Counters of one tile (summed over the threads that worked on it in the contended mode). A
+// line each, so that threads finishing neighbouring tiles do not share one.
+struct alignas(64) TileCounters {
     std::uint64_t generated = 0, zCulled = 0, opaqueWritten = 0, stored = 0, saturated = 0;
     std::uint64_t overflow = 0, steps = 0, retries = 0, abandoned = 0, arrayDropped = 0;
     std::uint64_t composited = 0, maxList = 0, pagesWanted = 0, maxTilePages = 0;
@@ -106,7 +108,7 @@ template <bool kAtomic> FragmentKey loadKey(FragmentKey& slot) {
 // The geometry pass of one tile (or one thread's share of it): seed 000 Fig. 6's
 // submit_fragment. kContended: other threads write the same pixels at the same time.
 template <ABufferVariant V, bool kContended> struct GeometrySink {
-    ABufferStorage& storage;
+    const ABufferView storage;
     const int tile;
     const float saturation;
     PoolCursor cursor;
@@ -131,7 +133,15 @@ template <ABufferVariant V, bool kContended> struct GeometrySink {
             return false;
         }
         const auto surface = [&f](StoredSurface& s) {
-            s.surface = f.surface;
+            // Float by float: the material wrote the surface as scalars, and the 16-byte loads
+            // of a struct copy could not take them from the store buffer, so each waited for
+            // the record stores ahead of it to reach the cache (stage 1 129 -> 99 ms on
+            // planes-16).
+            static_assert(sizeof(Surface) == 12 * sizeof(float));
+            const float* from = &f.surface.baseColor.x;
+            float* to = &s.surface.baseColor.x;
+#pragma GCC unroll 12
+            for (int k = 0; k < 12; ++k) to[k] = from[k];
             s.position = f.input.worldPosition;
             s.triangle = f.triangle;
         };
@@ -215,7 +225,8 @@ bool mayBeTransparent(const FrameGeometry& frame) {
 }
 
 // The radiance leaving a stored surface: light evaluation deferred to resolve.
-glm::vec3 radiance(const FrameGeometry& frame, const StoredSurface& s) {
+[[gnu::always_inline]] inline glm::vec3 radiance(const FrameGeometry& frame,
+                                                 const StoredSurface& s) {
     const Material& material = frame.materials[frame.triangles[s.triangle].materialIndex];
     return std::visit(
         [&](const auto& m) {
@@ -408,8 +419,9 @@ private:
     template <bool kContended> void insert(TileWork& work) const {
         const auto start = std::chrono::steady_clock::now();
         const RasterCounters before = work.counters;
-        GeometrySink<V, kContended> sink{*storage_, work.tileIndex, options_.saturation, {}, {},
-                                         {}};
+        GeometrySink<V, kContended> sink{
+            storage_->view(), work.tileIndex, options_.saturation, {}, {}, {}};
+        sink.cursor.storage = storage_.get();
         if constexpr (!kContended) sink.cursor.reuse = &workerPages(*storage_);
         work.rasterize(sink);
         TileCounters& c = sink.counters;
@@ -429,63 +441,117 @@ private:
         tiles_[std::size_t(work.tileIndex)].add(c, kContended);
     }
 
+    // A pixel of the shade-compositing pass: what its fragments have accumulated so far.
+    struct PixelResolve {
+        std::size_t slot = 0;
+        FragmentKey opaque = kFarthestKey;
+        compositing::Rgba acc{0.0f};
+        std::uint64_t composited = 0;
+    };
+    // Pixels of a row resolved side by side (see walkInLockstep).
+    static constexpr int kLanes = 8;
+
     // The shade-compositing pass over the work's tile.
     void resolve(TileWork& work, Image& out) const {
         const TileRect& r = work.rect;
         const auto start = std::chrono::steady_clock::now();
         const FrameGeometry& frame = *work.frame;
+        const ABufferView view = storage_->view();
         const glm::vec4 background = settings_.background;
         const bool early = V.earlyTermination;
         const float saturation = options_.saturation;
         thread_local std::vector<Entry> entries;
         const bool lists = mayBeTransparent(frame);
         TileCounters c;
+        // Blends one fragment into its pixel; false once compositing should stop.
+        const auto blend = [&](PixelResolve& p, FragmentKey key, std::uint32_t record) {
+            if (key >= p.opaque) return false;
+            const StoredSurface& s = view.record(record).stored;
+            const ShadedFragment f{radiance(frame, s), s.surface.alpha, false};
+            p.acc = compositing::under(p.acc, f.premultiplied());
+            ++p.composited;
+            return !(early && p.acc.a >= saturation);
+        };
+        std::array<PixelResolve, kLanes> pixels;
         for (int y = r.y0; y < r.y1; ++y)
-            for (int x = r.x0; x < r.x1; ++x) {
-                const int local = (y - r.y0) * limits::kTileSize + (x - r.x0);
-                const std::size_t slot = ABufferStorage::slot(work.tileIndex, local);
-                const FragmentKey opaque = storage_->opaqueKey(slot);
-                if (lists)
-                    c.maxList = std::max<std::uint64_t>(c.maxList, storage_->listLength(slot));
-                compositing::Rgba acc(0.0f);
-                std::uint64_t composited = 0;
-                // Blends one fragment; false once compositing should stop.
-                const auto blend = [&](FragmentKey key, std::uint32_t record) {
-                    if (key >= opaque) return false;
-                    const StoredSurface& s = storage_->record(record).stored;
-                    const ShadedFragment f{radiance(frame, s), s.surface.alpha, false};
-                    acc = compositing::under(acc, f.premultiplied());
-                    ++composited;
-                    return !(early && acc.a >= saturation);
-                };
-                if (lists) gatherAndBlend(slot, entries, c, blend);
-                if (opaque != kFarthestKey)
-                    acc = compositing::under(
-                        acc, glm::vec4(radiance(frame, storage_->opaqueSurface(slot)), 1.0f));
-                acc = compositing::under(acc, background);
-                const std::size_t i = out.index(x, y);
-                out.color[i] = acc;
-                out.depth[i] = opaque != kFarthestKey ? keyDepth(opaque) : 1.0f;
-                out.transparentCount[i] = std::uint32_t(composited);
-                c.composited += composited;
+            for (int x0 = r.x0; x0 < r.x1; x0 += kLanes) {
+                const int n = std::min(kLanes, r.x1 - x0);
+                for (int i = 0; i < n; ++i) {
+                    PixelResolve& p = pixels[std::size_t(i)];
+                    const int local = (y - r.y0) * limits::kTileSize + (x0 + i - r.x0);
+                    p = {ABufferStorage::slot(work.tileIndex, local), kFarthestKey, {}, 0};
+                    p.opaque = view.opaqueKey(p.slot);
+                    if (lists)
+                        c.maxList = std::max<std::uint64_t>(c.maxList, view.listLength(p.slot));
+                }
+                if (lists) {
+                    if constexpr (V.resolve == ListResolve::Walk && V.lists == 1) {
+                        walkInLockstep(view, pixels, n, blend);
+                    } else {
+                        for (int i = 0; i < n; ++i) {
+                            PixelResolve& p = pixels[std::size_t(i)];
+                            gatherAndBlend(p.slot, entries, c,
+                                           [&](FragmentKey key, std::uint32_t record) {
+                                               return blend(p, key, record);
+                                           });
+                        }
+                    }
+                }
+                for (int i = 0; i < n; ++i) {
+                    PixelResolve& p = pixels[std::size_t(i)];
+                    if (p.opaque != kFarthestKey)
+                        p.acc = compositing::under(
+                            p.acc, glm::vec4(radiance(frame, view.opaqueSurface(p.slot)), 1.0f));
+                    p.acc = compositing::under(p.acc, background);
+                    const std::size_t o = out.index(x0 + i, y);
+                    out.color[o] = p.acc;
+                    out.depth[o] = p.opaque != kFarthestKey ? keyDepth(p.opaque) : 1.0f;
+                    out.transparentCount[o] = std::uint32_t(p.composited);
+                    c.composited += p.composited;
+                }
             }
         c.resolveNs = nsSince(start);
         tiles_[std::size_t(work.tileIndex)].add(c, settings_.mode == ExecutionMode::Contended);
     }
 
+    // The sorted lists of n pixels, nearest first, one step of every pixel's walk after the
+    // other: the records of one step are independent loads that overlap, where a single
+    // pixel's walk waits on each record for its link to the next. Each pixel sees the same
+    // blend calls in the same order as a walk of its own.
+    template <class Blend>
+    static void walkInLockstep(const ABufferView& view, std::array<PixelResolve, kLanes>& pixels,
+                               int n, const Blend& blend) {
+        std::array<Link, kLanes> links;
+        unsigned active = 0;
+        for (int i = 0; i < n; ++i) {
+            links[std::size_t(i)] = view.head(pixels[std::size_t(i)].slot, 0);
+            if (links[std::size_t(i)] != kEndLink) active |= 1u << i;
+        }
+        while (active != 0)
+            for (unsigned lanes = active; lanes != 0; lanes &= lanes - 1) {
+                const int i = std::countr_zero(lanes);
+                const Link l = links[std::size_t(i)];
+                const FragmentRecord& record = view.record(linkRecord(l));
+                links[std::size_t(i)] = record.next;
+                const FragmentKey key =
+                    FragmentKey{linkDepthBits(l)} << 32 | record.stored.triangle;
+                if (!blend(pixels[std::size_t(i)], key, linkRecord(l)) ||
+                    links[std::size_t(i)] == kEndLink)
+                    active &= ~(1u << i);
+            }
+    }
+
     // Visits the pixel's fragments nearest first, calling blend(key, record) until it returns
-    // false.
+    // false: merge2's two lists, or a list sorted at resolve.
     template <class Blend>
     void gatherAndBlend(std::size_t slot, std::vector<Entry>& entries, TileCounters& c,
                         const Blend& blend) const {
-        ABufferStorage& st = *storage_;
+        const ABufferView st = storage_->view();
         const auto keyOf = [&](Link l) {
             return FragmentKey{linkDepthBits(l)} << 32 | st.record(linkRecord(l)).stored.triangle;
         };
-        if constexpr (V.resolve == ListResolve::Walk && V.lists == 1) {
-            for (Link l = st.head(slot, 0); l != kEndLink; l = st.record(linkRecord(l)).next)
-                if (!blend(keyOf(l), linkRecord(l))) return;
-        } else if constexpr (V.resolve == ListResolve::Walk) {
+        if constexpr (V.resolve == ListResolve::Walk) {
+            static_assert(V.lists == 2, "single lists are walked in lockstep");
             Link a = st.head(slot, 0), b = st.head(slot, 1);
             while (a != kEndLink || b != kEndLink) {
                 const bool takeA = b == kEndLink || (a != kEndLink && keyOf(a) < keyOf(b));
