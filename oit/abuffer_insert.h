@@ -36,19 +36,19 @@ struct InsertCounters {
 };
 
 // The records one thread hands out, page by page. In the tile-parallel mode a worker keeps the
-// pages it claimed and reuses them for its next tile once this one is resolved (`reuse`): the
-// memory a frame touches is then the tiles in flight, not the whole frame, and stays in cache.
+// pages it claimed and reuses them for its next block once this one is resolved (`reuse`): the
+// memory a frame touches is then the blocks in flight, not the whole frame, and stays in cache.
 // In the contended mode every share of a tile claims fresh pages (reuse = nullptr).
 struct PoolCursor {
     ABufferStorage* storage = nullptr;            // where fresh pages come from
-    std::vector<std::uint32_t>* reuse = nullptr;  // page indices, kept from tile to tile
-    std::size_t reused = 0;                       // pages of `reuse` taken by this tile
+    std::vector<std::uint32_t>* reuse = nullptr;  // page indices, kept from block to block
+    std::size_t reused = 0;                       // pages of `reuse` taken by this block
     // Pointers, not indices: the compiler may then keep them in registers across the record
     // stores of a fragment loop (an integer could alias the records' integer fields), where a
     // cursor reloaded per fragment made the insertion wait on its own previous store.
     FragmentRecord* next = nullptr;
     FragmentRecord* end = nullptr;
-    std::uint32_t pages = 0;  // pages this tile used
+    std::uint32_t pages = 0;  // pages this block (or contended share of a tile) used
     bool exhausted = false;
 
     [[gnu::always_inline]] std::uint32_t allocate(const ABufferView& view) {

@@ -12,6 +12,7 @@
 #include <bit>
 #include <chrono>
 #include <cmath>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -21,9 +22,9 @@ namespace oitref {
 namespace {
 
 // The default pool: room for 16 fragments per pixel of the frame (seed 000 ran with 1 GB at
-// 1024x1024, room for 18), and at least for 4 tiles of 256 layers (4 threads on deep scenes,
-// since in the tile-parallel mode the pool holds the tiles in flight). Pages cost nothing
-// until touched.
+// 1024x1024, room for 18), and at least for 4 tiles of 256 layers (in the tile-parallel mode
+// the pool holds only the blocks in flight, so deep scenes fit on any thread count). Pages
+// cost nothing until touched.
 constexpr std::size_t kDefaultRecordsPerPixel = 16;
 constexpr std::size_t kDefaultMinRecords =
     4 * 256 * std::size_t(limits::kTileSize) * std::size_t(limits::kTileSize);
@@ -35,7 +36,7 @@ constexpr int kMaxGrowPasses = 4;
 struct alignas(64) TileCounters {
     std::uint64_t generated = 0, zCulled = 0, opaqueWritten = 0, stored = 0, saturated = 0;
     std::uint64_t overflow = 0, steps = 0, retries = 0, abandoned = 0, arrayDropped = 0;
-    std::uint64_t composited = 0, maxList = 0, pagesWanted = 0, maxTilePages = 0;
+    std::uint64_t composited = 0, maxList = 0, pagesWanted = 0, maxBlockPages = 0;
     std::uint64_t insertNs = 0, resolveNs = 0;
 
     void add(const TileCounters& o, bool atomically) {
@@ -70,7 +71,7 @@ struct alignas(64) TileCounters {
             }
         };
         max(maxList, o.maxList);
-        max(maxTilePages, o.maxTilePages);
+        max(maxBlockPages, o.maxBlockPages);
     }
 };
 
@@ -110,6 +111,7 @@ template <bool kAtomic> FragmentKey loadKey(FragmentKey& slot) {
 template <ABufferVariant V, bool kContended> struct GeometrySink {
     const ABufferView storage;
     const int tile;
+    const int localBase;  // tile-local index of the rasterized rectangle's first pixel
     const float saturation;
     PoolCursor cursor;
     InsertCounters insert;
@@ -121,12 +123,12 @@ template <ABufferVariant V, bool kContended> struct GeometrySink {
     // depth (the G-buffer's, or a saturated fragment's). Equal depths pass; write() orders them.
     bool test(int local, const DepthKey& key) {
         const FragmentKey cull =
-            loadKey<kContended>(storage.cullKey(ABufferStorage::slot(tile, local)));
+            loadKey<kContended>(storage.cullKey(ABufferStorage::slot(tile, localBase + local)));
         return depthBits(key.depth) <= std::uint32_t(cull >> 32);
     }
 
     template <class F> bool write(int local, const DepthKey& depthKey, const F& f) {
-        const std::size_t slot = ABufferStorage::slot(tile, local);
+        const std::size_t slot = ABufferStorage::slot(tile, localBase + local);
         const FragmentKey key = fragmentKey(depthKey.depth, f.triangle);
         if (key >= loadKey<kContended>(storage.cullKey(slot))) {
             ++counters.zCulled;
@@ -216,6 +218,36 @@ std::vector<std::uint32_t>& workerPages(const ABufferStorage& storage) {
     return pages;
 }
 
+// The tile-parallel mode runs a tile block by block, the geometry pass of a block and then its
+// shade-compositing pass, so that the resolve finds the block's records in L2 (16x16 pixels of
+// 64 layers are 1.2 MB of records, a 64x64 tile 19 MB): planes-64 stage 2 432 -> 239 ms.
+constexpr int kBlockSize = std::min(16, limits::kTileSize);
+constexpr int kBlocksPerSide = limits::kTileSize / kBlockSize;
+
+// A tile's triangles by the blocks their bounding boxes touch, in submission order.
+class BlockBins {
+public:
+    void fill(const TileWork& work) {
+        for (std::vector<std::uint32_t>& list : lists_) list.clear();
+        const TileRect& r = work.rect;
+        for (const std::uint32_t i : work.triangles) {
+            const SetupTriangle& t = work.frame->triangles[i];
+            const int x0 = std::max(t.minX, r.x0), x1 = std::min(t.maxX, r.x1 - 1);
+            const int y0 = std::max(t.minY, r.y0), y1 = std::min(t.maxY, r.y1 - 1);
+            if (x0 > x1 || y0 > y1) continue;
+            for (int by = (y0 - r.y0) / kBlockSize; by <= (y1 - r.y0) / kBlockSize; ++by)
+                for (int bx = (x0 - r.x0) / kBlockSize; bx <= (x1 - r.x0) / kBlockSize; ++bx)
+                    lists_[std::size_t(by * kBlocksPerSide + bx)].push_back(i);
+        }
+    }
+    std::span<const std::uint32_t> block(int bx, int by) const {
+        return lists_[std::size_t(by * kBlocksPerSide + bx)];
+    }
+
+private:
+    std::array<std::vector<std::uint32_t>, kBlocksPerSide * kBlocksPerSide> lists_;
+};
+
 // False when no material of the frame can give a transparent fragment: the A-buffer path is
 // then left out (no list heads to clear or walk), seed 000's "path removed" case.
 bool mayBeTransparent(const FrameGeometry& frame) {
@@ -292,17 +324,28 @@ public:
         beginPass();
     }
 
-    // Tile-parallel: the geometry pass, then the shade-compositing pass, with the worker's pool
-    // pages reused by its next tile.
+    // Tile-parallel: block by block, the geometry pass, then the shade-compositing pass, with
+    // the worker's pool pages reused by its next block.
     void renderTile(TileWork& work, Image& out) const override {
         storage_->clearTile(work.tileIndex, mayBeTransparent(*work.frame));
-        insert<false>(work);
-        resolve(work, out);
+        thread_local BlockBins bins;  // a tile runs on one thread from start to end
+        bins.fill(work);
+        const TileRect& r = work.rect;
+        for (int by = 0; r.y0 + by * kBlockSize < r.y1; ++by)
+            for (int bx = 0; r.x0 + bx * kBlockSize < r.x1; ++bx) {
+                const int x0 = r.x0 + bx * kBlockSize, y0 = r.y0 + by * kBlockSize;
+                const TileRect block{x0, y0, std::min(x0 + kBlockSize, r.x1),
+                                     std::min(y0 + kBlockSize, r.y1)};
+                insert<false>(work, block, bins.block(bx, by));
+                resolve(work, block, out);
+            }
     }
 
     bool supportsContended() const override { return true; }
-    void insertTile(TileWork& work) const override { insert<true>(work); }
-    void resolveTile(TileWork& work, Image& out) const override { resolve(work, out); }
+    void insertTile(TileWork& work) const override {
+        insert<true>(work, work.rect, work.triangles);
+    }
+    void resolveTile(TileWork& work, Image& out) const override { resolve(work, work.rect, out); }
 
     FrameEnd endFrame() override {
         totals_ = TileCounters{};
@@ -325,8 +368,9 @@ public:
             return FrameEnd::RenderAgain;
         }
         // Which worker had how many pages depended on the threads' timing: render again with
-        // one thread, tile after tile, each tile then reusing the whole pool, so that a tile
-        // overflows exactly when it alone needs more than the pool, for every thread count.
+        // one thread, block after block, each block then reusing the whole pool, so that a
+        // block overflows exactly when it alone needs more than the pool, for every thread
+        // count.
         if (settings_.mode == ExecutionMode::TileParallel && settings_.threads > 0 &&
             !inTileOrder_) {
             inTileOrder_ = true;
@@ -363,7 +407,7 @@ public:
             {"pool_records", double(storage_->poolRecords())},
             // What the frame's lists hold at once on a GPU (seed 000's budget question).
             {"pool_bytes_frame", double(t.stored * sizeof(FragmentRecord))},
-            // What this run touched: in the tile-parallel mode the tiles in flight (workers
+            // What this run touched: in the tile-parallel mode the blocks in flight (workers
             // reuse their pages), so it depends on the thread count.
             {"pool_bytes_touched", double(std::size_t(storage_->pagesClaimed()) *
                                           ABufferStorage::kPageRecords * sizeof(FragmentRecord))},
@@ -400,14 +444,14 @@ public:
     std::size_t bufferBytes() const override { return storage_->bytes(); }
 
 private:
-    // Pages that would have held the last pass. Tile-parallel: each worker reuses its pages tile
-    // after tile, so the largest tile's pages per thread always fit. Contended: every thread's
-    // share of every tile claims its own pages.
+    // Pages that would have held the last pass. Tile-parallel: each worker reuses its pages
+    // block after block, so the largest block's pages per thread always fit. Contended: every
+    // thread's share of every tile claims its own pages.
     std::size_t neededPages() const {
         const std::size_t threads = std::size_t(std::max(settings_.threads, 1));
         if (settings_.mode == ExecutionMode::Contended)
             return totals_.pagesWanted + std::size_t(grid_.tileCount()) * threads;
-        return threads * totals_.maxTilePages;
+        return threads * totals_.maxBlockPages;
     }
 
     void beginPass() {
@@ -415,15 +459,20 @@ private:
         storage_->beginPass(settings_.mode == ExecutionMode::Contended);
     }
 
-    // The geometry pass over the work's triangles (in the contended mode, one thread's share).
-    template <bool kContended> void insert(TileWork& work) const {
+    // The geometry pass of `triangles` (in the contended mode, one thread's share of the
+    // tile's) over `rect`, a block of the work's tile or the whole tile.
+    template <bool kContended>
+    void insert(TileWork& work, const TileRect& rect,
+                std::span<const std::uint32_t> triangles) const {
         const auto start = std::chrono::steady_clock::now();
         const RasterCounters before = work.counters;
+        const int localBase =
+            (rect.y0 - work.rect.y0) * limits::kTileSize + (rect.x0 - work.rect.x0);
         GeometrySink<V, kContended> sink{
-            storage_->view(), work.tileIndex, options_.saturation, {}, {}, {}};
+            storage_->view(), work.tileIndex, localBase, options_.saturation, {}, {}, {}};
         sink.cursor.storage = storage_.get();
         if constexpr (!kContended) sink.cursor.reuse = &workerPages(*storage_);
-        work.rasterize(sink);
+        rasterizeTile(*work.frame, triangles, rect, sink, work.counters);
         TileCounters& c = sink.counters;
         c.generated = work.counters.generated - before.generated;
         // write() returns true for stored and for opaque fragments written: counted by the
@@ -436,7 +485,7 @@ private:
         c.abandoned = sink.insert.abandoned;
         c.pagesWanted = sink.cursor.pages + (c.overflow + ABufferStorage::kPageRecords - 1) /
                                                 ABufferStorage::kPageRecords;
-        c.maxTilePages = c.pagesWanted;
+        c.maxBlockPages = c.pagesWanted;
         c.insertNs = nsSince(start);
         tiles_[std::size_t(work.tileIndex)].add(c, kContended);
     }
@@ -451,9 +500,8 @@ private:
     // Pixels of a row resolved side by side (see walkInLockstep).
     static constexpr int kLanes = 8;
 
-    // The shade-compositing pass over the work's tile.
-    void resolve(TileWork& work, Image& out) const {
-        const TileRect& r = work.rect;
+    // The shade-compositing pass over `rect`, a block of the work's tile or the whole tile.
+    void resolve(TileWork& work, const TileRect& r, Image& out) const {
         const auto start = std::chrono::steady_clock::now();
         const FrameGeometry& frame = *work.frame;
         const ABufferView view = storage_->view();
@@ -478,7 +526,8 @@ private:
                 const int n = std::min(kLanes, r.x1 - x0);
                 for (int i = 0; i < n; ++i) {
                     PixelResolve& p = pixels[std::size_t(i)];
-                    const int local = (y - r.y0) * limits::kTileSize + (x0 + i - r.x0);
+                    const int local =
+                        (y - work.rect.y0) * limits::kTileSize + (x0 + i - work.rect.x0);
                     p = {ABufferStorage::slot(work.tileIndex, local), kFarthestKey, {}, 0};
                     p.opaque = view.opaqueKey(p.slot);
                     if (lists)
