@@ -48,12 +48,15 @@ struct PoolCursor {
     // cursor reloaded per fragment made the insertion wait on its own previous store.
     FragmentRecord* next = nullptr;
     FragmentRecord* end = nullptr;
-    std::uint32_t pages = 0;  // pages this block (or contended share of a tile) used
+    std::uint32_t nextIndex = 0;  // next's index, kept alongside rather than divided out
+    std::uint32_t pages = 0;      // pages this block (or contended share of a tile) used
     bool exhausted = false;
 
     [[gnu::always_inline]] std::uint32_t allocate(const ABufferView& view) {
-        if (next != end) [[likely]]
-            return view.indexOf(next++);
+        if (next != end) [[likely]] {
+            ++next;
+            return nextIndex++;
+        }
         return allocateFromNewPage(view);
     }
 
@@ -75,6 +78,7 @@ struct PoolCursor {
         ++pages;
         next = &view.record(first) + 1;
         end = &view.record(first) + ABufferStorage::kPageRecords;
+        nextIndex = first + 1;
         return first;
     }
 };
@@ -153,7 +157,7 @@ template <bool kAtomic, class Fill>
     if (r == kNullRecord) return InsertResult::Overflow;
     FragmentRecord& record = view.record(r);
     fill(record.stored);
-    const Link old = M::exchange(head, makeLink(keyDepth(key), r));
+    const Link old = M::exchange(head, linkTo(key, r));
     M::store(record.next, old, std::memory_order_relaxed);
     return InsertResult::Stored;
 }
@@ -179,7 +183,7 @@ insertSorted(const ABufferView& view, Link& head, FragmentKey key, const Fill& f
                 fill(view.record(r).stored);
             }
             M::store(view.record(r).next, current, std::memory_order_relaxed);
-            if (M::swap(*at, current, makeLink(keyDepth(key), r))) {
+            if (M::swap(*at, current, linkTo(key, r))) {
                 if (stored) *stored = r;
                 return InsertResult::Stored;
             }
@@ -222,7 +226,7 @@ insertWithTail(const ABufferView& view, Link& head, Link& tail, FragmentKey key,
     if (result != InsertResult::Stored) return result;
     // Raise the tail to the new record if it is the last one: only ever to a later record, so
     // racing raises keep the latest.
-    const Link link = makeLink(keyDepth(key), r);
+    const Link link = linkTo(key, r);
     Link seen = M::load(tail, std::memory_order_acquire);  // goesBefore reads its record
     while (M::load(view.record(r).next, std::memory_order_acquire) == kEndLink &&
            (seen == kEndLink || !goesBefore(key, seen, view)) && !M::swap(tail, seen, link)) {

@@ -54,6 +54,10 @@ inline constexpr Link kEndLink = ~Link{0};  // depth bits above every real depth
 inline Link makeLink(float depth, std::uint32_t record) {
     return Link{depthBits(depth)} << 32 | record;
 }
+// The link to `record`, which holds the fragment `key`: its depth bits are the key's.
+inline Link linkTo(FragmentKey key, std::uint32_t record) {
+    return (key & ~Link{0xFFFFFFFF}) | record;
+}
 inline std::uint32_t linkRecord(Link l) {
     return std::uint32_t(l);
 }
