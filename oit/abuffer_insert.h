@@ -39,7 +39,17 @@ struct InsertCounters {
 // pages it claimed and reuses them for its next block once this one is resolved (`reuse`): the
 // memory a frame touches is then the blocks in flight, not the whole frame, and stays in cache.
 // In the contended mode every share of a tile claims fresh pages (reuse = nullptr).
+//
+// A worker claims its pages kRunPages at a time, followed by kGuardPages it leaves unused, so
+// that its pages lie side by side and away from other workers' pages. Pages of two threads next
+// to each other, each rewritten block after block, made both threads' insertions several times
+// slower (planes-16 on 2 threads: 161 ms with single pages, 80 ms with 36 KiB of unused pool
+// between any two; the interference fell with the distance, as a hardware prefetcher running
+// past the end of one thread's page into the other's would make it). Guard pages are never
+// written, so they cost address space, not memory.
 struct PoolCursor {
+    static constexpr std::uint32_t kRunPages = 16, kGuardPages = 2;
+
     ABufferStorage* storage = nullptr;            // where fresh pages come from
     std::vector<std::uint32_t>* reuse = nullptr;  // page indices, kept from block to block
     std::size_t reused = 0;                       // pages of `reuse` taken by this block
@@ -61,20 +71,25 @@ struct PoolCursor {
     }
 
     std::uint32_t allocateFromNewPage(const ABufferView& view) {
-        std::uint32_t first;
+        std::uint32_t page;
         if (reuse && reused < reuse->size()) {
-            first = (*reuse)[reused++] * ABufferStorage::kPageRecords;
+            page = (*reuse)[reused++];
         } else {
-            first = exhausted ? kNullRecord : storage->claimPage();
-            if (first == kNullRecord) {
+            const ABufferStorage::PageRun run =
+                exhausted ? ABufferStorage::PageRun{}
+                          : storage->claimPages(reuse ? kRunPages + kGuardPages : 1);
+            if (run.count == 0) {
                 exhausted = true;
                 return kNullRecord;
             }
+            page = run.first;
             if (reuse) {
-                reuse->push_back(first / ABufferStorage::kPageRecords);
+                for (std::uint32_t k = 0; k < std::min(run.count, kRunPages); ++k)
+                    reuse->push_back(run.first + k);
                 ++reused;
             }
         }
+        const std::uint32_t first = page * ABufferStorage::kPageRecords;
         ++pages;
         next = &view.record(first) + 1;
         end = &view.record(first) + ABufferStorage::kPageRecords;

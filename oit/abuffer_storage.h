@@ -161,10 +161,14 @@ public:
     // Clears the per-pixel buffers of one tile; the list heads and lengths only with `lists`.
     void clearTile(int tile, bool lists = true);
 
-    // The first record of a fresh page, or kNullRecord when the pool is exhausted.
-    std::uint32_t claimPage() {
-        const std::uint32_t page = nextPage_.fetch_add(1, std::memory_order_relaxed);
-        return page < poolPages_ ? page * kPageRecords : kNullRecord;
+    // Up to `n` consecutive fresh pages: the first one's index and how many (none when the pool
+    // is exhausted).
+    struct PageRun {
+        std::uint32_t first = 0, count = 0;
+    };
+    PageRun claimPages(std::uint32_t n) {
+        const std::uint32_t first = nextPage_.fetch_add(n, std::memory_order_relaxed);
+        return first < poolPages_ ? PageRun{first, std::min(n, poolPages_ - first)} : PageRun{};
     }
     std::uint32_t pagesClaimed() const {
         return std::min(nextPage_.load(std::memory_order_relaxed), poolPages_);

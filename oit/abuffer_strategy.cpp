@@ -407,9 +407,10 @@ public:
             {"pool_records", double(storage_->poolRecords())},
             // What the frame's lists hold at once on a GPU (seed 000's budget question).
             {"pool_bytes_frame", double(t.stored * sizeof(FragmentRecord))},
-            // What this run touched: in the tile-parallel mode the blocks in flight (workers
-            // reuse their pages), so it depends on the thread count.
-            {"pool_bytes_touched", double(std::size_t(storage_->pagesClaimed()) *
+            // The pages threads claimed: in the tile-parallel mode the blocks in flight (workers
+            // reuse their pages, claimed in runs with guard pages that are never written), so it
+            // depends on the thread count.
+            {"pool_bytes_claimed", double(std::size_t(storage_->pagesClaimed()) *
                                           ABufferStorage::kPageRecords * sizeof(FragmentRecord))},
             {"buffer_bytes", double(storage_->bytes())},
             // CPU time of each stage summed over tiles, over the thread count: comparable to
@@ -445,13 +446,15 @@ public:
 
 private:
     // Pages that would have held the last pass. Tile-parallel: each worker reuses its pages
-    // block after block, so the largest block's pages per thread always fit. Contended: every
-    // thread's share of every tile claims its own pages.
+    // block after block, so the largest block's pages, in whole runs, per thread always fit.
+    // Contended: every thread's share of every tile claims its own pages.
     std::size_t neededPages() const {
         const std::size_t threads = std::size_t(std::max(settings_.threads, 1));
         if (settings_.mode == ExecutionMode::Contended)
             return totals_.pagesWanted + std::size_t(grid_.tileCount()) * threads;
-        return threads * totals_.maxBlockPages;
+        const std::size_t run = PoolCursor::kRunPages;
+        const std::size_t runs = (totals_.maxBlockPages + run - 1) / run;
+        return threads * runs * (run + PoolCursor::kGuardPages);
     }
 
     void beginPass() {

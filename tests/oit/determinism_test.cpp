@@ -31,7 +31,7 @@ void expectSameCounters(const RenderStats& a, const RenderStats& b) {
     ASSERT_EQ(a.report.counters.size(), b.report.counters.size());
     for (std::size_t i = 0; i < a.report.counters.size(); ++i) {
         const std::string& name = a.report.counters[i].first;
-        if (name.ends_with("_ms") || name == "pool_bytes_touched") continue;
+        if (name.ends_with("_ms") || name == "pool_bytes_claimed") continue;
         EXPECT_EQ(a.report.counters[i].second, b.report.counters[i].second) << name;
     }
 }
