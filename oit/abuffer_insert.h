@@ -191,32 +191,32 @@ insertSorted(const ABufferView& view, Link& head, FragmentKey key, const Fill& f
     float transmittance = 1.0f;
     std::uint32_t r = kNullRecord;
     for (;;) {
-        if (goesBefore(key, current, view)) {
-            if (r == kNullRecord) {
-                r = cursor.allocate(view);
-                if (r == kNullRecord) return InsertResult::Overflow;
-                fill(view.record(r).stored);
+        // Walk to the first link behind the fragment.
+        while (!goesBefore(key, current, view)) {
+            FragmentRecord& passed = view.record(linkRecord(current));
+            if constexpr (kEarly) {
+                transmittance *= 1.0f - std::clamp(passed.stored.surface.alpha, 0.0f, 1.0f);
+                if (1.0f - transmittance >= saturation) {
+                    if (r != kNullRecord) ++c.abandoned;
+                    return InsertResult::Saturated;
+                }
             }
-            M::store(view.record(r).next, current, std::memory_order_relaxed);
-            if (M::swap(*at, current, linkTo(key, r))) {
-                if (stored) *stored = r;
-                return InsertResult::Stored;
-            }
-            ++c.retries;  // `current` now holds what another thread put here (or the swap
-                          // failed spuriously, which x86 does not do)
-            continue;
+            at = &passed.next;
+            current = M::load(*at, std::memory_order_acquire);
+            ++c.steps;
         }
-        FragmentRecord& passed = view.record(linkRecord(current));
-        if constexpr (kEarly) {
-            transmittance *= 1.0f - std::clamp(passed.stored.surface.alpha, 0.0f, 1.0f);
-            if (1.0f - transmittance >= saturation) {
-                if (r != kNullRecord) ++c.abandoned;
-                return InsertResult::Saturated;
-            }
+        if (r == kNullRecord) {
+            r = cursor.allocate(view);
+            if (r == kNullRecord) return InsertResult::Overflow;
+            fill(view.record(r).stored);
         }
-        at = &passed.next;
-        current = M::load(*at, std::memory_order_acquire);
-        ++c.steps;
+        M::store(view.record(r).next, current, std::memory_order_relaxed);
+        if (M::swap(*at, current, linkTo(key, r))) {
+            if (stored) *stored = r;
+            return InsertResult::Stored;
+        }
+        ++c.retries;  // `current` now holds what another thread put here (or the swap failed
+                      // spuriously, which x86 does not do): compare again from the same place
     }
 }
 
