@@ -40,15 +40,17 @@ struct InsertCounters {
 // memory a frame touches is then the blocks in flight, not the whole frame, and stays in cache.
 // In the contended mode every share of a tile claims fresh pages (reuse = nullptr).
 //
-// A worker claims its pages kRunPages at a time, followed by kGuardPages it leaves unused, so
-// that its pages lie side by side and away from other workers' pages. Pages of two threads next
-// to each other, each rewritten block after block, made both threads' insertions several times
-// slower (planes-16 on 2 threads: 161 ms with single pages, 80 ms with 36 KiB of unused pool
-// between any two; the interference fell with the distance, as a hardware prefetcher running
-// past the end of one thread's page into the other's would make it). Guard pages are never
-// written, so they cost address space, not memory.
+// A worker claims its pages kRunPages at a time, followed by as many guard pages it leaves
+// unused, so that its pages lie together and far from other workers' pages. Two threads' pages
+// near each other, each rewritten block after block, made both threads' insertions up to
+// several times slower, and the interference fell with the distance between them, as hardware
+// prefetchers running past one thread's pages into the other's would make it (planes-16 b2f,
+// 2 threads, stage 1 of presort-lf / ppll-postsort: single pages 122 / 72 ms, runs of 16 with
+// 2 guard pages 46 / 75 ms, runs of 16 with 16 guard pages 46 / 42 ms, against 92 / 84 ms on
+// 1 thread; planes-64 needed runs of 64). Guard pages are never written, so they cost address
+// space, not memory.
 struct PoolCursor {
-    static constexpr std::uint32_t kRunPages = 16, kGuardPages = 2;
+    static constexpr std::uint32_t kRunPages = 64, kGuardPages = 64;
 
     ABufferStorage* storage = nullptr;            // where fresh pages come from
     std::vector<std::uint32_t>* reuse = nullptr;  // page indices, kept from block to block
