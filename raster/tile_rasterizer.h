@@ -103,6 +103,10 @@ void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeomet
     in.primitiveIndex = t.primitiveIndex;
     in.objectId = t.objectId;
     DepthKey key{0.0f, t.drawIndex, t.primitiveIndex};
+    // A material that reads no fragment input (readsAttributes) has one surface for the whole
+    // triangle: evaluated once here, as a shader compiler hoists what does not vary.
+    Surface uniform;
+    if constexpr (!kAttributes) uniform = evaluateSurface(material, in);
     // Counted locally: increments through the caller's reference would go to memory per pixel.
     std::uint64_t generated = 0, passed = 0, discarded = 0, stored = 0;
 
@@ -119,14 +123,21 @@ void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeomet
             ++passed;
             in.pixel = {x, y};
             in.windowDepth = key.depth;
-            if constexpr (kAttributes) interpolateAttributes(t, l1, l2, in);
-            const Surface surface = evaluateSurface(material, in);
-            if (discards(material, surface)) {
-                ++discarded;
-                continue;
+            const auto emit = [&](const Surface& surface) {
+                if (discards(material, surface))
+                    ++discarded;
+                else
+                    stored +=
+                        sink.write(local, key, Fragment<M>{in, surface, material, frame, index})
+                            ? 1
+                            : 0;
+            };
+            if constexpr (kAttributes) {
+                interpolateAttributes(t, l1, l2, in);
+                emit(evaluateSurface(material, in));
+            } else {
+                emit(uniform);
             }
-            stored +=
-                sink.write(local, key, Fragment<M>{in, surface, material, frame, index}) ? 1 : 0;
         }
         row[0] += stepY[0];
         row[1] += stepY[1];

@@ -51,8 +51,10 @@ inline const MaterialBase& base(const Material& m) {
     return std::visit([](const auto& v) -> const MaterialBase& { return v; }, m);
 }
 
-// Whether shading reads any interpolated attribute (world position, normal, uv, view depth).
-// When it does not, the rasterizer skips perspective-correct interpolation for the triangle.
+// Whether shading reads any fragment input (interpolated world position, normal, uv, view
+// depth, or the pixel). When it does not, the surface is the same at every fragment of a
+// triangle: the rasterizer evaluates it once per triangle and skips perspective-correct
+// interpolation.
 inline bool readsAttributes(const UnlitMaterial& m) {
     return !m.alpha.isConstant();
 }
