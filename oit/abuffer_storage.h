@@ -117,9 +117,8 @@ struct PixelState {
 };
 
 // The per-pixel buffers and the pool of an ABufferStorage, as the fragment path and the resolve
-// address them. A copy lives in each thread's sink: with the pointers read from the shared
-// storage object, another thread writing a neighbour on the same cache line made every fragment
-// wait for the line (2 threads ran stage 1 at half the speed of one).
+// address them. A copy lives in each thread's sink, so that the fragment path reads the
+// pointers from its own stack rather than through the storage object that all threads share.
 class ABufferView {
 public:
     Link& head(std::size_t slot, int list) const { return pixels_[slot].heads[list]; }
@@ -197,8 +196,7 @@ private:
     UninitializedArray<StoredSurface> opaqueSurfaces_;
     UninitializedArray<FragmentRecord> pool_;
     std::size_t allocatedSlots_ = 0, allocatedRecords_ = 0;
-    // Last and aligned: the object then ends with this line, which nothing else shares.
-    alignas(64) std::atomic<std::uint32_t> nextPage_{0};
+    std::atomic<std::uint32_t> nextPage_{0};
 };
 
 }  // namespace oitref

@@ -31,9 +31,8 @@ constexpr std::size_t kDefaultMinRecords =
 // Render attempts --abuffer-grow makes before it reports the overflow anyway.
 constexpr int kMaxGrowPasses = 4;
 
-// Counters of one tile (summed over the threads that worked on it in the contended mode). A
-// line each, so that threads finishing neighbouring tiles do not share one.
-struct alignas(64) TileCounters {
+// Counters of one tile (summed over the threads that worked on it in the contended mode).
+struct TileCounters {
     std::uint64_t generated = 0, zCulled = 0, opaqueWritten = 0, stored = 0, saturated = 0;
     std::uint64_t overflow = 0, steps = 0, retries = 0, abandoned = 0, arrayDropped = 0;
     std::uint64_t composited = 0, maxList = 0, pagesWanted = 0, maxBlockPages = 0;
