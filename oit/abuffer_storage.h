@@ -51,9 +51,6 @@ using Link = std::uint64_t;
 inline constexpr std::uint32_t kNullRecord = ~std::uint32_t{0};
 inline constexpr Link kEndLink = ~Link{0};  // depth bits above every real depth, null index
 
-inline Link makeLink(float depth, std::uint32_t record) {
-    return Link{depthBits(depth)} << 32 | record;
-}
 // The link to `record`, which holds the fragment `key`: its depth bits are the key's.
 inline Link linkTo(FragmentKey key, std::uint32_t record) {
     return (key & ~Link{0xFFFFFFFF}) | record;
@@ -129,7 +126,6 @@ public:
     std::uint32_t& listLength(std::size_t slot) const { return pixels_[slot].length; }
     std::uint32_t& lock(std::size_t slot) const { return pixels_[slot].lock; }
     FragmentRecord& record(std::uint32_t i) const { return pool_[i]; }
-    std::uint32_t indexOf(const FragmentRecord* r) const { return std::uint32_t(r - pool_); }
 
 private:
     friend class ABufferStorage;

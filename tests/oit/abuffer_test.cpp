@@ -62,7 +62,7 @@ TEST(ABufferKeys, OrderAsDepthThenTriangle) {
     EXPECT_EQ(fragmentKey(-0.0f, 3), fragmentKey(0.0f, 3)) << "-0 and +0 are one depth";
     EXPECT_LT(fragmentKey(1.0f, ~0u - 1), kFarthestKey);
     EXPECT_EQ(keyDepth(fragmentKey(0.375f, 7)), 0.375f);
-    EXPECT_LT(linkDepthBits(makeLink(1.0f, 5)), linkDepthBits(kEndLink));
+    EXPECT_LT(linkDepthBits(linkTo(fragmentKey(1.0f, 0), 5)), linkDepthBits(kEndLink));
 }
 
 // Seed 000 Fig. 10: full-screen planes drawn front to back make every insertion walk the whole
