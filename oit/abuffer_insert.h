@@ -58,8 +58,8 @@ struct PoolCursor {
     // Pointers, not indices: the compiler may then keep them in registers across the record
     // stores of a fragment loop (an integer could alias the records' integer fields), where a
     // cursor reloaded per fragment made the insertion wait on its own previous store.
-    FragmentRecord* next = nullptr;
-    FragmentRecord* end = nullptr;
+    RecordHead* next = nullptr;
+    RecordHead* end = nullptr;
     std::uint32_t nextIndex = 0;  // next's index, kept alongside rather than divided out
     std::uint32_t pages = 0;      // pages this block (or contended share of a tile) used
     bool exhausted = false;
@@ -160,10 +160,10 @@ private:
 inline bool goesBefore(FragmentKey key, Link link, const ABufferView& view) {
     const std::uint32_t depth = std::uint32_t(key >> 32), linkDepth = linkDepthBits(link);
     if (depth != linkDepth) return depth < linkDepth;
-    return std::uint32_t(key) < view.record(linkRecord(link)).stored.triangle;
+    return std::uint32_t(key) < view.record(linkRecord(link)).triangle;
 }
 
-// `fill(StoredSurface&)` writes the fragment into its record: straight from the rasterizer's
+// `fill(r)` writes the fragment into record r but its link: straight from the rasterizer's
 // values, since a copy through a temporary cost a store-forwarding stall per fragment.
 template <bool kAtomic, class Fill>
 [[gnu::always_inline]] inline InsertResult pushFront(const ABufferView& view, Link& head,
@@ -172,8 +172,8 @@ template <bool kAtomic, class Fill>
     using M = Memory<kAtomic>;
     const std::uint32_t r = cursor.allocate(view);
     if (r == kNullRecord) return InsertResult::Overflow;
-    FragmentRecord& record = view.record(r);
-    fill(record.stored);
+    RecordHead& record = view.record(r);
+    fill(r);
     const Link old = M::exchange(head, linkTo(key, r));
     M::store(record.next, old, std::memory_order_relaxed);
     return InsertResult::Stored;
@@ -195,9 +195,9 @@ insertSorted(const ABufferView& view, Link& head, FragmentKey key, const Fill& f
     for (;;) {
         // Walk to the first link behind the fragment.
         while (!goesBefore(key, current, view)) {
-            FragmentRecord& passed = view.record(linkRecord(current));
+            RecordHead& passed = view.record(linkRecord(current));
             if constexpr (kEarly) {
-                transmittance *= 1.0f - std::clamp(passed.stored.surface.alpha, 0.0f, 1.0f);
+                transmittance *= 1.0f - std::clamp(passed.alpha, 0.0f, 1.0f);
                 if (1.0f - transmittance >= saturation) {
                     if (r != kNullRecord) ++c.abandoned;
                     return InsertResult::Saturated;
@@ -210,7 +210,7 @@ insertSorted(const ABufferView& view, Link& head, FragmentKey key, const Fill& f
         if (r == kNullRecord) {
             r = cursor.allocate(view);
             if (r == kNullRecord) return InsertResult::Overflow;
-            fill(view.record(r).stored);
+            fill(r);
         }
         M::store(view.record(r).next, current, std::memory_order_relaxed);
         if (M::swap(*at, current, linkTo(key, r))) {
@@ -234,16 +234,23 @@ insertWithTail(const ABufferView& view, Link& head, Link& tail, FragmentKey key,
                PoolCursor& cursor, InsertCounters& c) {
     using M = Memory<kAtomic>;
     const Link last = M::load(tail, std::memory_order_acquire);
-    Link& start = last != kEndLink && !goesBefore(key, last, view)
-                      ? view.record(linkRecord(last)).next
-                      : head;
+    const bool behindLast = last != kEndLink && !goesBefore(key, last, view);
+    Link& start = behindLast ? view.record(linkRecord(last)).next : head;
     std::uint32_t r = kNullRecord;
     const InsertResult result =
         insertSorted<kAtomic, false>(view, start, key, fill, cursor, 1.0f, c, &r);
     if (result != InsertResult::Stored) return result;
+    const Link link = linkTo(key, r);
+    if constexpr (!kAtomic) {
+        // One owner: `last` is the last record, so the new one is last exactly when it went
+        // behind it or the list was empty. Checking as below, through the new record's link
+        // and the tail again, took stage 1 of planes-16 on 1 thread from 85 to 123 ms back to
+        // front and from 89 to 133 ms front to back.
+        if (behindLast || last == kEndLink) tail = link;
+        return result;
+    }
     // Raise the tail to the new record if it is the last one: only ever to a later record, so
     // racing raises keep the latest.
-    const Link link = linkTo(key, r);
     Link seen = M::load(tail, std::memory_order_acquire);  // goesBefore reads its record
     while (M::load(view.record(r).next, std::memory_order_acquire) == kEndLink &&
            (seen == kEndLink || !goesBefore(key, seen, view)) && !M::swap(tail, seen, link)) {

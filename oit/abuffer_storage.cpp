@@ -20,7 +20,8 @@ void ABufferStorage::configure(const TileGrid& grid, std::size_t records) {
         allocatedSlots_ = slots_;
     }
     if (poolRecords() != allocatedRecords_) {
-        pool_ = UninitializedArray<FragmentRecord>(poolRecords());
+        heads_ = UninitializedArray<RecordHead>(poolRecords());
+        surfaces_ = UninitializedArray<RecordSurface>(poolRecords());
         allocatedRecords_ = poolRecords();
     }
 }
@@ -46,7 +47,7 @@ void ABufferStorage::clearTile(int tile, bool lists) {
 }
 
 std::size_t ABufferStorage::bytes() const {
-    return slots_ * perPixelBytes() + poolRecords() * sizeof(FragmentRecord);
+    return slots_ * perPixelBytes() + poolRecords() * kRecordBytes;
 }
 
 }  // namespace oitref

@@ -62,9 +62,9 @@ inline std::uint32_t linkDepthBits(Link l) {
     return std::uint32_t(l >> 32);
 }
 
-// What shading needs of a stored fragment: the material's Surface, the world position (for
-// lights and the view vector) and the set-up triangle (its material, and the tie-break of the
-// order). Kept in full precision, so that deferred shading gives the bits forward shading
+// What shading needs of a fragment in the G-buffer: the material's Surface, the world position
+// (for lights and the view vector) and the set-up triangle (its material, and the tie-break of
+// the order). Kept in full precision, so that deferred shading gives the bits forward shading
 // gives.
 struct StoredSurface {
     Surface surface;           // 48 bytes
@@ -72,15 +72,32 @@ struct StoredSurface {
     std::uint32_t triangle = 0;
 };
 
-// One pool entry: 72 bytes. Seed 000 stores 48 bytes per fragment (packed normal and colour)
-// and seed 001 24 (a shaded colour, depth and next pointer); oitref stores the whole Surface
+// A pool record is split in two arrays at the same index, so that a fragment writes only what
+// it must. The head (16 bytes) is what building and walking the lists read, and all a fragment
+// whose surface is the same over its triangle stores: its material reads no fragment input
+// (readsAttributes), so the resolve evaluates the same Surface again from the material (a pure
+// function of the same inputs: the same bits) instead of reading it back.
+struct RecordHead {
+    Link next;               // accessed through std::atomic_ref
+    std::uint32_t triangle;  // the set-up triangle: its material, and the order's tie-break
+    float alpha;             // the Surface's opacity: early termination accumulates it
+};
+static_assert(sizeof(RecordHead) == 16);
+
+// The rest of a fragment whose surface varies over its triangle (56 bytes): the Surface but its
+// alpha, and the world position. Seed 000 stores 48 bytes per fragment (packed normal and
+// colour) and seed 001 24 (a shaded colour, depth and next pointer); oitref keeps the Surface
 // unpacked, because its point is to match the ground truth to 1e-5, and lighting at resolve
 // (seed 000's deferred shade-compositing) needs normal, position and material.
-struct FragmentRecord {
-    Link next;  // accessed through std::atomic_ref
-    StoredSurface stored;
+struct RecordSurface {
+    glm::vec3 baseColor;
+    glm::vec3 emissive;
+    glm::vec3 normal;
+    float roughness, metallic;
+    glm::vec3 position;
 };
-static_assert(sizeof(FragmentRecord) == 72);
+static_assert(sizeof(RecordSurface) == 56);
+inline constexpr std::size_t kRecordBytes = sizeof(RecordHead) + sizeof(RecordSurface);
 
 // An array whose elements are left uninitialised: make_unique_for_overwrite still runs default
 // member initialisers, which would touch every page of a pool that may be mostly unused. The
@@ -125,13 +142,15 @@ public:
     StoredSurface& opaqueSurface(std::size_t slot) const { return opaqueSurfaces_[slot]; }
     std::uint32_t& listLength(std::size_t slot) const { return pixels_[slot].length; }
     std::uint32_t& lock(std::size_t slot) const { return pixels_[slot].lock; }
-    FragmentRecord& record(std::uint32_t i) const { return pool_[i]; }
+    RecordHead& record(std::uint32_t i) const { return heads_[i]; }
+    RecordSurface& recordSurface(std::uint32_t i) const { return surfaces_[i]; }
 
 private:
     friend class ABufferStorage;
     PixelState* pixels_ = nullptr;
     StoredSurface* opaqueSurfaces_ = nullptr;
-    FragmentRecord* pool_ = nullptr;
+    RecordHead* heads_ = nullptr;
+    RecordSurface* surfaces_ = nullptr;
 };
 
 class ABufferStorage {
@@ -180,7 +199,8 @@ public:
         ABufferView v;
         v.pixels_ = pixels_.get();
         v.opaqueSurfaces_ = opaqueSurfaces_.get();
-        v.pool_ = pool_.get();
+        v.heads_ = heads_.get();
+        v.surfaces_ = surfaces_.get();
         return v;
     }
 
@@ -190,7 +210,8 @@ private:
     std::uint64_t pass_ = 0;
     UninitializedArray<PixelState> pixels_;
     UninitializedArray<StoredSurface> opaqueSurfaces_;
-    UninitializedArray<FragmentRecord> pool_;
+    UninitializedArray<RecordHead> heads_;  // the pool: record heads and surfaces
+    UninitializedArray<RecordSurface> surfaces_;
     std::size_t allocatedSlots_ = 0, allocatedRecords_ = 0;
     std::atomic<std::uint32_t> nextPage_{0};
 };

@@ -35,6 +35,7 @@ constexpr int kMaxGrowPasses = 4;
 struct TileCounters {
     std::uint64_t generated = 0, zCulled = 0, opaqueWritten = 0, stored = 0, saturated = 0;
     std::uint64_t overflow = 0, steps = 0, retries = 0, abandoned = 0, arrayDropped = 0;
+    std::uint64_t surfacesStored = 0;  // stored fragments whose record holds their surface
     std::uint64_t composited = 0, maxList = 0, pagesWanted = 0, maxBlockPages = 0;
     std::uint64_t insertNs = 0, resolveNs = 0;
 
@@ -55,6 +56,7 @@ struct TileCounters {
         sum(retries, o.retries);
         sum(abandoned, o.abandoned);
         sum(arrayDropped, o.arrayDropped);
+        sum(surfacesStored, o.surfacesStored);
         sum(composited, o.composited);
         sum(pagesWanted, o.pagesWanted);
         sum(insertNs, o.insertNs);
@@ -133,40 +135,54 @@ template <ABufferVariant V, bool kContended> struct GeometrySink {
             ++counters.zCulled;
             return false;
         }
-        const auto surface = [&f](StoredSurface& s) {
-            // Float by float: the material wrote the surface as scalars, and the 16-byte loads
-            // of a struct copy could not take them from the store buffer, so each waited for
-            // the record stores ahead of it to reach the cache (stage 1 129 -> 99 ms on
-            // planes-16).
-            static_assert(sizeof(Surface) == 12 * sizeof(float));
-            const float* from = &f.surface.baseColor.x;
-            float* to = &s.surface.baseColor.x;
+        // Float by float: the material wrote the surface as scalars, and the 16-byte loads of a
+        // struct copy could not take them from the store buffer, so each waited for the record
+        // stores ahead of it to reach the cache (stage 1 129 -> 99 ms on planes-16).
+        static_assert(sizeof(Surface) == 12 * sizeof(float));
+        const float* from = &f.surface.baseColor.x;
+        if (f.opaque())
+            return writeOpaque(slot, key, [&f, from](StoredSurface& s) {
+                float* to = &s.surface.baseColor.x;
 #pragma GCC unroll 12
-            for (int k = 0; k < 12; ++k) to[k] = from[k];
-            s.position = f.input.worldPosition;
-            s.triangle = f.triangle;
+                for (int k = 0; k < 12; ++k) to[k] = from[k];
+                s.position = f.input.worldPosition;
+                s.triangle = f.triangle;
+            });
+        const ABufferView& view = storage;
+        const auto record = [&f, from, view](std::uint32_t r) {
+            RecordHead& head = view.record(r);
+            head.triangle = f.triangle;
+            head.alpha = f.surface.alpha;
+            if (f.uniformSurface) return;
+            // The Surface without its alpha (floats 0-2 and 4-11), then the position.
+            float* to = &view.recordSurface(r).baseColor.x;
+#pragma GCC unroll 3
+            for (int k = 0; k < 3; ++k) to[k] = from[k];
+#pragma GCC unroll 8
+            for (int k = 4; k < 12; ++k) to[k - 1] = from[k];
+            view.recordSurface(r).position = f.input.worldPosition;
         };
-        if (f.opaque()) return writeOpaque(slot, key, surface);
         InsertResult r;
         if constexpr (V.insertion == ListInsertion::PushFront) {
-            r = pushFront<kContended>(storage, storage.head(slot, 0), key, surface, cursor);
+            r = pushFront<kContended>(storage, storage.head(slot, 0), key, record, cursor);
         } else if constexpr (V.backPointer) {
             r = insertWithTail<kContended>(storage, storage.head(slot, 0), storage.tail(slot), key,
-                                           surface, cursor, insert);
+                                           record, cursor, insert);
         } else if constexpr (V.insertion == ListInsertion::LockFree) {
             const int list = V.lists == 2 ? listOf(f.triangle) : 0;
             r = insertSorted<kContended, V.earlyTermination>(storage, storage.head(slot, list), key,
-                                                             surface, cursor, saturation, insert);
+                                                             record, cursor, saturation, insert);
         } else if constexpr (kContended) {
             const PixelLock lock(storage.lock(slot));
-            r = insertSorted<false, V.earlyTermination>(storage, storage.head(slot, 0), key,
-                                                        surface, cursor, saturation, insert);
+            r = insertSorted<false, V.earlyTermination>(storage, storage.head(slot, 0), key, record,
+                                                        cursor, saturation, insert);
         } else {
-            r = insertSorted<false, V.earlyTermination>(storage, storage.head(slot, 0), key,
-                                                        surface, cursor, saturation, insert);
+            r = insertSorted<false, V.earlyTermination>(storage, storage.head(slot, 0), key, record,
+                                                        cursor, saturation, insert);
         }
         switch (r) {
         case InsertResult::Stored:
+            counters.surfacesStored += f.uniformSurface ? 0 : 1;
             if constexpr (kContended)
                 std::atomic_ref(storage.listLength(slot)).fetch_add(1, std::memory_order_relaxed);
             else
@@ -255,7 +271,7 @@ bool mayBeTransparent(const FrameGeometry& frame) {
     });
 }
 
-// The radiance leaving a stored surface: light evaluation deferred to resolve.
+// The radiance leaving a G-buffer surface: light evaluation deferred to resolve.
 [[gnu::always_inline]] inline glm::vec3 radiance(const FrameGeometry& frame,
                                                  const StoredSurface& s) {
     const Material& material = frame.materials[frame.triangles[s.triangle].materialIndex];
@@ -265,6 +281,47 @@ bool mayBeTransparent(const FrameGeometry& frame) {
         },
         material);
 }
+
+// The premultiplied colours of a resolve's records: light evaluation deferred to resolve. A
+// surface that is the same over its triangle is evaluated again from the material (RecordHead),
+// as the rasterizer evaluated it: from no fragment input, and lit at the position the
+// rasterizer gave it, none. Its colour is then the triangle's, and is kept for the next record:
+// lists walked in lockstep meet one triangle in neighbouring pixels, one record after the other.
+class RecordShader {
+public:
+    RecordShader(const FrameGeometry& frame, const ABufferView& view)
+        : frame_(frame), view_(view) {}
+
+    [[gnu::always_inline]] glm::vec4 premultiplied(std::uint32_t r) {
+        const RecordHead& head = view_.record(r);
+        if (head.triangle == cachedTriangle_) return cached_;
+        const Material& material = frame_.materials[frame_.triangles[head.triangle].materialIndex];
+        return std::visit(
+            [&](const auto& m) {
+                if (!readsAttributes(m)) {
+                    const glm::vec3 c =
+                        evaluateLighting(m, evaluateSurface(m, FragmentInput{}), glm::vec3(0.0f),
+                                         *frame_.lights, frame_.eye);
+                    cachedTriangle_ = head.triangle;
+                    cached_ = ShadedFragment{c, head.alpha, false}.premultiplied();
+                    return cached_;
+                }
+                const RecordSurface& s = view_.recordSurface(r);
+                const Surface surface{s.baseColor, head.alpha,  s.emissive,
+                                      s.normal,    s.roughness, s.metallic};
+                const glm::vec3 c =
+                    evaluateLighting(m, surface, s.position, *frame_.lights, frame_.eye);
+                return ShadedFragment{c, head.alpha, false}.premultiplied();
+            },
+            material);
+    }
+
+private:
+    const FrameGeometry& frame_;
+    const ABufferView& view_;
+    std::uint32_t cachedTriangle_ = ~std::uint32_t{0};  // no frame has 2^32 triangles
+    glm::vec4 cached_{0.0f};
+};
 
 // A fragment of a pixel's list, in the order the resolve composites.
 struct Entry {
@@ -302,10 +359,9 @@ public:
         const std::size_t budget =
             options_.budgetBytes
                 ? options_.budgetBytes
-                : perPixel + std::max(slots * kDefaultRecordsPerPixel, kDefaultMinRecords) *
-                                 sizeof(FragmentRecord);
-        const std::size_t minimum =
-            perPixel + ABufferStorage::kPageRecords * sizeof(FragmentRecord);
+                : perPixel +
+                      std::max(slots * kDefaultRecordsPerPixel, kDefaultMinRecords) * kRecordBytes;
+        const std::size_t minimum = perPixel + ABufferStorage::kPageRecords * kRecordBytes;
         if (budget < minimum)
             throw std::invalid_argument(
                 "A-buffer budget of " + std::to_string(budget >> 20) + " MiB cannot hold the " +
@@ -313,7 +369,7 @@ public:
                 " per-pixel buffers and one page of fragments: it needs at least " +
                 std::to_string((minimum + (1 << 20) - 1) >> 20) + " MiB");
         // A pool grown for an earlier frame of this size stays grown: a camera path grows once.
-        const std::size_t records = (budget - perPixel) / sizeof(FragmentRecord);
+        const std::size_t records = (budget - perPixel) / kRecordBytes;
         const bool keepGrown = options_.grow && grown_.width == settings.width &&
                                grown_.height == settings.height && grown_.mode == settings.mode;
         storage_->configure(grid_, keepGrown ? std::max(records, grown_.records) : records);
@@ -402,15 +458,20 @@ public:
             {"abandoned_records", double(t.abandoned)},
             {"composited", double(t.composited)},
             {"postsort_array_dropped", double(t.arrayDropped)},
-            {"record_bytes", double(sizeof(FragmentRecord))},
+            {"record_bytes", double(kRecordBytes)},
             {"pool_records", double(storage_->poolRecords())},
-            // What the frame's lists hold at once on a GPU (seed 000's budget question).
-            {"pool_bytes_frame", double(t.stored * sizeof(FragmentRecord))},
+            // What the frame's lists hold at once on a GPU (seed 000's budget question): a pool
+            // of this layout reserves whole records.
+            {"pool_bytes_frame", double(t.stored * kRecordBytes)},
+            // Of them, what the fragments wrote: record heads, and surfaces where they vary.
+            {"surfaces_stored", double(t.surfacesStored)},
+            {"pool_bytes_written",
+             double(t.stored * sizeof(RecordHead) + t.surfacesStored * sizeof(RecordSurface))},
             // The pages threads claimed: in the tile-parallel mode the blocks in flight (workers
             // reuse their pages, claimed in runs with guard pages that are never written), so it
             // depends on the thread count.
             {"pool_bytes_claimed", double(std::size_t(storage_->pagesClaimed()) *
-                                          ABufferStorage::kPageRecords * sizeof(FragmentRecord))},
+                                          ABufferStorage::kPageRecords * kRecordBytes)},
             {"buffer_bytes", double(storage_->bytes())},
             // CPU time of each stage summed over tiles, over the thread count: comparable to
             // wall time when the threads were busy (seed 000 Table 1's 1st and 2nd stage).
@@ -420,8 +481,8 @@ public:
         };
         if (t.overflow > 0) {
             const double needMiB =
-                double(storage_->bytes() - storage_->poolRecords() * sizeof(FragmentRecord) +
-                       neededPages() * ABufferStorage::kPageRecords * sizeof(FragmentRecord)) /
+                double(storage_->bytes() - storage_->poolRecords() * kRecordBytes +
+                       neededPages() * ABufferStorage::kPageRecords * kRecordBytes) /
                 double(1 << 20);
             r.warnings.push_back("A-buffer overflow: " + std::to_string(t.overflow) +
                                  " fragments did not fit the pool of " +
@@ -514,11 +575,10 @@ private:
         const bool lists = mayBeTransparent(frame);
         TileCounters c;
         // Blends one fragment into its pixel; false once compositing should stop.
+        RecordShader shader(frame, view);
         const auto blend = [&](PixelResolve& p, FragmentKey key, std::uint32_t record) {
             if (key >= p.opaque) return false;
-            const StoredSurface& s = view.record(record).stored;
-            const ShadedFragment f{radiance(frame, s), s.surface.alpha, false};
-            p.acc = compositing::under(p.acc, f.premultiplied());
+            p.acc = compositing::under(p.acc, shader.premultiplied(record));
             ++p.composited;
             return !(early && p.acc.a >= saturation);
         };
@@ -582,10 +642,9 @@ private:
             for (unsigned lanes = active; lanes != 0; lanes &= lanes - 1) {
                 const int i = std::countr_zero(lanes);
                 const Link l = links[std::size_t(i)];
-                const FragmentRecord& record = view.record(linkRecord(l));
+                const RecordHead& record = view.record(linkRecord(l));
                 links[std::size_t(i)] = record.next;
-                const FragmentKey key =
-                    FragmentKey{linkDepthBits(l)} << 32 | record.stored.triangle;
+                const FragmentKey key = FragmentKey{linkDepthBits(l)} << 32 | record.triangle;
                 if (!blend(pixels[std::size_t(i)], key, linkRecord(l)) ||
                     links[std::size_t(i)] == kEndLink)
                     active &= ~(1u << i);
@@ -599,7 +658,7 @@ private:
                         const Blend& blend) const {
         const ABufferView st = storage_->view();
         const auto keyOf = [&](Link l) {
-            return FragmentKey{linkDepthBits(l)} << 32 | st.record(linkRecord(l)).stored.triangle;
+            return FragmentKey{linkDepthBits(l)} << 32 | st.record(linkRecord(l)).triangle;
         };
         if constexpr (V.resolve == ListResolve::Walk) {
             static_assert(V.lists == 2, "single lists are walked in lockstep");

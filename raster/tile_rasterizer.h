@@ -66,6 +66,9 @@ template <class M> struct Fragment {
     // order, so (depth, triangle) orders samples as DepthKey does: two set-up triangles of one
     // clipped primitive never own the same sample.
     std::uint32_t triangle;
+    // The surface is the same at every fragment of the triangle (the material reads no fragment
+    // input): a sink that stores it may store the triangle instead.
+    bool uniformSurface;
 
     bool opaque() const { return surface.alpha >= 1.0f; }
     glm::vec3 radiance() const {
@@ -128,7 +131,8 @@ void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeomet
                     ++discarded;
                 else
                     stored +=
-                        sink.write(local, key, Fragment<M>{in, surface, material, frame, index})
+                        sink.write(local, key,
+                                   Fragment<M>{in, surface, material, frame, index, !kAttributes})
                             ? 1
                             : 0;
             };

@@ -54,7 +54,9 @@ inline const MaterialBase& base(const Material& m) {
 // Whether shading reads any fragment input (interpolated world position, normal, uv, view
 // depth, or the pixel). When it does not, the surface is the same at every fragment of a
 // triangle: the rasterizer evaluates it once per triangle and skips perspective-correct
-// interpolation.
+// interpolation, and the A-buffer stores the triangle rather than the surface. Its light
+// evaluation must then read no fragment input either (the position it is given is not the
+// fragment's): true of Unlit, the only model that can answer false.
 inline bool readsAttributes(const UnlitMaterial& m) {
     return !m.alpha.isConstant();
 }

@@ -51,7 +51,8 @@ double worstAgainst(const Image& image, const glm::dvec4& expected) {
 }
 
 TEST(ABufferRecord, LayoutIsAsDocumented) {
-    EXPECT_EQ(sizeof(FragmentRecord), 72u);
+    EXPECT_EQ(sizeof(RecordHead), 16u);
+    EXPECT_EQ(kRecordBytes, 72u);
     EXPECT_EQ(sizeof(StoredSurface), 64u);
     EXPECT_EQ(ABufferStorage::perPixelBytes(), 8u + 8u + 16u + 8u + 64u);
 }

@@ -89,6 +89,52 @@ TEST_P(ABufferVsReference, ExactVariantsMatchTheGroundTruth) {
 INSTANTIATE_TEST_SUITE_P(Catalogue, ABufferVsReference, testing::ValuesIn(kScenes),
                          [](const auto& p) { return testName(p.param); });
 
+// A record holds its surface only where the surface varies over the triangle (oit/README.md
+// "Memory"): the others are shaded at resolve from their material. Lists that interleave both
+// kinds, in both orders, still match the ground truth, and the counters say which fragments
+// wrote a surface.
+TEST(ABufferRecords, UniformAndVaryingSurfacesShareAList) {
+    for (const char* order : {"b2f", "f2b"}) {
+        Loaded l(std::string("planes:n=6,alpha=0.4,width=48,height=40,order=") + order);
+        Scene& scene = l.scene;
+        LambertMaterial lit;
+        lit.name = "lit";
+        lit.color = {0.2f, 0.7f, 0.4f};
+        lit.alpha.value = 0.6f;
+        lit.cull = CullMode::None;
+        UnlitMaterial lens = std::get<UnlitMaterial>(scene.materials[0]);
+        lens.name = "lens";
+        lens.color = {0.9f, 0.3f, 0.1f};
+        lens.alpha = {AlphaProgram::Kind::ScreenLens, 0.3f};
+        lens.alpha.lensCenter = {20.0f, 18.0f};
+        lens.alpha.lensRadius = 12.0f;
+        lens.alpha.lensAlpha = 0.8f;
+        const auto litIndex = std::uint32_t(scene.materials.size());
+        scene.materials.push_back(lit);
+        scene.materials.push_back(lens);
+        ASSERT_EQ(scene.objects.size(), 6u);
+        // Each plane has its own unlit material (uniform); turn planes 1, 2, 4, 5 lit or lens.
+        for (std::size_t i = 0; i < scene.objects.size(); ++i)
+            if (i % 3 != 0) scene.objects[i].material = litIndex + std::uint32_t(i % 3 - 1);
+        scene.lights.ambient = glm::vec3(0.25f);
+        scene.lights.points.push_back({glm::vec3(0.3f, 0.5f, -2.0f), glm::vec3(1.0f), 2.0f});
+        l.draws = scene.draws();
+        const ReferenceResult truth = renderReference(l.input(), scene.background, {});
+        Renderer renderer(RenderOptions{2});
+        Image image;
+        const double pixels = 48.0 * 40.0;
+        for (const char* id : kExact) {
+            const RenderStats stats = renderer.render(l.input(), scene.background, id, image);
+            EXPECT_LE(compare(image, truth, 1e-5).maxAbs, 1e-5) << order << ", " << id;
+            const StrategyReport& r = stats.report;
+            EXPECT_EQ(r.counter("stored"), 6 * pixels) << order << ", " << id;
+            EXPECT_EQ(r.counter("surfaces_stored"), 4 * pixels) << order << ", " << id;
+            EXPECT_EQ(r.counter("pool_bytes_written"), 6 * pixels * 16 + 4 * pixels * 56)
+                << order << ", " << id;
+        }
+    }
+}
+
 // Early termination drops only what lies behind a saturated front: the resolve meets every
 // fragment in front of the point where the accumulated opacity reaches the threshold t, so
 // the two images differ only in what is composited behind it, weighted by a transmittance of
