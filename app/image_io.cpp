@@ -72,13 +72,14 @@ float linearToSrgb(float v) {
     return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
 }
 
-void writeExr(const fs::path& file, const Image& image,
-              std::span<const std::uint8_t> edgeAmbiguous) {
-    const bool mask = !edgeAmbiguous.empty();
-    const int channels = mask ? 7 : 6;
+void writeExr(const fs::path& file, const Image& image, std::span<const std::uint8_t> edgeAmbiguous,
+              std::span<const float> lightCount) {
+    const bool mask = !edgeAmbiguous.empty(), lights = !lightCount.empty();
+    const int channels = 6 + int(mask) + int(lights);
     OIIO::ImageSpec spec(image.width, image.height, channels, OIIO::TypeDesc::FLOAT);
     spec.channelnames = {"R", "G", "B", "A", "Z", "transparentCount"};
     if (mask) spec.channelnames.push_back("edgeAmbiguous");
+    if (lights) spec.channelnames.push_back("lightCount");
     spec.alpha_channel = 3;
     spec.z_channel = 4;
     spec.attribute("compression", "zip");
@@ -92,6 +93,7 @@ void writeExr(const fs::path& file, const Image& image,
         p[4] = image.depth[i];
         p[5] = static_cast<float>(image.transparentCount[i]);
         if (mask) p[6] = static_cast<float>(edgeAmbiguous[i]);
+        if (lights) p[6 + int(mask)] = lightCount[i];
     }
     writeAtomically(file, [&](const fs::path& tmp) {
         writeOiio(tmp, spec, OIIO::TypeDesc::FLOAT, pixels.data());

@@ -12,10 +12,12 @@
 namespace oitref {
 
 // EXR channels R, G, B, A (premultiplied linear, as EXR expects), Z (opaque window depth) and
-// transparentCount, plus edgeAmbiguous (0/1) when a mask is given (the reference's). Throws
+// transparentCount, plus edgeAmbiguous (0/1) when a mask is given (the reference's) and
+// lightCount (the lights of the pixel's light-grid cell) when counts are given. Throws
 // std::runtime_error on failure, leaving no file behind.
 void writeExr(const std::filesystem::path& file, const Image& image,
-              std::span<const std::uint8_t> edgeAmbiguous = {});
+              std::span<const std::uint8_t> edgeAmbiguous = {},
+              std::span<const float> lightCount = {});
 
 // 8-bit sRGB PNG with straight alpha.
 void writePng(const std::filesystem::path& file, const Image& image);

@@ -43,8 +43,10 @@ std::pair<int, int> parsePixel(const std::string& text) {
     return {x, y};
 }
 
-// The options of the strategies and of the execution mode, for render and validate.
-void addStrategyOptions(CLI::App* cmd, oitref::StrategyOptions& s, oitref::ExecutionMode& mode) {
+// The options of the strategies, the execution mode and the light-culling pass, for render and
+// validate.
+void addStrategyOptions(CLI::App* cmd, oitref::StrategyOptions& s, oitref::ExecutionMode& mode,
+                        oitref::LightGridSettings& lightGrid) {
     const std::map<std::string, oitref::ExecutionMode> modes{
         {"tile", oitref::ExecutionMode::TileParallel},
         {"contended", oitref::ExecutionMode::Contended}};
@@ -68,6 +70,18 @@ void addStrategyOptions(CLI::App* cmd, oitref::StrategyOptions& s, oitref::Execu
                     "Early termination threshold of the * variants, in (0, 1)")
         ->capture_default_str()
         ->check(CLI::Range(0.0f, 1.0f));
+    const std::map<std::string, oitref::LightCulling> cullings{
+        {"none", oitref::LightCulling::None},
+        {"raster", oitref::LightCulling::Raster},
+        {"analytic", oitref::LightCulling::Analytic}};
+    cmd->add_option("--light-culling", lightGrid.culling,
+                    "Light grid of the A-buffer strategies' shade-compositing pass: none (every "
+                    "light), raster (light proxies rasterized conservatively, seed 000) or "
+                    "analytic (screen-space bounds of each light's sphere)")
+        ->transform(CLI::CheckedTransformer(cullings, CLI::ignore_case));
+    cmd->add_option("--light-cell", lightGrid.cellSize, "Light grid cell size in pixels")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 1024));
 }
 
 }  // namespace
@@ -103,7 +117,7 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     addCommon(renderCmd, "x,y: print that pixel's fragments, its exact composite, and each "
                          "strategy's value and error there");
-    addStrategyOptions(renderCmd, render.strategyOptions, render.mode);
+    addStrategyOptions(renderCmd, render.strategyOptions, render.mode, render.lightGrid);
     CLI::App* referenceCmd = app.add_subcommand(
         "reference", "Render the ground truth: every surface along each pixel's ray (Embree), "
                      "composited exactly");
@@ -139,7 +153,7 @@ int main(int argc, char** argv) {
     validateCmd->add_option("--tolerance", validate.tolerance, "Tolerance of the exact class")
         ->capture_default_str()
         ->check(CLI::NonNegativeNumber);
-    addStrategyOptions(validateCmd, validate.strategyOptions, validate.mode);
+    addStrategyOptions(validateCmd, validate.strategyOptions, validate.mode, validate.lightGrid);
     validateCmd->add_flag("--exact", validate.exact,
                           "Hold every selected strategy to the exact class (e.g. blend-unsorted on "
                           "a scene drawn back to front)");

@@ -138,7 +138,9 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
     nlohmann::json summary = {
         {"scene", o.scene}, {"build", buildJson()}, {"renders", nlohmann::json::array()}};
     const int total = int(strategies.size()) * frames;
-    Renderer renderer(RenderOptions{o.threads, o.mode, o.strategyOptions});
+    RenderOptions renderOptions{o.threads, o.mode, o.strategyOptions};
+    renderOptions.lightGrid = o.lightGrid;
+    Renderer renderer(renderOptions);
     Image image;  // reused: every render overwrites all of it
     std::vector<PixelProbe> probes;
     if (o.debugPixel)
@@ -182,7 +184,21 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
                 stats = statsJson(label, r);
                 for (const std::string& w : r.report.warnings)
                     err << "\r" << id << " frame " << f << ": warning: " << w << "\n";
-                writeExr(output.path(stem + ".exr"), image);
+                if (o.lightGrid.culling != LightCulling::None) {
+                    // The lights of each pixel's cell: an EXR channel and a heat map (AOV).
+                    const LightGrid& grid = renderer.lightGrid();
+                    std::vector<float> counts(image.color.size());
+                    for (int y = 0; y < image.height; ++y)
+                        for (int x = 0; x < image.width; ++x)
+                            counts[image.index(x, y)] = float(grid.lightsInCell(
+                                x / grid.cellSize(), y / grid.cellSize()));
+                    writeExr(output.path(stem + ".exr"), image, {}, counts);
+                    writeHeatMapPng(output.path(stem + ".lights.png"), image.width, image.height,
+                                    counts,
+                                    std::max(float(r.lightGrid.maxLightsPerCell), 1.0f));
+                } else {
+                    writeExr(output.path(stem + ".exr"), image);
+                }
                 ms = r.totalMs;
                 fragments = r.raster.generated;
                 stored = r.raster.stored;

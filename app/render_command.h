@@ -4,6 +4,7 @@
 #pragma once
 
 #include "oit/strategy.h"
+#include "shading/light_grid.h"
 
 #include <filesystem>
 #include <iosfwd>
@@ -27,6 +28,7 @@ struct RenderCommandOptions {
     std::optional<std::pair<int, int>> debugPixel;  // print this pixel's fragments and values
     ExecutionMode mode = ExecutionMode::TileParallel;
     StrategyOptions strategyOptions;  // A-buffer budget, growth, post-sort array, saturation
+    LightGridSettings lightGrid;      // the light-culling pass
 };
 
 // Bad input found before any output is written; main() maps it to exit code 2.

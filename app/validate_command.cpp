@@ -50,7 +50,9 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
                      (unsigned long long)reference.stats.edgeAmbiguousPixels);
     out << strprintf("%-18s %-11s %11s %11s %11s %8s %10s %10s %8s  %s\n", "strategy", "class",
                      "max abs", "mean abs", "RMSE", "PSNR", "over tol", "ms", "x ref", "result");
-    Renderer renderer(RenderOptions{o.threads, o.mode, o.strategyOptions});
+    RenderOptions renderOptions{o.threads, o.mode, o.strategyOptions};
+    renderOptions.lightGrid = o.lightGrid;
+    Renderer renderer(renderOptions);
     Image image;
     bool failed = false;
     for (const std::string& id : ids) {

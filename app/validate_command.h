@@ -4,6 +4,7 @@
 #pragma once
 
 #include "oit/strategy.h"
+#include "shading/light_grid.h"
 
 #include <filesystem>
 #include <iosfwd>
@@ -24,6 +25,7 @@ struct ValidateCommandOptions {
     bool exact = false;
     ExecutionMode mode = ExecutionMode::TileParallel;
     StrategyOptions strategyOptions;
+    LightGridSettings lightGrid;  // the strategies' light culling; the ground truth lights all
 };
 
 // Exit code 0 when every exact strategy passes, 3 when one fails (its row says FAIL, and the

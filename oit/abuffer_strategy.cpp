@@ -271,49 +271,47 @@ bool mayBeTransparent(const FrameGeometry& frame) {
     });
 }
 
-// The radiance leaving a G-buffer surface: light evaluation deferred to resolve.
-[[gnu::always_inline]] inline glm::vec3 radiance(const FrameGeometry& frame,
-                                                 const StoredSurface& s) {
+// The radiance leaving a G-buffer surface under `lights` (the LightSet, or a light-grid
+// cell's): light evaluation deferred to resolve.
+template <class Lights>
+[[gnu::always_inline]] inline glm::vec3 radiance(const FrameGeometry& frame, const StoredSurface& s,
+                                                 const Lights& lights) {
     const Material& material = frame.materials[frame.triangles[s.triangle].materialIndex];
-    return std::visit(
-        [&](const auto& m) {
-            return evaluateLighting(m, s.surface, s.position, *frame.lights, frame.eye);
-        },
-        material);
+    return visitMaterial(material, [&](const auto& m) {
+        return evaluateLighting(m, s.surface, s.position, lights, frame.eye);
+    });
 }
 
-// The premultiplied colours of a resolve's records: light evaluation deferred to resolve. A
-// surface that is the same over its triangle is evaluated again from the material (RecordHead),
-// as the rasterizer evaluated it: from no fragment input, and lit at the position the
-// rasterizer gave it, none. Its colour is then the triangle's, and is kept for the next record:
-// lists walked in lockstep meet one triangle in neighbouring pixels, one record after the other.
+// The premultiplied colours of a resolve's records under `lights` (as radiance()). A surface
+// that is the same over its triangle is evaluated again from the material (RecordHead), as the
+// rasterizer evaluated it: from no fragment input, and lit at the position the rasterizer gave
+// it, none. Its colour then depends on the triangle alone (only unlit materials have such
+// surfaces), and is kept for the next record: lists walked in lockstep meet one triangle in
+// neighbouring pixels, one record after the other.
 class RecordShader {
 public:
     RecordShader(const FrameGeometry& frame, const ABufferView& view)
         : frame_(frame), view_(view) {}
 
-    [[gnu::always_inline]] glm::vec4 premultiplied(std::uint32_t r) {
+    template <class Lights>
+    [[gnu::always_inline]] glm::vec4 premultiplied(std::uint32_t r, const Lights& lights) {
         const RecordHead& head = view_.record(r);
         if (head.triangle == cachedTriangle_) return cached_;
         const Material& material = frame_.materials[frame_.triangles[head.triangle].materialIndex];
-        return std::visit(
-            [&](const auto& m) {
-                if (!readsAttributes(m)) {
-                    const glm::vec3 c =
-                        evaluateLighting(m, evaluateSurface(m, FragmentInput{}), glm::vec3(0.0f),
-                                         *frame_.lights, frame_.eye);
-                    cachedTriangle_ = head.triangle;
-                    cached_ = ShadedFragment{c, head.alpha, false}.premultiplied();
-                    return cached_;
-                }
-                const RecordSurface& s = view_.recordSurface(r);
-                const Surface surface{s.baseColor, head.alpha,  s.emissive,
-                                      s.normal,    s.roughness, s.metallic};
-                const glm::vec3 c =
-                    evaluateLighting(m, surface, s.position, *frame_.lights, frame_.eye);
-                return ShadedFragment{c, head.alpha, false}.premultiplied();
-            },
-            material);
+        return visitMaterial(material, [&](const auto& m) {
+            if (!readsAttributes(m)) {
+                const glm::vec3 c = evaluateLighting(m, evaluateSurface(m, FragmentInput{}),
+                                                     glm::vec3(0.0f), lights, frame_.eye);
+                cachedTriangle_ = head.triangle;
+                cached_ = ShadedFragment{c, head.alpha, false}.premultiplied();
+                return cached_;
+            }
+            const RecordSurface& s = view_.recordSurface(r);
+            const Surface surface{s.baseColor, head.alpha,  s.emissive,
+                                  s.normal,    s.roughness, s.metallic};
+            const glm::vec3 c = evaluateLighting(m, surface, s.position, lights, frame_.eye);
+            return ShadedFragment{c, head.alpha, false}.premultiplied();
+        });
     }
 
 private:
@@ -553,18 +551,30 @@ private:
         tiles_[std::size_t(work.tileIndex)].add(c, kContended);
     }
 
-    // A pixel of the shade-compositing pass: what its fragments have accumulated so far.
-    struct PixelResolve {
+    // A pixel of the shade-compositing pass: what its fragments have accumulated so far, and
+    // with kGrid its light-grid cell (a template parameter, so that a frame without a grid
+    // carries no cell and tests no pointer per fragment).
+    struct NoCell {};
+    template <bool kGrid> struct PixelResolve {
         std::size_t slot = 0;
         FragmentKey opaque = kFarthestKey;
         compositing::Rgba acc{0.0f};
         std::uint64_t composited = 0;
+        [[no_unique_address]] std::conditional_t<kGrid, LightCell, NoCell> cell{};
     };
     // Pixels of a row resolved side by side (see walkInLockstep).
     static constexpr int kLanes = 8;
 
     // The shade-compositing pass over `rect`, a block of the work's tile or the whole tile.
     void resolve(TileWork& work, const TileRect& r, Image& out) const {
+        if (work.frame->lightGrid)
+            resolveWith<true>(work, r, out);
+        else
+            resolveWith<false>(work, r, out);
+    }
+
+    // kGrid: lights from the pixel's light-grid cell, else all of the frame's.
+    template <bool kGrid> void resolveWith(TileWork& work, const TileRect& r, Image& out) const {
         const auto start = std::chrono::steady_clock::now();
         const FrameGeometry& frame = *work.frame;
         const ABufferView view = storage_->view();
@@ -576,21 +586,28 @@ private:
         TileCounters c;
         // Blends one fragment into its pixel; false once compositing should stop.
         RecordShader shader(frame, view);
-        const auto blend = [&](PixelResolve& p, FragmentKey key, std::uint32_t record) {
+        const auto lightsOf = [&frame](const PixelResolve<kGrid>& p) -> const auto& {
+            if constexpr (kGrid)
+                return p.cell;
+            else
+                return *frame.lights;
+        };
+        const auto blend = [&](PixelResolve<kGrid>& p, FragmentKey key, std::uint32_t record) {
             if (key >= p.opaque) return false;
-            p.acc = compositing::under(p.acc, shader.premultiplied(record));
+            p.acc = compositing::under(p.acc, shader.premultiplied(record, lightsOf(p)));
             ++p.composited;
             return !(early && p.acc.a >= saturation);
         };
-        std::array<PixelResolve, kLanes> pixels;
+        std::array<PixelResolve<kGrid>, kLanes> pixels;
         for (int y = r.y0; y < r.y1; ++y)
             for (int x0 = r.x0; x0 < r.x1; x0 += kLanes) {
                 const int n = std::min(kLanes, r.x1 - x0);
                 for (int i = 0; i < n; ++i) {
-                    PixelResolve& p = pixels[std::size_t(i)];
+                    PixelResolve<kGrid>& p = pixels[std::size_t(i)];
                     const int local =
                         (y - work.rect.y0) * limits::kTileSize + (x0 + i - work.rect.x0);
-                    p = {ABufferStorage::slot(work.tileIndex, local), kFarthestKey, {}, 0};
+                    p = {ABufferStorage::slot(work.tileIndex, local), kFarthestKey, {}, 0, {}};
+                    if constexpr (kGrid) p.cell = frame.lightGrid->cellOfPixel(x0 + i, y);
                     p.opaque = view.opaqueKey(p.slot);
                     if (lists)
                         c.maxList = std::max<std::uint64_t>(c.maxList, view.listLength(p.slot));
@@ -600,7 +617,7 @@ private:
                         walkInLockstep(view, pixels, n, blend);
                     } else {
                         for (int i = 0; i < n; ++i) {
-                            PixelResolve& p = pixels[std::size_t(i)];
+                            PixelResolve<kGrid>& p = pixels[std::size_t(i)];
                             gatherAndBlend(p.slot, entries, c,
                                            [&](FragmentKey key, std::uint32_t record) {
                                                return blend(p, key, record);
@@ -609,10 +626,12 @@ private:
                     }
                 }
                 for (int i = 0; i < n; ++i) {
-                    PixelResolve& p = pixels[std::size_t(i)];
-                    if (p.opaque != kFarthestKey)
-                        p.acc = compositing::under(
-                            p.acc, glm::vec4(radiance(frame, view.opaqueSurface(p.slot)), 1.0f));
+                    PixelResolve<kGrid>& p = pixels[std::size_t(i)];
+                    if (p.opaque != kFarthestKey) {
+                        const glm::vec3 lit =
+                            radiance(frame, view.opaqueSurface(p.slot), lightsOf(p));
+                        p.acc = compositing::under(p.acc, glm::vec4(lit, 1.0f));
+                    }
                     p.acc = compositing::under(p.acc, background);
                     const std::size_t o = out.index(x0 + i, y);
                     out.color[o] = p.acc;
@@ -629,9 +648,9 @@ private:
     // other: the records of one step are independent loads that overlap, where a single
     // pixel's walk waits on each record for its link to the next. Each pixel sees the same
     // blend calls in the same order as a walk of its own.
-    template <class Blend>
-    static void walkInLockstep(const ABufferView& view, std::array<PixelResolve, kLanes>& pixels,
-                               int n, const Blend& blend) {
+    template <class Pixel, class Blend>
+    static void walkInLockstep(const ABufferView& view, std::array<Pixel, kLanes>& pixels, int n,
+                               const Blend& blend) {
         std::array<Link, kLanes> links;
         unsigned active = 0;
         for (int i = 0; i < n; ++i) {

@@ -38,6 +38,11 @@ RenderStats Renderer::render(const FrameInput& input, const glm::vec4& backgroun
                                     "strategies insert with atomics or locks)");
     prepareFrame(input, *executor_, stats.timings, frame_);
     stats.geometry = frame_.counters;
+    frame_.geometry.lightGrid = nullptr;
+    if (options_.lightGrid.culling != LightCulling::None) {
+        stats.lightGrid = cullLights(input);
+        frame_.geometry.lightGrid = &lightGrid_;
+    }
     const bool contended = options_.mode == ExecutionMode::Contended;
     const int contendedThreads =
         options_.contendedThreads > 0 ? options_.contendedThreads : std::max(options_.threads, 1);
@@ -73,6 +78,35 @@ RenderStats Renderer::render(const FrameInput& input, const glm::vec4& backgroun
     stats.totalMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return stats;
+}
+
+LightGridStats Renderer::cullLights(const FrameInput& input) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const GridCamera camera{input.view.viewFromWorld, input.view.clipFromView, input.view.width,
+                            input.view.height};
+    lightGrid_.build(*input.lights, camera, options_.lightGrid,
+                     [this](std::size_t count, const std::function<void(std::size_t)>& body) {
+                         executor_->parallelFor(count, body);
+                     });
+    LightGridStats s;
+    s.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    s.culling = options_.lightGrid.culling;
+    s.cellSize = lightGrid_.cellSize();
+    s.cellsX = lightGrid_.cellsX();
+    s.cellsY = lightGrid_.cellsY();
+    s.layers = lightGrid_.layers();
+    s.lights = input.lights->localCount();
+    s.gridLights = lightGrid_.gridLights();
+    double sum = 0;
+    for (int cy = 0; cy < s.cellsY; ++cy)
+        for (int cx = 0; cx < s.cellsX; ++cx) {
+            const double n = lightGrid_.lightsInCell(cx, cy);
+            sum += n;
+            s.maxLightsPerCell = std::max(s.maxLightsPerCell, n);
+        }
+    const double cells = double(s.cellsX) * double(s.cellsY);
+    s.meanLightsPerCell = cells > 0 ? sum / cells : 0.0;
+    return s;
 }
 
 RenderStats Renderer::render(const FrameInput& input, const glm::vec4& background,

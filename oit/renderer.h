@@ -6,6 +6,7 @@
 
 #include "raster/image.h"
 #include "raster/pipeline.h"
+#include "shading/light_grid.h"
 
 #include <map>
 #include <memory>
@@ -29,6 +30,19 @@ struct RenderOptions {
     // synchronisation inside an uninstrumented TBB).
     int contendedThreads = 0;
     StrategyOptions strategy;  // for the strategies looked up by id
+    // The light-culling pass (seed 000 §4.3): built before the tiles when culling is not None,
+    // and used by the strategies that shade at resolve (the A-buffer family).
+    LightGridSettings lightGrid;
+};
+
+// What the light-culling pass built.
+struct LightGridStats {
+    LightCulling culling = LightCulling::None;
+    int cellSize = 0, cellsX = 0, cellsY = 0, layers = 0;
+    std::size_t lights = 0;      // point and spot lights in the scene
+    std::size_t gridLights = 0;  // of them, those that can reach the view
+    double meanLightsPerCell = 0, maxLightsPerCell = 0;
+    double ms = 0;
 };
 
 struct RenderStats {
@@ -38,6 +52,7 @@ struct RenderStats {
     GeometryCounters geometry;
     RasterCounters raster;
     PipelineTimings timings;
+    LightGridStats lightGrid;
     double imageAllocMs = 0;  // allocating the image (zero when a reused image fits)
     double totalMs = 0;       // the whole render, stages and image allocation included
     std::size_t strategyBufferBytes = 0;
@@ -68,11 +83,17 @@ public:
     RenderStats render(const FrameInput& input, const glm::vec4& background,
                        std::string_view strategyId, Image& image);
 
+    // The light grid of the last render that asked for one.
+    const LightGrid& lightGrid() const { return lightGrid_; }
+
 private:
+    LightGridStats cullLights(const FrameInput& input);
+
     RenderOptions options_;
     std::unique_ptr<Executor> executor_;
     std::unique_ptr<Executor> inOrder_;  // synchronous: tiles one after another, in order
     PreparedFrame frame_;
+    LightGrid lightGrid_;
     std::map<std::string, std::unique_ptr<Strategy>, std::less<>> strategies_;
 };
 

@@ -21,6 +21,7 @@
 #include "limits.h"
 #include "triangle_setup.h"
 
+#include "shading/light_grid.h"
 #include "shading/material.h"
 
 #include <cstdint>
@@ -51,6 +52,9 @@ struct FrameGeometry {
     std::span<const Material> materials;
     const LightSet* lights = nullptr;
     glm::vec3 eye{0.0f};
+    // The light-culling pass's grid (seed 000 §4.3), when the frame has one: a strategy that
+    // shades at resolve lights each fragment with its cell's lights.
+    const LightGrid* lightGrid = nullptr;
 };
 
 // One shaded fragment as a sink sees it: inputs and surface, with light evaluation on demand,
@@ -105,6 +109,7 @@ void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeomet
     in.drawIndex = t.drawIndex;
     in.primitiveIndex = t.primitiveIndex;
     in.objectId = t.objectId;
+    in.eye = frame.eye;
     DepthKey key{0.0f, t.drawIndex, t.primitiveIndex};
     // A material that reads no fragment input (readsAttributes) has one surface for the whole
     // triangle: evaluated once here, as a shader compiler hoists what does not vary.

@@ -238,6 +238,7 @@ struct PixelTracer {
         in.drawIndex = t.drawIndex;
         in.primitiveIndex = t.primitiveIndex;
         in.objectId = t.objectId;
+        in.eye = eye;
         const ShadedFragment f = std::visit(
             [&](const auto& m) {
                 if (readsAttributes(m)) interpolateAttributes(t, l1, l2, in);

@@ -47,14 +47,6 @@ glm::vec3 anyPerpendicular(const glm::vec3& t) {
     return glm::normalize(glm::cross(t, axis));
 }
 
-// "[i]". Built by appending: GCC 12 reports a false -Wrestrict for "[" + std::to_string(i).
-std::string indexSuffix(int i) {
-    std::string s(1, '[');
-    s += std::to_string(i);
-    s += ']';
-    return s;
-}
-
 void append(Mesh& into, const Mesh& part) {
     const auto base = std::uint32_t(into.positions.size());
     into.positions.insert(into.positions.end(), part.positions.begin(), part.positions.end());
@@ -63,6 +55,14 @@ void append(Mesh& into, const Mesh& part) {
 }
 
 }  // namespace
+
+// Built by appending: GCC 12 reports a false -Wrestrict for "[" + std::to_string(i).
+std::string indexSuffix(int i) {
+    std::string s(1, '[');
+    s += std::to_string(i);
+    s += ']';
+    return s;
+}
 
 Mesh quadMesh(glm::vec2 size) {
     const glm::vec2 h = size * 0.5f;

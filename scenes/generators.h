@@ -25,6 +25,9 @@ struct GeneratedPart {
     std::optional<float> alpha;
 };
 
+// "[i]": the suffix of part i's name.
+std::string indexSuffix(int i);
+
 // A `size.x` by `size.y` rectangle in the z = 0 plane, centred, facing +z; uvs in [0, 1].
 Mesh quadMesh(glm::vec2 size);
 // An axis-aligned box centred at the origin, faces outward; flat normals (none stored).

@@ -28,7 +28,9 @@ void Scene::setResolution(int width, int height) {
     for (Material& m : materials)
         std::visit(
             [&](MaterialBase& b) {
-                if (b.alpha.kind != AlphaProgram::Kind::ScreenLens) return;
+                if (b.alpha.kind != AlphaProgram::Kind::ScreenLens &&
+                    b.alpha.kind != AlphaProgram::Kind::LensDepthFade)
+                    return;
                 b.alpha.lensCenter *= scale;
                 b.alpha.lensRadius *= scale.y;
                 b.alpha.lensFeather *= scale.y;

@@ -299,9 +299,17 @@ private:
             out = make.template operator()<LambertMaterial>();
         } else if (model == "unlit") {
             out = make.template operator()<UnlitMaterial>();
+        } else if (model == "pbr") {
+            PbrMaterial m = make.template operator()<PbrMaterial>();
+            if (std::optional<JsonReader> rough = r.find("roughness"))
+                m.roughness = rough->unitInterval();
+            if (std::optional<JsonReader> metal = r.find("metallic"))
+                m.metallic = metal->unitInterval();
+            out = m;
         } else {
-            r.at("model").fail("expected \"unlit\", \"lambert\" or \"blinn-phong\", got \"" +
-                               model + "\"");
+            r.at("model").fail(
+                "expected \"unlit\", \"lambert\", \"blinn-phong\" or \"pbr\", got \"" + model +
+                "\"");
         }
         r.finish();
         return out;
@@ -333,8 +341,22 @@ private:
             const std::optional<JsonReader> outside = r.find("outside_alpha");
             a.lensAlpha = inside ? inside->unitInterval() : 0.0f;
             a.value = outside ? outside->unitInterval() : 1.0f;
+        } else if (kind == "lens-depth-fade") {
+            a.kind = AlphaProgram::Kind::LensDepthFade;
+            a.value = r.at("value").unitInterval();
+            const glm::vec2 centre(float(scene_.camera.width), float(scene_.camera.height));
+            a.lensCenter = r.vec<2>("center", 0.5f * centre);
+            a.lensRadius = r.number("radius", 0.0f);
+            if (a.lensRadius < 0.0f) r.at("radius").fail("expected a radius >= 0 (0: no lens)");
+            a.fadeDistance = r.number("fade_distance", 0.0f);
+            if (a.fadeDistance < 0.0f)
+                r.at("fade_distance").fail("expected a distance >= 0 (0: no fade)");
+        } else if (kind == "fresnel") {
+            a.kind = AlphaProgram::Kind::Fresnel;
+            a.value = r.at("value").unitInterval();
         } else {
-            r.at("kind").fail("expected \"constant\", \"view-depth-fade\" or \"lens\", got \"" +
+            r.at("kind").fail("expected \"constant\", \"view-depth-fade\", \"lens\", "
+                              "\"lens-depth-fade\" or \"fresnel\", got \"" +
                               kind + "\"");
         }
         r.finish();
@@ -524,6 +546,28 @@ private:
                 if (light.range < 0.0f) p.at("range").fail("expected a range >= 0 (0: unbounded)");
                 p.finish();
                 l.points.push_back(light);
+            }
+        }
+        if (std::optional<JsonReader> spots = r.find("spot")) {
+            for (std::size_t i = 0; i < spots->size(); ++i) {
+                JsonReader p = spots->element(i);
+                SpotLight light;
+                light.position = p.at("position").vec<3>();
+                light.direction = p.at("direction").vec<3>();
+                if (glm::length(light.direction) == 0.0f) p.at("direction").fail("zero direction");
+                light.direction = glm::normalize(light.direction);
+                light.color = color3(p, "color", light.color);
+                light.intensity = p.number("intensity", light.intensity);
+                light.range = p.number("range", light.range);
+                if (light.range < 0.0f) p.at("range").fail("expected a range >= 0 (0: unbounded)");
+                const float inner = p.number("inner_deg", 20.0f);
+                const float outer = p.number("outer_deg", 30.0f);
+                if (!(inner >= 0.0f && inner < outer && outer <= 180.0f))
+                    p.fail("expected 0 <= inner_deg < outer_deg <= 180");
+                light.cosInner = std::cos(glm::radians(inner));
+                light.cosOuter = std::cos(glm::radians(outer));
+                p.finish();
+                l.spots.push_back(light);
             }
         }
         if (std::optional<JsonReader> dirs = r.find("directional")) {

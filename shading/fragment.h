@@ -20,6 +20,7 @@ struct FragmentInput {
     std::uint32_t drawIndex = 0;       // position of the draw in submission order
     std::uint32_t primitiveIndex = 0;  // triangle index inside the draw's mesh
     std::uint32_t objectId = 0;
+    glm::vec3 eye{0.0f};  // the camera's position, for view-dependent opacity
 };
 
 // What a material says about the surface at a fragment (before lighting).

@@ -1,6 +1,7 @@
-// Punctual lights. Point lights have a finite range (DESIGN.md "lights with finite range") so
-// that the later light grid can bound them; intensity falls off with inverse square distance,
-// windowed to reach zero at the range (Karis 2013's smooth window).
+// Punctual lights. Point and spot lights have a radius (`range`) at which their light ends:
+// intensity falls off with inverse square distance, windowed by Karis 2013's smooth window
+// (1 - (d/r)^4)^2, which is exactly zero from d = r on. A light grid (light_grid.h) that culls
+// by that radius therefore changes no pixel. Range 0 means unbounded (never culled).
 #pragma once
 
 #include <glm/glm.hpp>
@@ -13,19 +14,25 @@ struct PointLight {
     glm::vec3 position{0.0f};
     glm::vec3 color{1.0f};
     float intensity = 1.0f;  // radiant intensity scale: radiance at distance d is I / d^2
-    float range = 0.0f;      // 0: unbounded
+    float range = 0.0f;      // radius of influence; 0: unbounded
+};
+
+// A point light restricted to a cone (Karis 2013): full intensity inside the inner angle,
+// falling to zero at the outer angle as ((cos - cos outer) / (cos inner - cos outer))^2.
+struct SpotLight {
+    glm::vec3 position{0.0f};
+    glm::vec3 direction{0.0f, -1.0f, 0.0f};  // unit axis of the cone, away from the light
+    glm::vec3 color{1.0f};
+    float intensity = 1.0f;
+    float range = 0.0f;
+    float cosInner = 1.0f;  // cosines of the cone's half angles, cosInner > cosOuter
+    float cosOuter = 0.0f;
 };
 
 struct DirectionalLight {
     glm::vec3 direction{0.0f, -1.0f, 0.0f};  // direction the light travels
     glm::vec3 color{1.0f};
     float intensity = 1.0f;
-};
-
-struct LightSet {
-    std::vector<PointLight> points;
-    std::vector<DirectionalLight> directionals;
-    glm::vec3 ambient{0.0f};
 };
 
 // Incident irradiance scale and direction towards the light, for one light at a point.
@@ -46,8 +53,37 @@ inline LightSample sampleLight(const PointLight& light, const glm::vec3& p) {
     return {d * (1.0f / glm::sqrt(dist2)), light.color * (light.intensity * window / dist2)};
 }
 
+inline LightSample sampleLight(const SpotLight& light, const glm::vec3& p) {
+    LightSample s =
+        sampleLight(PointLight{light.position, light.color, light.intensity, light.range}, p);
+    const float t = glm::clamp((glm::dot(-s.toLight, light.direction) - light.cosOuter) /
+                                   (light.cosInner - light.cosOuter),
+                               0.0f, 1.0f);
+    s.radiance *= t * t;
+    return s;
+}
+
 inline LightSample sampleLight(const DirectionalLight& light, const glm::vec3&) {
     return {-glm::normalize(light.direction), light.color * light.intensity};
 }
+
+struct LightSet {
+    std::vector<PointLight> points;
+    std::vector<SpotLight> spots;
+    std::vector<DirectionalLight> directionals;
+    glm::vec3 ambient{0.0f};
+
+    // Point and spot lights, numbered points first: what a light grid culls.
+    std::size_t localCount() const { return points.size() + spots.size(); }
+
+    // Calls f(LightSample) for every light at p, in the order points, spots, directionals.
+    // Shading sums in this order, so a light grid that visits a subset in the same order gives
+    // the same sum whenever the lights left out contribute exactly zero.
+    template <class F> void forEachSample(const glm::vec3& p, F&& f) const {
+        for (const PointLight& l : points) f(sampleLight(l, p));
+        for (const SpotLight& l : spots) f(sampleLight(l, p));
+        for (const DirectionalLight& l : directionals) f(sampleLight(l, p));
+    }
+};
 
 }  // namespace oitref

@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include <string>
+#include <type_traits>
 #include <variant>
 
 namespace oitref {
@@ -45,7 +46,32 @@ struct BlinnPhongMaterial : MaterialBase {
     float shininess = 32.0f;
 };
 
-using Material = std::variant<UnlitMaterial, LambertMaterial, BlinnPhongMaterial>;
+// Physically based, as seed 000 shades (Karis 2013, "Real Shading in Unreal Engine 4"): a
+// Lambert diffuse lobe of baseColor (1 - metallic) / pi and a GGX / Trowbridge-Reitz specular
+// lobe D F G / (4 n.l n.v) with Schlick's Fresnel from F0 = mix(0.04, baseColor, metallic)
+// and the Smith-Schlick-GGX geometry term with k = (roughness + 1)^2 / 8.
+struct PbrMaterial : MaterialBase {
+    glm::vec3 color{1.0f};  // base colour
+    glm::vec3 emissive{0.0f};
+    float roughness = 0.5f;  // perceptual: the GGX alpha is roughness^2
+    float metallic = 0.0f;
+};
+
+using Material = std::variant<UnlitMaterial, LambertMaterial, BlinnPhongMaterial, PbrMaterial>;
+
+// std::visit for per-fragment paths: a switch that inlines. GCC kept std::visit over the four
+// alternatives out of line in the A-buffer's resolve (planes-16 stage 2, 1 thread: 53 ms with
+// it, 41 ms with this).
+template <class F>
+[[gnu::always_inline]] inline decltype(auto) visitMaterial(const Material& m, F&& f) {
+    static_assert(std::variant_size_v<Material> == 4);
+    switch (m.index()) {
+    case 0: return f(*std::get_if<0>(&m));
+    case 1: return f(*std::get_if<1>(&m));
+    case 2: return f(*std::get_if<2>(&m));
+    default: return f(*std::get_if<3>(&m));
+    }
+}
 
 inline const MaterialBase& base(const Material& m) {
     return std::visit([](const auto& v) -> const MaterialBase& { return v; }, m);
@@ -64,6 +90,9 @@ inline bool readsAttributes(const LambertMaterial&) {
     return true;
 }
 inline bool readsAttributes(const BlinnPhongMaterial&) {
+    return true;
+}
+inline bool readsAttributes(const PbrMaterial&) {
     return true;
 }
 
@@ -97,9 +126,14 @@ inline glm::vec3 shadingNormal(const FragmentInput& in) {
 // writes in a micro-benchmark of the A-buffer's insertion.
 template <class M>
 [[gnu::always_inline]] inline Surface evaluateSurface(const M& m, const FragmentInput& in) {
+    float roughness = 0.5f, metallic = 0.0f;
+    if constexpr (std::is_same_v<M, PbrMaterial>) {
+        roughness = m.roughness;
+        metallic = m.metallic;
+    }
     return {m.color,    m.alpha.evaluate(in),
             m.emissive, readsAttributes(m) ? shadingNormal(in) : glm::vec3(0.0f, 0.0f, 1.0f),
-            0.5f,       0.0f};
+            roughness,  metallic};
 }
 
 // Whether the material discards the fragment whose surface is `s` (alpha below its cutoff).
@@ -107,16 +141,25 @@ inline bool discards(const MaterialBase& m, const Surface& s) {
     return s.alpha < m.alphaCutoff;
 }
 
-// Step 2, light evaluation: the radiance leaving `s` at `position` towards `eye`. Unlit is
-// inline because the analytic scenes and benchmarks run it on every pixel.
+// Step 2, light evaluation: the radiance leaving `s` at `position` towards `eye`, under
+// `lights`: a LightSet (all of them) or a LightCell of a light grid (those that may reach the
+// cell), anything with LightSet's forEachSample. Unlit is inline because the analytic scenes
+// and benchmarks run it on every pixel; the others are defined, for both light sources, in
+// materials.cpp.
+template <class Lights>
 inline glm::vec3 evaluateLighting(const UnlitMaterial&, const Surface& s, const glm::vec3&,
-                                  const LightSet&, const glm::vec3&) {
+                                  const Lights&, const glm::vec3&) {
     return s.baseColor + s.emissive;
 }
+template <class Lights>
 glm::vec3 evaluateLighting(const LambertMaterial& m, const Surface& s, const glm::vec3& position,
-                           const LightSet& lights, const glm::vec3& eye);
+                           const Lights& lights, const glm::vec3& eye);
+template <class Lights>
 glm::vec3 evaluateLighting(const BlinnPhongMaterial& m, const Surface& s, const glm::vec3& position,
-                           const LightSet& lights, const glm::vec3& eye);
+                           const Lights& lights, const glm::vec3& eye);
+template <class Lights>
+glm::vec3 evaluateLighting(const PbrMaterial& m, const Surface& s, const glm::vec3& position,
+                           const Lights& lights, const glm::vec3& eye);
 
 // Both steps: what the rasterizer and the reference call for every fragment.
 template <class M>

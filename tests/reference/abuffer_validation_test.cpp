@@ -4,6 +4,7 @@
 #include "oit/renderer.h"
 #include "reference/reference_renderer.h"
 #include "scenes/scene_loader.h"
+#include "shading/light_grid.h"
 
 #include "tests/support/loaded_scene.h"
 
@@ -51,7 +52,8 @@ const char* const kScenes[] = {"planes",
                                "hairball:count=400",
                                "engine",
                                "engine:material=lens",
-                               "three-meshes-pan"};
+                               "three-meshes-pan",
+                               "many-lights:lights=64"};
 
 const char* const kExact[] = {"ppll-postsort",     "ppll-postmerge16", "presort-lf",
                               "presort-lf-merge2", "presort-lf-bp",    "presort-cs"};
@@ -88,6 +90,41 @@ TEST_P(ABufferVsReference, ExactVariantsMatchTheGroundTruth) {
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, ABufferVsReference, testing::ValuesIn(kScenes),
                          [](const auto& p) { return testName(p.param); });
+
+// The light grid (seed 000 §4.3) leaves out only lights that contribute exactly zero and
+// visits the rest in the order of the full light loop, so the shade-compositing pass gives the
+// same bits with it as without it, for both builders and any cell size; and the ground truth,
+// which always lights with every light, still holds.
+TEST(LightGrid, CullingChangesNoPixel) {
+    const Loaded l("many-lights:lights=300,width=160,height=120");
+    const ReferenceResult truth = renderReference(l.input(), l.scene.background, {});
+    Image all;
+    for (const char* id : {"presort-lf", "ppll-postsort", "presort-lf*"}) {
+        Renderer plain(RenderOptions{2});
+        plain.render(l.input(), l.scene.background, id, all);
+        for (const LightCulling culling : {LightCulling::Raster, LightCulling::Analytic})
+            for (const int cell : {8, 16, 32}) {
+                RenderOptions options{2};
+                options.lightGrid = {culling, cell};
+                Renderer renderer(options);
+                Image culled;
+                const RenderStats stats =
+                    renderer.render(l.input(), l.scene.background, id, culled);
+                const std::string what = std::string(id) + ", " +
+                                         std::string(lightCullingName(culling)) + ", cell " +
+                                         std::to_string(cell);
+                EXPECT_EQ(culled.color, all.color) << what;
+                EXPECT_LT(stats.lightGrid.meanLightsPerCell, 0.5 * 300) << what;
+                EXPECT_EQ(stats.lightGrid.layers, int((stats.lightGrid.gridLights + 31) / 32));
+                if (std::string(id) != "presort-lf*")
+                    EXPECT_LE(compare(culled, truth, 1e-5).maxAbs, 1e-5) << what;
+                std::cout << "[ measured ] " << what << ": " << stats.lightGrid.gridLights
+                          << " of 300 lights numbered, " << stats.lightGrid.meanLightsPerCell
+                          << " per cell on average, at most " << stats.lightGrid.maxLightsPerCell
+                          << "\n";
+            }
+    }
+}
 
 // A record holds its surface only where the surface varies over the triangle (oit/README.md
 // "Memory"): the others are shaded at resolve from their material. Lists that interleave both

@@ -146,5 +146,123 @@ TEST(AlphaProgram, ScreenLensIsSeeThroughInsideItsCircle) {
     EXPECT_NEAR(a.evaluate(in), 0.1f + 0.9f * 0.45f, 1e-3f);
 }
 
+// Seed 000 Fig. 4: alpha times clamp(lens distance / radius) times smoothstep(depth / fade).
+TEST(AlphaProgram, LensDepthFadeFadesInsideTheLensAndNearTheCamera) {
+    AlphaProgram a;
+    a.kind = AlphaProgram::Kind::LensDepthFade;
+    a.value = 0.8f;
+    a.lensCenter = {50.5f, 40.5f};
+    a.lensRadius = 10.0f;
+    a.fadeDistance = 2.0f;
+    FragmentInput in;
+    in.viewDepth = 5.0f;
+    in.pixel = {50, 40};
+    EXPECT_EQ(a.evaluate(in), 0.0f) << "the lens's centre is see-through";
+    in.pixel = {55, 40};
+    EXPECT_NEAR(a.evaluate(in), 0.8f * 0.5f, 1e-6f);
+    in.pixel = {80, 40};
+    EXPECT_NEAR(a.evaluate(in), 0.8f, 1e-6f);
+    in.viewDepth = 0.5f;  // t = 0.25: smoothstep 0.15625
+    EXPECT_NEAR(a.evaluate(in), 0.8f * 0.15625f, 1e-6f);
+    a.lensRadius = 0.0f;
+    a.fadeDistance = 0.0f;
+    EXPECT_EQ(a.evaluate(in), 0.8f) << "zero radius and distance leave their factors out";
+}
+
+TEST(AlphaProgram, FresnelTurnsOpaqueAtGrazingAngles) {
+    AlphaProgram a;
+    a.kind = AlphaProgram::Kind::Fresnel;
+    a.value = 0.2f;
+    FragmentInput in;
+    in.worldPosition = glm::vec3(0.0f);
+    in.normal = glm::vec3(0.0f, 0.0f, 3.0f);
+    in.eye = glm::vec3(0.0f, 0.0f, 4.0f);
+    EXPECT_NEAR(a.evaluate(in), 0.2f, 1e-6f) << "normal incidence: the base value";
+    in.eye = glm::vec3(4.0f, 0.0f, 4.0f);  // 45 degrees: (1 - cos)^5 = 0.00215
+    const float m = 1.0f - std::sqrt(0.5f);
+    EXPECT_NEAR(a.evaluate(in), 0.2f + 0.8f * std::pow(m, 5.0f), 1e-6f);
+    in.eye = glm::vec3(4.0f, 0.0f, 0.0f);
+    EXPECT_NEAR(a.evaluate(in), 1.0f, 1e-6f) << "grazing";
+    in.normal = -in.normal;
+    in.eye = glm::vec3(0.0f, 0.0f, 4.0f);
+    EXPECT_NEAR(a.evaluate(in), 0.2f, 1e-6f) << "either side of the surface";
+}
+
+TEST(SpotLight, FullInsideTheInnerConeZeroOutsideTheOuter) {
+    SpotLight s;
+    s.position = glm::vec3(0.0f, 0.0f, 1.0f);
+    s.direction = glm::vec3(0.0f, 0.0f, -1.0f);
+    s.intensity = 1.0f;
+    s.cosInner = std::cos(glm::radians(20.0f));
+    s.cosOuter = std::cos(glm::radians(40.0f));
+    const auto at = [&](float degrees) {
+        const glm::vec3 p(std::tan(glm::radians(degrees)), 0.0f, 0.0f);
+        return sampleLight(s, p).radiance.x * glm::dot(s.position - p, s.position - p);
+    };
+    EXPECT_NEAR(at(0.0f), 1.0f, 1e-6f);
+    EXPECT_NEAR(at(15.0f), 1.0f, 1e-6f);
+    const float t = (std::cos(glm::radians(30.0f)) - s.cosOuter) / (s.cosInner - s.cosOuter);
+    EXPECT_NEAR(at(30.0f), t * t, 1e-5f);
+    EXPECT_EQ(at(45.0f), 0.0f);
+}
+
+// The windowed falloff reaches exactly zero at the range, so culling by it changes nothing.
+TEST(PointLight, RadianceIsExactlyZeroFromItsRangeOn) {
+    const PointLight l{glm::vec3(0.0f), glm::vec3(1.0f), 5.0f, 2.0f};
+    EXPECT_GT(sampleLight(l, glm::vec3(1.999f, 0.0f, 0.0f)).radiance.x, 0.0f);
+    EXPECT_EQ(sampleLight(l, glm::vec3(2.0f, 0.0f, 0.0f)).radiance.x, 0.0f);
+    EXPECT_EQ(sampleLight(l, glm::vec3(0.0f, 3.0f, 0.0f)).radiance.x, 0.0f);
+}
+
+// Karis 2013 at normal incidence (n = l = v = h): D = 1 / (pi alpha^2), G = 1, F = F0, so the
+// radiance under a light of irradiance E is (base (1 - metallic) / pi + F0 / (4 pi alpha^2)) E.
+TEST(Pbr, NormalIncidenceMatchesTheClosedForm) {
+    for (const auto& [roughness, metallic] : {std::pair{0.5f, 0.0f}, {0.3f, 1.0f}, {0.8f, 0.4f}}) {
+        PbrMaterial m;
+        m.color = glm::vec3(0.8f, 0.4f, 0.2f);
+        m.roughness = roughness;
+        m.metallic = metallic;
+        const ShadedFragment f =
+            shade(m, facingUp(), pointLight({0, 0, 1}, 1.0f), glm::vec3(0, 0, 5));
+        const double alpha = double(roughness) * roughness;
+        for (int c = 0; c < 3; ++c) {
+            const double base = m.color[c];
+            const double f0 = 0.04 + (base - 0.04) * metallic;
+            const double expected =
+                base * (1.0 - metallic) / M_PI + f0 / (4.0 * M_PI * alpha * alpha);
+            EXPECT_NEAR(f.color[c], expected, 1e-5 * expected)
+                << "roughness " << roughness << ", metallic " << metallic << ", channel " << c;
+        }
+    }
+}
+
+// Off the normal: with a black base colour (no diffuse, F0 = 0.04) the radiance is the
+// specular lobe alone, D G F / (4 n.l n.v) n.l, here computed in double from Karis 2013's GGX
+// distribution, Smith-Schlick geometry term and Schlick Fresnel.
+TEST(Pbr, SpecularLobeFollowsGgxOffTheNormal) {
+    PbrMaterial m;
+    m.color = glm::vec3(0.0f);  // no diffuse: the specular lobe alone, F0 = 0.04
+    m.roughness = 0.4f;
+    const glm::vec3 eye(0, 0, 5);
+    for (const float degrees : {10.0f, 25.0f, 50.0f}) {
+        const float th = glm::radians(degrees);
+        const glm::vec3 l(std::sin(th), 0.0f, std::cos(th));
+        LightSet lights;
+        lights.directionals.push_back({-l, glm::vec3(1.0f), 1.0f});
+        const ShadedFragment f = shade(m, facingUp(), lights, eye);
+        const double nl = std::cos(double(th)), nv = 1.0;
+        const glm::dvec3 h = glm::normalize(glm::dvec3(l) + glm::dvec3(0, 0, 1));
+        const double nh = h.z, vh = h.z;
+        const double a = 0.16, a2 = a * a, k = 1.4 * 1.4 / 8.0;
+        const double d = a2 / (M_PI * std::pow(nh * nh * (a2 - 1.0) + 1.0, 2.0));
+        const double g = (nl / (nl * (1 - k) + k)) * (nv / (nv * (1 - k) + k));
+        const double fr = 0.04 + 0.96 * std::pow(1.0 - vh, 5.0);
+        const double expected = d * g * fr / (4.0 * nl * nv) * nl;
+        // Float against double: near the lobe's peak q = n.h^2 (a^2 - 1) + 1 cancels to ~0.03,
+        // which leaves the float result ~1e-5 off; a wrong term would be off by percents.
+        EXPECT_NEAR(f.color.r, expected, 1e-4 * expected) << degrees << " degrees";
+    }
+}
+
 }  // namespace
 }  // namespace oitref

@@ -1,0 +1,123 @@
+// The light-culling pass of seed 000 §4.3: a screen-space grid of cells (Fig. 7a), each holding
+// one bit per light that may reach a fragment in it, 32 lights to a word and as many layers of
+// words as there are 32s of lights (Fig. 7b, c). Only lights that can reach the view are
+// numbered. The shade-compositing pass then lights each fragment with the lights of its cell
+// (LightCell) instead of all of them (§4.4).
+//
+// Two builders, both conservative:
+//   Raster   - seed 000's: each light's proxy (a polyhedron around its sphere) is clipped at
+//              the near plane and rasterized conservatively at cell resolution (Fig. 8b: every
+//              cell the polygon overlaps at all), setting the light's bit with an atomic OR.
+//   Analytic - the exact screen-space bounds of the sphere clipped at the near plane (Mara and
+//              McGuire 2013), whose cell rectangle gets the bit.
+// A light lights nothing beyond its range (lights.h), so a fragment it reaches lies in its
+// sphere, in front of the near plane, and on the ray through its pixel's centre: that centre
+// lies in the projection of the clipped sphere, which both builders cover. Culling therefore
+// leaves out only lights that contribute exactly zero, and LightCell visits the rest in
+// LightSet's order: the image is the same as with all lights.
+#pragma once
+
+#include "lights.h"
+
+#include <glm/glm.hpp>
+
+#include <bit>
+#include <cstdint>
+#include <functional>
+#include <string_view>
+#include <vector>
+
+namespace oitref {
+
+enum class LightCulling {
+    None,      // every fragment sees every light
+    Raster,    // proxies rasterized conservatively (seed 000)
+    Analytic,  // screen-space bounds of the clipped sphere (Mara and McGuire 2013)
+};
+
+// "none", "raster", "analytic"; false when the name is none of them.
+bool parseLightCulling(std::string_view name, LightCulling& out);
+std::string_view lightCullingName(LightCulling c);
+
+struct LightGridSettings {
+    LightCulling culling = LightCulling::None;
+    int cellSize = 16;  // pixels per cell side
+};
+
+// The camera the grid is built for: the pipeline's matrices and viewport (raster/mesh.h View).
+struct GridCamera {
+    glm::mat4 viewFromWorld{1.0f};
+    glm::mat4 clipFromView{1.0f};
+    int width = 0, height = 0;
+};
+
+// The lights of one cell, visited as LightSet::forEachSample visits all of them: local lights
+// whose bit is set, in ascending order, then every directional light.
+struct LightCell {
+    const LightSet* lights = nullptr;
+    const std::uint32_t* words = nullptr;  // `layers` words
+    const std::uint32_t* local = nullptr;  // grid light -> index among points, then spots
+    int layers = 0;
+
+    template <class F> void forEachSample(const glm::vec3& p, F&& f) const {
+        const std::uint32_t points = std::uint32_t(lights->points.size());
+        for (int k = 0; k < layers; ++k)
+            for (std::uint32_t w = words[k]; w != 0; w &= w - 1) {
+                const std::uint32_t i = local[std::size_t(k) * 32 + std::countr_zero(w)];
+                if (i < points)
+                    f(sampleLight(lights->points[i], p));
+                else
+                    f(sampleLight(lights->spots[i - points], p));
+            }
+        for (const DirectionalLight& l : lights->directionals) f(sampleLight(l, p));
+    }
+};
+
+class LightGrid {
+public:
+    // Calls body(i) for i in [0, count), possibly concurrently (the pipeline's Executor).
+    using ParallelFor =
+        std::function<void(std::size_t count, const std::function<void(std::size_t)>& body)>;
+
+    // Culls and bins `lights` (kept by pointer: it must outlive the grid's use) for `camera`,
+    // one light per parallelFor item (one after another when it is empty). The bits are set
+    // with atomic ORs, so the grid is the same whatever the order.
+    void build(const LightSet& lights, const GridCamera& camera, const LightGridSettings& settings,
+               const ParallelFor& parallelFor = {});
+
+    int cellsX() const { return cellsX_; }
+    int cellsY() const { return cellsY_; }
+    int cellSize() const { return cellSize_; }
+    int layers() const { return layers_; }
+    // Lights numbered in the grid: the point and spot lights that can reach the view.
+    std::size_t gridLights() const { return local_.size(); }
+
+    LightCell cellAt(int cx, int cy) const {
+        const std::size_t c = std::size_t(cy) * std::size_t(cellsX_) + std::size_t(cx);
+        return {lights_, words_.data() + c * std::size_t(layers_), local_.data(), layers_};
+    }
+    LightCell cellOfPixel(int x, int y) const { return cellAt(x / cellSize_, y / cellSize_); }
+    // Lights whose bit is set in cell (cx, cy).
+    int lightsInCell(int cx, int cy) const;
+
+private:
+    struct Sphere {
+        glm::dvec3 centre;
+        double radius;  // 0: unbounded
+    };
+    void binRaster(std::uint32_t light, const Sphere& s);
+    bool binAnalytic(std::uint32_t light, const Sphere& s);
+    void rasterizeConservative(std::uint32_t light, const std::vector<glm::dvec2>& polygon);
+    glm::dvec2 toCells(const glm::dvec4& clip) const;
+    void setRect(std::uint32_t light, int x0, int y0, int x1, int y1);
+    void setBit(std::uint32_t light, int cx, int cy);
+
+    const LightSet* lights_ = nullptr;
+    int cellsX_ = 0, cellsY_ = 0, cellSize_ = 1, layers_ = 0;
+    int width_ = 0, height_ = 0;
+    glm::dmat4 viewFromWorld_{1.0}, clipFromView_{1.0};
+    std::vector<std::uint32_t> local_;
+    std::vector<std::uint32_t> words_;  // cell-major: words_[cell * layers + light / 32]
+};
+
+}  // namespace oitref
