@@ -15,3 +15,8 @@ add_executable(abuffer_bench abuffer_bench.cpp)
 target_include_directories(abuffer_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(abuffer_bench PRIVATE oitref_oit oitref_scenes benchmark::benchmark
                       oitref_warnings oitref_opt)
+
+add_executable(light_bench light_bench.cpp)
+target_include_directories(light_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(light_bench PRIVATE oitref_oit oitref_scenes benchmark::benchmark
+                      oitref_warnings oitref_opt)

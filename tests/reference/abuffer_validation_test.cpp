@@ -53,7 +53,10 @@ const char* const kScenes[] = {"planes",
                                "engine",
                                "engine:material=lens",
                                "three-meshes-pan",
-                               "many-lights:lights=64"};
+                               "many-lights:lights=64",
+                               "engine:material=pbr-lens",
+                               "atrium",
+                               "atrium:eye=[3.2,3.5,2],target=[-4,1.5,-4]"};
 
 const char* const kExact[] = {"ppll-postsort",     "ppll-postmerge16", "presort-lf",
                               "presort-lf-merge2", "presort-lf-bp",    "presort-cs"};
@@ -116,8 +119,9 @@ TEST(LightGrid, CullingChangesNoPixel) {
                 EXPECT_EQ(culled.color, all.color) << what;
                 EXPECT_LT(stats.lightGrid.meanLightsPerCell, 0.5 * 300) << what;
                 EXPECT_EQ(stats.lightGrid.layers, int((stats.lightGrid.gridLights + 31) / 32));
-                if (std::string(id) != "presort-lf*")
+                if (std::string(id) != "presort-lf*") {
                     EXPECT_LE(compare(culled, truth, 1e-5).maxAbs, 1e-5) << what;
+                }
                 std::cout << "[ measured ] " << what << ": " << stats.lightGrid.gridLights
                           << " of 300 lights numbered, " << stats.lightGrid.meanLightsPerCell
                           << " per cell on average, at most " << stats.lightGrid.maxLightsPerCell

@@ -129,13 +129,31 @@ TEST(BuiltinSoup, OneObjectAndMaterialPerTriangle) {
     EXPECT_EQ(std::unique(materials.begin(), materials.end()), materials.end());
 }
 
+TEST(ManyLights, LightsFollowTheParametersAndTheSeed) {
+    const Scene a = loadScene("many-lights:lights=300,radius=0.5,seed=4");
+    const Scene b = loadScene("many-lights:lights=300,radius=0.5,seed=4");
+    const Scene c = loadScene("many-lights:lights=300,radius=0.5,seed=5");
+    ASSERT_EQ(a.lights.points.size(), 300u);
+    for (const PointLight& l : a.lights.points) {
+        EXPECT_EQ(l.range, 0.5f);
+        EXPECT_GE(l.position.y, 0.15f);
+        EXPECT_LE(l.position.y, 2.8f);
+    }
+    EXPECT_EQ(a.lights.points[17].position, b.lights.points[17].position);
+    EXPECT_NE(a.lights.points[17].position, c.lights.points[17].position);
+    EXPECT_THROW(loadScene("many-lights:radius=0"), SceneError);
+    EXPECT_THROW(loadScene("many-lights:lights=-1"), SceneError);
+    EXPECT_TRUE(std::holds_alternative<PbrMaterial>(a.materials[0]));
+}
+
 TEST(SceneList, BuiltinsFirstThenFilesWithSummaries) {
     const std::vector<SceneListing> list = listScenes();
     ASSERT_GE(list.size(), 2u);
     EXPECT_EQ(list[0].name, "planes");
     EXPECT_EQ(list[1].name, "soup");
-    for (const char* name : {"cyclic-triangles", "deep", "deep-occluded", "engine", "hairball",
-                             "half-moon", "intersecting", "three-objects", "wide"}) {
+    EXPECT_EQ(list[2].name, "many-lights");
+    for (const char* name : {"atrium", "cyclic-triangles", "deep", "deep-occluded", "engine",
+                             "hairball", "half-moon", "intersecting", "three-objects", "wide"}) {
         const auto it = std::find_if(list.begin(), list.end(),
                                      [&](const SceneListing& l) { return l.name == name; });
         ASSERT_NE(it, list.end()) << name;

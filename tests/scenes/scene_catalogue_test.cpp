@@ -50,7 +50,10 @@ INSTANTIATE_TEST_SUITE_P(
         CatalogueEntry{"wide", 10, 10}, CatalogueEntry{"deep", 10, 10},
         CatalogueEntry{"deep-occluded", 11, 10}, CatalogueEntry{"hairball:count=50", 1, 1},
         CatalogueEntry{"engine", 1, 1}, CatalogueEntry{"engine:material=opaque", 1, 0},
-        CatalogueEntry{"engine:material=lens", 1, 1}, CatalogueEntry{"three-meshes-pan", 3, 3}),
+        CatalogueEntry{"engine:material=lens", 1, 1}, CatalogueEntry{"three-meshes-pan", 3, 3},
+        CatalogueEntry{"engine:material=pbr-glass", 1, 1},
+        CatalogueEntry{"engine:material=pbr-lens", 1, 1},
+        CatalogueEntry{"engine:material=pbr-opaque", 1, 0}, CatalogueEntry{"atrium", 33, 16}),
     [](const ::testing::TestParamInfo<CatalogueEntry>& p) {
         std::string name = p.param.spec;
         for (char& c : name)

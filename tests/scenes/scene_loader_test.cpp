@@ -53,6 +53,40 @@ TEST(SceneLoader, MinimalSceneLoads) {
     EXPECT_EQ(s.camera.width, 1024);
 }
 
+// Seed 000's materials and lights: the physically based model, the lens / depth fade-out and
+// Fresnel alpha programs, and spot lights.
+TEST(SceneLoader, ReadsPbrMaterialsAlphaProgramsAndSpotLights) {
+    TempSceneDir dir;
+    const std::string materials =
+        R"("m": {"model": "pbr", "color": [0.5, 0.6, 0.7], "roughness": 0.3, "metallic": 1,
+                 "alpha": {"kind": "lens-depth-fade", "value": 0.7, "center": [10, 20],
+                           "radius": 30, "fade_distance": 0.5}},
+           "f": {"model": "pbr", "alpha": {"kind": "fresnel", "value": 0.1}})";
+    std::string text = sceneWith(R"("width": 100, "height": 80)", materials, kTriangle);
+    text.pop_back();
+    text += R"(, "lights": {"spot": [{"position": [0, 3, 0], "direction": [0, -2, 0],
+        "range": 5, "inner_deg": 10, "outer_deg": 20, "intensity": 4}]}})";
+    const Scene s = loadSceneFile(dir.write("pbr.json", text));
+    const PbrMaterial& m = std::get<PbrMaterial>(s.materials[0]);
+    EXPECT_EQ(m.roughness, 0.3f);
+    EXPECT_EQ(m.metallic, 1.0f);
+    EXPECT_EQ(m.alpha.kind, AlphaProgram::Kind::LensDepthFade);
+    EXPECT_EQ(m.alpha.lensCenter, glm::vec2(10, 20));
+    EXPECT_EQ(m.alpha.fadeDistance, 0.5f);
+    EXPECT_EQ(std::get<PbrMaterial>(s.materials[1]).alpha.kind, AlphaProgram::Kind::Fresnel);
+    ASSERT_EQ(s.lights.spots.size(), 1u);
+    EXPECT_EQ(s.lights.spots[0].direction, glm::vec3(0, -1, 0));
+    EXPECT_NEAR(s.lights.spots[0].cosOuter, std::cos(glm::radians(20.0f)), 1e-7f);
+    std::string cone = sceneWith("", kMaterial, kTriangle);
+    cone.pop_back();
+    cone += R"(, "lights": {"spot": [{"position": [0, 0, 0], "direction": [0, 0, -1],
+        "inner_deg": 30, "outer_deg": 20}]}})";
+    expectMentions(errorOf(dir.write("cone.json", cone)), {"lights.spot[0]", "inner_deg"});
+    expectMentions(errorOf(dir.write("model.json", sceneWith("", R"("m": {"model": "ggx"})",
+                                                             kTriangle))),
+                   {"materials.m.model", "\"pbr\""});
+}
+
 TEST(SceneLoader, MalformedJsonNamesFileAndLine) {
     TempSceneDir dir;
     const auto file = dir.write("bad.json", "{\n  \"camera\": {\n    \"width\": 10,\n  }\n}\n");
@@ -284,9 +318,9 @@ TEST(SceneLoader, SceneDirectoryFollowsEnvironment) {
     ::unsetenv("OITREF_SCENE_DIR");
     EXPECT_EQ(found, dir.path());
     EXPECT_EQ(s.objects.size(), 1u);
-    ASSERT_EQ(list.size(), 3u);  // planes, soup, mine
-    EXPECT_EQ(list[2].name, "mine");
-    EXPECT_EQ(list[2].summary, "a test scene");
+    ASSERT_EQ(list.size(), 4u);  // planes, soup, many-lights, mine
+    EXPECT_EQ(list[3].name, "mine");
+    EXPECT_EQ(list[3].summary, "a test scene");
 }
 
 }  // namespace
