@@ -82,6 +82,11 @@ void addStrategyOptions(CLI::App* cmd, oitref::StrategyOptions& s, oitref::Execu
     cmd->add_option("--light-cell", lightGrid.cellSize, "Light grid cell size in pixels")
         ->capture_default_str()
         ->check(CLI::Range(1, 1024));
+    cmd->add_option("--light-slices", lightGrid.depthSlices,
+                    "Depth-aware light culling: slices of view depth per light-grid cell "
+                    "(clustered shading; 0 = a 2D grid)")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 64));
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 //                    per cell. Without a grid, shading cost follows the lights in the scene;
 //                    with one, the lights that reach each cell.
 //   BM_LightCellSize cell sizes 8 ... 64 at 256 lights, both builders.
+//   BM_LightSlices   depth-aware culling: 0 (2D), 8, 16, 32 depth slices per 16 px cell, at 256
+//                    and 1024 lights, the raster builder.
 // Each iteration renders one frame through Renderer::render (the grid is rebuilt per frame).
 #include "oit/renderer.h"
 #include "scenes/scene_loader.h"
@@ -17,12 +19,13 @@ namespace {
 
 const LightCulling kCullings[] = {LightCulling::None, LightCulling::Raster, LightCulling::Analytic};
 
-void runFrames(benchmark::State& state, int lights, LightCulling culling, int cellSize) {
+void runFrames(benchmark::State& state, int lights, LightCulling culling, int cellSize,
+               int slices = 0) {
     const Scene scene = loadScene("many-lights:lights=" + std::to_string(lights));
     const std::vector<Draw> draws = scene.draws();
     const FrameInput in = frameInput(scene, 0, draws);
     RenderOptions options{2};
-    options.lightGrid = {culling, cellSize};
+    options.lightGrid = {culling, cellSize, slices};
     Renderer renderer(options);
     Image image;
     RenderStats last = renderer.render(in, scene.background, "presort-lf", image);
@@ -42,9 +45,11 @@ void runFrames(benchmark::State& state, int lights, LightCulling culling, int ce
     state.counters["max_lights_per_cell"] =
         culling == LightCulling::None ? double(lights) : last.lightGrid.maxLightsPerCell;
     state.counters["grid_lights"] = double(last.lightGrid.gridLights);
+    state.counters["lights_per_slice"] =
+        culling == LightCulling::None ? double(lights) : last.lightGrid.meanLightsPerSlice;
     state.counters["composited"] = last.report.counter("composited");
     state.SetLabel(std::string(lightCullingName(culling)) + " lights=" + std::to_string(lights) +
-                   " cell=" + std::to_string(cellSize));
+                   " cell=" + std::to_string(cellSize) + " slices=" + std::to_string(slices));
 }
 
 // args: lights, culling index
@@ -64,6 +69,16 @@ void BM_LightCellSize(benchmark::State& state) {
 BENCHMARK(BM_LightCellSize)
     ->ArgsProduct({{8, 16, 32, 64}, {1, 2}})
     ->ArgNames({"cell", "culling"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// args: lights, slices
+void BM_LightSlices(benchmark::State& state) {
+    runFrames(state, int(state.range(0)), LightCulling::Raster, 16, int(state.range(1)));
+}
+BENCHMARK(BM_LightSlices)
+    ->ArgsProduct({{256, 1024}, {0, 8, 16, 32}})
+    ->ArgNames({"lights", "slices"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -586,15 +586,17 @@ private:
         TileCounters c;
         // Blends one fragment into its pixel; false once compositing should stop.
         RecordShader shader(frame, view);
-        const auto lightsOf = [&frame](const PixelResolve<kGrid>& p) -> const auto& {
+        // The lights of a fragment at `key` in pixel p: its cell's (and depth slice's) or all.
+        const auto lightsOf = [&frame](const PixelResolve<kGrid>& p,
+                                       FragmentKey key) -> decltype(auto) {
             if constexpr (kGrid)
-                return p.cell;
+                return p.cell.inSlice(frame.lightGrid->sliceOf(keyDepth(key)));
             else
                 return *frame.lights;
         };
         const auto blend = [&](PixelResolve<kGrid>& p, FragmentKey key, std::uint32_t record) {
             if (key >= p.opaque) return false;
-            p.acc = compositing::under(p.acc, shader.premultiplied(record, lightsOf(p)));
+            p.acc = compositing::under(p.acc, shader.premultiplied(record, lightsOf(p, key)));
             ++p.composited;
             return !(early && p.acc.a >= saturation);
         };
@@ -629,7 +631,7 @@ private:
                     PixelResolve<kGrid>& p = pixels[std::size_t(i)];
                     if (p.opaque != kFarthestKey) {
                         const glm::vec3 lit =
-                            radiance(frame, view.opaqueSurface(p.slot), lightsOf(p));
+                            radiance(frame, view.opaqueSurface(p.slot), lightsOf(p, p.opaque));
                         p.acc = compositing::under(p.acc, glm::vec4(lit, 1.0f));
                     }
                     p.acc = compositing::under(p.acc, background);

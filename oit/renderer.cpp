@@ -95,17 +95,20 @@ LightGridStats Renderer::cullLights(const FrameInput& input) {
     s.cellsX = lightGrid_.cellsX();
     s.cellsY = lightGrid_.cellsY();
     s.layers = lightGrid_.layers();
+    s.slices = lightGrid_.slices();
     s.lights = input.lights->localCount();
     s.gridLights = lightGrid_.gridLights();
-    double sum = 0;
+    double sum = 0, sliced = 0;
     for (int cy = 0; cy < s.cellsY; ++cy)
         for (int cx = 0; cx < s.cellsX; ++cx) {
             const double n = lightGrid_.lightsInCell(cx, cy);
             sum += n;
             s.maxLightsPerCell = std::max(s.maxLightsPerCell, n);
+            for (int k = 0; k < s.slices; ++k) sliced += lightGrid_.lightsInSlice(cx, cy, k);
         }
     const double cells = double(s.cellsX) * double(s.cellsY);
     s.meanLightsPerCell = cells > 0 ? sum / cells : 0.0;
+    s.meanLightsPerSlice = cells > 0 ? sliced / (cells * s.slices) : 0.0;
     return s;
 }
 

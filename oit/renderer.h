@@ -38,10 +38,11 @@ struct RenderOptions {
 // What the light-culling pass built.
 struct LightGridStats {
     LightCulling culling = LightCulling::None;
-    int cellSize = 0, cellsX = 0, cellsY = 0, layers = 0;
+    int cellSize = 0, cellsX = 0, cellsY = 0, slices = 1, layers = 0;
     std::size_t lights = 0;      // point and spot lights in the scene
     std::size_t gridLights = 0;  // of them, those that can reach the view
-    double meanLightsPerCell = 0, maxLightsPerCell = 0;
+    double meanLightsPerCell = 0, maxLightsPerCell = 0;  // in any slice of the cell
+    double meanLightsPerSlice = 0;  // over every slice of every cell (= per cell in 2D)
     double ms = 0;
 };
 

@@ -154,6 +154,7 @@ void LightGrid::build(const LightSet& lights, const GridCamera& camera,
     height_ = camera.height;
     viewFromWorld_ = glm::dmat4(camera.viewFromWorld);
     clipFromView_ = glm::dmat4(camera.clipFromView);
+    setSlices(settings.depthSlices);
 
     // Number the local lights that can reach the view: a sphere wholly outside a plane of the
     // frustum (Gribb and Hartmann's planes of clipFromWorld) lights no fragment.
@@ -180,17 +181,19 @@ void LightGrid::build(const LightSet& lights, const GridCamera& camera,
     for (const PointLight& l : lights.points) consider(l.position, l.range);
     for (const SpotLight& l : lights.spots) consider(l.position, l.range);
     layers_ = int((local_.size() + 31) / 32);
-    words_.assign(std::size_t(cellsX_) * std::size_t(cellsY_) * std::size_t(layers_), 0u);
+    words_.assign(std::size_t(cellsX_) * std::size_t(cellsY_) * std::size_t(slices_) *
+                      std::size_t(layers_),
+                  0u);
 
     const auto bin = [&](std::size_t light) {
         const Sphere& s = spheres[light];
-        const auto l = std::uint32_t(light);
+        const Target t = target(std::uint32_t(light), s);
         if (s.radius == 0.0 || settings.culling == LightCulling::None)
-            setRect(l, 0, 0, cellsX_ - 1, cellsY_ - 1);
-        else if (settings.culling == LightCulling::Analytic && binAnalytic(l, s))
+            setRect(t, 0, 0, cellsX_ - 1, cellsY_ - 1);
+        else if (settings.culling == LightCulling::Analytic && binAnalytic(t, s))
             return;
         else
-            binRaster(l, s);
+            binRaster(t, s);
     };
     if (parallelFor)
         parallelFor(spheres.size(), bin);
@@ -201,24 +204,84 @@ void LightGrid::build(const LightSet& lights, const GridCamera& camera,
 int LightGrid::lightsInCell(int cx, int cy) const {
     const LightCell c = cellAt(cx, cy);
     int n = 0;
+    for (int k = 0; k < layers_; ++k) {
+        std::uint32_t any = 0;
+        for (int slice = 0; slice < slices_; ++slice) any |= c.inSlice(slice).words[k];
+        n += std::popcount(any);
+    }
+    return n;
+}
+
+int LightGrid::lightsInSlice(int cx, int cy, int slice) const {
+    const LightCell c = cellAt(cx, cy).inSlice(slice);
+    int n = 0;
     for (int k = 0; k < layers_; ++k) n += std::popcount(c.words[k]);
     return n;
 }
 
-void LightGrid::setBit(std::uint32_t light, int cx, int cy) {
-    std::uint32_t& word =
-        words_[(std::size_t(cy) * std::size_t(cellsX_) + std::size_t(cx)) * std::size_t(layers_) +
-               light / 32];
-    std::atomic_ref(word).fetch_or(1u << (light % 32), std::memory_order_relaxed);
+// Slices of view distance d from near n to far f, geometric under a perspective projection
+// (d_k = n (f / n)^(k / S), as clustered shading cuts them) and even under an orthographic one,
+// kept as the window depth where each starts. Other projections get one slice.
+void LightGrid::setSlices(int requested) {
+    slices_ = 1;
+    sliceStarts_.assign(1, 0.0f);
+    if (requested <= 1) return;
+    const glm::dmat4& P = clipFromView_;
+    const bool depthAlone = P[0][2] == 0.0 && P[1][2] == 0.0 && P[0][3] == 0.0 && P[1][3] == 0.0;
+    const bool perspective = depthAlone && P[2][3] == -1.0 && P[3][3] == 0.0;
+    const bool orthographic = depthAlone && P[2][3] == 0.0 && P[3][3] == 1.0;
+    if (!perspective && !orthographic) return;
+    // z_ndc = -1 and +1: where P22 z + P32 = -/+ (P23 z + P33).
+    const double zNear = -(P[3][2] + P[3][3]) / (P[2][2] + P[2][3]);
+    const double zFar = (P[3][3] - P[3][2]) / (P[2][2] - P[2][3]);
+    const double n = -zNear, f = -zFar;
+    if (!(n > 0.0 && f > n)) return;
+    std::vector<float> starts;
+    for (int k = 0; k < requested; ++k) {
+        const double t = double(k) / requested;
+        const double d = perspective ? n * std::pow(f / n, t) : n + (f - n) * t;
+        starts.push_back(k == 0 ? 0.0f : float(windowDepth(d)));
+        if (k > 0 && !(starts[std::size_t(k)] > starts[std::size_t(k) - 1])) return;
+    }
+    slices_ = requested;
+    sliceStarts_ = std::move(starts);
 }
 
-void LightGrid::setRect(std::uint32_t light, int x0, int y0, int x1, int y1) {
+double LightGrid::windowDepth(double distance) const {
+    const glm::dmat4& P = clipFromView_;
+    const double z = -distance;
+    return 0.5 * (P[2][2] * z + P[3][2]) / (P[2][3] * z + P[3][3]) + 0.5;
+}
+
+// The light and the slices its sphere's view-depth range meets, widened by a margin far
+// above the rounding of a fragment's window depth.
+LightGrid::Target LightGrid::target(std::uint32_t light, const Sphere& s) const {
+    if (slices_ == 1 || s.radius == 0.0) return {light, 0, slices_ - 1};
+    constexpr double kDepthMargin = 1e-5;
+    const double d = -(viewFromWorld_ * DVec4(s.centre, 1.0)).z;
+    const double r = s.radius * lengthScale(viewFromWorld_);
+    const double lo = windowDepth(std::max(d - r, 1e-30)) - kDepthMargin;
+    const double hi = windowDepth(std::max(d + r, 1e-30)) + kDepthMargin;
+    return {light, sliceOf(float(std::max(lo, 0.0))), sliceOf(float(std::min(hi, 1.0)))};
+}
+
+void LightGrid::setBit(const Target& t, int cx, int cy) {
+    const std::size_t cell = std::size_t(cy) * std::size_t(cellsX_) + std::size_t(cx);
+    for (int slice = t.firstSlice; slice <= t.lastSlice; ++slice) {
+        std::uint32_t& word =
+            words_[(cell * std::size_t(slices_) + std::size_t(slice)) * std::size_t(layers_) +
+                   t.light / 32];
+        std::atomic_ref(word).fetch_or(1u << (t.light % 32), std::memory_order_relaxed);
+    }
+}
+
+void LightGrid::setRect(const Target& t, int x0, int y0, int x1, int y1) {
     x0 = std::max(x0, 0);
     y0 = std::max(y0, 0);
     x1 = std::min(x1, cellsX_ - 1);
     y1 = std::min(y1, cellsY_ - 1);
     for (int cy = y0; cy <= y1; ++cy)
-        for (int cx = x0; cx <= x1; ++cx) setBit(light, cx, cy);
+        for (int cx = x0; cx <= x1; ++cx) setBit(t, cx, cy);
 }
 
 DVec2 LightGrid::toCells(const DVec4& clip) const {
@@ -227,7 +290,7 @@ DVec2 LightGrid::toCells(const DVec4& clip) const {
             (0.5 - clip.y * iw * 0.5) * height_ / cellSize_};
 }
 
-void LightGrid::binRaster(std::uint32_t light, const Sphere& s) {
+void LightGrid::binRaster(const Target& t, const Sphere& s) {
     const Proxy& proxy = unitSphereProxy();
     const glm::dmat4 clipFromWorld = clipFromView_ * viewFromWorld_;
     std::vector<DVec4> clip;
@@ -243,14 +306,13 @@ void LightGrid::binRaster(std::uint32_t light, const Sphere& s) {
         std::vector<DVec2> cells;
         for (const DVec4& v : polygon)
             if (v.w > 0.0) cells.push_back(toCells(v));
-        if (cells.size() == polygon.size() && cells.size() >= 3)
-            rasterizeConservative(light, cells);
+        if (cells.size() == polygon.size() && cells.size() >= 3) rasterizeConservative(t, cells);
     }
 }
 
 // Every cell the convex polygon overlaps at all (Fig. 8b): the cells of its bounding box that
 // no edge separates from it (the separating axis test of a box and a convex polygon).
-void LightGrid::rasterizeConservative(std::uint32_t light, const std::vector<DVec2>& p) {
+void LightGrid::rasterizeConservative(const Target& t, const std::vector<DVec2>& p) {
     DVec2 lo(INFINITY), hi(-INFINITY);
     double area = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -266,7 +328,7 @@ void LightGrid::rasterizeConservative(std::uint32_t light, const std::vector<DVe
     if (x0 > x1 || y0 > y1) return;
     // A polygon seen edge-on has no inside to test against: its bounding box covers it.
     if (std::abs(area) < 1e-12) {
-        setRect(light, x0, y0, x1, y1);
+        setRect(t, x0, y0, x1, y1);
         return;
     }
     const double side = area > 0.0 ? 1.0 : -1.0;
@@ -280,14 +342,14 @@ void LightGrid::rasterizeConservative(std::uint32_t light, const std::vector<DVe
                 const DVec2 corner(out.x > 0.0 ? cx : cx + 1, out.y > 0.0 ? cy : cy + 1);
                 separated = glm::dot(out, corner - p[i]) > kCellMargin * glm::length(out);
             }
-            if (!separated) setBit(light, cx, cy);
+            if (!separated) setBit(t, cx, cy);
         }
 }
 
 // Cells of the bounds of the sphere's projection, clipped at the near plane, for projections
 // where a screen axis depends on its view axis and depth only: perspective (w = -z) and
 // orthographic (w = 1). False for any other matrix (the caller rasterizes the proxy instead).
-bool LightGrid::binAnalytic(std::uint32_t light, const Sphere& s) {
+bool LightGrid::binAnalytic(const Target& t, const Sphere& s) {
     const glm::dmat4& P = clipFromView_;  // P[column][row]
     const bool axesSeparate = P[1][0] == 0.0 && P[0][1] == 0.0 && P[3][0] == 0.0 &&
                               P[3][1] == 0.0 && P[0][3] == 0.0 && P[1][3] == 0.0;
@@ -322,7 +384,7 @@ bool LightGrid::binAnalytic(std::uint32_t light, const Sphere& s) {
     const double x0 = cellX(ndc[0][0]) - kCellMargin, x1 = cellX(ndc[0][1]) + kCellMargin;
     const double y0 = cellY(ndc[1][1]) - kCellMargin, y1 = cellY(ndc[1][0]) + kCellMargin;
     if (x1 < 0.0 || y1 < 0.0 || x0 >= cellsX_ || y0 >= cellsY_) return true;
-    setRect(light, int(std::floor(std::max(x0, 0.0))), int(std::floor(std::max(y0, 0.0))),
+    setRect(t, int(std::floor(std::max(x0, 0.0))), int(std::floor(std::max(y0, 0.0))),
             int(std::floor(std::min(x1, double(cellsX_)))),
             int(std::floor(std::min(y1, double(cellsY_)))));
     return true;

@@ -10,6 +10,11 @@
 //              cell the polygon overlaps at all), setting the light's bit with an atomic OR.
 //   Analytic - the exact screen-space bounds of the sphere clipped at the near plane (Mara and
 //              McGuire 2013), whose cell rectangle gets the bit.
+// Depth-aware culling (seed 000 §6's future work; clustered shading, Olsson et al. 2012): with
+// depthSlices > 0 each cell is cut into slices of view depth, geometric from the near to the far
+// plane, and a light's bit is set only in the slices its sphere's depth range meets; a fragment
+// is lit by the lights of its own slice, found from its window depth.
+//
 // A light lights nothing beyond its range (lights.h), so a fragment it reaches lies in its
 // sphere, in front of the near plane, and on the ray through its pixel's centre: that centre
 // lies in the projection of the clipped sphere, which both builders cover. Culling therefore
@@ -41,7 +46,8 @@ std::string_view lightCullingName(LightCulling c);
 
 struct LightGridSettings {
     LightCulling culling = LightCulling::None;
-    int cellSize = 16;  // pixels per cell side
+    int cellSize = 16;    // pixels per cell side
+    int depthSlices = 0;  // 0: a 2D grid; else slices of view depth per cell (at most 64)
 };
 
 // The camera the grid is built for: the pipeline's matrices and viewport (raster/mesh.h View).
@@ -51,13 +57,20 @@ struct GridCamera {
     int width = 0, height = 0;
 };
 
-// The lights of one cell, visited as LightSet::forEachSample visits all of them: local lights
-// whose bit is set, in ascending order, then every directional light.
+// The lights of one cell (of one depth slice of it), visited as LightSet::forEachSample visits
+// all of them: local lights whose bit is set, in ascending order, then every directional light.
 struct LightCell {
     const LightSet* lights = nullptr;
     const std::uint32_t* words = nullptr;  // `layers` words
     const std::uint32_t* local = nullptr;  // grid light -> index among points, then spots
     int layers = 0;
+
+    // The same cell's slice `slice` (cellAt gives slice 0; slices follow one another).
+    LightCell inSlice(int slice) const {
+        LightCell c = *this;
+        c.words += std::size_t(slice) * std::size_t(layers);
+        return c;
+    }
 
     template <class F> void forEachSample(const glm::vec3& p, F&& f) const {
         const std::uint32_t points = std::uint32_t(lights->points.size());
@@ -92,29 +105,52 @@ public:
     // Lights numbered in the grid: the point and spot lights that can reach the view.
     std::size_t gridLights() const { return local_.size(); }
 
+    // Depth slices per cell: 1 for a 2D grid.
+    int slices() const { return slices_; }
+
+    // Slice 0 of cell (cx, cy); LightCell::inSlice(sliceOf(depth)) gives a fragment's.
     LightCell cellAt(int cx, int cy) const {
         const std::size_t c = std::size_t(cy) * std::size_t(cellsX_) + std::size_t(cx);
-        return {lights_, words_.data() + c * std::size_t(layers_), local_.data(), layers_};
+        return {lights_, words_.data() + c * std::size_t(slices_) * std::size_t(layers_),
+                local_.data(), layers_};
     }
     LightCell cellOfPixel(int x, int y) const { return cellAt(x / cellSize_, y / cellSize_); }
-    // Lights whose bit is set in cell (cx, cy).
+    // The slice of a fragment at window depth `depth`.
+    int sliceOf(float depth) const {
+        int s = 0;
+        while (s + 1 < slices_ && depth >= sliceStarts_[std::size_t(s + 1)]) ++s;
+        return s;
+    }
+    // Lights whose bit is set in some slice of cell (cx, cy).
     int lightsInCell(int cx, int cy) const;
+    // Lights whose bit is set in slice `slice` of cell (cx, cy).
+    int lightsInSlice(int cx, int cy, int slice) const;
 
 private:
     struct Sphere {
         glm::dvec3 centre;
         double radius;  // 0: unbounded
     };
-    void binRaster(std::uint32_t light, const Sphere& s);
-    bool binAnalytic(std::uint32_t light, const Sphere& s);
-    void rasterizeConservative(std::uint32_t light, const std::vector<glm::dvec2>& polygon);
+    // A light being binned, and the depth slices its sphere meets.
+    struct Target {
+        std::uint32_t light;
+        int firstSlice, lastSlice;
+    };
+    void binRaster(const Target& t, const Sphere& s);
+    bool binAnalytic(const Target& t, const Sphere& s);
+    void rasterizeConservative(const Target& t, const std::vector<glm::dvec2>& polygon);
     glm::dvec2 toCells(const glm::dvec4& clip) const;
-    void setRect(std::uint32_t light, int x0, int y0, int x1, int y1);
-    void setBit(std::uint32_t light, int cx, int cy);
+    void setRect(const Target& t, int x0, int y0, int x1, int y1);
+    void setBit(const Target& t, int cx, int cy);
+    void setSlices(int requested);
+    double windowDepth(double distance) const;  // of a point at this view distance
+    Target target(std::uint32_t light, const Sphere& s) const;
 
     const LightSet* lights_ = nullptr;
     int cellsX_ = 0, cellsY_ = 0, cellSize_ = 1, layers_ = 0;
     int width_ = 0, height_ = 0;
+    int slices_ = 1;
+    std::vector<float> sliceStarts_;  // window depth where each slice starts
     glm::dmat4 viewFromWorld_{1.0}, clipFromView_{1.0};
     std::vector<std::uint32_t> local_;
     std::vector<std::uint32_t> words_;  // cell-major: words_[cell * layers + light / 32]

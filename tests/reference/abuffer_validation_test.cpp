@@ -96,8 +96,8 @@ INSTANTIATE_TEST_SUITE_P(Catalogue, ABufferVsReference, testing::ValuesIn(kScene
 
 // The light grid (seed 000 §4.3) leaves out only lights that contribute exactly zero and
 // visits the rest in the order of the full light loop, so the shade-compositing pass gives the
-// same bits with it as without it, for both builders and any cell size; and the ground truth,
-// which always lights with every light, still holds.
+// same bits with it as without it, for both builders, any cell size and with depth slices; and the
+// ground truth, which always lights with every light, still holds.
 TEST(LightGrid, CullingChangesNoPixel) {
     const Loaded l("many-lights:lights=300,width=160,height=120");
     const ReferenceResult truth = renderReference(l.input(), l.scene.background, {});
@@ -106,16 +106,16 @@ TEST(LightGrid, CullingChangesNoPixel) {
         Renderer plain(RenderOptions{2});
         plain.render(l.input(), l.scene.background, id, all);
         for (const LightCulling culling : {LightCulling::Raster, LightCulling::Analytic})
-            for (const int cell : {8, 16, 32}) {
+            for (const auto& [cell, slices] : {std::pair{8, 0}, {16, 0}, {32, 0}, {16, 16}}) {
                 RenderOptions options{2};
-                options.lightGrid = {culling, cell};
+                options.lightGrid = {culling, cell, slices};
                 Renderer renderer(options);
                 Image culled;
                 const RenderStats stats =
                     renderer.render(l.input(), l.scene.background, id, culled);
-                const std::string what = std::string(id) + ", " +
-                                         std::string(lightCullingName(culling)) + ", cell " +
-                                         std::to_string(cell);
+                const std::string what =
+                    std::string(id) + ", " + std::string(lightCullingName(culling)) + ", cell " +
+                    std::to_string(cell) + ", slices " + std::to_string(slices);
                 EXPECT_EQ(culled.color, all.color) << what;
                 EXPECT_LT(stats.lightGrid.meanLightsPerCell, 0.5 * 300) << what;
                 EXPECT_EQ(stats.lightGrid.layers, int((stats.lightGrid.gridLights + 31) / 32));
@@ -125,7 +125,7 @@ TEST(LightGrid, CullingChangesNoPixel) {
                 std::cout << "[ measured ] " << what << ": " << stats.lightGrid.gridLights
                           << " of 300 lights numbered, " << stats.lightGrid.meanLightsPerCell
                           << " per cell on average, at most " << stats.lightGrid.maxLightsPerCell
-                          << "\n";
+                          << ", " << stats.lightGrid.meanLightsPerSlice << " per slice\n";
             }
     }
 }

@@ -140,6 +140,69 @@ INSTANTIATE_TEST_SUITE_P(Builders, Conservative,
                          testing::Values(LightCulling::Raster, LightCulling::Analytic),
                          [](const auto& p) { return std::string(lightCullingName(p.param)); });
 
+// Depth slices (clustered culling): every point of a pixel's ray inside a light's sphere has
+// the light's bit in the slice of its own window depth. Points are taken along the part of
+// the ray inside the sphere, at the window depth the projection gives them.
+class ConservativeInDepth : public testing::TestWithParam<LightCulling> {};
+
+TEST_P(ConservativeInDepth, EveryLitPointHasItsBitInItsSlice) {
+    const int width = 40, height = 30;
+    const LightSet lights = randomLights(11, 200);
+    for (const Case& c : {perspective(width, height), orthographic(width, height)}) {
+        LightGrid grid;
+        grid.build(lights, c.camera, {GetParam(), 8, 24});
+        ASSERT_EQ(grid.slices(), 24) << c.name;
+        const glm::dmat4 clipFromWorld =
+            glm::dmat4(c.camera.clipFromView) * glm::dmat4(c.camera.viewFromWorld);
+        int lit = 0, missing = 0;
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x) {
+                glm::dvec3 from, to;
+                pixelRay(c, x, y, from, to);
+                const glm::dvec3 d = to - from;
+                for (std::uint32_t i = 0; i < lights.points.size(); ++i) {
+                    const PointLight& l = lights.points[i];
+                    if (l.range == 0.0f) continue;
+                    // The chord of the ray inside the ball: t in [t0, t1].
+                    const glm::dvec3 m = from - glm::dvec3(l.position);
+                    const double a = glm::dot(d, d), b = glm::dot(m, d);
+                    const double disc = b * b - a * (glm::dot(m, m) - double(l.range) * l.range);
+                    if (disc <= 0.0) continue;
+                    const double t0 = std::max((-b - std::sqrt(disc)) / a, 0.0);
+                    const double t1 = std::min((-b + std::sqrt(disc)) / a, 1.0);
+                    for (int k = 0; k <= 16 && t0 < t1; ++k) {
+                        const double t = t0 + (t1 - t0) * (0.001 + 0.998 * k / 16.0);
+                        const glm::dvec4 clip = clipFromWorld * glm::dvec4(from + t * d, 1.0);
+                        const float depth = float(0.5 * clip.z / clip.w + 0.5);
+                        const LightCell cell =
+                            grid.cellAt(x / 8, y / 8).inSlice(grid.sliceOf(depth));
+                        bool found = false;
+                        for (int w = 0; w < cell.layers; ++w)
+                            for (std::uint32_t bits = cell.words[w]; bits != 0; bits &= bits - 1)
+                                found |=
+                                    cell.local[std::size_t(w) * 32 + std::countr_zero(bits)] == i;
+                        ++lit;
+                        missing += found ? 0 : 1;
+                    }
+                }
+            }
+        EXPECT_EQ(missing, 0) << c.name << ": " << lit << " lit points";
+        EXPECT_GT(lit, 1000) << c.name;
+        // Slicing culls: a slice holds fewer lights than its whole cell.
+        double inCells = 0, inSlices = 0;
+        for (int cy = 0; cy < grid.cellsY(); ++cy)
+            for (int cx = 0; cx < grid.cellsX(); ++cx) {
+                inCells += grid.lightsInCell(cx, cy);
+                for (int k = 0; k < grid.slices(); ++k) inSlices += grid.lightsInSlice(cx, cy, k);
+            }
+        EXPECT_LT(inSlices / grid.slices(), 0.5 * inCells) << c.name;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Builders, ConservativeInDepth,
+                         testing::Values(LightCulling::Raster, LightCulling::Analytic),
+                         [](const auto& p) { return std::string(lightCullingName(p.param)); });
+
 // Culling does cull: small lights set few bits, and lights that cannot reach the view are not
 // numbered at all (seed 000: "not all scene lights, but only those visible for the current
 // view, are enumerated").
