@@ -354,9 +354,18 @@ private:
         } else if (kind == "fresnel") {
             a.kind = AlphaProgram::Kind::Fresnel;
             a.value = r.at("value").unitInterval();
+        } else if (kind == "box") {
+            a.kind = AlphaProgram::Kind::WorldBox;
+            a.boxMin = r.at("min").vec<3>();
+            a.boxMax = r.at("max").vec<3>();
+            if (glm::any(glm::greaterThan(a.boxMin, a.boxMax)))
+                r.at("max").fail("expected max >= min on every axis");
+            a.value = r.at("inside_alpha").unitInterval();
+            const std::optional<JsonReader> outside = r.find("outside_alpha");
+            a.outsideAlpha = outside ? outside->unitInterval() : 1.0f;
         } else {
             r.at("kind").fail("expected \"constant\", \"view-depth-fade\", \"lens\", "
-                              "\"lens-depth-fade\" or \"fresnel\", got \"" +
+                              "\"lens-depth-fade\", \"fresnel\" or \"box\", got \"" +
                               kind + "\"");
         }
         r.finish();

@@ -23,6 +23,9 @@ struct AlphaProgram {
         // with value as the alpha at normal incidence, value + (1 - value) (1 - |n.v|)^5, so
         // that a pane turns opaque at grazing angles.
         Fresnel,
+        // value inside a world-space box, outsideAlpha elsewhere: some parts of an object
+        // transparent and the rest opaque (seed 000 Fig. 1b), decided per fragment.
+        WorldBox,
     };
     Kind kind = Kind::Constant;
     float value = 1.0f;
@@ -36,6 +39,9 @@ struct AlphaProgram {
     float lensAlpha = 0.0f;
     // LensDepthFade (with lensCenter and lensRadius)
     float fadeDistance = 0.0f;
+    // WorldBox
+    glm::vec3 boxMin{0.0f}, boxMax{0.0f};
+    float outsideAlpha = 1.0f;
 
     // True when the value depends on nothing but the material, so the rasterizer may skip
     // interpolating attributes the material does not read.
@@ -67,6 +73,12 @@ struct AlphaProgram {
                 a *= t * t * (3.0f - 2.0f * t);
             }
             return a;
+        }
+        case Kind::WorldBox: {
+            const glm::vec3& p = in.worldPosition;
+            const bool inside = glm::all(glm::greaterThanEqual(p, boxMin)) &&
+                                glm::all(glm::lessThanEqual(p, boxMax));
+            return inside ? value : outsideAlpha;
         }
         case Kind::Fresnel: {
             const float len2 = glm::dot(in.normal, in.normal);

@@ -55,6 +55,7 @@ const char* const kScenes[] = {"planes",
                                "three-meshes-pan",
                                "many-lights:lights=64",
                                "engine:material=pbr-lens",
+                               "engine:material=pbr-parts",
                                "atrium",
                                "atrium:eye=[3.2,3.5,2],target=[-4,1.5,-4]"};
 

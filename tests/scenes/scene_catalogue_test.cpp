@@ -53,6 +53,7 @@ INSTANTIATE_TEST_SUITE_P(
         CatalogueEntry{"engine:material=lens", 1, 1}, CatalogueEntry{"three-meshes-pan", 3, 3},
         CatalogueEntry{"engine:material=pbr-glass", 1, 1},
         CatalogueEntry{"engine:material=pbr-lens", 1, 1},
+        CatalogueEntry{"engine:material=pbr-parts", 1, 1},
         CatalogueEntry{"engine:material=pbr-opaque", 1, 0}, CatalogueEntry{"atrium", 33, 16}),
     [](const ::testing::TestParamInfo<CatalogueEntry>& p) {
         std::string name = p.param.spec;

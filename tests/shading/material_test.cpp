@@ -188,6 +188,21 @@ TEST(AlphaProgram, FresnelTurnsOpaqueAtGrazingAngles) {
     EXPECT_NEAR(a.evaluate(in), 0.2f, 1e-6f) << "either side of the surface";
 }
 
+TEST(AlphaProgram, WorldBoxIsTransparentInsideOnly) {
+    AlphaProgram a;
+    a.kind = AlphaProgram::Kind::WorldBox;
+    a.boxMin = {-1.0f, 0.0f, 0.0f};
+    a.boxMax = {1.0f, 2.0f, 3.0f};
+    a.value = 0.25f;
+    a.outsideAlpha = 1.0f;
+    FragmentInput in;
+    in.worldPosition = {0.5f, 1.0f, 3.0f};  // on the face: inside
+    EXPECT_EQ(a.evaluate(in), 0.25f);
+    in.worldPosition = {0.5f, -0.01f, 1.0f};
+    EXPECT_EQ(a.evaluate(in), 1.0f);
+    EXPECT_FALSE(a.isConstant());
+}
+
 TEST(SpotLight, FullInsideTheInnerConeZeroOutsideTheOuter) {
     SpotLight s;
     s.position = glm::vec3(0.0f, 0.0f, 1.0f);
