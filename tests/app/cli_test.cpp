@@ -138,6 +138,31 @@ TEST_F(Cli, ValidatePassesOnPlanesAndWritesHeatMaps) {
     EXPECT_EQ(bad.exitCode, 2);
 }
 
+// The light-culling pass from the command line: render writes the light-count AOV (an EXR
+// channel and a heat map) and the grid's figures; validate holds the culled exact strategies
+// to the ground truth, which lights with every light.
+TEST_F(Cli, LightCullingRendersItsAovAndValidates) {
+    const fs::path out = dir_ / "lights";
+    const std::string scene = "many-lights:lights=80,width=96,height=64";
+    const CommandResult r = run("render --scene " + scene +
+                                " --strategy presort-lf --light-culling analytic --light-cell 8 "
+                                "--light-slices 8 --out " +
+                                out.string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(fs::exists(out / "presort-lf.lights.png"));
+    const auto stats = nlohmann::json::parse(read(out / "presort-lf.json"));
+    EXPECT_EQ(stats["light_grid"]["culling"], "analytic");
+    EXPECT_EQ(stats["light_grid"]["slices"], 8);
+    EXPECT_EQ(stats["light_grid"]["cells"], nlohmann::json::array({12, 8}));
+    EXPECT_GT(stats["light_grid"]["grid_lights"].get<int>(), 0);
+    EXPECT_TRUE(stats["ms"].contains("light_culling"));
+    const CommandResult v = run("validate --scene " + scene +
+                                " --strategy presort-lf --light-culling raster --threads 2");
+    EXPECT_EQ(v.exitCode, 0) << v.out << v.err;
+    EXPECT_NE(v.out.find("pass"), std::string::npos) << v.out;
+    EXPECT_EQ(run("render --scene " + scene + " --light-culling sometimes").exitCode, 2);
+}
+
 TEST_F(Cli, ValidateFailsAnExactStrategyOffTheTruthAndPrintsTheReproducer) {
     // blend-unsorted is exact on planes drawn back to front, and wrong front to back: held to
     // the exact class, the first passes and the second fails with exit 3.
