@@ -184,18 +184,17 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
                 stats = statsJson(label, r);
                 for (const std::string& w : r.report.warnings)
                     err << "\r" << id << " frame " << f << ": warning: " << w << "\n";
-                if (o.lightGrid.culling != LightCulling::None) {
+                if (r.lightGrid.culling != LightCulling::None) {
                     // The lights of each pixel's cell: an EXR channel and a heat map (AOV).
                     const LightGrid& grid = renderer.lightGrid();
                     std::vector<float> counts(image.color.size());
                     for (int y = 0; y < image.height; ++y)
                         for (int x = 0; x < image.width; ++x)
-                            counts[image.index(x, y)] = float(grid.lightsInCell(
-                                x / grid.cellSize(), y / grid.cellSize()));
+                            counts[image.index(x, y)] =
+                                float(grid.lightsInCell(x / grid.cellSize(), y / grid.cellSize()));
                     writeExr(output.path(stem + ".exr"), image, {}, counts);
                     writeHeatMapPng(output.path(stem + ".lights.png"), image.width, image.height,
-                                    counts,
-                                    std::max(float(r.lightGrid.maxLightsPerCell), 1.0f));
+                                    counts, std::max(float(r.lightGrid.maxLightsPerCell), 1.0f));
                 } else {
                     writeExr(output.path(stem + ".exr"), image);
                 }

@@ -97,6 +97,9 @@ struct RecordSurface {
     glm::vec3 position;
 };
 static_assert(sizeof(RecordSurface) == 56);
+// The fragment path copies the Surface in float by float in this order (GeometrySink).
+static_assert(offsetof(RecordSurface, emissive) == 12 && offsetof(RecordSurface, normal) == 24 &&
+              offsetof(RecordSurface, metallic) == 40 && offsetof(RecordSurface, position) == 44);
 inline constexpr std::size_t kRecordBytes = sizeof(RecordHead) + sizeof(RecordSurface);
 
 // An array whose elements are left uninitialised: make_unique_for_overwrite still runs default

@@ -6,6 +6,7 @@
 
 #include "raster/limits.h"
 #include "raster/tile_rasterizer.h"
+#include "shading/light_grid.h"
 
 #include <algorithm>
 #include <array>
@@ -15,6 +16,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace oitref {
@@ -299,12 +301,16 @@ public:
         if (head.triangle == cachedTriangle_) return cached_;
         const Material& material = frame_.materials[frame_.triangles[head.triangle].materialIndex];
         return visitMaterial(material, [&](const auto& m) {
-            if (!readsAttributes(m)) {
-                const glm::vec3 c = evaluateLighting(m, evaluateSurface(m, FragmentInput{}),
-                                                     glm::vec3(0.0f), lights, frame_.eye);
-                cachedTriangle_ = head.triangle;
-                cached_ = ShadedFragment{c, head.alpha, false}.premultiplied();
-                return cached_;
+            // Only unlit surfaces can be uniform (readsAttributes), and only unlit radiance
+            // ignores the lights, which the cache's key leaves out.
+            if constexpr (std::is_same_v<std::decay_t<decltype(m)>, UnlitMaterial>) {
+                if (!readsAttributes(m)) {
+                    const glm::vec3 c = evaluateLighting(m, evaluateSurface(m, FragmentInput{}),
+                                                         glm::vec3(0.0f), lights, frame_.eye);
+                    cachedTriangle_ = head.triangle;
+                    cached_ = ShadedFragment{c, head.alpha, false}.premultiplied();
+                    return cached_;
+                }
             }
             const RecordSurface& s = view_.recordSurface(r);
             const Surface surface{s.baseColor, head.alpha,  s.emissive,
@@ -395,6 +401,7 @@ public:
     }
 
     bool supportsContended() const override { return true; }
+    bool usesLightGrid() const override { return true; }
     void insertTile(TileWork& work) const override {
         insert<true>(work, work.rect, work.triangles);
     }

@@ -2,9 +2,10 @@
 // variant. The geometry pass routes each fragment by the alpha its material computed: opaque
 // ones (alpha >= 1) to the G-buffer with depth test and write, transparent ones through manual
 // conservative Z-cull (their depth against the G-buffer's, before shading) into the pixel's
-// list. Fragments store their Surface; the shade-compositing pass lights each one once, front
-// to back, until the G-buffer depth (or the saturation threshold), then the G-buffer surface
-// and the background.
+// list. Fragments store their Surface (or only their triangle where the surface is the same
+// over it); the shade-compositing pass lights each one once (with its light-grid cell's lights
+// when the frame has a grid), front to back, until the G-buffer depth (or the saturation
+// threshold), then the G-buffer surface and the background.
 //
 //   id                  insertion                         resolve
 //   ppll-postsort       push at the head (unsorted)       insertion sort of <= N in a local array

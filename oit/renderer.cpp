@@ -39,7 +39,7 @@ RenderStats Renderer::render(const FrameInput& input, const glm::vec4& backgroun
     prepareFrame(input, *executor_, stats.timings, frame_);
     stats.geometry = frame_.counters;
     frame_.geometry.lightGrid = nullptr;
-    if (options_.lightGrid.culling != LightCulling::None) {
+    if (options_.lightGrid.culling != LightCulling::None && strategy.usesLightGrid()) {
         stats.lightGrid = cullLights(input);
         frame_.geometry.lightGrid = &lightGrid_;
     }

@@ -30,8 +30,8 @@ struct RenderOptions {
     // synchronisation inside an uninstrumented TBB).
     int contendedThreads = 0;
     StrategyOptions strategy;  // for the strategies looked up by id
-    // The light-culling pass (seed 000 §4.3): built before the tiles when culling is not None,
-    // and used by the strategies that shade at resolve (the A-buffer family).
+    // The light-culling pass (seed 000 §4.3): built before the tiles when culling is not None
+    // and the strategy shades at resolve (Strategy::usesLightGrid: the A-buffer family).
     LightGridSettings lightGrid;
 };
 
@@ -39,8 +39,8 @@ struct RenderOptions {
 struct LightGridStats {
     LightCulling culling = LightCulling::None;
     int cellSize = 0, cellsX = 0, cellsY = 0, slices = 1, layers = 0;
-    std::size_t lights = 0;      // point and spot lights in the scene
-    std::size_t gridLights = 0;  // of them, those that can reach the view
+    std::size_t lights = 0;                              // point and spot lights in the scene
+    std::size_t gridLights = 0;                          // of them, those that can reach the view
     double meanLightsPerCell = 0, maxLightsPerCell = 0;  // in any slice of the cell
     double meanLightsPerSlice = 0;  // over every slice of every cell (= per cell in 2D)
     double ms = 0;
@@ -84,7 +84,8 @@ public:
     RenderStats render(const FrameInput& input, const glm::vec4& background,
                        std::string_view strategyId, Image& image);
 
-    // The light grid of the last render that asked for one.
+    // The light grid of the last render that built one. It refers to that render's LightSet:
+    // valid while the frame's input lives.
     const LightGrid& lightGrid() const { return lightGrid_; }
 
 private:

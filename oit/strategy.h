@@ -99,6 +99,10 @@ public:
     // of the tile's triangles) concurrently with other threads' shares of the same tile; once
     // all have finished, resolveTile writes the tile's pixels.
     virtual bool supportsContended() const { return false; }
+
+    // True when the strategy lights at resolve and takes its lights from the frame's light
+    // grid (FrameGeometry::lightGrid): the renderer builds the grid only for such strategies.
+    virtual bool usesLightGrid() const { return false; }
     virtual void insertTile(TileWork& work) const;
     virtual void resolveTile(TileWork& work, Image& out) const;
 };

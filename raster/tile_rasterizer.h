@@ -21,7 +21,6 @@
 #include "limits.h"
 #include "triangle_setup.h"
 
-#include "shading/light_grid.h"
 #include "shading/material.h"
 
 #include <cstdint>
@@ -45,6 +44,8 @@ struct RasterCounters {
         return *this;
     }
 };
+
+class LightGrid;
 
 // Everything the tiles of one frame read.
 struct FrameGeometry {

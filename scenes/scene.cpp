@@ -33,7 +33,7 @@ void Scene::setResolution(int width, int height) {
                     return;
                 b.alpha.lensCenter *= scale;
                 b.alpha.lensRadius *= scale.y;
-                b.alpha.lensFeather *= scale.y;
+                if (b.alpha.kind == AlphaProgram::Kind::ScreenLens) b.alpha.lensFeather *= scale.y;
             },
             m);
     camera.width = width;

@@ -4,6 +4,8 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace oitref {
 
@@ -11,7 +13,7 @@ namespace {
 
 // Spheres are binned slightly larger than they are, so that float rounding in the fragments'
 // positions and in the light's window (lights.h) cannot put a lit fragment outside its cell's
-// bounds: a relative margin on the radius, and an absolute one in cells.
+// bounds: relative and absolute margins on the radius, and an absolute one in cells.
 constexpr double kRadiusMargin = 1e-4;
 constexpr double kCellMargin = 1e-3;
 
@@ -62,12 +64,13 @@ const Proxy& unitSphereProxy() {
     return proxy;
 }
 
-// Sutherland-Hodgman against the half-space dot(plane, v) >= 0 of homogeneous points.
-std::vector<DVec4> clipPolygon(const std::vector<DVec4>& in, const DVec4& plane) {
+// Sutherland-Hodgman against the half-space dot(plane, v) >= offset of homogeneous points.
+std::vector<DVec4> clipPolygon(const std::vector<DVec4>& in, const DVec4& plane,
+                               double offset = 0.0) {
     std::vector<DVec4> out;
     for (std::size_t i = 0; i < in.size(); ++i) {
         const DVec4 &a = in[i], &b = in[(i + 1) % in.size()];
-        const double da = glm::dot(plane, a), db = glm::dot(plane, b);
+        const double da = glm::dot(plane, a) - offset, db = glm::dot(plane, b) - offset;
         if (da >= 0.0) out.push_back(a);
         if ((da >= 0.0) != (db >= 0.0)) out.push_back(a + (b - a) * (da / (da - db)));
     }
@@ -126,15 +129,6 @@ bool projectedRange(DVec2 c, double r, double nearZ, double& lo, double& hi) {
 
 }  // namespace
 
-bool parseLightCulling(std::string_view name, LightCulling& out) {
-    for (const LightCulling c : {LightCulling::None, LightCulling::Raster, LightCulling::Analytic})
-        if (name == lightCullingName(c)) {
-            out = c;
-            return true;
-        }
-    return false;
-}
-
 std::string_view lightCullingName(LightCulling c) {
     switch (c) {
     case LightCulling::None: return "none";
@@ -146,8 +140,14 @@ std::string_view lightCullingName(LightCulling c) {
 
 void LightGrid::build(const LightSet& lights, const GridCamera& camera,
                       const LightGridSettings& settings, const ParallelFor& parallelFor) {
+    if (settings.cellSize < 1 || settings.cellSize > 1024)
+        throw std::invalid_argument("the light grid's cells are 1 to 1024 pixels wide, not " +
+                                    std::to_string(settings.cellSize));
+    if (settings.depthSlices < 0 || settings.depthSlices > 64)
+        throw std::invalid_argument("the light grid takes 0 to 64 depth slices, not " +
+                                    std::to_string(settings.depthSlices));
     lights_ = &lights;
-    cellSize_ = std::max(settings.cellSize, 1);
+    cellSize_ = settings.cellSize;
     cellsX_ = (camera.width + cellSize_ - 1) / cellSize_;
     cellsY_ = (camera.height + cellSize_ - 1) / cellSize_;
     width_ = camera.width;
@@ -165,7 +165,12 @@ void LightGrid::build(const LightSet& lights, const GridCamera& camera,
     local_.clear();
     std::uint32_t index = 0;
     const auto consider = [&](const glm::vec3& position, float range) {
-        const Sphere s{glm::dvec3(position), double(range) * (1.0 + kRadiusMargin)};
+        // The absolute part covers the rounding of light.position - p (lights.h), which
+        // grows with the coordinates' magnitude.
+        const double magnitude = glm::length(glm::dvec3(position)) + 1.0;
+        const Sphere s{glm::dvec3(position),
+                       range > 0.0f ? double(range) * (1.0 + kRadiusMargin) + 1e-5 * magnitude
+                                    : 0.0};
         bool visible = true;
         if (range > 0.0f)
             for (const DVec4& p : planes) {
@@ -297,16 +302,23 @@ void LightGrid::binRaster(const Target& t, const Sphere& s) {
     clip.reserve(proxy.vertices.size());
     for (const glm::dvec3& v : proxy.vertices)
         clip.push_back(clipFromWorld * DVec4(s.centre + s.radius * v, 1.0));
-    // The near plane (z >= -w), and w > 0 for matrices whose near plane does not imply it.
+    // The near plane (z >= -w), and w clearly above 0 for matrices whose near plane does not
+    // imply it (a tiny fraction of the face's largest w, far above the clip's rounding).
     const DVec4 nearPlane(0.0, 0.0, 1.0, 1.0), positiveW(0.0, 0.0, 0.0, 1.0);
     for (const auto& f : proxy.faces) {
         std::vector<DVec4> polygon = {clip[std::size_t(f[0])], clip[std::size_t(f[1])],
                                       clip[std::size_t(f[2])]};
-        polygon = clipPolygon(clipPolygon(polygon, nearPlane), positiveW);
+        double wScale = 0.0;
+        for (const DVec4& v : polygon) wScale = std::max(wScale, std::abs(v.w));
+        polygon = clipPolygon(clipPolygon(polygon, nearPlane), positiveW, 1e-9 * wScale);
+        if (polygon.size() < 3) continue;
         std::vector<DVec2> cells;
         for (const DVec4& v : polygon)
             if (v.w > 0.0) cells.push_back(toCells(v));
-        if (cells.size() == polygon.size() && cells.size() >= 3) rasterizeConservative(t, cells);
+        if (cells.size() == polygon.size())
+            rasterizeConservative(t, cells);
+        else
+            setRect(t, 0, 0, cellsX_ - 1, cellsY_ - 1);  // cannot happen; stay conservative
     }
 }
 
@@ -321,10 +333,12 @@ void LightGrid::rasterizeConservative(const Target& t, const std::vector<DVec2>&
         const DVec2& q = p[(i + 1) % p.size()];
         area += p[i].x * q.y - q.x * p[i].y;
     }
-    const int x0 = int(std::max(std::floor(lo.x - kCellMargin), -1.0));
-    const int y0 = int(std::max(std::floor(lo.y - kCellMargin), -1.0));
-    const int x1 = int(std::min(std::floor(hi.x + kCellMargin), double(cellsX_)));
-    const int y1 = int(std::min(std::floor(hi.y + kCellMargin), double(cellsY_)));
+    // Clamped before the cast: a face near w = 0 projects far outside the grid.
+    const auto cell = [](double v, int cells) {
+        return int(std::clamp(std::floor(v), -1.0, double(cells)));
+    };
+    const int x0 = cell(lo.x - kCellMargin, cellsX_), y0 = cell(lo.y - kCellMargin, cellsY_);
+    const int x1 = cell(hi.x + kCellMargin, cellsX_), y1 = cell(hi.y + kCellMargin, cellsY_);
     if (x0 > x1 || y0 > y1) return;
     // A polygon seen edge-on has no inside to test against: its bounding box covers it.
     if (std::abs(area) < 1e-12) {
@@ -351,9 +365,13 @@ void LightGrid::rasterizeConservative(const Target& t, const std::vector<DVec2>&
 // orthographic (w = 1). False for any other matrix (the caller rasterizes the proxy instead).
 bool LightGrid::binAnalytic(const Target& t, const Sphere& s) {
     const glm::dmat4& P = clipFromView_;  // P[column][row]
-    const bool axesSeparate = P[1][0] == 0.0 && P[0][1] == 0.0 && P[3][0] == 0.0 &&
-                              P[3][1] == 0.0 && P[0][3] == 0.0 && P[1][3] == 0.0;
-    const bool perspective = axesSeparate && P[2][3] == -1.0 && P[3][3] == 0.0;
+    // x_clip from x and z, y_clip from y and z, z_clip from z (no oblique near plane).
+    const bool axesSeparate = P[1][0] == 0.0 && P[0][1] == 0.0 && P[0][3] == 0.0 &&
+                              P[1][3] == 0.0 && P[0][2] == 0.0 && P[1][2] == 0.0;
+    // w = -z, and the near plane in front of the eye: z_ndc >= -1 where (P22 - 1) z >= -P32,
+    // which is z <= nearZ < 0 when P22 < 1 (not with a reversed depth range).
+    const bool perspective = axesSeparate && P[3][0] == 0.0 && P[3][1] == 0.0 && P[2][3] == -1.0 &&
+                             P[3][3] == 0.0 && P[2][2] < 1.0 && -P[3][2] / (P[2][2] - 1.0) < 0.0;
     const bool orthographic =
         axesSeparate && P[2][3] == 0.0 && P[3][3] == 1.0 && P[2][0] == 0.0 && P[2][1] == 0.0;
     if (!perspective && !orthographic) return false;
@@ -361,9 +379,7 @@ bool LightGrid::binAnalytic(const Target& t, const Sphere& s) {
     const double r = s.radius * lengthScale(viewFromWorld_);
     double ndc[2][2];  // [axis][lo, hi]
     if (perspective) {
-        // z_ndc >= -1 where (P22 - 1) z >= -P32: in front of z = nearZ.
-        if (P[2][2] == 1.0) return false;
-        const double nearZ = std::min(-P[3][2] / (P[2][2] - 1.0), -1e-30);
+        const double nearZ = -P[3][2] / (P[2][2] - 1.0);
         for (int a = 0; a < 2; ++a) {
             double lo, hi;
             if (!projectedRange({c[a], c.z}, r, nearZ, lo, hi)) return true;  // all behind

@@ -12,12 +12,14 @@
 //              McGuire 2013), whose cell rectangle gets the bit.
 // Depth-aware culling (seed 000 §6's future work; clustered shading, Olsson et al. 2012): with
 // depthSlices > 0 each cell is cut into slices of view depth, geometric from the near to the far
-// plane, and a light's bit is set only in the slices its sphere's depth range meets; a fragment
-// is lit by the lights of its own slice, found from its window depth.
+// plane (evenly under an orthographic projection; one slice under any other), and a light's bit
+// is set only in the slices its sphere's depth range meets; a fragment is lit by the lights of
+// its own slice, found from its window depth.
 //
 // A light lights nothing beyond its range (lights.h), so a fragment it reaches lies in its
-// sphere, in front of the near plane, and on the ray through its pixel's centre: that centre
-// lies in the projection of the clipped sphere, which both builders cover. Culling therefore
+// sphere, in front of the near plane, and (up to the 1/256-pixel snapping of the vertices) on
+// the ray through its pixel's centre: that centre lies in the projection of the clipped
+// sphere, which both builders cover, and half a pixel inside its cell. Culling therefore
 // leaves out only lights that contribute exactly zero, and LightCell visits the rest in
 // LightSet's order: the image is the same as with all lights.
 #pragma once
@@ -26,6 +28,7 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <functional>
@@ -40,8 +43,7 @@ enum class LightCulling {
     Analytic,  // screen-space bounds of the clipped sphere (Mara and McGuire 2013)
 };
 
-// "none", "raster", "analytic"; false when the name is none of them.
-bool parseLightCulling(std::string_view name, LightCulling& out);
+// "none", "raster", "analytic".
 std::string_view lightCullingName(LightCulling c);
 
 struct LightGridSettings {
@@ -94,7 +96,8 @@ public:
 
     // Culls and bins `lights` (kept by pointer: it must outlive the grid's use) for `camera`,
     // one light per parallelFor item (one after another when it is empty). The bits are set
-    // with atomic ORs, so the grid is the same whatever the order.
+    // with atomic ORs, so the grid is the same whatever the order. Throws
+    // std::invalid_argument for cells outside 1-1024 pixels or more than 64 depth slices.
     void build(const LightSet& lights, const GridCamera& camera, const LightGridSettings& settings,
                const ParallelFor& parallelFor = {});
 
@@ -117,9 +120,9 @@ public:
     LightCell cellOfPixel(int x, int y) const { return cellAt(x / cellSize_, y / cellSize_); }
     // The slice of a fragment at window depth `depth`.
     int sliceOf(float depth) const {
-        int s = 0;
-        while (s + 1 < slices_ && depth >= sliceStarts_[std::size_t(s + 1)]) ++s;
-        return s;
+        return int(std::upper_bound(sliceStarts_.begin() + 1, sliceStarts_.end(), depth) -
+                   sliceStarts_.begin()) -
+               1;
     }
     // Lights whose bit is set in some slice of cell (cx, cy).
     int lightsInCell(int cx, int cy) const;
@@ -153,7 +156,8 @@ private:
     std::vector<float> sliceStarts_;  // window depth where each slice starts
     glm::dmat4 viewFromWorld_{1.0}, clipFromView_{1.0};
     std::vector<std::uint32_t> local_;
-    std::vector<std::uint32_t> words_;  // cell-major: words_[cell * layers + light / 32]
+    // Cell-major, then slice: words_[(cell * slices + slice) * layers + light / 32].
+    std::vector<std::uint32_t> words_;
 };
 
 }  // namespace oitref

@@ -118,8 +118,8 @@ inline glm::vec3 shadingNormal(const FragmentInput& in) {
     return in.frontFacing ? n : -n;
 }
 
-// Step 1, the material callback: the surface at a fragment. roughness and metallic keep their
-// defaults until the physically based model arrives. Built in one expression and returned by
+// Step 1, the material callback: the surface at a fragment (roughness and metallic from the
+// physically based model, defaults for the others). Built in one expression and returned by
 // value, so that it can stay in registers on its way into a sink: a Surface assembled field by
 // field in memory (or inside a std::optional) and then copied whole makes the copy's wide loads
 // wait for the narrow stores (a failed store-to-load forward), 4-6x the cost of the record

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <stdexcept>
 #include <string>
 
 namespace oitref {
@@ -233,6 +234,16 @@ TEST(LightGrid, CullsAndNumbersOnlyVisibleLights) {
     LightGrid none;
     none.build(lights, c.camera, {LightCulling::None, 8});
     EXPECT_EQ(none.lightsInCell(3, 5), 40);
+}
+
+TEST(LightGrid, RejectsAbsurdSettings) {
+    const Case c = perspective(32, 32);
+    const LightSet lights = randomLights(3, 10);
+    LightGrid grid;
+    EXPECT_THROW(grid.build(lights, c.camera, {LightCulling::Raster, 0}), std::invalid_argument);
+    EXPECT_THROW(grid.build(lights, c.camera, {LightCulling::Raster, 16, 65}),
+                 std::invalid_argument);
+    EXPECT_NO_THROW(grid.build(lights, c.camera, {LightCulling::Raster, 16, 64}));
 }
 
 // A cell visits its lights as LightSet does all of them: local lights in ascending order, then
