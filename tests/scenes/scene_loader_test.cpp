@@ -82,9 +82,9 @@ TEST(SceneLoader, ReadsPbrMaterialsAlphaProgramsAndSpotLights) {
     cone += R"(, "lights": {"spot": [{"position": [0, 0, 0], "direction": [0, 0, -1],
         "inner_deg": 30, "outer_deg": 20}]}})";
     expectMentions(errorOf(dir.write("cone.json", cone)), {"lights.spot[0]", "inner_deg"});
-    expectMentions(errorOf(dir.write("model.json", sceneWith("", R"("m": {"model": "ggx"})",
-                                                             kTriangle))),
-                   {"materials.m.model", "\"pbr\""});
+    expectMentions(
+        errorOf(dir.write("model.json", sceneWith("", R"("m": {"model": "ggx"})", kTriangle))),
+        {"materials.m.model", "\"pbr\""});
 }
 
 TEST(SceneLoader, MalformedJsonNamesFileAndLine) {
