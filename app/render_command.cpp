@@ -185,13 +185,20 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
                 for (const std::string& w : r.report.warnings)
                     err << "\r" << id << " frame " << f << ": warning: " << w << "\n";
                 if (r.lightGrid.culling != LightCulling::None) {
-                    // The lights of each pixel's cell: an EXR channel and a heat map (AOV).
+                    // The lights of each pixel's cell: an EXR channel and a heat map (AOV),
+                    // counted once per cell.
                     const LightGrid& grid = renderer.lightGrid();
+                    const int size = grid.cellSize();
                     std::vector<float> counts(image.color.size());
-                    for (int y = 0; y < image.height; ++y)
-                        for (int x = 0; x < image.width; ++x)
-                            counts[image.index(x, y)] =
-                                float(grid.lightsInCell(x / grid.cellSize(), y / grid.cellSize()));
+                    for (int cy = 0; cy < grid.cellsY(); ++cy)
+                        for (int cx = 0; cx < grid.cellsX(); ++cx) {
+                            const float n = float(grid.lightsInCell(cx, cy));
+                            for (int y = cy * size; y < std::min((cy + 1) * size, image.height);
+                                 ++y)
+                                for (int x = cx * size; x < std::min((cx + 1) * size, image.width);
+                                     ++x)
+                                    counts[image.index(x, y)] = n;
+                        }
                     writeExr(output.path(stem + ".exr"), image, {}, counts);
                     writeHeatMapPng(output.path(stem + ".lights.png"), image.width, image.height,
                                     counts, std::max(float(r.lightGrid.maxLightsPerCell), 1.0f));

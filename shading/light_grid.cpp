@@ -154,6 +154,7 @@ void LightGrid::build(const LightSet& lights, const GridCamera& camera,
     height_ = camera.height;
     viewFromWorld_ = glm::dmat4(camera.viewFromWorld);
     clipFromView_ = glm::dmat4(camera.clipFromView);
+    viewScale_ = lengthScale(viewFromWorld_);
     setSlices(settings.depthSlices);
 
     // Number the local lights that can reach the view: a sphere wholly outside a plane of the
@@ -264,7 +265,7 @@ LightGrid::Target LightGrid::target(std::uint32_t light, const Sphere& s) const 
     if (slices_ == 1 || s.radius == 0.0) return {light, 0, slices_ - 1};
     constexpr double kDepthMargin = 1e-5;
     const double d = -(viewFromWorld_ * DVec4(s.centre, 1.0)).z;
-    const double r = s.radius * lengthScale(viewFromWorld_);
+    const double r = s.radius * viewScale_;
     const double lo = windowDepth(std::max(d - r, 1e-30)) - kDepthMargin;
     const double hi = windowDepth(std::max(d + r, 1e-30)) + kDepthMargin;
     return {light, sliceOf(float(std::max(lo, 0.0))), sliceOf(float(std::min(hi, 1.0)))};
@@ -376,7 +377,7 @@ bool LightGrid::binAnalytic(const Target& t, const Sphere& s) {
         axesSeparate && P[2][3] == 0.0 && P[3][3] == 1.0 && P[2][0] == 0.0 && P[2][1] == 0.0;
     if (!perspective && !orthographic) return false;
     const glm::dvec3 c = glm::dvec3(viewFromWorld_ * DVec4(s.centre, 1.0));
-    const double r = s.radius * lengthScale(viewFromWorld_);
+    const double r = s.radius * viewScale_;
     double ndc[2][2];  // [axis][lo, hi]
     if (perspective) {
         const double nearZ = -P[3][2] / (P[2][2] - 1.0);

@@ -155,6 +155,7 @@ private:
     int slices_ = 1;
     std::vector<float> sliceStarts_;  // window depth where each slice starts
     glm::dmat4 viewFromWorld_{1.0}, clipFromView_{1.0};
+    double viewScale_ = 1.0;  // how much viewFromWorld lengthens a radius (lengthScale)
     std::vector<std::uint32_t> local_;
     // Cell-major, then slice: words_[(cell * slices + slice) * layers + light / 32].
     std::vector<std::uint32_t> words_;
