@@ -7,6 +7,7 @@
 #include "validate_command.h"
 
 #include "oit/registry.h"
+#include "oit/wboit_weights.h"
 #include "raster/executor.h"
 #include "scenes/scene_loader.h"
 
@@ -70,6 +71,21 @@ void addStrategyOptions(CLI::App* cmd, oitref::StrategyOptions& s, oitref::Execu
                     "Early termination threshold of the * variants, in (0, 1)")
         ->capture_default_str()
         ->check(CLI::Range(0.0f, 1.0f));
+    std::map<std::string, oitref::WboitWeight> weights;
+    for (const oitref::WboitWeight w :
+         {oitref::WboitWeight::A, oitref::WboitWeight::B, oitref::WboitWeight::C,
+          oitref::WboitWeight::D, oitref::WboitWeight::Eq7, oitref::WboitWeight::Eq8,
+          oitref::WboitWeight::Eq9, oitref::WboitWeight::Eq10})
+        weights.emplace(std::string(oitref::wboit::weightName(w)), w);
+    cmd->add_option("--wboit-weight", s.wboit.weight,
+                    "Weight function of wboit and wboit-prepass: a, b, c, d (seed 001 Fig. 3.3) "
+                    "or eq7 ... eq10 (McGuire & Bavoil 2013); default a")
+        ->transform(CLI::CheckedTransformer(weights, CLI::ignore_case));
+    cmd->add_option("--peel-layers", s.peel.layers,
+                    "Layers peel and dual-peel peel (K passes, ceil(K/2)+1 for dual-peel); "
+                    "0 = until none is left")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 1 << 20));
     const std::map<std::string, oitref::LightCulling> cullings{
         {"none", oitref::LightCulling::None},
         {"raster", oitref::LightCulling::Raster},

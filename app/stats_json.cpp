@@ -36,6 +36,7 @@ nlohmann::json statsJson(const RenderLabel& label, const RenderStats& s) {
         {"ms",
          {{"vertex", s.timings.vertexMs},
           {"setup", s.timings.setupMs},
+          {"draw_order_sort", s.timings.sortMs},
           {"binning", s.timings.binMs},
           {"tiles", s.timings.tilesMs},
           {"light_culling", s.lightGrid.ms},

@@ -72,7 +72,8 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
         const ImageComparison c =
             compareImages(image, truth.image, o.tolerance, truth.edgeAmbiguous,
                           path(strategyFileStem(id) + ".error.png"));
-        const bool exact = o.exact || entry.tolerance == ToleranceClass::Exact;
+        const bool exact =
+            o.exact || toleranceClass(entry, o.strategyOptions) == ToleranceClass::Exact;
         const bool fail = exact && c.pixelsOverTolerance > 0;
         failed |= fail;
         out << strprintf("%-18s %-11s %11.3e %11.3e %11.3e %8.2f %10llu %10.2f %8.2f  %s\n",

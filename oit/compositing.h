@@ -71,4 +71,22 @@ inline Rgba multiplicative(const Rgba& destination, const Rgba& straightSource) 
     return {glm::vec3(destination) * glm::vec3(straightSource), destination.a};
 }
 
+// Weighted blended OIT (McGuire & Bavoil 2013, eq. 6; seed 001 §3.3, eqs. 3.1-3.3): every
+// transparent fragment adds its premultiplied colour times its weight w to `accum` (additive
+// blending, commutative) and multiplies `revealage` (initially 1) by 1 - alpha (eq. 3.2: the
+// exact transmittance, also commutative). The resolve puts the weighted average colour, with
+// the exact total coverage 1 - revealage, over what lies behind. One layer gives exactly
+// over(layer, behind); more layers give a weighted average instead of the ordered composite.
+inline void weightedAccumulate(Rgba& accum, float& revealage, const Rgba& premultiplied,
+                               float weight) {
+    accum += premultiplied * weight;
+    revealage *= 1.0f - premultiplied.a;
+}
+
+inline Rgba weightedResolve(const Rgba& accum, float revealage, const Rgba& behind) {
+    if (!(accum.a > 0.0f)) return behind;  // no transparent fragment with weight
+    const float coverage = 1.0f - revealage;
+    return Rgba(glm::vec3(accum) / accum.a * coverage, coverage) + revealage * behind;
+}
+
 }  // namespace oitref::compositing

@@ -52,16 +52,19 @@ template <bool kAllOpaque> struct OpaquePassSink {
     }
 };
 
-// Blends transparent fragments that lie in front of the opaque surface with Blend::apply.
-template <class Blend> struct BlendPassSink {
+// Blends transparent fragments that lie in front of the opaque surface with Blend::apply. With
+// kDepthWrite they also write depth, so that later transparent fragments behind them fail the
+// test (osgTT's depth-sorted mode, seed 002 §3.2, §4.6.2).
+template <class Blend, bool kDepthWrite = false> struct BlendPassSink {
     TileTargets& targets;
 
     bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
     bool test(int i, const DepthKey& key) const { return precedes(key, targets.opaque[i]); }
-    template <class F> bool write(int i, const DepthKey&, const F& f) {
+    template <class F> bool write(int i, const DepthKey& key, const F& f) {
         if (f.opaque()) return false;
         targets.color[i] = Blend::apply(targets.color[i], f.shaded());
         ++targets.transparentCount[i];
+        if constexpr (kDepthWrite) targets.opaque[i] = key;
         return true;
     }
 };
@@ -78,14 +81,18 @@ protected:
     FrameSettings settings_;
 };
 
-// A strategy made of the opaque pass and one blend pass with operator Blend.
-template <class Blend> class FramebufferBlendStrategy : public TileTargetsStrategy {
+// A strategy made of the opaque pass and one blend pass with operator Blend, the triangles
+// drawn in `kOrder`, transparent ones writing depth when kDepthWrite. The stored depth AOV is
+// then that of the nearest transparent surface drawn, as the GPU's depth buffer would hold.
+template <class Blend, DrawOrder kOrder = DrawOrder::Submission, bool kDepthWrite = false>
+class FramebufferBlendStrategy : public TileTargetsStrategy {
 public:
+    DrawOrder drawOrder() const override { return kOrder; }
     void renderTile(TileWork& work, Image& out) const override {
         TileTargets& targets = TileTargets::clearedForThisThread(settings_.background);
         OpaquePassSink<false> opaque{targets};
         work.rasterize(opaque);
-        BlendPassSink<Blend> blend{targets};
+        BlendPassSink<Blend, kDepthWrite> blend{targets};
         work.rasterize(blend);
         targets.store(work.rect, out);
     }

@@ -4,8 +4,12 @@
 #include "abuffer_strategy.h"
 #include "additive_blend.h"
 #include "blend_unsorted.h"
+#include "dual_peel.h"
 #include "multiplicative_blend.h"
 #include "opaque.h"
+#include "peel.h"
+#include "sorted_blend.h"
+#include "wboit.h"
 
 #include <array>
 
@@ -15,6 +19,14 @@ namespace {
 
 template <class S> std::unique_ptr<Strategy> make(const StrategyOptions&) {
     return std::make_unique<S>();
+}
+
+template <bool kPrepass> std::unique_ptr<Strategy> makeWboit(const StrategyOptions& o) {
+    return std::make_unique<WeightedBlendStrategy>(o.wboit, kPrepass);
+}
+
+template <class S> std::unique_ptr<Strategy> makePeeling(const StrategyOptions& o) {
+    return std::make_unique<S>(o.peel);
 }
 
 constexpr std::array kStrategies = {
@@ -30,6 +42,38 @@ constexpr std::array kStrategies = {
     StrategyEntry{"multiplicative", "colour *= fragment colour (approximate, order-independent)",
                   "002 §2.4.2", ToleranceClass::Approximate, false,
                   &make<MultiplicativeBlendStrategy>},
+    StrategyEntry{"sorted-object",
+                  "draws sorted by bounding-box centre, over blending back to front, depth write "
+                  "off (exact only where objects separate in depth)",
+                  "001 §2.3.1", ToleranceClass::Approximate, false, &make<SortedObjectStrategy>},
+    StrategyEntry{"sorted-object-zwrite",
+                  "sorted-object with depth test and write on: surfaces behind a nearer one "
+                  "drawn earlier are lost",
+                  "002 §3.2 \"depth sorted\", §4.6.2, §4.8", ToleranceClass::Approximate, false,
+                  &make<SortedObjectDepthWriteStrategy>},
+    StrategyEntry{"sorted-triangle",
+                  "every triangle sorted by its centroid, over blending back to front (the "
+                  "painter's algorithm; wrong where triangles intersect or overlap cyclically)",
+                  "000 §2.3", ToleranceClass::Approximate, false, &make<SortedTriangleStrategy>},
+    StrategyEntry{"wboit",
+                  "weighted blended OIT: weighted average colour, exact coverage (--wboit-weight)",
+                  "001 §2.3.4, §3.3; McGuire & Bavoil 2013", ToleranceClass::Approximate, false,
+                  &makeWboit<false>},
+    StrategyEntry{"wboit-prepass",
+                  "wboit weighting each fragment by its depth behind the pixel's nearest "
+                  "transparent surface (depth pre-pass)",
+                  "001 §3.3 (pre-pass variant)", ToleranceClass::Approximate, false,
+                  &makeWboit<true>},
+    StrategyEntry{"peel",
+                  "depth peeling, one layer per pass until none is left, or --peel-layers K "
+                  "passes (exact when every layer is peeled)",
+                  "002 §2.4.3, Listing 2.1; 001 §2.3.2", ToleranceClass::Exact, false,
+                  &makePeeling<DepthPeelingStrategy>, true},
+    StrategyEntry{"dual-peel",
+                  "dual depth peeling, nearest and farthest layer per pass: ceil(K/2)+1 passes "
+                  "(exact when every layer is peeled)",
+                  "Bavoil & Myers 2008", ToleranceClass::Exact, false,
+                  &makePeeling<DualDepthPeelingStrategy>, true},
     StrategyEntry{"ppll-postsort",
                   "linked lists, insertion sort of up to 16/32/64 fragments at resolve (exact "
                   "within the array)",
@@ -68,6 +112,11 @@ constexpr std::array kStrategies = {
 
 std::span<const StrategyEntry> strategyRegistry() {
     return kStrategies;
+}
+
+ToleranceClass toleranceClass(const StrategyEntry& entry, const StrategyOptions& options) {
+    if (entry.exactWithAllLayers && options.peel.layers > 0) return ToleranceClass::Approximate;
+    return entry.tolerance;
 }
 
 const StrategyEntry* findStrategy(std::string_view id) {

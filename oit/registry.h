@@ -24,9 +24,14 @@ struct StrategyEntry {
     ToleranceClass tolerance;
     bool ignoresAlpha;  // its exact answer is the all-opaque reference (the `opaque` strategy)
     std::unique_ptr<Strategy> (*create)(const StrategyOptions&);
+    // Exact only when it peels every layer: a layer limit (PeelOptions) makes it approximate.
+    bool exactWithAllLayers = false;
 };
 
 std::span<const StrategyEntry> strategyRegistry();
+
+// The class the strategy is judged by with these options.
+ToleranceClass toleranceClass(const StrategyEntry& entry, const StrategyOptions& options);
 
 // nullptr when no strategy has that id.
 const StrategyEntry* findStrategy(std::string_view id);

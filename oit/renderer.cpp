@@ -36,7 +36,7 @@ RenderStats Renderer::render(const FrameInput& input, const glm::vec4& backgroun
     if (options_.mode == ExecutionMode::Contended && !strategy.supportsContended())
         throw std::invalid_argument("this strategy has no contended mode (only the A-buffer "
                                     "strategies insert with atomics or locks)");
-    prepareFrame(input, *executor_, stats.timings, frame_);
+    prepareFrame(input, *executor_, stats.timings, frame_, strategy.drawOrder());
     stats.geometry = frame_.counters;
     frame_.geometry.lightGrid = nullptr;
     if (options_.lightGrid.culling != LightCulling::None && strategy.usesLightGrid()) {

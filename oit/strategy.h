@@ -9,6 +9,7 @@
 // for the strategy's sink (see raster/tile_rasterizer.h).
 #pragma once
 
+#include "raster/draw_order.h"
 #include "raster/image.h"
 #include "raster/pipeline.h"
 
@@ -42,8 +43,32 @@ struct ABufferOptions {
     float saturation = 0.98f;     // early termination threshold of the * variants, in (0, 1)
 };
 
+// The weight functions of weighted blended OIT (oit/wboit_weights.h).
+enum class WboitWeight {
+    A,
+    B,
+    C,
+    D,  // seed 001 Fig. 3.3
+    Eq7,
+    Eq8,
+    Eq9,
+    Eq10,  // McGuire & Bavoil 2013, equations (7)-(10)
+};
+
+struct WboitOptions {
+    WboitWeight weight = WboitWeight::A;
+};
+
+struct PeelOptions {
+    // Layers to peel: `peel` runs this many passes, `dual-peel` ceil(K / 2) + 1. 0 = until a
+    // pass finds no fragment (exact).
+    int layers = 0;
+};
+
 struct StrategyOptions {
     ABufferOptions abuffer;
+    WboitOptions wboit;
+    PeelOptions peel;
 };
 
 struct FrameSettings {
@@ -99,6 +124,10 @@ public:
     // of the tile's triangles) concurrently with other threads' shares of the same tile; once
     // all have finished, resolveTile writes the tile's pixels.
     virtual bool supportsContended() const { return false; }
+
+    // The order the strategy wants the triangles drawn in: the sorting strategies sort on
+    // the "CPU" before drawing, as an application does (raster/draw_order.h).
+    virtual DrawOrder drawOrder() const { return DrawOrder::Submission; }
 
     // True when the strategy lights at resolve and takes its lights from the frame's light
     // grid (FrameGeometry::lightGrid): the renderer builds the grid only for such strategies.

@@ -41,12 +41,14 @@ bool triangleMayCoverRect(const SetupTriangle& tri, const TileRect& rect) {
 }
 
 void binTriangles(std::span<const SetupTriangle> triangles, const TileGrid& grid,
-                  BinnedTriangles& out) {
+                  BinnedTriangles& out, std::span<const std::uint32_t> order) {
     const int ts = limits::kTileSize;
     out.grid = grid;
     out.lists.resize(std::size_t(grid.tileCount()));
     for (auto& list : out.lists) list.clear();
-    for (std::uint32_t i = 0; i < triangles.size(); ++i) {
+    const std::size_t count = order.empty() ? triangles.size() : order.size();
+    for (std::size_t n = 0; n < count; ++n) {
+        const std::uint32_t i = order.empty() ? std::uint32_t(n) : order[n];
         const SetupTriangle& t = triangles[i];
         const bool small = t.maxX / ts == t.minX / ts && t.maxY / ts == t.minY / ts;
         for (int ty = t.minY / ts; ty <= t.maxY / ts; ++ty)

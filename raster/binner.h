@@ -28,7 +28,8 @@ struct TileGrid {
 
 struct BinnedTriangles {
     TileGrid grid;
-    // Triangles of each tile, ascending. The lists keep their capacity from frame to frame.
+    // Triangles of each tile in draw order (ascending, unless binned in another order). The lists
+    // keep their capacity from frame to frame.
     std::vector<std::vector<std::uint32_t>> lists;
 
     std::span<const std::uint32_t> tile(int t) const { return lists[std::size_t(t)]; }
@@ -38,8 +39,9 @@ struct BinnedTriangles {
 // rect and no edge has the whole rect on its outer side.
 bool triangleMayCoverRect(const SetupTriangle& tri, const TileRect& rect);
 
-// Bins `triangles` into `out`, reusing its lists' memory.
+// Bins `triangles` into `out`, reusing its lists' memory. Each tile's list follows `order`
+// (indices into `triangles`, raster/draw_order.h) when it is given, else ascends.
 void binTriangles(std::span<const SetupTriangle> triangles, const TileGrid& grid,
-                  BinnedTriangles& out);
+                  BinnedTriangles& out, std::span<const std::uint32_t> order = {});
 
 }  // namespace oitref

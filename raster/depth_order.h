@@ -15,6 +15,9 @@ struct DepthKey {
 
     // The key of an empty pixel: behind everything.
     static constexpr DepthKey farthest() { return {}; }
+    // A key in front of every surface (no surface has it).
+    static constexpr DepthKey nearest() { return {-std::numeric_limits<float>::infinity(), 0, 0}; }
+    bool operator==(const DepthKey&) const = default;
 };
 
 // True when surface a lies in front of surface b.

@@ -60,7 +60,7 @@ void validateFrameInput(const FrameInput& input) {
 }
 
 void prepareFrame(const FrameInput& input, const Executor& executor, PipelineTimings& timings,
-                  PreparedFrame& frame) {
+                  PreparedFrame& frame, DrawOrder order) {
     validateFrameInput(input);
     frame.counters = {};
     {
@@ -74,9 +74,13 @@ void prepareFrame(const FrameInput& input, const Executor& executor, PipelineTim
                          frame.counters);
     }
     {
+        StageTimer t(timings.sortMs);
+        sortDrawOrder(order, input.draws, input.view, frame.triangles, frame.drawOrder);
+    }
+    {
         StageTimer t(timings.binMs);
         binTriangles(frame.triangles, TileGrid::forViewport(input.view.width, input.view.height),
-                     frame.bins);
+                     frame.bins, frame.drawOrder);
     }
     frame.geometry.triangles = frame.triangles;
     frame.geometry.materials = input.materials;
@@ -106,6 +110,8 @@ RasterCounters runTilesContended(const PreparedFrame& frame, int threads,
                                  const std::function<void(TileWork&)>& insert,
                                  const std::function<void(TileWork&)>& resolve,
                                  PipelineTimings& timings) {
+    if (!frame.drawOrder.empty())
+        throw std::logic_error("the contended mode needs triangles in submission order");
     StageTimer t(timings.tilesMs);
     const TileGrid& grid = frame.bins.grid;
     const std::size_t tiles = std::size_t(grid.tileCount());

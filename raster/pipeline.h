@@ -4,6 +4,7 @@
 #pragma once
 
 #include "binner.h"
+#include "draw_order.h"
 #include "geometry_stage.h"
 #include "mesh.h"
 #include "tile_rasterizer.h"
@@ -31,7 +32,7 @@ struct FrameInput {
 void validateFrameInput(const FrameInput& input);
 
 struct PipelineTimings {
-    double vertexMs = 0, setupMs = 0, binMs = 0, tilesMs = 0;
+    double vertexMs = 0, setupMs = 0, sortMs = 0, binMs = 0, tilesMs = 0;
 };
 
 // The geometry of one frame, set up and binned: what every tile reads. Keep one from frame to
@@ -39,6 +40,7 @@ struct PipelineTimings {
 // was most of the time of a frame of small triangles.
 struct PreparedFrame {
     std::vector<SetupTriangle> triangles;
+    std::vector<std::uint32_t> drawOrder;  // the triangles in draw order; empty = submission
     BinnedTriangles bins;
     GeometryCounters counters;
     FrameGeometry geometry;  // views into `triangles` and the input's materials and lights
@@ -48,9 +50,9 @@ struct PreparedFrame {
     std::vector<GeometryChunk> chunks;
 };
 
-// Runs the geometry stages of `input` into `frame`.
+// Runs the geometry stages of `input` into `frame`, binning the triangles in `order`.
 void prepareFrame(const FrameInput& input, const Executor& executor, PipelineTimings& timings,
-                  PreparedFrame& frame);
+                  PreparedFrame& frame, DrawOrder order = DrawOrder::Submission);
 
 // One tile's work, as a tile program sees it.
 struct TileWork {
@@ -71,10 +73,10 @@ struct TileWork {
 RasterCounters runTiles(const PreparedFrame& frame, const Executor& executor,
                         const std::function<void(TileWork&)>& program, PipelineTimings& timings);
 
-// The contended mode: the frame's triangles are split into `threads` runs, one thread each;
-// every thread calls insert() on each tile with its run's triangles of that tile, concurrently
-// with the others. Once all have finished, resolve() runs once per tile (work.triangles
-// empty), the tiles spread over the threads.
+// The contended mode (triangles in submission order only): the frame's triangles are split into
+// `threads` runs, one thread each; every thread calls insert() on each tile with its run's
+// triangles of that tile, concurrently with the others. Once all have finished, resolve() runs once
+// per tile (work.triangles empty), the tiles spread over the threads.
 RasterCounters runTilesContended(const PreparedFrame& frame, int threads,
                                  const std::function<void(TileWork&)>& insert,
                                  const std::function<void(TileWork&)>& resolve,

@@ -12,7 +12,10 @@
 //   bool test(int local, const DepthKey& key);   // early depth: false drops the fragment
 //   template <class F> bool write(int local, const DepthKey& key, const F& fragment);
 //                                                // true when the strategy kept the fragment
-// where `local` indexes the tile's pixels row by row with a stride of limits::kTileSize and
+// and may declare
+//   static constexpr bool kViewDepth = true;     // FragmentInput::viewDepth is always set
+// (by default only materials that read attributes get it: see readsAttributes), where `local`
+// indexes the tile's pixels row by row with a stride of limits::kTileSize and
 // `fragment` is a Fragment<M> (below).
 #pragma once
 
@@ -84,6 +87,13 @@ template <class M> struct Fragment {
 
 namespace detail {
 
+template <class Sink> constexpr bool needsViewDepth() {
+    if constexpr (requires { Sink::kViewDepth; })
+        return Sink::kViewDepth;
+    else
+        return false;
+}
+
 template <bool kAttributes, class M, class Sink>
 void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeometry& frame,
                        const TileRect& rect, Sink& sink, RasterCounters& totals) {
@@ -146,6 +156,8 @@ void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeomet
                 interpolateAttributes(t, l1, l2, in);
                 emit(evaluateSurface(material, in));
             } else {
+                if constexpr (needsViewDepth<Sink>())
+                    in.viewDepth = interpolateViewDepth(t, l1, l2);
                 emit(uniform);
             }
         }

@@ -64,14 +64,27 @@ inline bool ownsSample(const SetupTriangle& t, std::int64_t px, std::int64_t py,
     return covered;
 }
 
-// Perspective-correct attributes of `t` at screen-space barycentrics (l1, l2) of vertices 1
+// Perspective-correct barycentric weights (m0, m1, m2) of `t`'s vertices, and the attributes at
+// screen-space barycentrics (l1, l2) of vertices 1
 // and 2 (the edge values over twice the area). The rasterizer and the ground truth both call
 // it, so that equal samples get bit-identical FragmentInputs.
-inline void interpolateAttributes(const SetupTriangle& t, float l1, float l2, FragmentInput& in) {
+inline glm::vec3 perspectiveWeights(const SetupTriangle& t, float l1, float l2) {
     const float w1 = l1 * t.invW[1], w2 = l2 * t.invW[2];
     const float w0 = (1.0f - l1 - l2) * t.invW[0];
     const float inv = 1.0f / (w0 + w1 + w2);
-    const float m1 = w1 * inv, m2 = w2 * inv, m0 = 1.0f - m1 - m2;
+    const float m1 = w1 * inv, m2 = w2 * inv;
+    return {1.0f - m1 - m2, m1, m2};
+}
+
+// The view depth alone, with the bits interpolateAttributes gives it.
+inline float interpolateViewDepth(const SetupTriangle& t, float l1, float l2) {
+    const glm::vec3 m = perspectiveWeights(t, l1, l2);
+    return m[0] * t.viewDepth[0] + m[1] * t.viewDepth[1] + m[2] * t.viewDepth[2];
+}
+
+inline void interpolateAttributes(const SetupTriangle& t, float l1, float l2, FragmentInput& in) {
+    const glm::vec3 m = perspectiveWeights(t, l1, l2);
+    const float m0 = m[0], m1 = m[1], m2 = m[2];
     in.worldPosition = m0 * t.world[0] + m1 * t.world[1] + m2 * t.world[2];
     in.normal = m0 * t.normal[0] + m1 * t.normal[1] + m2 * t.normal[2];
     in.uv = m0 * t.uv[0] + m1 * t.uv[1] + m2 * t.uv[2];

@@ -1,8 +1,6 @@
 // The framebuffer-blending strategies on the planes scene, whose exact answer has a closed
 // form (DESIGN.md "planes"): every pixel is the front-to-back over of quads 0 ... N-1.
-#include "oit/renderer.h"
-#include "scenes/scene_loader.h"
-#include "tests/support/image_compare.h"
+#include "tests/support/planes.h"
 
 #include <gtest/gtest.h>
 
@@ -11,37 +9,10 @@
 namespace oitref {
 namespace {
 
-// Quad i's straight colour and alpha, written from DESIGN.md independently of the generator.
-glm::dvec4 planeColor(int i, double alpha) {
-    return {(37 * i % 101) / 100.0, (53 * i % 101) / 100.0, (71 * i % 101) / 100.0, alpha};
-}
-
-glm::dvec4 closedFormOver(int n, double alpha) {
-    glm::dvec4 acc(0.0);
-    for (int i = 0; i < n; ++i) {  // nearest first: quad 0 has the smallest depth
-        const glm::dvec4 c = planeColor(i, alpha);
-        acc += (1.0 - acc.a) * glm::dvec4(glm::dvec3(c) * alpha, alpha);
-    }
-    return acc;
-}
-
-RenderResult renderPlanes(const std::string& params, const std::string& strategy,
-                          glm::vec4 background = glm::vec4(0.0f)) {
-    Scene scene = loadScene("planes:" + params);
-    scene.background = background;
-    const std::vector<Draw> draws = scene.draws();
-    return render(frameInput(scene, 0, draws), scene.background, strategy, RenderOptions{2});
-}
-
-test::ImageDiff diffTo(const Image& image, const glm::dvec4& expected) {
-    return test::compareImage(image, [&](int, int) { return expected; });
-}
-
-void expectWithin(const Image& image, const glm::dvec4& expected, double tolerance,
-                  const std::string& what = "") {
-    const test::ImageDiff d = diffTo(image, expected);
-    EXPECT_LE(d.maxAbs, tolerance) << what << " " << d;
-}
+using test::closedFormOver;
+using test::expectWithin;
+using test::planeColor;
+using test::renderPlanes;
 
 TEST(BlendUnsorted, PlanesBackToFrontMatchesClosedForm) {
     for (const int n : {1, 4, 16, 64})
@@ -67,7 +38,7 @@ TEST(BlendUnsorted, PlanesFrontToBackIsWrong) {
     // order-dependent, and the error is large, not rounding.
     const RenderResult r =
         renderPlanes("n=16,alpha=0.5,order=f2b,width=64,height=64", "blend-unsorted");
-    const double err = diffTo(r.image, closedFormOver(16, 0.5)).maxAbs;
+    const double err = test::maxErrorTo(r.image, closedFormOver(16, 0.5));
     EXPECT_GT(err, 0.05) << "f2b order should not match the exact composite";
     std::cout << "[ measured ] blend-unsorted on planes-16 f2b: max error " << err << "\n";
 }

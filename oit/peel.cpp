@@ -1,0 +1,86 @@
+#include "peel.h"
+
+#include <algorithm>
+#include <memory>
+#include <numeric>
+
+namespace oitref {
+
+void MultiPassStrategy::beginFrame(const FrameSettings& settings) {
+    TileTargetsStrategy::beginFrame(settings);
+    passes_.assign(std::size_t(TileGrid::forViewport(settings.width, settings.height).tileCount()),
+                   0);
+}
+
+StrategyReport MultiPassStrategy::report() const {
+    const double most = passes_.empty() ? 0.0 : *std::max_element(passes_.begin(), passes_.end());
+    const double mean = passes_.empty() ? 0.0
+                                        : std::accumulate(passes_.begin(), passes_.end(), 0.0) /
+                                              double(passes_.size());
+    StrategyReport r;
+    r.counters = {{"transparent_passes_frame", most},
+                  {"transparent_passes_tile_mean", mean},
+                  {"peel_layers_limit", double(options_.layers)}};
+    return r;
+}
+
+PeelTargets& PeelTargets::forThisThread() {
+    thread_local std::unique_ptr<PeelTargets> targets = std::make_unique<PeelTargets>();
+    return *targets;
+}
+
+namespace {
+
+// One peeling pass: the nearest transparent fragment behind the peeled layer and in front of
+// the opaque surface (the two depth tests of Listing 2.1).
+struct PeelPassSink {
+    PeelTargets& peel;
+
+    bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
+    bool test(int i, const DepthKey& key) const {
+        return precedes(peel.peeled[i], key) && precedes(key, peel.nearest[i]);
+    }
+    template <class F> bool write(int i, const DepthKey& key, const F& f) {
+        if (f.opaque()) return false;
+        peel.nearest[i] = key;
+        peel.layer[i] = f.shaded().premultiplied();
+        return true;
+    }
+};
+
+}  // namespace
+
+void DepthPeelingStrategy::renderTile(TileWork& work, Image& out) const {
+    TileTargets& targets = TileTargets::clearedForThisThread(settings_.background);
+    PeelTargets& peel = PeelTargets::forThisThread();
+    OpaquePassSink<false> opaque{targets};
+    work.rasterize(opaque);
+    peel.peeled.fill(DepthKey::nearest());
+    peel.front.fill(glm::vec4(0.0f));
+    int passes = 0;
+    for (bool found = true; found && (options_.layers == 0 || passes < options_.layers);) {
+        peel.nearest = targets.opaque;
+        PeelPassSink sink{peel};
+        work.rasterize(sink);
+        ++passes;
+        found = false;
+        for (int i = 0; i < PeelTargets::kPixels; ++i) {
+            if (!precedes(peel.nearest[i], targets.opaque[i])) continue;  // nothing left here
+            peel.front[i] = compositing::under(peel.front[i], peel.layer[i]);
+            peel.peeled[i] = peel.nearest[i];
+            ++targets.transparentCount[i];
+            found = true;
+        }
+    }
+    countPasses(work.tileIndex, passes);
+    for (int i = 0; i < PeelTargets::kPixels; ++i)
+        targets.color[i] = compositing::under(peel.front[i], targets.color[i]);
+    targets.store(work.rect, out);
+}
+
+std::size_t DepthPeelingStrategy::bufferBytes() const {
+    return (sizeof(TileTargets) + sizeof(PeelTargets)) *
+           std::size_t(std::max(settings_.threads, 1));
+}
+
+}  // namespace oitref

@@ -1,0 +1,38 @@
+// `wboit` and `wboit-prepass`: weighted blended order-independent transparency (McGuire &
+// Bavoil 2013; seed 001 §2.3.4, §3.3, Fig. 3.4). An opaque pass with depth test and write; the
+// optional depth pre-pass that finds each pixel's nearest transparent surface; one transparent
+// pass that accumulates weighted colour and revealage with commutative blending; a full-screen
+// resolve (compositing::weightedResolve). One geometry pass for the transparent surfaces (two
+// with the pre-pass), constant memory per pixel, approximate.
+#pragma once
+
+#include "framebuffer_blend.h"
+#include "wboit_weights.h"
+
+namespace oitref {
+
+// A tile's weighted-blending buffers beside its TileTargets.
+struct WeightedTargets {
+    static constexpr int kPixels = TileTargets::kPixels;
+    std::array<glm::vec4, kPixels> accum;  // sum of weight * premultiplied colour
+    std::array<float, kPixels> revealage;  // product of (1 - alpha)
+    // The pre-pass's nearest transparent surface: window depth (the z-buffer it tests) and
+    // view depth (what weights a, b, c, eq7-9 read).
+    std::array<float, kPixels> nearestWindow, nearestView;
+
+    static WeightedTargets& forThisThread();
+};
+
+class WeightedBlendStrategy : public TileTargetsStrategy {
+public:
+    WeightedBlendStrategy(WboitOptions options, bool depthPrepass)
+        : options_(options), prepass_(depthPrepass) {}
+    void renderTile(TileWork& work, Image& out) const override;
+    std::size_t bufferBytes() const override;
+
+private:
+    WboitOptions options_;
+    bool prepass_;
+};
+
+}  // namespace oitref

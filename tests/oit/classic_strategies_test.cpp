@@ -1,0 +1,211 @@
+// The sorting, weighted-blending and peeling strategies on the planes scene, whose exact answer
+// has a closed form: sorting repairs any submission order, peeling K layers shows the K nearest
+// quads, weighted blending gives its weighted average (McGuire & Bavoil 2013, eq. 6) computed
+// here in double precision from the seed's weight formula.
+#include "oit/compositing.h"
+#include "oit/wboit_weights.h"
+#include "raster/draw_order.h"
+#include "tests/support/planes.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+namespace oitref {
+namespace {
+
+using test::closedFormOver;
+using test::expectWithin;
+using test::planeColor;
+using test::planeNdcDepth;
+using test::renderPlanes;
+
+TEST(DrawOrder, DepthKeyIsNdcDepthAndBehindTheCameraIsNearest) {
+    const glm::mat4 identity(1.0f);
+    EXPECT_FLOAT_EQ(drawOrderDepth(identity, {0.3f, -0.2f, 0.25f}), 0.25f);
+    const glm::mat4 persp = glm::perspective(glm::radians(60.0f), 1.0f, 0.1f, 100.0f);
+    const float near = drawOrderDepth(persp, {0, 0, -1}), far = drawOrderDepth(persp, {0, 0, -10});
+    EXPECT_LT(near, far);
+    EXPECT_EQ(drawOrderDepth(persp, {0, 0, 1}), -INFINITY);  // behind the eye
+}
+
+TEST(DrawOrder, SortsBackToFrontAndKeepsSubmissionOrderOnTies) {
+    Mesh quad;
+    quad.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+    quad.indices = {0, 1, 2, 0, 2, 3};
+    // Draws at NDC depth 0.1, 0.5, 0.1 (identity camera): the farthest first, then the two at
+    // 0.1 in submission order, each draw's triangles together.
+    const std::vector<Draw> draws = {{&quad, glm::translate(glm::mat4(1.0f), {0, 0, 0.1f}), 0, 0},
+                                     {&quad, glm::translate(glm::mat4(1.0f), {0, 0, 0.5f}), 0, 1},
+                                     {&quad, glm::translate(glm::mat4(1.0f), {0, 0, 0.1f}), 0, 2}};
+    std::vector<SetupTriangle> triangles(6);
+    for (std::uint32_t i = 0; i < 6; ++i) {
+        triangles[i].drawIndex = i / 2;
+        triangles[i].primitiveIndex = i % 2;
+    }
+    View view;
+    std::vector<std::uint32_t> order;
+    sortDrawOrder(DrawOrder::ObjectsBackToFront, draws, view, triangles, order);
+    EXPECT_EQ(order, (std::vector<std::uint32_t>{2, 3, 0, 1, 4, 5}));
+    sortDrawOrder(DrawOrder::Submission, draws, view, triangles, order);
+    EXPECT_TRUE(order.empty());
+    // Per triangle: the two triangles of one quad have different centroids only in x and y;
+    // tilt the quad so that triangle 1 (upper left) lies farther than triangle 0.
+    const std::vector<Draw> tilted = {
+        {&quad, glm::rotate(glm::mat4(1.0f), 0.3f, glm::vec3(1, 0, 0)), 0, 0}};
+    triangles.resize(2);
+    sortDrawOrder(DrawOrder::TrianglesBackToFront, tilted, view, triangles, order);
+    const auto depthOf = [&](std::uint32_t p) {
+        glm::vec3 c(0.0f);
+        for (int k = 0; k < 3; ++k) c += quad.positions[quad.indices[3 * p + k]] / 3.0f;
+        return drawOrderDepth(glm::mat4(1.0f),
+                              glm::vec3(tilted[0].worldFromObject * glm::vec4(c, 1)));
+    };
+    ASSERT_NE(depthOf(0), depthOf(1));
+    EXPECT_EQ(order[0], depthOf(0) > depthOf(1) ? 0u : 1u);
+}
+
+// Sorting is what blend-unsorted lacks: drawn front to back, the sorted strategies draw the
+// quads back to front and give the b2f image bit for bit.
+TEST(SortedBlend, PlanesInAnyOrderGiveTheBackToFrontImage) {
+    const RenderResult b2f =
+        renderPlanes("n=16,alpha=0.5,order=b2f,width=64,height=64", "blend-unsorted");
+    for (const char* id : {"sorted-object", "sorted-object-zwrite", "sorted-triangle"}) {
+        const RenderResult f2b = renderPlanes("n=16,alpha=0.5,order=f2b,width=64,height=64", id);
+        EXPECT_EQ(f2b.image.color, b2f.image.color) << id;
+        expectWithin(f2b.image, closedFormOver(16, 0.5), 1e-6, id);
+    }
+}
+
+// With depth write on, a transparent quad drawn first hides the ones behind it: the f2b
+// submission order (blend-unsorted with depth write) is what sorting prevents. Here: sorted,
+// so nothing is lost; the per-pixel stored count shows every quad blended.
+TEST(SortedBlend, DepthWriteKeepsEverySortedLayer) {
+    const RenderResult r =
+        renderPlanes("n=8,alpha=0.5,order=f2b,width=16,height=16", "sorted-object-zwrite");
+    for (const std::uint32_t c : r.image.transparentCount) ASSERT_EQ(c, 8u);
+}
+
+// Seed 001 Fig. 3.3's weight a, written again from the figure.
+double weightA(double viewDepth, double alpha) {
+    const double z = std::abs(viewDepth);
+    const double wz = 100.0 / (std::pow(z / 5.0, 2) + std::pow(z / 200.0, 6));
+    return std::clamp(wz, 0.01, 3000.0) + std::pow(alpha + 0.01, 4);
+}
+
+TEST(Wboit, WeightFunctionsAtHandPickedPoints) {
+    using wboit::weight;
+    // a at 5 m: 100 / (1 + 40^-6) plus (0.5 + 0.01)^4.
+    EXPECT_NEAR(weight(WboitWeight::A, 5.0f, 0.5f, 0.5f), 100.0 + std::pow(0.51, 4), 1e-3);
+    // Every depth term clamps at 3000 near the camera and at 0.01 far away.
+    EXPECT_NEAR(weight(WboitWeight::B, 0.0f, 0.0f, 0.0f), 3000.0 + 1e-8, 1e-3);
+    EXPECT_NEAR(weight(WboitWeight::C, 200.0f, 0.5f, 1.0f), 100.0 + std::pow(1.01, 4), 1e-3);
+    EXPECT_NEAR(weight(WboitWeight::C, 1e4f, 0.5f, 0.0f), 0.01, 1e-6);
+    // d reaches ~1536 at window depth 0.992 (seed 001's plotted range) and 0.01 at 1.
+    EXPECT_NEAR(weight(WboitWeight::D, 1.0f, 0.992f, 0.0f), 3e9 * std::pow(0.008, 3), 0.5);
+    EXPECT_NEAR(weight(WboitWeight::D, 1.0f, 1.0f, 0.0f), 0.01, 1e-6);
+    // McGuire & Bavoil multiply by alpha.
+    EXPECT_NEAR(weight(WboitWeight::Eq7, 0.0f, 0.0f, 0.5f), 1500.0, 1e-3);
+    EXPECT_NEAR(weight(WboitWeight::Eq8, 10.0f, 0.0f, 0.5f), 0.5 * 10.0 / (1e-5 + 1.0 + 1.5625e-8),
+                1e-3);
+    EXPECT_NEAR(weight(WboitWeight::Eq9, 200.0f, 0.0f, 1.0f), 0.03 / (1e-5 + 1.0), 1e-4);
+    EXPECT_NEAR(weight(WboitWeight::Eq10, 0.0f, 0.5f, 0.25f), 0.25 * 3e3 * 0.125, 1e-3);
+    for (const auto w : {WboitWeight::A, WboitWeight::Eq7, WboitWeight::D, WboitWeight::Eq10})
+        EXPECT_EQ(wboit::parseWeight(wboit::weightName(w)), w);
+    EXPECT_FALSE(wboit::parseWeight("e"));
+}
+
+TEST(Wboit, OneLayerIsExactOver) {
+    const RenderResult r = renderPlanes("n=1,alpha=0.6,width=16,height=16", "wboit",
+                                        glm::vec4(0.2f, 0.3f, 0.4f, 1.0f));
+    const glm::dvec4 c = planeColor(0, 0.6);
+    const glm::dvec4 layer(glm::dvec3(c) * 0.6, 0.6);
+    expectWithin(r.image, layer + 0.4 * glm::dvec4(0.2, 0.3, 0.4, 1.0), 1e-6);
+}
+
+// The planes identity camera has view depth -z_ndc and window depth 0.5 z_ndc + 0.5.
+TEST(Wboit, PlanesMatchTheWeightedAverageInEitherOrder) {
+    const int n = 16;
+    const double alpha = 0.5;
+    glm::dvec4 accum(0.0);
+    double revealage = 1.0;
+    for (int i = 0; i < n; ++i) {
+        const glm::dvec4 c = planeColor(i, alpha);
+        const double w = weightA(-planeNdcDepth(i, n), alpha);
+        accum += w * glm::dvec4(glm::dvec3(c) * alpha, alpha);
+        revealage *= 1.0 - alpha;
+    }
+    const glm::dvec4 expected(glm::dvec3(accum) / accum.a * (1.0 - revealage), 1.0 - revealage);
+    for (const char* order : {"b2f", "f2b"}) {
+        const RenderResult r =
+            renderPlanes(std::string("n=16,alpha=0.5,width=32,height=32,order=") + order, "wboit");
+        expectWithin(r.image, expected, 1e-6, order);
+    }
+    // Not the ordered composite: the weights of a are flat (clamped) at these depths.
+    EXPECT_GT(std::abs(expected.r - closedFormOver(n, alpha).r), 0.05);
+}
+
+TEST(Wboit, PrepassWeightsByDepthBehindTheNearestLayer) {
+    // With weight d on depth relative to the nearest quad, (1 - (d - d0))^3 * 3e9 clamps at
+    // 3000 for every quad: equal weights, the plain average.
+    StrategyOptions o;
+    o.wboit.weight = WboitWeight::D;
+    const RenderResult r =
+        renderPlanes("n=4,alpha=0.5,width=16,height=16", "wboit-prepass", glm::vec4(0.0f), o);
+    glm::dvec3 sum(0.0);
+    for (int i = 0; i < 4; ++i) sum += glm::dvec3(planeColor(i, 0.5));
+    const double coverage = 1.0 - std::pow(0.5, 4);
+    expectWithin(r.image, glm::dvec4(sum / 4.0 * coverage, coverage), 1e-6);
+}
+
+TEST(Peel, UnlimitedIsExactAndRunsOneEmptyPass) {
+    for (const char* order : {"b2f", "f2b"}) {
+        const RenderResult r =
+            renderPlanes(std::string("n=16,alpha=0.5,width=64,height=64,order=") + order, "peel");
+        expectWithin(r.image, closedFormOver(16, 0.5), 1e-6, order);
+        EXPECT_EQ(r.stats.report.counter("transparent_passes_frame"), 17.0) << order;
+        for (const std::uint32_t c : r.image.transparentCount) ASSERT_EQ(c, 16u);
+    }
+}
+
+TEST(Peel, KPassesShowTheKNearestLayers) {
+    for (const int k : {1, 2, 5, 16, 20}) {
+        StrategyOptions o;
+        o.peel.layers = k;
+        const RenderResult r =
+            renderPlanes("n=16,alpha=0.5,width=32,height=32,order=f2b", "peel", glm::vec4(0.0f), o);
+        expectWithin(r.image, closedFormOver(16, 0.5, k), 1e-6, "K=" + std::to_string(k));
+        EXPECT_EQ(r.stats.report.counter("transparent_passes_frame"), std::min(k, 17));
+    }
+}
+
+TEST(DualPeel, UnlimitedIsExactInHalfThePasses) {
+    for (const int n : {1, 2, 7, 16}) {
+        const RenderResult r = renderPlanes(
+            "n=" + std::to_string(n) + ",alpha=0.5,width=32,height=32,order=b2f", "dual-peel");
+        expectWithin(r.image, closedFormOver(n, 0.5), 1e-6, "n=" + std::to_string(n));
+        // The range pass, then ceil(n / 2) passes of two layers each.
+        EXPECT_EQ(r.stats.report.counter("transparent_passes_frame"), 1 + (n + 1) / 2);
+    }
+}
+
+TEST(DualPeel, KLayersLoseTheMiddleOnes) {
+    // K = 4 on 16 quads: two passes peel quads 0, 1 in front and 15, 14 at the back.
+    StrategyOptions o;
+    o.peel.layers = 4;
+    const RenderResult r =
+        renderPlanes("n=16,alpha=0.5,width=16,height=16", "dual-peel", glm::vec4(0.0f), o);
+    EXPECT_EQ(r.stats.report.counter("transparent_passes_frame"), 3.0);
+    const auto premul = [](int i) {
+        const glm::dvec4 c = planeColor(i, 0.5);
+        return glm::dvec4(glm::dvec3(c) * 0.5, 0.5);
+    };
+    glm::dvec4 back = premul(14) + 0.5 * premul(15);
+    glm::dvec4 front = premul(0) + 0.5 * premul(1);
+    expectWithin(r.image, front + (1.0 - front.a) * back, 1e-6);
+}
+
+}  // namespace
+}  // namespace oitref
