@@ -61,6 +61,9 @@ ImageComparison compareBuffers(const OIIO::ImageBuf& A, const OIIO::ImageBuf& B,
     for (std::size_t i = 0; i < errors.size(); ++i)
         c.pixelsOverTolerance += errors[i] > tolerance && (exclude.empty() || !exclude[i]);
     c.shareOverTolerance = double(c.pixelsOverTolerance) / double(errors.size());
+    std::uint64_t over8Bit = 0;
+    for (const float e : errors) over8Bit += e > 1.0f / 255.0f;
+    c.shareOver8Bit = double(over8Bit) / double(errors.size());
     if (heatMap) writeHeatMapPng(*heatMap, c.width, c.height, errors, float(c.maxAbs));
     return c;
 }
@@ -104,6 +107,7 @@ int runCompare(const CompareCommandOptions& o, std::ostream& out) {
                      c.meanAbs, c.rmse, c.psnr);
     out << strprintf("over %.1e     %llu pixels (%.4f %%)\n", o.tolerance,
                      (unsigned long long)c.pixelsOverTolerance, 100.0 * c.shareOverTolerance);
+    out << strprintf("over 1/255      %.4f %% of the pixels\n", 100.0 * c.shareOver8Bit);
     if (o.diff)
         out << strprintf("heat map        %s (black 0 to yellow %.3e, inferno)\n",
                          fs::absolute(*o.diff).c_str(), c.maxAbs);

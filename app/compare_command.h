@@ -17,6 +17,8 @@ struct ImageComparison {
     double maxAbs = 0, meanAbs = 0, rmse = 0, psnr = 0;  // over the R, G, B, A values
     std::uint64_t pixelsOverTolerance = 0;               // pixels with some channel off by more
     double shareOverTolerance = 0;
+    // Share of pixels with some channel off by more than 1/255: visible in an 8-bit image.
+    double shareOver8Bit = 0;
     int worstX = 0, worstY = 0;
     glm::vec4 worstA{0.0f}, worstB{0.0f};
 };

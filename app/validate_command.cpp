@@ -48,8 +48,9 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
                      o.scene.c_str(), scene.camera.width, scene.camera.height, o.threads,
                      reference.stats.totalMs,
                      (unsigned long long)reference.stats.edgeAmbiguousPixels);
-    out << strprintf("%-18s %-11s %11s %11s %11s %8s %10s %10s %8s  %s\n", "strategy", "class",
-                     "max abs", "mean abs", "RMSE", "PSNR", "over tol", "ms", "x ref", "result");
+    out << strprintf("%-20s %-11s %10s %10s %10s %7s %9s %9s %9s %7s  %s\n", "strategy", "class",
+                     "max abs", "mean abs", "RMSE", "PSNR", "% >1/255", "over tol", "ms", "x ref",
+                     "result");
     RenderOptions renderOptions{o.threads, o.mode, o.strategyOptions};
     renderOptions.lightGrid = o.lightGrid;
     Renderer renderer(renderOptions);
@@ -76,9 +77,10 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
             o.exact || toleranceClass(entry, o.strategyOptions) == ToleranceClass::Exact;
         const bool fail = exact && c.pixelsOverTolerance > 0;
         failed |= fail;
-        out << strprintf("%-18s %-11s %11.3e %11.3e %11.3e %8.2f %10llu %10.2f %8.2f  %s\n",
+        out << strprintf("%-20s %-11s %10.3e %10.3e %10.3e %7.2f %9.4g %9llu %9.2f %7.2f  %s\n",
                          id.c_str(), exact ? "exact" : "approximate", c.maxAbs, c.meanAbs, c.rmse,
-                         c.psnr, (unsigned long long)c.pixelsOverTolerance, stats.totalMs,
+                         c.psnr, 100.0 * c.shareOver8Bit, (unsigned long long)c.pixelsOverTolerance,
+                         stats.totalMs,
                          stats.totalMs / truth.stats.totalMs,
                          fail    ? "FAIL"
                          : exact ? "pass"

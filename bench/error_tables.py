@@ -1,0 +1,65 @@
+#!/usr/bin/env python3
+"""Error of every strategy against the ground truth on every catalogue scene, from
+`oitref validate`, as the markdown tables of docs/error-tables.md.
+
+    python3 bench/error_tables.py [--oitref build/app/oitref] [--size 256] [--threads 2] > docs/error-tables.md
+
+Each scene is validated at SIZE x SIZE (the resolution of the regression thresholds in
+tests/reference/approximate_regression_test.cpp). The A-buffer family is left out with
+--classic (it is exact and has its own validation test)."""
+import argparse
+import subprocess
+import sys
+
+SCENES = ["planes", "planes:order=f2b", "cyclic-triangles", "intersecting", "three-objects",
+          "three-objects:two_sided=true", "half-moon", "three-meshes-pan", "wide", "deep",
+          "deep-occluded", "particles", "particles:smoke_z=-1", "engine", "atrium",
+          "many-lights", "hairball"]
+CLASSIC = ["opaque", "blend-unsorted", "additive", "multiplicative", "sorted-object",
+           "sorted-object-zwrite", "sorted-triangle", "wboit", "wboit-prepass", "peel",
+           "dual-peel"]
+
+
+def validate(oitref, scene, strategies, size, threads, extra):
+    out = subprocess.run([oitref, "validate", "--scene", scene, "--width", str(size), "--height",
+                          str(size), "--threads", str(threads), "--strategy", "all"] + extra,
+                         capture_output=True, text=True)
+    if out.returncode not in (0, 3):
+        sys.exit(f"validate {scene} failed: {out.stderr}")
+    rows = {}
+    for line in out.stdout.splitlines():
+        f = line.split()
+        if len(f) >= 11 and f[0] in strategies:
+            rows[f[0]] = {"class": f[1], "max": float(f[2]), "mean": float(f[3]),
+                          "rmse": float(f[4]), "psnr": f[5], "over255": float(f[6]),
+                          "ms": float(f[8]), "result": f[10]}
+    return rows
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--oitref", default="build/app/oitref")
+    ap.add_argument("--size", type=int, default=256)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--scenes", nargs="*", default=SCENES)
+    args = ap.parse_args()
+    print(f"Measured with `python3 bench/error_tables.py --size {args.size}` (`oitref validate` at "
+          f"{args.size}x{args.size}). Columns: max abs error, RMSE, PSNR (dB), share of pixels "
+          "with a channel off by more than 1/255. `peel` and `dual-peel` peel every layer "
+          "(exact class: FAIL would mean an error over 1e-5).\n")
+    for scene in args.scenes:
+        rows = validate(args.oitref, scene, CLASSIC, args.size, args.threads, [])
+        print(f"### {scene}\n")
+        print("| strategy | max abs | RMSE | PSNR | > 1/255 | class |")
+        print("| --- | ---: | ---: | ---: | ---: | --- |")
+        for s in CLASSIC:
+            if s in rows:
+                r = rows[s]
+                print(f"| `{s}` | {r['max']:.3g} | {r['rmse']:.3g} | {r['psnr']} | "
+                      f"{r['over255']:.2f} % | {r['class']} {r['result']} |")
+        print()
+        sys.stdout.flush()
+
+
+if __name__ == "__main__":
+    main()
