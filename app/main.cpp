@@ -168,6 +168,9 @@ int main(int argc, char** argv) {
     validateCmd->add_option("--out", validate.out, "Write images and error heat maps here");
     validateCmd->add_option("--width", validate.width, "Override the scene's width in pixels");
     validateCmd->add_option("--height", validate.height, "Override the scene's height in pixels");
+    validateCmd->add_option("--frames", validate.frames,
+                            "Validate the first N frames of the camera path and print each "
+                            "strategy's popping (change of its error between frames)");
     validateCmd->add_option("--threads", validate.threads, "Worker threads; 0 = synchronous")
         ->capture_default_str()
         ->check(CLI::Range(0, 1024));

@@ -12,15 +12,75 @@
 #include "scenes/scene_loader.h"
 
 #include <algorithm>
+#include <cmath>
 #include <ostream>
 
 namespace oitref {
+
+namespace {
+
+// The temporal-stability table: every strategy on frames 0 ... frames-1 of the camera path,
+// its mean abs error per frame, and the largest and mean change of that error between
+// consecutive frames. True when an exact strategy failed on some frame.
+bool validateFrames(const Scene& scene, const std::vector<Draw>& draws, int frames,
+                    const std::vector<std::string>& ids, Renderer& renderer,
+                    const ValidateCommandOptions& o, std::ostream& out) {
+    std::vector<std::vector<double>> errors(ids.size());
+    bool failed = false;
+    Image image;
+    for (int f = 0; f < frames; ++f) {
+        const FrameInput input = frameInput(scene, f, draws);
+        const ReferenceResult reference =
+            renderReference(input, scene.background, {o.threads, false, std::nullopt});
+        std::optional<ReferenceResult> opaqueReference;
+        for (std::size_t s = 0; s < ids.size(); ++s) {
+            const StrategyEntry& entry = *findStrategy(ids[s]);
+            if (entry.ignoresAlpha && !opaqueReference)
+                opaqueReference =
+                    renderReference(input, scene.background, {o.threads, true, std::nullopt});
+            const ReferenceResult& truth = entry.ignoresAlpha ? *opaqueReference : reference;
+            renderer.render(input, scene.background, ids[s], image);
+            const ImageComparison c =
+                compareImages(image, truth.image, o.tolerance, truth.edgeAmbiguous);
+            errors[s].push_back(c.meanAbs);
+            const bool exact =
+                o.exact || toleranceClass(entry, o.strategyOptions) == ToleranceClass::Exact;
+            failed |= exact && c.pixelsOverTolerance > 0;
+        }
+    }
+    out << strprintf("temporal stability over %d frames (mean abs error per frame; popping = its "
+                     "change from one frame to the next):\n",
+                     frames);
+    out << strprintf("%-20s %12s %12s  %s\n", "strategy", "popping max", "popping mean",
+                     "mean abs per frame");
+    for (std::size_t s = 0; s < ids.size(); ++s) {
+        double most = 0, sum = 0;
+        std::string perFrame;
+        for (int f = 0; f < frames; ++f) {
+            perFrame += strprintf(" %.3e", errors[s][std::size_t(f)]);
+            if (f == 0) continue;
+            const double change =
+                std::abs(errors[s][std::size_t(f)] - errors[s][std::size_t(f) - 1]);
+            most = std::max(most, change);
+            sum += change;
+        }
+        out << strprintf("%-20s %12.3e %12.3e %s\n", ids[s].c_str(), most, sum / (frames - 1),
+                         perFrame.c_str());
+    }
+    return failed;
+}
+
+}  // namespace
 
 int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
     Scene scene = loadScene(o.scene);
     applyResolution(o.width, o.height, scene);
     const std::vector<std::string> ids = selectStrategies(o.strategy);
     const std::vector<Draw> draws = scene.draws();
+    if (o.frames && (*o.frames < 1 || *o.frames > scene.frameCount()))
+        throw InputError(strprintf("--frames %d is outside 1..%d (the scene's frames)", *o.frames,
+                                   scene.frameCount()));
+    const int frames = o.frames.value_or(1);
     const FrameInput input = frameInput(scene, 0, draws);
     try {
         validateFrameInput(input);
@@ -80,8 +140,7 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
         out << strprintf("%-20s %-11s %10.3e %10.3e %10.3e %7.2f %9.4g %9llu %9.2f %7.2f  %s\n",
                          id.c_str(), exact ? "exact" : "approximate", c.maxAbs, c.meanAbs, c.rmse,
                          c.psnr, 100.0 * c.shareOver8Bit, (unsigned long long)c.pixelsOverTolerance,
-                         stats.totalMs,
-                         stats.totalMs / truth.stats.totalMs,
+                         stats.totalMs, stats.totalMs / truth.stats.totalMs,
                          fail    ? "FAIL"
                          : exact ? "pass"
                                  : "reported");
@@ -93,6 +152,7 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
                 scene.camera.height, c.worstX, c.worstY);
         if (staged) writeExr(staged->path(strategyFileStem(id) + ".exr"), image);
     }
+    if (frames > 1) failed |= validateFrames(scene, draws, frames, ids, renderer, o, out);
     if (staged) {
         writeExr(staged->path("reference.exr"), reference.image, reference.edgeAmbiguous);
         // Depth complexity: transparent surfaces in front of the first opaque one (seed 000

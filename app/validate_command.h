@@ -18,6 +18,10 @@ struct ValidateCommandOptions {
     std::string strategy = "all";
     std::optional<std::filesystem::path> out;  // heat maps and images, if given
     std::optional<int> width, height;
+    // Frames of the scene's camera path to validate (default 1). With more than one, a second
+    // table gives each strategy's error per frame and its popping: the change of its mean abs
+    // error from one frame to the next (seed 001 Fig. 4.1).
+    std::optional<int> frames;
     int threads = 0;
     double tolerance = 1e-5;  // of the exact class
     // Holds approximate strategies to the exact class too: for scenes where one is exact by
@@ -28,7 +32,8 @@ struct ValidateCommandOptions {
     LightGridSettings lightGrid;  // the strategies' light culling; the ground truth lights all
 };
 
-// Exit code 0 when every exact strategy passes, 3 when one fails (its row says FAIL, and the
+// The figures of the first frame are the main table. Exit code 0 when every exact strategy
+// passes on every frame validated, 3 when one fails (its row says FAIL, and the
 // command that shows its worst pixel is printed).
 int runValidate(const ValidateCommandOptions& options, std::ostream& out);
 

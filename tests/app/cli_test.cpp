@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <regex>
 #include <sstream>
 #include <sys/wait.h>
 
@@ -128,7 +129,8 @@ TEST_F(Cli, ValidatePassesOnPlanesAndWritesHeatMaps) {
                                 "--threads 2 --out " +
                                 out.string());
     ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
-    EXPECT_NE(r.out.find("opaque             exact"), std::string::npos) << r.out;
+    EXPECT_TRUE(std::regex_search(r.out, std::regex("\nopaque +exact .* pass\n"))) << r.out;
+    EXPECT_TRUE(std::regex_search(r.out, std::regex("\npeel +exact .* pass\n"))) << r.out;
     EXPECT_NE(r.out.find("pass"), std::string::npos) << r.out;
     EXPECT_EQ(r.out.find("FAIL"), std::string::npos) << r.out;
     for (const char* f : {"reference.exr", "depth-complexity.png", "opaque.error.png",
@@ -170,7 +172,7 @@ TEST_F(Cli, ValidateFailsAnExactStrategyOffTheTruthAndPrintsTheReproducer) {
     const CommandResult b2f =
         run("validate --scene " + scene + "b2f --strategy blend-unsorted --exact");
     EXPECT_EQ(b2f.exitCode, 0) << b2f.out << b2f.err;
-    EXPECT_NE(b2f.out.find("blend-unsorted     exact"), std::string::npos) << b2f.out;
+    EXPECT_TRUE(std::regex_search(b2f.out, std::regex("blend-unsorted +exact"))) << b2f.out;
 
     const CommandResult f2b =
         run("validate --scene " + scene + "f2b --strategy blend-unsorted --exact");
@@ -186,6 +188,29 @@ TEST_F(Cli, ValidateFailsAnExactStrategyOffTheTruthAndPrintsTheReproducer) {
         run("validate --scene " + scene + "f2b --strategy blend-unsorted");
     EXPECT_EQ(reported.exitCode, 0) << reported.out;
     EXPECT_NE(reported.out.find("reported"), std::string::npos) << reported.out;
+}
+
+TEST_F(Cli, ValidateFramesReportsPoppingAndStrategyOptionsAreChecked) {
+    const CommandResult r = run("validate --scene three-meshes-pan --width 64 --height 36 "
+                                "--frames 3 --strategy presort-lf --threads 2");
+    ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+    EXPECT_TRUE(std::regex_search(
+        r.out, std::regex("temporal stability over 3 frames[^\n]*\n[^\n]*\npresort-lf +[0-9.e+-]+ "
+                          "+[0-9.e+-]+ +[0-9.e+-]+ [0-9.e+-]+ [0-9.e+-]+\n")))
+        << r.out;
+    EXPECT_EQ(run("validate --scene three-meshes-pan --frames 11").exitCode, 2);
+    EXPECT_EQ(run("validate --scene planes --frames 2").exitCode, 2) << "planes has one frame";
+    EXPECT_EQ(run("validate --scene planes:width=32,height=32 --strategy wboit --wboit-weight eq9")
+                  .exitCode,
+              0);
+    EXPECT_EQ(run("validate --scene planes --strategy wboit --wboit-weight e").exitCode, 2);
+    EXPECT_EQ(run("validate --scene planes --strategy peel --peel-layers -1").exitCode, 2);
+    // A layer limit makes peel approximate: reported, not failed.
+    const CommandResult limited =
+        run("validate --scene planes:width=32,height=32 --strategy peel --peel-layers 2");
+    EXPECT_EQ(limited.exitCode, 0) << limited.out;
+    EXPECT_TRUE(std::regex_search(limited.out, std::regex("peel +approximate .* reported")))
+        << limited.out;
 }
 
 TEST_F(Cli, CompareReportsFiguresAndExitsThreeWhenOver) {
