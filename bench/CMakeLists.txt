@@ -20,3 +20,8 @@ add_executable(light_bench light_bench.cpp)
 target_include_directories(light_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(light_bench PRIVATE oitref_oit oitref_scenes benchmark::benchmark
                       oitref_warnings oitref_opt)
+
+add_executable(classic_bench classic_bench.cpp)
+target_include_directories(classic_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(classic_bench PRIVATE oitref_oit oitref_scenes benchmark::benchmark
+                      oitref_warnings oitref_opt)
