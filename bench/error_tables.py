@@ -5,8 +5,8 @@
     python3 bench/error_tables.py [--oitref build/app/oitref] [--size 256] [--threads 2] > docs/error-tables.md
 
 Each scene is validated at SIZE x SIZE (the resolution of the regression thresholds in
-tests/reference/approximate_regression_test.cpp). The A-buffer family is left out with
---classic (it is exact and has its own validation test)."""
+tests/reference/approximate_regression_test.cpp). The A-buffer family is validated but left
+out of the tables: its exact variants have their own test."""
 import argparse
 import subprocess
 import sys

@@ -3,7 +3,8 @@
 // nearest fragment behind the layer the previous pass peeled: one layer per pass, composited
 // front to back. With K passes (--peel-layers) the K nearest layers show; without a limit a
 // tile peels until a pass finds no fragment, which is exact (the depth order is total: equal
-// depths peel one after another by draw and primitive index).
+// depths peel one after another by draw and primitive index). A tile also stops before K
+// passes once a pass finds nothing, as an occlusion query would let a GPU stop.
 #pragma once
 
 #include "framebuffer_blend.h"
