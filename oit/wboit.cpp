@@ -43,11 +43,10 @@ struct NearestTransparentSink {
 
 // The transparent pass: weighted colour and revealage, depth test against the opaque surface,
 // no depth write.
-template <bool kRelative> struct AccumulateSink {
+template <bool kRelative, WboitWeight kWeight> struct AccumulateSink {
     static constexpr bool kViewDepth = true;
     TileTargets& targets;
     WeightedTargets& weighted;
-    WboitWeight weight;
 
     bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
     bool test(int i, const DepthKey& key) const { return precedes(key, targets.opaque[i]); }
@@ -60,7 +59,7 @@ template <bool kRelative> struct AccumulateSink {
             d -= weighted.nearestWindow[i];
         }
         compositing::weightedAccumulate(weighted.accum[i], weighted.revealage[i], c,
-                                        wboit::weight(weight, z, d, c.a));
+                                        wboit::weight<kWeight>(z, d, c.a));
         ++targets.transparentCount[i];
         return true;
     }
@@ -80,12 +79,16 @@ void WeightedBlendStrategy::renderTile(TileWork& work, Image& out) const {
         weighted.nearestView.fill(0.0f);
         NearestTransparentSink nearest{targets, weighted};
         work.rasterize(nearest);
-        AccumulateSink<true> accumulate{targets, weighted, options_.weight};
-        work.rasterize(accumulate);
-    } else {
-        AccumulateSink<false> accumulate{targets, weighted, options_.weight};
-        work.rasterize(accumulate);
     }
+    wboit::withWeight(options_.weight, [&](auto w) {
+        if (prepass_) {
+            AccumulateSink<true, w.value> accumulate{targets, weighted};
+            work.rasterize(accumulate);
+        } else {
+            AccumulateSink<false, w.value> accumulate{targets, weighted};
+            work.rasterize(accumulate);
+        }
+    });
     for (int i = 0; i < WeightedTargets::kPixels; ++i)
         targets.color[i] = compositing::weightedResolve(weighted.accum[i], weighted.revealage[i],
                                                         targets.color[i]);

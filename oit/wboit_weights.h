@@ -27,6 +27,7 @@
 #include <cmath>
 #include <optional>
 #include <string_view>
+#include <type_traits>
 
 namespace oitref::wboit {
 
@@ -39,27 +40,57 @@ inline float mcguireTotal(float depthTerm, float alpha) {
     return alpha * glm::clamp(depthTerm, 1e-2f, 3e3f);
 }
 
+// x^n by squaring: a shorter chain of dependent multiplications than n - 1 in a row.
+inline constexpr float power(float x, int n) {
+    float r = 1.0f;
+    for (float b = x; n > 0; n >>= 1, b *= b)
+        if (n & 1) r *= b;
+    return r;
+}
+
 // The weight of a fragment at view depth z (any sign), window depth d, with opacity alpha.
-inline float weight(WboitWeight w, float viewDepth, float windowDepth, float alpha) {
+// Divisions by the constants are multiplications by their reciprocals: the weights are a
+// heuristic, and a division per term was most of the time of a WBOIT frame.
+template <WboitWeight W> float weight(float viewDepth, float windowDepth, float alpha) {
     const float z = std::abs(viewDepth);
-    const auto p = [](float x, int n) {
-        float r = 1.0f;
-        for (int i = 0; i < n; ++i) r *= x;
-        return r;
-    };
-    const float far6 = p(z / 200.0f, 6);
     const float near = 1.0f - windowDepth;
+    if constexpr (W == WboitWeight::A)
+        return seed001Total(100.0f / (power(z * 0.2f, 2) + power(z * 0.005f, 6)), alpha);
+    else if constexpr (W == WboitWeight::B)
+        return seed001Total(100.0f / (power(z * 0.1f, 3) + power(z * 0.005f, 6)), alpha);
+    else if constexpr (W == WboitWeight::C)
+        return seed001Total(100.0f / power(z * 0.005f, 4), alpha);
+    else if constexpr (W == WboitWeight::D)
+        return seed001Total(3e9f * power(near, 3), alpha);
+    else if constexpr (W == WboitWeight::Eq7)
+        return mcguireTotal(10.0f / (1e-5f + power(z * 0.2f, 2) + power(z * 0.005f, 6)), alpha);
+    else if constexpr (W == WboitWeight::Eq8)
+        return mcguireTotal(10.0f / (1e-5f + power(z * 0.1f, 3) + power(z * 0.005f, 6)), alpha);
+    else if constexpr (W == WboitWeight::Eq9)
+        return mcguireTotal(0.03f / (1e-5f + power(z * 0.005f, 4)), alpha);
+    else
+        return alpha * std::max(1e-2f, 3e3f * power(near, 3));
+}
+
+// Calls f(std::integral_constant<WboitWeight, w>()): a strategy picks the weight once per tile
+// and its fragment loop is compiled for it.
+template <class F> decltype(auto) withWeight(WboitWeight w, F&& f) {
+    using enum WboitWeight;
     switch (w) {
-    case WboitWeight::A: return seed001Total(100.0f / (p(z / 5.0f, 2) + far6), alpha);
-    case WboitWeight::B: return seed001Total(100.0f / (p(z / 10.0f, 3) + far6), alpha);
-    case WboitWeight::C: return seed001Total(100.0f / p(z / 200.0f, 4), alpha);
-    case WboitWeight::D: return seed001Total(3e9f * p(near, 3), alpha);
-    case WboitWeight::Eq7: return mcguireTotal(10.0f / (1e-5f + p(z / 5.0f, 2) + far6), alpha);
-    case WboitWeight::Eq8: return mcguireTotal(10.0f / (1e-5f + p(z / 10.0f, 3) + far6), alpha);
-    case WboitWeight::Eq9: return mcguireTotal(0.03f / (1e-5f + p(z / 200.0f, 4)), alpha);
-    case WboitWeight::Eq10: return alpha * std::max(1e-2f, 3e3f * p(near, 3));
+    case A: return f(std::integral_constant<WboitWeight, A>());
+    case B: return f(std::integral_constant<WboitWeight, B>());
+    case C: return f(std::integral_constant<WboitWeight, C>());
+    case D: return f(std::integral_constant<WboitWeight, D>());
+    case Eq7: return f(std::integral_constant<WboitWeight, Eq7>());
+    case Eq8: return f(std::integral_constant<WboitWeight, Eq8>());
+    case Eq9: return f(std::integral_constant<WboitWeight, Eq9>());
+    case Eq10: break;
     }
-    return 1.0f;
+    return f(std::integral_constant<WboitWeight, Eq10>());
+}
+
+inline float weight(WboitWeight w, float viewDepth, float windowDepth, float alpha) {
+    return withWeight(w, [&](auto c) { return weight<c.value>(viewDepth, windowDepth, alpha); });
 }
 
 // Command-line names: a, b, c, d, eq7 ... eq10.
