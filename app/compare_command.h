@@ -18,6 +18,7 @@ struct ImageComparison {
     std::uint64_t pixelsOverTolerance = 0;               // pixels with some channel off by more
     double shareOverTolerance = 0;
     // Share of pixels with some channel off by more than 1/255: visible in an 8-bit image.
+    // Every pixel counts, edge-ambiguous ones included (they are in the mean and RMSE too).
     double shareOver8Bit = 0;
     int worstX = 0, worstY = 0;
     glm::vec4 worstA{0.0f}, worstB{0.0f};

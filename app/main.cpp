@@ -82,8 +82,9 @@ void addStrategyOptions(CLI::App* cmd, oitref::StrategyOptions& s, oitref::Execu
                     "or eq7 ... eq10 (McGuire & Bavoil 2013); default a")
         ->transform(CLI::CheckedTransformer(weights, CLI::ignore_case));
     cmd->add_option("--peel-layers", s.peel.layers,
-                    "Layers peel and dual-peel peel (K passes, ceil(K/2)+1 for dual-peel); "
-                    "0 = until none is left")
+                    "Layers peel and dual-peel peel: the K nearest (K passes) or the ceil(K/2) "
+                    "nearest and floor(K/2) farthest (ceil(K/2)+1 passes); 0 = until none is "
+                    "left")
         ->capture_default_str()
         ->check(CLI::Range(0, 1 << 20));
     const std::map<std::string, oitref::LightCulling> cullings{

@@ -26,6 +26,7 @@ bool validateFrames(const Scene& scene, const std::vector<Draw>& draws, int fram
                     const std::vector<std::string>& ids, Renderer& renderer,
                     const ValidateCommandOptions& o, std::ostream& out) {
     std::vector<std::vector<double>> errors(ids.size());
+    std::vector<std::string> failures(ids.size());  // "frame f at x,y" of an exact strategy
     bool failed = false;
     Image image;
     for (int f = 0; f < frames; ++f) {
@@ -45,7 +46,10 @@ bool validateFrames(const Scene& scene, const std::vector<Draw>& draws, int fram
             errors[s].push_back(c.meanAbs);
             const bool exact =
                 o.exact || toleranceClass(entry, o.strategyOptions) == ToleranceClass::Exact;
-            failed |= exact && c.pixelsOverTolerance > 0;
+            if (exact && c.pixelsOverTolerance > 0) {
+                failed = true;
+                failures[s] += strprintf(" frame %d at %d,%d;", f, c.worstX, c.worstY);
+            }
         }
     }
     out << strprintf("temporal stability over %d frames (mean abs error per frame; popping = its "
@@ -66,6 +70,12 @@ bool validateFrames(const Scene& scene, const std::vector<Draw>& draws, int fram
         }
         out << strprintf("%-20s %12.3e %12.3e %s\n", ids[s].c_str(), most, sum / (frames - 1),
                          perFrame.c_str());
+        if (!failures[s].empty())
+            out << strprintf("  %s FAIL (over %.1e off edge-ambiguous pixels):%s reproduce with "
+                             "oitref render --scene '%s' --strategy %s --frames F+1 --debug-pixel "
+                             "x,y\n",
+                             ids[s].c_str(), o.tolerance, failures[s].c_str(), o.scene.c_str(),
+                             ids[s].c_str());
     }
     return failed;
 }

@@ -5,8 +5,8 @@
     python3 bench/error_tables.py [--oitref build/app/oitref] [--size 256] [--threads 2] > docs/error-tables.md
 
 Each scene is validated at SIZE x SIZE (the resolution of the regression thresholds in
-tests/reference/approximate_regression_test.cpp). The A-buffer family is validated but left
-out of the tables: its exact variants have their own test."""
+tests/reference/approximate_regression_test.cpp). Every registered strategy is listed, the
+A-buffer family included."""
 import argparse
 import subprocess
 import sys
@@ -15,9 +15,17 @@ SCENES = ["planes", "planes:order=f2b", "cyclic-triangles", "intersecting", "thr
           "three-objects:two_sided=true", "half-moon", "three-meshes-pan", "wide", "deep",
           "deep-occluded", "particles", "particles:smoke_z=-1", "engine", "atrium",
           "many-lights", "hairball"]
-CLASSIC = ["opaque", "blend-unsorted", "additive", "multiplicative", "sorted-object",
-           "sorted-object-zwrite", "sorted-triangle", "wboit", "wboit-prepass", "peel",
-           "dual-peel"]
+
+
+def strategies(oitref):
+    out = subprocess.run([oitref, "list"], capture_output=True, text=True, check=True).stdout
+    ids, listing = [], False
+    for line in out.splitlines():
+        if line == "strategies:":
+            listing = True
+        elif listing and line.startswith("  "):
+            ids.append(line.split()[0])
+    return ids
 
 
 def validate(oitref, scene, strategies, size, threads, extra):
@@ -45,14 +53,15 @@ def main():
     args = ap.parse_args()
     print(f"Measured with `python3 bench/error_tables.py --size {args.size}` (`oitref validate` at "
           f"{args.size}x{args.size}). Columns: max abs error, RMSE, PSNR (dB), share of pixels "
-          "with a channel off by more than 1/255. `peel` and `dual-peel` peel every layer "
-          "(exact class: FAIL would mean an error over 1e-5).\n")
+          "with a channel off by more than 1/255. `peel` and `dual-peel` peel every layer; "
+          "`ppll-postsort` keeps 64 fragments; the * variants stop at saturation 0.98.\n")
+    ids = strategies(args.oitref)
     for scene in args.scenes:
-        rows = validate(args.oitref, scene, CLASSIC, args.size, args.threads, [])
+        rows = validate(args.oitref, scene, ids, args.size, args.threads, [])
         print(f"### {scene}\n")
         print("| strategy | max abs | RMSE | PSNR | > 1/255 | class |")
         print("| --- | ---: | ---: | ---: | ---: | --- |")
-        for s in CLASSIC:
+        for s in ids:
             if s in rows:
                 r = rows[s]
                 print(f"| `{s}` | {r['max']:.3g} | {r['rmse']:.3g} | {r['psnr']} | "

@@ -1,3 +1,5 @@
+// Dual depth peeling per tile (Bavoil & Myers 2008): the range pass, then peeling passes that
+// take both ends of each pixel's remaining range (dual_peel.h).
 #include "dual_peel.h"
 
 #include <memory>
@@ -32,6 +34,7 @@ struct RangeSink {
 struct DualPassSink {
     DualPeelTargets& dual;
     std::array<std::uint32_t, TileTargets::kPixels>& peeledCount;
+    bool peelBack;  // false on the last pass of an odd layer limit: K layers, not K + 1
 
     bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
     bool test(int i, const DepthKey& key) const {
@@ -43,6 +46,7 @@ struct DualPassSink {
             dual.front[i] = compositing::under(dual.front[i], f.shaded().premultiplied());
             ++peeledCount[i];
         } else if (key == dual.hi[i]) {
+            if (!peelBack) return false;
             dual.back[i] = compositing::over(f.shaded().premultiplied(), dual.back[i]);
             ++peeledCount[i];
         } else {
@@ -82,7 +86,8 @@ void DualDepthPeelingStrategy::renderTile(TileWork& work, Image& out) const {
     int passes = 1;
     const int peelPasses = (options_.layers + 1) / 2;
     while (advanceRange(dual) && (options_.layers == 0 || passes - 1 < peelPasses)) {
-        DualPassSink sink{dual, targets.transparentCount};
+        const bool last = options_.layers > 0 && passes == peelPasses;
+        DualPassSink sink{dual, targets.transparentCount, !(last && options_.layers % 2 == 1)};
         work.rasterize(sink);
         ++passes;
     }

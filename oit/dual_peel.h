@@ -3,8 +3,9 @@
 // transparent surface in front of the opaque one; every following pass peels both, the
 // nearest composited front to back into a front buffer, the farthest back to front into a
 // back buffer, and finds the range for the next pass from the fragments strictly between.
-// K layers take ceil(K / 2) + 1 passes instead of K. Without a layer limit a tile runs until
-// its range is empty (exact); the final pixel is front under (back over the opaque surface).
+// K layers take ceil(K / 2) + 1 passes instead of K (ceil(K / 2) nearest, floor(K / 2)
+// farthest; the last pass of an odd K peels only the near end). Without a layer limit a tile runs
+// until its range is empty (exact); the final pixel is front under (back over the opaque surface).
 #pragma once
 
 #include "peel.h"

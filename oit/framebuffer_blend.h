@@ -1,7 +1,8 @@
 // The machinery shared by the strategies that blend straight into a framebuffer, as fixed-
 // function GPU blending does (seed 002 §2.3-2.4): an opaque pass with depth test and write,
 // then a transparent pass with depth test against the opaque surfaces, depth write off, and a
-// blend operator applied to the tile's colour in submission order.
+// blend operator applied to the tile's colour in draw order (submission order, or the sorted
+// order the strategy asks for).
 #pragma once
 
 #include "compositing.h"

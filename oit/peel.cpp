@@ -1,28 +1,11 @@
+// Depth peeling per tile (Everitt 2001; seed 002 Listing 2.1): the opaque pass, then one pass
+// per layer with the two depth tests (peel.h).
 #include "peel.h"
 
 #include <algorithm>
 #include <memory>
-#include <numeric>
 
 namespace oitref {
-
-void MultiPassStrategy::beginFrame(const FrameSettings& settings) {
-    TileTargetsStrategy::beginFrame(settings);
-    passes_.assign(std::size_t(TileGrid::forViewport(settings.width, settings.height).tileCount()),
-                   0);
-}
-
-StrategyReport MultiPassStrategy::report() const {
-    const double most = passes_.empty() ? 0.0 : *std::max_element(passes_.begin(), passes_.end());
-    const double mean = passes_.empty() ? 0.0
-                                        : std::accumulate(passes_.begin(), passes_.end(), 0.0) /
-                                              double(passes_.size());
-    StrategyReport r;
-    r.counters = {{"transparent_passes_frame", most},
-                  {"transparent_passes_tile_mean", mean},
-                  {"peel_layers_limit", double(options_.layers)}};
-    return r;
-}
 
 PeelTargets& PeelTargets::forThisThread() {
     thread_local std::unique_ptr<PeelTargets> targets = std::make_unique<PeelTargets>();

@@ -3,7 +3,7 @@
 // K depth-peeling passes, one pass that builds per-pixel lists ...), then resolves the tile's
 // pixels into the output image. The pipeline calls renderTile concurrently for different
 // tiles, so it must only touch the given tile's pixels and its own per-tile scratch; inside a
-// tile, triangles arrive in submission order.
+// tile, triangles arrive in draw order (submission order unless drawOrder() sorts).
 //
 // Dispatch costs one virtual call per tile; the per-fragment work is a template instantiated
 // for the strategy's sink (see raster/tile_rasterizer.h).

@@ -44,7 +44,7 @@ struct NearestTransparentSink {
 // The transparent pass: weighted colour and revealage, depth test against the opaque surface,
 // no depth write.
 template <bool kRelative, WboitWeight kWeight> struct AccumulateSink {
-    static constexpr bool kViewDepth = true;
+    static constexpr bool kViewDepth = wboit::readsViewDepth(kWeight);
     TileTargets& targets;
     WeightedTargets& weighted;
 

@@ -26,6 +26,7 @@
 
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 #include <string_view>
 #include <type_traits>
 
@@ -84,13 +85,18 @@ template <class F> decltype(auto) withWeight(WboitWeight w, F&& f) {
     case Eq7: return f(std::integral_constant<WboitWeight, Eq7>());
     case Eq8: return f(std::integral_constant<WboitWeight, Eq8>());
     case Eq9: return f(std::integral_constant<WboitWeight, Eq9>());
-    case Eq10: break;
+    case Eq10: return f(std::integral_constant<WboitWeight, Eq10>());
     }
-    return f(std::integral_constant<WboitWeight, Eq10>());
+    throw std::logic_error("unknown WBOIT weight");
 }
 
 inline float weight(WboitWeight w, float viewDepth, float windowDepth, float alpha) {
     return withWeight(w, [&](auto c) { return weight<c.value>(viewDepth, windowDepth, alpha); });
+}
+
+// Whether the weight reads view depth (d and eq10 read window depth only).
+constexpr bool readsViewDepth(WboitWeight w) {
+    return w != WboitWeight::D && w != WboitWeight::Eq10;
 }
 
 // Command-line names: a, b, c, d, eq7 ... eq10.

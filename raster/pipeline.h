@@ -58,7 +58,7 @@ void prepareFrame(const FrameInput& input, const Executor& executor, PipelineTim
 struct TileWork {
     int tileIndex = 0;
     TileRect rect;
-    std::span<const std::uint32_t> triangles;  // submission order
+    std::span<const std::uint32_t> triangles;  // draw order (submission order unless sorted)
     const FrameGeometry* frame = nullptr;
     RasterCounters counters;
 

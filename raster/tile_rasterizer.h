@@ -1,4 +1,5 @@
-// The fragment stage of one tile: walks the tile's triangles in submission order, evaluates the
+// The fragment stage of one tile: walks the tile's triangles in draw order (submission order
+// unless the strategy sorts, raster/draw_order.h), evaluates the
 // fixed-point edge functions at each pixel centre, interpolates depth and (perspective-correct)
 // attributes, runs the early depth test the sink asks for, calls the material callback, and
 // hands the shaded fragment to the sink.

@@ -125,19 +125,24 @@ TEST(Wboit, OneLayerIsExactOver) {
     expectWithin(r.image, layer + 0.4 * glm::dvec4(0.2, 0.3, 0.4, 1.0), 1e-6);
 }
 
-// The planes identity camera has view depth -z_ndc and window depth 0.5 z_ndc + 0.5.
-TEST(Wboit, PlanesMatchTheWeightedAverageInEitherOrder) {
-    const int n = 16;
-    const double alpha = 0.5;
+// The weighted average of planes-n in closed form, each quad weighted by weight(i).
+template <class Weight> glm::dvec4 weightedPlanes(int n, double alpha, Weight weight) {
     glm::dvec4 accum(0.0);
     double revealage = 1.0;
     for (int i = 0; i < n; ++i) {
         const glm::dvec4 c = planeColor(i, alpha);
-        const double w = weightA(-planeNdcDepth(i, n), alpha);
-        accum += w * glm::dvec4(glm::dvec3(c) * alpha, alpha);
+        accum += weight(i) * glm::dvec4(glm::dvec3(c) * alpha, alpha);
         revealage *= 1.0 - alpha;
     }
-    const glm::dvec4 expected(glm::dvec3(accum) / accum.a * (1.0 - revealage), 1.0 - revealage);
+    return {glm::dvec3(accum) / accum.a * (1.0 - revealage), 1.0 - revealage};
+}
+
+// The planes identity camera has view depth -z_ndc and window depth 0.5 z_ndc + 0.5.
+TEST(Wboit, PlanesMatchTheWeightedAverageInEitherOrder) {
+    const int n = 16;
+    const double alpha = 0.5;
+    const glm::dvec4 expected =
+        weightedPlanes(n, alpha, [&](int i) { return weightA(-planeNdcDepth(i, n), alpha); });
     for (const char* order : {"b2f", "f2b"}) {
         const RenderResult r =
             renderPlanes(std::string("n=16,alpha=0.5,width=32,height=32,order=") + order, "wboit");
@@ -147,17 +152,34 @@ TEST(Wboit, PlanesMatchTheWeightedAverageInEitherOrder) {
     EXPECT_GT(std::abs(expected.r - closedFormOver(n, alpha).r), 0.05);
 }
 
+// With the pre-pass, weight a is evaluated at the depth behind the nearest quad: quad 0 gets
+// a(0) = 3000 (clamped), quad 3 of 4 a(1.35): different weights from plain wboit's.
 TEST(Wboit, PrepassWeightsByDepthBehindTheNearestLayer) {
-    // With weight d on depth relative to the nearest quad, (1 - (d - d0))^3 * 3e9 clamps at
-    // 3000 for every quad: equal weights, the plain average.
+    const int n = 4;
+    const auto relative = [&](int i) {
+        return weightA(planeNdcDepth(i, n) - planeNdcDepth(0, n), 0.5);
+    };
+    const RenderResult r = renderPlanes("n=4,alpha=0.5,width=16,height=16", "wboit-prepass");
+    expectWithin(r.image, weightedPlanes(n, 0.5, relative), 1e-6);
+    const RenderResult plain = renderPlanes("n=4,alpha=0.5,width=16,height=16", "wboit");
+    EXPECT_GT(test::maxErrorTo(plain.image, weightedPlanes(n, 0.5, relative)), 1e-3);
+}
+
+// Equation (7) is not clamped at these depths: the view depth the sink interpolates for the
+// unlit quads shows in every weight.
+TEST(Wboit, PlanesWithEquation7ReadEachQuadsViewDepth) {
+    const int n = 8;
+    const auto eq7 = [&](int i) {
+        const double z = std::abs(planeNdcDepth(i, n));
+        return 0.5 *
+               std::clamp(10.0 / (1e-5 + std::pow(z / 5, 2) + std::pow(z / 200, 6)), 1e-2, 3e3);
+    };
     StrategyOptions o;
-    o.wboit.weight = WboitWeight::D;
+    o.wboit.weight = WboitWeight::Eq7;
     const RenderResult r =
-        renderPlanes("n=4,alpha=0.5,width=16,height=16", "wboit-prepass", glm::vec4(0.0f), o);
-    glm::dvec3 sum(0.0);
-    for (int i = 0; i < 4; ++i) sum += glm::dvec3(planeColor(i, 0.5));
-    const double coverage = 1.0 - std::pow(0.5, 4);
-    expectWithin(r.image, glm::dvec4(sum / 4.0 * coverage, coverage), 1e-6);
+        renderPlanes("n=8,alpha=0.5,width=16,height=16", "wboit", glm::vec4(0.0f), o);
+    expectWithin(r.image, weightedPlanes(n, 0.5, eq7), 1e-5);
+    EXPECT_GT(test::maxErrorTo(r.image, weightedPlanes(n, 0.5, [](int) { return 1.0; })), 1e-3);
 }
 
 TEST(Peel, UnlimitedIsExactAndRunsOneEmptyPass) {
@@ -189,6 +211,31 @@ TEST(DualPeel, UnlimitedIsExactInHalfThePasses) {
         // The range pass, then ceil(n / 2) passes of two layers each.
         EXPECT_EQ(r.stats.report.counter("transparent_passes_frame"), 1 + (n + 1) / 2);
     }
+}
+
+TEST(DualPeel, OddKPeelsKLayers) {
+    // K = 3: two passes, quads 0 and 1 in front, only quad 15 at the back.
+    StrategyOptions o;
+    o.peel.layers = 3;
+    const RenderResult r =
+        renderPlanes("n=16,alpha=0.5,width=16,height=16", "dual-peel", glm::vec4(0.0f), o);
+    EXPECT_EQ(r.stats.report.counter("transparent_passes_frame"), 3.0);
+    for (const std::uint32_t c : r.image.transparentCount) ASSERT_EQ(c, 3u);
+    const glm::dvec4 c15 = planeColor(15, 0.5), c0 = planeColor(0, 0.5), c1 = planeColor(1, 0.5);
+    const glm::dvec4 back(glm::dvec3(c15) * 0.5, 0.5);
+    const glm::dvec4 front =
+        glm::dvec4(glm::dvec3(c0) * 0.5, 0.5) + 0.5 * glm::dvec4(glm::dvec3(c1) * 0.5, 0.5);
+    expectWithin(r.image, front + (1.0 - front.a) * back, 1e-6);
+}
+
+TEST(SortedBlend, HasNoContendedMode) {
+    Scene scene = loadScene("planes:n=2,width=16,height=16");
+    const std::vector<Draw> draws = scene.draws();
+    for (const char* id : {"sorted-object", "sorted-triangle", "wboit", "peel"})
+        EXPECT_THROW(render(frameInput(scene, 0, draws), scene.background, id,
+                            RenderOptions{2, ExecutionMode::Contended}),
+                     std::invalid_argument)
+            << id;
 }
 
 TEST(DualPeel, KLayersLoseTheMiddleOnes) {

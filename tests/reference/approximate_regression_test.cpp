@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <string>
 #include <vector>
@@ -172,16 +173,64 @@ const Measured kMeasured[] = {
     {"particles:smoke_z=-1", "wboit", "weight=eq8", 7.078e-03, 1.981e-02, 100},
     {"particles:smoke_z=-1", "wboit", "weight=eq9", 9.159e-03, 3.111e-02, 100},
     {"particles:smoke_z=-1", "wboit", "weight=eq10", 4.467e-03, 2.404e-02, 4.858},
+    {"planes:order=f2b", "presort-lf*", "", 8.630e-03, 9.547e-03, 100},
+    {"planes:order=f2b", "presort-lf-merge2*", "", 8.630e-03, 9.547e-03, 100},
+    {"planes:order=f2b", "presort-cs*", "", 8.630e-03, 9.547e-03, 100},
+    {"cyclic-triangles", "presort-lf*", "", 0.000e+00, 0.000e+00, 0},
+    {"cyclic-triangles", "presort-lf-merge2*", "", 0.000e+00, 0.000e+00, 0},
+    {"cyclic-triangles", "presort-cs*", "", 0.000e+00, 0.000e+00, 0},
+    {"intersecting", "presort-lf*", "", 1.489e-11, 9.295e-10, 0},
+    {"intersecting", "presort-lf-merge2*", "", 1.489e-11, 9.295e-10, 0},
+    {"intersecting", "presort-cs*", "", 1.489e-11, 9.295e-10, 0},
+    {"three-objects", "presort-lf*", "", 2.050e-10, 3.589e-09, 0},
+    {"three-objects", "presort-lf-merge2*", "", 2.050e-10, 3.589e-09, 0},
+    {"three-objects", "presort-cs*", "", 2.050e-10, 3.589e-09, 0},
+    {"three-objects:two_sided=true", "presort-lf*", "", 3.436e-05, 5.507e-04, 0.6592},
+    {"three-objects:two_sided=true", "presort-lf-merge2*", "", 3.436e-05, 5.507e-04, 0.6592},
+    {"three-objects:two_sided=true", "presort-cs*", "", 3.436e-05, 5.507e-04, 0.6592},
+    {"half-moon", "presort-lf*", "", 3.115e-11, 1.302e-09, 0},
+    {"half-moon", "presort-lf-merge2*", "", 3.115e-11, 1.302e-09, 0},
+    {"half-moon", "presort-cs*", "", 3.115e-11, 1.302e-09, 0},
+    {"three-meshes-pan", "presort-lf*", "", 2.863e-11, 8.370e-10, 0},
+    {"three-meshes-pan", "presort-lf-merge2*", "", 2.863e-11, 8.370e-10, 0},
+    {"three-meshes-pan", "presort-cs*", "", 2.863e-11, 8.370e-10, 0},
+    {"wide", "presort-lf*", "", 1.643e-11, 7.550e-10, 0},
+    {"wide", "presort-lf-merge2*", "", 1.643e-11, 7.550e-10, 0},
+    {"wide", "presort-cs*", "", 1.643e-11, 7.550e-10, 0},
+    {"deep", "presort-lf*", "", 3.886e-04, 1.885e-03, 6.432},
+    {"deep", "presort-lf-merge2*", "", 3.886e-04, 1.885e-03, 6.432},
+    {"deep", "presort-cs*", "", 3.886e-04, 1.885e-03, 6.432},
+    {"deep-occluded", "presort-lf*", "", 0.000e+00, 0.000e+00, 0},
+    {"deep-occluded", "presort-lf-merge2*", "", 0.000e+00, 0.000e+00, 0},
+    {"deep-occluded", "presort-cs*", "", 0.000e+00, 0.000e+00, 0},
+    {"particles", "presort-lf*", "", 9.874e-10, 5.318e-09, 0},
+    {"particles", "presort-lf-merge2*", "", 9.874e-10, 5.318e-09, 0},
+    {"particles", "presort-cs*", "", 9.874e-10, 5.318e-09, 0},
+    {"particles:smoke_z=-1", "presort-lf*", "", 7.388e-09, 1.484e-08, 0},
+    {"particles:smoke_z=-1", "presort-lf-merge2*", "", 7.388e-09, 1.484e-08, 0},
+    {"particles:smoke_z=-1", "presort-cs*", "", 7.388e-09, 1.484e-08, 0},
+    {"engine", "presort-lf*", "", 3.208e-04, 1.535e-03, 6.14},
+    {"engine", "presort-lf-merge2*", "", 3.208e-04, 1.535e-03, 6.14},
+    {"engine", "presort-cs*", "", 3.208e-04, 1.535e-03, 6.14},
+    {"atrium", "presort-lf*", "", 4.430e-09, 1.457e-08, 0},
+    {"atrium", "presort-lf-merge2*", "", 4.430e-09, 1.457e-08, 0},
+    {"atrium", "presort-cs*", "", 4.430e-09, 1.457e-08, 0},
+    {"many-lights", "presort-lf*", "", 2.742e-09, 1.893e-08, 0},
+    {"many-lights", "presort-lf-merge2*", "", 2.742e-09, 1.893e-08, 0},
+    {"many-lights", "presort-cs*", "", 2.742e-09, 1.893e-08, 0},
+    {"hairball", "presort-lf*", "", 1.989e-03, 3.864e-03, 39.01},
+    {"hairball", "presort-lf-merge2*", "", 1.989e-03, 3.864e-03, 39.01},
+    {"hairball", "presort-cs*", "", 1.989e-03, 3.864e-03, 39.01},
     {"three-objects", "peel", "layers=1", 1.279e-02, 5.474e-02, 11.33},
-    {"three-objects", "dual-peel", "layers=1", 2.238e-03, 1.658e-02, 3.258},
+    {"three-objects", "dual-peel", "layers=1", 1.279e-02, 5.474e-02, 11.33},
     {"three-objects", "peel", "layers=2", 2.070e-03, 1.517e-02, 3.258},
     {"three-objects", "dual-peel", "layers=2", 2.238e-03, 1.658e-02, 3.258},
     {"three-objects", "peel", "layers=3", 1.840e-04, 3.121e-03, 0.5615},
-    {"three-objects", "dual-peel", "layers=3", 1.263e-05, 8.662e-04, 0.03815},
+    {"three-objects", "dual-peel", "layers=3", 1.772e-04, 3.187e-03, 0.5615},
     {"three-objects", "peel", "layers=4", 5.151e-06, 3.614e-04, 0.03815},
     {"three-objects", "dual-peel", "layers=4", 1.263e-05, 8.662e-04, 0.03815},
     {"three-objects", "peel", "layers=5", 1.312e-07, 4.000e-05, 0.001526},
-    {"three-objects", "dual-peel", "layers=5", 2.897e-10, 4.302e-09, 0},
+    {"three-objects", "dual-peel", "layers=5", 1.942e-07, 5.740e-05, 0.001526},
     {"three-objects", "peel", "layers=6", 2.050e-10, 3.589e-09, 0},
     {"three-objects", "dual-peel", "layers=6", 2.897e-10, 4.302e-09, 0},
 };
@@ -210,10 +259,15 @@ TEST_P(ApproximateError, StaysAtItsMeasuredValues) {
                                       {2, ExecutionMode::TileParallel, optionsOf(m.option)});
         const ImageComparison c = compareImages(r.image, ref.image, 1e-5);
         const std::string what = GetParam() + " " + m.strategy + " " + m.option;
-        // validate prints 4 significant digits: 5 % is far above that rounding.
-        EXPECT_NEAR(c.meanAbs, m.meanAbs, 0.05 * m.meanAbs) << what;
-        EXPECT_NEAR(c.rmse, m.rmse, 0.05 * m.rmse) << what;
-        EXPECT_NEAR(100.0 * c.shareOver8Bit, m.percentOver8Bit, 0.05 * m.percentOver8Bit) << what;
+        // validate prints 4 significant digits: 5 % is far above that rounding. Figures at
+        // float-rounding level (exact by construction here) get an absolute floor of 1e-7, and
+        // the share one pixel, so that they do not follow the last bit of the compiler.
+        const double pixel = 100.0 / (256.0 * 256.0);
+        EXPECT_NEAR(c.meanAbs, m.meanAbs, std::max(0.05 * m.meanAbs, 1e-7)) << what;
+        EXPECT_NEAR(c.rmse, m.rmse, std::max(0.05 * m.rmse, 1e-7)) << what;
+        EXPECT_NEAR(100.0 * c.shareOver8Bit, m.percentOver8Bit,
+                    std::max(0.05 * m.percentOver8Bit, pixel))
+            << what;
         std::cout << "[ measured ] " << what << ": mean abs " << c.meanAbs << ", RMSE " << c.rmse
                   << ", PSNR " << c.psnr << " dB, max abs " << c.maxAbs << ", "
                   << 100.0 * c.shareOver8Bit << " % over 1/255\n";

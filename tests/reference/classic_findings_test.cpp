@@ -6,6 +6,7 @@
 // (seed 002 §4.1-4.2).
 #include "app/compare_command.h"
 #include "oit/renderer.h"
+#include "raster/draw_order.h"
 #include "reference/reference_renderer.h"
 
 #include "tests/support/loaded_scene.h"
@@ -172,6 +173,31 @@ TEST(ClassicFindings, WeightedBlendingDependsOnTheWeightFunction) {
 // smoothly, the exact strategies not at all (their error is rounding and edge pixels).
 TEST(ClassicFindings, ObjectSortingPopsOnThePan) {
     const Loaded l("three-meshes-pan", 320);
+    // The cause: the order sorted-object draws the three bunnies in changes between frames 3
+    // and 4, and again between 7 and 8 (the scene is built for that).
+    std::vector<std::vector<std::size_t>> orders;
+    for (int f = 0; f < l.scene.frameCount(); ++f) {
+        const FrameInput in = frameInput(l.scene, f, l.draws);
+        std::vector<std::size_t> order(in.draws.size());
+        std::iota(order.begin(), order.end(), std::size_t{0});
+        std::vector<float> key;
+        for (const Draw& d : in.draws) {
+            glm::vec3 lo(1e30f), hi(-1e30f);
+            for (const glm::vec3& p : d.mesh->positions) {
+                const glm::vec3 w(d.worldFromObject * glm::vec4(p, 1.0f));
+                lo = glm::min(lo, w);
+                hi = glm::max(hi, w);
+            }
+            key.push_back(drawOrderDepth(in.view.clipFromWorld(), 0.5f * (lo + hi)));
+        }
+        std::stable_sort(order.begin(), order.end(),
+                         [&](std::size_t a, std::size_t b) { return key[a] > key[b]; });
+        orders.push_back(order);
+    }
+    for (int f = 1; f < l.scene.frameCount(); ++f) {
+        EXPECT_EQ(orders[f] != orders[f - 1], f == 4 || f == 8)
+            << "frames " << f - 1 << " and " << f;
+    }
     const auto popping = [&](const char* id) {
         double most = 0, previous = -1;
         for (int f = 0; f < l.scene.frameCount(); ++f) {
@@ -233,8 +259,9 @@ TEST(ClassicFindings, AdditiveAndMultiplicativeDependOnTheBackground) {
                 const glm::vec4 c = r.image.color[i];
                 matching += c.r == expected && c.g == expected && c.b == expected;
             }
-            if (!noOpaque && r.image.transparentCount[i] == 0)
+            if (!noOpaque && r.image.transparentCount[i] == 0) {
                 ASSERT_EQ(r.image.color[i], opaque.image.color[i]) << id << " opaque pixel " << i;
+            }
         }
         ASSERT_GT(overBackground, 100) << id;
         if (equal)
@@ -246,6 +273,22 @@ TEST(ClassicFindings, AdditiveAndMultiplicativeDependOnTheBackground) {
     check("additive", "[0,0,0,1]", 1.0f, false);
     check("multiplicative", "[0,0,0,1]", 0.0f, true);
     check("multiplicative", "[1,1,1,1]", 0.0f, false);
+}
+
+// Seed 002 §5.1 (deep, occluded): an opaque triangle in front of everything. The blending
+// strategies test transparent fragments against the opaque depth before the material runs
+// (early Z), so nothing behind the triangle is shaded: every strategy shades exactly the
+// opaque pass's fragments and gives the opaque image (what seed 002's GPU could not show).
+TEST(ClassicFindings, FragmentsBehindTheOpaqueTriangleCostNothing) {
+    const Loaded l("deep-occluded", 128);
+    const RenderResult opaque = render(l.input(), l.scene.background, "opaque", {2});
+    for (const char* id :
+         {"blend-unsorted", "additive", "multiplicative", "sorted-object", "sorted-object-zwrite",
+          "sorted-triangle", "wboit", "wboit-prepass", "peel", "dual-peel"}) {
+        const RenderResult r = render(l.input(), l.scene.background, id, {2});
+        EXPECT_EQ(r.stats.raster.depthPassed, opaque.stats.raster.depthPassed) << id;
+        EXPECT_EQ(r.image.color, opaque.image.color) << id;
+    }
 }
 
 }  // namespace

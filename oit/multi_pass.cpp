@@ -1,0 +1,26 @@
+#include "multi_pass.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace oitref {
+
+void MultiPassStrategy::beginFrame(const FrameSettings& settings) {
+    TileTargetsStrategy::beginFrame(settings);
+    passes_.assign(std::size_t(TileGrid::forViewport(settings.width, settings.height).tileCount()),
+                   0);
+}
+
+StrategyReport MultiPassStrategy::report() const {
+    const double most = passes_.empty() ? 0.0 : *std::max_element(passes_.begin(), passes_.end());
+    const double mean = passes_.empty() ? 0.0
+                                        : std::accumulate(passes_.begin(), passes_.end(), 0.0) /
+                                              double(passes_.size());
+    StrategyReport r;
+    r.counters = {{"transparent_passes_frame", most},
+                  {"transparent_passes_tile_mean", mean},
+                  {"peel_layers_limit", double(options_.layers)}};
+    return r;
+}
+
+}  // namespace oitref
