@@ -7,9 +7,9 @@
 //                 dual-peel of 16 layers, 1 and 2 threads (against llvmpipe's figures)
 //   BM_Figure47   seed 001 Fig. 4.7: the per-pixel linked list (ppll-postsort) on planes-N,
 //                 one more full-screen quad per step, N = 1 ... 32; 2 threads
-//   BM_Figure46   seed 001 Fig. 4.6: the frames of three-meshes-pan with sorted-object, wboit
-//                 and ppll-postsort; counter fragments_per_pixel = transparent fragments stored
-//                 per pixel of the frame; 2 threads
+//   BM_Figure46   seed 001 Fig. 4.6: the frames of particles-approach (the camera comes closer
+//                 to the smoke) with sorted-object, wboit and ppll-postsort; counter
+//                 fragments_per_pixel = fragments stored per pixel of the frame; 2 threads
 // Counters: generated and shaded fragments (depth_passed: those that passed the early test
 // and ran the material), the strategy's pass counts. bench/classic_report.py writes the tables.
 #include "oit/renderer.h"
@@ -44,8 +44,8 @@ void runFrames(benchmark::State& state, const Scene& scene, int frame, const cha
 }
 
 const char* const kTable51Scenes[] = {"wide", "deep", "deep-occluded"};
-const char* const kTable51Modes[] = {"opaque", "additive", "blend-unsorted",
-                                     "sorted-object-zwrite", "multiplicative"};
+const char* const kTable51Modes[] = {"opaque", "additive", "blend-unsorted", "sorted-object-zwrite",
+                                     "multiplicative"};
 
 // args: scene, mode (0-4: kTable51Modes; 5 + k: depth peeling with k + 1 passes)
 void BM_Table51(benchmark::State& state) {
@@ -54,9 +54,9 @@ void BM_Table51(benchmark::State& state) {
     StrategyOptions options;
     if (mode >= 5) options.peel.layers = mode - 4;
     runFrames(state, scene, 0, mode < 5 ? kTable51Modes[mode] : "peel", 2, options);
-    state.SetLabel(std::string(kTable51Scenes[state.range(0)]) + " " +
-                   (mode < 5 ? std::string(kTable51Modes[mode])
-                             : "peel(" + std::to_string(mode - 4) + ")"));
+    state.SetLabel(
+        std::string(kTable51Scenes[state.range(0)]) + " " +
+        (mode < 5 ? std::string(kTable51Modes[mode]) : "peel(" + std::to_string(mode - 4) + ")"));
 }
 BENCHMARK(BM_Table51)
     ->ArgsProduct({{0, 1, 2}, benchmark::CreateDenseRange(0, 14, 1)})
@@ -94,7 +94,7 @@ const char* const kFigure46Strategies[] = {"sorted-object", "wboit", "ppll-posts
 
 // args: strategy, frame
 void BM_Figure46(benchmark::State& state) {
-    const Scene scene = loadScene("three-meshes-pan");
+    const Scene scene = loadScene("particles-approach");
     runFrames(state, scene, int(state.range(1)), kFigure46Strategies[state.range(0)], 2);
 }
 BENCHMARK(BM_Figure46)

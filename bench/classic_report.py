@@ -74,8 +74,8 @@ def main():
     for n in range(1, 33):
         b = rows[f"BM_Figure47/n:{n}/real_time"]
         print(f"| {n} | {b['real_time']:.1f} | {b['real_time'] / n:.2f} |")
-    print("\nSeed 001 Fig. 4.6: the frames of three-meshes-pan (1280x720, 2 threads, median ms; "
-          "transparent fragments stored per pixel):\n")
+    print("\nSeed 001 Fig. 4.6: the frames of particles-approach (512x512, 2 threads, median ms; "
+          "fragments stored per pixel):\n")
     strategies = ["sorted-object", "wboit", "ppll-postsort"]
     print("| frame | " + " | ".join(f"`{s}` ms" for s in strategies) + " | fragments / pixel |")
     print("| ---: | " + " | ".join("---:" for _ in strategies) + " | ---: |")

@@ -13,7 +13,7 @@ import sys
 
 SCENES = ["planes", "planes:order=f2b", "cyclic-triangles", "intersecting", "three-objects",
           "three-objects:two_sided=true", "half-moon", "three-meshes-pan", "wide", "deep",
-          "deep-occluded", "particles", "particles:smoke_z=-1", "engine", "atrium",
+          "deep-occluded", "particles", "particles:smoke_z=-1", "particles-approach", "engine", "atrium",
           "many-lights", "hairball"]
 
 

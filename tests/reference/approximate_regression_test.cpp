@@ -233,6 +233,17 @@ const Measured kMeasured[] = {
     {"three-objects", "dual-peel", "layers=5", 1.942e-07, 5.740e-05, 0.001526},
     {"three-objects", "peel", "layers=6", 2.050e-10, 3.589e-09, 0},
     {"three-objects", "dual-peel", "layers=6", 2.897e-10, 4.302e-09, 0},
+    {"particles-approach", "blend-unsorted", "", 5.802e-04, 2.304e-03, 7.153},
+    {"particles-approach", "additive", "", 7.603e-02, 2.297e-01, 14.84},
+    {"particles-approach", "multiplicative", "", 2.935e-02, 9.525e-02, 14.84},
+    {"particles-approach", "sorted-object", "", 2.123e-09, 8.778e-09, 0},
+    {"particles-approach", "sorted-object-zwrite", "", 2.123e-09, 8.778e-09, 0},
+    {"particles-approach", "sorted-triangle", "", 2.123e-09, 8.778e-09, 0},
+    {"particles-approach", "wboit", "", 5.912e-04, 2.936e-03, 6.627},
+    {"particles-approach", "wboit-prepass", "", 1.208e-03, 6.319e-03, 7.014},
+    {"particles-approach", "presort-lf*", "", 9.156e-10, 5.121e-09, 0},
+    {"particles-approach", "presort-lf-merge2*", "", 9.156e-10, 5.121e-09, 0},
+    {"particles-approach", "presort-cs*", "", 9.156e-10, 5.121e-09, 0},
 };
 
 StrategyOptions optionsOf(const std::string& option) {
