@@ -25,7 +25,6 @@ namespace {
 // The pre-pass: nearest transparent surface in front of the opaque one (depth test and write
 // on a second z-buffer; colour writes off).
 struct NearestTransparentSink {
-    static constexpr bool kViewDepth = true;
     const TileTargets& targets;
     WeightedTargets& weighted;
 
@@ -36,33 +35,79 @@ struct NearestTransparentSink {
     template <class F> bool write(int i, const DepthKey& key, const F& f) {
         if (f.opaque()) return false;
         weighted.nearestWindow[i] = key.depth;
-        weighted.nearestView[i] = f.input.viewDepth;
+        weighted.nearestView[i] = f.viewDepth();
         return true;
     }
 };
 
 // The transparent pass: weighted colour and revealage, depth test against the opaque surface,
-// no depth write.
-template <bool kRelative, WboitWeight kWeight> struct AccumulateSink {
-    static constexpr bool kViewDepth = wboit::readsViewDepth(kWeight);
-    TileTargets& targets;
-    WeightedTargets& weighted;
+// no depth write. The fragments wait in a batch, so that their view depths and weights (a
+// division each) are computed in loops over the batch that the compiler vectorizes; they are
+// then added to their pixels in the order they arrived, which gives the bits of adding each
+// one as it comes (nothing reads the sums before finish()).
+template <bool kRelative, WboitWeight kWeight> class AccumulateSink {
+public:
+    AccumulateSink(TileTargets& targets, WeightedTargets& weighted)
+        : targets_(targets), weighted_(weighted) {}
 
     bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
-    bool test(int i, const DepthKey& key) const { return precedes(key, targets.opaque[i]); }
+    bool test(int i, const DepthKey& key) const { return precedes(key, targets_.opaque[i]); }
     template <class F> bool write(int i, const DepthKey& key, const F& f) {
         if (f.opaque()) return false;
-        const glm::vec4 c = f.shaded().premultiplied();
-        float z = f.input.viewDepth, d = key.depth;
-        if constexpr (kRelative) {
-            z -= weighted.nearestView[i];
-            d -= weighted.nearestWindow[i];
+        const int n = count_++;
+        pixel_[n] = i;
+        color_[n] = f.shaded().premultiplied();
+        depth_[n] = kRelative ? key.depth - weighted_.nearestWindow[i] : key.depth;
+        nearView_[n] = kRelative ? weighted_.nearestView[i] : 0.0f;
+        if (f.uniformSurface) {
+            // perspectiveWeights' products, the division left for the batch.
+            const SetupTriangle& t = f.frame.triangles[f.triangle];
+            w0_[n] = (1.0f - f.l1 - f.l2) * t.invW[0];
+            w1_[n] = f.l1 * t.invW[1];
+            w2_[n] = f.l2 * t.invW[2];
+            vd0_[n] = t.viewDepth[0];
+            vd1_[n] = t.viewDepth[1];
+            vd2_[n] = t.viewDepth[2];
+        } else {
+            // Already interpolated: weights (1, 0, 0) give it back exactly.
+            w0_[n] = 1.0f;
+            w1_[n] = w2_[n] = vd1_[n] = vd2_[n] = 0.0f;
+            vd0_[n] = f.input.viewDepth;
         }
-        compositing::weightedAccumulate(weighted.accum[i], weighted.revealage[i], c,
-                                        wboit::weight<kWeight>(z, d, c.a));
-        ++targets.transparentCount[i];
+        if (count_ == kBatch) flush();
         return true;
     }
+    // Adds the fragments still waiting; call after the pass.
+    void finish() { flush(); }
+
+private:
+    static constexpr int kBatch = 64;
+
+    void flush() {
+        float weight[kBatch];
+        for (int k = 0; k < count_; ++k) {
+            const float inv = 1.0f / (w0_[k] + w1_[k] + w2_[k]);
+            const float m1 = w1_[k] * inv, m2 = w2_[k] * inv, m0 = 1.0f - m1 - m2;
+            const float z = m0 * vd0_[k] + m1 * vd1_[k] + m2 * vd2_[k];
+            weight[k] =
+                wboit::weight<kWeight>(kRelative ? z - nearView_[k] : z, depth_[k], color_[k].a);
+        }
+        for (int k = 0; k < count_; ++k) {
+            const int i = pixel_[k];
+            compositing::weightedAccumulate(weighted_.accum[i], weighted_.revealage[i], color_[k],
+                                            weight[k]);
+            ++targets_.transparentCount[i];
+        }
+        count_ = 0;
+    }
+
+    TileTargets& targets_;
+    WeightedTargets& weighted_;
+    int count_ = 0;
+    int pixel_[kBatch];
+    glm::vec4 color_[kBatch];
+    float depth_[kBatch], nearView_[kBatch];
+    float w0_[kBatch], w1_[kBatch], w2_[kBatch], vd0_[kBatch], vd1_[kBatch], vd2_[kBatch];
 };
 
 }  // namespace
@@ -82,11 +127,13 @@ void WeightedBlendStrategy::renderTile(TileWork& work, Image& out) const {
     }
     wboit::withWeight(options_.weight, [&](auto w) {
         if (prepass_) {
-            AccumulateSink<true, w.value> accumulate{targets, weighted};
+            AccumulateSink<true, w.value> accumulate(targets, weighted);
             work.rasterize(accumulate);
+            accumulate.finish();
         } else {
-            AccumulateSink<false, w.value> accumulate{targets, weighted};
+            AccumulateSink<false, w.value> accumulate(targets, weighted);
             work.rasterize(accumulate);
+            accumulate.finish();
         }
     });
     for (int i = 0; i < WeightedTargets::kPixels; ++i)

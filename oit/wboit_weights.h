@@ -32,21 +32,29 @@
 
 namespace oitref::wboit {
 
+// x^N by squaring, unrolled at compile time: a short chain of multiplications, and straight-line
+// code that the compiler vectorizes over a batch of fragments.
+template <int N> constexpr float power(float x) {
+    if constexpr (N == 0)
+        return 1.0f;
+    else if constexpr (N % 2 == 1)
+        return x * power<N - 1>(x);
+    else
+        return power<N / 2>(x * x);
+}
+
+// min and max written as selects, without branches.
+inline float clampWeight(float x, float lo, float hi) {
+    const float low = x < lo ? lo : x;
+    return low > hi ? hi : low;
+}
+
 inline float seed001Total(float depthTerm, float alpha) {
-    const float a = alpha + 0.01f;
-    return glm::clamp(depthTerm, 0.01f, 3000.0f) + a * a * a * a;
+    return clampWeight(depthTerm, 0.01f, 3000.0f) + power<4>(alpha + 0.01f);
 }
 
 inline float mcguireTotal(float depthTerm, float alpha) {
-    return alpha * glm::clamp(depthTerm, 1e-2f, 3e3f);
-}
-
-// x^n by squaring: a shorter chain of dependent multiplications than n - 1 in a row.
-inline constexpr float power(float x, int n) {
-    float r = 1.0f;
-    for (float b = x; n > 0; n >>= 1, b *= b)
-        if (n & 1) r *= b;
-    return r;
+    return alpha * clampWeight(depthTerm, 1e-2f, 3e3f);
 }
 
 // The weight of a fragment at view depth z (any sign), window depth d, with opacity alpha.
@@ -56,21 +64,23 @@ template <WboitWeight W> float weight(float viewDepth, float windowDepth, float 
     const float z = std::abs(viewDepth);
     const float near = 1.0f - windowDepth;
     if constexpr (W == WboitWeight::A)
-        return seed001Total(100.0f / (power(z * 0.2f, 2) + power(z * 0.005f, 6)), alpha);
+        return seed001Total(100.0f / (power<2>(z * 0.2f) + power<6>(z * 0.005f)), alpha);
     else if constexpr (W == WboitWeight::B)
-        return seed001Total(100.0f / (power(z * 0.1f, 3) + power(z * 0.005f, 6)), alpha);
+        return seed001Total(100.0f / (power<3>(z * 0.1f) + power<6>(z * 0.005f)), alpha);
     else if constexpr (W == WboitWeight::C)
-        return seed001Total(100.0f / power(z * 0.005f, 4), alpha);
+        return seed001Total(100.0f / power<4>(z * 0.005f), alpha);
     else if constexpr (W == WboitWeight::D)
-        return seed001Total(3e9f * power(near, 3), alpha);
+        return seed001Total(3e9f * power<3>(near), alpha);
     else if constexpr (W == WboitWeight::Eq7)
-        return mcguireTotal(10.0f / (1e-5f + power(z * 0.2f, 2) + power(z * 0.005f, 6)), alpha);
+        return mcguireTotal(10.0f / (1e-5f + power<2>(z * 0.2f) + power<6>(z * 0.005f)), alpha);
     else if constexpr (W == WboitWeight::Eq8)
-        return mcguireTotal(10.0f / (1e-5f + power(z * 0.1f, 3) + power(z * 0.005f, 6)), alpha);
+        return mcguireTotal(10.0f / (1e-5f + power<3>(z * 0.1f) + power<6>(z * 0.005f)), alpha);
     else if constexpr (W == WboitWeight::Eq9)
-        return mcguireTotal(0.03f / (1e-5f + power(z * 0.005f, 4)), alpha);
-    else
-        return alpha * std::max(1e-2f, 3e3f * power(near, 3));
+        return mcguireTotal(0.03f / (1e-5f + power<4>(z * 0.005f)), alpha);
+    else {
+        const float t = 3e3f * power<3>(near);
+        return alpha * (t < 1e-2f ? 1e-2f : t);
+    }
 }
 
 // Calls f(std::integral_constant<WboitWeight, w>()): a strategy picks the weight once per tile
@@ -92,11 +102,6 @@ template <class F> decltype(auto) withWeight(WboitWeight w, F&& f) {
 
 inline float weight(WboitWeight w, float viewDepth, float windowDepth, float alpha) {
     return withWeight(w, [&](auto c) { return weight<c.value>(viewDepth, windowDepth, alpha); });
-}
-
-// Whether the weight reads view depth (d and eq10 read window depth only).
-constexpr bool readsViewDepth(WboitWeight w) {
-    return w != WboitWeight::D && w != WboitWeight::Eq10;
 }
 
 // Command-line names: a, b, c, d, eq7 ... eq10.

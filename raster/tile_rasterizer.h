@@ -13,10 +13,7 @@
 //   bool test(int local, const DepthKey& key);   // early depth: false drops the fragment
 //   template <class F> bool write(int local, const DepthKey& key, const F& fragment);
 //                                                // true when the strategy kept the fragment
-// and may declare
-//   static constexpr bool kViewDepth = true;     // FragmentInput::viewDepth is always set
-// (by default only materials that read attributes get it: see readsAttributes), where `local`
-// indexes the tile's pixels row by row with a stride of limits::kTileSize and
+// where `local` indexes the tile's pixels row by row with a stride of limits::kTileSize and
 // `fragment` is a Fragment<M> (below).
 #pragma once
 
@@ -78,8 +75,16 @@ template <class M> struct Fragment {
     // The surface is the same at every fragment of the triangle (the material reads no fragment
     // input): a sink that stores it may store the triangle instead.
     bool uniformSurface;
+    // Screen-space barycentrics of vertices 1 and 2 (interpolateAttributes' l1, l2).
+    float l1, l2;
 
     bool opaque() const { return surface.alpha >= 1.0f; }
+    // The view depth also where the material reads no attributes (input.viewDepth is then not
+    // set): interpolated on demand, with the bits interpolateAttributes gives it.
+    float viewDepth() const {
+        return uniformSurface ? interpolateViewDepth(frame.triangles[triangle], l1, l2)
+                              : input.viewDepth;
+    }
     glm::vec3 radiance() const {
         return evaluateLighting(material, surface, input.worldPosition, *frame.lights, frame.eye);
     }
@@ -87,13 +92,6 @@ template <class M> struct Fragment {
 };
 
 namespace detail {
-
-template <class Sink> constexpr bool needsViewDepth() {
-    if constexpr (requires { Sink::kViewDepth; })
-        return Sink::kViewDepth;
-    else
-        return false;
-}
 
 template <bool kAttributes, class M, class Sink>
 void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeometry& frame,
@@ -147,18 +145,16 @@ void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeomet
                 if (discards(material, surface))
                     ++discarded;
                 else
-                    stored +=
-                        sink.write(local, key,
-                                   Fragment<M>{in, surface, material, frame, index, !kAttributes})
-                            ? 1
-                            : 0;
+                    stored += sink.write(local, key,
+                                         Fragment<M>{in, surface, material, frame, index,
+                                                     !kAttributes, l1, l2})
+                                  ? 1
+                                  : 0;
             };
             if constexpr (kAttributes) {
                 interpolateAttributes(t, l1, l2, in);
                 emit(evaluateSurface(material, in));
             } else {
-                if constexpr (needsViewDepth<Sink>())
-                    in.viewDepth = interpolateViewDepth(t, l1, l2);
                 emit(uniform);
             }
         }
