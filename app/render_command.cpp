@@ -149,7 +149,7 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
             probes.push_back(probePixel(frameInput(scene, f, draws), scene.background, x, y));
             printProbe(probes.back(), x, y, f, out);
         }
-    out << strprintf("%-18s %6s %10s %14s %14s\n", "strategy", "frame", "ms", "fragments",
+    out << strprintf("%-20s %6s %10s %14s %14s\n", "strategy", "frame", "ms", "fragments",
                      "stored");
     int done = 0;
     for (const std::string& id : strategies) {
@@ -212,7 +212,7 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
             writePng(output.path(stem + ".png"), image);
             writeTextFile(output.path(stem + ".json"), stats.dump(2) + "\n");
             summary["renders"].push_back(stats);
-            out << strprintf("%-18s %6d %10.2f %14llu %14llu", id.c_str(), f, ms,
+            out << strprintf("%-20s %6d %10.2f %14llu %14llu", id.c_str(), f, ms,
                              (unsigned long long)fragments, (unsigned long long)stored);
             if (o.debugPixel) {
                 const glm::vec4 c = image.at(o.debugPixel->first, o.debugPixel->second);
