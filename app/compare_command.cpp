@@ -58,8 +58,16 @@ ImageComparison compareBuffers(const OIIO::ImageBuf& A, const OIIO::ImageBuf& B,
         OIIO::ImageBufAlgo::maxchan(OIIO::ImageBufAlgo::absdiff(A, B, rgba));
     std::vector<float> errors(std::size_t(c.width) * c.height);
     perPixel.get_pixels(perPixel.roi(), OIIO::TypeDesc::FLOAT, errors.data());
-    for (std::size_t i = 0; i < errors.size(); ++i)
-        c.pixelsOverTolerance += errors[i] > tolerance && (exclude.empty() || !exclude[i]);
+    float worstCounted = 0.0f;
+    for (std::size_t i = 0; i < errors.size(); ++i) {
+        if (!(errors[i] > tolerance) || (!exclude.empty() && exclude[i])) continue;
+        ++c.pixelsOverTolerance;
+        if (errors[i] > worstCounted) {
+            worstCounted = errors[i];
+            c.worstCountedX = int(i % std::size_t(c.width));
+            c.worstCountedY = int(i / std::size_t(c.width));
+        }
+    }
     c.shareOverTolerance = double(c.pixelsOverTolerance) / double(errors.size());
     std::uint64_t over8Bit = 0;
     for (const float e : errors) over8Bit += e > 1.0f / 255.0f;

@@ -20,7 +20,9 @@ struct ImageComparison {
     // Share of pixels with some channel off by more than 1/255: visible in an 8-bit image.
     // Every pixel counts, edge-ambiguous ones included (they are in the mean and RMSE too).
     double shareOver8Bit = 0;
-    int worstX = 0, worstY = 0;
+    int worstX = 0, worstY = 0;  // the largest error of any pixel
+    // The largest error among the pixels counted in pixelsOverTolerance (-1 when none is).
+    int worstCountedX = -1, worstCountedY = -1;
     glm::vec4 worstA{0.0f}, worstB{0.0f};
 };
 

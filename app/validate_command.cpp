@@ -48,7 +48,8 @@ bool validateFrames(const Scene& scene, const std::vector<Draw>& draws, int fram
                 o.exact || toleranceClass(entry, o.strategyOptions) == ToleranceClass::Exact;
             if (exact && c.pixelsOverTolerance > 0) {
                 failed = true;
-                failures[s] += strprintf(" frame %d at %d,%d;", f, c.worstX, c.worstY);
+                failures[s] +=
+                    strprintf(" frame %d at %d,%d;", f, c.worstCountedX, c.worstCountedY);
             }
         }
     }
@@ -72,10 +73,11 @@ bool validateFrames(const Scene& scene, const std::vector<Draw>& draws, int fram
                          perFrame.c_str());
         if (!failures[s].empty())
             out << strprintf("  %s FAIL (over %.1e off edge-ambiguous pixels):%s reproduce with "
-                             "oitref render --scene '%s' --strategy %s --frames F+1 --debug-pixel "
-                             "x,y\n",
+                             "oitref render --scene '%s' --strategy %s --width %d --height %d "
+                             "--frames F+1 --debug-pixel x,y (and the strategy options used "
+                             "here)\n",
                              ids[s].c_str(), o.tolerance, failures[s].c_str(), o.scene.c_str(),
-                             ids[s].c_str());
+                             ids[s].c_str(), scene.camera.width, scene.camera.height);
     }
     return failed;
 }
@@ -157,9 +159,10 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
         if (fail)
             out << strprintf(
                 "  worst pixel %d,%d; reproduce: oitref render --scene '%s' --strategy "
-                "%s --width %d --height %d --debug-pixel %d,%d\n",
-                c.worstX, c.worstY, o.scene.c_str(), id.c_str(), scene.camera.width,
-                scene.camera.height, c.worstX, c.worstY);
+                "%s --width %d --height %d --debug-pixel %d,%d (and the strategy options used "
+                "here)\n",
+                c.worstCountedX, c.worstCountedY, o.scene.c_str(), id.c_str(), scene.camera.width,
+                scene.camera.height, c.worstCountedX, c.worstCountedY);
         if (staged) writeExr(staged->path(strategyFileStem(id) + ".exr"), image);
     }
     if (frames > 1) failed |= validateFrames(scene, draws, frames, ids, renderer, o, out);

@@ -50,7 +50,8 @@ inline float clampWeight(float x, float lo, float hi) {
 }
 
 inline float seed001Total(float depthTerm, float alpha) {
-    return clampWeight(depthTerm, 0.01f, 3000.0f) + power<4>(alpha + 0.01f);
+    const float a = alpha + 0.01f;
+    return clampWeight(depthTerm, 0.01f, 3000.0f) + a * a * a * a;
 }
 
 inline float mcguireTotal(float depthTerm, float alpha) {
@@ -79,7 +80,7 @@ template <WboitWeight W> float weight(float viewDepth, float windowDepth, float 
         return mcguireTotal(0.03f / (1e-5f + power<4>(z * 0.005f)), alpha);
     else {
         const float t = 3e3f * power<3>(near);
-        return alpha * (t < 1e-2f ? 1e-2f : t);
+        return alpha * (!(t >= 1e-2f) ? 1e-2f : t);  // max(1e-2, t), 1e-2 for NaN
     }
 }
 

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 namespace oitref {
 namespace {
@@ -53,6 +54,25 @@ TEST_F(CompareTest, FiguresMatchTheKnownDifferences) {
     EXPECT_EQ(in->spec().height, 2 + 26) << "the map, then the legend";
     EXPECT_EQ(in->spec().nchannels, 3);
     EXPECT_NE(in->spec().get_string_attribute("ImageDescription").find("0.25"), std::string::npos);
+}
+
+// Excluded (edge-ambiguous) pixels stay in the figures but neither count nor name the worst
+// counted pixel; the share over 1/255 counts every pixel.
+TEST_F(CompareTest, ExcludedPixelsAreNotTheWorstCountedOne) {
+    Image a(4, 2);
+    Image b = a;
+    b.color[b.index(3, 1)].r = 0.5f;   // the largest error, excluded
+    b.color[b.index(1, 0)].g = 0.1f;   // counted
+    b.color[b.index(2, 0)].b = 1e-3f;  // under 1/255
+    std::vector<std::uint8_t> exclude(8, 0);
+    exclude[b.index(3, 1)] = 1;
+    const ImageComparison c = compareImages(a, b, 1e-5, exclude);
+    EXPECT_EQ(c.worstX, 3);
+    EXPECT_EQ(c.worstY, 1);
+    EXPECT_EQ(c.worstCountedX, 1);
+    EXPECT_EQ(c.worstCountedY, 0);
+    EXPECT_EQ(c.pixelsOverTolerance, 2u);
+    EXPECT_DOUBLE_EQ(c.shareOver8Bit, 2.0 / 8.0);
 }
 
 TEST_F(CompareTest, IdenticalImagesAreWithinAnyTolerance) {

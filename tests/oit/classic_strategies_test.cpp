@@ -214,18 +214,25 @@ TEST(DualPeel, UnlimitedIsExactInHalfThePasses) {
 }
 
 TEST(DualPeel, OddKPeelsKLayers) {
-    // K = 3: two passes, quads 0 and 1 in front, only quad 15 at the back.
-    StrategyOptions o;
-    o.peel.layers = 3;
-    const RenderResult r =
-        renderPlanes("n=16,alpha=0.5,width=16,height=16", "dual-peel", glm::vec4(0.0f), o);
-    EXPECT_EQ(r.stats.report.counter("transparent_passes_frame"), 3.0);
-    for (const std::uint32_t c : r.image.transparentCount) ASSERT_EQ(c, 3u);
-    const glm::dvec4 c15 = planeColor(15, 0.5), c0 = planeColor(0, 0.5), c1 = planeColor(1, 0.5);
-    const glm::dvec4 back(glm::dvec3(c15) * 0.5, 0.5);
-    const glm::dvec4 front =
-        glm::dvec4(glm::dvec3(c0) * 0.5, 0.5) + 0.5 * glm::dvec4(glm::dvec3(c1) * 0.5, 0.5);
-    expectWithin(r.image, front + (1.0 - front.a) * back, 1e-6);
+    // K odd on 16 quads: ceil(K/2) passes take quads 0 ... ceil(K/2)-1 in front and the
+    // floor(K/2) farthest at the back; the last pass skips its back layer.
+    const auto premul = [](int i) {
+        const glm::dvec4 c = planeColor(i, 0.5);
+        return glm::dvec4(glm::dvec3(c) * 0.5, 0.5);
+    };
+    for (const int k : {1, 3, 5}) {
+        StrategyOptions o;
+        o.peel.layers = k;
+        const RenderResult r =
+            renderPlanes("n=16,alpha=0.5,width=16,height=16", "dual-peel", glm::vec4(0.0f), o);
+        const std::string what = "K=" + std::to_string(k);
+        EXPECT_EQ(r.stats.report.counter("transparent_passes_frame"), (k + 1) / 2 + 1) << what;
+        for (const std::uint32_t c : r.image.transparentCount) ASSERT_EQ(c, std::uint32_t(k));
+        glm::dvec4 front(0.0), back(0.0);
+        for (int i = 0; i < (k + 1) / 2; ++i) front += (1.0 - front.a) * premul(i);
+        for (int i = 16 - k / 2; i < 16; ++i) back += (1.0 - back.a) * premul(i);
+        expectWithin(r.image, front + (1.0 - front.a) * back, 1e-6, what);
+    }
 }
 
 TEST(SortedBlend, HasNoContendedMode) {
