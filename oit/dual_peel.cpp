@@ -2,14 +2,7 @@
 // take both ends of each pixel's remaining range (dual_peel.h).
 #include "dual_peel.h"
 
-#include <memory>
-
 namespace oitref {
-
-DualPeelTargets& DualPeelTargets::forThisThread() {
-    thread_local std::unique_ptr<DualPeelTargets> targets = std::make_unique<DualPeelTargets>();
-    return *targets;
-}
 
 namespace {
 
@@ -74,7 +67,7 @@ bool advanceRange(DualPeelTargets& dual) {
 
 void DualDepthPeelingStrategy::renderTile(TileWork& work, Image& out) const {
     TileTargets& targets = TileTargets::clearedForThisThread(settings_.background);
-    DualPeelTargets& dual = DualPeelTargets::forThisThread();
+    DualPeelTargets& dual = perThreadBuffer<DualPeelTargets>();
     OpaquePassSink<false> opaque{targets};
     work.rasterize(opaque);
     dual.front.fill(glm::vec4(0.0f));
@@ -96,11 +89,6 @@ void DualDepthPeelingStrategy::renderTile(TileWork& work, Image& out) const {
         targets.color[i] =
             compositing::under(dual.front[i], compositing::over(dual.back[i], targets.color[i]));
     targets.store(work.rect, out);
-}
-
-std::size_t DualDepthPeelingStrategy::bufferBytes() const {
-    return (sizeof(TileTargets) + sizeof(DualPeelTargets)) *
-           std::size_t(std::max(settings_.threads, 1));
 }
 
 }  // namespace oitref

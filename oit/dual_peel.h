@@ -17,15 +17,15 @@ struct DualPeelTargets {
     std::array<DepthKey, kPixels> lo, hi;          // this pass's range, inclusive
     std::array<DepthKey, kPixels> nextLo, nextHi;  // the range strictly inside it
     std::array<glm::vec4, kPixels> front, back;    // premultiplied
-
-    static DualPeelTargets& forThisThread();
 };
 
 class DualDepthPeelingStrategy : public MultiPassStrategy {
 public:
     using MultiPassStrategy::MultiPassStrategy;
     void renderTile(TileWork& work, Image& out) const override;
-    std::size_t bufferBytes() const override;
+    std::size_t bufferBytes() const override {
+        return perThreadBytes(sizeof(TileTargets) + sizeof(DualPeelTargets));
+    }
 };
 
 }  // namespace oitref

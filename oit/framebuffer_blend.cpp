@@ -3,15 +3,8 @@
 #include "framebuffer_blend.h"
 
 #include <algorithm>
-#include <memory>
 
 namespace oitref {
-
-TileTargets& TileTargets::clearedForThisThread(const glm::vec4& background) {
-    thread_local std::unique_ptr<TileTargets> targets = std::make_unique<TileTargets>();
-    targets->clear(background);
-    return *targets;
-}
 
 void TileTargets::store(const TileRect& rect, Image& out) const {
     const int w = rect.width();

@@ -13,8 +13,18 @@
 
 #include <algorithm>
 #include <array>
+#include <memory>
 
 namespace oitref {
+
+// This thread's instance of a per-tile buffer: each worker keeps one of each kind for its
+// tiles, since allocating a tile's buffers per tile cost page faults that showed up as a third
+// of frame time. Safe because a tile runs on one thread from start to end: renderTile starts no
+// nested parallel work that could interleave another tile on the same thread.
+template <class T> T& perThreadBuffer() {
+    thread_local std::unique_ptr<T> buffer = std::make_unique<T>();
+    return *buffer;
+}
 
 // One tile's colour, opaque depth and transparent-fragment count.
 struct TileTargets {
@@ -23,11 +33,12 @@ struct TileTargets {
     std::array<glm::vec4, kPixels> color;
     std::array<std::uint32_t, kPixels> transparentCount;
 
-    // This thread's instance, cleared to `background`. Each worker keeps one for its tiles:
-    // allocating 128 KiB per tile costs page faults that showed up as a third of frame time.
-    // Safe because a tile runs on one thread from start to end: renderTile starts no nested
-    // parallel work that could interleave another tile on the same thread.
-    static TileTargets& clearedForThisThread(const glm::vec4& background);
+    // This thread's instance (perThreadBuffer), cleared to `background`.
+    static TileTargets& clearedForThisThread(const glm::vec4& background) {
+        TileTargets& targets = perThreadBuffer<TileTargets>();
+        targets.clear(background);
+        return targets;
+    }
 
     void clear(const glm::vec4& background) {
         opaque.fill(DepthKey::farthest());
@@ -74,11 +85,14 @@ template <class Blend, bool kDepthWrite = false> struct BlendPassSink {
 class TileTargetsStrategy : public Strategy {
 public:
     void beginFrame(const FrameSettings& settings) override { settings_ = settings; }
-    std::size_t bufferBytes() const override {
-        return sizeof(TileTargets) * std::size_t(std::max(settings_.threads, 1));
-    }
+    std::size_t bufferBytes() const override { return perThreadBytes(sizeof(TileTargets)); }
 
 protected:
+    // A tile's buffers of `tileBytes` for every thread that renders tiles.
+    std::size_t perThreadBytes(std::size_t tileBytes) const {
+        return tileBytes * std::size_t(std::max(settings_.threads, 1));
+    }
+
     FrameSettings settings_;
 };
 

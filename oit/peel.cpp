@@ -3,14 +3,8 @@
 #include "peel.h"
 
 #include <algorithm>
-#include <memory>
 
 namespace oitref {
-
-PeelTargets& PeelTargets::forThisThread() {
-    thread_local std::unique_ptr<PeelTargets> targets = std::make_unique<PeelTargets>();
-    return *targets;
-}
 
 namespace {
 
@@ -35,7 +29,7 @@ struct PeelPassSink {
 
 void DepthPeelingStrategy::renderTile(TileWork& work, Image& out) const {
     TileTargets& targets = TileTargets::clearedForThisThread(settings_.background);
-    PeelTargets& peel = PeelTargets::forThisThread();
+    PeelTargets& peel = perThreadBuffer<PeelTargets>();
     OpaquePassSink<false> opaque{targets};
     work.rasterize(opaque);
     peel.peeled.fill(DepthKey::nearest());
@@ -59,11 +53,6 @@ void DepthPeelingStrategy::renderTile(TileWork& work, Image& out) const {
     for (int i = 0; i < PeelTargets::kPixels; ++i)
         targets.color[i] = compositing::under(peel.front[i], targets.color[i]);
     targets.store(work.rect, out);
-}
-
-std::size_t DepthPeelingStrategy::bufferBytes() const {
-    return (sizeof(TileTargets) + sizeof(PeelTargets)) *
-           std::size_t(std::max(settings_.threads, 1));
 }
 
 }  // namespace oitref

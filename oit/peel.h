@@ -18,15 +18,15 @@ struct PeelTargets {
     std::array<DepthKey, kPixels> nearest;  // this pass's nearest candidate
     std::array<glm::vec4, kPixels> layer;   // its premultiplied colour
     std::array<glm::vec4, kPixels> front;   // layers so far, composited front to back
-
-    static PeelTargets& forThisThread();
 };
 
 class DepthPeelingStrategy : public MultiPassStrategy {
 public:
     using MultiPassStrategy::MultiPassStrategy;
     void renderTile(TileWork& work, Image& out) const override;
-    std::size_t bufferBytes() const override;
+    std::size_t bufferBytes() const override {
+        return perThreadBytes(sizeof(TileTargets) + sizeof(PeelTargets));
+    }
 };
 
 }  // namespace oitref

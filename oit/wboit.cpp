@@ -10,15 +10,9 @@
 #include "wboit.h"
 
 #include <limits>
-#include <memory>
 #include <stdexcept>
 
 namespace oitref {
-
-WeightedTargets& WeightedTargets::forThisThread() {
-    thread_local std::unique_ptr<WeightedTargets> targets = std::make_unique<WeightedTargets>();
-    return *targets;
-}
 
 namespace {
 
@@ -114,7 +108,7 @@ private:
 
 void WeightedBlendStrategy::renderTile(TileWork& work, Image& out) const {
     TileTargets& targets = TileTargets::clearedForThisThread(settings_.background);
-    WeightedTargets& weighted = WeightedTargets::forThisThread();
+    WeightedTargets& weighted = perThreadBuffer<WeightedTargets>();
     weighted.accum.fill(glm::vec4(0.0f));
     weighted.revealage.fill(1.0f);
     OpaquePassSink<false> opaque{targets};
@@ -140,11 +134,6 @@ void WeightedBlendStrategy::renderTile(TileWork& work, Image& out) const {
         targets.color[i] = compositing::weightedResolve(weighted.accum[i], weighted.revealage[i],
                                                         targets.color[i]);
     targets.store(work.rect, out);
-}
-
-std::size_t WeightedBlendStrategy::bufferBytes() const {
-    return (sizeof(TileTargets) + sizeof(WeightedTargets)) *
-           std::size_t(std::max(settings_.threads, 1));
 }
 
 namespace wboit {

@@ -19,8 +19,6 @@ struct WeightedTargets {
     // The pre-pass's nearest transparent surface: window depth (the z-buffer it tests) and
     // view depth (what weights a, b, c, eq7-9 read).
     std::array<float, kPixels> nearestWindow, nearestView;
-
-    static WeightedTargets& forThisThread();
 };
 
 class WeightedBlendStrategy : public TileTargetsStrategy {
@@ -28,7 +26,9 @@ public:
     WeightedBlendStrategy(WboitOptions options, bool depthPrepass)
         : options_(options), prepass_(depthPrepass) {}
     void renderTile(TileWork& work, Image& out) const override;
-    std::size_t bufferBytes() const override;
+    std::size_t bufferBytes() const override {
+        return perThreadBytes(sizeof(TileTargets) + sizeof(WeightedTargets));
+    }
 
 private:
     WboitOptions options_;
