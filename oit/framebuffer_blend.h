@@ -62,6 +62,15 @@ template <bool kAllOpaque> struct OpaquePassSink {
         targets.color[i] = glm::vec4(f.radiance(), 1.0f);
         return true;
     }
+    int writeSpan(const UniformSpan& span) {
+        if (!kAllOpaque && !span.shaded.opaque()) return 0;
+        const glm::vec4 color(span.shaded.color, 1.0f);
+        for (int k = span.lo; k <= span.hi; ++k) {
+            targets.opaque[span.local + k] = span.key(k);
+            targets.color[span.local + k] = color;
+        }
+        return span.hi - span.lo + 1;
+    }
 };
 
 // Blends transparent fragments that lie in front of the opaque surface with Blend::apply. With
@@ -78,6 +87,17 @@ template <class Blend, bool kDepthWrite = false> struct BlendPassSink {
         ++targets.transparentCount[i];
         if constexpr (kDepthWrite) targets.opaque[i] = key;
         return true;
+    }
+    int writeSpan(const UniformSpan& span) {
+        const ShadedFragment f = span.shaded;  // a copy the stores below cannot alias
+        if (f.opaque()) return 0;
+        for (int k = span.lo; k <= span.hi; ++k) {
+            const int i = span.local + k;
+            targets.color[i] = Blend::apply(targets.color[i], f);
+            ++targets.transparentCount[i];
+            if constexpr (kDepthWrite) targets.opaque[i] = span.key(k);
+        }
+        return span.hi - span.lo + 1;
     }
 };
 

@@ -23,6 +23,15 @@ struct PeelPassSink {
         peel.layer[i] = f.shaded().premultiplied();
         return true;
     }
+    int writeSpan(const UniformSpan& span) {
+        if (span.shaded.opaque()) return 0;
+        const glm::vec4 layer = span.shaded.premultiplied();
+        for (int k = span.lo; k <= span.hi; ++k) {
+            peel.nearest[span.local + k] = span.key(k);
+            peel.layer[span.local + k] = layer;
+        }
+        return span.hi - span.lo + 1;
+    }
 };
 
 }  // namespace

@@ -71,6 +71,29 @@ public:
         if (count_ == kBatch) flush();
         return true;
     }
+    // A run of fragments of a uniform triangle: weighted in one vectorized loop, then added,
+    // after the fragments waiting in the batch, which came first.
+    int writeSpan(const UniformSpan& span) {
+        if (span.shaded.opaque()) return 0;
+        flush();
+        const glm::vec4 color = span.shaded.premultiplied();
+        float weight[limits::kTileSize];
+        for (int k = span.lo; k <= span.hi; ++k) {
+            const int i = span.local + k;
+            const float z = interpolateViewDepth(span.triangle, span.l1[k], span.l2[k]);
+            const float depth =
+                kRelative ? span.depth[k] - weighted_.nearestWindow[i] : span.depth[k];
+            weight[k] = wboit::weight<kWeight>(kRelative ? z - weighted_.nearestView[i] : z, depth,
+                                               color.a);
+        }
+        for (int k = span.lo; k <= span.hi; ++k) {
+            const int i = span.local + k;
+            compositing::weightedAccumulate(weighted_.accum[i], weighted_.revealage[i], color,
+                                            weight[k]);
+            ++targets_.transparentCount[i];
+        }
+        return span.hi - span.lo + 1;
+    }
     // Adds the fragments still waiting; call after the pass.
     void finish() { flush(); }
 

@@ -14,7 +14,13 @@
 //   template <class F> bool write(int local, const DepthKey& key, const F& fragment);
 //                                                // true when the strategy kept the fragment
 // where `local` indexes the tile's pixels row by row with a stride of limits::kTileSize and
-// `fragment` is a Fragment<M> (below).
+// `fragment` is a Fragment<M> (below). A sink may also provide
+//   int writeSpan(const UniformSpan& span);      // the number of fragments kept
+// which takes, in one call, a run of neighbouring fragments of one row that passed test() and
+// whose surface is uniform (UniformSpan, below): where its loops over the run are cheaper than
+// a write() per fragment. It must give the bits and counts the write() calls would. test() and
+// write() may touch only pixel `local`'s state (besides the sink's own): the rasterizer tests
+// a run's fragments before it writes any of them.
 #pragma once
 
 #include "binner.h"
@@ -24,6 +30,8 @@
 
 #include "shading/material.h"
 
+#include <algorithm>
+#include <concepts>
 #include <cstdint>
 #include <span>
 
@@ -91,7 +99,79 @@ template <class M> struct Fragment {
     ShadedFragment shaded() const { return {radiance(), surface.alpha, false}; }
 };
 
+// A run of fragments of one row of a triangle whose material reads no fragment input: the same
+// surface and shaded colour at each, not discarded. Fragment k (lo <= k <= hi) lies at tile
+// pixel local + k, at window depth depth[k] and screen-space barycentrics l1[k], l2[k].
+struct UniformSpan {
+    const SetupTriangle& triangle;
+    std::uint32_t index;  // of the triangle in FrameGeometry::triangles
+    const ShadedFragment& shaded;
+    std::uint32_t drawIndex, primitiveIndex;
+    int local, lo, hi;
+    const float *depth, *l1, *l2;
+
+    DepthKey key(int k) const { return {depth[k], drawIndex, primitiveIndex}; }
+};
+
+template <class Sink>
+concept SpanSink = requires(Sink& sink, const UniformSpan& span) {
+    { sink.writeSpan(span) } -> std::convertible_to<int>;
+};
+
 namespace detail {
+
+// The pixels [lo, hi] of a row of n pixels where an edge function that starts at `value` and
+// grows by `step` per pixel is >= 0: an interval, since the function is linear. Exact integer
+// arithmetic, so that the row covers the pixels the per-pixel sign test would.
+inline void clipToEdge(std::int64_t value, std::int64_t step, int n, int& lo, int& hi) {
+    if (step == 0) {
+        if (value < 0) hi = -1;
+    } else if (step > 0) {
+        if (value < 0)
+            lo = int(
+                std::min<std::int64_t>(n, std::max<std::int64_t>(lo, (-value + step - 1) / step)));
+    } else if (value < 0) {
+        hi = -1;
+    } else {
+        hi = int(std::min<std::int64_t>(hi, value / -step));
+    }
+    if (hi >= n) hi = n - 1;
+}
+
+// Window depth and screen-space barycentrics (l1, l2) of the pixels [lo, hi] of a row whose
+// unbiased edge values at its first pixel are e1, e2. In double, the edge values are exact
+// (|E| <= 2^kEdgeBits < 2^53), and converting an exact value to float rounds it once, as the
+// int64 to float conversion does: these are the bits of computing pixel by pixel, in a loop the
+// compiler vectorizes.
+inline void rowDepths(double e1, double s1, double e2, double s2, float invArea, float z0,
+                      float dz1, float dz2, int lo, int hi, float* l1, float* l2, float* depth) {
+    static_assert(limits::kEdgeBits < 53, "edge values must be exact in double");
+    for (int k = lo; k <= hi; ++k) {
+        const double dk = k;
+        const float a = static_cast<float>(e1 + dk * s1) * invArea;
+        const float b = static_cast<float>(e2 + dk * s2) * invArea;
+        l1[k] = a;
+        l2[k] = b;
+        depth[k] = z0 + a * dz1 + b * dz2;
+    }
+}
+
+// Hands the fragments lo ... hi of `span`'s row to the sink run by run: each run of
+// neighbouring fragments that pass the test in one writeSpan call.
+template <SpanSink Sink>
+void writeRuns(Sink& sink, UniformSpan& span, int lo, int hi, std::uint64_t& passed,
+               std::uint64_t& stored) {
+    for (int k = lo; k <= hi; ++k) {
+        if (!sink.test(span.local + k, span.key(k))) continue;
+        int end = k + 1;
+        while (end <= hi && sink.test(span.local + end, span.key(end))) ++end;
+        span.lo = k;
+        span.hi = end - 1;
+        passed += std::uint64_t(end - k);
+        stored += std::uint64_t(sink.writeSpan(span));
+        k = end;  // failed its test, or lies past the row
+    }
+}
 
 template <bool kAttributes, class M, class Sink>
 void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeometry& frame,
@@ -103,13 +183,14 @@ void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeomet
 
     const std::int64_t s = limits::kSubPixelScale;
     const std::int64_t px0 = x0 * s + limits::kHalfPixel, py0 = y0 * s + limits::kHalfPixel;
-    std::int64_t row[3], stepX[3], stepY[3], bias[3];
+    // row: the biased edge values (E + bias >= 0 inside) at the row's first pixel.
+    std::int64_t row[3], stepX[3], stepY[3];
     for (int k = 0; k < 3; ++k) {
         row[k] = t.edge[k].at(px0, py0) + t.bias[k];
         stepX[k] = t.edge[k].a * s;
         stepY[k] = t.edge[k].b * s;
-        bias[k] = t.bias[k];
     }
+    const int n = x1 - x0 + 1;
     const float invArea = 1.0f / static_cast<float>(t.area2);
     const float z0 = t.windowDepth[0];
     const float dz1 = t.windowDepth[1] - z0, dz2 = t.windowDepth[2] - z0;
@@ -125,21 +206,45 @@ void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeomet
     // triangle: evaluated once here, as a shader compiler hoists what does not vary.
     Surface uniform;
     if constexpr (!kAttributes) uniform = evaluateSurface(material, in);
+    float l1[limits::kTileSize], l2[limits::kTileSize], depth[limits::kTileSize];
+    // The run interface (SpanSink) for such triangles: their fragments all shade alike.
+    constexpr bool kSpans = !kAttributes && SpanSink<Sink>;
+    ShadedFragment uniformShaded;
+    if constexpr (kSpans)
+        uniformShaded = {
+            evaluateLighting(material, uniform, in.worldPosition, *frame.lights, frame.eye),
+            uniform.alpha, false};
+    const bool spans = kSpans && !discards(material, uniform);
+    UniformSpan span{t,  index, uniformShaded, t.drawIndex, t.primitiveIndex, 0, 0, -1, depth,
+                     l1, l2};
     // Counted locally: increments through the caller's reference would go to memory per pixel.
     std::uint64_t generated = 0, passed = 0, discarded = 0, stored = 0;
 
-    for (int y = y0; y <= y1; ++y) {
-        std::int64_t c0 = row[0], c1 = row[1], c2 = row[2];
-        int local = (y - rect.y0) * limits::kTileSize + (x0 - rect.x0);
-        for (int x = x0; x <= x1; ++x, ++local, c0 += stepX[0], c1 += stepX[1], c2 += stepX[2]) {
-            if ((c0 | c1 | c2) < 0) continue;  // some edge function is negative: outside
-            ++generated;
-            const float l1 = static_cast<float>(c1 - bias[1]) * invArea;
-            const float l2 = static_cast<float>(c2 - bias[2]) * invArea;
-            key.depth = z0 + l1 * dz1 + l2 * dz2;
+    for (int y = y0; y <= y1; ++y, row[0] += stepY[0], row[1] += stepY[1], row[2] += stepY[2]) {
+        // The covered pixels of a row of a triangle are one interval: find it, then compute
+        // its depths in one vectorized loop and hand its fragments to the sink, run by run or
+        // one by one.
+        int lo = 0, hi = n - 1;
+        for (int k = 0; k < 3; ++k) clipToEdge(row[k], stepX[k], n, lo, hi);
+        if (lo <= hi) {
+            rowDepths(double(row[1] - t.bias[1]), double(stepX[1]), double(row[2] - t.bias[2]),
+                      double(stepX[2]), invArea, z0, dz1, dz2, lo, hi, l1, l2, depth);
+            generated += std::uint64_t(hi - lo + 1);
+        }
+        const int rowLocal = (y - rect.y0) * limits::kTileSize + (x0 - rect.x0);
+        if constexpr (kSpans) {
+            if (spans) {
+                span.local = rowLocal;
+                writeRuns(sink, span, lo, hi, passed, stored);
+                continue;
+            }
+        }
+        for (int k = lo; k <= hi; ++k) {
+            const int local = rowLocal + k;
+            key.depth = depth[k];
             if (!sink.test(local, key)) continue;
             ++passed;
-            in.pixel = {x, y};
+            in.pixel = {x0 + k, y};
             in.windowDepth = key.depth;
             const auto emit = [&](const Surface& surface) {
                 if (discards(material, surface))
@@ -147,20 +252,17 @@ void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeomet
                 else
                     stored += sink.write(local, key,
                                          Fragment<M>{in, surface, material, frame, index,
-                                                     !kAttributes, l1, l2})
+                                                     !kAttributes, l1[k], l2[k]})
                                   ? 1
                                   : 0;
             };
             if constexpr (kAttributes) {
-                interpolateAttributes(t, l1, l2, in);
+                interpolateAttributes(t, l1[k], l2[k], in);
                 emit(evaluateSurface(material, in));
             } else {
                 emit(uniform);
             }
         }
-        row[0] += stepY[0];
-        row[1] += stepY[1];
-        row[2] += stepY[2];
     }
     totals.generated += generated;
     totals.depthTested += generated;  // every covered sample takes the early test
