@@ -6,7 +6,8 @@ target_link_libraries(oitref_app
     PUBLIC oitref_oit oitref_scenes oitref_reference nlohmann_json::nlohmann_json
     PRIVATE PkgConfig::OpenImageIO oitref_warnings oitref_opt)
 target_compile_definitions(oitref_app PRIVATE
-    OITREF_VERSION="${PROJECT_VERSION}" OITREF_BUILD_TYPE="$<CONFIG>")
+    OITREF_VERSION="${PROJECT_VERSION}" OITREF_BUILD_TYPE="$<CONFIG>"
+    OITREF_ARCH_FLAGS="${OITREF_MARCH}")
 
 add_executable(oitref main.cpp)
 target_link_libraries(oitref PRIVATE oitref_app CLI11::CLI11 oitref_warnings oitref_opt)

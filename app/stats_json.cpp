@@ -3,8 +3,11 @@
 namespace oitref {
 
 nlohmann::json buildJson() {
-    return {
-        {"version", OITREF_VERSION}, {"build_type", OITREF_BUILD_TYPE}, {"compiler", __VERSION__}};
+    // arch: the -march the build chose (cmake/Flags.cmake), empty for the compiler's baseline.
+    return {{"version", OITREF_VERSION},
+            {"build_type", OITREF_BUILD_TYPE},
+            {"compiler", __VERSION__},
+            {"arch", OITREF_ARCH_FLAGS}};
 }
 
 nlohmann::json statsJson(const RenderLabel& label, const RenderStats& s) {

@@ -29,7 +29,7 @@ template <class T> T& perThreadBuffer() {
 // One tile's colour, opaque depth and transparent-fragment count.
 struct TileTargets {
     static constexpr int kPixels = limits::kTileSize * limits::kTileSize;
-    std::array<DepthKey, kPixels> opaque;
+    DepthKeyArray<kPixels> opaque;
     std::array<glm::vec4, kPixels> color;
     std::array<std::uint32_t, kPixels> transparentCount;
 
@@ -65,11 +65,9 @@ template <bool kAllOpaque> struct OpaquePassSink {
     int writeSpan(const UniformSpan& span) {
         if (!kAllOpaque && !span.shaded.opaque()) return 0;
         const glm::vec4 color(span.shaded.color, 1.0f);
-        for (int k = span.lo; k <= span.hi; ++k) {
-            targets.opaque[span.local + k] = span.key(k);
-            targets.color[span.local + k] = color;
-        }
-        return span.hi - span.lo + 1;
+        span.storeKeys(targets.opaque);
+        std::fill_n(&targets.color[span.local + span.lo], span.size(), color);
+        return span.size();
     }
 };
 
@@ -95,9 +93,9 @@ template <class Blend, bool kDepthWrite = false> struct BlendPassSink {
             const int i = span.local + k;
             targets.color[i] = Blend::apply(targets.color[i], f);
             ++targets.transparentCount[i];
-            if constexpr (kDepthWrite) targets.opaque[i] = span.key(k);
         }
-        return span.hi - span.lo + 1;
+        if constexpr (kDepthWrite) span.storeKeys(targets.opaque);
+        return span.size();
     }
 };
 

@@ -15,23 +15,44 @@ struct PeelPassSink {
 
     bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
     bool test(int i, const DepthKey& key) const {
-        return precedes(peel.peeled[i], key) && precedes(key, peel.nearest[i]);
+        return precedes(peel.peeled[i], key) & precedes(key, peel.nearest[i]);
     }
     template <class F> bool write(int i, const DepthKey& key, const F& f) {
         if (f.opaque()) return false;
         peel.nearest[i] = key;
         peel.layer[i] = f.shaded().premultiplied();
+        peel.layerTriangle[i] = PeelTargets::kShaded;
         return true;
     }
     int writeSpan(const UniformSpan& span) {
         if (span.shaded.opaque()) return 0;
-        const glm::vec4 layer = span.shaded.premultiplied();
-        for (int k = span.lo; k <= span.hi; ++k) {
-            peel.nearest[span.local + k] = span.key(k);
-            peel.layer[span.local + k] = layer;
-        }
-        return span.hi - span.lo + 1;
+        span.storeKeys(peel.nearest);
+        std::fill_n(&peel.layerTriangle[span.local + span.lo], span.size(), span.index);
+        return span.size();
     }
+};
+
+// The colour of the layer a pass kept at pixel i.
+class LayerColor {
+public:
+    explicit LayerColor(const FrameGeometry& frame) : frame_(frame) {}
+    glm::vec4 operator()(const PeelTargets& peel, int i) {
+        const std::uint32_t t = peel.layerTriangle[i];
+        if (t == PeelTargets::kShaded) return peel.layer[i];
+        if (t != triangle_) {  // neighbouring pixels mostly share their triangle
+            triangle_ = t;
+            const SetupTriangle& setup = frame_.triangles[t];
+            color_ = std::visit(
+                [&](const auto& m) { return uniformShading(m, setup, frame_).premultiplied(); },
+                frame_.materials[setup.materialIndex]);
+        }
+        return color_;
+    }
+
+private:
+    const FrameGeometry& frame_;
+    std::uint32_t triangle_ = PeelTargets::kShaded;
+    glm::vec4 color_{0.0f};
 };
 
 }  // namespace
@@ -50,9 +71,10 @@ void DepthPeelingStrategy::renderTile(TileWork& work, Image& out) const {
         work.rasterize(sink);
         ++passes;
         found = false;
+        LayerColor layerColor(*work.frame);
         for (int i = 0; i < PeelTargets::kPixels; ++i) {
             if (!precedes(peel.nearest[i], targets.opaque[i])) continue;  // nothing left here
-            peel.front[i] = compositing::under(peel.front[i], peel.layer[i]);
+            peel.front[i] = compositing::under(peel.front[i], layerColor(peel, i));
             peel.peeled[i] = peel.nearest[i];
             ++targets.transparentCount[i];
             found = true;

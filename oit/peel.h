@@ -14,10 +14,15 @@ namespace oitref {
 // One tile's peeling state beside its TileTargets.
 struct PeelTargets {
     static constexpr int kPixels = TileTargets::kPixels;
-    std::array<DepthKey, kPixels> peeled;   // the layer the last pass kept
-    std::array<DepthKey, kPixels> nearest;  // this pass's nearest candidate
-    std::array<glm::vec4, kPixels> layer;   // its premultiplied colour
-    std::array<glm::vec4, kPixels> front;   // layers so far, composited front to back
+    DepthKeyArray<kPixels> peeled;   // the layer the last pass kept
+    DepthKeyArray<kPixels> nearest;  // this pass's nearest candidate
+    // Its premultiplied colour: layer[i], or, when layerTriangle[i] is not kShaded, the
+    // uniform colour (uniformShading) of that triangle, resolved after the pass: a run of a
+    // uniform triangle stores 4 bytes per fragment instead of 16.
+    static constexpr std::uint32_t kShaded = ~std::uint32_t{0};
+    std::array<glm::vec4, kPixels> layer;
+    std::array<std::uint32_t, kPixels> layerTriangle;
+    std::array<glm::vec4, kPixels> front;  // layers so far, composited front to back
 };
 
 class DepthPeelingStrategy : public MultiPassStrategy {

@@ -24,7 +24,7 @@ struct NearestTransparentSink {
 
     bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
     bool test(int i, const DepthKey& key) const {
-        return precedes(key, targets.opaque[i]) && key.depth < weighted.nearestWindow[i];
+        return precedes(key, targets.opaque[i]) & (key.depth < weighted.nearestWindow[i]);
     }
     template <class F> bool write(int i, const DepthKey& key, const F& f) {
         if (f.opaque()) return false;
@@ -92,7 +92,7 @@ public:
                                             weight[k]);
             ++targets_.transparentCount[i];
         }
-        return span.hi - span.lo + 1;
+        return span.size();
     }
     // Adds the fragments still waiting; call after the pass.
     void finish() { flush(); }

@@ -3,8 +3,11 @@
 // reference's hit sort use it, so ties resolve the same way on both sides.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <utility>
 
 namespace oitref {
 
@@ -20,11 +23,55 @@ struct DepthKey {
     bool operator==(const DepthKey&) const = default;
 };
 
-// True when surface a lies in front of surface b.
+// True when surface a lies in front of surface b. Without branches (& and | of the
+// comparisons; a NaN depth compares false), so that a loop of depth tests over a row vectorizes.
 inline bool precedes(const DepthKey& a, const DepthKey& b) {
-    if (a.depth != b.depth) return a.depth < b.depth;
-    if (a.drawIndex != b.drawIndex) return a.drawIndex < b.drawIndex;
-    return a.primitiveIndex < b.primitiveIndex;
+    const bool tie = (a.drawIndex < b.drawIndex) |
+                     ((a.drawIndex == b.drawIndex) & (a.primitiveIndex < b.primitiveIndex));
+    return (a.depth < b.depth) | ((a.depth == b.depth) & tie);
 }
+
+// N depth keys, one per pixel of a tile, stored as three arrays (depths, draw indices,
+// primitive indices) rather than as DepthKeys: a row's depth tests then read neighbouring
+// pixels with one vector load per field. Indexing reads and assigns whole DepthKeys.
+template <std::size_t N> class DepthKeyArray {
+public:
+    class Reference {
+    public:
+        Reference(DepthKeyArray& keys, std::size_t i) : keys_(keys), i_(i) {}
+        Reference& operator=(const DepthKey& k) {
+            keys_.depth_[i_] = k.depth;
+            keys_.draw_[i_] = k.drawIndex;
+            keys_.primitive_[i_] = k.primitiveIndex;
+            return *this;
+        }
+        Reference& operator=(const Reference& r) { return *this = DepthKey(r); }
+        operator DepthKey() const { return std::as_const(keys_)[i_]; }
+
+    private:
+        DepthKeyArray& keys_;
+        std::size_t i_;
+    };
+
+    DepthKey operator[](std::size_t i) const { return {depth_[i], draw_[i], primitive_[i]}; }
+    Reference operator[](std::size_t i) { return {*this, i}; }
+    // Keys i ... i + n - 1 = (depth[0 ... n - 1], drawIndex, primitiveIndex): a run of one
+    // triangle's fragments, in loops that vectorize.
+    void assign(std::size_t i, std::size_t n, const float* depth, std::uint32_t drawIndex,
+                std::uint32_t primitiveIndex) {
+        for (std::size_t k = 0; k < n; ++k) depth_[i + k] = depth[k];
+        for (std::size_t k = 0; k < n; ++k) draw_[i + k] = drawIndex;
+        for (std::size_t k = 0; k < n; ++k) primitive_[i + k] = primitiveIndex;
+    }
+    void fill(const DepthKey& k) {
+        depth_.fill(k.depth);
+        draw_.fill(k.drawIndex);
+        primitive_.fill(k.primitiveIndex);
+    }
+
+private:
+    std::array<float, N> depth_;
+    std::array<std::uint32_t, N> draw_, primitive_;
+};
 
 }  // namespace oitref

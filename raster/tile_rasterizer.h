@@ -100,8 +100,9 @@ template <class M> struct Fragment {
 };
 
 // A run of fragments of one row of a triangle whose material reads no fragment input: the same
-// surface and shaded colour at each, not discarded. Fragment k (lo <= k <= hi) lies at tile
-// pixel local + k, at window depth depth[k] and screen-space barycentrics l1[k], l2[k].
+// surface and shaded colour at each (uniformShading), not discarded. Fragment k (lo <= k <= hi)
+// lies at tile pixel local + k, at window depth depth[k] and screen-space barycentrics l1[k],
+// l2[k].
 struct UniformSpan {
     const SetupTriangle& triangle;
     std::uint32_t index;  // of the triangle in FrameGeometry::triangles
@@ -111,12 +112,40 @@ struct UniformSpan {
     const float *depth, *l1, *l2;
 
     DepthKey key(int k) const { return {depth[k], drawIndex, primitiveIndex}; }
+    int size() const { return hi - lo + 1; }
+    // Stores the run's keys at their pixels of `keys`.
+    template <class Keys> void storeKeys(Keys& keys) const {
+        keys.assign(std::size_t(local + lo), std::size_t(size()), depth + lo, drawIndex,
+                    primitiveIndex);
+    }
 };
 
 template <class Sink>
 concept SpanSink = requires(Sink& sink, const UniformSpan& span) {
     { sink.writeSpan(span) } -> std::convertible_to<int>;
 };
+
+// The shaded fragment of a triangle whose material reads no fragment input
+// (!readsAttributes): the same at each of its fragments, with the bits the rasterizer gives them.
+// The fragment input that is the same at each fragment of t.
+inline FragmentInput triangleInput(const SetupTriangle& t, const FrameGeometry& frame) {
+    FragmentInput in;
+    in.frontFacing = t.frontFacing;
+    in.drawIndex = t.drawIndex;
+    in.primitiveIndex = t.primitiveIndex;
+    in.objectId = t.objectId;
+    in.eye = frame.eye;
+    return in;
+}
+
+template <class M>
+ShadedFragment uniformShading(const M& material, const SetupTriangle& t,
+                              const FrameGeometry& frame) {
+    const FragmentInput in = triangleInput(t, frame);
+    const Surface s = evaluateSurface(material, in);
+    return {evaluateLighting(material, s, in.worldPosition, *frame.lights, frame.eye), s.alpha,
+            discards(material, s)};
+}
 
 namespace detail {
 
@@ -156,15 +185,19 @@ inline void rowDepths(double e1, double s1, double e2, double s2, float invArea,
     }
 }
 
-// Hands the fragments lo ... hi of `span`'s row to the sink run by run: each run of
-// neighbouring fragments that pass the test in one writeSpan call.
+// Hands the fragments lo ... hi of `span`'s row to the sink run by run: the depth tests of the
+// row first, in a loop the compiler vectorizes where the sink's test allows (no branches, the
+// sink's depths stored as DepthKeyArray), then each run of neighbouring fragments that passed
+// in one writeSpan call.
 template <SpanSink Sink>
 void writeRuns(Sink& sink, UniformSpan& span, int lo, int hi, std::uint64_t& passed,
                std::uint64_t& stored) {
+    bool pass[limits::kTileSize];
+    for (int k = lo; k <= hi; ++k) pass[k] = sink.test(span.local + k, span.key(k));
     for (int k = lo; k <= hi; ++k) {
-        if (!sink.test(span.local + k, span.key(k))) continue;
+        if (!pass[k]) continue;
         int end = k + 1;
-        while (end <= hi && sink.test(span.local + end, span.key(end))) ++end;
+        while (end <= hi && pass[end]) ++end;
         span.lo = k;
         span.hi = end - 1;
         passed += std::uint64_t(end - k);
@@ -195,12 +228,7 @@ void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeomet
     const float z0 = t.windowDepth[0];
     const float dz1 = t.windowDepth[1] - z0, dz2 = t.windowDepth[2] - z0;
 
-    FragmentInput in;
-    in.frontFacing = t.frontFacing;
-    in.drawIndex = t.drawIndex;
-    in.primitiveIndex = t.primitiveIndex;
-    in.objectId = t.objectId;
-    in.eye = frame.eye;
+    FragmentInput in = triangleInput(t, frame);
     DepthKey key{0.0f, t.drawIndex, t.primitiveIndex};
     // A material that reads no fragment input (readsAttributes) has one surface for the whole
     // triangle: evaluated once here, as a shader compiler hoists what does not vary.
@@ -210,11 +238,8 @@ void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeomet
     // The run interface (SpanSink) for such triangles: their fragments all shade alike.
     constexpr bool kSpans = !kAttributes && SpanSink<Sink>;
     ShadedFragment uniformShaded;
-    if constexpr (kSpans)
-        uniformShaded = {
-            evaluateLighting(material, uniform, in.worldPosition, *frame.lights, frame.eye),
-            uniform.alpha, false};
-    const bool spans = kSpans && !discards(material, uniform);
+    if constexpr (kSpans) uniformShaded = uniformShading(material, t, frame);
+    const bool spans = kSpans && !uniformShaded.discarded;
     UniformSpan span{t,  index, uniformShaded, t.drawIndex, t.primitiveIndex, 0, 0, -1, depth,
                      l1, l2};
     // Counted locally: increments through the caller's reference would go to memory per pixel.
