@@ -31,7 +31,7 @@ struct DualPassSink {
 
     bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
     bool test(int i, const DepthKey& key) const {
-        return !precedes(key, dual.lo[i]) & !precedes(dual.hi[i], key);
+        return !precedes(key, dual.lo[i]) && !precedes(dual.hi[i], key);
     }
     template <class F> bool write(int i, const DepthKey& key, const F& f) {
         if (f.opaque()) return false;

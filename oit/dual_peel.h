@@ -14,9 +14,9 @@ namespace oitref {
 
 struct DualPeelTargets {
     static constexpr int kPixels = TileTargets::kPixels;
-    DepthKeyArray<kPixels> lo, hi;               // this pass's range, inclusive
-    DepthKeyArray<kPixels> nextLo, nextHi;       // the range strictly inside it
-    std::array<glm::vec4, kPixels> front, back;  // premultiplied
+    std::array<DepthKey, kPixels> lo, hi;          // this pass's range, inclusive
+    std::array<DepthKey, kPixels> nextLo, nextHi;  // the range strictly inside it
+    std::array<glm::vec4, kPixels> front, back;    // premultiplied
 };
 
 class DualDepthPeelingStrategy : public MultiPassStrategy {

@@ -55,7 +55,9 @@ template <bool kAllOpaque> struct OpaquePassSink {
     TileTargets& targets;
 
     bool accepts(Opacity o) const { return kAllOpaque || o != Opacity::NeverOpaque; }
-    bool test(int i, const DepthKey& key) const { return precedes(key, targets.opaque[i]); }
+    bool test(int i, const DepthKey& key) const {
+        return precedesWithoutBranches(key, targets.opaque[i]);
+    }
     template <class F> bool write(int i, const DepthKey& key, const F& f) {
         if (!kAllOpaque && !f.opaque()) return false;
         targets.opaque[i] = key;
@@ -78,7 +80,9 @@ template <class Blend, bool kDepthWrite = false> struct BlendPassSink {
     TileTargets& targets;
 
     bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
-    bool test(int i, const DepthKey& key) const { return precedes(key, targets.opaque[i]); }
+    bool test(int i, const DepthKey& key) const {
+        return precedesWithoutBranches(key, targets.opaque[i]);
+    }
     template <class F> bool write(int i, const DepthKey& key, const F& f) {
         if (f.opaque()) return false;
         targets.color[i] = Blend::apply(targets.color[i], f.shaded());

@@ -15,7 +15,8 @@ struct PeelPassSink {
 
     bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
     bool test(int i, const DepthKey& key) const {
-        return precedes(peel.peeled[i], key) & precedes(key, peel.nearest[i]);
+        return precedesWithoutBranches(peel.peeled[i], key) &
+               precedesWithoutBranches(key, peel.nearest[i]);
     }
     template <class F> bool write(int i, const DepthKey& key, const F& f) {
         if (f.opaque()) return false;

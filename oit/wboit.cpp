@@ -24,7 +24,7 @@ struct NearestTransparentSink {
 
     bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
     bool test(int i, const DepthKey& key) const {
-        return precedes(key, targets.opaque[i]) & (key.depth < weighted.nearestWindow[i]);
+        return precedes(key, targets.opaque[i]) && key.depth < weighted.nearestWindow[i];
     }
     template <class F> bool write(int i, const DepthKey& key, const F& f) {
         if (f.opaque()) return false;
@@ -45,7 +45,9 @@ public:
         : targets_(targets), weighted_(weighted) {}
 
     bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
-    bool test(int i, const DepthKey& key) const { return precedes(key, targets_.opaque[i]); }
+    bool test(int i, const DepthKey& key) const {
+        return precedesWithoutBranches(key, targets_.opaque[i]);
+    }
     template <class F> bool write(int i, const DepthKey& key, const F& f) {
         if (f.opaque()) return false;
         const int n = count_++;

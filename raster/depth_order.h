@@ -23,9 +23,18 @@ struct DepthKey {
     bool operator==(const DepthKey&) const = default;
 };
 
-// True when surface a lies in front of surface b. Without branches (& and | of the
-// comparisons; a NaN depth compares false), so that a loop of depth tests over a row vectorizes.
+// True when surface a lies in front of surface b.
 inline bool precedes(const DepthKey& a, const DepthKey& b) {
+    if (a.depth != b.depth) return a.depth < b.depth;
+    if (a.drawIndex != b.drawIndex) return a.drawIndex < b.drawIndex;
+    return a.primitiveIndex < b.primitiveIndex;
+}
+
+// precedes() without branches (& and | of the comparisons; a NaN depth compares false), for
+// the depth tests of a row that the rasterizer runs in one loop (tile_rasterizer.h's
+// writeRuns): the compiler vectorizes it where precedes() would stay a chain of branches. The
+// branches are faster where they are predictable, as in the scalar per-fragment paths.
+inline bool precedesWithoutBranches(const DepthKey& a, const DepthKey& b) {
     const bool tie = (a.drawIndex < b.drawIndex) |
                      ((a.drawIndex == b.drawIndex) & (a.primitiveIndex < b.primitiveIndex));
     return (a.depth < b.depth) | ((a.depth == b.depth) & tie);
