@@ -125,8 +125,6 @@ concept SpanSink = requires(Sink& sink, const UniformSpan& span) {
     { sink.writeSpan(span) } -> std::convertible_to<int>;
 };
 
-// The shaded fragment of a triangle whose material reads no fragment input
-// (!readsAttributes): the same at each of its fragments, with the bits the rasterizer gives them.
 // The fragment input that is the same at each fragment of t.
 inline FragmentInput triangleInput(const SetupTriangle& t, const FrameGeometry& frame) {
     FragmentInput in;
@@ -138,6 +136,8 @@ inline FragmentInput triangleInput(const SetupTriangle& t, const FrameGeometry& 
     return in;
 }
 
+// The shaded fragment of a triangle whose material reads no fragment input
+// (!readsAttributes): the same at each of its fragments, with the bits the rasterizer gives them.
 template <class M>
 ShadedFragment uniformShading(const M& material, const SetupTriangle& t,
                               const FrameGeometry& frame) {
