@@ -59,16 +59,30 @@ void printProbe(const PixelProbe& p, int x, int y, int frame, std::ostream& out)
                      double(p.exact.r), double(p.exact.g), double(p.exact.b), double(p.exact.a));
 }
 
-// The reference's candidates at the debug pixel: what Embree reported and what the fill rule
-// made of it.
-void printDebugHits(const std::vector<DebugHit>& hits, std::ostream& out) {
-    static const char* const kFate[] = {"owned", "not owned (fill rule)", "duplicate",
-                                        "completed near an edge"};
-    out << strprintf("  reference candidates: %zu\n  %3s %9s %6s %8s %10s  %s\n", hits.size(), "#",
-                     "triangle", "draw", "prim", "t", "fate");
-    for (std::size_t i = 0; i < hits.size(); ++i)
-        out << strprintf("  %3zu %9u %6u %8u %10.7f  %s\n", i, hits[i].triangle, hits[i].drawIndex,
-                         hits[i].primitiveIndex, double(hits[i].t), kFate[int(hits[i].fate)]);
+// The reference's candidates at the debug pixel: every set-up triangle whose cover contains
+// the pixel centre, its edge values there and what the fill rule and the material made of it.
+void printDebugCandidates(const std::vector<DebugCandidate>& candidates, std::ostream& out) {
+    out << strprintf("  reference candidates (set-up triangles whose cover contains the centre): "
+                     "%zu\n  %9s %6s %8s  %-44s  %-10s  %s\n",
+                     candidates.size(), "triangle", "draw", "prim",
+                     "edge values E0 E1 E2 ([-1]: bias, not top/left)", "depth", "fate");
+    for (const DebugCandidate& c : candidates) {
+        std::string edges, why;
+        for (std::size_t k = 0; k < 3; ++k) {
+            edges += strprintf(" %lld%s", (long long)c.edge[k], c.bias[k] ? "[-1]" : "");
+            if (why.empty() && c.edge[k] + c.bias[k] < 0)
+                why = c.edge[k] == 0 ? strprintf(": centre on edge %zu, not a top or left edge", k)
+                                     : strprintf(": outside edge %zu", k);
+        }
+        static const char* const kFate[] = {"owned", "not owned", "discarded by the material",
+                                            "duplicate"};
+        out << strprintf("  %9u %6u %8u  %-44s  %-10s  %s%s\n", c.triangle, c.drawIndex,
+                         c.primitiveIndex, edges.c_str(),
+                         c.fate == DebugCandidate::Fate::NotOwned
+                             ? "-"
+                             : strprintf("%.8f", double(c.depth)).c_str(),
+                         kFate[int(c.fate)], why.c_str());
+    }
 }
 
 // A scene without a camera path gives STRATEGY; one with a path gives STRATEGY.FRAME, the
@@ -167,12 +181,12 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
                 if (o.debugPixel) debug = glm::ivec2(o.debugPixel->first, o.debugPixel->second);
                 ReferenceResult ref = renderReference(frameInput(scene, f, draws), scene.background,
                                                       {o.threads, false, debug});
-                if (debug) printDebugHits(ref.debugHits, out);
+                if (debug) printDebugCandidates(ref.debugCandidates, out);
                 image = std::move(ref.image);
                 stats = referenceStatsJson(label, ref.stats);
                 writeExr(output.path(stem + ".exr"), image, ref.edgeAmbiguous);
                 ms = ref.stats.totalMs;
-                fragments = ref.stats.hits;
+                fragments = ref.stats.candidates;
                 stored = ref.stats.surfaces;
             } else {
                 RenderStats r;

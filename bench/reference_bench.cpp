@@ -1,4 +1,4 @@
-// Ground-truth throughput at 1024x1024: rays/s and hits/s on planes-64, the hairball and the
+// Ground-truth throughput at 1024x1024: rays/s and candidates/s on planes-64, the hairball and the
 // engine, on 1 and 2 threads. Each iteration renders one whole reference frame.
 #include "reference/reference_renderer.h"
 #include "scenes/scene_loader.h"
@@ -25,10 +25,11 @@ void BM_Reference(benchmark::State& state) {
     }
     const double frames = double(state.iterations());
     state.counters["rays/s"] =
-        benchmark::Counter(frames * double(last.rays), benchmark::Counter::kIsRate);
-    state.counters["hits/s"] =
-        benchmark::Counter(frames * double(last.hits), benchmark::Counter::kIsRate);
-    state.counters["hits"] = double(last.hits);
+        benchmark::Counter(frames * double(last.pixels), benchmark::Counter::kIsRate);
+    state.counters["candidates/s"] =
+        benchmark::Counter(frames * double(last.candidates), benchmark::Counter::kIsRate);
+    state.counters["candidates"] = double(last.candidates);
+    state.counters["surfaces"] = double(last.surfaces);
     state.counters["trace_ms"] = last.traceMs;
     state.counters["build_ms"] = last.buildMs;
     state.SetLabel(std::string(kScenes[state.range(0)]) +

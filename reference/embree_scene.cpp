@@ -1,9 +1,9 @@
-// Embree 3 scene and all-hits traversal. Facts relied on (shared/notes/embree-ground-truth.md,
-// confirmed by tests/reference): a context filter that rejects every candidate sees every hit
-// and needs RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION (Debian's build asserts on it), for packets
-// too (rtcIntersect8 with the COHERENT flag: 1.3-1.4x faster than rtcIntersect1 per ray on the
-// benchmark scenes); robust mode is watertight along shared edges but reports both triangles
-// there; hits arrive unsorted.
+// Embree 3 scene and all-hits traversal over flat window-space triangles. Facts relied on
+// (shared research notes, confirmed by tests/reference): a context filter that rejects every
+// candidate sees every hit and needs RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION (Debian's build
+// asserts on it), for packets too (rtcIntersect8 with the COHERENT flag: 1.3-1.4x faster per
+// ray than rtcIntersect1); robust mode uses the Pluecker test on the stored vertices, whose
+// error the covers' margin absorbs (docs/reference.md "Candidates"); hits arrive unsorted.
 #include "embree_scene.h"
 
 #include <embree3/rtcore.h>
@@ -33,7 +33,7 @@ void onDeviceError(void* user, RTCError code, const char* str) {
 // to the filter unchanged, so the embedded context must come first).
 struct HitCollector {
     RTCIntersectContext context;
-    std::vector<EmbreeHit>* hits;  // one list per packet lane
+    std::vector<std::uint32_t>* found;  // one list per packet lane
 };
 
 void collectAndReject(const RTCFilterFunctionNArguments* args) {
@@ -43,9 +43,7 @@ void collectAndReject(const RTCFilterFunctionNArguments* args) {
         // The ray's id is its lane in the caller's packet, whatever packet size Embree hands
         // the filter.
         const unsigned lane = RTCRayN_id(args->ray, args->N, i);
-        collector->hits[lane].push_back(
-            {RTCHitN_primID(args->hit, args->N, i), RTCRayN_tfar(args->ray, args->N, i),
-             RTCHitN_u(args->hit, args->N, i), RTCHitN_v(args->hit, args->N, i)});
+        collector->found[lane].push_back(RTCHitN_primID(args->hit, args->N, i));
         args->valid[i] = 0;  // reject: traversal goes on to the next candidate
     }
 }
@@ -67,7 +65,7 @@ struct EmbreeScene::State {
     }
 };
 
-EmbreeScene::EmbreeScene(std::span<const glm::vec3> triangleVertices, int threads)
+EmbreeScene::EmbreeScene(std::span<const glm::vec2> triangleVertices, int threads)
     : state_(std::make_unique<State>()) {
     State& s = *state_;
     const std::string config = threads > 0 ? "threads=" + std::to_string(threads) : "";
@@ -75,6 +73,9 @@ EmbreeScene::EmbreeScene(std::span<const glm::vec3> triangleVertices, int thread
     if (!s.device) throw EmbreeError("cannot create an Embree device");
     rtcSetDeviceErrorFunction(s.device, onDeviceError, &s.errors);
     s.scene = rtcNewScene(s.device);
+    // Robust: the Pluecker test on the stored vertices (Triangle4v), the test the covers'
+    // margin is derived for; MEDIUM builds without spatial splits, so each triangle sits in one
+    // leaf and is reported at most once per ray.
     rtcSetSceneFlags(s.scene, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
     rtcSetSceneBuildQuality(s.scene, RTC_BUILD_QUALITY_MEDIUM);
     const std::size_t triangles = triangleVertices.size() / 3;
@@ -90,7 +91,7 @@ EmbreeScene::EmbreeScene(std::span<const glm::vec3> triangleVertices, int thread
         for (std::size_t i = 0; i < triangleVertices.size(); ++i) {
             vertices[3 * i] = triangleVertices[i].x;
             vertices[3 * i + 1] = triangleVertices[i].y;
-            vertices[3 * i + 2] = triangleVertices[i].z;
+            vertices[3 * i + 2] = 0.0f;
             indices[i] = unsigned(i);
         }
         rtcCommitGeometry(geometry);
@@ -103,26 +104,28 @@ EmbreeScene::EmbreeScene(std::span<const glm::vec3> triangleVertices, int thread
 
 EmbreeScene::~EmbreeScene() = default;
 
-void EmbreeScene::allHits(const glm::vec3 origins[8], const glm::vec3 directions[8], int count,
-                          float tfar, std::vector<EmbreeHit> hits[8]) const {
+void EmbreeScene::trianglesAt(const glm::vec2 points[8], int count,
+                              std::vector<std::uint32_t> found[8]) const {
     HitCollector collector;
     rtcInitIntersectContext(&collector.context);
     collector.context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     collector.context.filter = collectAndReject;
-    collector.hits = hits;
+    collector.found = found;
     alignas(32) RTCRayHit8 rh{};
     alignas(32) int valid[8];
     for (int i = 0; i < 8; ++i) {
         valid[i] = i < count ? -1 : 0;
         const int j = i < count ? i : 0;
-        rh.ray.org_x[i] = origins[j].x;
-        rh.ray.org_y[i] = origins[j].y;
-        rh.ray.org_z[i] = origins[j].z;
-        rh.ray.dir_x[i] = directions[j].x;
-        rh.ray.dir_y[i] = directions[j].y;
-        rh.ray.dir_z[i] = directions[j].z;
+        // From z = -1 along +z: every triangle, at z = 0, is met at t = 1 (up to Embree's
+        // reciprocal), well inside [tnear, tfar].
+        rh.ray.org_x[i] = points[j].x;
+        rh.ray.org_y[i] = points[j].y;
+        rh.ray.org_z[i] = -1.0f;
+        rh.ray.dir_x[i] = 0.0f;
+        rh.ray.dir_y[i] = 0.0f;
+        rh.ray.dir_z[i] = 1.0f;
         rh.ray.tnear[i] = 0.0f;
-        rh.ray.tfar[i] = tfar;
+        rh.ray.tfar[i] = 2.0f;
         rh.ray.mask[i] = ~0u;
         rh.ray.flags[i] = 0;
         rh.ray.id[i] = unsigned(i);

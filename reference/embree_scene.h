@@ -1,5 +1,6 @@
 // Every Embree call of oitref lives behind this header (as Mitsuba isolates Embree in one
-// file): a scene of world-space triangles, and the query "every triangle this ray crosses".
+// file): a scene of flat triangles in the window plane, and the query "every triangle whose
+// area Embree finds this pixel centre in".
 #pragma once
 
 #include <glm/glm.hpp>
@@ -18,26 +19,21 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-struct EmbreeHit {
-    std::uint32_t primitive;  // index of the triangle in the scene
-    float t;                  // ray parameter
-    float u, v;               // barycentrics of the triangle's vertices 1 and 2
-};
-
 class EmbreeScene {
 public:
-    // Three vertices per triangle. threads = 0 lets Embree pick for the BVH build.
-    EmbreeScene(std::span<const glm::vec3> triangleVertices, int threads);
+    // Three window-space (x, y) vertices in pixels per triangle, each exactly representable in
+    // float; the triangles lie in the plane z = 0. threads = 0 lets Embree pick for the build.
+    EmbreeScene(std::span<const glm::vec2> triangleVertices, int threads);
     ~EmbreeScene();
     EmbreeScene(const EmbreeScene&) = delete;
     EmbreeScene& operator=(const EmbreeScene&) = delete;
 
-    // For up to 8 rays at once (a coherent Embree packet: neighbouring pixels), appends to
-    // hits[i] every triangle ray i = origins[i] + t * directions[i] crosses for t in [0, tfar],
-    // in BVH order, with duplicates: robust mode reports both triangles of a shared edge and
-    // may report one triangle more than once. The caller sorts and deduplicates.
-    void allHits(const glm::vec3 origins[8], const glm::vec3 directions[8], int count, float tfar,
-                 std::vector<EmbreeHit> hits[8]) const;
+    // For up to 8 points at once (a coherent Embree packet: neighbouring pixel centres),
+    // appends to found[i] every triangle that Embree's robust ray-triangle test finds point i
+    // in, shooting a ray along +z through it: all of them, in BVH order. The point must be
+    // exactly representable in float.
+    void trianglesAt(const glm::vec2 points[8], int count,
+                     std::vector<std::uint32_t> found[8]) const;
 
 private:
     struct State;

@@ -1,14 +1,18 @@
+// The ground-truth frame (reference_renderer.h): the rasterizer's geometry stages, a cover per
+// set-up triangle for Embree, then per pixel the candidates Embree reports, the fill rule's
+// verdict on each, shading, the depth sort and the double composite; and the edge-ambiguous
+// mask on the side.
 #include "reference_renderer.h"
 
+#include "cover.h"
+#include "edge_ambiguity.h"
 #include "embree_scene.h"
 
 #include "raster/binner.h"
-#include "raster/depth_order.h"
 #include "raster/executor.h"
 #include "raster/limits.h"
 
 #include <algorithm>
-#include <array>
 #include <bit>
 #include <chrono>
 #include <cmath>
@@ -21,219 +25,132 @@ double msSince(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The world-space triangle the rasterizer actually draws: each snapped window vertex, at its
-// window depth and clip w, mapped back through the inverse view-projection. A projective map
-// keeps lines straight, so it projects exactly onto the snapped screen triangle
-// (shared/notes/coverage-agreement.md).
-std::vector<glm::vec3> snappedWorldTriangles(std::span<const SetupTriangle> triangles,
-                                             const View& view) {
-    const glm::dmat4 worldFromClip = glm::inverse(glm::dmat4(view.clipFromWorld()));
-    const double s = double(limits::kSubPixelScale);
-    std::vector<glm::vec3> out(triangles.size() * 3);
-    for (std::size_t i = 0; i < triangles.size(); ++i)
-        for (int k = 0; k < 3; ++k) {
-            const SetupTriangle& t = triangles[i];
-            const double w = 1.0 / double(t.invW[k]);
-            const glm::dvec4 ndc(2.0 * (t.x[k] / s) / view.width - 1.0,
-                                 1.0 - 2.0 * (t.y[k] / s) / view.height,
-                                 2.0 * double(t.windowDepth[k]) - 1.0, 1.0);
-            const glm::dvec4 world = worldFromClip * glm::dvec4(glm::dvec3(ndc) * w, w);
-            out[3 * i + std::size_t(k)] = glm::vec3(glm::dvec3(world) / world.w);
+struct Covers {
+    std::vector<glm::vec2> vertices;      // three per traced cover, in pixels
+    std::vector<std::uint32_t> triangle;  // the set-up triangle of each traced cover
+    std::uint64_t inflated = 0, strip = 0, box = 0, none = 0;
+};
+
+// One cover per set-up triangle that can own a pixel centre, built in parallel in fixed-size
+// chunks (the result does not depend on the thread count).
+Covers buildCovers(std::span<const SetupTriangle> triangles, int width, int height,
+                   const Executor& executor) {
+    std::vector<CoverTriangle> covers(triangles.size());
+    constexpr std::size_t kChunk = 4096;
+    executor.parallelFor((triangles.size() + kChunk - 1) / kChunk, [&](std::size_t c) {
+        const std::size_t end = std::min(triangles.size(), (c + 1) * kChunk);
+        for (std::size_t i = c * kChunk; i < end; ++i)
+            covers[i] = coverTriangle(triangles[i], width, height);
+    });
+    Covers out;
+    out.vertices.reserve(3 * covers.size());
+    out.triangle.reserve(covers.size());
+    const float s = 1.0f / float(limits::kSubPixelScale);  // exact: the vertices fit 24 bits
+    for (std::uint32_t i = 0; i < covers.size(); ++i) {
+        const CoverTriangle& c = covers[i];
+        switch (c.kind) {
+        case CoverTriangle::Kind::None: ++out.none; continue;
+        case CoverTriangle::Kind::Inflated: ++out.inflated; break;
+        case CoverTriangle::Kind::Strip: ++out.strip; break;
+        case CoverTriangle::Kind::Box: ++out.box; break;
         }
+        for (std::size_t k = 0; k < 3; ++k)
+            out.vertices.emplace_back(float(c.x[k]) * s, float(c.y[k]) * s);
+        out.triangle.push_back(i);
+    }
     return out;
 }
 
-// A pixel centre within this many sub-pixels of an edge of a reported triangle may be owned by
-// a neighbour that Embree did not report: robust mode is watertight, so the ray meets one of
-// the two triangles of an edge, but which one depends on float rounding, not on the fill rule
-// (and at vertices it can miss; shared/notes/embree-ground-truth.md §2).
-constexpr double kEdgeBand = 1.0;
-
-// The set-up triangles around each vertex. Vertices a mesh shares are bit-identical after setup
-// (one clip vertex), so (x, y, depth, 1/w) identifies them; a sorted table keeps lookups
-// deterministic.
-class VertexAdjacency {
-public:
-    explicit VertexAdjacency(const std::vector<SetupTriangle>& triangles) {
-        entries_.reserve(triangles.size() * 3);
-        for (std::uint32_t i = 0; i < triangles.size(); ++i)
-            for (int k = 0; k < 3; ++k) entries_.push_back({keyOf(triangles[i], k), i});
-        std::sort(entries_.begin(), entries_.end());
-    }
-
-    // Appends the triangles around vertex k of t to `out`.
-    void around(const SetupTriangle& t, int k, std::vector<std::uint32_t>& out) const {
-        const Key key = keyOf(t, k);
-        auto it = std::lower_bound(entries_.begin(), entries_.end(), Entry{key, 0});
-        for (; it != entries_.end() && it->key == key; ++it) out.push_back(it->triangle);
-    }
-
-private:
-    using Key = std::array<std::uint32_t, 4>;
-    struct Entry {
-        Key key;
-        std::uint32_t triangle;
-        auto operator<=>(const Entry&) const = default;
-    };
-    static Key keyOf(const SetupTriangle& t, int k) {
-        return {std::bit_cast<std::uint32_t>(t.x[k]), std::bit_cast<std::uint32_t>(t.y[k]),
-                std::bit_cast<std::uint32_t>(t.windowDepth[k]),
-                std::bit_cast<std::uint32_t>(t.invW[k])};
-    }
-    std::vector<Entry> entries_;
-};
-
-// A shaded surface along the ray.
+// A shaded surface of the pixel being resolved.
 struct HitSurface {
     DepthKey key;
-    float t;  // Embree's ray parameter of the hit, negative for a surface completed near an edge
+    std::uint32_t triangle;
     glm::dvec4 premultiplied;
+    float brightest;  // largest colour channel before premultiplication
     bool opaque;
-};
-
-// The ray as Embree received it, with its clip-space z and w as linear functions of t (for
-// the depth check): clip(t) = clipFromWorld * (origin + t * direction).
-struct Ray {
-    double z0, zt, w0, wt;
-    double windowDepth(double t) const { return 0.5 * (z0 + t * zt) / (w0 + t * wt) + 0.5; }
 };
 
 struct PixelTracer {
     const FrameInput& input;
     const std::vector<SetupTriangle>& triangles;
-    const VertexAdjacency& adjacency;
-    const EmbreeScene& scene;
-    const glm::dmat4 worldFromClip;
-    const glm::dmat4 clipFromWorld;
     const glm::vec3 eye;
-    const glm::vec4 background;
+    const glm::dvec4 background;
     const ReferenceOptions& options;
-    Image& image;
-    std::vector<std::uint8_t>& ambiguous;
-    std::vector<DebugHit>& debugHits;  // written only for options.debugPixel, by one task
+    ReferenceResult& result;
 
     struct Counters {
-        std::uint64_t hits = 0, duplicates = 0, rejected = 0, surfaces = 0, ambiguous = 0;
-        std::uint64_t edgeSamples = 0, completed = 0;
-        double worstDepth = 0;
+        std::uint64_t candidates = 0, duplicates = 0, notOwned = 0, owned = 0, discarded = 0,
+                      surfaces = 0;
+    };
+    struct Scratch {
+        std::vector<HitSurface> surfaces;
+        std::vector<std::uint64_t> order;
     };
 
-    // The ray through the pixel centre, from the near plane (t = 0) to the far plane (1).
-    void primaryRay(int x, int y, glm::vec3& origin, glm::vec3& direction) const {
-        const double nx = 2.0 * (x + 0.5) / input.view.width - 1.0;
-        const double ny = 1.0 - 2.0 * (y + 0.5) / input.view.height;
-        const glm::dvec4 n = worldFromClip * glm::dvec4(nx, ny, -1.0, 1.0);
-        const glm::dvec4 f = worldFromClip * glm::dvec4(nx, ny, 1.0, 1.0);
-        origin = glm::vec3(glm::dvec3(n) / n.w);
-        direction = glm::vec3(glm::dvec3(f) / f.w - glm::dvec3(n) / n.w);
-    }
-
-    // Everything after traversal for pixel (x, y), whose ray gave `hits`.
-    void resolve(int x, int y, const glm::vec3& origin, const glm::vec3& direction,
-                 std::vector<EmbreeHit>& hits, std::vector<HitSurface>& surfaces,
-                 std::vector<std::uint32_t>& neighbours, std::vector<std::uint64_t>& order,
+    // Everything after traversal for pixel (x, y), whose centre's candidates (set-up triangle
+    // indices) Embree reported.
+    void resolve(int x, int y, const std::vector<std::uint32_t>& candidates, Scratch& scratch,
                  Counters& c) const {
-        const glm::dvec4 c0 = clipFromWorld * glm::dvec4(glm::dvec3(origin), 1.0);
-        const glm::dvec4 ct = clipFromWorld * glm::dvec4(glm::dvec3(direction), 0.0);
-        const Ray ray{c0.z, ct.z, c0.w, ct.w};
-        c.hits += hits.size();
-        std::sort(hits.begin(), hits.end(), [](const EmbreeHit& a, const EmbreeHit& b) {
-            return a.primitive != b.primitive ? a.primitive < b.primitive : a.t < b.t;
-        });
-
         const std::int64_t px = std::int64_t{x} * limits::kSubPixelScale + limits::kHalfPixel;
         const std::int64_t py = std::int64_t{y} * limits::kSubPixelScale + limits::kHalfPixel;
-        surfaces.clear();
-        neighbours.clear();
         const bool debug = options.debugPixel && *options.debugPixel == glm::ivec2(x, y);
-        const auto record = [&](std::uint32_t i, float tHit, DebugHit::Fate fate) {
-            if (debug)
-                debugHits.push_back(
-                    {i, triangles[i].drawIndex, triangles[i].primitiveIndex, tHit, fate});
-        };
-        for (std::size_t h = 0; h < hits.size(); ++h) {
-            if (h > 0 && hits[h].primitive == hits[h - 1].primitive) {
-                ++c.duplicates;
-                record(hits[h].primitive, hits[h].t, DebugHit::Fate::Duplicate);
-                continue;
-            }
-            const SetupTriangle& t = triangles[hits[h].primitive];
-            // Ownership by the rasterizer's own fixed-point test and top-left rule, so that a
-            // sample on a shared edge belongs to exactly one of the two triangles.
-            std::int64_t e[3];
-            const bool covered = ownsSample(t, px, py, e);
-            // Near an edge, the triangles around its two vertices may own the sample.
-            for (int k = 0; k < 3; ++k)
-                if (double(e[k]) * double(e[k]) <=
-                    kEdgeBand * kEdgeBand *
-                        (double(t.edge[k].a) * t.edge[k].a + double(t.edge[k].b) * t.edge[k].b)) {
-                    adjacency.around(t, (k + 1) % 3, neighbours);
-                    adjacency.around(t, (k + 2) % 3, neighbours);
-                }
-            if (!covered) {
-                ++c.rejected;
-                record(hits[h].primitive, hits[h].t, DebugHit::Fate::NotOwned);
-                continue;
-            }
-            record(hits[h].primitive, hits[h].t, DebugHit::Fate::Owned);
-            shade(hits[h].primitive, x, y, e, &hits[h], surfaces);
-        }
-        if (!neighbours.empty())
-            completeNearEdge(x, y, px, py, hits, neighbours, surfaces, c, debug);
-        c.surfaces += surfaces.size();
-        c.worstDepth = std::max(c.worstDepth, worstDepthDifference(surfaces, ray));
-        composite(x, y, surfaces, order);
-    }
-
-    // Near an edge, the owner of the sample may be a triangle Embree did not report: test the
-    // triangles around that edge's vertices with the same fixed-point rule and add those that
-    // own it. A pixel where that found a surface is edge-ambiguous for Embree alone; the
-    // answer is still exact.
-    void completeNearEdge(int x, int y, std::int64_t px, std::int64_t py,
-                          const std::vector<EmbreeHit>& hits,
-                          std::vector<std::uint32_t>& neighbours, std::vector<HitSurface>& surfaces,
-                          Counters& c, bool debug) const {
-        ++c.edgeSamples;
-        std::sort(neighbours.begin(), neighbours.end());
-        neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
-        bool added = false;
-        for (const std::uint32_t i : neighbours) {
-            const bool reported = std::binary_search(
-                hits.begin(), hits.end(), EmbreeHit{i, 0, 0, 0},
-                [](const EmbreeHit& a, const EmbreeHit& b) { return a.primitive < b.primitive; });
-            if (reported) continue;
+        std::vector<HitSurface>& surfaces = scratch.surfaces;
+        surfaces.clear();
+        c.candidates += candidates.size();
+        for (const std::uint32_t i : candidates) {
             const SetupTriangle& t = triangles[i];
+            // Ownership by the rasterizer's own fixed-point test and top-left rule: a sample
+            // on an edge shared by two triangles belongs to exactly one of them.
             std::int64_t e[3];
-            const bool covered = ownsSample(t, px, py, e);
-            if (!covered) continue;
-            shade(i, x, y, e, nullptr, surfaces);
-            ++c.completed;
+            if (!ownsSample(t, px, py, e)) {
+                ++c.notOwned;
+                if (debug) record(i, e, 0.0f, DebugCandidate::Fate::NotOwned);
+                continue;
+            }
+            ++c.owned;
+            const std::size_t before = surfaces.size();
+            const float depth = shade(i, x, y, e, surfaces);
+            const bool kept = surfaces.size() > before;
+            c.discarded += kept ? 0 : 1;
             if (debug)
-                debugHits.push_back(
-                    {i, t.drawIndex, t.primitiveIndex, 0.0f, DebugHit::Fate::Completed});
-            added = true;
+                record(i, e, depth,
+                       kept ? DebugCandidate::Fate::Owned : DebugCandidate::Fate::Discarded);
         }
-        if (added) {
-            ambiguous[image.index(x, y)] = 1;
-            ++c.ambiguous;
-        }
+        sortByDepth(surfaces, scratch.order);
+        c.duplicates += dropDuplicates(surfaces, scratch.order);
+        c.surfaces += scratch.order.size();
+        composite(x, y, surfaces, scratch.order);
+        if (debug)
+            std::stable_sort(result.debugCandidates.begin(), result.debugCandidates.end(),
+                             [](const DebugCandidate& a, const DebugCandidate& b) {
+                                 return a.triangle < b.triangle;
+                             });
     }
 
-    // `hit` is Embree's record of the sample, or nullptr for a surface found by the bins.
-    void shade(std::uint32_t index, int x, int y, const std::int64_t e[3], const EmbreeHit* hit,
-               std::vector<HitSurface>& surfaces) const {
+    void record(std::uint32_t i, const std::int64_t e[3], float depth,
+                DebugCandidate::Fate fate) const {
+        const SetupTriangle& t = triangles[i];
+        for (const DebugCandidate& d : result.debugCandidates)
+            if (d.triangle == i) fate = DebugCandidate::Fate::Duplicate;
+        result.debugCandidates.push_back(
+            {i, t.drawIndex, t.primitiveIndex, {e[0], e[1], e[2]}, t.bias, depth, fate});
+    }
+
+    // Shades triangle `index` at pixel (x, y), whose unbiased edge values are e, exactly as the
+    // rasterizer does, and appends the surface unless the material discards it. Returns the
+    // window depth.
+    float shade(std::uint32_t index, int x, int y, const std::int64_t e[3],
+                std::vector<HitSurface>& surfaces) const {
         const SetupTriangle& t = triangles[index];
         FragmentInput in;
         in.pixel = {x, y};
-        // Window depth from the same screen-space plane the rasterizer evaluates, so that both
-        // sides sort by identical keys.
+        // Window depth from the same screen-space plane, with the same float arithmetic as the
+        // rasterizer's row loop (tile_rasterizer.h rowDepths): identical sort keys on both sides.
         const float invArea = 1.0f / static_cast<float>(t.area2);
         const float l1 = static_cast<float>(e[1]) * invArea,
                     l2 = static_cast<float>(e[2]) * invArea;
         const float z0 = t.windowDepth[0];
         in.windowDepth = z0 + l1 * (t.windowDepth[1] - z0) + l2 * (t.windowDepth[2] - z0);
-        if (in.windowDepth < 0.0f || in.windowDepth > 1.0f) return;
-        // The same attributes as the rasterizer, bit for bit.
         in.frontFacing = t.frontFacing;
         in.drawIndex = t.drawIndex;
         in.primitiveIndex = t.primitiveIndex;
@@ -245,31 +162,26 @@ struct PixelTracer {
                 return oitref::shade(m, in, *input.lights, eye);
             },
             input.materials[t.materialIndex]);
-        if (f.discarded) return;
+        if (f.discarded) return in.windowDepth;
         const bool opaque = options.allOpaque || f.opaque();
         const double a = opaque ? 1.0 : std::clamp(double(f.alpha), 0.0, 1.0);
+        const float brightest =
+            std::max({std::abs(f.color.r), std::abs(f.color.g), std::abs(f.color.b)});
         surfaces.push_back({{in.windowDepth, t.drawIndex, t.primitiveIndex},
-                            hit ? hit->t : -1.0f,
+                            index,
                             glm::dvec4(glm::dvec3(f.color) * a, a),
+                            brightest,
                             opaque});
-    }
-
-    // Embree's distance along the ray, turned into window depth, against the plane's depth:
-    // checks that the ray met the snapped triangle where the sample is.
-    static double worstDepthDifference(const std::vector<HitSurface>& surfaces, const Ray& ray) {
-        double worst = 0;
-        for (const HitSurface& s : surfaces)
-            if (s.t >= 0.0f)
-                worst = std::max(worst, std::abs(ray.windowDepth(s.t) - double(s.key.depth)));
-        return worst;
+        return in.windowDepth;
     }
 
     // Sorts the surfaces by the design's total order, through 64-bit keys (depth bits, index):
     // window depths are in [0, 1], whose float bits order as unsigned integers (+ 0.0f turns
     // -0 into +0), and sorting integers costs a fraction of sorting the surfaces (10 % of the
-    // reference's time on planes-64). Runs of equal depth are then ordered by the full key.
-    void sortByDepth(const std::vector<HitSurface>& surfaces,
-                     std::vector<std::uint64_t>& order) const {
+    // reference's time on planes-64). Runs of equal depth are then ordered by the full key and
+    // the set-up triangle, which puts any repeated report of one triangle next to itself.
+    static void sortByDepth(const std::vector<HitSurface>& surfaces,
+                            std::vector<std::uint64_t>& order) {
         order.resize(surfaces.size());
         for (std::size_t i = 0; i < surfaces.size(); ++i)
             order[i] =
@@ -281,25 +193,49 @@ struct PixelTracer {
             while (end != order.end() && depthBits(*end) == depthBits(*run)) ++end;
             if (end - run > 1)
                 std::sort(run, end, [&](std::uint64_t a, std::uint64_t b) {
-                    return precedes(surfaces[a & 0xffffffffu].key, surfaces[b & 0xffffffffu].key);
+                    const HitSurface &sa = surfaces[a & 0xffffffffu],
+                                     &sb = surfaces[b & 0xffffffffu];
+                    if (precedes(sa.key, sb.key)) return true;
+                    if (precedes(sb.key, sa.key)) return false;
+                    return sa.triangle < sb.triangle;
                 });
             run = end;
         }
     }
 
+    // Embree reports a triangle once per ray (no spatial splits), but a repeat would composite
+    // a surface twice: drop it. Returns the number dropped.
+    static std::uint64_t dropDuplicates(const std::vector<HitSurface>& surfaces,
+                                        std::vector<std::uint64_t>& order) {
+        const auto triangleOf = [&](std::uint64_t k) { return surfaces[k & 0xffffffffu].triangle; };
+        std::size_t kept = 0;
+        for (std::size_t i = 0; i < order.size(); ++i)
+            if (kept == 0 || triangleOf(order[kept - 1]) != triangleOf(order[i]))
+                order[kept++] = order[i];
+        const std::size_t dropped = order.size() - kept;
+        order.resize(kept);
+        return dropped;
+    }
+
     void composite(int x, int y, const std::vector<HitSurface>& surfaces,
-                   std::vector<std::uint64_t>& order) const {
-        sortByDepth(surfaces, order);
+                   const std::vector<std::uint64_t>& order) const {
         // Front to back (`under`, oit/compositing.h) in its transmittance form: colour +=
         // T * premultiplied, T *= 1 - alpha. The only chain from one surface to the next is one
         // multiply, where accumulating alpha costs a subtract, a multiply and an add.
-        glm::dvec3 color(0.0);
+        glm::dvec4 color(0.0);
         double transmittance = 1.0;
         std::uint32_t transparent = 0;
-        float opaqueDepth = 1.0f;
+        float opaqueDepth = 1.0f, brightest = 0.0f;
+        glm::dvec4 magnitude = glm::abs(background);
+        std::vector<ReferenceSurface>* kept =
+            options.recordSurfaces ? &result.surfaces[result.image.index(x, y)] : nullptr;
         for (const std::uint64_t k : order) {
             const HitSurface& s = surfaces[k & 0xffffffffu];
-            color += transmittance * glm::dvec3(s.premultiplied);
+            if (kept) kept->push_back({s.triangle, s.key, glm::vec4(s.premultiplied), s.opaque});
+            const glm::dvec4 contribution = transmittance * s.premultiplied;
+            color += contribution;
+            magnitude += glm::abs(contribution);
+            brightest = std::max(brightest, s.brightest);
             if (s.opaque) {
                 transmittance = 0.0;
                 opaqueDepth = s.key.depth;
@@ -308,12 +244,19 @@ struct PixelTracer {
             transmittance *= 1.0 - s.premultiplied.a;
             ++transparent;
         }
-        const glm::dvec4 acc =
-            glm::dvec4(color, 1.0 - transmittance) + transmittance * glm::dvec4(background);
-        const std::size_t i = image.index(x, y);
-        image.color[i] = glm::vec4(acc);
-        image.depth[i] = opaqueDepth;
-        image.transparentCount[i] = transparent;
+        if (kept)  // the surfaces behind the first opaque one too
+            for (std::size_t i = kept->size(); i < order.size(); ++i) {
+                const HitSurface& s = surfaces[order[i] & 0xffffffffu];
+                kept->push_back({s.triangle, s.key, glm::vec4(s.premultiplied), s.opaque});
+            }
+        const std::size_t i = result.image.index(x, y);
+        result.image.color[i] = glm::vec4(color + transmittance * background);
+        result.image.depth[i] = opaqueDepth;
+        result.image.transparentCount[i] = transparent;
+        result.magnitude[i] = float(std::max({magnitude.r, magnitude.g, magnitude.b, magnitude.a}));
+        result.brightest[i] =
+            std::max({brightest, std::abs(float(background.r)), std::abs(float(background.g)),
+                      std::abs(float(background.b))});
     }
 };
 
@@ -325,72 +268,73 @@ ReferenceResult renderReference(const FrameInput& input, const glm::vec4& backgr
     const Executor executor(options.threads);
     ReferenceResult result;
     ReferenceStats& stats = result.stats;
-    stats.width = input.view.width;
-    stats.height = input.view.height;
+    const int width = input.view.width, height = input.view.height;
+    stats.width = width;
+    stats.height = height;
     stats.threads = options.threads;
 
-    // The rasterizer's own geometry stages give the triangles to trace: clipped, culled and
-    // snapped exactly as the strategies see them.
+    // The rasterizer's own geometry stages give the triangles: clipped, culled and snapped
+    // exactly as the strategies see them.
     PipelineTimings timings;
     PreparedFrame frame;
     prepareFrame(input, executor, timings, frame);
     stats.triangles = frame.triangles.size();
     const auto buildStart = std::chrono::steady_clock::now();
-    const EmbreeScene scene(snappedWorldTriangles(frame.triangles, input.view), options.threads);
+    const Covers covers = buildCovers(frame.triangles, width, height, executor);
+    const EmbreeScene scene(covers.vertices, options.threads);
     stats.buildMs = msSince(buildStart);
+    stats.coversInflated = covers.inflated;
+    stats.coversStrip = covers.strip;
+    stats.coversBox = covers.box;
+    stats.coversNone = covers.none;
 
-    result.image = Image(input.view.width, input.view.height);
-    result.edgeAmbiguous.assign(result.image.color.size(), 0);
-    const VertexAdjacency adjacency(frame.triangles);
-    const PixelTracer tracer{input,
-                             frame.triangles,
-                             adjacency,
-                             scene,
-                             glm::inverse(glm::dmat4(input.view.clipFromWorld())),
-                             glm::dmat4(input.view.clipFromWorld()),
-                             input.view.eyeWorld(),
-                             background,
-                             options,
-                             result.image,
-                             result.edgeAmbiguous,
-                             result.debugHits};
-    const TileGrid grid = TileGrid::forViewport(input.view.width, input.view.height);
+    result.image = Image(width, height);
+    const std::size_t pixels = result.image.color.size();
+    result.magnitude.assign(pixels, 0.0f);
+    result.brightest.assign(pixels, 0.0f);
+    if (options.recordSurfaces) result.surfaces.resize(pixels);
+    const PixelTracer tracer{
+        input, frame.triangles, input.view.eyeWorld(), glm::dvec4(background), options, result};
+    const TileGrid grid = TileGrid::forViewport(width, height);
     std::vector<PixelTracer::Counters> counters(std::size_t(grid.tileCount()));
     const auto traceStart = std::chrono::steady_clock::now();
     executor.parallelFor(counters.size(), [&](std::size_t tile) {
         const TileRect r = grid.rect(int(tile));
-        std::vector<EmbreeHit> hits[8];
-        std::vector<HitSurface> surfaces;
-        std::vector<std::uint32_t> neighbours;
-        std::vector<std::uint64_t> order;
-        glm::vec3 origins[8], directions[8];
-        // Packets of 8 neighbouring rays along a row (Embree's coherent packet traversal).
+        std::vector<std::uint32_t> found[8];
+        PixelTracer::Scratch scratch;
+        glm::vec2 centres[8];
+        // Packets of 8 neighbouring pixel centres along a row (Embree's coherent packets).
         for (int y = r.y0; y < r.y1; ++y)
             for (int x0 = r.x0; x0 < r.x1; x0 += 8) {
                 const int count = std::min(8, r.x1 - x0);
                 for (int i = 0; i < count; ++i) {
-                    tracer.primaryRay(x0 + i, y, origins[i], directions[i]);
-                    hits[i].clear();
+                    centres[i] = glm::vec2(float(x0 + i) + 0.5f, float(y) + 0.5f);
+                    found[i].clear();
                 }
-                // A little past the far plane: window depth, not Embree's tfar, clips.
-                scene.allHits(origins, directions, count, 1.0f + 1e-4f, hits);
-                for (int i = 0; i < count; ++i)
-                    tracer.resolve(x0 + i, y, origins[i], directions[i], hits[i], surfaces,
-                                   neighbours, order, counters[tile]);
+                scene.trianglesAt(centres, count, found);
+                for (int i = 0; i < count; ++i) {
+                    // Embree's primitive ids number the traced covers.
+                    for (std::uint32_t& id : found[i]) id = covers.triangle[id];
+                    tracer.resolve(x0 + i, y, found[i], scratch, counters[tile]);
+                }
             }
     });
     stats.traceMs = msSince(traceStart);
-    stats.rays = std::uint64_t(input.view.width) * std::uint64_t(input.view.height);
+    stats.pixels = pixels;
     for (const PixelTracer::Counters& c : counters) {
-        stats.hits += c.hits;
-        stats.duplicateHits += c.duplicates;
-        stats.rejectedHits += c.rejected;
+        stats.candidates += c.candidates;
+        stats.duplicates += c.duplicates;
+        stats.notOwned += c.notOwned;
+        stats.owned += c.owned;
+        stats.discarded += c.discarded;
         stats.surfaces += c.surfaces;
-        stats.edgeAmbiguousPixels += c.ambiguous;
-        stats.edgeSamples += c.edgeSamples;
-        stats.completedSurfaces += c.completed;
-        stats.worstDepthDifference = std::max(stats.worstDepthDifference, c.worstDepth);
     }
+
+    const auto maskStart = std::chrono::steady_clock::now();
+    result.edgeAmbiguous = edgeAmbiguousMask(frame.triangles, width, height, executor);
+    stats.maskMs = msSince(maskStart);
+    stats.edgeAmbiguousPixels = std::uint64_t(
+        std::count(result.edgeAmbiguous.begin(), result.edgeAmbiguous.end(), std::uint8_t{1}));
     stats.totalMs = msSince(start);
     return result;
 }

@@ -116,9 +116,13 @@ TEST_F(Cli, ReferenceWritesTheGroundTruth) {
     for (const glm::vec4& c : img.color)
         for (int k = 0; k < 4; ++k) ASSERT_NEAR(c[k], exact[k], 1e-7);
     const auto stats = nlohmann::json::parse(read(out / "reference.json"));
-    EXPECT_EQ(stats["rays"].get<std::uint64_t>(), 64u * 32u);
+    EXPECT_EQ(stats["pixels"].get<std::uint64_t>(), 64u * 32u);
     EXPECT_EQ(stats["surfaces"].get<std::uint64_t>(), 64u * 32u * 8u);
-    EXPECT_TRUE(stats.contains("hits_per_s"));
+    EXPECT_EQ(stats["candidates"]["owned"].get<std::uint64_t>(), 64u * 32u * 8u);
+    EXPECT_EQ(stats["candidates"]["tested"].get<std::uint64_t>(),
+              stats["candidates"]["owned"].get<std::uint64_t>() +
+                  stats["candidates"]["not_owned"].get<std::uint64_t>());
+    EXPECT_TRUE(stats.contains("candidates_per_s"));
     EXPECT_EQ(run("reference --strategy opaque --out " + out.string()).exitCode, 2)
         << "reference takes no --strategy";
 }

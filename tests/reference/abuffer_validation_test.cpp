@@ -21,8 +21,8 @@ namespace {
 using Loaded = test::LoadedScene;
 
 struct Error {
-    double maxAbs = 0;  // over pixels that are not edge-ambiguous
-    int ambiguousOver = 0;
+    double maxAbs = 0;      // over every pixel
+    int ambiguousOver = 0;  // edge-ambiguous pixels over the tolerance (counted in maxAbs too)
 };
 
 Error compare(const Image& image, const ReferenceResult& truth, double tolerance) {
@@ -30,10 +30,8 @@ Error compare(const Image& image, const ReferenceResult& truth, double tolerance
     for (std::size_t i = 0; i < image.color.size(); ++i) {
         const glm::vec4 d = glm::abs(image.color[i] - truth.image.color[i]);
         const double m = std::max({d.r, d.g, d.b, d.a});
-        if (truth.edgeAmbiguous[i])
-            e.ambiguousOver += m > tolerance ? 1 : 0;
-        else
-            e.maxAbs = std::max(e.maxAbs, m);
+        if (truth.edgeAmbiguous[i]) e.ambiguousOver += m > tolerance ? 1 : 0;
+        e.maxAbs = std::max(e.maxAbs, m);
     }
     return e;
 }

@@ -35,7 +35,7 @@ Judged judge(const Loaded& l, const ReferenceResult& truth, const std::string& s
     Judged j;
     j.result =
         render(l.input(), l.scene.background, strategy, {2, ExecutionMode::TileParallel, options});
-    j.error = compareImages(j.result.image, truth.image, 1e-5, truth.edgeAmbiguous);
+    j.error = compareImages(j.result.image, truth.image, 1e-5);
     return j;
 }
 

@@ -45,8 +45,8 @@ TEST(Reference, PlanesMatchClosedFormWithExactlyNSurfacesPerPixel) {
 }
 
 // Five stacked planes, each a grid of triangles whose edges and vertices lie on pixel
-// centres: Embree reports both triangles of every edge there (and several at vertices), and
-// only the fill-rule ownership keeps each surface once.
+// centres: the covers of both triangles of every edge contain those centres (and several at
+// vertices), and only the fill-rule ownership keeps each surface once.
 TEST(Reference, SharedEdgesThroughPixelCentresCountEachSurfaceOnce) {
     Scene scene;
     scene.camera.explicitMatrices = true;  // identity: positions are NDC
@@ -75,46 +75,41 @@ TEST(Reference, SharedEdgesThroughPixelCentresCountEachSurfaceOnce) {
     }
     const std::vector<Draw> draws = scene.draws();
     const ReferenceResult r = renderReference(frameInput(scene, 0, draws), glm::vec4(0.0f), {});
-    EXPECT_GT(r.stats.duplicateHits + r.stats.rejectedHits, 0u)
-        << "the test must put samples on shared edges";
+    EXPECT_GT(r.stats.notOwned, 0u) << "the test must put samples on shared edges";
     // The grid covers every pixel centre of the 32x32 image.
     int wrong = 0;
     for (std::size_t i = 0; i < r.image.transparentCount.size(); ++i)
         if (r.image.transparentCount[i] != 5 && ++wrong <= 5)
             ADD_FAILURE() << "pixel " << i % 32 << "," << i / 32 << " counts "
-                          << r.image.transparentCount[i]
-                          << (r.edgeAmbiguous[i] ? " (edge-ambiguous)" : "");
+                          << r.image.transparentCount[i];
     EXPECT_EQ(wrong, 0) << "pixels that do not count 5 surfaces";
-    std::cout << "[ measured ] shared-edge grid: " << r.stats.hits << " hits, "
-              << r.stats.duplicateHits << " duplicates, " << r.stats.rejectedHits << " not owned, "
-              << r.stats.edgeAmbiguousPixels << " edge-ambiguous pixels\n";
+    std::cout << "[ measured ] shared-edge grid: " << r.stats.candidates << " candidates, "
+              << r.stats.notOwned << " not owned, " << r.stats.edgeAmbiguousPixels
+              << " edge-ambiguous pixels\n";
 }
 
 class ReferenceVsOpaque : public testing::TestWithParam<const char*> {};
 
-// The opaque rasterizer and the all-opaque reference see the same nearest surface everywhere
-// but on edge-ambiguous pixels.
-TEST_P(ReferenceVsOpaque, AgreeExceptOnEdgeAmbiguousPixels) {
+// The opaque rasterizer and the all-opaque reference see the same nearest surface on every
+// pixel, edge-ambiguous ones included: both apply the same fill rule to the same triangles.
+TEST_P(ReferenceVsOpaque, AgreeOnEveryPixel) {
     const Loaded l(GetParam(), 160);
     ReferenceOptions o;
     o.allOpaque = true;
     const ReferenceResult ref = renderReference(l.input(), l.scene.background, o);
     const RenderResult ras = render(l.input(), l.scene.background, "opaque", {0});
-    int differ = 0, differAmbiguous = 0;
+    int differ = 0;
     for (std::size_t i = 0; i < ref.image.color.size(); ++i) {
         const glm::vec4 d = glm::abs(ref.image.color[i] - ras.image.color[i]);
-        if (std::max({d.r, d.g, d.b, d.a}) <= 1e-5f) continue;
-        (ref.edgeAmbiguous[i] ? differAmbiguous : differ)++;
+        if (std::max({d.r, d.g, d.b, d.a}) > 1e-5f && ++differ <= 3)
+            ADD_FAILURE() << GetParam() << ": pixel " << i % 160 << "," << i / 160 << " differs"
+                          << (ref.edgeAmbiguous[i] ? " (edge-ambiguous)" : "");
     }
     EXPECT_EQ(differ, 0) << GetParam();
+    EXPECT_EQ(ref.stats.owned, ref.stats.surfaces + ref.stats.discarded) << "no duplicates";
     std::cout << "[ measured ] " << GetParam() << ": " << ref.stats.edgeAmbiguousPixels
-              << " edge-ambiguous pixels of " << ref.image.color.size() << ", " << differAmbiguous
-              << " of them differ\n";
-    EXPECT_LE(ref.stats.edgeAmbiguousPixels, ref.image.color.size() / 100) << "should stay small";
-    EXPECT_LT(ref.stats.worstDepthDifference, 1e-5)
-        << "Embree's hit and the rasterizer's sample should be the same point";
-    std::cout << "[ measured ] " << GetParam() << ": worst depth difference "
-              << ref.stats.worstDepthDifference << "\n";
+              << " edge-ambiguous pixels of " << ref.image.color.size() << ", "
+              << ref.stats.candidates << " candidates, " << ref.stats.owned << " owned\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, ReferenceVsOpaque,
@@ -176,18 +171,29 @@ TEST(Reference, MatchesBlendUnsortedOnADepthSortedSoup) {
 }
 
 TEST(Reference, DebugPixelRecordsEveryCandidateAndItsFate) {
-    // (5, 5) lies on the diagonal shared by each quad's two triangles.
+    // The centre of (5, 10) lies on the diagonal x + y = 16 px shared by each quad's two
+    // triangles.
     const Loaded l("planes:n=3,width=16,height=16");
     ReferenceOptions o;
-    o.debugPixel = glm::ivec2(5, 5);
+    o.debugPixel = glm::ivec2(5, 10);
     const ReferenceResult r = renderReference(l.input(), l.scene.background, o);
-    int owned = 0;
-    for (const DebugHit& h : r.debugHits)
-        owned += h.fate == DebugHit::Fate::Owned || h.fate == DebugHit::Fate::Completed;
+    int owned = 0, notOwned = 0;
+    for (const DebugCandidate& c : r.debugCandidates) {
+        owned += c.fate == DebugCandidate::Fate::Owned;
+        if (c.fate == DebugCandidate::Fate::NotOwned) {
+            ++notOwned;
+            // The centre lies on the diagonal: an edge value of 0 on an edge that is not top
+            // or left (bias -1) is what rejects it.
+            bool onEdge = false;
+            for (std::size_t k = 0; k < 3; ++k)
+                onEdge |= c.edge[k] == 0 && c.bias[k] == -1;
+            EXPECT_TRUE(onEdge) << "triangle " << c.triangle;
+        }
+    }
     EXPECT_EQ(owned, 3) << "one owner per quad";
-    EXPECT_GE(r.debugHits.size(), 3u);
+    EXPECT_EQ(notOwned, 3) << "the other triangle of each quad";
     const ReferenceResult none = renderReference(l.input(), l.scene.background, {});
-    EXPECT_TRUE(none.debugHits.empty());
+    EXPECT_TRUE(none.debugCandidates.empty());
 }
 
 TEST(Reference, IsBitIdenticalForEveryThreadCount) {
@@ -201,7 +207,8 @@ TEST(Reference, IsBitIdenticalForEveryThreadCount) {
                                  a.image.color.size() * sizeof(glm::vec4)));
         EXPECT_EQ(a.image.transparentCount, b.image.transparentCount);
         EXPECT_EQ(a.edgeAmbiguous, b.edgeAmbiguous);
-        EXPECT_EQ(a.stats.hits, b.stats.hits);
+        EXPECT_EQ(a.stats.candidates, b.stats.candidates);
+        EXPECT_EQ(a.magnitude, b.magnitude);
     }
 }
 
