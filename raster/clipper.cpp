@@ -9,7 +9,7 @@ namespace {
 constexpr int kPlaneCount = 6;
 
 // Signed distance of a clip-space point to plane p; >= 0 is inside.
-float planeDistance(const glm::vec4& v, int plane, const GuardBand& band) {
+double planeDistance(const glm::dvec4& v, int plane, const GuardBand& band) {
     switch (plane) {
     case 0: return v.w + v.z;            // near: z_ndc >= -1
     case 1: return v.w - v.z;            // far: z_ndc <= 1
@@ -20,9 +20,10 @@ float planeDistance(const glm::vec4& v, int plane, const GuardBand& band) {
     }
 }
 
-ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, float t) {
+ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, double td) {
     ClipVertex r;
-    r.clip = a.clip + t * (b.clip - a.clip);
+    r.clip = a.clip + td * (b.clip - a.clip);
+    const auto t = static_cast<float>(td);  // the attributes are float
     r.world = a.world + t * (b.world - a.world);
     r.normal = a.normal + t * (b.normal - a.normal);
     r.uv = a.uv + t * (b.uv - a.uv);
@@ -32,7 +33,7 @@ ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, float t) {
 
 // The point where edge (in, out) crosses the plane, always computed from the inside vertex
 // towards the outside one: the same edge seen from either triangle gives the same bits.
-ClipVertex intersect(const ClipVertex& in, float dIn, const ClipVertex& out, float dOut) {
+ClipVertex intersect(const ClipVertex& in, double dIn, const ClipVertex& out, double dOut) {
     return lerp(in, out, dIn / (dIn - dOut));
 }
 
@@ -40,16 +41,15 @@ ClipVertex intersect(const ClipVertex& in, float dIn, const ClipVertex& out, flo
 
 GuardBand GuardBand::forViewport(int width, int height) {
     // x_ndc = band maps to window x = width + margin, and -band to -margin (limits.h).
-    const float margin = static_cast<float>(limits::kGuardBandMargin);
-    return {1.0f + 2.0f * margin / static_cast<float>(width),
-            1.0f + 2.0f * margin / static_cast<float>(height)};
+    const double margin = limits::kGuardBandMargin;
+    return {1.0 + 2.0 * margin / width, 1.0 + 2.0 * margin / height};
 }
 
 bool insideAllPlanes(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
                      const GuardBand& band) {
     for (int p = 0; p < kPlaneCount; ++p)
-        if (planeDistance(a.clip, p, band) < 0.0f || planeDistance(b.clip, p, band) < 0.0f ||
-            planeDistance(c.clip, p, band) < 0.0f)
+        if (planeDistance(a.clip, p, band) < 0.0 || planeDistance(b.clip, p, band) < 0.0 ||
+            planeDistance(c.clip, p, band) < 0.0)
             return false;
     return true;
 }
@@ -68,12 +68,12 @@ ClippedPolygon clipTriangle(const ClipVertex& a, const ClipVertex& b, const Clip
             if (next.count + 2 > ClippedPolygon::kCapacity) return {};
             const ClipVertex& cur = poly.vertices[i];
             const ClipVertex& nxt = poly.vertices[(i + 1) % poly.count];
-            const float dCur = planeDistance(cur.clip, p, band);
-            const float dNxt = planeDistance(nxt.clip, p, band);
-            if (dCur >= 0.0f) next.vertices[next.count++] = cur;
-            if ((dCur >= 0.0f) != (dNxt >= 0.0f)) {
-                next.vertices[next.count++] = dCur >= 0.0f ? intersect(cur, dCur, nxt, dNxt)
-                                                           : intersect(nxt, dNxt, cur, dCur);
+            const double dCur = planeDistance(cur.clip, p, band);
+            const double dNxt = planeDistance(nxt.clip, p, band);
+            if (dCur >= 0.0) next.vertices[next.count++] = cur;
+            if ((dCur >= 0.0) != (dNxt >= 0.0)) {
+                next.vertices[next.count++] =
+                    dCur >= 0.0 ? intersect(cur, dCur, nxt, dNxt) : intersect(nxt, dNxt, cur, dCur);
             }
         }
         poly = next;

@@ -22,13 +22,16 @@ struct ClippedPolygon {
 
 // The guard band in NDC units for a viewport of `width` x `height` pixels (see limits.h).
 struct GuardBand {
-    float x = 1.0f, y = 1.0f;
+    double x = 1.0, y = 1.0;
     static GuardBand forViewport(int width, int height);
 };
 
-// Clips triangle (a, b, c) against near, far and the guard band. The result keeps the winding
-// of the input; count < 3 means nothing is left. Vertices on a shared edge are computed from
-// the edge alone, so two triangles sharing an edge get bit-identical new vertices (no cracks).
+// Clips triangle (a, b, c) against near, far, then the guard band's left, right, bottom and top
+// (Sutherland-Hodgman, in double: for each edge (cur, next) of the polygon so far, cur if it is
+// inside, then the crossing point if the edge crosses). The result keeps the winding of the
+// input; count < 3 means nothing is left. A crossing point is computed from the inside vertex
+// towards the outside one, p_in + t (p_out - p_in) with t = d_in / (d_in - d_out), so two
+// triangles sharing an edge get bit-identical new vertices (no cracks).
 ClippedPolygon clipTriangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
                             const GuardBand& band);
 

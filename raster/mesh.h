@@ -11,7 +11,7 @@
 namespace oitref {
 
 // True when no component is NaN or infinite.
-template <int N> bool allFinite(const glm::vec<N, float>& v) {
+template <int N, class T> bool allFinite(const glm::vec<N, T>& v) {
     for (int i = 0; i < N; ++i)
         if (!std::isfinite(v[i])) return false;
     return true;

@@ -55,16 +55,16 @@ SetupOutcome setupTriangle(const ClipVertex& v0, const ClipVertex& v1, const Cli
     std::array<std::int64_t, 3> x{}, y{};
     std::array<float, 3> z{}, invW{};
     for (int i = 0; i < 3; ++i) {
-        const glm::vec4& c = v[i]->clip;
-        if (!(c.w > 0.0f)) return SetupOutcome::Degenerate;  // only reachable by a zero-area cut
-        // The divide and viewport transform in double, so that the reference can reproduce
-        // the snapped position exactly.
-        const double iw = 1.0 / double(c.w);
-        const double xw = (double(c.x) * iw * 0.5 + 0.5) * width;
-        const double yw = (0.5 - double(c.y) * iw * 0.5) * height;
+        const glm::dvec4& c = v[i]->clip;
+        if (!(c.w > 0.0)) return SetupOutcome::Degenerate;  // only reachable by a zero-area cut
+        // The divide and viewport transform in double, in this order (docs/pipeline.md
+        // "Numeric conventions"), so that an independent implementation snaps alike.
+        const double iw = 1.0 / c.w;
+        const double xw = (c.x * iw * 0.5 + 0.5) * width;
+        const double yw = (0.5 - c.y * iw * 0.5) * height;
         x[i] = snapToSubPixel(xw);
         y[i] = snapToSubPixel(yw);
-        z[i] = static_cast<float>(std::clamp(double(c.z) * iw * 0.5 + 0.5, 0.0, 1.0));
+        z[i] = static_cast<float>(std::clamp(c.z * iw * 0.5 + 0.5, 0.0, 1.0));
         invW[i] = static_cast<float>(iw);
     }
     std::int64_t area2 = (x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0]);

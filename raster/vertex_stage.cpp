@@ -11,7 +11,9 @@ void shadeVertices(const Draw& draw, const View& view, std::size_t first,
                    std::span<ClipVertex> out) {
     const Mesh& mesh = *draw.mesh;
     const glm::mat4 viewFromObject = view.viewFromWorld * draw.worldFromObject;
-    const glm::mat4 clipFromObject = view.clipFromView * viewFromObject;
+    const glm::dmat4 clipFromObject =
+        glm::dmat4(view.clipFromView) *
+        (glm::dmat4(view.viewFromWorld) * glm::dmat4(draw.worldFromObject));
     // Normals transform by the inverse transpose so that non-uniform scale keeps them normal.
     const glm::mat3 normalFromObject = glm::inverseTranspose(glm::mat3(draw.worldFromObject));
     const bool hasNormals = !mesh.normals.empty();
@@ -20,7 +22,7 @@ void shadeVertices(const Draw& draw, const View& view, std::size_t first,
         const std::size_t i = first + k;
         const glm::vec4 p(mesh.positions[i], 1.0f);
         ClipVertex& v = out[k];
-        v.clip = clipFromObject * p;
+        v.clip = clipFromObject * glm::dvec4(p);
         v.world = glm::vec3(draw.worldFromObject * p);
         v.viewDepth = -(viewFromObject * p).z;
         v.normal = hasNormals ? normalFromObject * mesh.normals[i] : glm::vec3(0.0f);

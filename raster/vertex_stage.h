@@ -1,5 +1,8 @@
 // Vertex stage: object -> world -> view -> clip, and the per-vertex attributes the fragment
-// stage interpolates. Runs on every vertex of every draw, once per frame.
+// stage interpolates. Runs on every vertex of every draw, once per frame. Clip coordinates are
+// computed and kept in double up to snapping (docs/pipeline.md "Numeric conventions"): the
+// snapped vertex then depends on the scene, not on how a float product was rounded, and an
+// independent implementation of the conventions finds the same one.
 #pragma once
 
 #include "mesh.h"
@@ -14,7 +17,7 @@ namespace oitref {
 class Executor;
 
 struct ClipVertex {
-    glm::vec4 clip{0.0f};
+    glm::dvec4 clip{0.0};  // (clip_from_view (view_from_world world_from_object)) p, in double
     glm::vec3 world{0.0f};
     glm::vec3 normal{0.0f};  // world space, not normalised (interpolation follows it)
     glm::vec2 uv{0.0f};
