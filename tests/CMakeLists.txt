@@ -4,6 +4,10 @@ include(GoogleTest)
 
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+# The ground truth's brute-force oracle and its adversarial scene families.
+list(APPEND support_sources ${CMAKE_CURRENT_SOURCE_DIR}/reference/oracle.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/reference/oracle_check.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/reference/scene_families.cpp)
 add_executable(oitref_tests ${test_sources} ${support_sources})
 target_include_directories(oitref_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(oitref_tests PRIVATE oitref_app oitref_oit oitref_scenes oitref_reference

@@ -185,8 +185,7 @@ TEST(Reference, DebugPixelRecordsEveryCandidateAndItsFate) {
             // The centre lies on the diagonal: an edge value of 0 on an edge that is not top
             // or left (bias -1) is what rejects it.
             bool onEdge = false;
-            for (std::size_t k = 0; k < 3; ++k)
-                onEdge |= c.edge[k] == 0 && c.bias[k] == -1;
+            for (std::size_t k = 0; k < 3; ++k) onEdge |= c.edge[k] == 0 && c.bias[k] == -1;
             EXPECT_TRUE(onEdge) << "triangle " << c.triangle;
         }
     }

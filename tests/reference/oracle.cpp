@@ -1,0 +1,372 @@
+// The brute-force oracle (oracle.h). Per draw and primitive: the vertex transform, clipping and
+// snapping of the documented conventions, in double; per fan triangle and pixel centre: the
+// fill rule stated as a nudge of the sample by (e, e^2), exact depths, shading through the
+// material callback; per pixel: a sort and a double composite; and the edge-ambiguous mask by
+// its definition, each boundary edge against each pixel's square.
+#include "oracle.h"
+
+#include "raster/limits.h"
+#include "shading/material.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+namespace oitref::test {
+
+namespace {
+
+struct Vertex {
+    glm::dvec4 clip{0.0};
+    glm::dvec3 world{0.0}, normal{0.0};
+    glm::dvec2 uv{0.0};
+    double viewDepth = 0;
+};
+
+Vertex mix(const Vertex& a, const Vertex& b, double t) {
+    return {a.clip + t * (b.clip - a.clip), a.world + t * (b.world - a.world),
+            a.normal + t * (b.normal - a.normal), a.uv + t * (b.uv - a.uv),
+            a.viewDepth + t * (b.viewDepth - a.viewDepth)};
+}
+
+// The six clip planes in the documented order, >= 0 inside: near, far, then the guard band's
+// left, right, bottom and top, which lies 16384 px (limits::kGuardBandMargin) outside the
+// viewport on each side.
+double planeDistance(const glm::dvec4& c, int plane, double gx, double gy) {
+    switch (plane) {
+    case 0: return c.w + c.z;
+    case 1: return c.w - c.z;
+    case 2: return gx * c.w + c.x;
+    case 3: return gx * c.w - c.x;
+    case 4: return gy * c.w + c.y;
+    default: return gy * c.w - c.y;
+    }
+}
+
+std::vector<Vertex> clipPolygon(std::vector<Vertex> poly, double gx, double gy) {
+    for (int plane = 0; plane < 6 && poly.size() >= 3; ++plane) {
+        std::vector<Vertex> next;
+        for (std::size_t i = 0; i < poly.size(); ++i) {
+            const Vertex &cur = poly[i], &nxt = poly[(i + 1) % poly.size()];
+            const double dc = planeDistance(cur.clip, plane, gx, gy);
+            const double dn = planeDistance(nxt.clip, plane, gx, gy);
+            if (dc >= 0) next.push_back(cur);
+            if ((dc >= 0) != (dn >= 0)) {
+                // From the inside vertex towards the outside one.
+                const Vertex& in = dc >= 0 ? cur : nxt;
+                const Vertex& out = dc >= 0 ? nxt : cur;
+                const double din = dc >= 0 ? dc : dn, dout = dc >= 0 ? dn : dc;
+                next.push_back(mix(in, out, din / (din - dout)));
+            }
+        }
+        poly = std::move(next);
+    }
+    if (poly.size() < 3) poly.clear();
+    return poly;
+}
+
+struct Snapped {
+    std::int64_t x = 0, y = 0;  // sub-pixels
+    double depth = 0;           // window depth, rounded to float as the convention says
+    double invW = 0;
+    Vertex v;
+};
+
+std::int64_t snapCoordinate(double window) {
+    const double limit = limits::kGuardBandLimit;
+    return std::int64_t(
+        std::nearbyint(std::clamp(window, -limit, limit) * double(limits::kSubPixelScale)));
+}
+
+Snapped snap(const Vertex& v, int width, int height) {
+    const double iw = 1.0 / v.clip.w;
+    Snapped s;
+    s.x = snapCoordinate((v.clip.x * iw * 0.5 + 0.5) * width);
+    s.y = snapCoordinate((0.5 - v.clip.y * iw * 0.5) * height);
+    s.depth = double(float(std::clamp(v.clip.z * iw * 0.5 + 0.5, 0.0, 1.0)));
+    s.invW = iw;
+    s.v = v;
+    return s;
+}
+
+struct FanTriangle {
+    std::array<Snapped, 3> v;  // ordered so that the area below is positive
+    std::int64_t area2 = 0;
+    bool front = true;
+    std::uint32_t draw = 0, primitive = 0, objectId = 0;
+    int fan = 0;
+    const Material* material = nullptr;
+};
+
+std::int64_t cross(std::int64_t ax, std::int64_t ay, std::int64_t bx, std::int64_t by) {
+    return ax * by - ay * bx;
+}
+
+// The edge function of edge (a, b) at p: positive on the side where the triangle's third vertex
+// lies, given the positive orientation.
+std::int64_t edgeAt(const Snapped& a, const Snapped& b, std::int64_t px, std::int64_t py) {
+    return cross(b.x - a.x, b.y - a.y, px - a.x, py - a.y);
+}
+
+// Whether p, nudged by (e, e^2) for an infinitesimal e > 0, lies inside edge (a, b): on the
+// edge itself that is the sign of the edge function's x slope, or of its y slope where the x
+// slope is 0.
+bool insideNudged(const Snapped& a, const Snapped& b, std::int64_t px, std::int64_t py) {
+    const std::int64_t e = edgeAt(a, b, px, py);
+    if (e != 0) return e > 0;
+    const std::int64_t slopeX = -(b.y - a.y), slopeY = b.x - a.x;
+    return slopeX != 0 ? slopeX > 0 : slopeY > 0;
+}
+
+// The pixel centres the triangle's bounding box holds inside the viewport (inclusive), empty
+// when first > last.
+struct PixelRange {
+    std::int64_t x0, x1, y0, y1;
+};
+
+std::int64_t firstCentreAtOrAfter(std::int64_t v) {
+    const std::int64_t s = limits::kSubPixelScale;
+    std::int64_t i = (v - limits::kHalfPixel) / s - 1;
+    while (i * s + limits::kHalfPixel < v) ++i;
+    return i;
+}
+std::int64_t lastCentreAtOrBefore(std::int64_t v) {
+    const std::int64_t s = limits::kSubPixelScale;
+    std::int64_t i = (v - limits::kHalfPixel) / s + 1;
+    while (i * s + limits::kHalfPixel > v) --i;
+    return i;
+}
+
+PixelRange centresIn(std::int64_t x0, std::int64_t x1, std::int64_t y0, std::int64_t y1, int width,
+                     int height) {
+    return {std::max<std::int64_t>(0, firstCentreAtOrAfter(x0)),
+            std::min<std::int64_t>(width - 1, lastCentreAtOrBefore(x1)),
+            std::max<std::int64_t>(0, firstCentreAtOrAfter(y0)),
+            std::min<std::int64_t>(height - 1, lastCentreAtOrBefore(y1))};
+}
+
+PixelRange centresOf(const FanTriangle& t, int width, int height) {
+    const auto [xmin, xmax] = std::minmax({t.v[0].x, t.v[1].x, t.v[2].x});
+    const auto [ymin, ymax] = std::minmax({t.v[0].y, t.v[1].y, t.v[2].y});
+    return centresIn(xmin, xmax, ymin, ymax, width, height);
+}
+
+// Every triangle the rasterizer sets up, in its own terms: transformed, clipped, fanned from
+// the polygon's first vertex, snapped, oriented, culled; those whose bounding box holds no
+// pixel centre of the viewport are left out, as the documentation says.
+std::vector<FanTriangle> setUp(const FrameInput& input) {
+    const View& view = input.view;
+    const double gx = 1.0 + 2.0 * limits::kGuardBandMargin / view.width;
+    const double gy = 1.0 + 2.0 * limits::kGuardBandMargin / view.height;
+    std::vector<FanTriangle> out;
+    for (std::uint32_t d = 0; d < input.draws.size(); ++d) {
+        const Draw& draw = input.draws[d];
+        const Mesh& mesh = *draw.mesh;
+        const Material& material = input.materials[draw.materialIndex];
+        const CullMode cull = base(material).cull;
+        const glm::dmat4 world(draw.worldFromObject), viewFromWorld(view.viewFromWorld);
+        const glm::dmat4 clipFromObject = glm::dmat4(view.clipFromView) * (viewFromWorld * world);
+        const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(world)));
+        for (std::uint32_t p = 0; p < mesh.triangleCount(); ++p) {
+            std::vector<Vertex> poly(3);
+            bool finite = true;
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t i = mesh.indices[3 * p + std::size_t(k)];
+                const glm::dvec4 position(glm::dvec3(mesh.positions[i]), 1.0);
+                Vertex& v = poly[std::size_t(k)];
+                v.clip = clipFromObject * position;
+                v.world = glm::dvec3(world * position);
+                v.viewDepth = -(viewFromWorld * world * position).z;
+                if (!mesh.normals.empty()) v.normal = normalMatrix * glm::dvec3(mesh.normals[i]);
+                if (!mesh.uvs.empty()) v.uv = glm::dvec2(mesh.uvs[i]);
+                for (int c = 0; c < 4; ++c) finite &= std::isfinite(v.clip[c]);
+            }
+            if (!finite) continue;
+            if (mesh.normals.empty()) {
+                const glm::dvec3 n =
+                    glm::cross(poly[1].world - poly[0].world, poly[2].world - poly[0].world);
+                for (Vertex& v : poly) v.normal = n;
+            }
+            poly = clipPolygon(std::move(poly), gx, gy);
+            std::vector<Snapped> snapped;
+            for (const Vertex& v : poly) snapped.push_back(snap(v, view.width, view.height));
+            for (std::size_t i = 1; i + 1 < snapped.size(); ++i) {
+                FanTriangle t;
+                t.v = {snapped[0], snapped[i], snapped[i + 1]};
+                t.area2 = cross(t.v[1].x - t.v[0].x, t.v[1].y - t.v[0].y, t.v[2].x - t.v[0].x,
+                                t.v[2].y - t.v[0].y);
+                if (t.area2 == 0) continue;
+                // Window y points down: counter-clockwise in NDC is a negative area here.
+                t.front = t.area2 < 0;
+                if ((cull == CullMode::Back && !t.front) || (cull == CullMode::Front && t.front))
+                    continue;
+                if (t.area2 < 0) {
+                    std::swap(t.v[1], t.v[2]);
+                    t.area2 = -t.area2;
+                }
+                t.draw = d;
+                t.primitive = p;
+                t.objectId = draw.objectId;
+                t.fan = int(i - 1);
+                t.material = &material;
+                const PixelRange r = centresOf(t, view.width, view.height);
+                if (r.x0 > r.x1 || r.y0 > r.y1) continue;
+                out.push_back(t);
+            }
+        }
+    }
+    return out;
+}
+
+// The surface of `t` at pixel (x, y), whose centre it covers, with edge values e (e[i] is the
+// value of the edge opposite vertex i, so that e[i] / area2 is vertex i's barycentric).
+// Returns false when the material discards it.
+bool shadeAt(const FanTriangle& t, int x, int y, const std::array<std::int64_t, 3>& e,
+             const FrameInput& input, const glm::vec3& eye, OracleSurface& s) {
+    const double area = double(t.area2);
+    const glm::dvec3 b = glm::dvec3(static_cast<double>(e[0]), static_cast<double>(e[1]),
+                                    static_cast<double>(e[2])) /
+                         area;
+    const double depth = b[0] * t.v[0].depth + b[1] * t.v[1].depth + b[2] * t.v[2].depth;
+    glm::dvec3 m(b[0] * t.v[0].invW, b[1] * t.v[1].invW, b[2] * t.v[2].invW);
+    m /= m[0] + m[1] + m[2];
+    const auto attribute = [&](auto field) {
+        return m[0] * field(t.v[0].v) + m[1] * field(t.v[1].v) + m[2] * field(t.v[2].v);
+    };
+    FragmentInput in;
+    in.pixel = {x, y};
+    in.windowDepth = float(depth);
+    in.viewDepth = float(attribute([](const Vertex& v) { return v.viewDepth; }));
+    in.worldPosition = glm::vec3(attribute([](const Vertex& v) { return v.world; }));
+    in.normal = glm::vec3(attribute([](const Vertex& v) { return v.normal; }));
+    in.uv = glm::vec2(attribute([](const Vertex& v) { return v.uv; }));
+    in.frontFacing = t.front;
+    in.drawIndex = t.draw;
+    in.primitiveIndex = t.primitive;
+    in.objectId = t.objectId;
+    in.eye = eye;
+    const ShadedFragment f = shade(*t.material, in, *input.lights, eye);
+    if (f.discarded) return false;
+    s.draw = t.draw;
+    s.primitive = t.primitive;
+    s.fan = t.fan;
+    s.depth = depth;
+    s.opaque = f.alpha >= 1.0f;
+    const double a = s.opaque ? 1.0 : std::clamp(double(f.alpha), 0.0, 1.0);
+    s.premultiplied = glm::dvec4(glm::dvec3(f.color) * a, a);
+    return true;
+}
+
+// An edge of an emitted triangle, its end points in lexicographic order, and whether the
+// triangle (positively oriented) runs it that way.
+struct OracleEdge {
+    std::int64_t ax, ay, bx, by;
+    bool forward;
+};
+
+// Whether the square of +-1 sub-pixel around (cx, cy) meets segment (a, b): separating axes x,
+// y and the segment's normal.
+bool squareMeetsSegment(std::int64_t cx, std::int64_t cy, const OracleEdge& e) {
+    if (std::max(e.ax, e.bx) < cx - 1 || std::min(e.ax, e.bx) > cx + 1) return false;
+    if (std::max(e.ay, e.by) < cy - 1 || std::min(e.ay, e.by) > cy + 1) return false;
+    bool below = false, above = false;
+    for (const std::int64_t dx : {-1, 1})
+        for (const std::int64_t dy : {-1, 1}) {
+            const std::int64_t side =
+                cross(e.bx - e.ax, e.by - e.ay, cx + dx - e.ax, cy + dy - e.ay);
+            below |= side <= 0;
+            above |= side >= 0;
+        }
+    return below && above;
+}
+
+std::vector<std::uint8_t> ambiguousMask(const std::vector<FanTriangle>& triangles, int width,
+                                        int height) {
+    // Edges by draw and end points; the value counts the triangles running it each way.
+    std::map<std::tuple<std::uint32_t, std::int64_t, std::int64_t, std::int64_t, std::int64_t>,
+             std::array<int, 2>>
+        edges;
+    for (const FanTriangle& t : triangles)
+        for (int k = 0; k < 3; ++k) {
+            const Snapped &a = t.v[std::size_t(k)], &b = t.v[std::size_t((k + 1) % 3)];
+            const bool forward = std::tie(a.x, a.y) < std::tie(b.x, b.y);
+            const Snapped &p = forward ? a : b, &q = forward ? b : a;
+            ++edges[{t.draw, p.x, p.y, q.x, q.y}][forward ? 1 : 0];
+        }
+    std::vector<std::uint8_t> mask(std::size_t(width) * std::size_t(height), 0);
+    for (const auto& [key, count] : edges) {
+        if (count[0] == 1 && count[1] == 1) continue;  // shared by exactly two, opposite ways
+        const OracleEdge e{std::get<1>(key), std::get<2>(key), std::get<3>(key), std::get<4>(key),
+                           true};
+        const PixelRange r =
+            centresIn(std::min(e.ax, e.bx) - 1, std::max(e.ax, e.bx) + 1, std::min(e.ay, e.by) - 1,
+                      std::max(e.ay, e.by) + 1, width, height);
+        for (std::int64_t y = r.y0; y <= r.y1; ++y)
+            for (std::int64_t x = r.x0; x <= r.x1; ++x) {
+                const std::int64_t cx = x * limits::kSubPixelScale + limits::kHalfPixel;
+                const std::int64_t cy = y * limits::kSubPixelScale + limits::kHalfPixel;
+                if (squareMeetsSegment(cx, cy, e))
+                    mask[std::size_t(y) * std::size_t(width) + std::size_t(x)] = 1;
+            }
+    }
+    return mask;
+}
+
+}  // namespace
+
+glm::dvec4 compositeFrontToBack(const std::vector<const OracleSurface*>& surfaces,
+                                const glm::dvec4& background) {
+    glm::dvec4 color(0.0);
+    double transmittance = 1.0;
+    for (const OracleSurface* s : surfaces) {
+        color += transmittance * s->premultiplied;
+        transmittance *= s->opaque ? 0.0 : 1.0 - s->premultiplied.a;
+        if (s->opaque) break;
+    }
+    return color + transmittance * background;
+}
+
+OracleResult renderOracle(const FrameInput& input, const glm::vec4& background) {
+    const int width = input.view.width, height = input.view.height;
+    OracleResult r;
+    r.width = width;
+    r.height = height;
+    r.surfaces.resize(std::size_t(width) * std::size_t(height));
+    const std::vector<FanTriangle> triangles = setUp(input);
+    const glm::vec3 eye(glm::inverse(glm::dmat4(input.view.viewFromWorld))[3]);
+    for (const FanTriangle& t : triangles) {
+        const PixelRange range = centresOf(t, width, height);
+        for (std::int64_t y = range.y0; y <= range.y1; ++y)
+            for (std::int64_t x = range.x0; x <= range.x1; ++x) {
+                const std::int64_t px = x * limits::kSubPixelScale + limits::kHalfPixel;
+                const std::int64_t py = y * limits::kSubPixelScale + limits::kHalfPixel;
+                bool inside = true;
+                std::array<std::int64_t, 3> e{};
+                for (std::size_t k = 0; k < 3; ++k) {
+                    const Snapped &a = t.v[(k + 1) % 3], &b = t.v[(k + 2) % 3];
+                    inside &= insideNudged(a, b, px, py);
+                    e[k] = edgeAt(a, b, px, py);
+                }
+                OracleSurface s;
+                if (inside && shadeAt(t, int(x), int(y), e, input, eye, s))
+                    r.surfaces[std::size_t(y) * std::size_t(width) + std::size_t(x)].push_back(s);
+            }
+    }
+    r.color.resize(r.surfaces.size());
+    for (std::size_t i = 0; i < r.surfaces.size(); ++i) {
+        std::vector<OracleSurface>& list = r.surfaces[i];
+        std::sort(list.begin(), list.end(), [](const OracleSurface& a, const OracleSurface& b) {
+            return std::tie(a.depth, a.draw, a.primitive, a.fan) <
+                   std::tie(b.depth, b.draw, b.primitive, b.fan);
+        });
+        std::vector<const OracleSurface*> order;
+        for (const OracleSurface& s : list) order.push_back(&s);
+        r.color[i] = compositeFrontToBack(order, glm::dvec4(background));
+    }
+    r.edgeAmbiguous = ambiguousMask(triangles, width, height);
+    return r;
+}
+
+}  // namespace oitref::test

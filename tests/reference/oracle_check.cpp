@@ -1,0 +1,128 @@
+// The reference-against-oracle comparison of one pixel (oracle_check.h).
+#include "oracle_check.h"
+
+#include "oit/tolerance.h"
+
+#include <algorithm>
+#include <sstream>
+#include <tuple>
+
+namespace oitref::test {
+
+namespace {
+
+// The reference's window depth is the depth plane evaluated in float (l = E * (1 / area),
+// z0 + l1 dz1 + l2 dz2): within 16 unit roundoffs of the exact value for a sample inside the
+// triangle, where l1, l2 and the depths lie in [0, 1].
+constexpr double kDepthBound = 16.0 * tolerance::kUnitRoundoff;
+// Lit materials shade inputs that the reference interpolates in float and the oracle in double
+// (perspective-correct attributes, normalised normals, light distances): their colours differ
+// by that rounding carried through the lighting, measured below 1e-6 relative on these scenes.
+constexpr double kLitRelative = 1e-5;
+
+std::string describe(const ReferenceSurface& s) {
+    std::ostringstream o;
+    o << "(draw " << s.key.drawIndex << ", primitive " << s.key.primitiveIndex << ", depth "
+      << s.key.depth << ")";
+    return o.str();
+}
+
+}  // namespace
+
+std::optional<std::string> comparePixel(const ReferenceResult& ref, const OracleResult& o,
+                                        std::size_t i, const glm::dvec4& background, bool lit,
+                                        double& worstRelative) {
+    const std::vector<ReferenceSurface>& rs = ref.surfaces[i];
+    const std::vector<OracleSurface>& os = o.surfaces[i];
+    std::ostringstream why;
+    if (rs.size() != os.size()) {
+        why << "reference has " << rs.size() << " surfaces, oracle " << os.size() << ":";
+        for (const ReferenceSurface& s : rs) why << " ref" << describe(s);
+        for (const OracleSurface& s : os)
+            why << " oracle(draw " << s.draw << ", primitive " << s.primitive << ", depth "
+                << s.depth << ")";
+        return why.str();
+    }
+    // Match each reference surface to an oracle one of the same draw and primitive (the
+    // closest in depth, for a primitive whose clipped fan covers the centre twice).
+    std::vector<const OracleSurface*> matched;
+    std::vector<bool> used(os.size(), false);
+    for (const ReferenceSurface& s : rs) {
+        int best = -1;
+        for (std::size_t k = 0; k < os.size(); ++k)
+            if (!used[k] && os[k].draw == s.key.drawIndex &&
+                os[k].primitive == s.key.primitiveIndex &&
+                (best < 0 || std::abs(os[k].depth - s.key.depth) <
+                                 std::abs(os[std::size_t(best)].depth - s.key.depth)))
+                best = int(k);
+        if (best < 0) return "the oracle has no surface " + describe(s);
+        used[std::size_t(best)] = true;
+        const OracleSurface& m = os[std::size_t(best)];
+        matched.push_back(&m);
+        if (std::abs(m.depth - s.key.depth) > kDepthBound) {
+            why << describe(s) << " lies at exact depth " << m.depth;
+            return why.str();
+        }
+        if (m.opaque != s.opaque) return describe(s) + " differs in opacity";
+        const double colourBound = lit ? kLitRelative : 1e-6;
+        for (int c = 0; c < 4; ++c)
+            if (std::abs(double(s.premultiplied[c]) - m.premultiplied[c]) >
+                colourBound * std::max(1.0, std::abs(m.premultiplied[c]))) {
+                why << describe(s) << " colour channel " << c << ": " << s.premultiplied[c]
+                    << ", oracle " << m.premultiplied[c];
+                return why.str();
+            }
+    }
+    for (std::size_t k = 0; k + 1 < rs.size(); ++k) {
+        const bool tiedKeys = rs[k].key.depth == rs[k + 1].key.depth;
+        if (matched[k]->depth > matched[k + 1]->depth + 2 * kDepthBound ||
+            (tiedKeys && std::tie(rs[k].key.drawIndex, rs[k].key.primitiveIndex) >
+                             std::tie(rs[k + 1].key.drawIndex, rs[k + 1].key.primitiveIndex))) {
+            why << "out of order: " << describe(rs[k]) << " before " << describe(rs[k + 1])
+                << " (exact depths " << matched[k]->depth << ", " << matched[k + 1]->depth << ")";
+            return why.str();
+        }
+    }
+    // The oracle's composite in the reference's order (the same as its own unless two depths
+    // lie within the float rounding of each other), and its own where the orders agree.
+    const glm::dvec4 inReferenceOrder = compositeFrontToBack(matched, background);
+    std::vector<const OracleSurface*> own;
+    for (const OracleSurface& s : os) own.push_back(&s);
+    const bool sameOrder = own == matched;
+    glm::dvec4 sums = glm::abs(background);  // the magnitudes that enter each channel
+    double transmittance = 1.0;
+    std::uint32_t composited = 0;
+    for (const OracleSurface* s : matched) {
+        sums += glm::abs(transmittance * s->premultiplied);
+        ++composited;
+        if (s->opaque) break;
+        transmittance *= 1.0 - s->premultiplied.a;
+    }
+    const double magnitude = std::max({sums.r, sums.g, sums.b, sums.a});
+    const double bound =
+        tolerance::exact(composited, magnitude) + (lit ? kLitRelative * magnitude : 0.0);
+    for (int c = 0; c < 4; ++c) {
+        const double got = ref.image.color[i][c];
+        const double err = std::max(std::abs(got - inReferenceOrder[c]),
+                                    sameOrder ? std::abs(got - o.color[i][c]) : 0.0);
+        worstRelative = std::max(worstRelative, magnitude > 0 ? err / magnitude : err);
+        if (err > bound) {
+            why << "composite channel " << c << ": reference " << got << ", oracle "
+                << inReferenceOrder[c] << " (bound " << bound << ", " << rs.size() << " surfaces)";
+            return why.str();
+        }
+    }
+    if (ref.edgeAmbiguous[i] != o.edgeAmbiguous[i])
+        return std::string("edge-ambiguous mask: reference ") +
+               (ref.edgeAmbiguous[i] ? "marks" : "does not mark") + " it, the definition " +
+               (o.edgeAmbiguous[i] ? "does" : "does not");
+    return std::nullopt;
+}
+
+bool hasLitMaterials(const Scene& scene) {
+    for (const Material& m : scene.materials)
+        if (!std::holds_alternative<UnlitMaterial>(m)) return true;
+    return false;
+}
+
+}  // namespace oitref::test
