@@ -1,6 +1,6 @@
 # The `oitref` command line. Its commands live in a library so that the tests can run them.
 add_library(oitref_app STATIC bitmap_font.cpp compare_command.cpp image_io.cpp render_command.cpp staged_output.cpp stats_json.cpp
-    validate_command.cpp)
+    validate_command.cpp verdict.cpp)
 target_include_directories(oitref_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(oitref_app
     PUBLIC oitref_oit oitref_scenes oitref_reference nlohmann_json::nlohmann_json

@@ -175,13 +175,16 @@ int main(int argc, char** argv) {
     validateCmd->add_option("--threads", validate.threads, "Worker threads; 0 = synchronous")
         ->capture_default_str()
         ->check(CLI::Range(0, 1024));
-    validateCmd->add_option("--tolerance", validate.tolerance, "Tolerance of the exact class")
-        ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+    validateCmd->add_option("--tolerance", validate.tolerance,
+                            "A fixed absolute tolerance for the exact classes instead of the "
+                            "bound derived from float rounding");
     addStrategyOptions(validateCmd, validate.strategyOptions, validate.mode, validate.lightGrid);
     validateCmd->add_flag("--exact", validate.exact,
                           "Hold every selected strategy to the exact class (e.g. blend-unsorted on "
                           "a scene drawn back to front)");
+    validateCmd->add_flag("--strict", validate.strict,
+                          "Exact within K layers (ppll-postsort): judge the pixels deeper than its "
+                          "array too");
 
     app.add_subcommand("list", "List built-in scenes, catalogue scene files and strategies");
 

@@ -1,3 +1,5 @@
+// `oitref validate` (validate_command.h): the ground truth, each strategy's render, their
+// figures, and each strategy's verdict by its tolerance class.
 #include "validate_command.h"
 
 #include "compare_command.h"
@@ -5,6 +7,7 @@
 #include "printf.h"
 #include "render_command.h"
 #include "staged_output.h"
+#include "verdict.h"
 
 #include "oit/registry.h"
 #include "oit/renderer.h"
@@ -13,43 +16,65 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <ostream>
 
 namespace oitref {
 
 namespace {
 
+Guarantee guaranteeFor(const StrategyEntry& entry, const ValidateCommandOptions& o) {
+    return o.exact ? Guarantee{ToleranceClass::Exact} : guaranteeOf(entry, o.strategyOptions);
+}
+
+// The ground truth a strategy is compared with: the composited one, or the all-opaque one for
+// a strategy that ignores alpha. Rendered once each, when first needed.
+class Truths {
+public:
+    Truths(const FrameInput& input, const glm::vec4& background, int threads)
+        : input_(input), background_(background), threads_(threads) {}
+    const ReferenceResult& of(const StrategyEntry& entry) { return get(entry.ignoresAlpha); }
+    const ReferenceResult& composited() { return get(false); }
+
+private:
+    const ReferenceResult& get(bool allOpaque) {
+        std::optional<ReferenceResult>& r = allOpaque ? opaque_ : composited_;
+        if (!r) {
+            ReferenceOptions options;
+            options.threads = threads_;
+            options.allOpaque = allOpaque;
+            r = renderReference(input_, background_, options);
+        }
+        return *r;
+    }
+
+    FrameInput input_;
+    glm::vec4 background_;
+    int threads_;
+    std::optional<ReferenceResult> composited_, opaque_;
+};
+
 // The temporal-stability table: every strategy on frames 0 ... frames-1 of the camera path,
 // its mean abs error per frame, and the largest and mean change of that error between
-// consecutive frames. True when an exact strategy failed on some frame.
+// consecutive frames. True when a strategy broke its guarantee on some frame.
 bool validateFrames(const Scene& scene, const std::vector<Draw>& draws, int frames,
                     const std::vector<std::string>& ids, Renderer& renderer,
                     const ValidateCommandOptions& o, std::ostream& out) {
     std::vector<std::vector<double>> errors(ids.size());
-    std::vector<std::string> failures(ids.size());  // "frame f at x,y" of an exact strategy
+    std::vector<std::string> failures(ids.size());  // "frame f at x,y" of a judged strategy
     bool failed = false;
     Image image;
     for (int f = 0; f < frames; ++f) {
-        const FrameInput input = frameInput(scene, f, draws);
-        const ReferenceResult reference =
-            renderReference(input, scene.background, {o.threads, false, std::nullopt});
-        std::optional<ReferenceResult> opaqueReference;
+        Truths truths(frameInput(scene, f, draws), scene.background, o.threads);
         for (std::size_t s = 0; s < ids.size(); ++s) {
             const StrategyEntry& entry = *findStrategy(ids[s]);
-            if (entry.ignoresAlpha && !opaqueReference)
-                opaqueReference =
-                    renderReference(input, scene.background, {o.threads, true, std::nullopt});
-            const ReferenceResult& truth = entry.ignoresAlpha ? *opaqueReference : reference;
-            renderer.render(input, scene.background, ids[s], image);
-            const ImageComparison c =
-                compareImages(image, truth.image, o.tolerance, truth.edgeAmbiguous);
-            errors[s].push_back(c.meanAbs);
-            const bool exact =
-                o.exact || toleranceClass(entry, o.strategyOptions) == ToleranceClass::Exact;
-            if (exact && c.pixelsOverTolerance > 0) {
+            const ReferenceResult& truth = truths.of(entry);
+            renderer.render(frameInput(scene, f, draws), scene.background, ids[s], image);
+            errors[s].push_back(compareImages(image, truth.image, 1.0 / 255.0).meanAbs);
+            const Verdict v = judge(image, truth, guaranteeFor(entry, o), {o.strict, o.tolerance});
+            if (!v.pass) {
                 failed = true;
-                failures[s] +=
-                    strprintf(" frame %d at %d,%d;", f, c.worstCountedX, c.worstCountedY);
+                failures[s] += strprintf(" frame %d at %d,%d;", f, v.worstX, v.worstY);
             }
         }
     }
@@ -72,19 +97,35 @@ bool validateFrames(const Scene& scene, const std::vector<Draw>& draws, int fram
         out << strprintf("%-20s %12.3e %12.3e %s\n", ids[s].c_str(), most, sum / (frames - 1),
                          perFrame.c_str());
         if (!failures[s].empty())
-            out << strprintf("  %s FAIL (over %.1e off edge-ambiguous pixels):%s reproduce with "
-                             "oitref render --scene '%s' --strategy %s --width %d --height %d "
-                             "--frames F+1 --debug-pixel x,y (and the strategy options used "
-                             "here)\n",
-                             ids[s].c_str(), o.tolerance, failures[s].c_str(), o.scene.c_str(),
-                             ids[s].c_str(), scene.camera.width, scene.camera.height);
+            out << strprintf("  %s FAIL (over its bound):%s reproduce with oitref render --scene "
+                             "'%s' --strategy %s --width %d --height %d --frames F+1 "
+                             "--debug-pixel x,y (and the strategy options used here)\n",
+                             ids[s].c_str(), failures[s].c_str(), o.scene.c_str(), ids[s].c_str(),
+                             scene.camera.width, scene.camera.height);
     }
     return failed;
+}
+
+// What the verdict line says beyond pass or fail, for the classes that have more to say.
+void printClassDetails(const std::string& id, const Verdict& v, const ValidateCommandOptions& o,
+                       std::ostream& out) {
+    const Guarantee& g = v.guarantee;
+    if (g.kind == ToleranceClass::ExactWithinLayers && v.beyond > 0)
+        out << strprintf("  %s: %llu pixels deeper than its %d-fragment array, max abs %.3e "
+                         "there (%s)\n",
+                         id.c_str(), (unsigned long long)v.beyond, g.layers, v.beyondMaxAbs,
+                         o.strict ? "judged: --strict" : "reported apart; --strict judges them");
+    if (g.kind == ToleranceClass::Bounded)
+        out << strprintf("  %s: bound (1 - %.4g) C per pixel plus rounding; the worst pixel "
+                         "(%d,%d) is at %.3g of it\n",
+                         id.c_str(), g.saturation, v.worstX, v.worstY, v.worstRatio);
 }
 
 }  // namespace
 
 int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
+    if (o.tolerance && !(std::isfinite(*o.tolerance) && *o.tolerance >= 0))
+        throw InputError(strprintf("--tolerance %g: expected a finite number >= 0", *o.tolerance));
     Scene scene = loadScene(o.scene);
     applyResolution(o.width, o.height, scene);
     const std::vector<std::string> ids = selectStrategies(o.strategy);
@@ -112,28 +153,28 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
         return staged->path(name);
     };
 
-    // The ground truth, and its all-opaque variant for strategies that ignore alpha.
-    const ReferenceResult reference =
-        renderReference(input, scene.background, {o.threads, false, std::nullopt});
-    std::optional<ReferenceResult> opaqueReference;
-    out << strprintf("scene %s, %dx%d, %d threads: reference %.2f ms, %llu edge-ambiguous pixels\n",
+    Truths truths(input, scene.background, o.threads);
+    const ReferenceResult& reference = truths.composited();
+    out << strprintf("scene %s, %dx%d, %d threads: reference %.2f ms, %llu edge-ambiguous pixels "
+                     "(a boundary edge within a sub-pixel of the centre: a GPU may differ there, "
+                     "oitref's strategies may not)\n",
                      o.scene.c_str(), scene.camera.width, scene.camera.height, o.threads,
                      reference.stats.totalMs,
                      (unsigned long long)reference.stats.edgeAmbiguousPixels);
-    out << strprintf("%-20s %-11s %10s %10s %10s %7s %9s %9s %9s %7s  %s\n", "strategy", "class",
-                     "max abs", "mean abs", "RMSE", "PSNR", "% >1/255", "over tol", "ms", "x ref",
+    out << strprintf("%-20s %-11s %10s %10s %10s %7s %9s %10s %9s %7s  %s\n", "strategy", "class",
+                     "max abs", "mean abs", "RMSE", "PSNR", "% >1/255", "over bound", "ms", "x ref",
                      "result");
     RenderOptions renderOptions{o.threads, o.mode, o.strategyOptions};
     renderOptions.lightGrid = o.lightGrid;
     Renderer renderer(renderOptions);
     Image image;
     bool failed = false;
+    // Per class (in the order of ToleranceClass): strategies judged, and those that kept their
+    // guarantee.
+    std::map<std::pair<ToleranceClass, std::string>, std::pair<int, int>> byClass;
     for (const std::string& id : ids) {
         const StrategyEntry& entry = *findStrategy(id);
-        if (entry.ignoresAlpha && !opaqueReference)
-            opaqueReference =
-                renderReference(input, scene.background, {o.threads, true, std::nullopt});
-        const ReferenceResult& truth = entry.ignoresAlpha ? *opaqueReference : reference;
+        const ReferenceResult& truth = truths.of(entry);
         RenderStats stats;
         try {
             stats = renderer.render(input, scene.background, id, image);
@@ -142,29 +183,40 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
         }
         for (const std::string& w : stats.report.warnings)
             out << strprintf("  %s: warning: %s\n", id.c_str(), w.c_str());
-        const ImageComparison c =
-            compareImages(image, truth.image, o.tolerance, truth.edgeAmbiguous,
-                          path(strategyFileStem(id) + ".error.png"));
-        const bool exact =
-            o.exact || toleranceClass(entry, o.strategyOptions) == ToleranceClass::Exact;
-        const bool fail = exact && c.pixelsOverTolerance > 0;
-        failed |= fail;
-        out << strprintf("%-20s %-11s %10.3e %10.3e %10.3e %7.2f %9.4g %9llu %9.2f %7.2f  %s\n",
-                         id.c_str(), exact ? "exact" : "approximate", c.maxAbs, c.meanAbs, c.rmse,
-                         c.psnr, 100.0 * c.shareOver8Bit, (unsigned long long)c.pixelsOverTolerance,
-                         stats.totalMs, stats.totalMs / truth.stats.totalMs,
-                         fail    ? "FAIL"
-                         : exact ? "pass"
-                                 : "reported");
-        if (fail)
+        const ImageComparison c = compareImages(image, truth.image, 1.0 / 255.0, {},
+                                                path(strategyFileStem(id) + ".error.png"));
+        const Verdict v = judge(image, truth, guaranteeFor(entry, o), {o.strict, o.tolerance});
+        const bool judged = v.guarantee.kind != ToleranceClass::Approximate;
+        failed |= !v.pass;
+        auto& [count, passed] = byClass[{v.guarantee.kind, guaranteeName(v.guarantee)}];
+        ++count;
+        passed += v.pass ? 1 : 0;
+        out << strprintf("%-20s %-11s %10.3e %10.3e %10.3e %7.2f %9.4g %10s %9.2f %7.2f  %s\n",
+                         id.c_str(), guaranteeName(v.guarantee).c_str(), c.maxAbs, c.meanAbs,
+                         c.rmse, c.psnr, 100.0 * c.shareOver8Bit,
+                         judged ? std::to_string(v.overBound).c_str() : "-", stats.totalMs,
+                         stats.totalMs / truth.stats.totalMs,
+                         !v.pass  ? "FAIL"
+                         : judged ? "pass"
+                                  : "reported");
+        printClassDetails(id, v, o, out);
+        if (!v.pass)
             out << strprintf(
-                "  worst pixel %d,%d; reproduce: oitref render --scene '%s' --strategy "
-                "%s --width %d --height %d --debug-pixel %d,%d (and the strategy options used "
-                "here)\n",
-                c.worstCountedX, c.worstCountedY, o.scene.c_str(), id.c_str(), scene.camera.width,
-                scene.camera.height, c.worstCountedX, c.worstCountedY);
+                "  worst pixel %d,%d at %.3g times its bound (%llu of the pixels over it "
+                "edge-ambiguous); reproduce: oitref render --scene '%s' --strategy %s --width "
+                "%d --height %d --debug-pixel %d,%d (and the strategy options used here)\n",
+                v.worstX, v.worstY, v.worstRatio, (unsigned long long)v.ambiguousOver,
+                o.scene.c_str(), id.c_str(), scene.camera.width, scene.camera.height, v.worstX,
+                v.worstY);
         if (staged) writeExr(staged->path(strategyFileStem(id) + ".exr"), image);
     }
+    std::string summary;
+    for (const auto& [key, counts] : byClass)
+        summary +=
+            key.first == ToleranceClass::Approximate
+                ? strprintf(" %s: %d reported;", key.second.c_str(), counts.first)
+                : strprintf(" %s: %d of %d pass;", key.second.c_str(), counts.second, counts.first);
+    out << "verdict by class:" << summary << "\n";
     if (frames > 1) failed |= validateFrames(scene, draws, frames, ids, renderer, o, out);
     if (staged) {
         writeExr(staged->path("reference.exr"), reference.image, reference.edgeAmbiguous);

@@ -1,6 +1,6 @@
 // `oitref validate`: renders strategies and the ground truth of a scene, compares each strategy
-// with it, prints one row per strategy, writes error heat maps, and fails when a strategy of
-// the exact class is off by more than the tolerance on a pixel that is not edge-ambiguous.
+// with it, prints one row per strategy, writes error heat maps, and fails when a strategy breaks
+// the guarantee of its tolerance class (app/verdict.h) on some pixel.
 #pragma once
 
 #include "oit/strategy.h"
@@ -23,18 +23,22 @@ struct ValidateCommandOptions {
     // error from one frame to the next (seed 001 Fig. 4.1).
     std::optional<int> frames;
     int threads = 0;
-    double tolerance = 1e-5;  // of the exact class
+    // A fixed absolute tolerance for the exact classes instead of the bound derived from float
+    // rounding (oit/tolerance.h); finite and >= 0.
+    std::optional<double> tolerance;
     // Holds approximate strategies to the exact class too: for scenes where one is exact by
     // construction (blend-unsorted on geometry submitted back to front).
     bool exact = false;
+    // Exact within K layers: judge the pixels deeper than the array too.
+    bool strict = false;
     ExecutionMode mode = ExecutionMode::TileParallel;
     StrategyOptions strategyOptions;
     LightGridSettings lightGrid;  // the strategies' light culling; the ground truth lights all
 };
 
-// The figures of the first frame are the main table. Exit code 0 when every exact strategy
-// passes on every frame validated, 3 when one fails (its row says FAIL, and the
-// command that shows its worst pixel is printed).
+// The figures of the first frame are the main table. Exit code 0 when every strategy keeps its
+// guarantee on every frame validated, 3 when one does not (its row says FAIL, and the command
+// that shows its worst pixel is printed).
 int runValidate(const ValidateCommandOptions& options, std::ostream& out);
 
 }  // namespace oitref

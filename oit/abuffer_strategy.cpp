@@ -37,6 +37,7 @@ constexpr int kMaxGrowPasses = 4;
 struct TileCounters {
     std::uint64_t generated = 0, zCulled = 0, opaqueWritten = 0, stored = 0, saturated = 0;
     std::uint64_t overflow = 0, steps = 0, retries = 0, abandoned = 0, arrayDropped = 0;
+    std::uint64_t pixelsBeyondArray = 0;  // post-sort lists longer than the array
     std::uint64_t surfacesStored = 0;  // stored fragments whose record holds their surface
     std::uint64_t composited = 0, maxList = 0, pagesWanted = 0, maxBlockPages = 0;
     std::uint64_t insertNs = 0, resolveNs = 0;
@@ -58,6 +59,7 @@ struct TileCounters {
         sum(retries, o.retries);
         sum(abandoned, o.abandoned);
         sum(arrayDropped, o.arrayDropped);
+        sum(pixelsBeyondArray, o.pixelsBeyondArray);
         sum(surfacesStored, o.surfacesStored);
         sum(composited, o.composited);
         sum(pagesWanted, o.pagesWanted);
@@ -463,6 +465,7 @@ public:
             {"abandoned_records", double(t.abandoned)},
             {"composited", double(t.composited)},
             {"postsort_array_dropped", double(t.arrayDropped)},
+            {"postsort_pixels_beyond_array", double(t.pixelsBeyondArray)},
             {"record_bytes", double(kRecordBytes)},
             {"pool_records", double(storage_->poolRecords())},
             // What the frame's lists hold at once on a GPU (seed 000's budget question): a pool
@@ -500,10 +503,12 @@ public:
             r.warnings.push_back("A-buffer grew from " + std::to_string(initialRecords_) + " to " +
                                  std::to_string(storage_->poolRecords()) + " records");
         if (t.arrayDropped > 0)
-            r.warnings.push_back(std::to_string(t.arrayDropped) +
-                                 " fragments lay beyond the post-sort array of " +
+            r.warnings.push_back(std::to_string(t.pixelsBeyondArray) + " pixels held more than the " +
                                  std::to_string(options_.postsortArray) +
-                                 " and were ignored: pixels with more fragments are wrong");
+                                 " fragments of the post-sort array; their " +
+                                 std::to_string(t.arrayDropped) +
+                                 " farthest were left out: such a pixel is exact only if its "
+                                 "transparent surfaces in front of the nearest opaque one fit");
         return r;
     }
 
@@ -699,19 +704,30 @@ private:
                 if (!blend(keyOf(taken), linkRecord(taken))) return;
             }
         } else if constexpr (V.resolve == ListResolve::PostSort) {
-            // Yang et al. 2010: copy into a fixed local array, insertion sort, composite. The
-            // list is newest first, so what lies beyond the array is what was drawn first.
+            // Yang et al. 2010: copy into a fixed local array, insertion sort, composite. A
+            // longer list keeps its `capacity` nearest fragments (the insertion drops the
+            // farthest once the array is full), so which fragments survive does not depend on
+            // the list's order, the order of arrival, which the threads decide in the contended
+            // mode; and a pixel is exact whenever its transparent surfaces in front of the
+            // nearest opaque one fit the array.
             std::array<Entry, 64> local;
             const int capacity = options_.postsortArray;
             int n = 0;
+            bool beyond = false;
             for (Link l = st.head(slot, 0); l != kEndLink; l = st.record(linkRecord(l)).next) {
+                const Entry e{keyOf(l), linkRecord(l)};
                 if (n == capacity) {
                     ++c.arrayDropped;
-                    continue;
+                    beyond = true;
+                    if (!(e < local[std::size_t(n - 1)])) continue;
+                    --n;  // the farthest kept so far makes room
                 }
-                local[std::size_t(n++)] = {keyOf(l), linkRecord(l)};
+                int j = n++;
+                for (; j > 0 && e < local[std::size_t(j - 1)]; --j)
+                    local[std::size_t(j)] = local[std::size_t(j - 1)];
+                local[std::size_t(j)] = e;
             }
-            insertionSort(local.data(), local.data() + n);
+            c.pixelsBeyondArray += beyond ? 1 : 0;
             for (int i = 0; i < n; ++i)
                 if (!blend(local[std::size_t(i)].key, local[std::size_t(i)].record)) return;
         } else {

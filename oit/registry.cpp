@@ -77,7 +77,7 @@ constexpr std::array kStrategies = {
     StrategyEntry{"ppll-postsort",
                   "linked lists, insertion sort of up to 16/32/64 fragments at resolve (exact "
                   "within the array)",
-                  "000 §5 PostSort, 001 §3.4", ToleranceClass::Exact, false,
+                  "000 §5 PostSort, 001 §3.4", ToleranceClass::ExactWithinLayers, false,
                   &makeABufferStrategy<kPpllPostSort>},
     StrategyEntry{
         "ppll-postmerge16", "linked lists, chunks of 16 sorted and merged at resolve (exact)",
@@ -87,13 +87,13 @@ constexpr std::array kStrategies = {
                   &makeABufferStrategy<kPresortLf>},
     StrategyEntry{"presort-lf*",
                   "presort-lf with early termination at the saturation threshold (bounded error)",
-                  "000 §4.2 Fig. 6, §5 PreSortLF*", ToleranceClass::Approximate, false,
+                  "000 §4.2 Fig. 6, §5 PreSortLF*", ToleranceClass::Bounded, false,
                   &makeABufferStrategy<kPresortLfEarly>},
     StrategyEntry{"presort-lf-merge2", "two lock-free sorted lists per pixel, merged (exact)",
                   "000 §5 PreSortLFMerge2", ToleranceClass::Exact, false,
                   &makeABufferStrategy<kPresortLfMerge2>},
     StrategyEntry{"presort-lf-merge2*", "presort-lf-merge2 with early termination (bounded error)",
-                  "000 §5 PreSortLFMerge2*", ToleranceClass::Approximate, false,
+                  "000 §5 PreSortLFMerge2*", ToleranceClass::Bounded, false,
                   &makeABufferStrategy<kPresortLfMerge2Early>},
     StrategyEntry{"presort-lf-bp",
                   "presort-lf with a back pointer to the last record: O(1) insertion front to "
@@ -104,7 +104,7 @@ constexpr std::array kStrategies = {
                   "000 §5 PreSortCS", ToleranceClass::Exact, false,
                   &makeABufferStrategy<kPresortCs>},
     StrategyEntry{"presort-cs*", "presort-cs with early termination (bounded error)",
-                  "000 §5 PreSortCS*", ToleranceClass::Approximate, false,
+                  "000 §5 PreSortCS*", ToleranceClass::Bounded, false,
                   &makeABufferStrategy<kPresortCsEarly>},
 };
 
@@ -114,9 +114,24 @@ std::span<const StrategyEntry> strategyRegistry() {
     return kStrategies;
 }
 
-ToleranceClass toleranceClass(const StrategyEntry& entry, const StrategyOptions& options) {
-    if (entry.exactWithAllLayers && options.peel.layers > 0) return ToleranceClass::Approximate;
-    return entry.tolerance;
+Guarantee guaranteeOf(const StrategyEntry& entry, const StrategyOptions& options) {
+    if (entry.exactWithAllLayers && options.peel.layers > 0) return {ToleranceClass::Approximate};
+    switch (entry.tolerance) {
+    case ToleranceClass::ExactWithinLayers:
+        return {entry.tolerance, options.abuffer.postsortArray, 0.0};
+    case ToleranceClass::Bounded: return {entry.tolerance, 0, options.abuffer.saturation};
+    default: return {entry.tolerance};
+    }
+}
+
+std::string guaranteeName(const Guarantee& g) {
+    switch (g.kind) {
+    case ToleranceClass::Exact: return "exact";
+    case ToleranceClass::ExactWithinLayers: return "exact<=" + std::to_string(g.layers);
+    case ToleranceClass::Bounded: return "bounded";
+    case ToleranceClass::Approximate: break;
+    }
+    return "approximate";
 }
 
 const StrategyEntry* findStrategy(std::string_view id) {

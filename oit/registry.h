@@ -11,17 +11,29 @@
 
 namespace oitref {
 
-// How `oitref validate` judges a strategy against the ground truth.
+// What a strategy guarantees against the ground truth, and so how `oitref validate` judges
+// it (docs/reference.md "Tolerance classes"; the bounds are oit/tolerance.h's).
 enum class ToleranceClass {
-    Exact,        // max abs error <= 1e-5 on every pixel that is not edge-ambiguous, or it fails
+    Exact,  // every pixel within the float rounding of a composite (tolerance::exact)
+    // Exact on every pixel whose transparent surfaces in front of the nearest opaque one fit
+    // an array of K; deeper pixels are reported apart and fail only under --strict.
+    ExactWithinLayers,
+    // Within a derived bound: early termination at saturation t, (1 - t) C (plus rounding).
+    Bounded,
     Approximate,  // its error figures are reported; regression thresholds live in the tests
+};
+
+struct Guarantee {
+    ToleranceClass kind = ToleranceClass::Approximate;
+    int layers = 0;         // ExactWithinLayers: K
+    double saturation = 0;  // Bounded: t
 };
 
 struct StrategyEntry {
     std::string_view id;       // the command-line name (DESIGN.md's catalogue)
     std::string_view summary;  // one line: what it does and whether it is exact
     std::string_view source;   // the seed section it follows
-    ToleranceClass tolerance;
+    ToleranceClass tolerance;  // with the default options; guaranteeOf gives the parameters
     bool ignoresAlpha;  // its exact answer is the all-opaque reference (the `opaque` strategy)
     std::unique_ptr<Strategy> (*create)(const StrategyOptions&);
     // Exact only when it peels every layer: a layer limit (PeelOptions) makes it approximate.
@@ -30,8 +42,11 @@ struct StrategyEntry {
 
 std::span<const StrategyEntry> strategyRegistry();
 
-// The class the strategy is judged by with these options.
-ToleranceClass toleranceClass(const StrategyEntry& entry, const StrategyOptions& options);
+// What the strategy guarantees with these options.
+Guarantee guaranteeOf(const StrategyEntry& entry, const StrategyOptions& options);
+
+// The class's name as `validate` prints it ("exact", "exact<=64", "bounded", "approximate").
+std::string guaranteeName(const Guarantee& g);
 
 // nullptr when no strategy has that id.
 const StrategyEntry* findStrategy(std::string_view id);

@@ -104,24 +104,51 @@ TEST(ABufferCounters, FollowFigure10) {
     }
 }
 
-// Yang et al.'s array holds N fragments; the list is newest first, so beyond N the first drawn
-// are left out: back to front those are the farthest, front to back the nearest.
-TEST(PostSort, BeyondTheArrayKeepsTheLastDrawn) {
+// Yang et al.'s array holds N fragments; beyond N the nearest N are kept, whatever the order
+// the list holds them in (the order of arrival): drawn back to front or front to back, the
+// image is the composite of the 16 nearest planes, and the pixels and fragments left out are
+// counted.
+TEST(PostSort, BeyondTheArrayKeepsTheNearest) {
     StrategyOptions o;
     o.abuffer.postsortArray = 16;
     const RenderOptions options{2, ExecutionMode::TileParallel, o};
     const std::string planes = "planes:width=24,height=16,n=20,alpha=0.5,order=";
-    const RenderResult b2f = renderWith(Frame(planes + "b2f"), "ppll-postsort", options);
-    EXPECT_LE(worstAgainst(b2f.image, planesComposite(0, 16, 0.5)), 1e-6);
-    const RenderResult f2b = renderWith(Frame(planes + "f2b"), "ppll-postsort", options);
-    EXPECT_LE(worstAgainst(f2b.image, planesComposite(4, 20, 0.5)), 1e-6);
-    EXPECT_EQ(f2b.stats.report.counter("postsort_array_dropped"), 24.0 * 16.0 * 4.0);
-    ASSERT_EQ(f2b.stats.report.warnings.size(), 1u);
-    EXPECT_NE(f2b.stats.report.warnings[0].find("post-sort array of 16"), std::string::npos);
+    for (const char* order : {"b2f", "f2b"}) {
+        const RenderResult r = renderWith(Frame(planes + order), "ppll-postsort", options);
+        EXPECT_LE(worstAgainst(r.image, planesComposite(0, 16, 0.5)), 1e-6) << order;
+        EXPECT_EQ(r.stats.report.counter("postsort_array_dropped"), 24.0 * 16.0 * 4.0) << order;
+        EXPECT_EQ(r.stats.report.counter("postsort_pixels_beyond_array"), 24.0 * 16.0) << order;
+        ASSERT_EQ(r.stats.report.warnings.size(), 1u);
+        EXPECT_NE(r.stats.report.warnings[0].find("fragments of the post-sort array"),
+                  std::string::npos);
+    }
     // Within the array it is exact.
     const RenderResult fits = renderWith(Frame(planes + "f2b"), "ppll-postsort", {2});
     EXPECT_LE(worstAgainst(fits.image, planesComposite(0, 20, 0.5)), 1e-6);
     EXPECT_TRUE(fits.stats.report.warnings.empty());
+}
+
+// The contended mode: threads insert into the same lists in an order that changes from run to
+// run, and the post-sort array keeps the nearest fragments whatever that order: the image is
+// the tile-parallel one, bit for bit, on pixels beyond the array too.
+TEST(PostSort, BeyondTheArrayTheContendedModeIsDeterministic) {
+    StrategyOptions o;
+    o.abuffer.postsortArray = 16;
+    const Frame frame("planes:n=40,alpha=0.2,width=64,height=64");
+    const RenderResult tiles =
+        renderWith(frame, "ppll-postsort", {2, ExecutionMode::TileParallel, o});
+    ASSERT_GT(tiles.stats.report.counter("postsort_pixels_beyond_array"), 0.0)
+        << "the scene must overflow the array";
+    for (int run = 0; run < 4; ++run) {
+        const RenderResult contended =
+            renderWith(frame, "ppll-postsort", {2, ExecutionMode::Contended, o});
+        int differ = 0;
+        for (std::size_t i = 0; i < tiles.image.color.size(); ++i)
+            differ += contended.image.color[i] != tiles.image.color[i];
+        EXPECT_EQ(differ, 0) << "pixels that differ from the tile-parallel image, run " << run;
+        EXPECT_EQ(contended.stats.report.counter("postsort_pixels_beyond_array"),
+                  tiles.stats.report.counter("postsort_pixels_beyond_array"));
+    }
 }
 
 TEST(PostSort, ArraySizeAndSaturationAreChecked) {
