@@ -21,7 +21,8 @@ Verdict judge(const Image& image, const ReferenceResult& truth, const Guarantee&
         if (guarantee.kind == ToleranceClass::ExactWithinLayers &&
             layers > std::uint32_t(guarantee.layers)) {
             ++v.beyond;
-            v.beyondMaxAbs = std::max({v.beyondMaxAbs, error[0], error[1], error[2], error[3]});
+            for (const double e : error)
+                v.beyondMaxAbs = std::isnan(e) ? e : std::max(v.beyondMaxAbs, e);
             if (!options.strict) continue;
         }
         const double rounding =
@@ -32,8 +33,11 @@ Verdict judge(const Image& image, const ReferenceResult& truth, const Guarantee&
             if (guarantee.kind == ToleranceClass::Bounded)
                 bound += tolerance::earlyTermination(guarantee.saturation,
                                                      c == 3 ? 1.0 : double(truth.brightest[i]));
-            // A zero bound (nothing composited, no rounding) takes only the exact value.
-            const double ratio = bound > 0 ? error[c] / bound : (error[c] > 0 ? INFINITY : 0.0);
+            // A NaN error is over every bound, and so is any error over a zero bound (a fixed
+            // --tolerance 0 admits the exact value only).
+            const double ratio = !(error[c] <= bound) ? INFINITY
+                                 : bound > 0          ? error[c] / bound
+                                                      : 0.0;
             worst = std::max(worst, ratio);
         }
         ++v.judged;

@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <thread>
 
@@ -20,6 +21,12 @@ Executor::Executor(int threads) : threads_(threads) {
 }
 
 Executor::~Executor() = default;
+
+void Executor::parallelForChunks(std::size_t count, std::size_t chunk,
+                                 const std::function<void(std::size_t, std::size_t)>& body) const {
+    parallelFor((count + chunk - 1) / chunk,
+                [&](std::size_t c) { body(c * chunk, std::min(count, (c + 1) * chunk)); });
+}
 
 void Executor::parallelFor(std::size_t count, const std::function<void(std::size_t)>& body) const {
     if (!arena_) {

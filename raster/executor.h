@@ -21,6 +21,10 @@ public:
     int threads() const { return threads_; }
     // Calls body(i) for i in [0, count), in any order and concurrently unless synchronous.
     void parallelFor(std::size_t count, const std::function<void(std::size_t)>& body) const;
+    // Calls body(begin, end) for [0, chunk), [chunk, 2 chunk), ... up to count: the split
+    // depends on count and chunk alone, never on the thread count.
+    void parallelForChunks(std::size_t count, std::size_t chunk,
+                           const std::function<void(std::size_t, std::size_t)>& body) const;
 
     // The machine's hardware threads, the default thread count.
     static int hardwareThreads();

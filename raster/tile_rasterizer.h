@@ -181,7 +181,7 @@ inline void rowDepths(double e1, double s1, double e2, double s2, float invArea,
         const float b = static_cast<float>(e2 + dk * s2) * invArea;
         l1[k] = a;
         l2[k] = b;
-        depth[k] = z0 + a * dz1 + b * dz2;
+        depth[k] = planeDepth(z0, dz1, dz2, a, b);
     }
 }
 

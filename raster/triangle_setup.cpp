@@ -35,18 +35,6 @@ EdgeEquation makeEdge(std::int64_t xa, std::int64_t ya, std::int64_t xb, std::in
     return e;
 }
 
-// First pixel whose centre is >= the sub-pixel coordinate v, and last whose centre is <= v.
-int firstPixelAtOrAfter(std::int64_t v) {
-    const std::int64_t s = limits::kSubPixelScale;
-    const std::int64_t n = v - limits::kHalfPixel;
-    return static_cast<int>(n >= 0 ? (n + s - 1) / s : -((-n) / s));
-}
-int lastPixelAtOrBefore(std::int64_t v) {
-    const std::int64_t s = limits::kSubPixelScale;
-    const std::int64_t n = v - limits::kHalfPixel;
-    return static_cast<int>(n >= 0 ? n / s : -((-n + s - 1) / s));
-}
-
 }  // namespace
 
 SetupOutcome setupTriangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
@@ -58,7 +46,7 @@ SetupOutcome setupTriangle(const ClipVertex& v0, const ClipVertex& v1, const Cli
         const glm::dvec4& c = v[i]->clip;
         if (!(c.w > 0.0)) return SetupOutcome::Degenerate;  // only reachable by a zero-area cut
         // The divide and viewport transform in double, in this order (docs/pipeline.md
-        // "Numeric conventions"), so that an independent implementation snaps alike.
+        // "Conventions"), so that an independent implementation snaps alike.
         const double iw = 1.0 / c.w;
         const double xw = (c.x * iw * 0.5 + 0.5) * width;
         const double yw = (0.5 - c.y * iw * 0.5) * height;
@@ -103,10 +91,10 @@ SetupOutcome setupTriangle(const ClipVertex& v0, const ClipVertex& v1, const Cli
 
     const auto [minXs, maxXs] = std::minmax({sx[0], sx[1], sx[2]});
     const auto [minYs, maxYs] = std::minmax({sy[0], sy[1], sy[2]});
-    out.minX = std::max(firstPixelAtOrAfter(minXs), 0);
-    out.maxX = std::min(lastPixelAtOrBefore(maxXs), width - 1);
-    out.minY = std::max(firstPixelAtOrAfter(minYs), 0);
-    out.maxY = std::min(lastPixelAtOrBefore(maxYs), height - 1);
+    out.minX = int(std::max<std::int64_t>(firstPixelAtOrAfter(minXs), 0));
+    out.maxX = int(std::min<std::int64_t>(lastPixelAtOrBefore(maxXs), width - 1));
+    out.minY = int(std::max<std::int64_t>(firstPixelAtOrAfter(minYs), 0));
+    out.maxY = int(std::min<std::int64_t>(lastPixelAtOrBefore(maxYs), height - 1));
     if (out.minX > out.maxX || out.minY > out.maxY) return SetupOutcome::OutsideViewport;
     return SetupOutcome::Emitted;
 }

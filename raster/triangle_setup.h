@@ -12,6 +12,7 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 
@@ -89,6 +90,26 @@ inline void interpolateAttributes(const SetupTriangle& t, float l1, float l2, Fr
     in.normal = m0 * t.normal[0] + m1 * t.normal[1] + m2 * t.normal[2];
     in.uv = m0 * t.uv[0] + m1 * t.uv[1] + m2 * t.uv[2];
     in.viewDepth = m0 * t.viewDepth[0] + m1 * t.viewDepth[1] + m2 * t.viewDepth[2];
+}
+
+// The first pixel whose centre lies at or after the sub-pixel coordinate v, and the last whose
+// centre lies at or before it (pixel i's centre is at i * 256 + 128; exact for negative v too).
+inline std::int64_t firstPixelAtOrAfter(std::int64_t v) {
+    const std::int64_t s = limits::kSubPixelScale, n = v - limits::kHalfPixel;
+    return n >= 0 ? (n + s - 1) / s : -((-n) / s);
+}
+inline std::int64_t lastPixelAtOrBefore(std::int64_t v) {
+    const std::int64_t s = limits::kSubPixelScale, n = v - limits::kHalfPixel;
+    return n >= 0 ? n / s : -((-n + s - 1) / s);
+}
+
+// The window depth at screen-space barycentrics (l1, l2) of vertices 1 and 2: the plane through
+// the vertex depths z0, z0 + dz1, z0 + dz2, in float, clamped to [0, 1]. Rounding can take a
+// sample on an edge a few ulps outside the range of the vertex depths (below 0 beside a vertex
+// at depth 0), and depth keys order as unsigned integers only in [0, 1] (the A-buffer's links,
+// the ground truth's sort). The rasterizer's row loop and the ground truth both call it.
+inline float planeDepth(float z0, float dz1, float dz2, float l1, float l2) {
+    return std::clamp(z0 + l1 * dz1 + l2 * dz2, 0.0f, 1.0f);
 }
 
 // What became of a triangle handed to setup.

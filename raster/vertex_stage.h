@@ -1,6 +1,6 @@
 // Vertex stage: object -> world -> view -> clip, and the per-vertex attributes the fragment
 // stage interpolates. Runs on every vertex of every draw, once per frame. Clip coordinates are
-// computed and kept in double up to snapping (docs/pipeline.md "Numeric conventions"): the
+// computed and kept in double up to snapping (docs/pipeline.md "Conventions"): the
 // snapped vertex then depends on the scene, not on how a float product was rounded, and an
 // independent implementation of the conventions finds the same one.
 #pragma once

@@ -1,9 +1,11 @@
-// The construction of conservative covers (cover.h): up to five candidate triangles around a
-// set-up triangle, or around its part inside the viewport, each rounded to the sub-pixel grid
-// and kept only if an exact check shows the margin and the range; the smallest one wins.
+// The construction of conservative covers (cover.h): up to six candidate triangles around a
+// set-up triangle, around its part inside the viewport, or around that part's bounding box, each
+// rounded to the sub-pixel grid and kept only if an exact check shows the margin and the range;
+// the smallest one wins.
 #include "cover.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -32,15 +34,31 @@ double cross(const Point& a, const Point& b) {
     return a.x * b.y - a.y * b.x;
 }
 
-// A convex polygon that contains every pixel centre the triangle can own.
+// A convex polygon that contains every pixel centre the triangle can own: the triangle (3
+// vertices), its part inside a rectangle (at most 3 + 4), or a rectangle.
 struct Region {
     std::array<Point, 8> v{};
     int count = 0;
+
+    void add(const Point& p) {
+        assert(count < int(v.size()));
+        v[std::size_t(count++)] = p;
+    }
+    // The bounding box: x0, y0, x1, y1.
+    std::array<double, 4> bounds() const {
+        std::array<double, 4> b{v[0].x, v[0].y, v[0].x, v[0].y};
+        for (int i = 1; i < count; ++i) {
+            const Point& p = v[std::size_t(i)];
+            b = {std::min(b[0], p.x), std::min(b[1], p.y), std::max(b[2], p.x),
+                 std::max(b[3], p.y)};
+        }
+        return b;
+    }
 };
 
 struct Candidate {
     std::array<std::int64_t, 3> x{}, y{};
-    CoverTriangle::Kind kind = CoverTriangle::Kind::None;
+    CoverTriangle::Kind kind = CoverTriangle::Kind::Box;
 };
 
 Candidate rounded(const std::array<Point, 3>& p, CoverTriangle::Kind kind) {
@@ -70,14 +88,15 @@ std::optional<Candidate> inflated(const Region& t) {
 // Along the region's longest edge: the bounding rectangle in that edge's frame, grown by the
 // build margin, and the triangle of twice its width and height that has the rectangle
 // inscribed (its base on the rectangle's base, its sides through the top corners). Tight for
-// slivers, where the inflated cover blows up.
-Candidate strip(const Region& r) {
+// slivers, where the inflated cover blows up. Nothing for a region that is a point.
+std::optional<Candidate> strip(const Region& r) {
     int longest = 0;
     double best = -1;
     for (int i = 0; i < r.count; ++i) {
         const double l = glm::length(r.v[std::size_t((i + 1) % r.count)] - r.v[std::size_t(i)]);
         if (l > best) best = l, longest = i;
     }
+    if (!(best > 0)) return std::nullopt;
     const Point p = r.v[std::size_t(longest)];
     const Point u = (r.v[std::size_t((longest + 1) % r.count)] - p) / best;
     Point centroid(0.0);
@@ -110,12 +129,8 @@ Candidate box(double x0, double y0, double x1, double y1) {
 }
 
 Candidate box(const Region& r) {
-    double x0 = r.v[0].x, x1 = x0, y0 = r.v[0].y, y1 = y0;
-    for (int i = 1; i < r.count; ++i) {
-        x0 = std::min(x0, r.v[std::size_t(i)].x), x1 = std::max(x1, r.v[std::size_t(i)].x);
-        y0 = std::min(y0, r.v[std::size_t(i)].y), y1 = std::max(y1, r.v[std::size_t(i)].y);
-    }
-    return box(x0, y0, x1, y1);
+    const std::array<double, 4> b = r.bounds();
+    return box(b[0], b[1], b[2], b[3]);
 }
 
 // The area of `c` when it lies in the range and every vertex of `r` is at least the margin
@@ -129,14 +144,14 @@ std::optional<double> verifiedArea(const Candidate& c, const Region& r, std::int
     const std::int64_t area2 =
         (c.x[1] - c.x[0]) * (c.y[2] - c.y[0]) - (c.y[1] - c.y[0]) * (c.x[2] - c.x[0]);
     if (area2 == 0) return std::nullopt;
-    const double inside = area2 > 0 ? 1.0 : -1.0;  // the interior is left of each edge when > 0
+    const double orientation = area2 > 0 ? 1.0 : -1.0;  // > 0: the interior is left of each edge
     for (int i = 0; i < 3; ++i) {
         const std::size_t a = std::size_t(i), b = std::size_t((i + 1) % 3);
         const Point from(double(c.x[a]), double(c.y[a]));
         const Point edge(double(c.x[b] - c.x[a]), double(c.y[b] - c.y[a]));
         const double length = glm::length(edge);
         for (int k = 0; k < r.count; ++k) {
-            const double d = inside * cross(edge, r.v[std::size_t(k)] - from) / length;
+            const double d = orientation * cross(edge, r.v[std::size_t(k)] - from) / length;
             if (!(d >= cover::kMargin + kCheckSlack)) return std::nullopt;
         }
     }
@@ -188,11 +203,11 @@ CoverTriangle coverTriangle(const SetupTriangle& t, int width, int height) {
 
     Candidate best;
     double bestArea = 0;
+    bool found = false;
     const auto consider = [&](const std::optional<Candidate>& c, const Region& r) {
         if (!c) return;
         const std::optional<double> area = verifiedArea(*c, r, cx, cy);
-        if (area && (best.kind == CoverTriangle::Kind::None || *area < bestArea))
-            best = *c, bestArea = *area;
+        if (area && (!found || *area < bestArea)) best = *c, bestArea = *area, found = true;
     };
     if (near) {
         consider(inflated(whole), whole);
@@ -200,7 +215,7 @@ CoverTriangle coverTriangle(const SetupTriangle& t, int width, int height) {
         // rectangle that holds the triangle, which is at least twice the triangle): an
         // inflated cover within that beats them.
         const double area = 0.5 * double(t.area2);
-        if (best.kind == CoverTriangle::Kind::None || bestArea > 4.0 * area) {
+        if (!found || bestArea > 4.0 * area) {
             consider(strip(whole), whole);
             consider(box(whole), whole);
         }
@@ -213,18 +228,17 @@ CoverTriangle coverTriangle(const SetupTriangle& t, int width, int height) {
             consider(strip(clipped), clipped);
             consider(box(clipped), clipped);
         }
+        // Set-up triangles hold a pixel centre of the viewport in their bounding box, so this
+        // rectangle is never empty.
+        const std::array<double, 4> b = whole.bounds();
+        const double x0 = std::max(0.0, b[0]), y0 = std::max(0.0, b[1]);
+        const double x1 = std::min(xMax, b[2]), y1 = std::min(yMax, b[3]);
         Region rect;
-        const double x0 = std::max(0.0, std::min({whole.v[0].x, whole.v[1].x, whole.v[2].x}));
-        const double x1 = std::min(xMax, std::max({whole.v[0].x, whole.v[1].x, whole.v[2].x}));
-        const double y0 = std::max(0.0, std::min({whole.v[0].y, whole.v[1].y, whole.v[2].y}));
-        const double y1 = std::min(yMax, std::max({whole.v[0].y, whole.v[1].y, whole.v[2].y}));
-        if (x0 > x1 || y0 > y1) return {};  // no pixel centre in reach
-        rect.count = 4;
-        rect.v = {Point(x0, y0), Point(x1, y0), Point(x1, y1), Point(x0, y1)};
+        for (const Point& p : {Point(x0, y0), Point(x1, y0), Point(x1, y1), Point(x0, y1)})
+            rect.add(p);
         consider(box(x0, y0, x1, y1), rect);
     }
-    if (best.kind == CoverTriangle::Kind::None)
-        throw std::logic_error("no conservative cover verified for a set-up triangle");
+    if (!found) throw std::logic_error("no conservative cover verified for a set-up triangle");
     CoverTriangle out;
     for (std::size_t i = 0; i < 3; ++i) {
         out.x[i] = std::int32_t(best.x[i]);

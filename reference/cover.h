@@ -2,8 +2,9 @@
 // triangle. A cover contains every pixel centre its triangle can own, each at least
 // cover::kMargin inside every one of its edges, and its vertices lie on the sub-pixel grid in a
 // box around the viewport. With those three properties Embree's float ray-triangle test cannot
-// miss an owned centre (the bound is derived in docs/reference.md "Candidates"), so the search
-// for candidates is conservative by construction and the fill rule alone decides ownership.
+// miss an owned centre (the bound is derived in docs/reference.md "Why no owned pixel centre can
+// be missed"), so the search for candidates is conservative by construction and the fill rule
+// alone decides ownership.
 #pragma once
 
 #include "raster/triangle_setup.h"
@@ -29,17 +30,17 @@ inline constexpr std::int64_t kRange = std::int64_t{1} << 23;
 struct CoverTriangle {
     // How the cover was built (the smallest that verifies is kept):
     enum class Kind : std::uint8_t {
-        None,      // the triangle can own no pixel centre: nothing to trace
         Inflated,  // the triangle scaled about its incentre, edges moved out by the margin
         Strip,     // a triangle around the region's bounding rectangle along its longest edge
         Box,       // a right triangle around the region's axis-aligned bounding box
     };
     std::array<std::int32_t, 3> x{}, y{};  // vertices in sub-pixels
-    Kind kind = Kind::None;
+    Kind kind = Kind::Box;
 };
 
-// The cover of `t` for a width x height viewport. Throws std::logic_error if none verifies,
-// which the construction rules out (the box cover always does).
+// The cover of set-up triangle `t` (whose bounding box holds a pixel centre of the viewport) for
+// a width x height viewport. Throws std::logic_error if none verifies, which the construction
+// rules out (the box cover always does).
 CoverTriangle coverTriangle(const SetupTriangle& t, int width, int height);
 
 }  // namespace oitref

@@ -43,9 +43,9 @@ bool bandMayHoldCentre(const Edge& e, int height) {
     const std::int64_t ax = down ? e.ax : e.bx, ay = down ? e.ay : e.by;
     const std::int64_t dx = down ? std::int64_t{e.bx} - e.ax : std::int64_t{e.ax} - e.bx;
     const std::int64_t dy = std::abs(std::int64_t{e.by} - e.ay);
-    const std::int64_t rowFirst = std::max<std::int64_t>(0, ceilDiv(ay - 1 - half, s));
+    const std::int64_t rowFirst = std::max<std::int64_t>(0, firstPixelAtOrAfter(ay - 1));
     const std::int64_t rowLast =
-        std::min<std::int64_t>(height - 1, floorDiv(ay + dy + 1 - half, s));
+        std::min<std::int64_t>(height - 1, lastPixelAtOrBefore(ay + dy + 1));
     if (rowFirst > rowLast) return false;
     if (dy == 0) return true;  // horizontal, passing a row's strip: decided by forEachBandPixel
     const std::int64_t m = s * dy, reach = dy + std::abs(dx);
@@ -79,11 +79,8 @@ template <class Visit> bool forEachBandPixel(const Edge& e, int width, int heigh
     const std::int64_t ylo = std::min(e.ay, e.by), yhi = std::max(e.ay, e.by);
     const std::int64_t dx = std::int64_t{e.bx} - e.ax, dy = std::int64_t{e.by} - e.ay;
     const double slope = dy == 0 ? 0.0 : double(dx) / double(dy);
-    // The first centre at or after v, and the last at or before, in pixels (s is 2^8).
-    const auto firstAtOrAfter = [&](std::int64_t v) { return ceilDiv(v - half, s); };
-    const auto lastAtOrBefore = [&](std::int64_t v) { return floorDiv(v - half, s); };
-    const std::int64_t rowFirst = std::max<std::int64_t>(0, firstAtOrAfter(ylo - 1));
-    const std::int64_t rowLast = std::min<std::int64_t>(height - 1, lastAtOrBefore(yhi + 1));
+    const std::int64_t rowFirst = std::max<std::int64_t>(0, firstPixelAtOrAfter(ylo - 1));
+    const std::int64_t rowLast = std::min<std::int64_t>(height - 1, lastPixelAtOrBefore(yhi + 1));
     for (std::int64_t row = rowFirst; row <= rowLast; ++row) {
         const std::int64_t cy = row * s + half;
         const std::int64_t y0 = std::max(ylo, cy - 1), y1 = std::min(yhi, cy + 1);
@@ -104,8 +101,8 @@ template <class Visit> bool forEachBandPixel(const Edge& e, int width, int heigh
             lo = e.ax + std::min(ceilDiv(n0, dy), ceilDiv(n1, dy));
             hi = e.ax + std::max(floorDiv(n0, dy), floorDiv(n1, dy));
         }
-        const std::int64_t colFirst = std::max<std::int64_t>(0, firstAtOrAfter(lo - 1));
-        const std::int64_t colLast = std::min<std::int64_t>(width - 1, lastAtOrBefore(hi + 1));
+        const std::int64_t colFirst = std::max<std::int64_t>(0, firstPixelAtOrAfter(lo - 1));
+        const std::int64_t colLast = std::min<std::int64_t>(width - 1, lastPixelAtOrBefore(hi + 1));
         for (std::int64_t col = colFirst; col <= colLast; ++col)
             if (!visit(col, row)) return false;
     }
@@ -120,9 +117,9 @@ std::vector<std::uint8_t> edgeAmbiguousMask(std::span<const SetupTriangle> trian
     // the search for shared edges (an edge and its twin are the same segment: both or neither).
     constexpr std::size_t kChunk = 4096;
     std::vector<std::vector<Edge>> chunks((triangles.size() + kChunk - 1) / kChunk);
-    executor.parallelFor(chunks.size(), [&](std::size_t c) {
-        const std::size_t end = std::min(triangles.size(), (c + 1) * kChunk);
-        for (std::size_t i = c * kChunk; i < end; ++i) {
+    executor.parallelForChunks(triangles.size(), kChunk, [&](std::size_t begin, std::size_t end) {
+        std::vector<Edge>& found = chunks[begin / kChunk];
+        for (std::size_t i = begin; i < end; ++i) {
             const SetupTriangle& t = triangles[i];
             for (int k = 0; k < 3; ++k) {
                 // Edge k runs from vertex k + 1 to vertex k + 2 (triangle_setup.cpp).
@@ -130,7 +127,7 @@ std::vector<std::uint8_t> edgeAmbiguousMask(std::span<const SetupTriangle> trian
                 const bool forward = std::tie(t.x[a], t.y[a]) < std::tie(t.x[b], t.y[b]);
                 const std::size_t p = forward ? a : b, q = forward ? b : a;
                 const Edge e{t.drawIndex, t.x[p], t.y[p], t.x[q], t.y[q], forward};
-                if (bandMayHoldCentre(e, height)) chunks[c].push_back(e);
+                if (bandMayHoldCentre(e, height)) found.push_back(e);
             }
         }
     });

@@ -3,7 +3,8 @@
 // candidate sees every hit and needs RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION (Debian's build
 // asserts on it), for packets too (rtcIntersect8 with the COHERENT flag: 1.3-1.4x faster per
 // ray than rtcIntersect1); robust mode uses the Pluecker test on the stored vertices, whose
-// error the covers' margin absorbs (docs/reference.md "Candidates"); hits arrive unsorted.
+// error the covers' margin absorbs (docs/reference.md "Why no owned pixel centre can be
+// missed"); hits arrive unsorted.
 #include "embree_scene.h"
 
 #include <embree3/rtcore.h>
@@ -54,6 +55,7 @@ struct EmbreeScene::State {
     ErrorSink errors;
     RTCDevice device = nullptr;
     RTCScene scene = nullptr;
+    int version = 0;
 
     void check() {
         const std::lock_guard lock(errors.mutex);
@@ -72,6 +74,13 @@ EmbreeScene::EmbreeScene(std::span<const glm::vec2> triangleVertices, int thread
     s.device = rtcNewDevice(config.c_str());
     if (!s.device) throw EmbreeError("cannot create an Embree device");
     rtcSetDeviceErrorFunction(s.device, onDeviceError, &s.errors);
+    // What the candidate search relies on (docs/reference.md): filters, and no back-face
+    // culling (covers keep the set-up triangles' two windings).
+    if (rtcGetDeviceProperty(s.device, RTC_DEVICE_PROPERTY_BACKFACE_CULLING_ENABLED) != 0)
+        throw EmbreeError("this Embree build culls back faces; the ground truth needs both");
+    if (rtcGetDeviceProperty(s.device, RTC_DEVICE_PROPERTY_FILTER_FUNCTION_SUPPORTED) == 0)
+        throw EmbreeError("this Embree build has no filter functions; the ground truth needs them");
+    s.version = int(rtcGetDeviceProperty(s.device, RTC_DEVICE_PROPERTY_VERSION));
     s.scene = rtcNewScene(s.device);
     // Robust: the Pluecker test on the stored vertices (Triangle4v), the test the covers'
     // margin is derived for; MEDIUM builds without spatial splits, so each triangle sits in one
@@ -103,6 +112,10 @@ EmbreeScene::EmbreeScene(std::span<const glm::vec2> triangleVertices, int thread
 }
 
 EmbreeScene::~EmbreeScene() = default;
+
+int EmbreeScene::version() const {
+    return state_->version;
+}
 
 void EmbreeScene::trianglesAt(const glm::vec2 points[8], int count,
                               std::vector<std::uint32_t> found[8]) const {

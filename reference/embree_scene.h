@@ -23,6 +23,7 @@ class EmbreeScene {
 public:
     // Three window-space (x, y) vertices in pixels per triangle, each exactly representable in
     // float; the triangles lie in the plane z = 0. threads = 0 lets Embree pick for the build.
+    // Throws EmbreeError when the library culls back faces or has no filter functions.
     EmbreeScene(std::span<const glm::vec2> triangleVertices, int threads);
     ~EmbreeScene();
     EmbreeScene(const EmbreeScene&) = delete;
@@ -34,6 +35,10 @@ public:
     // exactly representable in float.
     void trianglesAt(const glm::vec2 points[8], int count,
                      std::vector<std::uint32_t> found[8]) const;
+
+    // The Embree library's version, as 10000 major + 100 minor + patch (31305 for 3.13.5,
+    // which docs/reference.md's bound was read from).
+    int version() const;
 
 private:
     struct State;

@@ -26,37 +26,30 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 }
 
 struct Covers {
-    std::vector<glm::vec2> vertices;      // three per traced cover, in pixels
-    std::vector<std::uint32_t> triangle;  // the set-up triangle of each traced cover
-    std::uint64_t inflated = 0, strip = 0, box = 0, none = 0;
+    std::vector<glm::vec2> vertices;  // three per set-up triangle, in its order, in pixels
+    std::uint64_t inflated = 0, strip = 0, box = 0;
 };
 
-// One cover per set-up triangle that can own a pixel centre, built in parallel in fixed-size
-// chunks (the result does not depend on the thread count).
+// One cover per set-up triangle, built in parallel in fixed-size chunks (the result does not
+// depend on the thread count).
 Covers buildCovers(std::span<const SetupTriangle> triangles, int width, int height,
                    const Executor& executor) {
     std::vector<CoverTriangle> covers(triangles.size());
-    constexpr std::size_t kChunk = 4096;
-    executor.parallelFor((triangles.size() + kChunk - 1) / kChunk, [&](std::size_t c) {
-        const std::size_t end = std::min(triangles.size(), (c + 1) * kChunk);
-        for (std::size_t i = c * kChunk; i < end; ++i)
+    executor.parallelForChunks(triangles.size(), 4096, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i)
             covers[i] = coverTriangle(triangles[i], width, height);
     });
     Covers out;
     out.vertices.reserve(3 * covers.size());
-    out.triangle.reserve(covers.size());
     const float s = 1.0f / float(limits::kSubPixelScale);  // exact: the vertices fit 24 bits
-    for (std::uint32_t i = 0; i < covers.size(); ++i) {
-        const CoverTriangle& c = covers[i];
+    for (const CoverTriangle& c : covers) {
         switch (c.kind) {
-        case CoverTriangle::Kind::None: ++out.none; continue;
         case CoverTriangle::Kind::Inflated: ++out.inflated; break;
         case CoverTriangle::Kind::Strip: ++out.strip; break;
         case CoverTriangle::Kind::Box: ++out.box; break;
         }
         for (std::size_t k = 0; k < 3; ++k)
             out.vertices.emplace_back(float(c.x[k]) * s, float(c.y[k]) * s);
-        out.triangle.push_back(i);
     }
     return out;
 }
@@ -150,7 +143,7 @@ struct PixelTracer {
         const float l1 = static_cast<float>(e[1]) * invArea,
                     l2 = static_cast<float>(e[2]) * invArea;
         const float z0 = t.windowDepth[0];
-        in.windowDepth = z0 + l1 * (t.windowDepth[1] - z0) + l2 * (t.windowDepth[2] - z0);
+        in.windowDepth = planeDepth(z0, t.windowDepth[1] - z0, t.windowDepth[2] - z0, l1, l2);
         in.frontFacing = t.frontFacing;
         in.drawIndex = t.drawIndex;
         in.primitiveIndex = t.primitiveIndex;
@@ -283,10 +276,10 @@ ReferenceResult renderReference(const FrameInput& input, const glm::vec4& backgr
     const Covers covers = buildCovers(frame.triangles, width, height, executor);
     const EmbreeScene scene(covers.vertices, options.threads);
     stats.buildMs = msSince(buildStart);
+    stats.embreeVersion = scene.version();
     stats.coversInflated = covers.inflated;
     stats.coversStrip = covers.strip;
     stats.coversBox = covers.box;
-    stats.coversNone = covers.none;
 
     result.image = Image(width, height);
     const std::size_t pixels = result.image.color.size();
@@ -312,11 +305,9 @@ ReferenceResult renderReference(const FrameInput& input, const glm::vec4& backgr
                     found[i].clear();
                 }
                 scene.trianglesAt(centres, count, found);
-                for (int i = 0; i < count; ++i) {
-                    // Embree's primitive ids number the traced covers.
-                    for (std::uint32_t& id : found[i]) id = covers.triangle[id];
+                // Embree's primitive ids are the set-up triangles' indices.
+                for (int i = 0; i < count; ++i)
                     tracer.resolve(x0 + i, y, found[i], scratch, counters[tile]);
-                }
             }
     });
     stats.traceMs = msSince(traceStart);

@@ -48,9 +48,9 @@ struct ReferenceSurface {
 struct ReferenceStats {
     int width = 0, height = 0, threads = 0;
     std::uint64_t triangles = 0;  // set-up triangles (the rasterizer's, snapped)
-    // How their covers were built (cover.h): inflated, strips around slivers, boxes around
-    // the part of a huge triangle inside the viewport; none = cannot own a pixel centre.
-    std::uint64_t coversInflated = 0, coversStrip = 0, coversBox = 0, coversNone = 0;
+    // How their covers were built (cover.h): inflated, strips around slivers, boxes (around
+    // the triangle, its part inside the viewport, or that part's bounding box).
+    std::uint64_t coversInflated = 0, coversStrip = 0, coversBox = 0;
     std::uint64_t pixels = 0;
     std::uint64_t candidates = 0;  // (pixel, triangle) pairs Embree reported: cover contains centre
     std::uint64_t duplicates = 0;  // the same triangle reported again for one pixel
@@ -59,6 +59,7 @@ struct ReferenceStats {
     std::uint64_t discarded = 0;   // owned, discarded by the material
     std::uint64_t surfaces = 0;    // owned and shaded (behind an opaque one included)
     std::uint64_t edgeAmbiguousPixels = 0;
+    int embreeVersion = 0;  // 31305 = 3.13.5
     double buildMs = 0, traceMs = 0, maskMs = 0, totalMs = 0;
 };
 

@@ -48,6 +48,12 @@ TEST(Verdict, ExactBoundFollowsTheMagnitudeOfTheValue) {
     EXPECT_TRUE(judge(scaled, truth, guarantee("presort-lf"), {}).pass);
     EXPECT_FALSE(judge(scaled, truth, guarantee("presort-lf"), {false, 1e-6}).pass)
         << "a fixed absolute tolerance replaces the derived bound";
+    // A NaN is over every bound.
+    Image broken = truth.image;
+    broken.color[i].b = std::nanf("");
+    const Verdict nan = judge(broken, truth, guarantee("presort-lf"), {});
+    EXPECT_FALSE(nan.pass);
+    EXPECT_EQ(glm::ivec2(nan.worstX, nan.worstY), glm::ivec2(5, 3));
 }
 
 TEST(Verdict, ExactWithinLayersReportsDeeperPixelsApart) {

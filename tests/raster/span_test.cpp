@@ -158,5 +158,22 @@ TEST(SpanSink, RowDepthsHaveTheBitsOfThePerPixelFormula) {
     }
 }
 
+// A sample on the edge opposite the one vertex at depth 1 (the others at 0): the plane gives 1 -
+// l1 - l2, which float rounding takes below 0 for some edge values, where the depth key would
+// sort as the farthest. planeDepth clamps to [0, 1], for the rasterizer and the ground truth.
+TEST(PlaneDepth, StaysInTheUnitRangeOnEdges) {
+    int negative = 0, outside = 0;
+    for (std::int64_t area2 = 1000; area2 < 400000; area2 += 997)
+        for (std::int64_t e1 = 1; e1 < area2; e1 += area2 / 61 + 1) {
+            const float inv = 1.0f / float(area2);
+            const float l1 = float(e1) * inv, l2 = float(area2 - e1) * inv;
+            negative += 1.0f + l1 * -1.0f + l2 * -1.0f < 0.0f;
+            const float z = planeDepth(1.0f, -1.0f, -1.0f, l1, l2);
+            outside += !(z >= 0.0f && z <= 1.0f);
+        }
+    EXPECT_GT(negative, 0) << "the unclamped plane must leave [0, 1] for the test to mean anything";
+    EXPECT_EQ(outside, 0);
+}
+
 }  // namespace
 }  // namespace oitref::test

@@ -45,10 +45,13 @@ double planeDistance(const glm::dvec4& c, int plane, double gx, double gy) {
     }
 }
 
+// Sutherland-Hodgman per plane; a polygon that would outgrow 12 vertices (only rounding can
+// make one) is dropped, as the documentation says.
 std::vector<Vertex> clipPolygon(std::vector<Vertex> poly, double gx, double gy) {
     for (int plane = 0; plane < 6 && poly.size() >= 3; ++plane) {
         std::vector<Vertex> next;
         for (std::size_t i = 0; i < poly.size(); ++i) {
+            if (next.size() + 2 > 12) return {};
             const Vertex &cur = poly[i], &nxt = poly[(i + 1) % poly.size()];
             const double dc = planeDistance(cur.clip, plane, gx, gy);
             const double dn = planeDistance(nxt.clip, plane, gx, gy);
@@ -71,6 +74,7 @@ struct Snapped {
     std::int64_t x = 0, y = 0;  // sub-pixels
     double depth = 0;           // window depth, rounded to float as the convention says
     double invW = 0;
+    bool valid = false;  // w > 0: a triangle with a vertex at w <= 0 is dropped
     Vertex v;
 };
 
@@ -81,8 +85,10 @@ std::int64_t snapCoordinate(double window) {
 }
 
 Snapped snap(const Vertex& v, int width, int height) {
-    const double iw = 1.0 / v.clip.w;
     Snapped s;
+    if (!(v.clip.w > 0)) return s;
+    s.valid = true;
+    const double iw = 1.0 / v.clip.w;
     s.x = snapCoordinate((v.clip.x * iw * 0.5 + 0.5) * width);
     s.y = snapCoordinate((0.5 - v.clip.y * iw * 0.5) * height);
     s.depth = double(float(std::clamp(v.clip.z * iw * 0.5 + 0.5, 0.0, 1.0)));
@@ -195,6 +201,7 @@ std::vector<FanTriangle> setUp(const FrameInput& input) {
             for (std::size_t i = 1; i + 1 < snapped.size(); ++i) {
                 FanTriangle t;
                 t.v = {snapped[0], snapped[i], snapped[i + 1]};
+                if (!t.v[0].valid || !t.v[1].valid || !t.v[2].valid) continue;
                 t.area2 = cross(t.v[1].x - t.v[0].x, t.v[1].y - t.v[0].y, t.v[2].x - t.v[0].x,
                                 t.v[2].y - t.v[0].y);
                 if (t.area2 == 0) continue;
@@ -224,7 +231,7 @@ std::vector<FanTriangle> setUp(const FrameInput& input) {
 // value of the edge opposite vertex i, so that e[i] / area2 is vertex i's barycentric).
 // Returns false when the material discards it.
 bool shadeAt(const FanTriangle& t, int x, int y, const std::array<std::int64_t, 3>& e,
-             const FrameInput& input, const glm::vec3& eye, OracleSurface& s) {
+             const FrameInput& input, const glm::vec3& eye, bool allOpaque, OracleSurface& s) {
     const double area = double(t.area2);
     const glm::dvec3 b = glm::dvec3(static_cast<double>(e[0]), static_cast<double>(e[1]),
                                     static_cast<double>(e[2])) /
@@ -253,17 +260,17 @@ bool shadeAt(const FanTriangle& t, int x, int y, const std::array<std::int64_t, 
     s.primitive = t.primitive;
     s.fan = t.fan;
     s.depth = depth;
-    s.opaque = f.alpha >= 1.0f;
+    s.opaque = allOpaque || f.alpha >= 1.0f;
     const double a = s.opaque ? 1.0 : std::clamp(double(f.alpha), 0.0, 1.0);
     s.premultiplied = glm::dvec4(glm::dvec3(f.color) * a, a);
+    s.brightest = std::max(
+        {std::abs(double(f.color.r)), std::abs(double(f.color.g)), std::abs(double(f.color.b))});
     return true;
 }
 
-// An edge of an emitted triangle, its end points in lexicographic order, and whether the
-// triangle (positively oriented) runs it that way.
+// A boundary edge's end points.
 struct OracleEdge {
     std::int64_t ax, ay, bx, by;
-    bool forward;
 };
 
 // Whether the square of +-1 sub-pixel around (cx, cy) meets segment (a, b): separating axes x,
@@ -298,8 +305,7 @@ std::vector<std::uint8_t> ambiguousMask(const std::vector<FanTriangle>& triangle
     std::vector<std::uint8_t> mask(std::size_t(width) * std::size_t(height), 0);
     for (const auto& [key, count] : edges) {
         if (count[0] == 1 && count[1] == 1) continue;  // shared by exactly two, opposite ways
-        const OracleEdge e{std::get<1>(key), std::get<2>(key), std::get<3>(key), std::get<4>(key),
-                           true};
+        const OracleEdge e{std::get<1>(key), std::get<2>(key), std::get<3>(key), std::get<4>(key)};
         const PixelRange r =
             centresIn(std::min(e.ax, e.bx) - 1, std::max(e.ax, e.bx) + 1, std::min(e.ay, e.by) - 1,
                       std::max(e.ay, e.by) + 1, width, height);
@@ -328,7 +334,7 @@ glm::dvec4 compositeFrontToBack(const std::vector<const OracleSurface*>& surface
     return color + transmittance * background;
 }
 
-OracleResult renderOracle(const FrameInput& input, const glm::vec4& background) {
+OracleResult renderOracle(const FrameInput& input, const glm::vec4& background, bool allOpaque) {
     const int width = input.view.width, height = input.view.height;
     OracleResult r;
     r.width = width;
@@ -350,12 +356,18 @@ OracleResult renderOracle(const FrameInput& input, const glm::vec4& background) 
                     e[k] = edgeAt(a, b, px, py);
                 }
                 OracleSurface s;
-                if (inside && shadeAt(t, int(x), int(y), e, input, eye, s))
+                if (inside && shadeAt(t, int(x), int(y), e, input, eye, allOpaque, s))
                     r.surfaces[std::size_t(y) * std::size_t(width) + std::size_t(x)].push_back(s);
             }
     }
-    r.color.resize(r.surfaces.size());
-    for (std::size_t i = 0; i < r.surfaces.size(); ++i) {
+    const std::size_t pixels = r.surfaces.size();
+    r.color.resize(pixels);
+    r.transparentCount.assign(pixels, 0);
+    r.opaqueDepth.assign(pixels, 1.0);
+    r.magnitude.assign(pixels, 0.0);
+    r.brightest.assign(pixels, 0.0);
+    const glm::dvec4 bg(background);
+    for (std::size_t i = 0; i < pixels; ++i) {
         std::vector<OracleSurface>& list = r.surfaces[i];
         std::sort(list.begin(), list.end(), [](const OracleSurface& a, const OracleSurface& b) {
             return std::tie(a.depth, a.draw, a.primitive, a.fan) <
@@ -363,7 +375,21 @@ OracleResult renderOracle(const FrameInput& input, const glm::vec4& background) 
         });
         std::vector<const OracleSurface*> order;
         for (const OracleSurface& s : list) order.push_back(&s);
-        r.color[i] = compositeFrontToBack(order, glm::dvec4(background));
+        r.color[i] = compositeFrontToBack(order, bg);
+        glm::dvec4 sums = glm::abs(bg);
+        double transmittance = 1.0;
+        r.brightest[i] = std::max({std::abs(bg.r), std::abs(bg.g), std::abs(bg.b)});
+        for (const OracleSurface& s : list) {
+            sums += glm::abs(transmittance * s.premultiplied);
+            r.brightest[i] = std::max(r.brightest[i], s.brightest);
+            if (s.opaque) {
+                r.opaqueDepth[i] = s.depth;
+                break;
+            }
+            transmittance *= 1.0 - s.premultiplied.a;
+            ++r.transparentCount[i];
+        }
+        r.magnitude[i] = std::max({sums.r, sums.g, sums.b, sums.a});
     }
     r.edgeAmbiguous = ambiguousMask(triangles, width, height);
     return r;

@@ -19,6 +19,7 @@ struct OracleSurface {
     int fan = 0;       // which triangle of the primitive's clipped polygon
     double depth = 0;  // window depth at the sample, exact up to double rounding
     glm::dvec4 premultiplied{0.0};
+    double brightest = 0;  // the largest colour channel before premultiplication
     bool opaque = false;
 };
 
@@ -28,11 +29,19 @@ struct OracleResult {
     // (depth, draw, primitive, fan), those behind the first opaque one included.
     std::vector<std::vector<OracleSurface>> surfaces;
     std::vector<glm::dvec4> color;  // the front-to-back composite over the background
+    // The reference's AOVs by their definitions (reference_renderer.h): transparent surfaces
+    // in front of the first opaque one, its depth (1 where none), the largest channel sum of
+    // the magnitudes entering the composite, the brightest colour channel composited or of the
+    // background.
+    std::vector<std::uint32_t> transparentCount;
+    std::vector<double> opaqueDepth, magnitude, brightest;
     // The edge-ambiguous mask by its definition (docs/reference.md), pixel by pixel.
     std::vector<std::uint8_t> edgeAmbiguous;
 };
 
-OracleResult renderOracle(const FrameInput& input, const glm::vec4& background);
+// allOpaque: every surface opaque, alpha ignored (ReferenceOptions::allOpaque).
+OracleResult renderOracle(const FrameInput& input, const glm::vec4& background,
+                          bool allOpaque = false);
 
 // The front-to-back composite of `surfaces` in the given order, over `background`.
 glm::dvec4 compositeFrontToBack(const std::vector<const OracleSurface*>& surfaces,

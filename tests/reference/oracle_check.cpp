@@ -89,18 +89,26 @@ std::optional<std::string> comparePixel(const ReferenceResult& ref, const Oracle
     std::vector<const OracleSurface*> own;
     for (const OracleSurface& s : os) own.push_back(&s);
     const bool sameOrder = own == matched;
+    // The AOVs in the reference's order (the oracle's own where no depths nearly tie).
     glm::dvec4 sums = glm::abs(background);  // the magnitudes that enter each channel
-    double transmittance = 1.0;
-    std::uint32_t composited = 0;
+    double transmittance = 1.0, opaqueDepth = 1.0;
+    double brightest =
+        std::max({std::abs(background.r), std::abs(background.g), std::abs(background.b)});
+    std::uint32_t transparent = 0;
     for (const OracleSurface* s : matched) {
         sums += glm::abs(transmittance * s->premultiplied);
-        ++composited;
-        if (s->opaque) break;
+        brightest = std::max(brightest, s->brightest);
+        if (s->opaque) {
+            opaqueDepth = s->depth;
+            break;
+        }
         transmittance *= 1.0 - s->premultiplied.a;
+        ++transparent;
     }
     const double magnitude = std::max({sums.r, sums.g, sums.b, sums.a});
+    // n: the transparent surfaces and the opaque one or the background (verdict.cpp's count).
     const double bound =
-        tolerance::exact(composited, magnitude) + (lit ? kLitRelative * magnitude : 0.0);
+        tolerance::exact(transparent + 1, magnitude) + (lit ? kLitRelative * magnitude : 0.0);
     for (int c = 0; c < 4; ++c) {
         const double got = ref.image.color[i][c];
         const double err = std::max(std::abs(got - inReferenceOrder[c]),
@@ -116,7 +124,25 @@ std::optional<std::string> comparePixel(const ReferenceResult& ref, const Oracle
         return std::string("edge-ambiguous mask: reference ") +
                (ref.edgeAmbiguous[i] ? "marks" : "does not mark") + " it, the definition " +
                (o.edgeAmbiguous[i] ? "does" : "does not");
-    return std::nullopt;
+    // The AOVs validate's bounds are built from, against their definitions.
+    const double aovBound = lit ? kLitRelative : 1e-6;
+    const auto close = [&](double got, double want) {
+        return std::abs(got - want) <= aovBound * std::max(1.0, std::abs(want));
+    };
+    if (ref.image.transparentCount[i] != transparent)
+        why << "transparentCount " << ref.image.transparentCount[i] << ", oracle " << transparent;
+    else if (std::abs(double(ref.image.depth[i]) - opaqueDepth) > kDepthBound)
+        why << "Z " << ref.image.depth[i] << ", oracle " << opaqueDepth;
+    else if (!close(ref.magnitude[i], magnitude))
+        why << "magnitude " << ref.magnitude[i] << ", oracle " << magnitude;
+    else if (!close(ref.brightest[i], brightest))
+        why << "brightest " << ref.brightest[i] << ", oracle " << brightest;
+    else if (sameOrder && (o.transparentCount[i] != transparent ||
+                           !close(o.magnitude[i], magnitude) || !close(o.brightest[i], brightest)))
+        why << "the oracle's AOVs in its own order differ from the same order's";
+    else
+        return std::nullopt;
+    return why.str();
 }
 
 bool hasLitMaterials(const Scene& scene) {

@@ -40,21 +40,25 @@ TEST_P(PropertyFamilies, ReferenceEqualsTheOracle) {
     std::uint64_t first = 0, count = std::uint64_t(family.scenes);
     if (const char* s = std::getenv("OITREF_PROPERTY_SEED")) first = std::stoull(s), count = 1;
     if (const char* s = std::getenv("OITREF_PROPERTY_SCALE")) count *= std::stoull(s);
-    std::uint64_t pixels = 0, surfaces = 0, ambiguous = 0, deepest = 0;
+    std::uint64_t pixels = 0, surfaces = 0, ambiguous = 0, deepest = 0, opaqueScenes = 0;
     double worstRelative = 0;
     int failures = 0;
     for (std::uint64_t seed = first; seed < first + count && failures < 3; ++seed) {
         const Scene scene = family.make(seed);
         const std::vector<Draw> draws = scene.draws();
         const FrameInput input = frameInput(scene, 0, draws);
+        // Every eighth seed also as the all-opaque ground truth (the `opaque` strategy's).
+        const bool allOpaque = seed % 8 == 7;
         ReferenceOptions options;
         options.recordSurfaces = true;
+        options.allOpaque = allOpaque;
         const ReferenceResult ref = renderReference(input, scene.background, options);
-        const test::OracleResult oracle = test::renderOracle(input, scene.background);
+        const test::OracleResult oracle = test::renderOracle(input, scene.background, allOpaque);
         const bool lit = test::hasLitMaterials(scene);
         pixels += ref.stats.pixels;
         surfaces += ref.stats.surfaces;
         ambiguous += ref.stats.edgeAmbiguousPixels;
+        opaqueScenes += allOpaque ? 1 : 0;
         for (const std::uint32_t c : ref.image.transparentCount)
             deepest = std::max<std::uint64_t>(deepest, c);
         for (std::size_t i = 0; i < ref.surfaces.size(); ++i) {
@@ -68,12 +72,13 @@ TEST_P(PropertyFamilies, ReferenceEqualsTheOracle) {
                 failureDir() / (std::string(family.name) + "-" + std::to_string(seed) + ".json");
             const std::string summary = "property test: family " + std::string(family.name) +
                                         ", seed " + std::to_string(seed) + ", pixel " +
-                                        std::to_string(x) + "," + std::to_string(y);
+                                        std::to_string(x) + "," + std::to_string(y) +
+                                        (allOpaque ? ", all surfaces opaque" : "");
             test::writeSceneFile(scene, summary, file);
             ADD_FAILURE() << "REPRODUCE family " << family.name << " seed " << seed << " pixel "
-                          << x << "," << y << ": " << *what << "; scene written to "
-                          << file.string() << "; oitref reference --scene " << file.string()
-                          << " --debug-pixel " << x << "," << y
+                          << x << "," << y << (allOpaque ? " (all opaque)" : "") << ": " << *what
+                          << "; scene written to " << file.string() << "; oitref reference --scene "
+                          << file.string() << " --debug-pixel " << x << "," << y
                           << " (or OITREF_PROPERTY_SEED=" << seed
                           << " oitref_tests --gtest_filter='*PropertyFamilies*" << family.name
                           << "*')";
@@ -82,9 +87,9 @@ TEST_P(PropertyFamilies, ReferenceEqualsTheOracle) {
         }
     }
     std::cout << "[ measured ] family " << family.name << " (" << family.stresses << "): " << count
-              << " scenes from seed " << first << ", " << pixels << " pixels, " << surfaces
-              << " surfaces, up to " << deepest << " layers, " << ambiguous
-              << " edge-ambiguous pixels; largest composite error " << worstRelative
+              << " scenes from seed " << first << " (" << opaqueScenes << " of them all opaque), "
+              << pixels << " pixels, " << surfaces << " surfaces, up to " << deepest << " layers, "
+              << ambiguous << " edge-ambiguous pixels; largest composite error " << worstRelative
               << " of the magnitude\n";
 }
 

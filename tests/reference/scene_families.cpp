@@ -5,6 +5,8 @@
 // intended ones.
 #include "scene_families.h"
 
+#include "raster/limits.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -519,6 +521,44 @@ Scene far(std::uint64_t seed) {
     return s;
 }
 
+// The bound's worst case: the widest viewport (16384 px), one or two rows high, and edges through
+// its pixel centres from vertices out to the guard band on both axes, so that the vertices' and
+// the centres' distances, and Embree's rounding with them, are as large as they get.
+Scene widest(std::uint64_t seed) {
+    Rng r = seeded(seed, 11);
+    Scene s = pixelSpace(limits::kMaxViewport, r.integer(1, 2));
+    background(s, r);
+    const int count = r.integer(1, 4);
+    for (int k = 0; k < count; ++k) {
+        const glm::dvec2 c(r.integer(0, s.camera.width - 1) + 0.5,
+                           r.integer(0, s.camera.height - 1) + 0.5);
+        glm::dvec2 d(r.integer(-64, 64), r.integer(-64, 64));
+        if (d == glm::dvec2(0.0)) d = glm::dvec2(1, 1);
+        // Steps along d from c that keep x in [-16000, 32000] and y in [-16000, 16000].
+        const auto reach = [&](double sign) {
+            double t = 1e9;
+            if (d.x != 0)
+                t = std::min(t, ((sign * d.x > 0 ? 32000.0 : -16000.0) - c.x) / (sign * d.x));
+            if (d.y != 0)
+                t = std::min(t, ((sign * d.y > 0 ? 16000.0 : -16000.0) - c.y) / (sign * d.y));
+            return std::floor(t * r.range(0.5, 1.0));
+        };
+        const glm::dvec2 a = c - reach(-1.0) * d, b = c + reach(1.0) * d;
+        const glm::dvec2 n = glm::normalize(glm::dvec2(-d.y, d.x));
+        const double off = r.chance(0.5) ? r.integer(1, 4) : r.integer(100, 12000);
+        const glm::dvec2 e =
+            glm::clamp(c + r.range(-0.3, 0.3) * (b - a) + (r.chance(0.5) ? off : -off) * n,
+                       glm::dvec2(-16000.0), glm::dvec2(32000.0, 16000.0));
+        const auto grid = [](double v) { return float(std::round(v * 256.0) / 256.0); };
+        Mesh m;
+        addTriangle(m, {float(a.x), float(a.y), dyadicDepth(r)},
+                    {float(b.x), float(b.y), dyadicDepth(r)},
+                    {grid(e.x), grid(e.y), dyadicDepth(r)});
+        addObject(s, std::move(m), addUnlit(s, r, alphaOf(r), CullMode::None));
+    }
+    return s;
+}
+
 constexpr SceneFamily kFamilies[] = {
     {"soup",
      "random triangles of every size and alpha, perspective and orthographic, some lit, "
@@ -542,6 +582,8 @@ constexpr SceneFamily kFamilies[] = {
      600, ties},
     {"deep", "65 to 150 layers, ties among them", 400, deep},
     {"far", "edges through centres from vertices thousands of pixels away", 600, far},
+    {"widest", "a 16384 px wide viewport, edges through its centres from the guard band", 300,
+     widest},
 };
 
 }  // namespace
