@@ -38,7 +38,7 @@ struct TileCounters {
     std::uint64_t generated = 0, zCulled = 0, opaqueWritten = 0, stored = 0, saturated = 0;
     std::uint64_t overflow = 0, steps = 0, retries = 0, abandoned = 0, arrayDropped = 0;
     std::uint64_t pixelsBeyondArray = 0;  // post-sort lists longer than the array
-    std::uint64_t surfacesStored = 0;  // stored fragments whose record holds their surface
+    std::uint64_t surfacesStored = 0;     // stored fragments whose record holds their surface
     std::uint64_t composited = 0, maxList = 0, pagesWanted = 0, maxBlockPages = 0;
     std::uint64_t insertNs = 0, resolveNs = 0;
 
@@ -503,12 +503,12 @@ public:
             r.warnings.push_back("A-buffer grew from " + std::to_string(initialRecords_) + " to " +
                                  std::to_string(storage_->poolRecords()) + " records");
         if (t.arrayDropped > 0)
-            r.warnings.push_back(std::to_string(t.pixelsBeyondArray) + " pixels held more than the " +
-                                 std::to_string(options_.postsortArray) +
-                                 " fragments of the post-sort array; their " +
-                                 std::to_string(t.arrayDropped) +
-                                 " farthest were left out: such a pixel is exact only if its "
-                                 "transparent surfaces in front of the nearest opaque one fit");
+            r.warnings.push_back(
+                std::to_string(t.pixelsBeyondArray) + " pixels held more than the " +
+                std::to_string(options_.postsortArray) +
+                " fragments of the post-sort array; their " + std::to_string(t.arrayDropped) +
+                " farthest were left out: such a pixel is exact only if its "
+                "transparent surfaces in front of the nearest opaque one fit");
         return r;
     }
 

@@ -1,10 +1,10 @@
-// Embree 3 scene and all-hits traversal over flat window-space triangles. Facts relied on
-// (shared research notes, confirmed by tests/reference): a context filter that rejects every
-// candidate sees every hit and needs RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION (Debian's build
-// asserts on it), for packets too (rtcIntersect8 with the COHERENT flag: 1.3-1.4x faster per
-// ray than rtcIntersect1); robust mode uses the Pluecker test on the stored vertices, whose
-// error the covers' margin absorbs (docs/reference.md "Why no owned pixel centre can be
-// missed"); hits arrive unsorted.
+// Embree 3 scene and all-hits traversal over window-space triangles parallel to the window.
+// Facts relied on (confirmed by tests/reference): a context filter that rejects every candidate
+// sees every hit and needs RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION (Debian's build asserts on
+// it), for packets too (rtcIntersect8 with the COHERENT flag: 1.3-1.4x faster per ray than
+// rtcIntersect1); robust mode uses the Pluecker test on the stored vertices, whose error the
+// covers' margin absorbs (docs/reference.md "Why no owned pixel centre can be missed"); hits
+// arrive unsorted.
 #include "embree_scene.h"
 
 #include <embree3/rtcore.h>
@@ -67,7 +67,7 @@ struct EmbreeScene::State {
     }
 };
 
-EmbreeScene::EmbreeScene(std::span<const glm::vec2> triangleVertices, int threads)
+EmbreeScene::EmbreeScene(std::span<const glm::vec3> triangleVertices, int threads)
     : state_(std::make_unique<State>()) {
     State& s = *state_;
     const std::string config = threads > 0 ? "threads=" + std::to_string(threads) : "";
@@ -100,7 +100,7 @@ EmbreeScene::EmbreeScene(std::span<const glm::vec2> triangleVertices, int thread
         for (std::size_t i = 0; i < triangleVertices.size(); ++i) {
             vertices[3 * i] = triangleVertices[i].x;
             vertices[3 * i + 1] = triangleVertices[i].y;
-            vertices[3 * i + 2] = 0.0f;
+            vertices[3 * i + 2] = triangleVertices[i].z;
             indices[i] = unsigned(i);
         }
         rtcCommitGeometry(geometry);
@@ -129,8 +129,8 @@ void EmbreeScene::trianglesAt(const glm::vec2 points[8], int count,
     for (int i = 0; i < 8; ++i) {
         valid[i] = i < count ? -1 : 0;
         const int j = i < count ? i : 0;
-        // From z = -1 along +z: every triangle, at z = 0, is met at t = 1 (up to Embree's
-        // reciprocal), well inside [tnear, tfar].
+        // From z = -1 along +z: every triangle, at a z in [0, 1], is met at a t in [1, 2] (up
+        // to Embree's reciprocal), well inside [tnear, tfar].
         rh.ray.org_x[i] = points[j].x;
         rh.ray.org_y[i] = points[j].y;
         rh.ray.org_z[i] = -1.0f;
@@ -138,7 +138,7 @@ void EmbreeScene::trianglesAt(const glm::vec2 points[8], int count,
         rh.ray.dir_y[i] = 0.0f;
         rh.ray.dir_z[i] = 1.0f;
         rh.ray.tnear[i] = 0.0f;
-        rh.ray.tfar[i] = 2.0f;
+        rh.ray.tfar[i] = 3.0f;
         rh.ray.mask[i] = ~0u;
         rh.ray.flags[i] = 0;
         rh.ray.id[i] = unsigned(i);
