@@ -36,13 +36,13 @@ std::int64_t ceilDiv(std::int64_t n, std::int64_t d) {
 // P grows by 256 dx from row to row, so P mod M is carried along without a division. Rows
 // and columns outside the viewport are not excluded: the answer may be yes for a band that
 // holds no centre, never no for one that does.
-bool bandMayHoldCentre(const Edge& e, int height) {
+bool bandMayHoldCentre(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1,
+                       int height) {
     const std::int64_t s = limits::kSubPixelScale, half = limits::kHalfPixel;
-    // From the upper end down: dy > 0.
-    const bool down = e.ay <= e.by;
-    const std::int64_t ax = down ? e.ax : e.bx, ay = down ? e.ay : e.by;
-    const std::int64_t dx = down ? std::int64_t{e.bx} - e.ax : std::int64_t{e.ax} - e.bx;
-    const std::int64_t dy = std::abs(std::int64_t{e.by} - e.ay);
+    // From the upper end down: dy >= 0.
+    const bool down = y0 <= y1;
+    const std::int64_t ax = down ? x0 : x1, ay = down ? y0 : y1;
+    const std::int64_t dx = down ? x1 - x0 : x0 - x1, dy = down ? y1 - y0 : y0 - y1;
     const std::int64_t rowFirst = std::max<std::int64_t>(0, firstPixelAtOrAfter(ay - 1));
     const std::int64_t rowLast =
         std::min<std::int64_t>(height - 1, lastPixelAtOrBefore(ay + dy + 1));
@@ -124,14 +124,18 @@ std::vector<std::uint8_t> edgeAmbiguousMask(std::span<const SetupTriangle> trian
             for (int k = 0; k < 3; ++k) {
                 // Edge k runs from vertex k + 1 to vertex k + 2 (triangle_setup.cpp).
                 const std::size_t a = std::size_t((k + 1) % 3), b = std::size_t((k + 2) % 3);
-                const bool forward = std::tie(t.x[a], t.y[a]) < std::tie(t.x[b], t.y[b]);
-                const std::size_t p = forward ? a : b, q = forward ? b : a;
-                const Edge e{t.drawIndex, t.x[p], t.y[p], t.x[q], t.y[q], forward};
-                if (bandMayHoldCentre(e, height)) found.push_back(e);
+                const std::int32_t ax = t.x[a], ay = t.y[a], bx = t.x[b], by = t.y[b];
+                if (!bandMayHoldCentre(ax, ay, bx, by, height)) continue;
+                const bool forward = ax < bx || (ax == bx && ay < by);
+                found.push_back(forward ? Edge{t.drawIndex, ax, ay, bx, by, true}
+                                        : Edge{t.drawIndex, bx, by, ax, ay, false});
             }
         }
     });
+    std::size_t total = 0;
+    for (const std::vector<Edge>& c : chunks) total += c.size();
     std::vector<Edge> edges;
+    edges.reserve(total);
     for (const std::vector<Edge>& c : chunks) edges.insert(edges.end(), c.begin(), c.end());
     std::sort(edges.begin(), edges.end(), [](const Edge& l, const Edge& r) {
         return std::tie(l.draw, l.ax, l.ay, l.bx, l.by, l.forward) <
