@@ -58,7 +58,7 @@ CullMode cullOf(Rng& r) {
 std::uint32_t addUnlit(Scene& s, Rng& r, float alpha, CullMode cull) {
     UnlitMaterial m;
     m.name = std::to_string(s.materials.size());
-    m.color = glm::vec3(float(r.uniform()), float(r.uniform()), float(r.uniform()));
+    m.color = glm::vec3{float(r.uniform()), float(r.uniform()), float(r.uniform())};
     m.alpha.value = alpha;
     m.cull = cull;
     s.materials.push_back(m);
@@ -68,7 +68,7 @@ std::uint32_t addUnlit(Scene& s, Rng& r, float alpha, CullMode cull) {
 std::uint32_t addLambert(Scene& s, Rng& r, float alpha, CullMode cull) {
     LambertMaterial m;
     m.name = std::to_string(s.materials.size());
-    m.color = glm::vec3(float(r.uniform()), float(r.uniform()), float(r.uniform()));
+    m.color = glm::vec3{float(r.uniform()), float(r.uniform()), float(r.uniform())};
     m.alpha.value = alpha;
     m.cull = cull;
     s.materials.push_back(m);
@@ -88,9 +88,26 @@ void addTriangle(Mesh& m, glm::vec3 a, glm::vec3 b, glm::vec3 c) {
     m.indices.insert(m.indices.end(), {base, base + 1, base + 2});
 }
 
+// One triangle as an object of its own, unlit, with a random colour and alpha.
+void addLoneTriangle(Scene& s, Rng& r, glm::vec3 a, glm::vec3 b, glm::vec3 c, CullMode cull) {
+    Mesh m;
+    addTriangle(m, a, b, c);
+    addObject(s, std::move(m), addUnlit(s, r, alphaOf(r), cull));
+}
+
+// A coordinate rounded to the sub-pixel grid, so that the intended position is the snapped one.
+float onGrid(double v) {
+    return float(std::round(v * 256.0) / 256.0);
+}
+
+// Cull none mostly, else any mode.
+CullMode mostlyTwoSided(Rng& r) {
+    return r.chance(0.7) ? CullMode::None : cullOf(r);
+}
+
 void background(Scene& s, Rng& r) {
     if (r.chance(0.5)) return;  // transparent black
-    s.background = glm::vec4(float(r.uniform()), float(r.uniform()), float(r.uniform()), 1.0f);
+    s.background = glm::vec4{float(r.uniform()), float(r.uniform()), float(r.uniform()), 1.0f};
 }
 
 // Explicit matrices with x, y in window pixels (y down) and z in NDC: exact for power-of-two
@@ -124,6 +141,15 @@ int powerOfTwo(Rng& r, int lo, int hi) {
     return 1 << r.integer(lo, hi);
 }
 
+// Pixel space with a width and then a height of 2^lo to 2^hi (each draw its own statement:
+// the order in which function arguments are evaluated is unspecified, and a scene must not
+// depend on the compiler).
+Scene pixelSpace(Rng& r, int lo, int hi) {
+    const int width = powerOfTwo(r, lo, hi);
+    const int height = powerOfTwo(r, lo, hi);
+    return pixelSpace(width, height);
+}
+
 // A dyadic depth in (-0.95, 0.95), exact in float.
 float dyadicDepth(Rng& r) {
     return float(r.integer(-972, 972)) / 1024.0f;
@@ -134,6 +160,12 @@ float dyadicDepth(Rng& r) {
 float centreOffset(Rng& r) {
     return r.pick(
         std::array<float, 7>{0.0f, 0.0f, 0.5f / 256, -0.5f / 256, 1.0f / 256, -1.0f / 256, 0.5f});
+}
+
+// The centre of a pixel from lo to hi, moved by centreOffset.
+float nearCentre(Rng& r, int lo, int hi) {
+    const float centre = float(r.integer(lo, hi)) + 0.5f;
+    return centre + centreOffset(r);
 }
 
 Scene soup(std::uint64_t seed) {
@@ -163,7 +195,7 @@ Scene soup(std::uint64_t seed) {
     const int count = r.chance(0.1) ? r.integer(100, 300) : r.integer(1, 60);
     for (int i = 0; i < count; ++i) {
         const double size = std::exp(r.range(std::log(0.002), std::log(1.5)));
-        glm::dvec3 c(r.range(-1.2, 1.2), r.range(-1.2, 1.2), r.range(-0.95, 0.95));
+        glm::dvec3 c{r.range(-1.2, 1.2), r.range(-1.2, 1.2), r.range(-0.95, 0.95)};
         if (perspectiveCamera) {
             const double z =
                 -std::exp(r.range(std::log(nearPlane * 0.5), std::log(farPlane * 1.2)));
@@ -175,8 +207,8 @@ Scene soup(std::uint64_t seed) {
         for (glm::vec3& p : v)
             p = glm::vec3(c +
                           size * scale *
-                              glm::dvec3(r.range(-1, 1), r.range(-1, 1),
-                                         perspectiveCamera ? r.range(-1, 1) * 3 : r.range(-1, 1)));
+                              glm::dvec3{r.range(-1, 1), r.range(-1, 1),
+                                         perspectiveCamera ? r.range(-1, 1) * 3 : r.range(-1, 1)});
         addTriangle(m, v[0], v[1], v[2]);
         const float alpha = alphaOf(r);
         const CullMode cull = cullOf(r);
@@ -188,15 +220,14 @@ Scene soup(std::uint64_t seed) {
 
 Scene grid(std::uint64_t seed) {
     Rng r = seeded(seed, 2);
-    Scene s = pixelSpace(powerOfTwo(r, 2, 6), powerOfTwo(r, 2, 6));
+    Scene s = pixelSpace(r, 2, 6);
     background(s, r);
     const int layers = r.integer(1, 4);
     for (int layer = 0; layer < layers; ++layer) {
         const int cell = r.integer(1, 4);
         const int nx = r.integer(1, s.camera.width / cell + 2),
                   ny = r.integer(1, s.camera.height / cell + 2);
-        const float ox = float(r.integer(-2, 3)) + 0.5f + centreOffset(r),
-                    oy = float(r.integer(-2, 3)) + 0.5f + centreOffset(r);
+        const float ox = nearCentre(r, -2, 3), oy = nearCentre(r, -2, 3);
         const bool flatDepth = r.chance(0.5);
         const float depth = dyadicDepth(r);
         const bool twoDraws = r.chance(0.25);  // alternate cells between two draws
@@ -220,8 +251,8 @@ Scene grid(std::uint64_t seed) {
                 else
                     m.indices.insert(m.indices.end(), {a, c, b, b, c, d});
             }
-        const std::uint32_t material =
-            addUnlit(s, r, alphaOf(r), r.chance(0.8) ? CullMode::None : cullOf(r));
+        const CullMode cull = r.chance(0.8) ? CullMode::None : cullOf(r);
+        const std::uint32_t material = addUnlit(s, r, alphaOf(r), cull);
         for (Mesh& m : meshes)
             if (!m.indices.empty()) addObject(s, std::move(m), material);
     }
@@ -230,12 +261,12 @@ Scene grid(std::uint64_t seed) {
 
 Scene fan(std::uint64_t seed) {
     Rng r = seeded(seed, 3);
-    Scene s = pixelSpace(powerOfTwo(r, 3, 6), powerOfTwo(r, 3, 6));
+    Scene s = pixelSpace(r, 3, 6);
     background(s, r);
     const int fans = r.integer(1, 3);
     for (int k = 0; k < fans; ++k) {
-        const glm::vec2 centre(float(r.integer(0, s.camera.width - 1)) + 0.5f + centreOffset(r),
-                               float(r.integer(0, s.camera.height - 1)) + 0.5f + centreOffset(r));
+        const float cx = nearCentre(r, 0, s.camera.width - 1);
+        const glm::vec2 centre(cx, nearCentre(r, 0, s.camera.height - 1));
         // Ring vertices on pixel centres around the centre, ordered by angle.
         const int spokes = r.integer(3, 16);
         std::vector<glm::vec2> ring;
@@ -285,10 +316,12 @@ Scene strip(std::uint64_t seed) {
     for (int k = 0; k < strips; ++k) {
         const bool vertical = r.chance(0.3);
         const int cells = r.integer(1, 12);
-        const double step = r.integer(1, 12) * (r.chance(0.3) ? 0.5 : 1.0);
-        const double along0 = r.integer(-3, 4) + 0.5 + centreOffset(r);
-        const double across0 = r.integer(-1, vertical ? width : height) + 0.5 + centreOffset(r);
-        const double across1 = across0 + r.integer(1, 6) + (r.chance(0.3) ? centreOffset(r) : 0.0);
+        const int steps = r.integer(1, 12);
+        const double step = steps * (r.chance(0.3) ? 0.5 : 1.0);
+        const double along0 = nearCentre(r, -3, 4);
+        const double across0 = nearCentre(r, -1, vertical ? width : height);
+        const int width1 = r.integer(1, 6);
+        const double across1 = across0 + width1 + (r.chance(0.3) ? centreOffset(r) : 0.0);
         Mesh m;
         for (int i = 0; i <= cells; ++i) {
             const double a = along0 + i * step;
@@ -308,13 +341,13 @@ Scene strip(std::uint64_t seed) {
 
 Scene boundary(std::uint64_t seed) {
     Rng r = seeded(seed, 5);
-    Scene s = pixelSpace(powerOfTwo(r, 2, 5), powerOfTwo(r, 2, 5));
+    Scene s = pixelSpace(r, 2, 5);
     background(s, r);
     const int objects = r.integer(1, 6);
     for (int k = 0; k < objects; ++k) {
         const auto centre = [&] {
-            return glm::vec2(float(r.integer(-1, s.camera.width)) + 0.5f,
-                             float(r.integer(-1, s.camera.height)) + 0.5f);
+            return glm::vec2{float(r.integer(-1, s.camera.width)) + 0.5f,
+                             float(r.integer(-1, s.camera.height)) + 0.5f};
         };
         const float z = dyadicDepth(r);
         Mesh m;
@@ -322,7 +355,7 @@ Scene boundary(std::uint64_t seed) {
             // An axis-aligned rectangle from centre to centre: its top and left edges run
             // through centres it owns, its bottom and right ones through centres it does not.
             const glm::vec2 a = centre(),
-                            b = a + glm::vec2(float(r.integer(1, 6)), float(r.integer(1, 6)));
+                            b = a + glm::vec2{float(r.integer(1, 6)), float(r.integer(1, 6))};
             const glm::vec3 p00(a.x, a.y, z), p10(b.x, a.y, z), p01(a.x, b.y, z), p11(b.x, b.y, z);
             if (r.chance(0.5)) {
                 addTriangle(m, p00, p01, p11);
@@ -339,31 +372,29 @@ Scene boundary(std::uint64_t seed) {
             addTriangle(m, {a.x, a.y, z}, {a.x + float(dx), a.y + float(dy), z},
                         {a.x + float(ex), a.y + float(ey), z});
         }
-        addObject(s, std::move(m),
-                  addUnlit(s, r, alphaOf(r), r.chance(0.7) ? CullMode::None : cullOf(r)));
+        const CullMode cull = mostlyTwoSided(r);
+        addObject(s, std::move(m), addUnlit(s, r, alphaOf(r), cull));
     }
     return s;
 }
 
 Scene sliver(std::uint64_t seed) {
     Rng r = seeded(seed, 6);
-    Scene s = pixelSpace(powerOfTwo(r, 2, 5), powerOfTwo(r, 2, 5));
+    Scene s = pixelSpace(r, 2, 5);
     background(s, r);
     const float w = float(s.camera.width), h = float(s.camera.height);
-    // Positions on the sub-pixel grid, so that the intended slivers are the snapped ones.
-    const auto grid = [](double v) { return float(std::round(v * 256.0) / 256.0); };
     const int count = r.integer(1, 40);
     for (int k = 0; k < count; ++k) {
         const float z = dyadicDepth(r);
         glm::vec3 a, b, c;
         switch (r.integer(0, 2)) {
         case 0: {  // long and thin: the third vertex a few sub-pixels off the line
-            a = {grid(r.range(-2, w + 2)), grid(r.range(-2, h + 2)), z};
-            b = {grid(r.range(-2, w + 2)), grid(r.range(-2, h + 2)), z};
+            a = {onGrid(r.range(-2, w + 2)), onGrid(r.range(-2, h + 2)), z};
+            b = {onGrid(r.range(-2, w + 2)), onGrid(r.range(-2, h + 2)), z};
             const glm::vec2 mid = 0.5f * (glm::vec2(a) + glm::vec2(b));
             const glm::vec2 n = glm::normalize(glm::vec2(b.y - a.y, a.x - b.x) + 1e-6f);
             const float off = float(r.integer(-4, 4)) / 256.0f;
-            c = {grid(mid.x + n.x * off + r.range(-0.3, 0.3)), grid(mid.y + n.y * off),
+            c = {onGrid(mid.x + n.x * off + r.range(-0.3, 0.3)), onGrid(mid.y + n.y * off),
                  dyadicDepth(r)};
             break;
         }
@@ -371,14 +402,14 @@ Scene sliver(std::uint64_t seed) {
             const glm::vec2 p(float(r.integer(0, int(w) - 1)) + 0.5f,
                               float(r.integer(0, int(h) - 1)) + 0.5f);
             const auto near = [&] {
-                return glm::vec3(p.x + float(r.integer(-96, 96)) / 256.0f,
-                                 p.y + float(r.integer(-96, 96)) / 256.0f, z);
+                return glm::vec3{p.x + float(r.integer(-96, 96)) / 256.0f,
+                                 p.y + float(r.integer(-96, 96)) / 256.0f, z};
             };
             a = near(), b = near(), c = near();
             break;
         }
         default: {  // nearly collinear grid points: twice the area is a few sub-pixels^2
-            const glm::vec2 p(grid(r.range(0, w)), grid(r.range(0, h)));
+            const glm::vec2 p{onGrid(r.range(0, w)), onGrid(r.range(0, h))};
             const int dx = r.integer(-1500, 1500), dy = r.integer(-1500, 1500);
             a = {p.x, p.y, z};
             b = {p.x + float(dx) / 256.0f, p.y + float(dy) / 256.0f, dyadicDepth(r)};
@@ -387,10 +418,7 @@ Scene sliver(std::uint64_t seed) {
             break;
         }
         }
-        Mesh m;
-        addTriangle(m, a, b, c);
-        addObject(s, std::move(m),
-                  addUnlit(s, r, alphaOf(r), r.chance(0.7) ? CullMode::None : cullOf(r)));
+        addLoneTriangle(s, r, a, b, c, mostlyTwoSided(r));
     }
     return s;
 }
@@ -403,9 +431,10 @@ Scene clip(std::uint64_t seed) {
     s.camera.height = r.integer(4, 40);
     const bool perspectiveCamera = r.chance(0.7);
     const float nearPlane = float(r.range(0.05, 1.0)), farPlane = float(r.range(2.0, 30.0));
-    if (perspectiveCamera)
-        s.camera.clipFromView =
-            perspective(float(r.range(0.5, 3.0)), float(r.range(0.5, 3.0)), nearPlane, farPlane);
+    if (perspectiveCamera) {
+        const float fx = float(r.range(0.5, 3.0)), fy = float(r.range(0.5, 3.0));
+        s.camera.clipFromView = perspective(fx, fy, nearPlane, farPlane);
+    }
     background(s, r);
     const int count = r.integer(1, 20);
     for (int k = 0; k < count; ++k) {
@@ -415,8 +444,8 @@ Scene clip(std::uint64_t seed) {
             if (!perspectiveCamera || kind == 2) {
                 // Far into the guard band and beyond: NDC coordinates up to 10^5.
                 const double reach = std::exp(r.range(0.0, std::log(1e5)));
-                p = glm::vec3(float(r.range(-reach, reach)), float(r.range(-reach, reach)),
-                              float(r.range(-1.5, 1.5)));
+                p = glm::vec3{float(r.range(-reach, reach)), float(r.range(-reach, reach)),
+                              float(r.range(-1.5, 1.5))};
                 if (perspectiveCamera) p.z = float(-r.range(nearPlane, farPlane));
                 continue;
             }
@@ -425,20 +454,17 @@ Scene clip(std::uint64_t seed) {
                              : kind == 1 ? r.range(-farPlane * 1.5, -farPlane * 0.7)
                                          : -r.range(-0.01, 0.01);
             const double spread = std::max(0.5, std::abs(z));
-            p = glm::vec3(float(r.range(-spread, spread)), float(r.range(-spread, spread)),
-                          float(z));
+            p = glm::vec3{float(r.range(-spread, spread)), float(r.range(-spread, spread)),
+                          float(z)};
         }
-        Mesh m;
-        addTriangle(m, v[0], v[1], v[2]);
-        addObject(s, std::move(m),
-                  addUnlit(s, r, alphaOf(r), r.chance(0.7) ? CullMode::None : cullOf(r)));
+        addLoneTriangle(s, r, v[0], v[1], v[2], mostlyTwoSided(r));
     }
     return s;
 }
 
 Scene ties(std::uint64_t seed) {
     Rng r = seeded(seed, 8);
-    Scene s = pixelSpace(powerOfTwo(r, 2, 5), powerOfTwo(r, 2, 5));
+    Scene s = pixelSpace(r, 2, 5);
     background(s, r);
     const float w = float(s.camera.width), h = float(s.camera.height);
     const int bases = r.integer(1, 4);
@@ -465,7 +491,8 @@ Scene ties(std::uint64_t seed) {
 
 Scene deep(std::uint64_t seed) {
     Rng r = seeded(seed, 9);
-    Scene s = pixelSpace(r.integer(2, 16), r.integer(2, 16));
+    const int width = r.integer(2, 16);
+    Scene s = pixelSpace(width, r.integer(2, 16));
     background(s, r);
     const float w = float(s.camera.width), h = float(s.camera.height);
     const int layers = r.integer(65, 150);
@@ -493,14 +520,14 @@ Scene deep(std::uint64_t seed) {
 // covers' margin absorbs.
 Scene far(std::uint64_t seed) {
     Rng r = seeded(seed, 10);
-    Scene s = pixelSpace(powerOfTwo(r, 2, 5), powerOfTwo(r, 2, 5));
+    Scene s = pixelSpace(r, 2, 5);
     background(s, r);
     const int count = r.integer(1, 6);
     for (int k = 0; k < count; ++k) {
         // A line through a pixel centre in an integer pixel direction, its end points far away.
-        const glm::dvec2 c(r.integer(0, s.camera.width - 1) + 0.5,
-                           r.integer(0, s.camera.height - 1) + 0.5);
-        glm::dvec2 d(r.integer(-8, 8), r.integer(-8, 8));
+        const glm::dvec2 c{r.integer(0, s.camera.width - 1) + 0.5,
+                           r.integer(0, s.camera.height - 1) + 0.5};
+        glm::dvec2 d{double(r.integer(-8, 8)), double(r.integer(-8, 8))};
         if (d == glm::dvec2(0.0)) d = glm::dvec2(1, 0);
         const double reach = 16000.0 / std::max(std::abs(d.x), std::abs(d.y));
         const double t0 = -std::floor(r.range(0.1, 1.0) * reach),
@@ -509,14 +536,11 @@ Scene far(std::uint64_t seed) {
         // The third vertex: off the line by a few pixels near the viewport (a sliver), or far.
         const glm::dvec2 n(-d.y, d.x);
         const double off = r.chance(0.5) ? r.integer(1, 6) : r.integer(100, 8000);
-        const glm::dvec2 e =
-            c + r.range(-0.5, 0.5) * (b - a) + (r.chance(0.5) ? off : -off) * glm::normalize(n);
-        const auto grid = [](double v) { return float(std::round(v * 256.0) / 256.0); };
-        Mesh m;
-        addTriangle(m, {float(a.x), float(a.y), dyadicDepth(r)},
-                    {float(b.x), float(b.y), dyadicDepth(r)},
-                    {grid(e.x), grid(e.y), dyadicDepth(r)});
-        addObject(s, std::move(m), addUnlit(s, r, alphaOf(r), CullMode::None));
+        const double along = r.range(-0.5, 0.5), side = r.chance(0.5) ? off : -off;
+        const glm::dvec2 e = c + along * (b - a) + side * glm::normalize(n);
+        const glm::vec3 va{float(a.x), float(a.y), dyadicDepth(r)};
+        const glm::vec3 vb{float(b.x), float(b.y), dyadicDepth(r)};
+        addLoneTriangle(s, r, va, vb, {onGrid(e.x), onGrid(e.y), dyadicDepth(r)}, CullMode::None);
     }
     return s;
 }
@@ -530,9 +554,9 @@ Scene widest(std::uint64_t seed) {
     background(s, r);
     const int count = r.integer(1, 4);
     for (int k = 0; k < count; ++k) {
-        const glm::dvec2 c(r.integer(0, s.camera.width - 1) + 0.5,
-                           r.integer(0, s.camera.height - 1) + 0.5);
-        glm::dvec2 d(r.integer(-64, 64), r.integer(-64, 64));
+        const glm::dvec2 c{r.integer(0, s.camera.width - 1) + 0.5,
+                           r.integer(0, s.camera.height - 1) + 0.5};
+        glm::dvec2 d{double(r.integer(-64, 64)), double(r.integer(-64, 64))};
         if (d == glm::dvec2(0.0)) d = glm::dvec2(1, 1);
         // Steps along d from c that keep x in [-16000, 32000] and y in [-16000, 16000].
         const auto reach = [&](double sign) {
@@ -546,15 +570,12 @@ Scene widest(std::uint64_t seed) {
         const glm::dvec2 a = c - reach(-1.0) * d, b = c + reach(1.0) * d;
         const glm::dvec2 n = glm::normalize(glm::dvec2(-d.y, d.x));
         const double off = r.chance(0.5) ? r.integer(1, 4) : r.integer(100, 12000);
-        const glm::dvec2 e =
-            glm::clamp(c + r.range(-0.3, 0.3) * (b - a) + (r.chance(0.5) ? off : -off) * n,
-                       glm::dvec2(-16000.0), glm::dvec2(32000.0, 16000.0));
-        const auto grid = [](double v) { return float(std::round(v * 256.0) / 256.0); };
-        Mesh m;
-        addTriangle(m, {float(a.x), float(a.y), dyadicDepth(r)},
-                    {float(b.x), float(b.y), dyadicDepth(r)},
-                    {grid(e.x), grid(e.y), dyadicDepth(r)});
-        addObject(s, std::move(m), addUnlit(s, r, alphaOf(r), CullMode::None));
+        const double along = r.range(-0.3, 0.3), side = r.chance(0.5) ? off : -off;
+        const glm::dvec2 e = glm::clamp(c + along * (b - a) + side * n, glm::dvec2(-16000.0),
+                                        glm::dvec2(32000.0, 16000.0));
+        const glm::vec3 va{float(a.x), float(a.y), dyadicDepth(r)};
+        const glm::vec3 vb{float(b.x), float(b.y), dyadicDepth(r)};
+        addLoneTriangle(s, r, va, vb, {onGrid(e.x), onGrid(e.y), dyadicDepth(r)}, CullMode::None);
     }
     return s;
 }
