@@ -35,8 +35,9 @@ Verdict judge(const Image& image, const ReferenceResult& truth, const Guarantee&
                                                      c == 3 ? 1.0 : double(truth.brightest[i]));
             // A NaN error is over every bound, and so is any error over a zero bound (a fixed
             // --tolerance 0 admits the exact value only).
-            const double ratio = !(error[c] <= bound) ? INFINITY
+            const double ratio = std::isnan(error[c]) ? INFINITY
                                  : bound > 0          ? error[c] / bound
+                                 : error[c] > 0       ? INFINITY
                                                       : 0.0;
             worst = std::max(worst, ratio);
         }

@@ -39,6 +39,7 @@ TEST(Verdict, ExactBoundFollowsTheMagnitudeOfTheValue) {
     EXPECT_FALSE(v.pass);
     EXPECT_EQ(v.overBound, 1u);
     EXPECT_EQ(glm::ivec2(v.worstX, v.worstY), glm::ivec2(5, 3));
+    EXPECT_NEAR(v.worstRatio, 2.0, 0.01) << "the ratio of its error to its bound";
     // Scaled up 1000 times (HDR), the same relative error is within the bound again: the bound
     // is relative, where an absolute 1e-5 would fail any radiance above a few hundred.
     for (glm::vec4& c : truth.image.color) c *= 1000.0f;
