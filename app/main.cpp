@@ -44,6 +44,22 @@ std::pair<int, int> parsePixel(const std::string& text) {
     return {x, y};
 }
 
+// A number option's value must be finite (and, for tolerances, not negative): CLI11's ranges
+// compare, and every comparison with NaN is false, so a NaN would pass a range and reach the code.
+CLI::Validator finiteNumber(bool nonNegative) {
+    return CLI::Validator(
+        [nonNegative](const std::string& text) {
+            double v = 0;
+            const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+            if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v) ||
+                (nonNegative && v < 0))
+                return std::string("expected a finite number") + (nonNegative ? " >= 0" : "") +
+                       ", got '" + text + "'";
+            return std::string();
+        },
+        nonNegative ? "FINITE>=0" : "FINITE");
+}
+
 // The options of the strategies, the execution mode and the light-culling pass, for render and
 // validate.
 void addStrategyOptions(CLI::App* cmd, oitref::StrategyOptions& s, oitref::ExecutionMode& mode,
@@ -60,6 +76,7 @@ void addStrategyOptions(CLI::App* cmd, oitref::StrategyOptions& s, oitref::Execu
            [&s](double mb) { s.abuffer.budgetBytes = std::size_t(mb * double(1 << 20)); },
            "A-buffer memory budget in MiB: per-pixel buffers and fragment pool (default: room "
            "for 16 fragments per pixel, and at least for 4 tiles of 256 layers)")
+        ->check(finiteNumber(false))
         ->check(CLI::Range(1.0, 1.0e7));
     cmd->add_flag("--abuffer-grow", s.abuffer.grow,
                   "When the fragment pool overflows, render again with a pool that fits");
@@ -70,6 +87,7 @@ void addStrategyOptions(CLI::App* cmd, oitref::StrategyOptions& s, oitref::Execu
     cmd->add_option("--saturation", s.abuffer.saturation,
                     "Early termination threshold of the * variants, in (0, 1)")
         ->capture_default_str()
+        ->check(finiteNumber(false))
         ->check(CLI::Range(0.0f, 1.0f));
     std::map<std::string, oitref::WboitWeight> weights;
     for (const oitref::WboitWeight w :
@@ -154,7 +172,7 @@ int main(int argc, char** argv) {
     compareCmd->add_option("B", compare.b, "Second image (EXR)")->required();
     compareCmd->add_option("--tolerance", compare.tolerance, "Per-channel tolerance")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->check(finiteNumber(true));
     compareCmd->add_option("--diff", compare.diff, "Write an error heat map (PNG) here");
 
     oitref::ValidateCommandOptions validate;
@@ -175,9 +193,11 @@ int main(int argc, char** argv) {
     validateCmd->add_option("--threads", validate.threads, "Worker threads; 0 = synchronous")
         ->capture_default_str()
         ->check(CLI::Range(0, 1024));
-    validateCmd->add_option("--tolerance", validate.tolerance,
-                            "A fixed absolute tolerance for the exact classes instead of the "
-                            "bound derived from float rounding");
+    validateCmd
+        ->add_option("--tolerance", validate.tolerance,
+                     "A fixed absolute tolerance for the exact classes instead of the "
+                     "bound derived from float rounding")
+        ->check(finiteNumber(true));
     addStrategyOptions(validateCmd, validate.strategyOptions, validate.mode, validate.lightGrid);
     validateCmd->add_flag("--exact", validate.exact,
                           "Hold every selected strategy to the exact class (e.g. blend-unsorted on "
@@ -215,10 +235,12 @@ int main(int argc, char** argv) {
         std::cerr << "oitref: error: " << e.what() << "\n";
         return 2;
     } catch (const std::bad_alloc&) {
-        // Too large a scene or resolution for this machine: bad input, not an internal fault.
-        std::cerr << "oitref: error: out of memory: the scene, resolution or strategy buffers "
-                     "need more memory than this machine has\n";
-        return 2;
+        // Sizes that cannot fit are refused up front as bad input (resolution, triangles,
+        // A-buffer budget); running out anyway is a failure of this run on this machine (a
+        // memory limit, other processes), not a fault of the input.
+        std::cerr << "oitref: failed: out of memory: the scene, resolution or strategy buffers "
+                     "needed more memory than the process could get\n";
+        return 1;
     } catch (const std::exception& e) {
         std::cerr << "oitref: failed: " << e.what() << "\n";
         return 1;

@@ -85,6 +85,15 @@ void printDebugCandidates(const std::vector<DebugCandidate>& candidates, std::os
     }
 }
 
+// Triangles whose clip coordinates are not finite are dropped (the scene loader refuses what
+// would produce them; a scene built in code may not): the frame is not what was asked for.
+void warnNonFinite(const std::string& id, int frame, std::uint64_t dropped, std::ostream& err) {
+    if (dropped > 0)
+        err << "\r" << id << " frame " << frame << ": warning: " << dropped
+            << " triangles dropped: their clip coordinates are not finite (NaN or infinite "
+               "vertices or transforms)\n";
+}
+
 // A scene without a camera path gives STRATEGY; one with a path gives STRATEGY.FRAME, the
 // frame number padded to the digits of the scene's frame count (at least 4), so names sort.
 std::string fileStem(const std::string& strategy, int frame, int sceneFrames) {
@@ -95,6 +104,14 @@ std::string fileStem(const std::string& strategy, int frame, int sceneFrames) {
 }
 
 }  // namespace
+
+void checkStrategies(Renderer& renderer, const std::vector<std::string>& ids, const Scene& scene) {
+    for (const std::string& id : ids) try {
+            renderer.check(id, scene.camera.width, scene.camera.height);
+        } catch (const std::invalid_argument& e) {
+            throw InputError(id + ": " + e.what());
+        }
+}
 
 std::vector<std::string> selectStrategies(const std::string& spec) {
     std::vector<std::string> ids;
@@ -155,6 +172,7 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
     RenderOptions renderOptions{o.threads, o.mode, o.strategyOptions};
     renderOptions.lightGrid = o.lightGrid;
     Renderer renderer(renderOptions);
+    if (!o.reference) checkStrategies(renderer, strategies, scene);
     Image image;  // reused: every render overwrites all of it
     std::vector<PixelProbe> probes;
     if (o.debugPixel)
@@ -184,6 +202,7 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
                 if (debug) printDebugCandidates(ref.debugCandidates, out);
                 image = std::move(ref.image);
                 stats = referenceStatsJson(label, ref.stats);
+                warnNonFinite(id, f, ref.stats.nonFinite, err);
                 writeExr(output.path(stem + ".exr"), image, ref.edgeAmbiguous);
                 ms = ref.stats.totalMs;
                 fragments = ref.stats.candidates;
@@ -198,6 +217,7 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
                 stats = statsJson(label, r);
                 for (const std::string& w : r.report.warnings)
                     err << "\r" << id << " frame " << f << ": warning: " << w << "\n";
+                warnNonFinite(id, f, r.geometry.nonFinite, err);
                 if (r.lightGrid.culling != LightCulling::None) {
                     // The lights of each pixel's cell: an EXR channel and a heat map (AOV),
                     // counted once per cell.

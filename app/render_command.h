@@ -38,12 +38,15 @@ public:
 };
 
 struct Scene;
+class Renderer;
 
-// Shared by the commands: the strategy ids of `spec` ("all" or one id), and --width/--height
-// applied to a loaded scene (checked against the limits). Both throw InputError.
+// Shared by the commands: the strategy ids of `spec` ("all" or one id), --width/--height
+// applied to a loaded scene (checked against the limits), and every selected strategy's options
+// checked against the scene's resolution before the first render. All throw InputError.
 std::vector<std::string> selectStrategies(const std::string& spec);
 void applyResolution(const std::optional<int>& width, const std::optional<int>& height,
                      Scene& scene);
+void checkStrategies(Renderer& renderer, const std::vector<std::string>& ids, const Scene& scene);
 
 // Returns the process exit code. Prints where the files went on `out`.
 int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostream& err);

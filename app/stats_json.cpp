@@ -74,6 +74,7 @@ nlohmann::json referenceStatsJson(const RenderLabel& label, const ReferenceStats
         {"resolution", {s.width, s.height}},
         {"threads", s.threads},
         {"triangles", s.triangles},
+        {"non_finite_triangles", s.nonFinite},
         {"covers",
          {{"inflated", s.coversInflated}, {"strip", s.coversStrip}, {"box", s.coversBox}}},
         {"pixels", s.pixels},

@@ -167,6 +167,7 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
     RenderOptions renderOptions{o.threads, o.mode, o.strategyOptions};
     renderOptions.lightGrid = o.lightGrid;
     Renderer renderer(renderOptions);
+    checkStrategies(renderer, ids, scene);
     Image image;
     bool failed = false;
     // Per class (in the order of ToleranceClass): strategies judged, and those that kept their
@@ -183,6 +184,10 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
         }
         for (const std::string& w : stats.report.warnings)
             out << strprintf("  %s: warning: %s\n", id.c_str(), w.c_str());
+        if (stats.geometry.nonFinite > 0)
+            out << strprintf("  %s: warning: %llu triangles dropped: their clip coordinates are "
+                             "not finite\n",
+                             id.c_str(), (unsigned long long)stats.geometry.nonFinite);
         const ImageComparison c = compareImages(image, truth.image, 1.0 / 255.0, {},
                                                 path(strategyFileStem(id) + ".error.png"));
         const Verdict v = judge(image, truth, guaranteeFor(entry, o), {o.strict, o.tolerance});

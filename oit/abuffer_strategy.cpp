@@ -357,25 +357,13 @@ public:
             throw std::invalid_argument("the saturation threshold must lie in (0, 1)");
     }
 
+    void checkSettings(const FrameSettings& settings) const override { poolRecordsFor(settings); }
+
     void beginFrame(const FrameSettings& settings) override {
         settings_ = settings;
         grid_ = TileGrid::forViewport(settings.width, settings.height);
-        const std::size_t slots = std::size_t(grid_.tileCount()) * ABufferStorage::kTilePixels;
-        const std::size_t perPixel = slots * ABufferStorage::perPixelBytes();
-        const std::size_t budget =
-            options_.budgetBytes
-                ? options_.budgetBytes
-                : perPixel +
-                      std::max(slots * kDefaultRecordsPerPixel, kDefaultMinRecords) * kRecordBytes;
-        const std::size_t minimum = perPixel + ABufferStorage::kPageRecords * kRecordBytes;
-        if (budget < minimum)
-            throw std::invalid_argument(
-                "A-buffer budget of " + std::to_string(budget >> 20) + " MiB cannot hold the " +
-                std::to_string(settings.width) + "x" + std::to_string(settings.height) +
-                " per-pixel buffers and one page of fragments: it needs at least " +
-                std::to_string((minimum + (1 << 20) - 1) >> 20) + " MiB");
         // A pool grown for an earlier frame of this size stays grown: a camera path grows once.
-        const std::size_t records = (budget - perPixel) / kRecordBytes;
+        const std::size_t records = poolRecordsFor(settings);
         const bool keepGrown = options_.grow && grown_.width == settings.width &&
                                grown_.height == settings.height && grown_.mode == settings.mode;
         storage_->configure(grid_, keepGrown ? std::max(records, grown_.records) : records);
@@ -515,6 +503,27 @@ public:
     std::size_t bufferBytes() const override { return storage_->bytes(); }
 
 private:
+    // The fragment records the budget leaves after the per-pixel buffers of a frame of these
+    // settings; throws std::invalid_argument when that is not one page.
+    std::size_t poolRecordsFor(const FrameSettings& settings) const {
+        const TileGrid grid = TileGrid::forViewport(settings.width, settings.height);
+        const std::size_t slots = std::size_t(grid.tileCount()) * ABufferStorage::kTilePixels;
+        const std::size_t perPixel = slots * ABufferStorage::perPixelBytes();
+        const std::size_t budget =
+            options_.budgetBytes
+                ? options_.budgetBytes
+                : perPixel +
+                      std::max(slots * kDefaultRecordsPerPixel, kDefaultMinRecords) * kRecordBytes;
+        const std::size_t minimum = perPixel + ABufferStorage::kPageRecords * kRecordBytes;
+        if (budget < minimum)
+            throw std::invalid_argument(
+                "A-buffer budget of " + std::to_string(budget >> 20) + " MiB cannot hold the " +
+                std::to_string(settings.width) + "x" + std::to_string(settings.height) +
+                " per-pixel buffers and one page of fragments: it needs at least " +
+                std::to_string((minimum + (1 << 20) - 1) >> 20) + " MiB");
+        return (budget - perPixel) / kRecordBytes;
+    }
+
     // Pages that would have held the last pass. Tile-parallel: each worker reuses its pages
     // block after block, so the largest block's pages, in whole runs, per thread always fit.
     // Contended: every thread's share of every tile claims its own pages.

@@ -17,6 +17,10 @@ namespace {
 // A strategy that keeps asking for another pass is broken; the renderer stops it.
 constexpr int kMaxPasses = 8;
 
+constexpr const char* kNoContendedMode =
+    "this strategy has no contended mode (only the A-buffer strategies insert with atomics or "
+    "locks)";
+
 }  // namespace
 
 Renderer::Renderer(const RenderOptions& options)
@@ -34,8 +38,7 @@ RenderStats Renderer::render(const FrameInput& input, const glm::vec4& backgroun
     stats.threads = options_.threads;
 
     if (options_.mode == ExecutionMode::Contended && !strategy.supportsContended())
-        throw std::invalid_argument("this strategy has no contended mode (only the A-buffer "
-                                    "strategies insert with atomics or locks)");
+        throw std::invalid_argument(kNoContendedMode);
     prepareFrame(input, *executor_, stats.timings, frame_, strategy.drawOrder());
     stats.geometry = frame_.counters;
     frame_.geometry.lightGrid = nullptr;
@@ -112,15 +115,25 @@ LightGridStats Renderer::cullLights(const FrameInput& input) {
     return s;
 }
 
+Strategy& Renderer::strategy(std::string_view id) {
+    const StrategyEntry* entry = findStrategy(id);
+    if (!entry) throw std::invalid_argument("unknown strategy '" + std::string(id) + "'");
+    auto cached = strategies_.find(id);
+    if (cached == strategies_.end())
+        cached = strategies_.emplace(std::string(id), entry->create(options_.strategy)).first;
+    return *cached->second;
+}
+
+void Renderer::check(std::string_view strategyId, int width, int height) {
+    const Strategy& s = strategy(strategyId);
+    if (options_.mode == ExecutionMode::Contended && !s.supportsContended())
+        throw std::invalid_argument(kNoContendedMode);
+    s.checkSettings({width, height, glm::vec4(0.0f), options_.threads, options_.mode});
+}
+
 RenderStats Renderer::render(const FrameInput& input, const glm::vec4& background,
                              std::string_view strategyId, Image& image) {
-    const StrategyEntry* entry = findStrategy(strategyId);
-    if (!entry) throw std::invalid_argument("unknown strategy '" + std::string(strategyId) + "'");
-    auto cached = strategies_.find(strategyId);
-    if (cached == strategies_.end())
-        cached =
-            strategies_.emplace(std::string(strategyId), entry->create(options_.strategy)).first;
-    RenderStats stats = render(input, background, *cached->second, image);
+    RenderStats stats = render(input, background, strategy(strategyId), image);
     stats.strategy = std::string(strategyId);
     return stats;
 }

@@ -84,12 +84,18 @@ public:
     RenderStats render(const FrameInput& input, const glm::vec4& background,
                        std::string_view strategyId, Image& image);
 
+    // Throws std::invalid_argument when the strategy cannot render a width x height frame with
+    // these options (unknown id, no contended mode, a budget too small), before any render:
+    // creates and keeps the strategy, allocating none of its buffers.
+    void check(std::string_view strategyId, int width, int height);
+
     // The light grid of the last render that built one. It refers to that render's LightSet:
     // valid while the frame's input lives.
     const LightGrid& lightGrid() const { return lightGrid_; }
 
 private:
     LightGridStats cullLights(const FrameInput& input);
+    Strategy& strategy(std::string_view id);  // created on first use, then kept
 
     RenderOptions options_;
     std::unique_ptr<Executor> executor_;

@@ -108,6 +108,11 @@ public:
     // Called once before the frame's tiles; a strategy with frame-wide buffers allocates here.
     virtual void beginFrame(const FrameSettings& settings) = 0;
 
+    // Throws std::invalid_argument when the strategy cannot render a frame of these settings
+    // with its options (an A-buffer budget too small for the resolution), allocating nothing:
+    // the command line checks every selected strategy before the first render.
+    virtual void checkSettings(const FrameSettings&) const {}
+
     // Renders and resolves one tile into `out`: it must write every pixel of work.rect (colour
     // and AOVs), since the image may hold the previous render.
     virtual void renderTile(TileWork& work, Image& out) const = 0;

@@ -278,6 +278,7 @@ ReferenceResult renderReference(const FrameInput& input, const glm::vec4& backgr
     PreparedFrame frame;
     prepareFrame(input, executor, timings, frame);
     stats.triangles = frame.triangles.size();
+    stats.nonFinite = frame.counters.nonFinite;
     const auto buildStart = std::chrono::steady_clock::now();
     const Covers covers = buildCovers(frame.triangles, width, height, executor);
     const EmbreeScene scene(covers.vertices, options.threads);

@@ -48,6 +48,7 @@ struct ReferenceSurface {
 struct ReferenceStats {
     int width = 0, height = 0, threads = 0;
     std::uint64_t triangles = 0;  // set-up triangles (the rasterizer's, snapped)
+    std::uint64_t nonFinite = 0;  // triangles dropped for non-finite clip coordinates
     // How their covers were built (cover.h): inflated, strips around slivers, boxes (around
     // the triangle, its part inside the viewport, or that part's bounding box).
     std::uint64_t coversInflated = 0, coversStrip = 0, coversBox = 0;

@@ -38,6 +38,16 @@ void checkMesh(const Mesh& mesh, std::string_view where) {
             throw SceneError(at + ": index " + std::to_string(mesh.indices[i]) + " at indices[" +
                              std::to_string(i) + "] is out of range (" +
                              std::to_string(mesh.positions.size()) + " positions)");
+    // The same for a mesh whose every triangle is a point or a line (a file read as nonsense,
+    // OFF/invalid.off of the Assimp samples): nothing of it can ever cover a pixel.
+    for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
+        const glm::vec3 &a = mesh.positions[mesh.indices[t]],
+                        &b = mesh.positions[mesh.indices[t + 1]],
+                        &c = mesh.positions[mesh.indices[t + 2]];
+        if (glm::cross(b - a, c - a) != glm::vec3(0.0f)) return;
+    }
+    throw SceneError(at + ": every triangle of the mesh is degenerate (no area): it cannot be "
+                          "seen");
 }
 
 }  // namespace oitref

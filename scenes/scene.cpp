@@ -2,6 +2,9 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <cmath>
+#include <string>
+
 namespace oitref {
 
 View Scene::view(int frame) const {
@@ -46,6 +49,75 @@ std::vector<Draw> Scene::draws() const {
     for (const SceneObject& o : objects)
         d.push_back({&meshes.at(o.mesh), o.worldFromObject, o.material, o.objectId});
     return d;
+}
+
+namespace {
+
+template <int N> bool finite(const glm::vec<N, float>& v) {
+    for (int i = 0; i < N; ++i)
+        if (!std::isfinite(v[i])) return false;
+    return true;
+}
+
+bool finite(const glm::mat4& m) {
+    for (int c = 0; c < 4; ++c)
+        if (!finite(m[c])) return false;
+    return true;
+}
+
+void checkPose(const CameraPose& p, const std::string& what) {
+    if (!finite(p.eye) || !finite(p.target) || !finite(p.up))
+        throw SceneError(what + ": eye, target and up must be finite");
+    const glm::dvec3 view = glm::dvec3(p.target) - glm::dvec3(p.eye), up(p.up);
+    if (!(glm::length(view) > 0.0) || !std::isfinite(glm::length(glm::vec3(view))))
+        throw SceneError(what + ": the eye and the target must differ by a finite distance");
+    if (!(glm::length(glm::cross(glm::normalize(view), up)) > 1e-6 * glm::length(up)))
+        throw SceneError(what + ": up must not be zero or parallel to the view direction");
+}
+
+}  // namespace
+
+void checkSceneGeometry(const Scene& scene, const std::string& where) {
+    const Camera& c = scene.camera;
+    if (!c.explicitMatrices || !scene.cameraPath.empty()) {
+        if (scene.cameraPath.empty()) checkPose(c.pose, where + ": camera");
+        for (std::size_t f = 0; f < scene.cameraPath.size(); ++f)
+            checkPose(scene.cameraPath[f], where + ": camera_path[" + std::to_string(f) + "]");
+    }
+    for (int f = 0; f < scene.frameCount(); ++f) {
+        const View v = scene.view(f);
+        const std::string what =
+            where + (scene.cameraPath.empty() ? ": camera" : ": frame " + std::to_string(f));
+        if (!finite(v.viewFromWorld))
+            throw SceneError(what + ": view_from_world is not finite (eye, target or up too "
+                                    "large?)");
+        if (!finite(v.clipFromView))
+            throw SceneError(what + ": clip_from_view is not finite (fov_y_deg, near or far "
+                                    "too small or too large?)");
+        const glm::mat4 clipFromWorld = v.clipFromWorld();
+        const double det = glm::determinant(glm::dmat4(clipFromWorld));
+        if (!finite(clipFromWorld) || !std::isfinite(det) || det == 0.0)
+            throw SceneError(what + ": clip_from_view times view_from_world is " +
+                             (finite(clipFromWorld) ? "singular (determinant 0): it sees nothing"
+                                                    : "not finite"));
+    }
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const SceneObject& o = scene.objects[i];
+        const std::string what = where + ": objects[" + std::to_string(i) + "] '" + o.name + "'";
+        if (!finite(o.worldFromObject)) throw SceneError(what + ": its transform is not finite");
+        const Mesh& mesh = scene.meshes.at(o.mesh);
+        if (mesh.positions.empty()) continue;
+        glm::vec3 lo = mesh.positions[0], hi = lo;
+        for (const glm::vec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+        // The transform is affine or projective: the positions' images lie within those of
+        // the bounding box's corners, so finite corners mean finite positions.
+        for (int k = 0; k < 8; ++k) {
+            const glm::vec4 p(k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z, 1.0f);
+            if (!finite(o.worldFromObject * p))
+                throw SceneError(what + ": its transform takes the mesh's positions beyond "
+                                        "float range");
+        }
+    }
 }
 
 FrameInput frameInput(const Scene& scene, int frame, const std::vector<Draw>& draws) {

@@ -75,4 +75,11 @@ struct Scene {
 // The FrameInput of one frame; `draws` must outlive the result (it is a view).
 FrameInput frameInput(const Scene& scene, int frame, const std::vector<Draw>& draws);
 
+// Throws SceneError naming the camera, pose or object when the scene cannot be seen as given:
+// a look-at pose that is not finite, whose eye is its target or whose up is parallel to the view;
+// view or projection matrices (of any frame) that are not finite or are singular; an object
+// transform that is not finite or takes the mesh's positions beyond float range. `where`
+// names the scene in the message. loadScene calls it; scenes built in code may.
+void checkSceneGeometry(const Scene& scene, const std::string& where);
+
 }  // namespace oitref

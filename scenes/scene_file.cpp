@@ -1,6 +1,7 @@
 #include "scene_file.h"
 
 #include "generators.h"
+#include "json_parse.h"
 #include "json_reader.h"
 #include "mesh_import.h"
 #include "scene_assembly.h"
@@ -14,6 +15,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <unistd.h>
 
 namespace oitref {
 
@@ -22,6 +24,31 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int kMaxCount = 10'000'000;  // bounds generator counts: a typo, not a request for RAM
+
+// What rendering keeps per triangle, about: the set-up triangle (~250 B), its share of clip
+// vertices and of the mesh, tile lists, and for the ground truth its cover and BVH node share.
+constexpr std::uint64_t kBytesPerTriangle = 512;
+
+// The triangles this machine's memory can render, by that estimate.
+std::uint64_t triangleBudget() {
+    const long pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGE_SIZE);
+    const std::uint64_t bytes = pages > 0 && pageSize > 0
+                                    ? std::uint64_t(pages) * std::uint64_t(pageSize)
+                                    : std::uint64_t{16} << 30;
+    return std::min<std::uint64_t>(bytes / kBytesPerTriangle, limits::kMaxTriangles);
+}
+
+// Refuses, before anything is generated, geometry of more triangles than the budget.
+void checkTriangles(const JsonReader& r, std::uint64_t triangles, const std::string& what) {
+    const std::uint64_t budget = triangleBudget();
+    if (triangles <= budget) return;
+    const auto gib = [](std::uint64_t b) { return std::to_string((b + (1ull << 29)) >> 30); };
+    r.fail(what + " makes " + std::to_string(triangles) + " triangles, about " +
+           gib(triangles * kBytesPerTriangle) + " GiB to render (" +
+           std::to_string(kBytesPerTriangle) + " B each), more than this machine's " +
+           gib(budget * kBytesPerTriangle) + " GiB allow (" + std::to_string(budget) +
+           " triangles)");
+}
 constexpr int kMaxSegments = 4096;
 constexpr int kMaxFrames = 100'000;
 
@@ -37,23 +64,7 @@ std::string readText(const fs::path& file) {
 }
 
 Json parseDocument(const fs::path& file) {
-    const std::string text = readText(file);
-    try {
-        return Json::parse(text);
-    } catch (const Json::parse_error& e) {
-        // nlohmann reports a byte offset; editors want a line and column.
-        const std::size_t byte = std::min<std::size_t>(e.byte, text.size());
-        std::size_t line = 1, column = 1;
-        for (std::size_t i = 0; i + 1 < byte; ++i) {
-            column = text[i] == '\n' ? 1 : column + 1;
-            line += text[i] == '\n';
-        }
-        std::string what = e.what();
-        const std::size_t bracket = what.find("] ");
-        if (bracket != std::string::npos) what = what.substr(bracket + 2);
-        throw SceneError(file.string() + ":" + std::to_string(line) + ":" + std::to_string(column) +
-                         ": malformed JSON (byte " + std::to_string(e.byte) + "): " + what);
-    }
+    return parseJson(readText(file), file.string());
 }
 
 // A mesh reference inside an object, before it becomes objects: `copies` multiplies them.
@@ -118,6 +129,7 @@ std::vector<GeneratedPart> readSphere(JsonReader& r) {
     const float radius = positive(r, "radius", 1.0f);
     const int lat = r.integer("lat_segments", 16, 2, kMaxSegments);
     const int lon = r.integer("lon_segments", 32, 3, kMaxSegments);
+    checkTriangles(r, 2ull * std::uint64_t(lat) * std::uint64_t(lon), "the sphere");
     return single(sphereMesh(radius, lat, lon));
 }
 
@@ -127,6 +139,7 @@ std::vector<GeneratedPart> readTube(JsonReader& r) {
     for (std::size_t i = 0; i < points.size(); ++i) polyline.push_back(points.element(i).vec<3>());
     const float radius = positive(r, "radius", 0.05f);
     const int sides = r.integer("sides", 8, 3, kMaxSegments);
+    checkTriangles(r, 2ull * polyline.size() * std::uint64_t(sides), "the tube");
     return single(tubeMesh(polyline, radius, sides));
 }
 
@@ -137,6 +150,10 @@ std::vector<GeneratedPart> readHairball(JsonReader& r) {
     const float tubeRadius = positive(r, "tube_radius", 0.005f);
     const int segments = r.integer("segments", 8, 1, kMaxSegments);
     const int sides = r.integer("sides", 4, 3, kMaxSegments);
+    checkTriangles(r, 2ull * std::uint64_t(count) * std::uint64_t(segments) * std::uint64_t(sides),
+                   "the hairball (" + std::to_string(count) + " tubes of " +
+                       std::to_string(segments) + " segments and " + std::to_string(sides) +
+                       " sides)");
     return single(hairballMesh(s, count, radius, tubeRadius, segments, sides));
 }
 
@@ -156,6 +173,7 @@ std::vector<GeneratedPart> readSoup(JsonReader& r) {
     const float alphaMin = lo ? lo->unitInterval() : 0.2f;
     const float alphaMax = hi ? hi->unitInterval() : 0.8f;
     if (alphaMin > alphaMax) r.fail("alpha_min is greater than alpha_max");
+    checkTriangles(r, std::uint64_t(count), "the soup");
     return soupParts(s, count, extent, size, alphaMin, alphaMax);
 }
 
@@ -197,7 +215,16 @@ public:
             scene_.background = {glm::vec3(c) * c.a, c.a};
         }
         if (std::optional<JsonReader> materials = top.find("materials")) readMaterials(*materials);
-        readObjects(top.at("objects"));
+        JsonReader objects = top.at("objects");
+        // As a mesh without triangles is refused: a scene of nothing is a mistake, not a request
+        // for a background.
+        if (objects.size() == 0) objects.fail("no objects: the scene has nothing to draw");
+        readObjects(objects);
+        std::uint64_t triangles = 0;
+        for (const SceneObject& o : scene_.objects)
+            triangles += scene_.meshes[o.mesh].triangleCount();
+        checkTriangles(objects, triangles,
+                       "the scene's " + std::to_string(scene_.objects.size()) + " objects");
         if (std::optional<JsonReader> lights = top.find("lights")) readLights(*lights);
         if (std::optional<JsonReader> path = top.find("camera_path")) readCameraPath(*path);
         top.finish();
@@ -484,6 +511,10 @@ private:
         JsonReader inner = r.at("mesh");
         const std::vector<MeshPart> source = readMesh(inner);
         const int count = r.integer("count", 10, 1, kMaxCount);
+        std::uint64_t each = 0;
+        for (const MeshPart& p : source) each += scene_.meshes[p.mesh].triangleCount();
+        checkTriangles(r, each * std::uint64_t(count),
+                       std::to_string(count) + " copies of " + std::to_string(each) + " triangles");
         const glm::vec3 offset = r.at("offset").vec<3>();
         const glm::vec3 from = color3(r, "color_from", glm::vec3(0, 1, 1));
         const glm::vec3 to = color3(r, "color_to", glm::vec3(1, 0, 1));

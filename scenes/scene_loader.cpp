@@ -40,7 +40,9 @@ Scene loadSceneFile(const fs::path& file,
     return readSceneFile(file, parameters);
 }
 
-Scene loadScene(std::string_view spec) {
+namespace {
+
+Scene loadUnchecked(std::string_view spec) {
     std::error_code ec;
     // A file path may itself hold ':', so try the whole spec, then each ':' from the right as
     // the start of the parameters; a bare name (`planes`) is never taken for a file in the
@@ -68,6 +70,14 @@ Scene loadScene(std::string_view spec) {
     if (!name.empty() && fs::is_regular_file(file, ec)) return loadSceneFile(file, overrides);
     throw SceneError("unknown scene '" + name + "' (not a file; scenes: " + knownScenes() +
                      "; scene directory " + sceneDirectory().string() + ")");
+}
+
+}  // namespace
+
+Scene loadScene(std::string_view spec) {
+    Scene scene = loadUnchecked(spec);
+    checkSceneGeometry(scene, std::string(spec));
+    return scene;
 }
 
 std::vector<SceneListing> listScenes() {

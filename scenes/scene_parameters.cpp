@@ -1,5 +1,6 @@
 #include "scene_parameters.h"
 
+#include "json_parse.h"
 #include "scene.h"
 
 #include <charconv>
@@ -66,8 +67,8 @@ Json convertOverride(const Json& fallback, const std::string& text, const std::s
         throw SceneError(context + ": expected true or false, got '" + text + "'");
     }
     if (fallback.is_string()) return text;
-    Json parsed = Json::parse(text, nullptr, false);
-    if (parsed.is_discarded() || parsed.type() != fallback.type())
+    const Json parsed = parseJson(text, context);
+    if (parsed.type() != fallback.type())
         throw SceneError(context + ": expected JSON of the default's type (" +
                          std::string(fallback.type_name()) + "), got '" + text + "'");
     return parsed;
