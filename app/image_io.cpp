@@ -7,8 +7,10 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <random>
 #include <stdexcept>
@@ -32,27 +34,34 @@ fs::path temporaryPath(const fs::path& file) {
     return file.parent_path() / name;
 }
 
-// Runs write(tmp), then renames tmp to file; removes tmp if anything fails.
+// Runs write(tmp), then renames tmp to file; removes tmp if anything fails. The error names
+// the file the user asked for, not the temporary one.
 template <class Write> void writeAtomically(const fs::path& file, Write&& write) {
     const fs::path tmp = temporaryPath(file);
     try {
         write(tmp);
         fs::rename(tmp, file);
-    } catch (...) {
+    } catch (const std::bad_alloc&) {
         std::error_code ec;
         fs::remove(tmp, ec);
         throw;
+    } catch (const std::exception& e) {
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        throw std::runtime_error("cannot write " + file.string() + ": " + e.what());
     }
 }
 
 void writeOiio(const fs::path& file, const OIIO::ImageSpec& spec, OIIO::TypeDesc type,
                const void* pixels) {
     auto out = OIIO::ImageOutput::create(file.string());
-    if (!out)
-        throw std::runtime_error("cannot create image writer for " + file.string() + ": " +
-                                 OIIO::geterror());
-    if (!out->open(file.string(), spec) || !out->write_image(type, pixels) || !out->close())
-        throw std::runtime_error("cannot write " + file.string() + ": " + out->geterror());
+    if (!out) throw std::runtime_error("no image writer: " + OIIO::geterror());
+    // OpenImageIO stamps files with the time of writing unless told a DateTime; an empty one
+    // keeps a render's files bit-identical from run to run.
+    OIIO::ImageSpec stamped = spec;
+    stamped.attribute("DateTime", "");
+    if (!out->open(file.string(), stamped) || !out->write_image(type, pixels) || !out->close())
+        throw std::runtime_error(out->geterror());
 }
 
 std::string legendText(float maxValue) {
@@ -169,7 +178,7 @@ void writeTextFile(const fs::path& file, const std::string& text) {
         std::ofstream out(tmp, std::ios::binary);
         out << text;
         out.close();
-        if (!out) throw std::runtime_error("cannot write " + tmp.string());
+        if (!out) throw std::runtime_error(std::strerror(errno));
     });
 }
 

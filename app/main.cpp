@@ -1,9 +1,10 @@
-// The `oitref` command line: subcommands render, reference and list.
-// Exit codes: 0 success, 2 bad input (one line on stderr saying what and where), 3 images differ
-// beyond the tolerance (compare), 1 any other failure (for example an unwritable output folder).
+// The `oitref` command line: its subcommands (render, reference, compare, validate, list) and
+// their options; exit_status.h decides the exit status.
 #include "compare_command.h"
+#include "exit_status.h"
 #include "printf.h"
 #include "render_command.h"
+#include "staged_output.h"
 #include "validate_command.h"
 
 #include "oit/registry.h"
@@ -127,6 +128,8 @@ void addStrategyOptions(CLI::App* cmd, oitref::StrategyOptions& s, oitref::Execu
 }  // namespace
 
 int main(int argc, char** argv) {
+    // First, while this is the only thread: Ctrl-C and kill remove the run's staging folder.
+    oitref::installInterruptCleanup();
     CLI::App app{"oitref: a CPU reference implementation of order-independent transparency"};
     app.require_subcommand(1);
 
@@ -216,33 +219,19 @@ int main(int argc, char** argv) {
         return 2;
     }
 
-    try {
-        if (app.got_subcommand("list")) {
-            listAll();
-            return 0;
-        }
-        if (app.got_subcommand("compare")) return oitref::runCompare(compare, std::cout);
-        if (app.got_subcommand("validate")) return oitref::runValidate(validate, std::cout);
-        render.reference = app.got_subcommand("reference");
-        CLI::App* cmd = render.reference ? referenceCmd : renderCmd;
-        render.progress = !quiet && isatty(STDERR_FILENO);
-        if (cmd->count("--debug-pixel") > 0) render.debugPixel = parsePixel(debugPixel);
-        return oitref::runRender(render, std::cout, std::cerr);
-    } catch (const oitref::InputError& e) {
-        std::cerr << "oitref: error: " << e.what() << "\n";
-        return 2;
-    } catch (const oitref::SceneError& e) {
-        std::cerr << "oitref: error: " << e.what() << "\n";
-        return 2;
-    } catch (const std::bad_alloc&) {
-        // Sizes that cannot fit are refused up front as bad input (resolution, triangles,
-        // A-buffer budget); running out anyway is a failure of this run on this machine (a
-        // memory limit, other processes), not a fault of the input.
-        std::cerr << "oitref: failed: out of memory: the scene, resolution or strategy buffers "
-                     "needed more memory than the process could get\n";
-        return 1;
-    } catch (const std::exception& e) {
-        std::cerr << "oitref: failed: " << e.what() << "\n";
-        return 1;
-    }
+    return oitref::runReportingErrors(
+        [&] {
+            if (app.got_subcommand("list")) {
+                listAll();
+                return 0;
+            }
+            if (app.got_subcommand("compare")) return oitref::runCompare(compare, std::cout);
+            if (app.got_subcommand("validate")) return oitref::runValidate(validate, std::cout);
+            render.reference = app.got_subcommand("reference");
+            CLI::App* cmd = render.reference ? referenceCmd : renderCmd;
+            render.progress = !quiet && isatty(STDERR_FILENO);
+            if (cmd->count("--debug-pixel") > 0) render.debugPixel = parsePixel(debugPixel);
+            return oitref::runRender(render, std::cout, std::cerr);
+        },
+        std::cerr);
 }

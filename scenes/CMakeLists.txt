@@ -1,6 +1,6 @@
 # The scene description, its JSON loader, mesh import through Assimp, built-in generators.
 add_library(oitref_scenes STATIC
-    builtin_scenes.cpp generators.cpp json_parse.cpp json_reader.cpp mesh_check.cpp mesh_header.cpp mesh_import.cpp scene.cpp
+    builtin_scenes.cpp generators.cpp json_parse.cpp json_reader.cpp memory_budget.cpp mesh_check.cpp mesh_header.cpp mesh_import.cpp scene.cpp
     scene_assembly.cpp scene_file.cpp scene_loader.cpp scene_parameters.cpp)
 add_library(oitref::scenes ALIAS oitref_scenes)
 target_link_libraries(oitref_scenes

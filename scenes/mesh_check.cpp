@@ -1,3 +1,4 @@
+// Checks a mesh from any source before it is used: finite numbers, indices in range, area.
 #include "mesh_check.h"
 
 #include "scene.h"

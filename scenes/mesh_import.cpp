@@ -1,3 +1,5 @@
+// Imports mesh files through Assimp into one flattened triangle mesh, refusing what Assimp
+// cannot read or reads only in part.
 #include "mesh_import.h"
 
 #include "mesh_check.h"
@@ -11,6 +13,7 @@
 #include <assimp/scene.h>
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include <cmath>
 #include <mutex>
 
 namespace oitref {
@@ -94,6 +97,22 @@ private:
 
 std::mutex importMutex;
 
+// Refuses a file whose positions or normals are not finite, naming the first one.
+void checkFinite(const aiScene& scene, const std::string& name) {
+    for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+        const aiMesh& mesh = *scene.mMeshes[m];
+        for (const auto& [values, what] :
+             {std::pair{mesh.mVertices, "position"}, std::pair{mesh.mNormals, "normal"}}) {
+            if (!values) continue;
+            for (unsigned v = 0; v < mesh.mNumVertices; ++v)
+                if (!std::isfinite(values[v].x) || !std::isfinite(values[v].y) ||
+                    !std::isfinite(values[v].z))
+                    throw SceneError(name + ": mesh " + std::to_string(m) + ": " + what + " " +
+                                     std::to_string(v) + " is not finite (NaN or infinity)");
+        }
+    }
+}
+
 }  // namespace
 
 Mesh importMesh(const std::filesystem::path& file) {
@@ -112,13 +131,20 @@ Mesh importMesh(const std::filesystem::path& file) {
     const std::lock_guard lock(importMutex);
     DroppedDataLog log;
     Assimp::Importer importer;
-    // Triangulate and drop points/lines so that every face left has three indices; generate
-    // normals only where the file has none. aiProcess_FindInvalidData is left out on purpose: it
-    // would silently repair NaN/infinite data that checkMesh() reports.
-    const aiScene* scene = importer.ReadFile(
-        name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
-                  aiProcess_GenSmoothNormals | aiProcess_ValidateDataStructure);
+    // Read as the file has it, check its numbers, then triangulate and drop points/lines so
+    // that every face left has three indices, and generate normals only where the file has
+    // none. The check comes first because aiProcess_JoinIdenticalVertices merges a NaN vertex
+    // into another one (NaN compares equal to nothing, so it matches by accident), which would
+    // turn it into a degenerate triangle instead of an error. aiProcess_FindInvalidData is left
+    // out on purpose: it would silently repair NaN/infinite data that we report.
+    const aiScene* scene = importer.ReadFile(name, aiProcess_ValidateDataStructure);
     if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode)
+        throw SceneError(name + ": Assimp cannot import the file: " + importer.GetErrorString());
+    checkFinite(*scene, name);
+    scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                         aiProcess_SortByPType | aiProcess_GenSmoothNormals |
+                                         aiProcess_ValidateDataStructure);
+    if (!scene)
         throw SceneError(name + ": Assimp cannot import the file: " + importer.GetErrorString());
     if (!log.dropped().empty()) {
         std::string message = log.dropped();

@@ -1,8 +1,11 @@
+// Reads JSON scene files (docs/scene-format.md) into scenes, refusing bad input with the key at
+// fault.
 #include "scene_file.h"
 
 #include "generators.h"
 #include "json_parse.h"
 #include "json_reader.h"
+#include "memory_budget.h"
 #include "mesh_import.h"
 #include "scene_assembly.h"
 
@@ -10,12 +13,12 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <map>
 #include <optional>
 #include <sstream>
-#include <unistd.h>
 
 namespace oitref {
 
@@ -29,25 +32,22 @@ constexpr int kMaxCount = 10'000'000;  // bounds generator counts: a typo, not a
 // vertices and of the mesh, tile lists, and for the ground truth its cover and BVH node share.
 constexpr std::uint64_t kBytesPerTriangle = 512;
 
-// The triangles this machine's memory can render, by that estimate.
-std::uint64_t triangleBudget() {
-    const long pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGE_SIZE);
-    const std::uint64_t bytes = pages > 0 && pageSize > 0
-                                    ? std::uint64_t(pages) * std::uint64_t(pageSize)
-                                    : std::uint64_t{16} << 30;
-    return std::min<std::uint64_t>(bytes / kBytesPerTriangle, limits::kMaxTriangles);
-}
-
-// Refuses, before anything is generated, geometry of more triangles than the budget.
+// Refuses, before anything is generated, geometry of more triangles than the memory available
+// can render, by that estimate.
 void checkTriangles(const JsonReader& r, std::uint64_t triangles, const std::string& what) {
-    const std::uint64_t budget = triangleBudget();
+    const std::uint64_t bytes = memoryAvailable();
+    const std::uint64_t budget =
+        std::min<std::uint64_t>(bytes / kBytesPerTriangle, limits::kMaxTriangles);
     if (triangles <= budget) return;
-    const auto gib = [](std::uint64_t b) { return std::to_string((b + (1ull << 29)) >> 30); };
+    const auto gib = [](double b) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.1f", b / double(std::uint64_t{1} << 30));
+        return std::string(text);
+    };
     r.fail(what + " makes " + std::to_string(triangles) + " triangles, about " +
-           gib(triangles * kBytesPerTriangle) + " GiB to render (" +
-           std::to_string(kBytesPerTriangle) + " B each), more than this machine's " +
-           gib(budget * kBytesPerTriangle) + " GiB allow (" + std::to_string(budget) +
-           " triangles)");
+           gib(double(triangles) * double(kBytesPerTriangle)) + " GiB to render (" +
+           std::to_string(kBytesPerTriangle) + " B each), more than the " + gib(double(bytes)) +
+           " GiB of memory available allow (" + std::to_string(budget) + " triangles)");
 }
 constexpr int kMaxSegments = 4096;
 constexpr int kMaxFrames = 100'000;

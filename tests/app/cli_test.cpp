@@ -2,28 +2,26 @@
 // and the files a render writes.
 #include "app/image_io.h"
 #include "oit/registry.h"
+#include "tests/support/oitref_command.h"
 
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
-#include <cstdlib>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <regex>
 #include <sstream>
-#include <sys/wait.h>
+#include <thread>
 
 namespace oitref {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandResult {
-    int exitCode;
-    std::string out, err;
-};
+using test::CommandResult;
 
 class Cli : public testing::Test {
 protected:
@@ -33,19 +31,8 @@ protected:
     }
     void TearDown() override { fs::remove_all(dir_); }
 
-    CommandResult run(const std::string& args) const {
-        const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-        const std::string cmd = std::string(OITREF_BINARY) + " " + args + " >" + out.string() +
-                                " 2>" + err.string() + " </dev/null";
-        const int status = std::system(cmd.c_str());
-        return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read(out), read(err)};
-    }
-    static std::string read(const fs::path& p) {
-        std::ifstream f(p);
-        std::stringstream s;
-        s << f.rdbuf();
-        return s.str();
-    }
+    CommandResult run(const std::string& args) const { return test::runOitref(args, dir_); }
+    static std::string read(const fs::path& p) { return test::readText(p); }
     static int lines(const std::string& s) { return int(std::count(s.begin(), s.end(), '\n')); }
 
     fs::path dir_;
@@ -100,6 +87,22 @@ TEST_F(Cli, RenderWritesImagesStatsAndSummary) {
     for (const auto& e : fs::directory_iterator(out))
         EXPECT_EQ(e.path().filename().string().rfind(".", 0), std::string::npos)
             << "temporary file left: " << e.path();
+}
+
+// Determinism reaches the files: two runs a second apart write the same bytes for every image
+// (OpenImageIO would stamp each EXR with the time of writing); the stats JSON holds timings.
+TEST_F(Cli, ImageFilesAreByteIdenticalFromRunToRun) {
+    const std::string args = "render --scene planes:n=5,width=24,height=16 --strategy all --out ";
+    ASSERT_EQ(run(args + (dir_ / "a").string()).exitCode, 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+    ASSERT_EQ(run(args + (dir_ / "b").string() + " --threads 2").exitCode, 0);
+    int images = 0;
+    for (const fs::directory_entry& e : fs::directory_iterator(dir_ / "a")) {
+        if (e.path().extension() == ".json") continue;
+        ++images;
+        EXPECT_EQ(read(e.path()), read(dir_ / "b" / e.path().filename())) << e.path().filename();
+    }
+    EXPECT_EQ(images, 2 * int(strategyRegistry().size()));
 }
 
 TEST_F(Cli, ReferenceWritesTheGroundTruth) {
