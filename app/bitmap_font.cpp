@@ -1,3 +1,4 @@
+// The legend font's 5x7 glyph bitmaps, and measuring and drawing text with them (bitmap_font.h).
 #include "bitmap_font.h"
 
 #include <array>

@@ -1,3 +1,5 @@
+// `oitref compare` through OpenImageIO: error figures, pixels over the tolerance, the worst pixel,
+// the heat map and the printed report (compare_command.h).
 #include "compare_command.h"
 
 #include "image_io.h"

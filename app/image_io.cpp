@@ -1,3 +1,5 @@
+// EXR, PNG and heat-map (inferno ramp and legend) writing through OpenImageIO, each via a temporary
+// file and a rename, and reading EXRs back (image_io.h).
 #include "image_io.h"
 
 #include "bitmap_font.h"
@@ -60,8 +62,18 @@ void writeOiio(const fs::path& file, const OIIO::ImageSpec& spec, OIIO::TypeDesc
     // keeps a render's files bit-identical from run to run.
     OIIO::ImageSpec stamped = spec;
     stamped.attribute("DateTime", "");
-    if (!out->open(file.string(), stamped) || !out->write_image(type, pixels) || !out->close())
-        throw std::runtime_error(out->geterror());
+    errno = 0;
+    if (!out->open(file.string(), stamped) || !out->write_image(type, pixels) || !out->close()) {
+        // OpenImageIO's message says that a write failed, not why; errno still holds the
+        // reason of the failed write(2). Only the reasons a write can have are named (a full
+        // disk or quota, a file size limit, an I/O error, a read-only file system), so that a
+        // stale errno of something else never misleads.
+        const int err = errno;
+        std::string message = out->geterror();
+        if (err == ENOSPC || err == EDQUOT || err == EFBIG || err == EIO || err == EROFS)
+            message += std::string(" (") + std::strerror(err) + ")";
+        throw std::runtime_error(message);
+    }
 }
 
 std::string legendText(float maxValue) {

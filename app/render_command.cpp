@@ -1,3 +1,5 @@
+// The render/reference loop over strategies and frames into staged output (EXR, PNG, stats JSON,
+// light heat maps, summary.json), --debug-pixel printouts and input checks (render_command.h).
 #include "render_command.h"
 
 #include "image_io.h"

@@ -1,3 +1,4 @@
+// The fields of a strategy's and of the reference's stats JSON, and the build facts (stats_json.h).
 #include "stats_json.h"
 
 namespace oitref {

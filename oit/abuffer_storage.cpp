@@ -1,3 +1,5 @@
+// Sizing and allocating the A-buffer's per-pixel buffers and fragment pool, and clearing them per
+// pass and per tile (abuffer_storage.h).
 #include "abuffer_storage.h"
 
 #include <algorithm>

@@ -28,9 +28,9 @@
 
 namespace oitref {
 
-// A fragment's place in the total order (DESIGN.md): window depth, then the set-up triangle
-// (in submission order, so the same order as DepthKey's draw and primitive). Depths are in
-// [0, 1], where float bits order as unsigned integers; + 0.0f turns -0 into +0.
+// A fragment's place in the total order (docs/pipeline.md "Conventions"): window depth, then the
+// set-up triangle (in submission order, so the same order as DepthKey's draw and primitive). Depths
+// are in [0, 1], where float bits order as unsigned integers; + 0.0f turns -0 into +0.
 using FragmentKey = std::uint64_t;
 inline constexpr FragmentKey kFarthestKey = ~FragmentKey{0};
 

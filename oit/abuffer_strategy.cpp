@@ -1,3 +1,5 @@
+// The A-buffer strategy template: the geometry pass into G-buffer and lists, each variant's resolve
+// pass, pool overflow and growth, and counters; one instantiation per variant (abuffer_strategy.h).
 #include "abuffer_strategy.h"
 
 #include "abuffer_insert.h"

@@ -1,3 +1,5 @@
+// Resetting the multi-pass strategies' per-tile pass counts each frame, and reporting the frame's
+// passes and the mean per tile (multi_pass.h).
 #include "multi_pass.h"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// --debug-pixel's probe: the pixel's tile rasterized through a recording sink, its fragments
+// sorted and composited front to back into the exact answer (pixel_probe.h).
 #include "pixel_probe.h"
 
 #include "compositing.h"

@@ -30,7 +30,7 @@ struct Guarantee {
 };
 
 struct StrategyEntry {
-    std::string_view id;       // the command-line name (DESIGN.md's catalogue)
+    std::string_view id;       // the command-line name (oit/README.md's table)
     std::string_view summary;  // one line: what it does and whether it is exact
     std::string_view source;   // the seed section it follows
     ToleranceClass tolerance;  // with the default options; guaranteeOf gives the parameters

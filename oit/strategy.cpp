@@ -1,3 +1,4 @@
+// Strategy's default contended-mode entry points, which throw std::logic_error (strategy.h).
 #include "strategy.h"
 
 #include <stdexcept>

@@ -1,3 +1,4 @@
+// The tile grid, the edge test of a triangle against a tile, and binning in draw order (binner.h).
 #include "binner.h"
 
 #include "limits.h"

@@ -1,3 +1,5 @@
+// Sutherland-Hodgman clipping in double against near, far and the guard band, crossings computed
+// from the inside vertex, and the guard band's size (clipper.h).
 #include "clipper.h"
 
 #include "limits.h"

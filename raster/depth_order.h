@@ -1,6 +1,7 @@
-// The total order of surfaces along a pixel (DESIGN.md): nearest window depth first, equal
-// depths broken by draw index, then primitive index. Both the rasterizer's depth tests and the
-// reference's hit sort use it, so ties resolve the same way on both sides.
+// The total order of surfaces along a pixel (docs/pipeline.md "Conventions" "Order"): nearest
+// window depth first, equal depths broken by draw index, then primitive index. Both the
+// rasterizer's depth tests and the reference's hit sort use it, so ties resolve the same way on
+// both sides.
 #pragma once
 
 #include <array>

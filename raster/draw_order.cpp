@@ -1,3 +1,5 @@
+// The back-to-front draw orders: NDC-depth keys of draws' box centres or triangles' centroids, and
+// the stable sort of the set-up triangles by them (draw_order.h).
 #include "draw_order.h"
 
 #include <algorithm>

@@ -1,7 +1,8 @@
 // The order in which the application submits geometry. GPU strategies that sort do it on the
 // CPU before drawing (seed 001 §2.3.1, seed 002 §3.2): the pipeline then bins and rasterizes the
-// set-up triangles in that order instead of submission order. The depth order of DESIGN.md
-// (depth, draw index, primitive index) is not affected: only which triangle a tile meets first.
+// set-up triangles in that order instead of submission order. The depth order of docs/pipeline.md
+// "Conventions" (depth, draw index, primitive index) is not affected: only which triangle a tile
+// meets first.
 #pragma once
 
 #include "mesh.h"

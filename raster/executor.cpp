@@ -1,3 +1,5 @@
+// The executor's loops: in order on the caller for 0 threads, else tbb::parallel_for in a
+// task_arena of that many; fixed-size chunks; the hardware thread count (executor.h).
 #include "executor.h"
 
 #include <tbb/blocked_range.h>

@@ -1,3 +1,5 @@
+// The geometry stage: 4096-triangle chunks set up in parallel (finite check, clipping into fans,
+// setup, counters), then joined in submission order (geometry_stage.h).
 #include "geometry_stage.h"
 
 #include "executor.h"

@@ -8,7 +8,7 @@
 
 namespace oitref::limits {
 
-// 8 fractional sub-pixel bits, as DESIGN.md requires and as D3D11-class GPUs do.
+// 8 fractional sub-pixel bits, as docs/pipeline.md "Conventions" states and as D3D11-class GPUs do.
 inline constexpr int kSubPixelBits = 8;
 inline constexpr std::int64_t kSubPixelScale = std::int64_t{1} << kSubPixelBits;
 inline constexpr std::int64_t kHalfPixel = kSubPixelScale / 2;  // offset of a pixel centre

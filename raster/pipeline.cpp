@@ -1,3 +1,5 @@
+// Frame input validation, prepareFrame's timed stages, and the tile loops: one task per tile, and
+// the contended mode's insert shares and resolve on plain threads (pipeline.h).
 #include "pipeline.h"
 
 #include "executor.h"

@@ -1,3 +1,5 @@
+// Triangle setup: divide and viewport transform in double, sub-pixel snapping, facing and culling,
+// top-left edge equations and the pixel bounding box (triangle_setup.h).
 #include "triangle_setup.h"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// Vertex shading in chunks of 16384 vertices: clip coordinates in double, world position, view
+// depth, inverse-transpose normals and uvs (vertex_stage.h).
 #include "vertex_stage.h"
 
 #include "executor.h"

@@ -1,3 +1,5 @@
+// The built-in scenes planes, soup and many-lights: their parameter defaults, build functions and
+// the table that lists them (builtin_scenes.h).
 #include "builtin_scenes.h"
 
 #include "generators.h"
@@ -32,8 +34,9 @@ Json planesDefaults() {
     return {{"n", 16}, {"alpha", 0.5}, {"order", "b2f"}, {"width", 1024}, {"height", 1024}};
 }
 
-// DESIGN.md `planes`, exactly: identity view and projection given as explicit matrices, so
-// that the quads' positions are their NDC positions and every pixel has a closed-form answer.
+// `planes` exactly as docs/scene-format.md "Built-in scenes" defines it: identity view and
+// projection given as explicit matrices, so that the quads' positions are their NDC positions and
+// every pixel has a closed-form answer.
 Scene buildPlanes(JsonReader& p) {
     Scene scene;
     scene.name = "planes";

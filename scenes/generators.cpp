@@ -1,3 +1,5 @@
+// The generators' meshes and parts (quad, box, sphere, tube, hairball, cyclic triangles, soup,
+// planes, copies), seeded through SplitMix64 (generators.h).
 #include "generators.h"
 
 #include <glm/gtc/constants.hpp>

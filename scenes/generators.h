@@ -53,7 +53,8 @@ std::vector<GeneratedPart> cyclicTrianglesParts(float size, float depth);
 std::vector<GeneratedPart> soupParts(std::uint64_t seed, int count, float extent, float size,
                                      float alphaMin, float alphaMax);
 
-// DESIGN.md `planes`: quad i covers the NDC square at z_i = -0.9 + 1.8 (i + 0.5) / n, colour
+// `planes` (docs/scene-format.md "Built-in scenes"): quad i covers the NDC square at z_i = -0.9
+// + 1.8 (i + 0.5) / n, colour
 // ((37i mod 101), (53i mod 101), (71i mod 101)) / 100, alpha `alpha`; parts in draw order,
 // i = n-1 ... 0 for back-to-front, 0 ... n-1 for front-to-back. Counter-clockwise in NDC.
 std::vector<GeneratedPart> planesParts(int n, float alpha, bool backToFront);

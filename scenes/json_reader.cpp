@@ -1,3 +1,5 @@
+// JsonReader's typed, range-checked accessors, key-path error messages and unknown-key rejection
+// (json_reader.h).
 #include "json_reader.h"
 
 #include "scene.h"

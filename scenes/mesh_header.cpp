@@ -1,9 +1,12 @@
 // Mesh file headers (mesh_header.h).
 #include "mesh_header.h"
 
+#include "scene.h"
+
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -11,8 +14,20 @@ namespace oitref {
 
 namespace {
 
+struct DeclaredCounts {
+    std::uint64_t vertices = 0, faces = 0;
+    std::uint64_t minimumBytes = 0;  // the least the file must hold for them
+};
+
 std::string lower(std::string s) {
     for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+// The line as it can be quoted in a message: control and other bytes become '?'.
+std::string printable(std::string s) {
+    for (char& ch : s)
+        if (ch < ' ' || ch > '~') ch = '?';
     return s;
 }
 
@@ -37,50 +52,71 @@ std::optional<DeclaredCounts> off(std::istream& in) {
     return DeclaredCounts{*nv, *nf, *nv * 6 + *nf * 8};
 }
 
-std::uint64_t typeBytes(const std::string& type) {
+// The bytes of a PLY scalar type; nothing for a name that is not one.
+std::optional<std::uint64_t> typeBytes(const std::string& type) {
     const std::string t = lower(type);
     if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
     if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+    if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" ||
+        t == "float32")
+        return 4;
     if (t == "double" || t == "float64") return 8;
-    return 4;
+    return std::nullopt;
 }
 
 // PLY: "element NAME COUNT" lines followed by their properties, up to end_header; binary
 // vertices take their properties' sizes, ASCII ones at least two bytes per property, and a face
-// at least its count byte and three indices.
-std::optional<DeclaredCounts> ply(std::istream& in) {
+// at least its count byte and three indices. Lines of the format's keywords must be well formed,
+// and the header must end in a line "end_header" with its line break: Assimp 5.2 reads some
+// malformed headers forever, or past its buffer (the fuzz regressions ply-*). Other lines are
+// skipped, as Assimp does (Blender 2.47 wrote its banner without "comment": Wuson.ply).
+std::optional<DeclaredCounts> ply(std::istream& in, const std::string& name) {
     std::string line;
     if (!std::getline(in, line) || lower(line).rfind("ply", 0) != 0) return std::nullopt;
     bool binary = false;
     DeclaredCounts d;
     std::string element;
-    std::uint64_t elementCount = 0, vertexBytes = 0;
-    while (std::getline(in, line)) {
+    std::uint64_t vertexBytes = 0;
+    for (int number = 2; std::getline(in, line); ++number) {
+        const auto malformed = [&] {
+            return SceneError(name + ": PLY header line " + std::to_string(number) +
+                              " is malformed: \"" + printable(line.substr(0, 40)) + "\"");
+        };
         std::istringstream words(line);
-        std::string keyword;
+        std::string keyword, a, b, c, d4, rest;
         words >> keyword;
+        if (keyword != "format" && keyword != "element" && keyword != "property" &&
+            keyword != "end_header")
+            continue;
+        words >> a >> b >> c >> d4;
+        if (words >> rest) throw malformed();
+        if (a == "list" && keyword == "property") {
+            if (element.empty() || !typeBytes(b) || !typeBytes(c) || d4.empty()) throw malformed();
+            continue;
+        }
+        if (!d4.empty()) throw malformed();
         if (keyword == "format") {
-            std::string format;
-            words >> format;
-            binary = format != "ascii";
+            if (a != "ascii" && a != "binary_little_endian" && a != "binary_big_endian")
+                throw malformed();
+            if (b.empty() || !c.empty()) throw malformed();
+            binary = a != "ascii";
         } else if (keyword == "element") {
-            std::string n;
-            words >> element >> n;
-            const auto c = count(n);
-            if (!c) return std::nullopt;
-            elementCount = *c;
-            if (element == "vertex") d.vertices = elementCount;
-            if (element == "face") d.faces = elementCount;
-        } else if (keyword == "property" && element == "vertex") {
-            std::string type;
-            words >> type;
-            vertexBytes += binary ? typeBytes(type) : 2;
+            const auto n = count(b);
+            if (a.empty() || !n || !c.empty()) throw malformed();
+            element = a;
+            if (element == "vertex") d.vertices = *n;
+            if (element == "face") d.faces = *n;
+        } else if (keyword == "property") {
+            const auto bytes = typeBytes(a);
+            if (element.empty() || !bytes || b.empty() || !c.empty()) throw malformed();
+            if (element == "vertex") vertexBytes += binary ? *bytes : 2;
         } else if (keyword == "end_header") {
+            if (!a.empty() || in.eof()) throw malformed();
             d.minimumBytes = d.vertices * vertexBytes + d.faces * (binary ? 13 : 8);
             return d;
         }
     }
-    return std::nullopt;
+    throw SceneError(name + ": the PLY header does not end in an end_header line");
 }
 
 // Binary STL: an 80-byte header, a 32-bit triangle count, 50 bytes per triangle. (An ASCII STL
@@ -95,16 +131,29 @@ std::optional<DeclaredCounts> stl(std::istream& in) {
     return DeclaredCounts{3 * n, n, 84 + 50 * n};
 }
 
-}  // namespace
-
-std::optional<DeclaredCounts> declaredCounts(const std::filesystem::path& file) {
+// Nothing for other formats, or a header it cannot read.
+std::optional<DeclaredCounts> declaredCounts(const std::filesystem::path& file,
+                                             const std::string& name) {
     std::ifstream in(file, std::ios::binary);
     if (!in) return std::nullopt;
     const std::string ext = lower(file.extension().string());
     if (ext == ".off") return off(in);
-    if (ext == ".ply") return ply(in);
+    if (ext == ".ply") return ply(in, name);
     if (ext == ".stl") return stl(in);
     return std::nullopt;
+}
+
+}  // namespace
+
+void checkMeshHeader(const std::filesystem::path& file, const std::string& name) {
+    const std::optional<DeclaredCounts> d = declaredCounts(file, name);
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(file, ec);
+    if (d && !ec && d->minimumBytes > size)
+        throw SceneError(name + ": the header declares " + std::to_string(d->vertices) +
+                         " vertices and " + std::to_string(d->faces) +
+                         " faces, which take at least " + std::to_string(d->minimumBytes) +
+                         " bytes; the file has " + std::to_string(size));
 }
 
 }  // namespace oitref

@@ -4,18 +4,14 @@
 // allocates for it (invalid/OutOfMemory.off of the Assimp samples asks for 16 GB that way).
 #pragma once
 
-#include <cstdint>
 #include <filesystem>
-#include <optional>
+#include <string>
 
 namespace oitref {
 
-struct DeclaredCounts {
-    std::uint64_t vertices = 0, faces = 0;
-    std::uint64_t minimumBytes = 0;  // the least the file must hold for them
-};
-
-// Nothing for other formats, or a header it cannot read (Assimp then reports the file).
-std::optional<DeclaredCounts> declaredCounts(const std::filesystem::path& file);
+// Throws SceneError, prefixed by `name`, for a header that promises more than the file holds,
+// and for a PLY header that does not end in an "end_header" line (Assimp 5.2 reads such a file
+// forever). Other formats, and headers it cannot read, are left to Assimp to report.
+void checkMeshHeader(const std::filesystem::path& file, const std::string& name);
 
 }  // namespace oitref

@@ -120,14 +120,7 @@ Mesh importMesh(const std::filesystem::path& file) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec))
         throw SceneError(name + ": mesh file not found");
-    if (const std::optional<DeclaredCounts> d = declaredCounts(file)) {
-        const std::uintmax_t size = std::filesystem::file_size(file, ec);
-        if (!ec && d->minimumBytes > size)
-            throw SceneError(name + ": the header declares " + std::to_string(d->vertices) +
-                             " vertices and " + std::to_string(d->faces) +
-                             " faces, which take at least " + std::to_string(d->minimumBytes) +
-                             " bytes; the file has " + std::to_string(size));
-    }
+    checkMeshHeader(file, name);
     const std::lock_guard lock(importMutex);
     DroppedDataLog log;
     Assimp::Importer importer;

@@ -1,3 +1,5 @@
+// A scene's per-frame views and draws, setResolution's lens rescaling, the camera and transform
+// checks of checkSceneGeometry, and frameInput (scene.h).
 #include "scene.h"
 
 #include <glm/gtc/matrix_transform.hpp>

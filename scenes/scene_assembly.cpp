@@ -1,3 +1,5 @@
+// Appending checked meshes, materials and objects to a Scene, copying the material for a part's
+// own colour or alpha (scene_assembly.h).
 #include "scene_assembly.h"
 
 #include "mesh_check.h"

@@ -1,3 +1,5 @@
+// Resolving a scene spec to a file, a built-in or a catalogue scene, the scene listing, and where
+// the scene directory is (scene_loader.h).
 #include "scene_loader.h"
 
 #include "builtin_scenes.h"

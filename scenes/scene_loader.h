@@ -11,7 +11,8 @@
 
 namespace oitref {
 
-// The scene the project renders when none is named (DESIGN.md: planes, N = 16, alpha 0.5, b2f).
+// The scene the project renders when none is named (docs/scene-format.md "Built-in scenes": planes,
+// N = 16, alpha 0.5, b2f).
 inline constexpr std::string_view kDefaultScene = "planes";
 
 // Loads a scene from a spec, which is one of

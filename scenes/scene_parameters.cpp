@@ -1,3 +1,5 @@
+// Splitting NAME:key=value specs, typing each override by its default, and "$key" substitution in
+// scene documents (scene_parameters.h).
 #include "scene_parameters.h"
 
 #include "json_parse.h"

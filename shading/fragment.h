@@ -1,6 +1,6 @@
 // The values that flow between the rasterizer (or the ray tracer) and a material: what the
 // material sees of a covered sample, and what it returns. Both paths fill FragmentInput the same
-// way (DESIGN.md "Numeric conventions"), so one material callback serves both.
+// way (docs/pipeline.md "Conventions"), so one material callback serves both.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -26,7 +26,7 @@ struct FragmentInput {
 // What a material says about the surface at a fragment (before lighting).
 struct Surface {
     glm::vec3 baseColor{1.0f};
-    float alpha = 1.0f;  // opacity; >= 1 means opaque (DESIGN.md)
+    float alpha = 1.0f;  // opacity; >= 1 means opaque (docs/pipeline.md "Conventions")
     glm::vec3 emissive{0.0f};
     glm::vec3 normal{0.0f, 0.0f, 1.0f};  // unit world-space shading normal, facing the viewer
     float roughness = 0.5f;

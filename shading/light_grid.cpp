@@ -1,3 +1,5 @@
+// Building the light grid: frustum culling of local lights, depth slices, and binning each light by
+// its rasterized proxy or its analytic sphere bounds (light_grid.h).
 #include "light_grid.h"
 
 #include <algorithm>

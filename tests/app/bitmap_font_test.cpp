@@ -1,3 +1,4 @@
+// The legend font: glyph pixels, clipping at the image border, and the heat map's legend labels.
 #include "app/bitmap_font.h"
 #include "app/image_io.h"
 

@@ -68,7 +68,8 @@ TEST_F(Cli, RenderWritesImagesStatsAndSummary) {
     EXPECT_EQ(img.width, 64);
     EXPECT_EQ(img.height, 32);
     EXPECT_EQ(img.transparentCount[5], 8u);
-    // The written EXR holds the closed-form composite of the 8 quads (DESIGN.md planes).
+    // The written EXR holds the closed-form composite of the 8 quads (docs/scene-format.md
+    // "Built-in scenes", planes).
     glm::dvec4 exact(0.0);
     for (int i = 0; i < 8; ++i) {
         const glm::dvec3 c((37 * i % 101) / 100.0, (53 * i % 101) / 100.0, (71 * i % 101) / 100.0);

@@ -1,19 +1,22 @@
 // Faults injected into the `oitref` command as a user would meet them: killed (SIGKILL) or
 // interrupted (SIGINT, SIGTERM) while rendering, killed just before and just after the output
-// switch, a file size limit standing in for a full disk, two runs into one folder, a folder
+// switch, a full disk (a small tmpfs, and a file size limit), two runs into one folder, a folder
 // that cannot be written. After each, --out holds either the complete old set of files or the
 // complete new one, and no staging folder is left but a killed run's, which the next run
 // removes (docs/reliability.md).
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
 #include <random>
 #include <sstream>
+#include <sys/mount.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <thread>
@@ -45,7 +48,10 @@ protected:
         out_ = root_ / "out";
         fs::create_directories(root_);
     }
-    void TearDown() override { fs::remove_all(root_); }
+    void TearDown() override {
+        if (mounted_) ::umount2(root_.c_str(), MNT_DETACH);
+        fs::remove_all(root_);
+    }
 
     // Starts oitref with `args` and --out, its output to files in root_; `setup` runs in the
     // child before exec.
@@ -114,6 +120,7 @@ protected:
     }
 
     fs::path root_, out_;
+    bool mounted_ = false;  // root_ is a tmpfs of the test's own
     mutable int runs_ = 0;
     mutable std::string lastLog_;
 };
@@ -177,6 +184,25 @@ TEST_F(Fault, AFullDiskLeavesTheOldSet) {
     EXPECT_NE(code, 0);
     EXPECT_NE(code, 128 + SIGXFSZ) << "the run must report the failed write, not die of it";
     EXPECT_NE(lastError().find("cannot write"), std::string::npos) << lastError();
+    EXPECT_EQ(snapshot(), old);
+    EXPECT_TRUE(staging().empty());
+}
+
+// The same on a real full disk: a 1 MiB tmpfs, which holds the old set (about 300 KB) but not
+// the new one (about 4 MB). Mounting needs CAP_SYS_ADMIN (CI runs as root); without it the test is
+// skipped and the file size limit above stands for the case.
+TEST_F(Fault, AFullTmpfsLeavesTheOldSet) {
+    if (::mount("oitref-fault", root_.c_str(), "tmpfs", 0, "size=1m") != 0)
+        GTEST_SKIP() << "cannot mount a tmpfs here: " << std::strerror(errno);
+    mounted_ = true;
+    ASSERT_EQ(run(kQuick), 0) << lastError();
+    const Snapshot old = snapshot();
+    // Flat planes compress to almost nothing; a random soup's images do not (about 4 MB).
+    const int code = run({"render", "--scene", "soup:count=500", "--strategy", "all", "--width",
+                          "256", "--height", "256", "--quiet"});
+    EXPECT_EQ(code, 1) << lastError();
+    EXPECT_NE(lastError().find("cannot write"), std::string::npos) << lastError();
+    EXPECT_NE(lastError().find("No space left on device"), std::string::npos) << lastError();
     EXPECT_EQ(snapshot(), old);
     EXPECT_TRUE(staging().empty());
 }

@@ -77,7 +77,7 @@ TEST_F(Fuzz, MutatedSceneFilesAreValidatedOrRefused) {
     Mutator m(0x5eed'0016);
     report("scene-files",
            runCampaign(
-               "scene-files", fuzzIterations(240),
+               "scene-files", fuzzIterations(1000),
                [&](int) {
                    const std::string& seed = corpus[m.pick(corpus.size())];
                    return FuzzInput{{{"s.json", m.mutateJson(seed)}}, "{dir}/s.json"};
@@ -97,7 +97,7 @@ TEST_F(Fuzz, MutatedMeshFilesAreValidatedOrRefused) {
     Mutator m(0x5eed'0017);
     report("mesh-files",
            runCampaign(
-               "mesh-files", fuzzIterations(240),
+               "mesh-files", fuzzIterations(1000),
                [&](int) {
                    const fs::path& seed = corpus[m.pick(corpus.size())];
                    std::string ext = seed.extension().string();
@@ -134,7 +134,7 @@ TEST_F(Fuzz, MutatedBuiltinScenesAreValidatedOrRefused) {
     Mutator m(0x5eed'0018);
     report("builtin-scenes",
            runCampaign(
-               "builtin-scenes", fuzzIterations(160),
+               "builtin-scenes", fuzzIterations(800),
                [&](int) {
                    return FuzzInput{{}, m.mutateSpec(corpus[m.pick(corpus.size())])};
                },

@@ -72,7 +72,7 @@ std::string Mutator::mutateJson(const std::string& text) {
         const Json::json_pointer at = nodes[pick(nodes.size())];
         Json& node = doc[at];
         const bool root = at.empty();
-        switch (pick(8)) {
+        switch (pick(9)) {
         case 0:  // a number where a number was, or anywhere
         case 1: node = Json::parse(interestingNumber()); break;
         case 2:
@@ -113,6 +113,9 @@ std::string Mutator::mutateJson(const std::string& text) {
             }
             break;
         }
+        case 7:  // nested in arrays, on either side of the loader's nesting limit (100)
+            for (int depth = 1 + int(pick(150)); depth > 0; --depth) node = Json::array({node});
+            break;
         default:  // scale or negate a number
             if (node.is_number()) {
                 const double factors[] = {-1.0, 1e3, 1e6, 1e-6, 1e30};

@@ -33,7 +33,8 @@ bool bitIdentical(const Image& a, const Image& b) {
            a.depth == b.depth && a.transparentCount == b.transparentCount;
 }
 
-// The composite of planes `first` .. `last` - 1 (nearest first, DESIGN.md's planes colours).
+// The composite of planes `first` .. `last` - 1 (nearest first, the planes colours of
+// docs/scene-format.md "Built-in scenes").
 glm::dvec4 planesComposite(int first, int last, double alpha) {
     glm::dvec4 acc(0.0);
     for (int i = first; i < last; ++i) {

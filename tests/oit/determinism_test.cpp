@@ -1,5 +1,5 @@
 // Same scene, strategy and settings give bit-identical images and counters for every thread
-// count and on a repeated run (DESIGN.md "Determinism").
+// count and on a repeated run (docs/pipeline.md "Determinism").
 #include "oit/registry.h"
 #include "oit/renderer.h"
 #include "scenes/scene_loader.h"
@@ -53,7 +53,7 @@ TEST_P(Determinism, ThreadCountsAndRepeatsGiveIdenticalBits) {
         const RenderResult sync = render(in, scene.background, GetParam(), RenderOptions{0});
         ASSERT_GT(sync.stats.raster.generated, 10000u) << spec << " should exercise the strategy";
         clipped += sync.stats.geometry.clipped;
-        for (const int threads : {1, 2, 2}) {
+        for (const int threads : {1, 2, 2, 64}) {
             const RenderResult r = render(in, scene.background, GetParam(), RenderOptions{threads});
             EXPECT_TRUE(bitIdentical(sync.image, r.image)) << spec << ", " << threads << " threads";
             expectSameCounters(sync.stats, r.stats);

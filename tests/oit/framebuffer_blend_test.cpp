@@ -1,5 +1,6 @@
 // The framebuffer-blending strategies on the planes scene, whose exact answer has a closed
-// form (DESIGN.md "planes"): every pixel is the front-to-back over of quads 0 ... N-1.
+// form (docs/scene-format.md "Built-in scenes", planes): every pixel is the front-to-back over of
+// quads 0 ... N-1.
 #include "tests/support/planes.h"
 
 #include <gtest/gtest.h>

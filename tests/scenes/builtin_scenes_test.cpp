@@ -1,3 +1,5 @@
+// The built-in scenes (planes, soup, many-lights) against their design and parameters, and the
+// order and summaries of the scene list.
 #include "scenes/generators.h"
 #include "scenes/scene_loader.h"
 
@@ -8,7 +10,8 @@
 namespace oitref {
 namespace {
 
-// The quad's z and colour, as DESIGN.md writes them (independent of generators.cpp).
+// The quad's z and colour, as docs/scene-format.md "Built-in scenes" writes them (independent of
+// generators.cpp).
 float expectedDepth(int i, int n) {
     return float(-0.9 + 1.8 * (i + 0.5) / n);
 }

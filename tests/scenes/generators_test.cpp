@@ -1,3 +1,5 @@
+// The generators: determinism per seed, outward-facing closed meshes and tubes, the cyclic
+// triangles' overlaps and the copies' colour ramp.
 #include "scenes/generators.h"
 #include "scenes/scene_loader.h"
 

@@ -1,3 +1,5 @@
+// The scene files of scenes/: each loads with its expected objects; their parameters, camera path,
+// colours and framing; the lens kept in place by setResolution.
 #include "scenes/scene_loader.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,5 @@
+// Loading JSON scene files: what valid ones give, the errors bad ones get (naming file, key or
+// line), parameters, unknown scenes and the scene directory.
 #include "temp_scene_dir.h"
 
 #include "scenes/scene_loader.h"

@@ -1,3 +1,4 @@
+// Per-pixel RGBA comparison with expected values, and printing the worst pixel (image_compare.h).
 #include "image_compare.h"
 
 #include <cmath>

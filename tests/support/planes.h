@@ -1,5 +1,6 @@
-// The planes scene's closed form (DESIGN.md "planes"), written from the text independently of
-// the generator: quad i's colour and depth, and renders of the scene for the strategy tests.
+// The planes scene's closed form (docs/scene-format.md "Built-in scenes", planes), written from the
+// text independently of the generator: quad i's colour and depth, and renders of the scene for the
+// strategy tests.
 #pragma once
 
 #include "oit/renderer.h"

@@ -1,3 +1,5 @@
+// Coverage counting through a recording sink, identity views and one-draw frames for raster tests
+// (raster_harness.h).
 #include "raster_harness.h"
 
 #include "raster/limits.h"

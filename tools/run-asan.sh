@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Builds everything with AddressSanitizer and UndefinedBehaviorSanitizer in build-asan/ and runs
+# the whole test suite there, the installed-package consumer included (it is compiled with the
+# same flags). Any report aborts the test that triggered it. Assumes tools/install-deps.sh has
+# run.
+#
+# Two bad-input cases are left out: they cap the address space with `ulimit -v`, and
+# AddressSanitizer reserves terabytes of shadow memory at start, so under it they test the
+# sanitizer, not oitref. The Release run (tools/run-tests.sh) runs them.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+# -O1 -g1: the sanitizers' usual optimisation level, with line tables for their reports. At -O2
+# -g, GCC takes minutes over oit/abuffer_strategy.cpp with both sanitizers (336 s against 84 s).
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$flags" \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_EXE_LINKER_FLAGS="$flags"
+cmake --build build-asan -j"$(nproc)" --target oitref oitref_tests
+# Leak checking stays on; the fuzzer's children exit through _exit and are not leak-checked.
+export ASAN_OPTIONS="abort_on_error=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+# The fuzz campaign is smaller here: a sanitized execution costs several times a Release one.
+export OITREF_FUZZ_ITERATIONS="${OITREF_ASAN_FUZZ_ITERATIONS:-100}"
+ctest --test-dir build-asan --output-on-failure -j"$(nproc)" \
+    -E 'GeneratorBeyondUlimit|OutOfMemoryIsExitOne'
+grep -h "\[ measured \] fuzz" build-asan/Testing/Temporary/LastTest.log || true
