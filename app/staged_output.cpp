@@ -55,10 +55,13 @@ void removeAbandonedStaging(const fs::path& base) {
 }
 
 // Fault injection for the tests (docs/reliability.md): OITREF_FAULT=NAME makes the process kill
-// itself at the point of that name, as a crash there would.
+// itself at the point of that name, as a crash there would; OITREF_FAULT=stop:NAME stops it
+// there (SIGSTOP) until it is continued, so that a test can act while the run holds its lock.
 void faultPoint(const char* name) {
     const char* fault = std::getenv("OITREF_FAULT");
-    if (fault && std::strcmp(fault, name) == 0) ::raise(SIGKILL);
+    if (!fault) return;
+    if (std::strcmp(fault, name) == 0) ::raise(SIGKILL);
+    if (std::strncmp(fault, "stop:", 5) == 0 && std::strcmp(fault + 5, name) == 0) ::raise(SIGSTOP);
 }
 
 // Puts into `to` hard links to (or, where the file system has none, copies of) everything of

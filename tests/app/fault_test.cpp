@@ -207,13 +207,19 @@ TEST_F(Fault, AFullTmpfsLeavesTheOldSet) {
     EXPECT_TRUE(staging().empty());
 }
 
+// The first run is stopped just before its switch (OITREF_FAULT=stop:...), holding the lock
+// with everything staged, however fast the machine; the second comes while it is stopped.
 TEST_F(Fault, ASecondRunIntoTheSameFolderIsRefused) {
-    const pid_t slow = start(kSlow);
-    ASSERT_TRUE(waitForStaging());
+    const pid_t first =
+        start(kQuick, [] { ::setenv("OITREF_FAULT", "stop:commit-before-switch", 1); });
+    int status = 0;
+    ASSERT_EQ(::waitpid(first, &status, WUNTRACED), first);
+    ASSERT_TRUE(WIFSTOPPED(status)) << "the first run ended before its switch";
     EXPECT_EQ(run(kQuick), 2);
     EXPECT_NE(lastError().find("another oitref run is writing to"), std::string::npos)
         << lastError();
-    EXPECT_EQ(wait(slow), 0);
+    ::kill(first, SIGCONT);
+    EXPECT_EQ(wait(first), 0);
     EXPECT_TRUE(fs::exists(out_ / "presort-lf.exr"));
     EXPECT_TRUE(staging().empty());
 }
