@@ -18,7 +18,18 @@ target_link_libraries(oitref_tests PRIVATE oitref_app oitref_oit oitref_scenes o
 target_compile_definitions(oitref_tests PRIVATE
     OITREF_BINARY="$<TARGET_FILE:oitref>"
     OITREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# What nearly every test file parses, precompiled once: a fifth less compile time for the suite
+# (205 -> 164 s of CPU in Release), in the Release and ASan builds of a CI run alike.
+target_precompile_headers(oitref_tests PRIVATE <gtest/gtest.h> <glm/glm.hpp> <filesystem>
+                          <string> <vector>)
 add_dependencies(oitref_tests oitref)
 gtest_discover_tests(oitref_tests DISCOVERY_TIMEOUT 60)
+
+# The contended-mode tests (Contended.* in oit/abuffer_test.cpp) alone, for the
+# ThreadSanitizer run (tools/run-tsan.sh): that build then compiles only what they need.
+add_executable(oitref_contended_tests EXCLUDE_FROM_ALL oit/abuffer_test.cpp)
+target_include_directories(oitref_contended_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(oitref_contended_tests PRIVATE oitref_oit oitref_scenes GTest::gtest_main
+                      oitref_warnings)
 
 add_subdirectory(consumer)
