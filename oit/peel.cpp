@@ -15,8 +15,9 @@ struct PeelPassSink {
 
     bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
     bool test(int i, const DepthKey& key) const {
-        return precedesWithoutBranches(peel.peeled[i], key) &
-               precedesWithoutBranches(key, peel.nearest[i]);
+        // Both tests, without a branch between them: the row loop stays straight-line code.
+        return (int(precedesWithoutBranches(peel.peeled[i], key)) &
+                int(precedesWithoutBranches(key, peel.nearest[i]))) != 0;
     }
     template <class F> bool write(int i, const DepthKey& key, const F& f) {
         if (f.opaque()) return false;

@@ -8,6 +8,7 @@ packages=(
   libembree-dev libglm-dev libopenimageio-dev openimageio-tools libopenexr-dev
   libtbb-dev libassimp-dev assimp-testmodels nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev
+  clang libclang-rt-14-dev  # the AddressSanitizer + UBSan build (tools/run-asan.sh)
 )
 
 missing=()

@@ -10,10 +10,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
-# -O1 -g1: the sanitizers' usual optimisation level, with line tables for their reports. At -O2
-# -g, GCC takes minutes over oit/abuffer_strategy.cpp with both sanitizers (336 s against 84 s).
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$flags" \
-    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_EXE_LINKER_FLAGS="$flags"
+# Clang, at -O1 with line tables for the reports: GCC with both sanitizers takes 8.4 minutes
+# for this build on the 2-core CI machines (and 336 s for oit/abuffer_strategy.cpp alone at -O2
+# -g); Clang takes 5.
+cmake -S . -B build-asan -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" \
+    -DCMAKE_EXE_LINKER_FLAGS="$flags"
 cmake --build build-asan -j"$(nproc)" --target oitref oitref_tests
 # Leak checking stays on; the fuzzer's children exit through _exit and are not leak-checked.
 export ASAN_OPTIONS="abort_on_error=1"
