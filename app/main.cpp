@@ -8,7 +8,6 @@
 #include "validate_command.h"
 
 #include "oit/registry.h"
-#include "oit/wboit_weights.h"
 #include "raster/executor.h"
 #include "scenes/scene_loader.h"
 
@@ -30,6 +29,15 @@ void listAll() {
         std::cout << oitref::strprintf("  %-22s %s [%s]\n", std::string(e.id).c_str(),
                                        std::string(e.summary).c_str(),
                                        std::string(e.source).c_str());
+    std::cout << "strategy options:\n";
+    for (const oitref::OptionSpec* spec : oitref::strategyOptionSpecs()) {
+        std::string readers;
+        for (const std::string_view id : oitref::strategiesReading(*spec))
+            readers += (readers.empty() ? "" : ", ") + std::string(id);
+        std::cout << oitref::strprintf("  --%-20s default %s; read by %s\n",
+                                       std::string(spec->name).c_str(),
+                                       std::string(spec->defaultValue).c_str(), readers.c_str());
+    }
 }
 
 // "x,y" with two non-negative integers, or bad input.
@@ -61,6 +69,20 @@ CLI::Validator finiteNumber(bool nonNegative) {
         nonNegative ? "FINITE>=0" : "FINITE");
 }
 
+// How --help shows the values an option takes.
+std::string typeName(const oitref::OptionSpec& spec) {
+    switch (spec.kind) {
+    case oitref::OptionSpec::Kind::Integer: return "INT";
+    case oitref::OptionSpec::Kind::Number: return "NUMBER";
+    case oitref::OptionSpec::Kind::Choice: break;
+    case oitref::OptionSpec::Kind::Flag: return "";
+    }
+    std::string words;
+    for (const std::string_view c : spec.choices)
+        words += (words.empty() ? "" : "|") + std::string(c);
+    return "{" + words + "}";
+}
+
 // The options of the strategies, the execution mode and the light-culling pass, for render and
 // validate.
 void addStrategyOptions(CLI::App* cmd, oitref::StrategyOptions& s, oitref::ExecutionMode& mode,
@@ -72,40 +94,26 @@ void addStrategyOptions(CLI::App* cmd, oitref::StrategyOptions& s, oitref::Execu
                     "tile: each tile on one thread, deterministic (default); contended: the "
                     "threads insert into the same pixels at once (A-buffer strategies only)")
         ->transform(CLI::CheckedTransformer(modes, CLI::ignore_case));
-    cmd->add_option_function<double>(
-           "--abuffer-mb",
-           [&s](double mb) { s.abuffer.budgetBytes = std::size_t(mb * double(1 << 20)); },
-           "A-buffer memory budget in MiB: per-pixel buffers and fragment pool (default: room "
-           "for 16 fragments per pixel, and at least for 4 tiles of 256 layers)")
-        ->check(finiteNumber(false))
-        ->check(CLI::Range(1.0, 1.0e7));
-    cmd->add_flag("--abuffer-grow", s.abuffer.grow,
-                  "When the fragment pool overflows, render again with a pool that fits");
-    cmd->add_option("--postsort-array", s.abuffer.postsortArray,
-                    "ppll-postsort's local array: 16, 32 or 64 fragments")
-        ->capture_default_str()
-        ->check(CLI::IsMember({16, 32, 64}));
-    cmd->add_option("--saturation", s.abuffer.saturation,
-                    "Early termination threshold of the * variants, in (0, 1)")
-        ->capture_default_str()
-        ->check(finiteNumber(false))
-        ->check(CLI::Range(0.0f, 1.0f));
-    std::map<std::string, oitref::WboitWeight> weights;
-    for (const oitref::WboitWeight w :
-         {oitref::WboitWeight::A, oitref::WboitWeight::B, oitref::WboitWeight::C,
-          oitref::WboitWeight::D, oitref::WboitWeight::Eq7, oitref::WboitWeight::Eq8,
-          oitref::WboitWeight::Eq9, oitref::WboitWeight::Eq10})
-        weights.emplace(std::string(oitref::wboit::weightName(w)), w);
-    cmd->add_option("--wboit-weight", s.wboit.weight,
-                    "Weight function of wboit and wboit-prepass: a, b, c, d (seed 001 Fig. 3.3) "
-                    "or eq7 ... eq10 (McGuire & Bavoil 2013); default a")
-        ->transform(CLI::CheckedTransformer(weights, CLI::ignore_case));
-    cmd->add_option("--peel-layers", s.peel.layers,
-                    "Layers peel and dual-peel peel: the K nearest (K passes) or the ceil(K/2) "
-                    "nearest and floor(K/2) farthest (ceil(K/2)+1 passes); 0 = until none is "
-                    "left")
-        ->capture_default_str()
-        ->check(CLI::Range(0, 1 << 20));
+    // Each strategy's own options, as its registry row names them.
+    for (const oitref::OptionSpec* spec : oitref::strategyOptionSpecs()) {
+        std::string readers;
+        for (const std::string_view id : oitref::strategiesReading(*spec))
+            readers += (readers.empty() ? "" : ", ") + std::string(id);
+        const std::string flag = "--" + std::string(spec->name);
+        const std::string help = std::string(spec->help) + " [" + readers + "]";
+        if (spec->kind == oitref::OptionSpec::Kind::Flag) {
+            cmd->add_flag_callback(
+                flag, [&s, spec] { s.set(*spec, "true"); }, help);
+            continue;
+        }
+        cmd->add_option_function<std::string>(
+               flag, [&s, spec](const std::string& text) { s.set(*spec, text); }, help)
+            ->check(CLI::Validator(
+                [spec](const std::string& text) { return oitref::checkOptionValue(*spec, text); },
+                ""))
+            ->type_name(typeName(*spec))
+            ->default_str(std::string(spec->defaultValue));
+    }
     const std::map<std::string, oitref::LightCulling> cullings{
         {"none", oitref::LightCulling::None},
         {"raster", oitref::LightCulling::Raster},

@@ -99,9 +99,10 @@ bool validateFrames(const Scene& scene, const std::vector<Draw>& draws, int fram
         if (!failures[s].empty())
             out << strprintf("  %s FAIL (over its bound):%s reproduce with oitref render --scene "
                              "'%s' --strategy %s --width %d --height %d --frames F+1 "
-                             "--debug-pixel x,y (and the strategy options used here)\n",
+                             "--debug-pixel x,y%s\n",
                              ids[s].c_str(), failures[s].c_str(), o.scene.c_str(), ids[s].c_str(),
-                             scene.camera.width, scene.camera.height);
+                             scene.camera.width, scene.camera.height,
+                             o.strategyOptions.commandLine(findStrategy(ids[s])->options).c_str());
     }
     return failed;
 }
@@ -209,10 +210,10 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
             out << strprintf(
                 "  worst pixel %d,%d at %.3g times its bound (%llu of the pixels over it "
                 "edge-ambiguous); reproduce: oitref render --scene '%s' --strategy %s --width "
-                "%d --height %d --debug-pixel %d,%d (and the strategy options used here)\n",
+                "%d --height %d --debug-pixel %d,%d%s\n",
                 v.worstX, v.worstY, v.worstRatio, (unsigned long long)v.ambiguousOver,
                 o.scene.c_str(), id.c_str(), scene.camera.width, scene.camera.height, v.worstX,
-                v.worstY);
+                v.worstY, o.strategyOptions.commandLine(findStrategy(id)->options).c_str());
         if (staged) writeExr(staged->path(strategyFileStem(id) + ".exr"), image);
     }
     std::string summary;

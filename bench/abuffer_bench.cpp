@@ -84,8 +84,7 @@ void BM_Figure10(benchmark::State& state) {
     const Scene scene = loadScene("planes:n=" + std::to_string(state.range(2)) +
                                   ",alpha=" + std::to_string(kFigure10Alpha[state.range(1)]) +
                                   ",order=" + kOrders[state.range(0)]);
-    StrategyOptions options;
-    options.abuffer.saturation = 0.99f;
+    const StrategyOptions options{{"saturation", "0.99"}};
     runFrames(state, scene, "presort-lf*", 2, options);
     state.SetLabel(std::string("presort-lf* ") + kOrders[state.range(0)] +
                    " alpha=" + std::to_string(kFigure10Alpha[state.range(1)]) +
@@ -104,8 +103,7 @@ void BM_Contended(benchmark::State& state) {
     const Scene scene = loadScene(std::string("planes:n=16,order=") + kOrders[state.range(1)]);
     // The frame-wide pool, and every thread's share of a tile claims pages of its own: grow
     // (during the warm-up frame) rather than overflow.
-    StrategyOptions options;
-    options.abuffer.grow = true;
+    const StrategyOptions options{{"abuffer-grow", "true"}};
     runFrames(state, scene, kVariants[state.range(0)], 2, options, ExecutionMode::Contended);
     state.SetLabel(std::string(kVariants[state.range(0)]) + " contended " +
                    kOrders[state.range(1)]);

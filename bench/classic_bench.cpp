@@ -52,7 +52,7 @@ void BM_Table51(benchmark::State& state) {
     const Scene scene = loadScene(kTable51Scenes[state.range(0)]);
     const int mode = int(state.range(1));
     StrategyOptions options;
-    if (mode >= 5) options.peel.layers = mode - 4;
+    if (mode >= 5) options.set("peel-layers", std::to_string(mode - 4));
     runFrames(state, scene, 0, mode < 5 ? kTable51Modes[mode] : "peel", 2, options);
     state.SetLabel(
         std::string(kTable51Scenes[state.range(0)]) + " " +
@@ -69,8 +69,7 @@ const char* const kPlanesStrategies[] = {"blend-unsorted", "wboit", "peel", "dua
 // args: strategy, planes N, threads
 void BM_Planes(benchmark::State& state) {
     const Scene scene = loadScene("planes:n=" + std::to_string(state.range(1)));
-    StrategyOptions options;
-    options.peel.layers = 16;
+    const StrategyOptions options{{"peel-layers", "16"}};
     runFrames(state, scene, 0, kPlanesStrategies[state.range(0)], int(state.range(2)), options);
 }
 BENCHMARK(BM_Planes)

@@ -4,9 +4,9 @@
 
     python3 bench/error_tables.py [--oitref build/app/oitref] [--size 256] [--threads 2] > docs/error-tables.md
 
-Each scene is validated at SIZE x SIZE (the resolution of the regression thresholds in
-tests/reference/approximate_regression_test.cpp). Every registered strategy is listed, the
-A-buffer family included."""
+Each scene is validated at SIZE x SIZE (the recorded regression figures of
+tests/reference/recorded_errors.h are at 128x128). Every registered strategy is listed, with
+its default options."""
 import argparse
 import subprocess
 import sys
@@ -25,6 +25,8 @@ def strategies(oitref):
             listing = True
         elif listing and line.startswith("  "):
             ids.append(line.split()[0])
+        else:
+            listing = False
     return ids
 
 

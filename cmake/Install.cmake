@@ -1,8 +1,9 @@
 # `cmake --install` puts the libraries, their headers and a CMake package config under the
-# prefix, so that another project can find_package(oitref) and link oitref::oit.
+# prefix, so that another project can find_package(oitref) and link oitref::oit (the
+# rasterizer and the strategies) and oitref::reference (the Embree ground truth).
 include(CMakePackageConfigHelpers)
 
-set(oitref_libraries oitref_shading oitref_raster oitref_oit oitref_scenes)
+set(oitref_libraries oitref_shading oitref_raster oitref_oit oitref_scenes oitref_reference)
 foreach(lib ${oitref_libraries})
     string(REPLACE "oitref_" "" short ${lib})
     set_target_properties(${lib} PROPERTIES EXPORT_NAME ${short})

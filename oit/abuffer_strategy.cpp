@@ -35,6 +35,19 @@ constexpr std::size_t kDefaultMinRecords =
 // Render attempts --abuffer-grow makes before it reports the overflow anyway.
 constexpr int kMaxGrowPasses = 4;
 
+// The A-buffer options as the strategy uses them.
+struct ABufferOptions {
+    std::size_t budgetBytes;  // pool + per-pixel buffers; 0 = the default for the resolution
+    bool grow;                // on overflow, render again with a pool that fits
+    int postsortArray;        // ppll-postsort's local array
+    float saturation;         // early termination threshold of the * variants, in (0, 1)
+
+    explicit ABufferOptions(const StrategyOptions& o)
+        : budgetBytes(std::size_t(o.number(kABufferMbOption) * double(1 << 20))),
+          grow(o.flag(kABufferGrowOption)), postsortArray(int(o.integer(kPostsortArrayOption))),
+          saturation(float(o.number(kSaturationOption))) {}
+};
+
 // Counters of one tile (summed over the threads that worked on it in the contended mode).
 struct TileCounters {
     std::uint64_t generated = 0, zCulled = 0, opaqueWritten = 0, stored = 0, saturated = 0;
@@ -349,15 +362,8 @@ void insertionSort(Entry* first, Entry* last) {
 
 template <ABufferVariant V> class ABufferStrategy final : public Strategy {
 public:
-    explicit ABufferStrategy(const ABufferOptions& options)
-        : options_(options), storage_(std::make_unique<ABufferStorage>()) {
-        if (V.resolve == ListResolve::PostSort && options.postsortArray != 16 &&
-            options.postsortArray != 32 && options.postsortArray != 64)
-            throw std::invalid_argument("the post-sort array holds 16, 32 or 64 fragments, not " +
-                                        std::to_string(options.postsortArray));
-        if (!(options.saturation > 0.0f && options.saturation < 1.0f))
-            throw std::invalid_argument("the saturation threshold must lie in (0, 1)");
-    }
+    explicit ABufferStrategy(const StrategyOptions& options)
+        : options_(options), storage_(std::make_unique<ABufferStorage>()) {}
 
     void checkSettings(const FrameSettings& settings) const override { poolRecordsFor(settings); }
 
@@ -792,7 +798,7 @@ private:
 
 template <ABufferVariant V>
 std::unique_ptr<Strategy> makeABufferStrategy(const StrategyOptions& options) {
-    return std::make_unique<ABufferStrategy<V>>(options.abuffer);
+    return std::make_unique<ABufferStrategy<V>>(options);
 }
 
 template std::unique_ptr<Strategy> makeABufferStrategy<kPpllPostSort>(const StrategyOptions&);

@@ -21,6 +21,7 @@
 #pragma once
 
 #include "strategy.h"
+#include "tolerance.h"
 
 #include <memory>
 
@@ -52,6 +53,58 @@ inline constexpr ABufferVariant kPresortLfBp{ListInsertion::LockFree, 1, false, 
                                              true};
 inline constexpr ABufferVariant kPresortCs{ListInsertion::Locked, 1, false, ListResolve::Walk};
 inline constexpr ABufferVariant kPresortCsEarly{ListInsertion::Locked, 1, true, ListResolve::Walk};
+
+// The options of the A-buffer family.
+inline constexpr OptionSpec kABufferMbOption{
+    "abuffer-mb",
+    "A-buffer memory budget in MiB: per-pixel buffers and fragment pool; 0 = room for 16 "
+    "fragments per pixel, and at least for 4 tiles of 256 layers",
+    OptionSpec::Kind::Number,
+    "0",
+    0,
+    1e7};
+inline constexpr OptionSpec kABufferGrowOption{
+    "abuffer-grow", "When the fragment pool overflows, render again with a pool that fits",
+    OptionSpec::Kind::Flag, "false"};
+inline constexpr std::string_view kPostsortArrays[] = {"16", "32", "64"};
+inline constexpr OptionSpec kPostsortArrayOption{
+    "postsort-array",
+    "ppll-postsort's local array: 16, 32 or 64 fragments",
+    OptionSpec::Kind::Choice,
+    "64",
+    0,
+    0,
+    kPostsortArrays};
+inline constexpr OptionSpec kSaturationOption{
+    "saturation",
+    "Early termination threshold of the * variants: the accumulated alpha that ends a walk",
+    OptionSpec::Kind::Number,
+    "0.98",
+    0,
+    1,
+    {},
+    true};
+
+inline constexpr const OptionSpec* kABufferOptions[] = {&kABufferMbOption, &kABufferGrowOption};
+inline constexpr const OptionSpec* kPostSortOptions[] = {&kABufferMbOption, &kABufferGrowOption,
+                                                         &kPostsortArrayOption};
+inline constexpr const OptionSpec* kEarlyTerminationOptions[] = {
+    &kABufferMbOption, &kABufferGrowOption, &kSaturationOption};
+
+template <ABufferVariant V> constexpr std::span<const OptionSpec* const> abufferOptions() {
+    if constexpr (V.resolve == ListResolve::PostSort) return kPostSortOptions;
+    if constexpr (V.earlyTermination) return kEarlyTerminationOptions;
+    return kABufferOptions;
+}
+
+// Exact; exact within the post-sort array; bounded by (1 - t) C with early termination.
+template <ABufferVariant V> Guarantee abufferGuarantee(const StrategyOptions& options) {
+    if constexpr (V.resolve == ListResolve::PostSort)
+        return {ToleranceClass::ExactWithinLayers, int(options.integer(kPostsortArrayOption))};
+    if constexpr (V.earlyTermination)
+        return {ToleranceClass::Bounded, 0, options.number(kSaturationOption)};
+    return {ToleranceClass::Exact};
+}
 
 template <ABufferVariant V> std::unique_ptr<Strategy> makeABufferStrategy(const StrategyOptions&);
 

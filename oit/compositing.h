@@ -10,6 +10,8 @@
 
 #include <glm/glm.hpp>
 
+#include <cmath>
+#include <cstdint>
 #include <span>
 
 namespace oitref::compositing {
@@ -87,6 +89,28 @@ inline Rgba weightedResolve(const Rgba& accum, float revealage, const Rgba& behi
     if (!(accum.a > 0.0f)) return behind;  // no transparent fragment with weight
     const float coverage = 1.0f - revealage;
     return Rgba(glm::vec3(accum) / accum.a * coverage, coverage) + revealage * behind;
+}
+
+// Weighted sum (Meshkin 2007, "Sort-independent alpha blending", GDC): the premultiplied
+// colours add up, and what lies behind shows through 1 - (sum of alphas):
+//   C = sum(alpha_i c_i) + (1 - sum(alpha_i)) C_behind.
+// Exact for one layer; with more it brightens, and where the alphas sum to more than 1 it
+// subtracts what is behind (a negative weight): the method's artefact, kept.
+inline Rgba weightedSum(const Rgba& sum, const Rgba& behind) {
+    return sum + (1.0f - sum.a) * behind;
+}
+
+// Weighted average (Bavoil & Myers 2008, "Order independent transparency with dual depth
+// peeling", its weighted average; VTK's default OIT pass): n fragments replaced by n copies of
+// their average, colour sum(alpha_i c_i) / sum(alpha_i) and alpha sum(alpha_i) / n, composited
+// exactly:
+//   T = (1 - mean alpha)^n,  C = mean colour (1 - T) + T C_behind.
+// Exact for one layer, and for any number of layers of one colour and one alpha.
+inline Rgba weightedAverage(const Rgba& sum, std::uint32_t n, const Rgba& behind) {
+    if (n == 0 || !(sum.a > 0.0f)) return behind;
+    const float transmittance = std::pow(1.0f - sum.a / float(n), float(n));
+    return Rgba(glm::vec3(sum) / sum.a * (1.0f - transmittance), 1.0f - transmittance) +
+           transmittance * behind;
 }
 
 }  // namespace oitref::compositing

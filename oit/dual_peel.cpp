@@ -77,10 +77,10 @@ void DualDepthPeelingStrategy::renderTile(TileWork& work, Image& out) const {
     RangeSink range{targets, dual};
     work.rasterize(range);
     int passes = 1;
-    const int peelPasses = (options_.layers + 1) / 2;
-    while (advanceRange(dual) && (options_.layers == 0 || passes - 1 < peelPasses)) {
-        const bool last = options_.layers > 0 && passes == peelPasses;
-        DualPassSink sink{dual, targets.transparentCount, !(last && options_.layers % 2 == 1)};
+    const int peelPasses = (layers_ + 1) / 2;
+    while (advanceRange(dual) && (layers_ == 0 || passes - 1 < peelPasses)) {
+        const bool last = layers_ > 0 && passes == peelPasses;
+        DualPassSink sink{dual, targets.transparentCount, !(last && layers_ % 2 == 1)};
         work.rasterize(sink);
         ++passes;
     }

@@ -1,11 +1,16 @@
-// Resetting the multi-pass strategies' per-tile pass counts each frame, and reporting the frame's
-// passes and the mean per tile (multi_pass.h).
+// The multi-pass strategies' guarantee, their per-tile pass counts reset each frame, and the
+// report of the frame's passes and the mean per tile (multi_pass.h).
 #include "multi_pass.h"
 
 #include <algorithm>
 #include <numeric>
 
 namespace oitref {
+
+Guarantee peelingGuarantee(const StrategyOptions& options) {
+    return {options.integer(kPeelLayersOption) > 0 ? ToleranceClass::Approximate
+                                                   : ToleranceClass::Exact};
+}
 
 void MultiPassStrategy::beginFrame(const FrameSettings& settings) {
     TileTargetsStrategy::beginFrame(settings);
@@ -21,7 +26,7 @@ StrategyReport MultiPassStrategy::report() const {
     StrategyReport r;
     r.counters = {{"transparent_passes_frame", most},
                   {"transparent_passes_tile_mean", mean},
-                  {"peel_layers_limit", double(options_.layers)}};
+                  {"peel_layers_limit", double(layers_)}};
     return r;
 }
 

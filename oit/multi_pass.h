@@ -2,17 +2,33 @@
 #pragma once
 
 #include "framebuffer_blend.h"
+#include "tolerance.h"
 
 #include <vector>
 
 namespace oitref {
+
+// --peel-layers, of peel and dual-peel: the layers to peel. `peel` runs this many passes,
+// `dual-peel` ceil(K / 2) + 1; 0 = until a pass finds no fragment (exact).
+inline constexpr OptionSpec kPeelLayersOption{
+    "peel-layers",
+    "Layers peel and dual-peel peel: the K nearest (K passes) or the ceil(K/2) nearest and "
+    "floor(K/2) farthest (ceil(K/2)+1 passes); 0 = until none is left",
+    OptionSpec::Kind::Integer,
+    "0",
+    0,
+    1 << 20};
+
+// Exact when every layer is peeled, approximate with a layer limit.
+Guarantee peelingGuarantee(const StrategyOptions& options);
 
 // The frame-wide bookkeeping of the multi-pass strategies: each tile runs its own passes (a
 // tile whose last layer is peeled stops, as an occlusion query would tell a GPU for the
 // frame); the report gives the passes the frame needed and what a tile needed on average.
 class MultiPassStrategy : public TileTargetsStrategy {
 public:
-    explicit MultiPassStrategy(PeelOptions options) : options_(options) {}
+    explicit MultiPassStrategy(const StrategyOptions& options)
+        : layers_(int(options.integer(kPeelLayersOption))) {}
     void beginFrame(const FrameSettings& settings) override;
     StrategyReport report() const override;
 
@@ -20,7 +36,7 @@ protected:
     // Records that tile `tile` ran `passes` transparent geometry passes.
     void countPasses(int tile, int passes) const { passes_[std::size_t(tile)] = passes; }
 
-    PeelOptions options_;
+    int layers_;  // --peel-layers
 
 private:
     mutable std::vector<int> passes_;  // one per tile, written by the tile's own thread

@@ -67,7 +67,7 @@ void DepthPeelingStrategy::renderTile(TileWork& work, Image& out) const {
     peel.peeled.fill(DepthKey::nearest());
     peel.front.fill(glm::vec4(0.0f));
     int passes = 0;
-    for (bool found = true; found && (options_.layers == 0 || passes < options_.layers);) {
+    for (bool found = true; found && (layers_ == 0 || passes < layers_);) {
         peel.nearest = targets.opaque;
         PeelPassSink sink{peel};
         work.rasterize(sink);

@@ -12,6 +12,7 @@
 #include "raster/draw_order.h"
 #include "raster/image.h"
 #include "raster/pipeline.h"
+#include "strategy_options.h"
 
 #include <glm/glm.hpp>
 
@@ -33,42 +34,6 @@ enum class ExecutionMode {
     // which insert into the same pixels at once, then the tiles resolve. Only strategies built
     // on atomics or locks support it (Strategy::supportsContended).
     Contended,
-};
-
-// Settings of the strategies that keep per-pixel fragment lists (oit/abuffer_storage.h).
-struct ABufferOptions {
-    std::size_t budgetBytes = 0;  // pool + per-pixel buffers; 0 = the default for the resolution
-    bool grow = false;            // on overflow, render again with a pool that fits
-    int postsortArray = 64;       // ppll-postsort's local array: 16, 32 or 64 fragments
-    float saturation = 0.98f;     // early termination threshold of the * variants, in (0, 1)
-};
-
-// The weight functions of weighted blended OIT (oit/wboit_weights.h).
-enum class WboitWeight {
-    A,
-    B,
-    C,
-    D,  // seed 001 Fig. 3.3
-    Eq7,
-    Eq8,
-    Eq9,
-    Eq10,  // McGuire & Bavoil 2013, equations (7)-(10)
-};
-
-struct WboitOptions {
-    WboitWeight weight = WboitWeight::A;
-};
-
-struct PeelOptions {
-    // Layers to peel: `peel` runs this many passes, `dual-peel` ceil(K / 2) + 1. 0 = until a
-    // pass finds no fragment (exact).
-    int layers = 0;
-};
-
-struct StrategyOptions {
-    ABufferOptions abuffer;
-    WboitOptions wboit;
-    PeelOptions peel;
 };
 
 struct FrameSettings {

@@ -1,9 +1,32 @@
-// The error bounds that `oitref validate` judges strategies by (the classes of oit/registry.h),
+// What a strategy guarantees against the ground truth (its class, declared beside it and named
+// by its registry row), and the error bounds that `oitref validate` judges each class by,
 // derived from float rounding of a front-to-back or back-to-front composite
 // (docs/reference.md "Tolerance classes").
 #pragma once
 
 #include <cstdint>
+
+namespace oitref {
+
+// What a strategy guarantees against the ground truth, and so how `oitref validate` judges
+// it (docs/reference.md "Tolerance classes"; the bounds are below).
+enum class ToleranceClass {
+    Exact,  // every pixel within the float rounding of a composite (tolerance::exact)
+    // Exact on every pixel whose transparent surfaces in front of the nearest opaque one fit
+    // an array of K; deeper pixels are reported apart and fail only under --strict.
+    ExactWithinLayers,
+    // Within a derived bound: early termination at saturation t, (1 - t) C (plus rounding).
+    Bounded,
+    Approximate,  // its error figures are reported; regression thresholds live in the tests
+};
+
+struct Guarantee {
+    ToleranceClass kind = ToleranceClass::Approximate;
+    int layers = 0;         // ExactWithinLayers: K
+    double saturation = 0;  // Bounded: t
+};
+
+}  // namespace oitref
 
 namespace oitref::tolerance {
 

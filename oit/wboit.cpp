@@ -144,7 +144,7 @@ void WeightedBlendStrategy::renderTile(TileWork& work, Image& out) const {
         NearestTransparentSink nearest{targets, weighted};
         work.rasterize(nearest);
     }
-    wboit::withWeight(options_.weight, [&](auto w) {
+    wboit::withWeight(weight_, [&](auto w) {
         if (prepass_) {
             AccumulateSink<true, w.value> accumulate(targets, weighted);
             work.rasterize(accumulate);
@@ -163,25 +163,9 @@ void WeightedBlendStrategy::renderTile(TileWork& work, Image& out) const {
 
 namespace wboit {
 
-namespace {
-
-constexpr std::pair<WboitWeight, std::string_view> kNames[] = {
-    {WboitWeight::A, "a"},     {WboitWeight::B, "b"},       {WboitWeight::C, "c"},
-    {WboitWeight::D, "d"},     {WboitWeight::Eq7, "eq7"},   {WboitWeight::Eq8, "eq8"},
-    {WboitWeight::Eq9, "eq9"}, {WboitWeight::Eq10, "eq10"},
-};
-
-}  // namespace
-
-std::string_view weightName(WboitWeight w) {
-    for (const auto& [value, name] : kNames)
-        if (value == w) return name;
-    throw std::logic_error("unnamed WBOIT weight");
-}
-
 std::optional<WboitWeight> parseWeight(std::string_view name) {
-    for (const auto& [value, n] : kNames)
-        if (n == name) return value;
+    for (int w = 0; w < int(std::size(kWeightNames)); ++w)
+        if (kWeightNames[w] == name) return static_cast<WboitWeight>(w);
     return std::nullopt;
 }
 

@@ -21,17 +21,29 @@ struct WeightedTargets {
     std::array<float, kPixels> nearestWindow, nearestView;
 };
 
+// --wboit-weight, of wboit and wboit-prepass.
+inline constexpr OptionSpec kWboitWeightOption{
+    "wboit-weight",
+    "Weight function of wboit and wboit-prepass: a, b, c, d (seed 001 Fig. 3.3) or eq7 ... eq10 "
+    "(McGuire & Bavoil 2013)",
+    OptionSpec::Kind::Choice,
+    "a",
+    0,
+    0,
+    wboit::kWeightNames};
+
 class WeightedBlendStrategy : public TileTargetsStrategy {
 public:
-    WeightedBlendStrategy(WboitOptions options, bool depthPrepass)
-        : options_(options), prepass_(depthPrepass) {}
+    WeightedBlendStrategy(const StrategyOptions& options, bool depthPrepass)
+        : weight_(*wboit::parseWeight(options.choice(kWboitWeightOption))), prepass_(depthPrepass) {
+    }
     void renderTile(TileWork& work, Image& out) const override;
     std::size_t bufferBytes() const override {
         return perThreadBytes(sizeof(TileTargets) + sizeof(WeightedTargets));
     }
 
 private:
-    WboitOptions options_;
+    WboitWeight weight_;
     bool prepass_;
 };
 

@@ -20,8 +20,6 @@
 //   (10) alpha * max(1e-2, 3e3 * (1 - d)^3)
 #pragma once
 
-#include "strategy.h"
-
 #include <glm/glm.hpp>
 
 #include <cmath>
@@ -30,7 +28,26 @@
 #include <string_view>
 #include <type_traits>
 
+namespace oitref {
+
+enum class WboitWeight {
+    A,
+    B,
+    C,
+    D,  // seed 001 Fig. 3.3
+    Eq7,
+    Eq8,
+    Eq9,
+    Eq10,  // McGuire & Bavoil 2013, equations (7)-(10)
+};
+
+}  // namespace oitref
+
 namespace oitref::wboit {
+
+// Command-line names, in the order of WboitWeight.
+inline constexpr std::string_view kWeightNames[] = {"a",   "b",   "c",   "d",
+                                                    "eq7", "eq8", "eq9", "eq10"};
 
 // x^N by squaring, unrolled at compile time: a short chain of multiplications, and straight-line
 // code that the compiler vectorizes over a batch of fragments.
@@ -105,8 +122,9 @@ inline float weight(WboitWeight w, float viewDepth, float windowDepth, float alp
     return withWeight(w, [&](auto c) { return weight<c.value>(viewDepth, windowDepth, alpha); });
 }
 
-// Command-line names: a, b, c, d, eq7 ... eq10.
-std::string_view weightName(WboitWeight w);
+inline std::string_view weightName(WboitWeight w) {
+    return kWeightNames[static_cast<int>(w)];
+}
 std::optional<WboitWeight> parseWeight(std::string_view name);
 
 }  // namespace oitref::wboit

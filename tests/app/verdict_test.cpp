@@ -58,8 +58,7 @@ TEST(Verdict, ExactBoundFollowsTheMagnitudeOfTheValue) {
 }
 
 TEST(Verdict, ExactWithinLayersReportsDeeperPixelsApart) {
-    StrategyOptions o;
-    o.abuffer.postsortArray = 16;
+    const StrategyOptions o{{"postsort-array", "16"}};
     const Loaded l("planes:n=24,alpha=0.5,width=16,height=8");
     const ReferenceResult truth = truthOf(l);
     const RenderResult r =
@@ -90,42 +89,6 @@ TEST(Verdict, BoundedClassFailsOnlyBeyondItsBound) {
     EXPECT_FALSE(judge(r.image, truth, {ToleranceClass::Exact}, {}).pass)
         << "held to the exact class it is not exact";
 }
-
-class ExactStrategies : public testing::TestWithParam<const char*> {};
-
-// Every exact strategy keeps its guarantee on the HDR and catalogue scenes.
-TEST_P(ExactStrategies, KeepTheirGuaranteeOnTheCatalogue) {
-    const Loaded l(GetParam(), 96);
-    const ReferenceResult truth = truthOf(l);
-    ReferenceOptions opaque;
-    opaque.threads = 2;
-    opaque.allOpaque = true;
-    const ReferenceResult opaqueTruth = renderReference(l.input(), l.scene.background, opaque);
-    Renderer renderer(RenderOptions{2});
-    Image image;
-    int judged = 0;
-    for (const StrategyEntry& e : strategyRegistry()) {
-        const Guarantee g = guaranteeOf(e, {});
-        if (g.kind == ToleranceClass::Approximate) continue;
-        renderer.render(l.input(), l.scene.background, std::string(e.id), image);
-        const Verdict v = judge(image, e.ignoresAlpha ? opaqueTruth : truth, g, {});
-        EXPECT_TRUE(v.pass) << GetParam() << ", " << e.id << ": " << v.overBound
-                            << " pixels over their bound, worst " << v.worstX << "," << v.worstY
-                            << " at " << v.worstRatio;
-        ++judged;
-    }
-    EXPECT_EQ(judged, 12);
-}
-
-INSTANTIATE_TEST_SUITE_P(Catalogue, ExactStrategies,
-                         testing::Values("many-lights", "atrium", "engine",
-                                         "engine:material=pbr-parts", "hairball:count=600"),
-                         [](const auto& p) {
-                             std::string name = p.param;
-                             for (char& c : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                             return name;
-                         });
 
 }  // namespace
 }  // namespace oitref

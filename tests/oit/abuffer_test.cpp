@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -110,8 +111,7 @@ TEST(ABufferCounters, FollowFigure10) {
 // image is the composite of the 16 nearest planes, and the pixels and fragments left out are
 // counted.
 TEST(PostSort, BeyondTheArrayKeepsTheNearest) {
-    StrategyOptions o;
-    o.abuffer.postsortArray = 16;
+    const StrategyOptions o{{"postsort-array", "16"}};
     const RenderOptions options{2, ExecutionMode::TileParallel, o};
     const std::string planes = "planes:width=24,height=16,n=20,alpha=0.5,order=";
     for (const char* order : {"b2f", "f2b"}) {
@@ -133,8 +133,7 @@ TEST(PostSort, BeyondTheArrayKeepsTheNearest) {
 // run, and the post-sort array keeps the nearest fragments whatever that order: the image is
 // the tile-parallel one, bit for bit, on pixels beyond the array too.
 TEST(PostSort, BeyondTheArrayTheContendedModeIsDeterministic) {
-    StrategyOptions o;
-    o.abuffer.postsortArray = 16;
+    const StrategyOptions o{{"postsort-array", "16"}};
     const Frame frame("planes:n=40,alpha=0.2,width=64,height=64");
     const RenderResult tiles =
         renderWith(frame, "ppll-postsort", {2, ExecutionMode::TileParallel, o});
@@ -154,11 +153,21 @@ TEST(PostSort, BeyondTheArrayTheContendedModeIsDeterministic) {
 
 TEST(PostSort, ArraySizeAndSaturationAreChecked) {
     StrategyOptions o;
-    o.abuffer.postsortArray = 24;
-    EXPECT_THROW(findStrategy("ppll-postsort")->create(o), std::invalid_argument);
-    o.abuffer.postsortArray = 32;
-    o.abuffer.saturation = 1.0f;
-    EXPECT_THROW(findStrategy("presort-lf*")->create(o), std::invalid_argument);
+    EXPECT_THROW(o.set("postsort-array", "24"), std::invalid_argument);
+    for (const char* t : {"0", "1", "1.0", "nan", "-0.5", "inf"})
+        EXPECT_THROW(o.set("saturation", t), std::invalid_argument) << t;
+    o.set("postsort-array", "32");
+    o.set("saturation", "0.5");
+    EXPECT_EQ(guaranteeOf(*findStrategy("ppll-postsort"), o).layers, 32);
+    EXPECT_EQ(guaranteeOf(*findStrategy("presort-lf*"), o).saturation, 0.5);
+}
+
+// `bytes` as an --abuffer-mb value, exactly (a power-of-two division is exact in a double, and
+// to_chars prints the shortest text that reads back the same).
+std::string mebibytes(std::size_t bytes) {
+    char text[64];
+    const auto [end, ec] = std::to_chars(text, text + sizeof text, double(bytes) / double(1 << 20));
+    return std::string(text, end);
 }
 
 // A pool too small for the frame: the image is still produced, the dropped fragments are
@@ -168,9 +177,9 @@ TEST(PostSort, ArraySizeAndSaturationAreChecked) {
 TEST(ABufferPool, OverflowIsCountedDeterministicAndGrowFixesIt) {
     const Frame f("planes:width=200,height=150,n=40,alpha=0.2");
     const std::size_t perPixel = ABufferStorage::perPixelBytes() * 4 * 3 * 4096;
+    const std::string budgetMiB = mebibytes(perPixel + 8 * ABufferStorage::kPageRecords * 72);
     for (const char* id : {"presort-lf", "ppll-postmerge16", "presort-cs*"}) {
-        StrategyOptions small;
-        small.abuffer.budgetBytes = perPixel + 8 * ABufferStorage::kPageRecords * 72;
+        const StrategyOptions small{{"abuffer-mb", budgetMiB}};
         const RenderResult sync = renderWith(f, id, {0, ExecutionMode::TileParallel, small});
         EXPECT_GT(sync.stats.report.counter("dropped_overflow"), 0.0) << id;
         ASSERT_FALSE(sync.stats.report.warnings.empty()) << id;
@@ -183,7 +192,7 @@ TEST(ABufferPool, OverflowIsCountedDeterministicAndGrowFixesIt) {
             EXPECT_EQ(r.stats.passes, 2) << "the run in tile order";
         }
         StrategyOptions grow = small;
-        grow.abuffer.grow = true;
+        grow.set("abuffer-grow", "true");
         const RenderResult grown = renderWith(f, id, {2, ExecutionMode::TileParallel, grow});
         const RenderResult roomy = renderWith(f, id, {2});
         EXPECT_EQ(grown.stats.report.counter("dropped_overflow"), 0.0) << id;
@@ -192,9 +201,7 @@ TEST(ABufferPool, OverflowIsCountedDeterministicAndGrowFixesIt) {
         EXPECT_NE(grown.stats.report.warnings.at(0).find("grew"), std::string::npos);
     }
     // A renderer keeps the grown pool for the next frames of the same size: it grows once.
-    StrategyOptions grow;
-    grow.abuffer.budgetBytes = perPixel + 8 * ABufferStorage::kPageRecords * 72;
-    grow.abuffer.grow = true;
+    const StrategyOptions grow{{"abuffer-mb", budgetMiB}, {"abuffer-grow", "true"}};
     Renderer renderer(RenderOptions{2, ExecutionMode::TileParallel, grow});
     Image image;
     EXPECT_EQ(renderer.render(f.input(), f.scene.background, "presort-lf", image).passes, 2);
@@ -220,8 +227,7 @@ TEST(ABufferPool, AllOpaqueScenesGiveTheOpaqueImage) {
 }
 
 TEST(ABufferPool, BudgetBelowThePerPixelBuffersIsRejected) {
-    StrategyOptions o;
-    o.abuffer.budgetBytes = 1 << 20;
+    const StrategyOptions o{{"abuffer-mb", "1"}};
     const Frame f("planes:width=512,height=512");
     EXPECT_THROW(renderWith(f, "presort-lf", {0, ExecutionMode::TileParallel, o}),
                  std::invalid_argument);

@@ -174,8 +174,7 @@ TEST(Wboit, PlanesWithEquation7ReadEachQuadsViewDepth) {
         return 0.5 *
                std::clamp(10.0 / (1e-5 + std::pow(z / 5, 2) + std::pow(z / 200, 6)), 1e-2, 3e3);
     };
-    StrategyOptions o;
-    o.wboit.weight = WboitWeight::Eq7;
+    const StrategyOptions o{{"wboit-weight", "eq7"}};
     const RenderResult r =
         renderPlanes("n=8,alpha=0.5,width=16,height=16", "wboit", glm::vec4(0.0f), o);
     expectWithin(r.image, weightedPlanes(n, 0.5, eq7), 1e-5);
@@ -194,8 +193,7 @@ TEST(Peel, UnlimitedIsExactAndRunsOneEmptyPass) {
 
 TEST(Peel, KPassesShowTheKNearestLayers) {
     for (const int k : {1, 2, 5, 16, 20}) {
-        StrategyOptions o;
-        o.peel.layers = k;
+        const StrategyOptions o{{"peel-layers", std::to_string(k)}};
         const RenderResult r =
             renderPlanes("n=16,alpha=0.5,width=32,height=32,order=f2b", "peel", glm::vec4(0.0f), o);
         expectWithin(r.image, closedFormOver(16, 0.5, k), 1e-6, "K=" + std::to_string(k));
@@ -221,8 +219,7 @@ TEST(DualPeel, OddKPeelsKLayers) {
         return glm::dvec4(glm::dvec3(c) * 0.5, 0.5);
     };
     for (const int k : {1, 3, 5}) {
-        StrategyOptions o;
-        o.peel.layers = k;
+        const StrategyOptions o{{"peel-layers", std::to_string(k)}};
         const RenderResult r =
             renderPlanes("n=16,alpha=0.5,width=16,height=16", "dual-peel", glm::vec4(0.0f), o);
         const std::string what = "K=" + std::to_string(k);
@@ -247,8 +244,7 @@ TEST(SortedBlend, HasNoContendedMode) {
 
 TEST(DualPeel, KLayersLoseTheMiddleOnes) {
     // K = 4 on 16 quads: two passes peel quads 0, 1 in front and 15, 14 at the back.
-    StrategyOptions o;
-    o.peel.layers = 4;
+    const StrategyOptions o{{"peel-layers", std::to_string(4)}};
     const RenderResult r =
         renderPlanes("n=16,alpha=0.5,width=16,height=16", "dual-peel", glm::vec4(0.0f), o);
     EXPECT_EQ(r.stats.report.counter("transparent_passes_frame"), 3.0);

@@ -1,6 +1,7 @@
-// The A-buffer family against the ground truth: every exact variant equals the reference (to
-// 1e-5, off edge-ambiguous pixels) on the catalogue scenes, and the early-termination variants
-// stay within the bound their saturation threshold implies (oit/README.md "Early termination").
+// The A-buffer family against the ground truth beyond the verdict every strategy gets in
+// registry_validation_test.cpp: light culling changes no pixel, and the early-termination
+// variants stay within the bound their saturation threshold implies, at two thresholds
+// (oit/README.md "Early termination").
 #include "oit/renderer.h"
 #include "reference/reference_renderer.h"
 #include "scenes/scene_loader.h"
@@ -35,63 +36,6 @@ Error compare(const Image& image, const ReferenceResult& truth, double tolerance
     }
     return e;
 }
-
-const char* const kScenes[] = {"planes",
-                               "planes:order=f2b,alpha=0.3",
-                               "soup",
-                               "cyclic-triangles",
-                               "intersecting",
-                               "three-objects",
-                               "three-objects:two_sided=true",
-                               "half-moon",
-                               "wide",
-                               "deep",
-                               "deep-occluded",
-                               "hairball:count=400",
-                               "engine",
-                               "engine:material=lens",
-                               "three-meshes-pan",
-                               "many-lights:lights=64",
-                               "engine:material=pbr-lens",
-                               "engine:material=pbr-parts",
-                               "atrium",
-                               "atrium:eye=[3.2,3.5,2],target=[-4,1.5,-4]"};
-
-const char* const kExact[] = {"ppll-postsort",     "ppll-postmerge16", "presort-lf",
-                              "presort-lf-merge2", "presort-lf-bp",    "presort-cs"};
-
-std::string testName(std::string name) {
-    for (char& c : name)
-        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-    return name;
-}
-
-class ABufferVsReference : public testing::TestWithParam<const char*> {};
-
-TEST_P(ABufferVsReference, ExactVariantsMatchTheGroundTruth) {
-    const Loaded l(GetParam(), 128);
-    const ReferenceResult truth = renderReference(l.input(), l.scene.background, {});
-    Renderer renderer(RenderOptions{2});
-    Image image;
-    std::uint32_t deepest = 0;
-    for (const std::uint32_t c : truth.image.transparentCount) deepest = std::max(deepest, c);
-    for (const char* id : kExact) {
-        const RenderStats stats = renderer.render(l.input(), l.scene.background, id, image);
-        const Error e = compare(image, truth, 1e-5);
-        if (std::string(id) == "ppll-postsort" && deepest > 64) {
-            // Beyond its array the post-sort variant is wrong by design: checked elsewhere.
-            EXPECT_FALSE(stats.report.warnings.empty()) << GetParam();
-            continue;
-        }
-        EXPECT_LE(e.maxAbs, 1e-5) << GetParam() << ", " << id;
-        EXPECT_TRUE(stats.report.warnings.empty()) << GetParam() << ", " << id;
-        std::cout << "[ measured ] " << GetParam() << " " << id << ": max abs " << e.maxAbs
-                  << ", edge-ambiguous pixels over 1e-5: " << e.ambiguousOver << "\n";
-    }
-}
-
-INSTANTIATE_TEST_SUITE_P(Catalogue, ABufferVsReference, testing::ValuesIn(kScenes),
-                         [](const auto& p) { return testName(p.param); });
 
 // The light grid (seed 000 §4.3) leaves out only lights that contribute exactly zero and
 // visits the rest in the order of the full light loop, so the shade-compositing pass gives the
@@ -163,7 +107,8 @@ TEST(ABufferRecords, UniformAndVaryingSurfacesShareAList) {
         Renderer renderer(RenderOptions{2});
         Image image;
         const double pixels = 48.0 * 40.0;
-        for (const char* id : kExact) {
+        for (const char* id : {"ppll-postsort", "ppll-postmerge16", "presort-lf",
+                               "presort-lf-merge2", "presort-lf-bp", "presort-cs"}) {
             const RenderStats stats = renderer.render(l.input(), scene.background, id, image);
             EXPECT_LE(compare(image, truth, 1e-5).maxAbs, 1e-5) << order << ", " << id;
             const StrategyReport& r = stats.report;
@@ -185,9 +130,9 @@ class EarlyTermination : public testing::TestWithParam<const char*> {};
 TEST_P(EarlyTermination, StaysWithinTheSaturationBound) {
     const Loaded l(GetParam(), 96);
     const ReferenceResult truth = renderReference(l.input(), l.scene.background, {});
-    for (const float saturation : {0.9f, 0.98f}) {
-        StrategyOptions options;
-        options.abuffer.saturation = saturation;
+    for (const char* threshold : {"0.9", "0.98"}) {
+        const StrategyOptions options{{"saturation", threshold}};
+        const double saturation = std::stod(threshold);
         Renderer renderer(RenderOptions{2, ExecutionMode::TileParallel, options});
         Image image;
         for (const char* id : {"presort-lf*", "presort-lf-merge2*", "presort-cs*"}) {
@@ -210,7 +155,7 @@ INSTANTIATE_TEST_SUITE_P(UnlitScenes, EarlyTermination,
                                          "planes:n=200,alpha=0.05,order=f2b",
                                          "soup:count=2000,alpha_min=0.3,alpha_max=0.9",
                                          "cyclic-triangles"),
-                         [](const auto& p) { return testName(p.param); });
+                         test::SceneSpecName());
 
 }  // namespace
 }  // namespace oitref

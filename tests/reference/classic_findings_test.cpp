@@ -5,6 +5,7 @@
 // and that additive and multiplicative blending ignore alpha and depend on the background
 // (seed 002 §4.1-4.2).
 #include "app/compare_command.h"
+#include "oit/registry.h"
 #include "oit/renderer.h"
 #include "raster/draw_order.h"
 #include "reference/reference_renderer.h"
@@ -110,8 +111,7 @@ TEST(ClassicFindings, PeelingConvergesToExactAtTheDepthComplexity) {
     ASSERT_GE(deepest, 3u);
     double previous = 1e9;
     for (int k = 1; k <= int(deepest); ++k) {
-        StrategyOptions o;
-        o.peel.layers = k;
+        const StrategyOptions o{{"peel-layers", std::to_string(k)}};
         const Judged j = judge(l, truth, "peel", o);
         EXPECT_LT(j.error.meanAbs, previous) << "K = " << k;
         previous = j.error.meanAbs;
@@ -123,8 +123,7 @@ TEST(ClassicFindings, PeelingConvergesToExactAtTheDepthComplexity) {
             EXPECT_EQ(j.result.stats.report.counter("transparent_passes_frame"), k);
         }
     }
-    StrategyOptions o;
-    o.peel.layers = int(deepest);
+    const StrategyOptions o{{"peel-layers", std::to_string(int(deepest))}};
     const Judged dual = judge(l, truth, "dual-peel", o);
     EXPECT_EQ(dual.error.pixelsOverTolerance, 0u);
     EXPECT_EQ(dual.result.stats.report.counter("transparent_passes_frame"),
@@ -156,11 +155,9 @@ TEST(ClassicFindings, WeightedBlendingDependsOnTheWeightFunction) {
     const Loaded l("three-meshes-pan", 160);
     const ReferenceResult truth = truthOf(l);
     double best = 1e9, worst = 0;
-    for (const WboitWeight w :
-         {WboitWeight::A, WboitWeight::B, WboitWeight::C, WboitWeight::D, WboitWeight::Eq7,
-          WboitWeight::Eq8, WboitWeight::Eq9, WboitWeight::Eq10}) {
+    for (const std::string_view w : findStrategyOption("wboit-weight")->choices) {
         StrategyOptions o;
-        o.wboit.weight = w;
+        o.set("wboit-weight", w);
         const double e = judge(l, truth, "wboit", o).error.meanAbs;
         best = std::min(best, e);
         worst = std::max(worst, e);

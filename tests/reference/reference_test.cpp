@@ -117,12 +117,7 @@ INSTANTIATE_TEST_SUITE_P(Catalogue, ReferenceVsOpaque,
                                          "three-objects", "three-objects:two_sided=true",
                                          "half-moon", "wide", "deep", "deep-occluded",
                                          "hairball:count=400", "engine", "three-meshes-pan"),
-                         [](const auto& p) {
-                             std::string name = p.param;
-                             for (char& c : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                             return name;
-                         });
+                         test::SceneSpecName());
 
 TEST(Reference, MatchesBlendUnsortedOnPlanesBackToFront) {
     const Loaded l("planes:n=32,alpha=0.3,order=b2f,width=64,height=48");

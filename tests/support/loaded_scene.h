@@ -4,7 +4,10 @@
 
 #include "scenes/scene_loader.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
+#include <cctype>
 #include <string>
 #include <vector>
 
@@ -21,6 +24,21 @@ struct LoadedScene {
         draws = scene.draws();
     }
     FrameInput input() const { return frameInput(scene, 0, draws); }
+};
+
+// A scene spec as a GoogleTest parameter name: every character but letters and digits becomes
+// '_' ("engine:material=lens" -> "engine_material_lens").
+inline std::string testNameOf(std::string spec) {
+    for (char& c : spec)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return spec;
+}
+
+// The parameter-name generator of a suite whose parameter is a scene spec.
+struct SceneSpecName {
+    template <class P> std::string operator()(const testing::TestParamInfo<P>& p) const {
+        return testNameOf(std::string(p.param));
+    }
 };
 
 }  // namespace oitref::test

@@ -1,0 +1,144 @@
+// The k-buffer's transparent pass (sorted insertion of the K nearest, the overflow policies)
+// and its front-to-back resolve (kbuffer.h).
+#include "kbuffer.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace oitref {
+
+namespace {
+
+using Entry = KBufferTargets::Entry;
+
+// The k-buffer pass with overflow policy P: sorted insertion into the pixel's slots, then, when
+// they hold K + 1, the policy brings them back to K.
+template <KBufferOverflow P> struct KBufferSink {
+    TileTargets& targets;
+    KBufferTargets& kb;
+    int k;
+    std::uint64_t overflowed = 0;
+
+    bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
+    bool test(int i, const DepthKey& key) const {
+        return precedesWithoutBranches(key, targets.opaque[i]);
+    }
+    template <class F> bool write(int i, const DepthKey& key, const F& f) {
+        if (f.opaque()) return false;
+        insert(i, key, f.shaded().premultiplied());
+        return true;
+    }
+    int writeSpan(const UniformSpan& span) {
+        if (span.shaded.opaque()) return 0;
+        const glm::vec4 color = span.shaded.premultiplied();
+        for (int x = span.lo; x <= span.hi; ++x) insert(span.local + x, span.key(x), color);
+        return span.size();
+    }
+
+    void insert(int i, const DepthKey& key, const glm::vec4& color) {
+        ++targets.transparentCount[i];
+        Entry* e = &kb.entries[std::size_t(i) * std::size_t(k + 1)];
+        int n = kb.count[i];
+        int j = n;
+        for (; j > 0 && precedes(key, e[j - 1].key); --j) e[j] = e[j - 1];
+        e[j] = {key, color};
+        if (++n <= k) {
+            kb.count[i] = std::uint8_t(n);
+            return;
+        }
+        ++overflowed;
+        if constexpr (P == KBufferOverflow::TailBlend)
+            targets.color[i] = compositing::over(e[k].color, targets.color[i]);
+        if constexpr (P == KBufferOverflow::MergeNearest) {
+            // The neighbours closest in depth (the nearest pair first on a tie).
+            int pair = 0;
+            for (int m = 1; m < k; ++m)
+                if (e[m + 1].key.depth - e[m].key.depth < e[pair + 1].key.depth - e[pair].key.depth)
+                    pair = m;
+            e[pair].color = compositing::under(e[pair].color, e[pair + 1].color);
+            std::copy(e + pair + 2, e + k + 1, e + pair + 1);
+        }
+    }
+};
+
+}  // namespace
+
+Guarantee kbufferGuarantee(const StrategyOptions& options) {
+    return {ToleranceClass::ExactWithinLayers, int(options.integer(kKBufferKOption))};
+}
+
+KBufferStrategy::KBufferStrategy(const StrategyOptions& options)
+    : k_(int(options.integer(kKBufferKOption))),
+      overflow_(KBufferOverflow(std::find(std::begin(kKBufferOverflowNames),
+                                          std::end(kKBufferOverflowNames),
+                                          options.choice(kKBufferOverflowOption)) -
+                                std::begin(kKBufferOverflowNames))) {}
+
+void KBufferStrategy::beginFrame(const FrameSettings& settings) {
+    TileTargetsStrategy::beginFrame(settings);
+    const std::size_t tiles =
+        std::size_t(TileGrid::forViewport(settings.width, settings.height).tileCount());
+    overflowed_.assign(tiles, 0);
+    pixelsOver_.assign(tiles, 0);
+}
+
+std::size_t KBufferStrategy::bufferBytes() const {
+    return perThreadBytes(sizeof(TileTargets) +
+                          std::size_t(TileTargets::kPixels) *
+                              (std::size_t(k_ + 1) * sizeof(Entry) + sizeof(std::uint8_t)));
+}
+
+void KBufferStrategy::renderTile(TileWork& work, Image& out) const {
+    TileTargets& targets = TileTargets::clearedForThisThread(settings_.background);
+    KBufferTargets& kb = perThreadBuffer<KBufferTargets>();
+    kb.entries.resize(std::size_t(TileTargets::kPixels) * std::size_t(k_ + 1));
+    kb.count.assign(TileTargets::kPixels, 0);
+    OpaquePassSink<false> opaque{targets};
+    work.rasterize(opaque);
+    const auto pass = [&](auto policy) {
+        KBufferSink<decltype(policy)::value> sink{targets, kb, k_};
+        work.rasterize(sink);
+        overflowed_[std::size_t(work.tileIndex)] = sink.overflowed;
+    };
+    switch (overflow_) {
+    case KBufferOverflow::Drop:
+        pass(std::integral_constant<KBufferOverflow, KBufferOverflow::Drop>());
+        break;
+    case KBufferOverflow::TailBlend:
+        pass(std::integral_constant<KBufferOverflow, KBufferOverflow::TailBlend>());
+        break;
+    case KBufferOverflow::MergeNearest:
+        pass(std::integral_constant<KBufferOverflow, KBufferOverflow::MergeNearest>());
+        break;
+    }
+    std::uint64_t over = 0;
+    for (int i = 0; i < TileTargets::kPixels; ++i) {
+        const Entry* e = &kb.entries[std::size_t(i) * std::size_t(k_ + 1)];
+        glm::vec4 front(0.0f);
+        for (int j = 0; j < kb.count[i]; ++j) front = compositing::under(front, e[j].color);
+        targets.color[i] = compositing::under(front, targets.color[i]);
+        over += targets.transparentCount[i] > std::uint32_t(k_) ? 1 : 0;
+    }
+    pixelsOver_[std::size_t(work.tileIndex)] = over;
+    targets.store(work.rect, out);
+}
+
+StrategyReport KBufferStrategy::report() const {
+    StrategyReport r;
+    const double overflowed = double(std::accumulate(overflowed_.begin(), overflowed_.end(), 0ull));
+    const double pixels = double(std::accumulate(pixelsOver_.begin(), pixelsOver_.end(), 0ull));
+    r.counters = {{"kbuffer_k", double(k_)},
+                  {"kbuffer_overflow_fragments", overflowed},
+                  {"kbuffer_pixels_beyond_k", pixels}};
+    // Dropping loses surfaces from the image, which the user should hear of; the other
+    // policies keep every fragment's contribution, approximately, as they were asked to.
+    if (pixels > 0 && overflow_ == KBufferOverflow::Drop)
+        r.warnings.push_back(std::to_string(std::uint64_t(pixels)) + " pixels held more than the " +
+                             std::to_string(k_) +
+                             " fragments of the k-buffer; the farthest were dropped "
+                             "(--kbuffer-overflow drop): such a pixel is exact only if its "
+                             "transparent surfaces in front of the nearest opaque one fit");
+    return r;
+}
+
+}  // namespace oitref

@@ -1,0 +1,167 @@
+// The k-buffer and the weighted sum and average on the planes scene, against closed forms
+// written here from the papers' definitions: the k-buffer keeps the K nearest quads whatever the
+// order they arrive in, and each overflow policy leaves what its definition says behind them;
+// the weighted resolves equal their formulas, exact for one layer.
+#include "oit/compositing.h"
+#include "oit/registry.h"
+#include "tests/support/planes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace oitref {
+namespace {
+
+using test::closedFormOver;
+using test::expectWithin;
+using test::planeColor;
+using test::renderPlanes;
+
+glm::dvec4 premultiplied(int i, double alpha) {
+    const glm::dvec4 c = planeColor(i, alpha);
+    return {glm::dvec3(c) * alpha, alpha};
+}
+
+std::string planes(int n, const char* order) {
+    return "n=" + std::to_string(n) + ",alpha=0.5,width=32,height=32,order=" + order;
+}
+
+StrategyOptions kbuffer(int k, const char* overflow) {
+    return {{"kbuffer-k", std::to_string(k)}, {"kbuffer-overflow", overflow}};
+}
+
+TEST(KBuffer, ExactWhenKCoversTheDepthComplexity) {
+    for (const char* policy : {"drop", "tail-blend", "merge-nearest"})
+        for (const char* order : {"b2f", "f2b"})
+            for (const int k : {8, 9, 32}) {
+                const RenderResult r =
+                    renderPlanes(planes(8, order), "kbuffer", glm::vec4(0.0f), kbuffer(k, policy));
+                const std::string what =
+                    std::string(policy) + " " + order + " K=" + std::to_string(k);
+                expectWithin(r.image, closedFormOver(8, 0.5), 1e-6, what);
+                EXPECT_EQ(r.stats.report.counter("kbuffer_overflow_fragments"), 0.0) << what;
+                EXPECT_TRUE(r.stats.report.warnings.empty()) << what;
+            }
+}
+
+TEST(KBuffer, DropKeepsTheKNearestInEitherOrder) {
+    for (const char* order : {"b2f", "f2b"})
+        for (const int k : {1, 3, 7}) {
+            const RenderResult r =
+                renderPlanes(planes(8, order), "kbuffer", glm::vec4(0.0f), kbuffer(k, "drop"));
+            const std::string what = std::string(order) + " K=" + std::to_string(k);
+            expectWithin(r.image, closedFormOver(8, 0.5, k), 1e-6, what);
+            EXPECT_EQ(r.stats.report.counter("kbuffer_overflow_fragments"), 32.0 * 32.0 * (8 - k))
+                << what;
+            EXPECT_EQ(r.stats.report.counter("kbuffer_pixels_beyond_k"), 32.0 * 32.0) << what;
+            ASSERT_EQ(r.stats.report.warnings.size(), 1u) << what;
+        }
+}
+
+// Tail blending: drawn back to front, each nearer quad evicts the farthest kept, so the tail
+// receives the far quads farthest first and blends them in the right order: exact. Drawn front
+// to back, the K nearest arrive first and every later quad goes to the tail nearest first, so
+// the tail is composited in reverse: over(L_{n-1}, ... over(L_K, background)).
+TEST(KBuffer, TailBlendIsTheKNearestOverTheRestUnsorted) {
+    const int n = 8, k = 3;
+    const glm::vec4 background(0.1f, 0.2f, 0.3f, 1.0f);
+    const glm::dvec4 bg(background);
+    const glm::dvec4 front = closedFormOver(n, 0.5, k);
+    glm::dvec4 reversed = bg, sorted = bg;
+    for (int i = k; i < n; ++i) reversed = premultiplied(i, 0.5) + (1.0 - 0.5) * reversed;
+    for (int i = n - 1; i >= k; --i) sorted = premultiplied(i, 0.5) + (1.0 - 0.5) * sorted;
+    const RenderResult b2f =
+        renderPlanes(planes(n, "b2f"), "kbuffer", background, kbuffer(k, "tail-blend"));
+    expectWithin(b2f.image, front + (1.0 - front.a) * sorted, 1e-6, "b2f");
+    const RenderResult f2b =
+        renderPlanes(planes(n, "f2b"), "kbuffer", background, kbuffer(k, "tail-blend"));
+    expectWithin(f2b.image, front + (1.0 - front.a) * reversed, 1e-6, "f2b");
+    EXPECT_GT(test::maxErrorTo(f2b.image, closedFormOver(n, 0.5) + std::pow(0.5, n) * bg), 1e-3)
+        << "reversed, the tail must differ from the exact composite";
+}
+
+// Merging neighbours in depth order, the nearer under the farther, loses nothing while every
+// new fragment arrives behind or in front of all kept ones (sorted submission either way):
+// merge-nearest is then exact even with K = 2; and whatever the order, the coverage (alpha) is
+// exact, since under composes transmittances exactly.
+TEST(KBuffer, MergeNearestIsExactForSortedArrivalAndAlwaysKeepsCoverage) {
+    for (const char* order : {"b2f", "f2b"}) {
+        const RenderResult r = renderPlanes(planes(16, order), "kbuffer", glm::vec4(0.0f),
+                                            kbuffer(2, "merge-nearest"));
+        expectWithin(r.image, closedFormOver(16, 0.5), 1e-6, order);
+        EXPECT_EQ(r.stats.report.counter("kbuffer_overflow_fragments"), 32.0 * 32.0 * 14) << order;
+    }
+    Scene scene = loadScene("soup:count=3000,width=64,height=64");
+    const std::vector<Draw> draws = scene.draws();
+    const FrameInput in = frameInput(scene, 0, draws);
+    const RenderResult exact = render(in, scene.background, "presort-lf", {2});
+    const RenderResult merged =
+        render(in, scene.background, "kbuffer",
+               {2, ExecutionMode::TileParallel, kbuffer(2, "merge-nearest")});
+    double alpha = 0, color = 0;
+    for (std::size_t i = 0; i < exact.image.color.size(); ++i) {
+        const glm::vec4 d = glm::abs(merged.image.color[i] - exact.image.color[i]);
+        alpha = std::max(alpha, double(d.a));
+        color = std::max({color, double(d.r), double(d.g), double(d.b)});
+    }
+    EXPECT_LE(alpha, 1e-5);
+    EXPECT_GT(color, 1e-3) << "the soup arrives unsorted: colours are approximate";
+    EXPECT_GT(merged.stats.report.counter("kbuffer_overflow_fragments"), 0.0);
+}
+
+TEST(KBuffer, OptionsAreChecked) {
+    StrategyOptions o;
+    for (const char* k : {"0", "33", "2.5", "nan"})
+        EXPECT_THROW(o.set("kbuffer-k", k), std::invalid_argument) << k;
+    EXPECT_THROW(o.set("kbuffer-overflow", "blend"), std::invalid_argument);
+    const Guarantee g = guaranteeOf(*findStrategy("kbuffer"), kbuffer(5, "drop"));
+    EXPECT_EQ(g.kind, ToleranceClass::ExactWithinLayers);
+    EXPECT_EQ(g.layers, 5);
+}
+
+// Meshkin's sum: sum(alpha_i c_i) + (1 - sum(alpha_i)) C_behind; exact for one layer.
+TEST(WeightedSum, EqualsItsFormula) {
+    const glm::vec4 background(0.1f, 0.2f, 0.3f, 1.0f);
+    for (const int n : {1, 2, 5}) {
+        glm::dvec4 sum(0.0);
+        for (int i = 0; i < n; ++i) sum += premultiplied(i, 0.5);
+        const RenderResult r = renderPlanes(planes(n, "b2f"), "weighted-sum", background);
+        expectWithin(r.image, sum + (1.0 - sum.a) * glm::dvec4(background), 1e-6,
+                     "n=" + std::to_string(n));
+    }
+    const RenderResult one = renderPlanes(planes(1, "f2b"), "weighted-sum", background);
+    expectWithin(one.image, premultiplied(0, 0.5) + 0.5 * glm::dvec4(background), 1e-6);
+}
+
+// Bavoil & Myers: n copies of the average fragment, composited exactly.
+TEST(WeightedAverage, EqualsItsFormulaAndIsExactForOneLayer) {
+    const glm::vec4 background(0.1f, 0.2f, 0.3f, 1.0f);
+    for (const int n : {1, 2, 5, 16}) {
+        glm::dvec4 sum(0.0);
+        for (int i = 0; i < n; ++i) sum += premultiplied(i, 0.5);
+        const double t = std::pow(1.0 - sum.a / n, n);
+        const glm::dvec4 expected =
+            glm::dvec4(glm::dvec3(sum) / sum.a * (1.0 - t), 1.0 - t) + t * glm::dvec4(background);
+        for (const char* order : {"b2f", "f2b"}) {
+            const RenderResult r = renderPlanes(planes(n, order), "weighted-average", background);
+            expectWithin(r.image, expected, 1e-6, "n=" + std::to_string(n) + " " + order);
+        }
+        if (n == 1) {
+            EXPECT_LE(
+                glm::length(expected - (premultiplied(0, 0.5) + 0.5 * glm::dvec4(background))),
+                1e-12);
+        }
+    }
+    const glm::vec4 same = compositing::weightedAverage(glm::vec4(0.6f, 0.3f, 0.0f, 1.5f), 3,
+                                                        glm::vec4(0.0f, 0.0f, 1.0f, 1.0f));
+    // Three layers of colour (0.4, 0.2, 0) and alpha 0.5: exactly their over composite.
+    EXPECT_NEAR(same.r, 0.4 * 0.875, 1e-6);
+    EXPECT_NEAR(same.b, 0.125, 1e-6);
+    EXPECT_NEAR(same.a, 1.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace oitref

@@ -1,0 +1,66 @@
+// The qualitative claims of the bounded-memory and weighted techniques' papers, measured
+// against the ground truth: the k-buffer's error falls as K grows, and blending the overflow
+// behind the K nearest (nvpro's tail blending) beats dropping it; Bavoil & Myers' weighted
+// average repairs the over-bright weighted sum of Meshkin.
+#include "app/compare_command.h"
+#include "oit/renderer.h"
+#include "reference/reference_renderer.h"
+
+#include "tests/support/loaded_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <string>
+
+namespace oitref {
+namespace {
+
+using Loaded = test::LoadedScene;
+
+double meanError(const Loaded& l, const ReferenceResult& truth, const std::string& id,
+                 const StrategyOptions& options = {}) {
+    const RenderResult r =
+        render(l.input(), l.scene.background, id, {2, ExecutionMode::TileParallel, options});
+    return compareImages(r.image, truth.image, 1e-5).meanAbs;
+}
+
+class DeepScenes : public testing::TestWithParam<const char*> {};
+
+TEST_P(DeepScenes, KBufferErrorFallsWithKAndTailBlendingBeatsDropping) {
+    const Loaded l(GetParam(), 96);
+    const ReferenceResult truth = renderReference(l.input(), l.scene.background, {});
+    double lastDrop = 1e9, lastTail = 1e9;
+    for (const int k : {1, 2, 4, 8}) {
+        const auto error = [&](const char* policy) {
+            return meanError(l, truth, "kbuffer",
+                             {{"kbuffer-k", std::to_string(k)}, {"kbuffer-overflow", policy}});
+        };
+        const double drop = error("drop"), tail = error("tail-blend");
+        const std::string what = std::string(GetParam()) + " K=" + std::to_string(k);
+        EXPECT_LT(tail, drop) << what;
+        EXPECT_LT(drop, lastDrop) << what;
+        EXPECT_LT(tail, lastTail) << what;
+        lastDrop = drop;
+        lastTail = tail;
+        std::cout << "[ measured ] " << what << ": mean abs drop " << drop << ", tail-blend "
+                  << tail << "\n";
+    }
+}
+
+TEST_P(DeepScenes, WeightedAverageIsCloserThanTheWeightedSum) {
+    const Loaded l(GetParam(), 96);
+    const ReferenceResult truth = renderReference(l.input(), l.scene.background, {});
+    const double sum = meanError(l, truth, "weighted-sum");
+    const double average = meanError(l, truth, "weighted-average");
+    EXPECT_LT(average, 0.5 * sum) << GetParam();
+    std::cout << "[ measured ] " << GetParam() << ": mean abs weighted-sum " << sum
+              << ", weighted-average " << average << "\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalogue, DeepScenes,
+                         testing::Values("deep", "hairball:count=400", "engine"),
+                         test::SceneSpecName());
+
+}  // namespace
+}  // namespace oitref
