@@ -221,6 +221,33 @@ TEST_F(Cli, ValidateFramesReportsPoppingAndStrategyOptionsAreChecked) {
         << limited.out;
 }
 
+// Every option of every registered strategy, as the registry declares it, reaches the command
+// line: a NaN or an unknown word exits 2 naming the option before anything renders, and the
+// default value is accepted. A new strategy's options are checked here without a new line.
+TEST_F(Cli, EveryRegisteredStrategyOptionIsCheckedOnTheCommandLine) {
+    const std::string base = "render --scene planes:n=2,width=8,height=8 --threads 0 --out " +
+                             (dir_ / "o").string() + " --strategy ";
+    std::string defaults;
+    for (const OptionSpec* spec : strategyOptionSpecs()) {
+        const std::string flag = "--" + std::string(spec->name);
+        if (spec->kind == OptionSpec::Kind::Flag) {
+            defaults += " " + flag;
+            continue;
+        }
+        defaults += " " + flag + " " + std::string(spec->defaultValue);
+        const std::string reader(strategiesReading(*spec).front());
+        const CommandResult bad = run(base + "'" + reader + "' " + flag + " nan");
+        EXPECT_EQ(bad.exitCode, 2) << flag;
+        EXPECT_NE(bad.err.find(flag), std::string::npos) << bad.err;
+        EXPECT_FALSE(fs::exists(dir_ / "o")) << flag << ": nothing written";
+    }
+    const CommandResult fine = run(base + "all" + defaults);
+    EXPECT_EQ(fine.exitCode, 0) << defaults << ": " << fine.err;
+    const CommandResult list = run("list");
+    for (const OptionSpec* spec : strategyOptionSpecs())
+        EXPECT_NE(list.out.find("--" + std::string(spec->name)), std::string::npos) << list.out;
+}
+
 TEST_F(Cli, CompareReportsFiguresAndExitsThreeWhenOver) {
     const fs::path a = dir_ / "a", b = dir_ / "b";
     ASSERT_EQ(
