@@ -1,7 +1,10 @@
-# The scene description, its JSON loader, mesh import through Assimp, built-in generators.
+# The scene description, its JSON loader (one reader per kind: camera, materials, lights,
+# generators), mesh import through Assimp, built-in generators.
 add_library(oitref_scenes STATIC
-    builtin_scenes.cpp generators.cpp json_parse.cpp json_reader.cpp memory_budget.cpp mesh_check.cpp mesh_header.cpp mesh_import.cpp scene.cpp
-    scene_assembly.cpp scene_file.cpp scene_loader.cpp scene_parameters.cpp)
+    builtin_scenes.cpp camera_reader.cpp generator_reader.cpp generators.cpp json_parse.cpp
+    json_reader.cpp light_reader.cpp material_reader.cpp memory_budget.cpp mesh_check.cpp
+    mesh_header.cpp mesh_import.cpp scene.cpp scene_assembly.cpp scene_file.cpp scene_loader.cpp
+    scene_parameters.cpp)
 add_library(oitref::scenes ALIAS oitref_scenes)
 target_link_libraries(oitref_scenes
     PUBLIC oitref_raster

@@ -2,6 +2,7 @@
 // the table that lists them (builtin_scenes.h).
 #include "builtin_scenes.h"
 
+#include "generator_reader.h"
 #include "generators.h"
 #include "scene_assembly.h"
 
@@ -41,19 +42,15 @@ Scene buildPlanes(JsonReader& p) {
     Scene scene;
     scene.name = "planes";
     scene.summary = std::string(builtinScenes()[0].summary);
-    const int n = p.at("n").integer(1, 4096);
-    const float alpha = p.at("alpha").unitInterval();
-    JsonReader order = p.at("order");
-    if (order.string() != "b2f" && order.string() != "f2b")
-        order.fail("expected \"b2f\" or \"f2b\", got \"" + order.string() + "\"");
+    // The same reader, and bounds, as the `planes` generator of a scene file.
+    std::vector<GeneratedPart> parts = readPlanes(p);
     readResolution(p, scene.camera);
     p.finish();
     scene.camera.explicitMatrices = true;
     scene.camera.viewFromWorld = glm::mat4(1.0f);
     scene.camera.clipFromView = glm::mat4(1.0f);
     const std::uint32_t material = addMaterial(scene, twoSidedUnlit("plane"));
-    addGeneratedParts(scene, planesParts(n, alpha, order.string() == "b2f"), "plane", material,
-                      glm::mat4(1.0f), "planes");
+    addGeneratedParts(scene, std::move(parts), "plane", material, glm::mat4(1.0f), "planes");
     return scene;
 }
 

@@ -90,6 +90,16 @@ float JsonReader::unitInterval() const {
     return v;
 }
 
+float JsonReader::positive() const {
+    const float v = number();
+    if (!(v > 0.0f)) fail("expected a positive number, got " + value_->dump());
+    return v;
+}
+
+glm::vec3 JsonReader::vec3OrNumber() const {
+    return isNumber() ? glm::vec3(number()) : vec<3>();
+}
+
 int JsonReader::integer(int min, int max) const {
     if (!value_->is_number()) fail("expected an integer, got " + typeName());
     const double d = value_->get<double>();
@@ -159,6 +169,19 @@ glm::mat4 JsonReader::matrix() const {
 float JsonReader::number(std::string_view key, float fallback) {
     const std::optional<JsonReader> r = find(key);
     return r ? r->number() : fallback;
+}
+
+float JsonReader::positive(std::string_view key, float fallback) {
+    const std::optional<JsonReader> r = find(key);
+    return r ? r->positive() : fallback;
+}
+
+glm::vec3 JsonReader::color(std::string_view key, glm::vec3 fallback) {
+    const std::optional<JsonReader> r = find(key);
+    if (!r) return fallback;
+    const glm::vec3 c = r->vec<3>();
+    if (glm::any(glm::lessThan(c, glm::vec3(0.0f)))) r->fail("colour components must be >= 0");
+    return c;
 }
 
 int JsonReader::integer(std::string_view key, int fallback, int min, int max) {

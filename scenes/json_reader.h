@@ -46,8 +46,10 @@ public:
     bool isArray() const { return value_->is_array(); }
 
     void expectObject() const;
-    float number() const;        // finite as a float
-    float unitInterval() const;  // a number in [0, 1]
+    float number() const;            // finite as a float
+    float unitInterval() const;      // a number in [0, 1]
+    float positive() const;          // a number > 0
+    glm::vec3 vec3OrNumber() const;  // [x, y, z], or a number for the same value on each axis
     int integer(int min, int max) const;
     bool boolean() const;
     std::string string() const;
@@ -62,6 +64,8 @@ public:
     bool boolean(std::string_view key, bool fallback);
     std::string string(std::string_view key, std::string fallback);
     template <int N> glm::vec<N, float> vec(std::string_view key, glm::vec<N, float> fallback);
+    float positive(std::string_view key, float fallback);
+    glm::vec3 color(std::string_view key, glm::vec3 fallback);  // components >= 0
 
 private:
     void expectArray() const;

@@ -1,21 +1,20 @@
 // Reads JSON scene files (docs/scene-format.md) into scenes, refusing bad input with the key at
-// fault.
+// fault: the document, its parameters, objects, transforms and meshes. Each other kind has its
+// reader beside it: camera_reader.h, material_reader.h, light_reader.h, generator_reader.h.
 #include "scene_file.h"
 
-#include "generators.h"
+#include "camera_reader.h"
+#include "generator_reader.h"
 #include "json_parse.h"
 #include "json_reader.h"
-#include "memory_budget.h"
+#include "light_reader.h"
+#include "material_reader.h"
 #include "mesh_import.h"
 #include "scene_assembly.h"
 
-#include "raster/limits.h"
-
 #include <glm/gtc/matrix_transform.hpp>
 
-#include <cstdio>
 #include <fstream>
-#include <limits>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -25,32 +24,6 @@ namespace oitref {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr int kMaxCount = 10'000'000;  // bounds generator counts: a typo, not a request for RAM
-
-// What rendering keeps per triangle, about: the set-up triangle (~250 B), its share of clip
-// vertices and of the mesh, tile lists, and for the ground truth its cover and BVH node share.
-constexpr std::uint64_t kBytesPerTriangle = 512;
-
-// Refuses, before anything is generated, geometry of more triangles than the memory available
-// can render, by that estimate.
-void checkTriangles(const JsonReader& r, std::uint64_t triangles, const std::string& what) {
-    const std::uint64_t bytes = memoryAvailable();
-    const std::uint64_t budget =
-        std::min<std::uint64_t>(bytes / kBytesPerTriangle, limits::kMaxTriangles);
-    if (triangles <= budget) return;
-    const auto gib = [](double b) {
-        char text[32];
-        std::snprintf(text, sizeof text, "%.1f", b / double(std::uint64_t{1} << 30));
-        return std::string(text);
-    };
-    r.fail(what + " makes " + std::to_string(triangles) + " triangles, about " +
-           gib(double(triangles) * double(kBytesPerTriangle)) + " GiB to render (" +
-           std::to_string(kBytesPerTriangle) + " B each), more than the " + gib(double(bytes)) +
-           " GiB of memory available allow (" + std::to_string(budget) + " triangles)");
-}
-constexpr int kMaxSegments = 4096;
-constexpr int kMaxFrames = 100'000;
 
 std::string readText(const fs::path& file) {
     std::error_code ec;
@@ -76,126 +49,6 @@ struct MeshPart {
     std::optional<float> alpha;
 };
 
-float positive(const JsonReader& r) {
-    const float v = r.number();
-    if (!(v > 0.0f)) r.fail("expected a positive number, got " + r.json().dump());
-    return v;
-}
-
-float positive(JsonReader& parent, std::string_view key, float fallback) {
-    const std::optional<JsonReader> r = parent.find(key);
-    return r ? positive(*r) : fallback;
-}
-
-// A number means the same value on every axis.
-glm::vec3 vec3OrNumber(const JsonReader& r) {
-    return r.isNumber() ? glm::vec3(r.number()) : r.vec<3>();
-}
-
-glm::vec3 color3(JsonReader& parent, std::string_view key, glm::vec3 fallback) {
-    const std::optional<JsonReader> r = parent.find(key);
-    if (!r) return fallback;
-    const glm::vec3 c = r->vec<3>();
-    if (glm::any(glm::lessThan(c, glm::vec3(0.0f)))) r->fail("colour components must be >= 0");
-    return c;
-}
-
-std::uint64_t seed(JsonReader& r) {
-    return std::uint64_t(r.integer("seed", 1, 0, std::numeric_limits<int>::max()));
-}
-
-// Generators: a name and a function that reads the generator's parameters from the mesh
-// object. One table, so a new generator is one function and one row.
-using GeneratorRead = std::vector<GeneratedPart> (*)(JsonReader&);
-
-std::vector<GeneratedPart> single(Mesh mesh) {
-    std::vector<GeneratedPart> parts(1);
-    parts[0].mesh = std::move(mesh);
-    return parts;
-}
-
-std::vector<GeneratedPart> readQuad(JsonReader& r) {
-    const std::optional<JsonReader> size = r.find("size");
-    return single(quadMesh(size ? (size->isNumber() ? glm::vec2(size->number()) : size->vec<2>())
-                                : glm::vec2(1.0f)));
-}
-
-std::vector<GeneratedPart> readBox(JsonReader& r) {
-    const std::optional<JsonReader> size = r.find("size");
-    return single(boxMesh(size ? vec3OrNumber(*size) : glm::vec3(1.0f)));
-}
-
-std::vector<GeneratedPart> readSphere(JsonReader& r) {
-    const float radius = positive(r, "radius", 1.0f);
-    const int lat = r.integer("lat_segments", 16, 2, kMaxSegments);
-    const int lon = r.integer("lon_segments", 32, 3, kMaxSegments);
-    checkTriangles(r, 2ull * std::uint64_t(lat) * std::uint64_t(lon), "the sphere");
-    return single(sphereMesh(radius, lat, lon));
-}
-
-std::vector<GeneratedPart> readTube(JsonReader& r) {
-    JsonReader points = r.at("points");
-    std::vector<glm::vec3> polyline;
-    for (std::size_t i = 0; i < points.size(); ++i) polyline.push_back(points.element(i).vec<3>());
-    const float radius = positive(r, "radius", 0.05f);
-    const int sides = r.integer("sides", 8, 3, kMaxSegments);
-    checkTriangles(r, 2ull * polyline.size() * std::uint64_t(sides), "the tube");
-    return single(tubeMesh(polyline, radius, sides));
-}
-
-std::vector<GeneratedPart> readHairball(JsonReader& r) {
-    const std::uint64_t s = seed(r);
-    const int count = r.integer("count", 1000, 1, kMaxCount);
-    const float radius = positive(r, "radius", 1.0f);
-    const float tubeRadius = positive(r, "tube_radius", 0.005f);
-    const int segments = r.integer("segments", 8, 1, kMaxSegments);
-    const int sides = r.integer("sides", 4, 3, kMaxSegments);
-    checkTriangles(r, 2ull * std::uint64_t(count) * std::uint64_t(segments) * std::uint64_t(sides),
-                   "the hairball (" + std::to_string(count) + " tubes of " +
-                       std::to_string(segments) + " segments and " + std::to_string(sides) +
-                       " sides)");
-    return single(hairballMesh(s, count, radius, tubeRadius, segments, sides));
-}
-
-std::vector<GeneratedPart> readCyclicTriangles(JsonReader& r) {
-    const float size = positive(r, "size", 2.0f);
-    const float depth = positive(r, "depth", 0.2f);
-    return cyclicTrianglesParts(size, depth);
-}
-
-std::vector<GeneratedPart> readSoup(JsonReader& r) {
-    const std::uint64_t s = seed(r);
-    const int count = r.integer("count", 1000, 1, kMaxCount);
-    const float extent = positive(r, "extent", 1.0f);
-    const float size = positive(r, "size", 0.3f);
-    const std::optional<JsonReader> lo = r.find("alpha_min");
-    const std::optional<JsonReader> hi = r.find("alpha_max");
-    const float alphaMin = lo ? lo->unitInterval() : 0.2f;
-    const float alphaMax = hi ? hi->unitInterval() : 0.8f;
-    if (alphaMin > alphaMax) r.fail("alpha_min is greater than alpha_max");
-    checkTriangles(r, std::uint64_t(count), "the soup");
-    return soupParts(s, count, extent, size, alphaMin, alphaMax);
-}
-
-std::vector<GeneratedPart> readPlanes(JsonReader& r) {
-    const int n = r.integer("n", 16, 1, kMaxCount);
-    const std::optional<JsonReader> a = r.find("alpha");
-    const std::string order = r.string("order", "b2f");
-    if (order != "b2f" && order != "f2b") r.at("order").fail("expected \"b2f\" or \"f2b\"");
-    return planesParts(n, a ? a->unitInterval() : 0.5f, order == "b2f");
-}
-
-struct GeneratorRow {
-    std::string_view name;
-    GeneratorRead read;
-};
-
-constexpr GeneratorRow kGenerators[] = {
-    {"quad", readQuad}, {"box", readBox},           {"sphere", readSphere},
-    {"tube", readTube}, {"hairball", readHairball}, {"cyclic-triangles", readCyclicTriangles},
-    {"soup", readSoup}, {"planes", readPlanes},
-};
-
 class SceneFileReader {
 public:
     explicit SceneFileReader(const fs::path& file)
@@ -207,7 +60,8 @@ public:
     Scene read(JsonReader& top) {
         scene_.summary = top.string("summary", "");
         top.string("note", "");
-        if (std::optional<JsonReader> camera = top.find("camera")) readCamera(*camera);
+        if (std::optional<JsonReader> camera = top.find("camera"))
+            viewGiven_ = readCamera(*camera, scene_.camera);
         if (std::optional<JsonReader> bg = top.find("background")) {
             const glm::vec4 c = bg->vec<4>();
             if (glm::any(glm::lessThan(c, glm::vec4(0.0f))) || c.a > 1.0f)
@@ -225,178 +79,24 @@ public:
             triangles += scene_.meshes[o.mesh].triangleCount();
         checkTriangles(objects, triangles,
                        "the scene's " + std::to_string(scene_.objects.size()) + " objects");
-        if (std::optional<JsonReader> lights = top.find("lights")) readLights(*lights);
-        if (std::optional<JsonReader> path = top.find("camera_path")) readCameraPath(*path);
+        if (std::optional<JsonReader> lights = top.find("lights"))
+            readLights(*lights, scene_.lights);
+        if (std::optional<JsonReader> path = top.find("camera_path"))
+            readCameraPath(*path, scene_.camera, viewGiven_, scene_.cameraPath);
         top.finish();
         return std::move(scene_);
     }
 
 private:
-    void readCamera(JsonReader& r) {
-        Camera& c = scene_.camera;
-        const std::optional<JsonReader> view = r.find("view_from_world");
-        const std::optional<JsonReader> clip = r.find("clip_from_view");
-        if (view && (r.has("eye") || r.has("target") || r.has("up")))
-            r.fail("give eye/target/up or view_from_world, not both");
-        if (clip && (r.has("fov_y_deg") || r.has("near") || r.has("far")))
-            r.fail("give fov_y_deg/near/far or clip_from_view, not both");
-        c.pose = readPose(r, c.pose);
-        if (const std::optional<JsonReader> fov = r.find("fov_y_deg")) {
-            c.fovYDegrees = fov->number();
-            if (!(c.fovYDegrees > 0.0f && c.fovYDegrees < 180.0f))
-                fov->fail("expected a field of view in (0, 180) degrees");
-        }
-        c.nearPlane = positive(r, "near", c.nearPlane);
-        c.farPlane = positive(r, "far", c.farPlane);
-        if (c.nearPlane >= c.farPlane)
-            r.fail("near (" + std::to_string(c.nearPlane) + ") must be less than far (" +
-                   std::to_string(c.farPlane) + ")");
-        c.width = r.integer("width", c.width, 1, limits::kMaxViewport);
-        c.height = r.integer("height", c.height, 1, limits::kMaxViewport);
-        r.finish();
-        // Scene::view uses both matrices once either is explicit, so the other is computed here.
-        c.explicitMatrices = view || clip;
-        c.viewFromWorld = view ? view->matrix() : glm::lookAt(c.pose.eye, c.pose.target, c.pose.up);
-        c.clipFromView =
-            clip ? clip->matrix()
-                 : glm::perspective(glm::radians(c.fovYDegrees), float(c.width) / float(c.height),
-                                    c.nearPlane, c.farPlane);
-        viewGiven_ = view.has_value();
-    }
-
-    static CameraPose readPose(JsonReader& r, CameraPose pose) {
-        pose.eye = r.vec<3>("eye", pose.eye);
-        pose.target = r.vec<3>("target", pose.target);
-        pose.up = r.vec<3>("up", pose.up);
-        const glm::vec3 forward = pose.target - pose.eye;
-        if (glm::length(forward) == 0.0f) r.fail("eye and target are the same point");
-        if (glm::length(glm::cross(forward, pose.up)) <= 1e-6f * glm::length(forward))
-            r.fail("up is parallel to the view direction (or zero)");
-        return pose;
-    }
+    glm::vec2 viewport() const { return {float(scene_.camera.width), float(scene_.camera.height)}; }
 
     void readMaterials(JsonReader& r) {
         r.expectObject();
         for (const auto& [name, value] : r.json().items()) {
             JsonReader m = r.at(name);
-            materialIndex_[name] = addMaterial(scene_, readMaterial(m, name));
+            materialIndex_[name] = addMaterial(scene_, readMaterial(m, name, viewport()));
         }
         r.finish();
-    }
-
-    Material readMaterial(JsonReader& r, const std::string& name) {
-        const std::string model = r.string("model", "lambert");
-        MaterialBase common;
-        common.name = name;
-        if (std::optional<JsonReader> a = r.find("alpha")) common.alpha = readAlpha(*a);
-        const std::optional<JsonReader> cull = r.find("cull");
-        const std::optional<JsonReader> twoSided = r.find("two_sided");
-        if (cull && twoSided) r.fail("give cull or two_sided, not both");
-        if (cull) {
-            const std::string c = cull->string();
-            if (c == "back")
-                common.cull = CullMode::Back;
-            else if (c == "front")
-                common.cull = CullMode::Front;
-            else if (c == "none")
-                common.cull = CullMode::None;
-            else
-                cull->fail("expected \"back\", \"front\" or \"none\", got \"" + c + "\"");
-        }
-        if (twoSided && twoSided->boolean()) common.cull = CullMode::None;
-        if (const std::optional<JsonReader> cutoff = r.find("alpha_cutoff"))
-            common.alphaCutoff = cutoff->unitInterval();
-        const glm::vec3 color = color3(r, "color", glm::vec3(1.0f));
-        const glm::vec3 emissive = color3(r, "emissive", glm::vec3(0.0f));
-        Material out;
-        // The fields every model has, on a material of type M.
-        const auto make = [&]<class M>() {
-            M m;
-            static_cast<MaterialBase&>(m) = common;
-            m.color = color;
-            m.emissive = emissive;
-            return m;
-        };
-        if (model == "blinn-phong") {
-            BlinnPhongMaterial m = make.template operator()<BlinnPhongMaterial>();
-            m.specular = color3(r, "specular", m.specular);
-            m.shininess = positive(r, "shininess", m.shininess);
-            out = m;
-        } else if (model == "lambert") {
-            out = make.template operator()<LambertMaterial>();
-        } else if (model == "unlit") {
-            out = make.template operator()<UnlitMaterial>();
-        } else if (model == "pbr") {
-            PbrMaterial m = make.template operator()<PbrMaterial>();
-            if (std::optional<JsonReader> rough = r.find("roughness"))
-                m.roughness = rough->unitInterval();
-            if (std::optional<JsonReader> metal = r.find("metallic"))
-                m.metallic = metal->unitInterval();
-            out = m;
-        } else {
-            r.at("model").fail(
-                "expected \"unlit\", \"lambert\", \"blinn-phong\" or \"pbr\", got \"" + model +
-                "\"");
-        }
-        r.finish();
-        return out;
-    }
-
-    AlphaProgram readAlpha(JsonReader& r) const {
-        AlphaProgram a;
-        if (r.isNumber()) {
-            a.value = r.unitInterval();
-            return a;
-        }
-        const std::string kind = r.at("kind").string();
-        if (kind == "constant") {
-            a.value = r.at("value").unitInterval();
-        } else if (kind == "view-depth-fade") {
-            a.kind = AlphaProgram::Kind::ViewDepthFade;
-            a.nearDepth = r.at("near_depth").number();
-            a.farDepth = r.at("far_depth").number();
-            a.nearAlpha = r.at("near_alpha").unitInterval();
-            a.farAlpha = r.at("far_alpha").unitInterval();
-        } else if (kind == "lens") {
-            a.kind = AlphaProgram::Kind::ScreenLens;
-            const glm::vec2 centre(float(scene_.camera.width), float(scene_.camera.height));
-            a.lensCenter = r.vec<2>("center", 0.5f * centre);
-            a.lensRadius = positive(r.at("radius"));
-            a.lensFeather = r.number("feather", 0.0f);
-            if (a.lensFeather < 0.0f) r.at("feather").fail("expected a number >= 0");
-            const std::optional<JsonReader> inside = r.find("inside_alpha");
-            const std::optional<JsonReader> outside = r.find("outside_alpha");
-            a.lensAlpha = inside ? inside->unitInterval() : 0.0f;
-            a.value = outside ? outside->unitInterval() : 1.0f;
-        } else if (kind == "lens-depth-fade") {
-            a.kind = AlphaProgram::Kind::LensDepthFade;
-            a.value = r.at("value").unitInterval();
-            const glm::vec2 centre(float(scene_.camera.width), float(scene_.camera.height));
-            a.lensCenter = r.vec<2>("center", 0.5f * centre);
-            a.lensRadius = r.number("radius", 0.0f);
-            if (a.lensRadius < 0.0f) r.at("radius").fail("expected a radius >= 0 (0: no lens)");
-            a.fadeDistance = r.number("fade_distance", 0.0f);
-            if (a.fadeDistance < 0.0f)
-                r.at("fade_distance").fail("expected a distance >= 0 (0: no fade)");
-        } else if (kind == "fresnel") {
-            a.kind = AlphaProgram::Kind::Fresnel;
-            a.value = r.at("value").unitInterval();
-        } else if (kind == "box") {
-            a.kind = AlphaProgram::Kind::WorldBox;
-            a.boxMin = r.at("min").vec<3>();
-            a.boxMax = r.at("max").vec<3>();
-            if (glm::any(glm::greaterThan(a.boxMin, a.boxMax)))
-                r.at("max").fail("expected max >= min on every axis");
-            a.value = r.at("inside_alpha").unitInterval();
-            const std::optional<JsonReader> outside = r.find("outside_alpha");
-            a.outsideAlpha = outside ? outside->unitInterval() : 1.0f;
-        } else {
-            r.at("kind").fail("expected \"constant\", \"view-depth-fade\", \"lens\", "
-                              "\"lens-depth-fade\", \"fresnel\" or \"box\", got \"" +
-                              kind + "\"");
-        }
-        r.finish();
-        return a;
     }
 
     void readObjects(JsonReader r) {
@@ -416,7 +116,7 @@ private:
     }
 
     std::uint32_t objectMaterial(JsonReader r, const std::string& objectName) {
-        if (r.isObject()) return addMaterial(scene_, readMaterial(r, objectName));
+        if (r.isObject()) return addMaterial(scene_, readMaterial(r, objectName, viewport()));
         const std::string name = r.string();
         const auto it = materialIndex_.find(name);
         if (it == materialIndex_.end()) {
@@ -454,7 +154,7 @@ private:
             m = glm::rotate(m, glm::radians(angle->number()), glm::normalize(a));
         }
         if (const std::optional<JsonReader> scale = t.find("scale")) {
-            const glm::vec3 s = vec3OrNumber(*scale);
+            const glm::vec3 s = scale->vec3OrNumber();
             if (glm::any(glm::equal(s, glm::vec3(0.0f)))) scale->fail("a scale of 0 flattens");
             m = glm::scale(m, s);
         }
@@ -478,13 +178,12 @@ private:
             if (name == "copies") {
                 parts = readCopies(r);
             } else {
-                const GeneratorRow* row = nullptr;
-                for (const GeneratorRow& candidate : kGenerators)
-                    if (candidate.name == name) row = &candidate;
-                if (!row) g.fail("unknown generator \"" + name + "\" (" + generatorNames() + ")");
+                const GeneratorRead generate = findGenerator(name);
+                if (!generate)
+                    g.fail("unknown generator \"" + name + "\" (" + generatorNames() + ", copies)");
                 std::vector<GeneratedPart> generated;
                 try {
-                    generated = row->read(r);
+                    generated = generate(r);
                 } catch (const std::invalid_argument& e) {
                     r.fail(e.what());
                 }
@@ -499,25 +198,19 @@ private:
         return parts;
     }
 
-    static std::string generatorNames() {
-        std::string names;
-        for (const GeneratorRow& row : kGenerators) names += std::string(row.name) + ", ";
-        return names + "copies";
-    }
-
     // `copies` repeats another mesh spec, so it reads meshes itself rather than sitting in
     // the generator table.
     std::vector<MeshPart> readCopies(JsonReader& r) {
         JsonReader inner = r.at("mesh");
         const std::vector<MeshPart> source = readMesh(inner);
-        const int count = r.integer("count", 10, 1, kMaxCount);
+        const int count = r.integer("count", 10, 1, kMaxGeneratorCount);
         std::uint64_t each = 0;
         for (const MeshPart& p : source) each += scene_.meshes[p.mesh].triangleCount();
         checkTriangles(r, each * std::uint64_t(count),
                        std::to_string(count) + " copies of " + std::to_string(each) + " triangles");
         const glm::vec3 offset = r.at("offset").vec<3>();
-        const glm::vec3 from = color3(r, "color_from", glm::vec3(0, 1, 1));
-        const glm::vec3 to = color3(r, "color_to", glm::vec3(1, 0, 1));
+        const glm::vec3 from = r.color("color_from", glm::vec3(0, 1, 1));
+        const glm::vec3 to = r.color("color_to", glm::vec3(1, 0, 1));
         const std::optional<JsonReader> a = r.find("alpha");
         const std::optional<float> alpha =
             a ? std::optional<float>(a->unitInterval()) : std::nullopt;
@@ -570,92 +263,6 @@ private:
         vectors("uvs", m.uvs);
         m.indices = r.at("indices").indices();
         return addMesh(scene_, std::move(m), where_ + ": " + r.path());
-    }
-
-    void readLights(JsonReader& r) {
-        LightSet& l = scene_.lights;
-        l.ambient = color3(r, "ambient", l.ambient);
-        if (std::optional<JsonReader> points = r.find("point")) {
-            for (std::size_t i = 0; i < points->size(); ++i) {
-                JsonReader p = points->element(i);
-                PointLight light;
-                light.position = p.at("position").vec<3>();
-                light.color = color3(p, "color", light.color);
-                light.intensity = p.number("intensity", light.intensity);
-                light.range = p.number("range", light.range);
-                if (light.range < 0.0f) p.at("range").fail("expected a range >= 0 (0: unbounded)");
-                p.finish();
-                l.points.push_back(light);
-            }
-        }
-        if (std::optional<JsonReader> spots = r.find("spot")) {
-            for (std::size_t i = 0; i < spots->size(); ++i) {
-                JsonReader p = spots->element(i);
-                SpotLight light;
-                light.position = p.at("position").vec<3>();
-                light.direction = p.at("direction").vec<3>();
-                if (glm::length(light.direction) == 0.0f) p.at("direction").fail("zero direction");
-                light.direction = glm::normalize(light.direction);
-                light.color = color3(p, "color", light.color);
-                light.intensity = p.number("intensity", light.intensity);
-                light.range = p.number("range", light.range);
-                if (light.range < 0.0f) p.at("range").fail("expected a range >= 0 (0: unbounded)");
-                const float inner = p.number("inner_deg", 20.0f);
-                const float outer = p.number("outer_deg", 30.0f);
-                if (!(inner >= 0.0f && inner < outer && outer <= 180.0f))
-                    p.fail("expected 0 <= inner_deg < outer_deg <= 180");
-                light.cosInner = std::cos(glm::radians(inner));
-                light.cosOuter = std::cos(glm::radians(outer));
-                p.finish();
-                l.spots.push_back(light);
-            }
-        }
-        if (std::optional<JsonReader> dirs = r.find("directional")) {
-            for (std::size_t i = 0; i < dirs->size(); ++i) {
-                JsonReader d = dirs->element(i);
-                DirectionalLight light;
-                light.direction = d.at("direction").vec<3>();
-                if (glm::length(light.direction) == 0.0f) d.at("direction").fail("zero direction");
-                light.color = color3(d, "color", light.color);
-                light.intensity = d.number("intensity", light.intensity);
-                d.finish();
-                l.directionals.push_back(light);
-            }
-        }
-        r.finish();
-    }
-
-    void readCameraPath(JsonReader& r) {
-        if (viewGiven_) r.fail("a camera path needs a look-at camera, not view_from_world");
-        if (r.isArray()) {
-            for (std::size_t i = 0; i < r.size(); ++i) {
-                JsonReader pose = r.element(i);
-                scene_.cameraPath.push_back(readPose(pose, scene_.camera.pose));
-                pose.finish();
-            }
-            if (scene_.cameraPath.empty()) r.fail("the camera path is empty");
-            return;
-        }
-        JsonReader pan = r.at("pan");
-        r.finish();
-        // The eye circles the target about +y, starting by default where the camera is.
-        const CameraPose& start = scene_.camera.pose;
-        const glm::vec3 target = pan.vec<3>("target", start.target);
-        const glm::vec3 offset = start.eye - target;
-        const float radius = positive(pan, "radius", glm::length(glm::vec2(offset.x, offset.z)));
-        const float height = pan.number("height", offset.y);
-        const float from = pan.number("from_deg", glm::degrees(std::atan2(offset.x, offset.z)));
-        const float step = pan.number("step_deg", 5.0f);
-        const int frames = pan.at("frames").integer(1, kMaxFrames);
-        pan.finish();
-        for (int k = 0; k < frames; ++k) {
-            const float theta = glm::radians(from + step * float(k));
-            CameraPose pose = start;
-            pose.target = target;
-            pose.eye =
-                target + glm::vec3(radius * std::sin(theta), height, radius * std::cos(theta));
-            scene_.cameraPath.push_back(pose);
-        }
     }
 
     Scene scene_;

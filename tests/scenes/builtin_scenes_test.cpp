@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 
 namespace oitref {
 namespace {
@@ -113,8 +115,18 @@ TEST(BuiltinPlanes, BadParametersNameTheKey) {
     for (const char* spec : {"planes:n=inf", "planes:n=nan"})
         EXPECT_NE(message(spec).find("expected a finite number"), std::string::npos)
             << message(spec);
-    for (const char* spec : {"planes:n=1e30", "planes:n=5000"})
+    for (const char* spec : {"planes:n=1e30", "planes:n=10000001"})
         EXPECT_NE(message(spec).find("n: "), std::string::npos) << spec << ": " << message(spec);
+    // The built-in and the scene files' `planes` generator read n with one reader and one
+    // bound (10,000,000), and refuse more planes than the memory available can render.
+    EXPECT_EQ(loadScene("planes:n=5000,width=8,height=8").objects.size(), 5000u);
+    const std::string dir = testing::TempDir() + "planes-generator";
+    std::filesystem::create_directories(dir);
+    const std::string file = dir + "/many.json";
+    std::ofstream(file) << R"({"materials": {"m": {"model": "unlit"}},
+        "objects": [{"material": "m", "mesh": {"generator": "planes", "n": 10000001}}]})";
+    EXPECT_NE(message(file.c_str()).find("objects[0].mesh.n: "), std::string::npos)
+        << message(file.c_str());
 }
 
 TEST(BuiltinSoup, OneObjectAndMaterialPerTriangle) {
