@@ -304,8 +304,8 @@ template <class Lights>
 // The premultiplied colours of a resolve's records under `lights` (as radiance()). A surface
 // that is the same over its triangle is evaluated again from the material (RecordHead), as the
 // rasterizer evaluated it: from no fragment input, and lit at the position the rasterizer gave
-// it, none. Its colour then depends on the triangle alone (only unlit materials have such
-// surfaces), and is kept for the next record: lists walked in lockstep meet one triangle in
+// it, none. Its colour then depends on the triangle alone (the material's kMayBeUniform
+// promise), and is kept for the next record: lists walked in lockstep meet one triangle in
 // neighbouring pixels, one record after the other.
 class RecordShader {
 public:
@@ -318,9 +318,10 @@ public:
         if (head.triangle == cachedTriangle_) return cached_;
         const Material& material = frame_.materials[frame_.triangles[head.triangle].materialIndex];
         return visitMaterial(material, [&](const auto& m) {
-            // Only unlit surfaces can be uniform (readsAttributes), and only unlit radiance
-            // ignores the lights, which the cache's key leaves out.
-            if constexpr (std::is_same_v<std::decay_t<decltype(m)>, UnlitMaterial>) {
+            // Only a model that declares kMayBeUniform can have uniform surfaces
+            // (readsAttributes), and its radiance ignores the lights, which the cache's key
+            // leaves out.
+            if constexpr (std::decay_t<decltype(m)>::kMayBeUniform) {
                 if (!readsAttributes(m)) {
                     const glm::vec3 c = evaluateLighting(m, evaluateSurface(m, FragmentInput{}),
                                                          glm::vec3(0.0f), lights, frame_.eye);

@@ -18,8 +18,14 @@ namespace oitref {
 
 enum class CullMode { Back, Front, None };
 
-// Fields every material has.
+// Fields every material has. A model whose surface can be the same at every fragment of a
+// triangle declares `static constexpr bool kMayBeUniform = true` (see readsAttributes): its
+// surface then depends on no fragment input, and its light evaluation reads neither the
+// position nor the lights. Only such a model may answer readsAttributes false, which is checked
+// at compile time, and the A-buffer's resolve evaluates such a surface again from the material
+// instead of reading a stored one.
 struct MaterialBase {
+    static constexpr bool kMayBeUniform = false;
     std::string name;
     AlphaProgram alpha;
     CullMode cull = CullMode::Back;  // None = two-sided
@@ -28,6 +34,7 @@ struct MaterialBase {
 
 // Colour + alpha, no lighting: for tests and analytic scenes.
 struct UnlitMaterial : MaterialBase {
+    static constexpr bool kMayBeUniform = true;  // with a constant alpha
     glm::vec3 color{1.0f};
     glm::vec3 emissive{0.0f};
 };
@@ -81,19 +88,14 @@ inline const MaterialBase& base(const Material& m) {
 // depth, or the pixel). When it does not, the surface is the same at every fragment of a
 // triangle: the rasterizer evaluates it once per triangle and skips perspective-correct
 // interpolation, and the A-buffer stores the triangle rather than the surface. Its light
-// evaluation must then read no fragment input either (the position it is given is not the
-// fragment's): true of Unlit, the only model that can answer false.
-inline bool readsAttributes(const UnlitMaterial& m) {
-    return !m.alpha.isConstant();
-}
-inline bool readsAttributes(const LambertMaterial&) {
-    return true;
-}
-inline bool readsAttributes(const BlinnPhongMaterial&) {
-    return true;
-}
-inline bool readsAttributes(const PbrMaterial&) {
-    return true;
+// evaluation must then read no fragment input and no light either: a model says so with
+// kMayBeUniform, and only such a model can answer false (Unlit with a constant alpha).
+template <class M> bool readsAttributes(const M& m) {
+    static_assert(std::is_base_of_v<MaterialBase, M>);
+    if constexpr (M::kMayBeUniform)
+        return !m.alpha.isConstant();
+    else
+        return true;
 }
 
 // What a material's fragments can be, known before shading: strategies skip whole triangles in

@@ -114,6 +114,43 @@ TEST(Material, OpacityClassComesFromTheAlphaProgram) {
     EXPECT_TRUE(readsAttributes(m));
 }
 
+// The promise kMayBeUniform makes, for every model of the Material variant: a model that does
+// not make it always reads attributes (so the A-buffer stores its surface), and one that makes
+// it gives, with a constant alpha, the same surface at any fragment input and the same
+// radiance at any position under any lights (so the resolve may evaluate it again from the
+// material alone).
+template <std::size_t I = 0> void checkUniformPromise() {
+    if constexpr (I < std::variant_size_v<Material>) {
+        using M = std::variant_alternative_t<I, Material>;
+        M m;
+        m.alpha.value = 0.5f;
+        if constexpr (!M::kMayBeUniform) {
+            EXPECT_TRUE(readsAttributes(m)) << I;
+        } else {
+            EXPECT_FALSE(readsAttributes(m)) << I;
+            FragmentInput a, b = facingUp();
+            b.worldPosition = {3, -2, 7};
+            b.viewDepth = 40.0f;
+            b.pixel = {17, 3};
+            const Surface sa = evaluateSurface(m, a), sb = evaluateSurface(m, b);
+            EXPECT_EQ(sa.baseColor, sb.baseColor);
+            EXPECT_EQ(sa.alpha, sb.alpha);
+            EXPECT_EQ(sa.normal, sb.normal);
+            LightSet bright;
+            bright.ambient = glm::vec3(2.0f);
+            bright.points.push_back({glm::vec3(0, 1, 0), glm::vec3(1.0f), 5.0f});
+            EXPECT_EQ(evaluateLighting(m, sa, glm::vec3(0.0f), LightSet{}, glm::vec3(0.0f)),
+                      evaluateLighting(m, sa, b.worldPosition, bright, glm::vec3(1, 2, 3)))
+                << I;
+        }
+        checkUniformPromise<I + 1>();
+    }
+}
+
+TEST(Material, OnlyAModelThatPromisesItHasUniformSurfaces) {
+    checkUniformPromise();
+}
+
 TEST(AlphaProgram, ViewDepthFadeIsLinearBetweenItsDepths) {
     AlphaProgram a;
     a.kind = AlphaProgram::Kind::ViewDepthFade;
