@@ -1,6 +1,7 @@
 # The `oitref` command line. Its commands live in a library so that the tests can run them.
-add_library(oitref_app STATIC bitmap_font.cpp compare_command.cpp exit_status.cpp image_io.cpp render_command.cpp staged_output.cpp stats_json.cpp
-    validate_command.cpp verdict.cpp)
+add_library(oitref_app STATIC bitmap_font.cpp compare_command.cpp exit_status.cpp image_io.cpp
+    output_channels.cpp render_command.cpp staged_output.cpp stats_json.cpp validate_command.cpp
+    verdict.cpp)
 target_include_directories(oitref_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(oitref_app
     PUBLIC oitref_oit oitref_scenes oitref_reference nlohmann_json::nlohmann_json

@@ -93,29 +93,19 @@ float linearToSrgb(float v) {
     return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
 }
 
-void writeExr(const fs::path& file, const Image& image, std::span<const std::uint8_t> edgeAmbiguous,
-              std::span<const float> lightCount) {
-    const bool mask = !edgeAmbiguous.empty(), lights = !lightCount.empty();
-    const int channels = 6 + int(mask) + int(lights);
-    OIIO::ImageSpec spec(image.width, image.height, channels, OIIO::TypeDesc::FLOAT);
-    spec.channelnames = {"R", "G", "B", "A", "Z", "transparentCount"};
-    if (mask) spec.channelnames.push_back("edgeAmbiguous");
-    if (lights) spec.channelnames.push_back("lightCount");
+void writeExr(const fs::path& file, const FrameChannels& frame) {
+    const std::vector<const OutputChannel*> channels = channelsOf(frame);
+    const Image& image = frame.image;
+    const std::size_t n = channels.size();
+    OIIO::ImageSpec spec(image.width, image.height, int(n), OIIO::TypeDesc::FLOAT);
+    spec.channelnames.clear();
+    for (const OutputChannel* c : channels) spec.channelnames.emplace_back(c->name);
     spec.alpha_channel = 3;
     spec.z_channel = 4;
     spec.attribute("compression", "zip");
-    std::vector<float> pixels(std::size_t(image.width) * image.height * channels);
-    for (std::size_t i = 0; i < image.color.size(); ++i) {
-        float* p = &pixels[i * channels];
-        p[0] = image.color[i].r;
-        p[1] = image.color[i].g;
-        p[2] = image.color[i].b;
-        p[3] = image.color[i].a;
-        p[4] = image.depth[i];
-        p[5] = static_cast<float>(image.transparentCount[i]);
-        if (mask) p[6] = static_cast<float>(edgeAmbiguous[i]);
-        if (lights) p[6 + int(mask)] = lightCount[i];
-    }
+    std::vector<float> pixels(image.color.size() * n);
+    for (std::size_t i = 0; i < image.color.size(); ++i)
+        for (std::size_t c = 0; c < n; ++c) pixels[i * n + c] = channels[c]->value(frame, i);
     writeAtomically(file, [&](const fs::path& tmp) {
         writeOiio(tmp, spec, OIIO::TypeDesc::FLOAT, pixels.data());
     });
@@ -208,6 +198,7 @@ Image readExr(const fs::path& file) {
             if (spec.channelnames[c] == name) return c;
         return -1;
     };
+    // The names of output_channels.h's table.
     const int r = channel("R"), g = channel("G"), b = channel("B"), a = channel("A");
     const int z = channel("Z"), t = channel("transparentCount");
     if (r < 0 || g < 0 || b < 0 || a < 0)
@@ -219,6 +210,26 @@ Image readExr(const fs::path& file) {
         if (t >= 0) image.transparentCount[i] = static_cast<std::uint32_t>(p[t]);
     }
     return image;
+}
+
+std::vector<std::string> exrChannelNames(const fs::path& file) {
+    auto in = OIIO::ImageInput::open(file.string());
+    if (!in) throw std::runtime_error("cannot open " + file.string() + ": " + OIIO::geterror());
+    return {in->spec().channelnames.begin(), in->spec().channelnames.end()};
+}
+
+std::vector<float> readExrChannel(const fs::path& file, std::string_view name) {
+    auto in = OIIO::ImageInput::open(file.string());
+    if (!in) throw std::runtime_error("cannot open " + file.string() + ": " + OIIO::geterror());
+    const OIIO::ImageSpec& spec = in->spec();
+    for (int c = 0; c < spec.nchannels; ++c) {
+        if (spec.channelnames[std::size_t(c)] != name) continue;
+        std::vector<float> values(std::size_t(spec.width) * std::size_t(spec.height));
+        if (!in->read_image(0, 0, c, c + 1, OIIO::TypeDesc::FLOAT, values.data()))
+            throw std::runtime_error("cannot read " + file.string() + ": " + in->geterror());
+        return values;
+    }
+    throw std::runtime_error(file.string() + " has no channel " + std::string(name));
 }
 
 }  // namespace oitref

@@ -31,6 +31,20 @@ void applyOverrides(const RenderCommandOptions& o, Scene& scene) {
                                    scene.frameCount()));
 }
 
+// The lights of each pixel's light-grid cell, counted once per cell.
+std::vector<float> lightsPerPixel(const LightGrid& grid, int width, int height) {
+    const int size = grid.cellSize();
+    std::vector<float> counts(std::size_t(width) * std::size_t(height));
+    for (int cy = 0; cy < grid.cellsY(); ++cy)
+        for (int cx = 0; cx < grid.cellsX(); ++cx) {
+            const float n = float(grid.lightsInCell(cx, cy));
+            for (int y = cy * size; y < std::min((cy + 1) * size, height); ++y)
+                for (int x = cx * size; x < std::min((cx + 1) * size, width); ++x)
+                    counts[std::size_t(y) * std::size_t(width) + std::size_t(x)] = n;
+        }
+    return counts;
+}
+
 void printProbe(const PixelProbe& p, int x, int y, int frame, std::ostream& out) {
     out << strprintf("pixel %d,%d frame %d: %zu fragments (%llu discarded); ", x, y, frame,
                      p.fragments.size(), (unsigned long long)p.discarded);
@@ -194,6 +208,9 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
             const RenderLabel label{o.scene, f, scene.frameCount()};
             const std::string stem = fileStem(id, f, scene.frameCount());
             nlohmann::json stats;
+            // The frame's channels beyond the image's own (output_channels.h).
+            std::vector<std::uint8_t> edgeAmbiguous;
+            std::vector<float> magnitude, lightCount;
             double ms = 0;
             std::uint64_t fragments = 0, stored = 0;
             if (o.reference) {
@@ -205,7 +222,8 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
                 image = std::move(ref.image);
                 stats = referenceStatsJson(label, ref.stats);
                 warnNonFinite(id, f, ref.stats.nonFinite, err);
-                writeExr(output.path(stem + ".exr"), image, ref.edgeAmbiguous);
+                edgeAmbiguous = std::move(ref.edgeAmbiguous);
+                magnitude = std::move(ref.magnitude);
                 ms = ref.stats.totalMs;
                 fragments = ref.stats.candidates;
                 stored = ref.stats.surfaces;
@@ -221,30 +239,17 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
                     err << "\r" << id << " frame " << f << ": warning: " << w << "\n";
                 warnNonFinite(id, f, r.geometry.nonFinite, err);
                 if (r.lightGrid.culling != LightCulling::None) {
-                    // The lights of each pixel's cell: an EXR channel and a heat map (AOV),
-                    // counted once per cell.
-                    const LightGrid& grid = renderer.lightGrid();
-                    const int size = grid.cellSize();
-                    std::vector<float> counts(image.color.size());
-                    for (int cy = 0; cy < grid.cellsY(); ++cy)
-                        for (int cx = 0; cx < grid.cellsX(); ++cx) {
-                            const float n = float(grid.lightsInCell(cx, cy));
-                            for (int y = cy * size; y < std::min((cy + 1) * size, image.height);
-                                 ++y)
-                                for (int x = cx * size; x < std::min((cx + 1) * size, image.width);
-                                     ++x)
-                                    counts[image.index(x, y)] = n;
-                        }
-                    writeExr(output.path(stem + ".exr"), image, {}, counts);
+                    lightCount = lightsPerPixel(renderer.lightGrid(), image.width, image.height);
                     writeHeatMapPng(output.path(stem + ".lights.png"), image.width, image.height,
-                                    counts, std::max(float(r.lightGrid.maxLightsPerCell), 1.0f));
-                } else {
-                    writeExr(output.path(stem + ".exr"), image);
+                                    lightCount,
+                                    std::max(float(r.lightGrid.maxLightsPerCell), 1.0f));
                 }
                 ms = r.totalMs;
                 fragments = r.raster.generated;
                 stored = r.raster.stored;
             }
+            const FrameChannels channels{image, edgeAmbiguous, magnitude, lightCount};
+            writeExr(output.path(stem + ".exr"), channels);
             writePng(output.path(stem + ".png"), image);
             writeTextFile(output.path(stem + ".json"), stats.dump(2) + "\n");
             summary["renders"].push_back(stats);
@@ -256,6 +261,11 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
                 out << strprintf("   pixel (%.6f, %.6f, %.6f, %.6f), max error %.2e", double(c.r),
                                  double(c.g), double(c.b), double(c.a),
                                  double(std::max({d.r, d.g, d.b, d.a})));
+                const std::size_t i = image.index(o.debugPixel->first, o.debugPixel->second);
+                const std::vector<const OutputChannel*> present = channelsOf(channels);
+                for (std::size_t k = 4; k < present.size(); ++k)  // the AOVs after R, G, B, A
+                    out << strprintf(", %s %g", std::string(present[k]->name).c_str(),
+                                     double(present[k]->value(channels, i)));
             }
             out << "\n";
             ++done;

@@ -214,7 +214,7 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
                 v.worstX, v.worstY, v.worstRatio, (unsigned long long)v.ambiguousOver,
                 o.scene.c_str(), id.c_str(), scene.camera.width, scene.camera.height, v.worstX,
                 v.worstY, o.strategyOptions.commandLine(findStrategy(id)->options).c_str());
-        if (staged) writeExr(staged->path(strategyFileStem(id) + ".exr"), image);
+        if (staged) writeExr(staged->path(strategyFileStem(id) + ".exr"), {image});
     }
     std::string summary;
     for (const auto& [key, counts] : byClass)
@@ -225,7 +225,8 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
     out << "verdict by class:" << summary << "\n";
     if (frames > 1) failed |= validateFrames(scene, draws, frames, ids, renderer, o, out);
     if (staged) {
-        writeExr(staged->path("reference.exr"), reference.image, reference.edgeAmbiguous);
+        writeExr(staged->path("reference.exr"),
+                 {reference.image, reference.edgeAmbiguous, reference.magnitude});
         // Depth complexity: transparent surfaces in front of the first opaque one (seed 000
         // Fig. 9, seed 001 Fig. 4.2d).
         std::vector<float> layers(reference.image.transparentCount.begin(),

@@ -33,8 +33,8 @@ TEST_F(CompareTest, FiguresMatchTheKnownDifferences) {
     Image b = a;
     b.color[b.index(3, 1)].r += 0.25f;    // over any small tolerance
     b.color[b.index(0, 0)].g += 1.0e-6f;  // under it
-    writeExr(dir_ / "a.exr", a);
-    writeExr(dir_ / "b.exr", b);
+    writeExr(dir_ / "a.exr", {a});
+    writeExr(dir_ / "b.exr", {b});
     const ImageComparison c =
         compareImageFiles(dir_ / "a.exr", dir_ / "b.exr", 1e-5, dir_ / "diff.png");
     EXPECT_NEAR(c.maxAbs, 0.25, 1e-7);
@@ -77,15 +77,15 @@ TEST_F(CompareTest, ExcludedPixelsAreNotTheWorstCountedOne) {
 
 TEST_F(CompareTest, IdenticalImagesAreWithinAnyTolerance) {
     Image a(3, 3);
-    writeExr(dir_ / "a.exr", a);
+    writeExr(dir_ / "a.exr", {a});
     const ImageComparison c = compareImageFiles(dir_ / "a.exr", dir_ / "a.exr", 0.0);
     EXPECT_EQ(c.maxAbs, 0.0);
     EXPECT_EQ(c.pixelsOverTolerance, 0u);
 }
 
 TEST_F(CompareTest, BadInputIsAnInputError) {
-    writeExr(dir_ / "a.exr", Image(4, 2));
-    writeExr(dir_ / "b.exr", Image(2, 4));
+    writeExr(dir_ / "a.exr", {Image(4, 2)});
+    writeExr(dir_ / "b.exr", {Image(2, 4)});
     EXPECT_THROW(compareImageFiles(dir_ / "a.exr", dir_ / "b.exr", 1e-5), InputError);
     EXPECT_THROW(compareImageFiles(dir_ / "a.exr", dir_ / "missing.exr", 1e-5), InputError);
     std::ofstream(dir_ / "junk.exr") << "not an image";

@@ -32,7 +32,9 @@ int main() {
     const RenderResult r = render(in, glm::vec4(0.0f), "blend-unsorted", RenderOptions{2});
     const glm::vec4 c = r.image.at(3, 5);
     if (std::abs(c.g - 0.5f) > 1e-6f || std::abs(c.a - 0.5f) > 1e-6f) return 2;
-    const ReferenceResult truth = renderReference(in, glm::vec4(0.0f), ReferenceOptions{2});
+    ReferenceOptions options;
+    options.threads = 2;
+    const ReferenceResult truth = renderReference(in, glm::vec4(0.0f), options);
     if (glm::any(glm::greaterThan(glm::abs(truth.image.at(3, 5) - c), glm::vec4(1e-6f)))) return 3;
     std::printf("consumer: ok (%llu fragments)\n", (unsigned long long)r.stats.raster.generated);
     return 0;
