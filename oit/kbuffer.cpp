@@ -1,9 +1,10 @@
 // The k-buffer's transparent pass (sorted insertion of the K nearest, the overflow policies)
-// and its front-to-back resolve (kbuffer.h).
+// and its front-to-back resolve (kbuffer.h), which MLAB and hybrid transparency share.
 #include "kbuffer.h"
 
 #include <algorithm>
 #include <numeric>
+#include <string>
 
 namespace oitref {
 
@@ -49,6 +50,12 @@ template <KBufferOverflow P> struct KBufferSink {
         ++overflowed;
         if constexpr (P == KBufferOverflow::TailBlend)
             targets.color[i] = compositing::over(e[k].color, targets.color[i]);
+        if constexpr (P == KBufferOverflow::TailAverage) {
+            kb.tailSum[i] += e[k].color;
+            ++kb.tailCount[i];
+        }
+        if constexpr (P == KBufferOverflow::MergeFarthest)
+            e[k - 1].color = compositing::under(e[k - 1].color, e[k].color);
         if constexpr (P == KBufferOverflow::MergeNearest) {
             // The neighbours closest in depth (the nearest pair first on a tie).
             int pair = 0;
@@ -67,12 +74,13 @@ Guarantee kbufferGuarantee(const StrategyOptions& options) {
     return {ToleranceClass::ExactWithinLayers, int(options.integer(kKBufferKOption))};
 }
 
-KBufferStrategy::KBufferStrategy(const StrategyOptions& options)
-    : k_(int(options.integer(kKBufferKOption))),
-      overflow_(KBufferOverflow(std::find(std::begin(kKBufferOverflowNames),
-                                          std::end(kKBufferOverflowNames),
-                                          options.choice(kKBufferOverflowOption)) -
-                                std::begin(kKBufferOverflowNames))) {}
+std::unique_ptr<Strategy> makeKBuffer(const StrategyOptions& options) {
+    const std::string policy = options.choice(kKBufferOverflowOption);
+    const auto names = std::begin(kKBufferOverflowNames);
+    return std::make_unique<KBufferStrategy>(
+        int(options.integer(kKBufferKOption)),
+        KBufferOverflow(std::find(names, std::end(kKBufferOverflowNames), policy) - names));
+}
 
 void KBufferStrategy::beginFrame(const FrameSettings& settings) {
     TileTargetsStrategy::beginFrame(settings);
@@ -83,9 +91,11 @@ void KBufferStrategy::beginFrame(const FrameSettings& settings) {
 }
 
 std::size_t KBufferStrategy::bufferBytes() const {
+    const std::size_t tail =
+        overflow_ == KBufferOverflow::TailAverage ? sizeof(glm::vec4) + sizeof(std::uint32_t) : 0;
     return perThreadBytes(sizeof(TileTargets) +
                           std::size_t(TileTargets::kPixels) *
-                              (std::size_t(k_ + 1) * sizeof(Entry) + sizeof(std::uint8_t)));
+                              (std::size_t(k_ + 1) * sizeof(Entry) + sizeof(std::uint8_t) + tail));
 }
 
 void KBufferStrategy::renderTile(TileWork& work, Image& out) const {
@@ -93,6 +103,10 @@ void KBufferStrategy::renderTile(TileWork& work, Image& out) const {
     KBufferTargets& kb = perThreadBuffer<KBufferTargets>();
     kb.entries.resize(std::size_t(TileTargets::kPixels) * std::size_t(k_ + 1));
     kb.count.assign(TileTargets::kPixels, 0);
+    if (overflow_ == KBufferOverflow::TailAverage) {
+        kb.tailSum.assign(TileTargets::kPixels, glm::vec4(0.0f));
+        kb.tailCount.assign(TileTargets::kPixels, 0);
+    }
     OpaquePassSink<false> opaque{targets};
     work.rasterize(opaque);
     const auto pass = [&](auto policy) {
@@ -110,13 +124,23 @@ void KBufferStrategy::renderTile(TileWork& work, Image& out) const {
     case KBufferOverflow::MergeNearest:
         pass(std::integral_constant<KBufferOverflow, KBufferOverflow::MergeNearest>());
         break;
+    case KBufferOverflow::MergeFarthest:
+        pass(std::integral_constant<KBufferOverflow, KBufferOverflow::MergeFarthest>());
+        break;
+    case KBufferOverflow::TailAverage:
+        pass(std::integral_constant<KBufferOverflow, KBufferOverflow::TailAverage>());
+        break;
     }
     std::uint64_t over = 0;
     for (int i = 0; i < TileTargets::kPixels; ++i) {
         const Entry* e = &kb.entries[std::size_t(i) * std::size_t(k_ + 1)];
         glm::vec4 front(0.0f);
         for (int j = 0; j < kb.count[i]; ++j) front = compositing::under(front, e[j].color);
-        targets.color[i] = compositing::under(front, targets.color[i]);
+        const glm::vec4 behind =
+            overflow_ == KBufferOverflow::TailAverage
+                ? compositing::weightedAverage(kb.tailSum[i], kb.tailCount[i], targets.color[i])
+                : targets.color[i];
+        targets.color[i] = compositing::under(front, behind);
         over += targets.transparentCount[i] > std::uint32_t(k_) ? 1 : 0;
     }
     pixelsOver_[std::size_t(work.tileIndex)] = over;
@@ -127,9 +151,9 @@ StrategyReport KBufferStrategy::report() const {
     StrategyReport r;
     const double overflowed = double(std::accumulate(overflowed_.begin(), overflowed_.end(), 0ull));
     const double pixels = double(std::accumulate(pixelsOver_.begin(), pixelsOver_.end(), 0ull));
-    r.counters = {{"kbuffer_k", double(k_)},
-                  {"kbuffer_overflow_fragments", overflowed},
-                  {"kbuffer_pixels_beyond_k", pixels}};
+    r.counters = {{"layers_kept", double(k_)},
+                  {"overflow_fragments", overflowed},
+                  {"pixels_beyond_layers", pixels}};
     // Dropping loses surfaces from the image, which the user should hear of; the other
     // policies keep every fragment's contribution, approximately, as they were asked to.
     if (pixels > 0 && overflow_ == KBufferOverflow::Drop)

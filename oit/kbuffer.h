@@ -25,11 +25,20 @@
 #include "framebuffer_blend.h"
 #include "tolerance.h"
 
+#include <memory>
 #include <vector>
 
 namespace oitref {
 
-enum class KBufferOverflow { Drop, TailBlend, MergeNearest };
+// The k-buffer's three policies (--kbuffer-overflow), and the two that make it MLAB and
+// hybrid transparency (mlab.h, hybrid.h): the same sorted core with another overflow rule.
+enum class KBufferOverflow {
+    Drop,
+    TailBlend,
+    MergeNearest,
+    MergeFarthest,  // mlab: the two farthest merge (Salvi & Vaidyanathan 2014)
+    TailAverage,    // hybrid: the rest accumulate as a weighted average (Maule et al. 2013)
+};
 
 inline constexpr OptionSpec kKBufferKOption{
     "kbuffer-k",
@@ -54,7 +63,11 @@ inline constexpr const OptionSpec* kKBufferOptions[] = {&kKBufferKOption, &kKBuf
 // Exact within K layers, whatever the policy.
 Guarantee kbufferGuarantee(const StrategyOptions& options);
 
-// One tile's K + 1 slots per pixel, pixel after pixel, and how many each holds.
+// The kbuffer strategy of these options.
+std::unique_ptr<Strategy> makeKBuffer(const StrategyOptions& options);
+
+// One tile's K + 1 slots per pixel, pixel after pixel, and how many each holds; with
+// TailAverage, each pixel's tail sum and count too.
 struct KBufferTargets {
     struct Entry {
         DepthKey key;
@@ -62,11 +75,14 @@ struct KBufferTargets {
     };
     std::vector<Entry> entries;
     std::vector<std::uint8_t> count;
+    std::vector<glm::vec4> tailSum;
+    std::vector<std::uint32_t> tailCount;
 };
 
+// The sorted core of the k-buffer, MLAB and hybrid transparency.
 class KBufferStrategy : public TileTargetsStrategy {
 public:
-    explicit KBufferStrategy(const StrategyOptions& options);
+    KBufferStrategy(int k, KBufferOverflow overflow) : k_(k), overflow_(overflow) {}
     void beginFrame(const FrameSettings& settings) override;
     void renderTile(TileWork& work, Image& out) const override;
     std::size_t bufferBytes() const override;

@@ -6,7 +6,9 @@
 #include "additive_blend.h"
 #include "blend_unsorted.h"
 #include "dual_peel.h"
+#include "hybrid.h"
 #include "kbuffer.h"
+#include "mlab.h"
 #include "multiplicative_blend.h"
 #include "opaque.h"
 #include "peel.h"
@@ -94,7 +96,15 @@ constexpr std::array kStrategies = {
                   "the K nearest fragments sorted per pixel, the rest dropped, blended unsorted "
                   "behind or merged (--kbuffer-k, --kbuffer-overflow; exact within K)",
                   "Bavoil et al. 2007; nvpro vk_order_independent_transparency", &kbufferGuarantee,
-                  false, &make<KBufferStrategy>, kKBufferOptions},
+                  false, &makeKBuffer, kKBufferOptions},
+    StrategyEntry{"mlab",
+                  "multi-layer alpha blending: N layers sorted per pixel, the two farthest merged "
+                  "on overflow (--mlab-layers; exact within N)",
+                  "Salvi & Vaidyanathan 2014", &mlabGuarantee, false, &makeMlab, kMlabOptions},
+    StrategyEntry{"hybrid",
+                  "the K nearest sorted and exact, the rest a weighted average behind them "
+                  "(--hybrid-k; exact within K)",
+                  "Maule et al. 2013", &hybridGuarantee, false, &makeHybrid, kHybridOptions},
     StrategyEntry{"peel",
                   "depth peeling, one layer per pass until none is left, or --peel-layers K "
                   "passes (exact when every layer is peeled)",

@@ -42,7 +42,7 @@ TEST(KBuffer, ExactWhenKCoversTheDepthComplexity) {
                 const std::string what =
                     std::string(policy) + " " + order + " K=" + std::to_string(k);
                 expectWithin(r.image, closedFormOver(8, 0.5), 1e-6, what);
-                EXPECT_EQ(r.stats.report.counter("kbuffer_overflow_fragments"), 0.0) << what;
+                EXPECT_EQ(r.stats.report.counter("overflow_fragments"), 0.0) << what;
                 EXPECT_TRUE(r.stats.report.warnings.empty()) << what;
             }
 }
@@ -54,9 +54,9 @@ TEST(KBuffer, DropKeepsTheKNearestInEitherOrder) {
                 renderPlanes(planes(8, order), "kbuffer", glm::vec4(0.0f), kbuffer(k, "drop"));
             const std::string what = std::string(order) + " K=" + std::to_string(k);
             expectWithin(r.image, closedFormOver(8, 0.5, k), 1e-6, what);
-            EXPECT_EQ(r.stats.report.counter("kbuffer_overflow_fragments"), 32.0 * 32.0 * (8 - k))
+            EXPECT_EQ(r.stats.report.counter("overflow_fragments"), 32.0 * 32.0 * (8 - k))
                 << what;
-            EXPECT_EQ(r.stats.report.counter("kbuffer_pixels_beyond_k"), 32.0 * 32.0) << what;
+            EXPECT_EQ(r.stats.report.counter("pixels_beyond_layers"), 32.0 * 32.0) << what;
             ASSERT_EQ(r.stats.report.warnings.size(), 1u) << what;
         }
 }
@@ -92,7 +92,7 @@ TEST(KBuffer, MergeNearestIsExactForSortedArrivalAndAlwaysKeepsCoverage) {
         const RenderResult r = renderPlanes(planes(16, order), "kbuffer", glm::vec4(0.0f),
                                             kbuffer(2, "merge-nearest"));
         expectWithin(r.image, closedFormOver(16, 0.5), 1e-6, order);
-        EXPECT_EQ(r.stats.report.counter("kbuffer_overflow_fragments"), 32.0 * 32.0 * 14) << order;
+        EXPECT_EQ(r.stats.report.counter("overflow_fragments"), 32.0 * 32.0 * 14) << order;
     }
     Scene scene = loadScene("soup:count=3000,width=64,height=64");
     const std::vector<Draw> draws = scene.draws();
@@ -109,7 +109,7 @@ TEST(KBuffer, MergeNearestIsExactForSortedArrivalAndAlwaysKeepsCoverage) {
     }
     EXPECT_LE(alpha, 1e-5);
     EXPECT_GT(color, 1e-3) << "the soup arrives unsorted: colours are approximate";
-    EXPECT_GT(merged.stats.report.counter("kbuffer_overflow_fragments"), 0.0);
+    EXPECT_GT(merged.stats.report.counter("overflow_fragments"), 0.0);
 }
 
 TEST(KBuffer, OptionsAreChecked) {
@@ -120,6 +120,43 @@ TEST(KBuffer, OptionsAreChecked) {
     const Guarantee g = guaranteeOf(*findStrategy("kbuffer"), kbuffer(5, "drop"));
     EXPECT_EQ(g.kind, ToleranceClass::ExactWithinLayers);
     EXPECT_EQ(g.layers, 5);
+}
+
+// MLAB merges the two farthest layers: with sorted arrival either way the merged layers are
+// always neighbours in the exact order, so even one layer gives the exact composite; the
+// count of merges is every fragment beyond N.
+TEST(Mlab, SortedArrivalIsExactWithAnyNumberOfLayers) {
+    for (const char* order : {"b2f", "f2b"})
+        for (const int n : {1, 2, 4}) {
+            const RenderResult r = renderPlanes(planes(16, order), "mlab", glm::vec4(0.0f),
+                                                {{"mlab-layers", std::to_string(n)}});
+            const std::string what = std::string(order) + " N=" + std::to_string(n);
+            expectWithin(r.image, closedFormOver(16, 0.5), 1e-6, what);
+            EXPECT_EQ(r.stats.report.counter("overflow_fragments"), 32.0 * 32.0 * (16 - n))
+                << what;
+        }
+}
+
+// Hybrid transparency: the K nearest over the weighted average (Bavoil & Myers) of the rest,
+// whatever the order they arrive in.
+TEST(Hybrid, IsTheKNearestOverTheWeightedAverageOfTheRest) {
+    const int n = 10, k = 3;
+    const glm::vec4 background(0.1f, 0.2f, 0.3f, 1.0f);
+    glm::dvec4 sum(0.0);
+    for (int i = k; i < n; ++i) sum += premultiplied(i, 0.5);
+    const double t = std::pow(1.0 - sum.a / (n - k), n - k);
+    const glm::dvec4 tail =
+        glm::dvec4(glm::dvec3(sum) / sum.a * (1.0 - t), 1.0 - t) + t * glm::dvec4(background);
+    const glm::dvec4 front = closedFormOver(n, 0.5, k);
+    for (const char* order : {"b2f", "f2b"}) {
+        const RenderResult r = renderPlanes(planes(n, order), "hybrid", background,
+                                            {{"hybrid-k", std::to_string(k)}});
+        expectWithin(r.image, front + (1.0 - front.a) * tail, 1e-6, order);
+    }
+    const RenderResult fits =
+        renderPlanes(planes(n, "f2b"), "hybrid", background, {{"hybrid-k", "10"}});
+    expectWithin(fits.image, closedFormOver(n, 0.5) + std::pow(0.5, n) * glm::dvec4(background),
+                 1e-6, "K = n");
 }
 
 // Meshkin's sum: sum(alpha_i c_i) + (1 - sum(alpha_i)) C_behind; exact for one layer.

@@ -1,6 +1,7 @@
 // The qualitative claims of the bounded-memory and weighted techniques' papers, measured
 // against the ground truth: the k-buffer's error falls as K grows, and blending the overflow
-// behind the K nearest (nvpro's tail blending) beats dropping it; Bavoil & Myers' weighted
+// behind the K nearest (nvpro's tail blending) beats dropping it; MLAB's error falls with N
+// and grows with depth; hybrid transparency beats weighted blending; Bavoil & Myers' weighted
 // average repairs the over-bright weighted sum of Meshkin.
 #include "app/compare_command.h"
 #include "oit/renderer.h"
@@ -56,6 +57,40 @@ TEST_P(DeepScenes, WeightedAverageIsCloserThanTheWeightedSum) {
     EXPECT_LT(average, 0.5 * sum) << GetParam();
     std::cout << "[ measured ] " << GetParam() << ": mean abs weighted-sum " << sum
               << ", weighted-average " << average << "\n";
+}
+
+// Salvi & Vaidyanathan: MLAB's error falls as N grows; Maule et al.: with the K nearest exact,
+// hybrid transparency is closer than weighted blending, which approximates every layer.
+TEST_P(DeepScenes, MlabErrorFallsWithNAndHybridBeatsWeightedBlending) {
+    const Loaded l(GetParam(), 96);
+    const ReferenceResult truth = renderReference(l.input(), l.scene.background, {});
+    double last = 1e9;
+    for (const int n : {1, 2, 4, 8}) {
+        const double e = meanError(l, truth, "mlab", {{"mlab-layers", std::to_string(n)}});
+        EXPECT_LT(e, last) << GetParam() << " N=" << n;
+        last = e;
+        std::cout << "[ measured ] " << GetParam() << " mlab N=" << n << ": mean abs " << e
+                  << "\n";
+    }
+    const double hybrid = meanError(l, truth, "hybrid");
+    const double wboit = meanError(l, truth, "wboit");
+    EXPECT_LT(hybrid, wboit) << GetParam();
+    std::cout << "[ measured ] " << GetParam() << ": mean abs hybrid (K = 4) " << hybrid
+              << ", wboit " << wboit << "\n";
+}
+
+// MLAB's error grows with depth complexity: more of the soup's triangles over each pixel,
+// arriving unsorted, at a fixed N.
+TEST(MlabFindings, ErrorGrowsWithDepthComplexity) {
+    double last = 0;
+    for (const int count : {250, 1000, 4000}) {
+        const Loaded l("soup:count=" + std::to_string(count) + ",width=96,height=96");
+        const ReferenceResult truth = renderReference(l.input(), l.scene.background, {});
+        const double e = meanError(l, truth, "mlab", {{"mlab-layers", "2"}});
+        EXPECT_GT(e, last) << count << " triangles";
+        last = e;
+        std::cout << "[ measured ] soup:count=" << count << " mlab N=2: mean abs " << e << "\n";
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, DeepScenes,
