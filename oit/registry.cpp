@@ -13,6 +13,7 @@
 #include "opaque.h"
 #include "peel.h"
 #include "sorted_blend.h"
+#include "stochastic.h"
 #include "wboit.h"
 #include "weighted_average.h"
 
@@ -105,6 +106,11 @@ constexpr std::array kStrategies = {
                   "the K nearest sorted and exact, the rest a weighted average behind them "
                   "(--hybrid-k; exact within K)",
                   "Maule et al. 2013", &hybridGuarantee, false, &makeHybrid, kHybridOptions},
+    StrategyEntry{"stochastic",
+                  "stochastic transparency: S coverage samples per pixel, a stochastic depth "
+                  "buffer, alpha-corrected (--stochastic-samples; approximate, noise ~ 1/sqrt(S))",
+                  "Enderton et al. 2010", kApproximate, false, &make<StochasticStrategy>,
+                  kStochasticOptions},
     StrategyEntry{"peel",
                   "depth peeling, one layer per pass until none is left, or --peel-layers K "
                   "passes (exact when every layer is peeled)",

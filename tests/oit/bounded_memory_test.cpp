@@ -54,8 +54,7 @@ TEST(KBuffer, DropKeepsTheKNearestInEitherOrder) {
                 renderPlanes(planes(8, order), "kbuffer", glm::vec4(0.0f), kbuffer(k, "drop"));
             const std::string what = std::string(order) + " K=" + std::to_string(k);
             expectWithin(r.image, closedFormOver(8, 0.5, k), 1e-6, what);
-            EXPECT_EQ(r.stats.report.counter("overflow_fragments"), 32.0 * 32.0 * (8 - k))
-                << what;
+            EXPECT_EQ(r.stats.report.counter("overflow_fragments"), 32.0 * 32.0 * (8 - k)) << what;
             EXPECT_EQ(r.stats.report.counter("pixels_beyond_layers"), 32.0 * 32.0) << what;
             ASSERT_EQ(r.stats.report.warnings.size(), 1u) << what;
         }
@@ -132,8 +131,7 @@ TEST(Mlab, SortedArrivalIsExactWithAnyNumberOfLayers) {
                                                 {{"mlab-layers", std::to_string(n)}});
             const std::string what = std::string(order) + " N=" + std::to_string(n);
             expectWithin(r.image, closedFormOver(16, 0.5), 1e-6, what);
-            EXPECT_EQ(r.stats.report.counter("overflow_fragments"), 32.0 * 32.0 * (16 - n))
-                << what;
+            EXPECT_EQ(r.stats.report.counter("overflow_fragments"), 32.0 * 32.0 * (16 - n)) << what;
         }
 }
 
@@ -149,14 +147,41 @@ TEST(Hybrid, IsTheKNearestOverTheWeightedAverageOfTheRest) {
         glm::dvec4(glm::dvec3(sum) / sum.a * (1.0 - t), 1.0 - t) + t * glm::dvec4(background);
     const glm::dvec4 front = closedFormOver(n, 0.5, k);
     for (const char* order : {"b2f", "f2b"}) {
-        const RenderResult r = renderPlanes(planes(n, order), "hybrid", background,
-                                            {{"hybrid-k", std::to_string(k)}});
+        const RenderResult r =
+            renderPlanes(planes(n, order), "hybrid", background, {{"hybrid-k", std::to_string(k)}});
         expectWithin(r.image, front + (1.0 - front.a) * tail, 1e-6, order);
     }
     const RenderResult fits =
         renderPlanes(planes(n, "f2b"), "hybrid", background, {{"hybrid-k", "10"}});
     expectWithin(fits.image, closedFormOver(n, 0.5) + std::pow(0.5, n) * glm::dvec4(background),
                  1e-6, "K = n");
+}
+
+// Stochastic transparency: one layer sees all its samples (exact); the coverage is always the
+// exact 1 - prod(1 - a) (the alpha correction); and the estimate is consistent: over the 4,096
+// pixels of the planes, each with its own masks, the mean colour approaches the exact composite
+// as S grows (the correction's bias falls as 1 / S), while single pixels scatter around it.
+TEST(Stochastic, OneLayerIsExactCoverageIsExactAndTheMeanConverges) {
+    std::vector<double> bias;
+    for (const char* samples : {"8", "16", "32"}) {
+        const StrategyOptions o{{"stochastic-samples", samples}};
+        const RenderResult one = renderPlanes(planes(1, "b2f"), "stochastic", glm::vec4(0.0f), o);
+        expectWithin(one.image, closedFormOver(1, 0.5), 1e-6, samples);
+        const RenderResult r = renderPlanes("n=6,alpha=0.5,width=64,height=64,order=f2b",
+                                            "stochastic", glm::vec4(0.0f), o);
+        const glm::dvec4 exact = closedFormOver(6, 0.5);
+        glm::dvec4 mean(0.0);
+        double worst = 0;
+        for (const glm::vec4& c : r.image.color) {
+            ASSERT_NEAR(c.a, exact.a, 1e-6) << samples;
+            mean += glm::dvec4(c) / double(r.image.color.size());
+            worst = std::max(worst, double(glm::length(glm::dvec3(c) - glm::dvec3(exact))));
+        }
+        bias.push_back(glm::length(glm::dvec3(mean) - glm::dvec3(exact)));
+        EXPECT_GT(worst, 1e-3) << samples << ": single pixels are noisy";
+    }
+    EXPECT_LT(bias[2], bias[0]);
+    EXPECT_LT(bias[2], 2e-3);
 }
 
 // Meshkin's sum: sum(alpha_i c_i) + (1 - sum(alpha_i)) C_behind; exact for one layer.

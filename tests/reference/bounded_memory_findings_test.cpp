@@ -13,6 +13,7 @@
 
 #include <iostream>
 #include <string>
+#include <vector>
 
 namespace oitref {
 namespace {
@@ -77,6 +78,27 @@ TEST_P(DeepScenes, MlabErrorFallsWithNAndHybridBeatsWeightedBlending) {
     EXPECT_LT(hybrid, wboit) << GetParam();
     std::cout << "[ measured ] " << GetParam() << ": mean abs hybrid (K = 4) " << hybrid
               << ", wboit " << wboit << "\n";
+}
+
+// Enderton et al.: the error of stochastic transparency is noise that falls as 1 / sqrt(S):
+// from 8 to 32 samples the RMSE halves (within a factor of 1.4 either way, for this scene's
+// finite number of pixels and its stratified masks).
+TEST_P(DeepScenes, StochasticNoiseFallsAsOneOverTheRootOfTheSamples) {
+    const Loaded l(GetParam(), 96);
+    const ReferenceResult truth = renderReference(l.input(), l.scene.background, {});
+    std::vector<double> rmse;
+    for (const char* samples : {"8", "16", "32"}) {
+        const RenderResult r = render(l.input(), l.scene.background, "stochastic",
+                                      {2, ExecutionMode::TileParallel,
+                                       StrategyOptions{{"stochastic-samples", samples}}});
+        rmse.push_back(compareImages(r.image, truth.image, 1e-5).rmse);
+        std::cout << "[ measured ] " << GetParam() << " stochastic S=" << samples << ": RMSE "
+                  << rmse.back() << "\n";
+    }
+    EXPECT_LT(rmse[1], rmse[0]) << GetParam();
+    EXPECT_LT(rmse[2], rmse[1]) << GetParam();
+    EXPECT_GT(rmse[0] / rmse[2], 2.0 / 1.4) << GetParam();
+    EXPECT_LT(rmse[0] / rmse[2], 2.0 * 1.4) << GetParam();
 }
 
 // MLAB's error grows with depth complexity: more of the soup's triangles over each pixel,
