@@ -58,6 +58,7 @@ nlohmann::json statsJson(const RenderLabel& label, const RenderStats& s) {
           {"max_lights_per_cell", s.lightGrid.maxLightsPerCell},
           {"mean_lights_per_slice", s.lightGrid.meanLightsPerSlice}}},
         {"strategy_buffer_bytes", s.strategyBufferBytes},
+        {"bytes_per_pixel", s.bytesPerPixel},
         {"passes", s.passes},
         {"strategy_counters", own},
         {"warnings", s.report.warnings},

@@ -162,9 +162,9 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
                      o.scene.c_str(), scene.camera.width, scene.camera.height, o.threads,
                      reference.stats.totalMs,
                      (unsigned long long)reference.stats.edgeAmbiguousPixels);
-    out << strprintf("%-20s %-11s %10s %10s %10s %7s %9s %10s %9s %7s  %s\n", "strategy", "class",
-                     "max abs", "mean abs", "RMSE", "PSNR", "% >1/255", "over bound", "ms", "x ref",
-                     "result");
+    out << strprintf("%-20s %-11s %10s %10s %10s %7s %9s %10s %9s %7s %8s  %s\n", "strategy",
+                     "class", "max abs", "mean abs", "RMSE", "PSNR", "% >1/255", "over bound", "ms",
+                     "x ref", "B/pixel", "result");
     RenderOptions renderOptions{o.threads, o.mode, o.strategyOptions};
     renderOptions.lightGrid = o.lightGrid;
     Renderer renderer(renderOptions);
@@ -197,14 +197,14 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
         auto& [count, passed] = byClass[{v.guarantee.kind, guaranteeName(v.guarantee)}];
         ++count;
         passed += v.pass ? 1 : 0;
-        out << strprintf("%-20s %-11s %10.3e %10.3e %10.3e %7.2f %9.4g %10s %9.2f %7.2f  %s\n",
-                         id.c_str(), guaranteeName(v.guarantee).c_str(), c.maxAbs, c.meanAbs,
-                         c.rmse, c.psnr, 100.0 * c.shareOver8Bit,
-                         judged ? std::to_string(v.overBound).c_str() : "-", stats.totalMs,
-                         stats.totalMs / truth.stats.totalMs,
-                         !v.pass  ? "FAIL"
-                         : judged ? "pass"
-                                  : "reported");
+        out << strprintf(
+            "%-20s %-11s %10.3e %10.3e %10.3e %7.2f %9.4g %10s %9.2f %7.2f %8.1f  %s\n", id.c_str(),
+            guaranteeName(v.guarantee).c_str(), c.maxAbs, c.meanAbs, c.rmse, c.psnr,
+            100.0 * c.shareOver8Bit, judged ? std::to_string(v.overBound).c_str() : "-",
+            stats.totalMs, stats.totalMs / truth.stats.totalMs, stats.bytesPerPixel,
+            !v.pass  ? "FAIL"
+            : judged ? "pass"
+                     : "reported");
         printClassDetails(id, v, o, out);
         if (!v.pass)
             out << strprintf(

@@ -39,10 +39,10 @@ def validate(oitref, scene, strategies, size, threads, extra):
     rows = {}
     for line in out.stdout.splitlines():
         f = line.split()
-        if len(f) >= 11 and f[0] in strategies:
+        if len(f) >= 12 and f[0] in strategies:
             rows[f[0]] = {"class": f[1], "max": float(f[2]), "mean": float(f[3]),
                           "rmse": float(f[4]), "psnr": f[5], "over255": float(f[6]),
-                          "ms": float(f[8]), "result": f[10]}
+                          "ms": float(f[8]), "bytes": float(f[10]), "result": f[11]}
     return rows
 
 
@@ -54,20 +54,23 @@ def main():
     ap.add_argument("--scenes", nargs="*", default=SCENES)
     args = ap.parse_args()
     print(f"Measured with `python3 bench/error_tables.py --size {args.size}` (`oitref validate` at "
-          f"{args.size}x{args.size}). Columns: max abs error, RMSE, PSNR (dB), share of pixels "
-          "with a channel off by more than 1/255. `peel` and `dual-peel` peel every layer; "
+          f"{args.size}x{args.size}, {args.threads} threads). Columns: max abs error, mean abs "
+          "error, RMSE, PSNR (dB), share of pixels with a channel off by more than 1/255, frame "
+          "time (ms, one frame: compare within a table only), memory per pixel a GPU would need "
+          "(Strategy::bytesPerPixel). `peel` and `dual-peel` peel every layer; "
           "`ppll-postsort` keeps 64 fragments; the * variants stop at saturation 0.98.\n")
     ids = strategies(args.oitref)
     for scene in args.scenes:
         rows = validate(args.oitref, scene, ids, args.size, args.threads, [])
         print(f"### {scene}\n")
-        print("| strategy | max abs | RMSE | PSNR | > 1/255 | class |")
-        print("| --- | ---: | ---: | ---: | ---: | --- |")
+        print("| strategy | max abs | mean abs | RMSE | PSNR | > 1/255 | ms | B/pixel | class |")
+        print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |")
         for s in ids:
             if s in rows:
                 r = rows[s]
-                print(f"| `{s}` | {r['max']:.3g} | {r['rmse']:.3g} | {r['psnr']} | "
-                      f"{r['over255']:.2f} % | {r['class']} {r['result']} |")
+                print(f"| `{s}` | {r['max']:.3g} | {r['mean']:.3g} | {r['rmse']:.3g} | "
+                      f"{r['psnr']} | {r['over255']:.2f} % | {r['ms']:.1f} | {r['bytes']:.0f} | "
+                      f"{r['class']} {r['result']} |")
         print()
         sys.stdout.flush()
 

@@ -510,6 +510,12 @@ public:
     }
 
     std::size_t bufferBytes() const override { return storage_->bytes(); }
+    // The per-pixel buffers and a reserved record for every stored fragment.
+    double bytesPerPixel() const override {
+        const double pixels = double(settings_.width) * double(settings_.height);
+        return double(ABufferStorage::perPixelBytes()) +
+               (pixels > 0 ? double(totals_.stored * kRecordBytes) / pixels : 0.0);
+    }
 
 private:
     // The fragment records the budget leaves after the per-pixel buffers of a frame of these

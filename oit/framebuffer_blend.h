@@ -108,6 +108,11 @@ class TileTargetsStrategy : public Strategy {
 public:
     void beginFrame(const FrameSettings& settings) override { settings_ = settings; }
     std::size_t bufferBytes() const override { return perThreadBytes(sizeof(TileTargets)); }
+    // Every buffer of these strategies is one value or array per pixel of a tile in flight.
+    double bytesPerPixel() const override {
+        return double(bufferBytes()) /
+               double(std::size_t(std::max(settings_.threads, 1)) * TileTargets::kPixels);
+    }
 
 protected:
     // A tile's buffers of `tileBytes` for every thread that renders tiles.

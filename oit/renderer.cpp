@@ -78,6 +78,7 @@ RenderStats Renderer::render(const FrameInput& input, const glm::vec4& backgroun
     }
     stats.report = strategy.report();
     stats.strategyBufferBytes = strategy.bufferBytes();
+    stats.bytesPerPixel = strategy.bytesPerPixel();
     stats.totalMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return stats;

@@ -57,6 +57,7 @@ struct RenderStats {
     double imageAllocMs = 0;  // allocating the image (zero when a reused image fits)
     double totalMs = 0;       // the whole render, stages and image allocation included
     std::size_t strategyBufferBytes = 0;
+    double bytesPerPixel = 0;  // Strategy::bytesPerPixel: what a GPU would need per pixel
     int passes = 1;  // times the tiles ran (a strategy may ask for another, Strategy::endFrame)
     StrategyReport report;  // the strategy's own counters and warnings
 };

@@ -86,6 +86,12 @@ public:
     // the tiles in flight, plus frame-wide buffers.
     virtual std::size_t bufferBytes() const = 0;
 
+    // The memory per pixel of the screen a GPU implementation of the last frame needs, in bytes:
+    // the per-pixel buffers, plus, for the strategies that store fragments, their records
+    // spread over the frame's pixels (the figure oit/README.md's table gives in formulas, and
+    // bench/tradeoff.py plots errors against).
+    virtual double bytesPerPixel() const = 0;
+
     // Called after every tile has rendered (or resolved).
     virtual FrameEnd endFrame() { return FrameEnd::Done; }
     virtual StrategyReport report() const { return {}; }

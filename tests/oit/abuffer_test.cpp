@@ -226,6 +226,13 @@ TEST(ABufferPool, AllOpaqueScenesGiveTheOpaqueImage) {
     }
 }
 
+// What a GPU A-buffer of this frame needs per pixel: the per-pixel buffers and a reserved record
+// for each of the 4 fragments every pixel stores.
+TEST(ABufferPool, BytesPerPixelAreTheBuffersAndTheStoredRecords) {
+    const RenderResult r = renderWith(Frame("planes:n=4,width=40,height=24"), "presort-lf", {2});
+    EXPECT_EQ(r.stats.bytesPerPixel, double(ABufferStorage::perPixelBytes()) + 4.0 * 72.0);
+}
+
 TEST(ABufferPool, BudgetBelowThePerPixelBuffersIsRejected) {
     const StrategyOptions o{{"abuffer-mb", "1"}};
     const Frame f("planes:width=512,height=512");

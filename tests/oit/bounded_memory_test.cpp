@@ -111,6 +111,21 @@ TEST(KBuffer, MergeNearestIsExactForSortedArrivalAndAlwaysKeepsCoverage) {
     EXPECT_GT(merged.stats.report.counter("overflow_fragments"), 0.0);
 }
 
+// Memory per pixel, as a GPU would need it: 32 B of colour, depth and count, K + 1 slots of a
+// 12 B depth key and 16 B of colour, and the slot count; with the hybrid's tail, 20 B more.
+TEST(KBuffer, BytesPerPixelAreItsBuffers) {
+    for (const int k : {1, 8, 32}) {
+        const RenderResult r =
+            renderPlanes(planes(4, "b2f"), "kbuffer", glm::vec4(0.0f), kbuffer(k, "drop"));
+        EXPECT_EQ(r.stats.bytesPerPixel, 32.0 + 28.0 * (k + 1) + 1.0) << k;
+        const RenderResult h = renderPlanes(planes(4, "b2f"), "hybrid", glm::vec4(0.0f),
+                                            {{"hybrid-k", std::to_string(k)}});
+        EXPECT_EQ(h.stats.bytesPerPixel, 32.0 + 28.0 * (k + 1) + 1.0 + 20.0) << k;
+    }
+    EXPECT_EQ(renderPlanes(planes(4, "b2f"), "weighted-average").stats.bytesPerPixel, 48.0);
+    EXPECT_EQ(renderPlanes(planes(4, "b2f"), "opaque").stats.bytesPerPixel, 32.0);
+}
+
 TEST(KBuffer, OptionsAreChecked) {
     StrategyOptions o;
     for (const char* k : {"0", "33", "2.5", "nan"})

@@ -1,0 +1,147 @@
+#!/usr/bin/env python3
+"""Error against memory and against time for every strategy, the figure a user picks a
+technique from: each registered strategy with its default options, and the bounded-memory
+ones over their size parameter, validated against the ground truth on `deep`, `hairball` and
+`engine`, in one run on one machine.
+
+    python3 bench/tradeoff.py [--oitref build/app/oitref] [--size 256] [--threads 2] \\
+        [--csv bench/results/tradeoff.csv] [--svg-dir bench/results]
+
+Each point is one `oitref validate` row: mean abs error, RMSE, PSNR, frame time (ms) and the
+memory per pixel a GPU implementation of that frame needs (`B/pixel`, Strategy::bytesPerPixel).
+The CSV has every point; one SVG per scene plots mean abs error (log) against memory per pixel
+(log) and against frame time, a line through each parameter sweep. Times are comparable only
+within one run on one machine."""
+import argparse
+import math
+import os
+import subprocess
+import sys
+
+SCENES = ["deep", "hairball", "engine"]
+SWEEPS = {  # strategy -> (option, values): one validate run per value
+    "kbuffer": ("kbuffer-k", [1, 2, 4, 8, 16, 32]),
+    "mlab": ("mlab-layers", [1, 2, 4, 8, 16]),
+    "hybrid": ("hybrid-k", [1, 2, 4, 8, 16]),
+    "stochastic": ("stochastic-samples", [8, 16, 32]),
+    "peel": ("peel-layers", [1, 2, 4, 8, 16]),
+}
+
+
+def validate(oitref, scene, size, threads, strategy, extra):
+    cmd = [oitref, "validate", "--scene", scene, "--width", str(size), "--height", str(size),
+           "--threads", str(threads), "--strategy", strategy] + extra
+    out = subprocess.run(cmd, capture_output=True, text=True)
+    if out.returncode not in (0, 3):
+        sys.exit(f"{' '.join(cmd)} failed: {out.stderr}")
+    rows = []
+    for line in out.stdout.splitlines():
+        f = line.split()
+        if len(f) >= 12 and f[1] in ("exact", "bounded", "approximate") or (
+                len(f) >= 12 and f[1].startswith("exact<=")):
+            rows.append({"strategy": f[0], "class": f[1], "mean": float(f[3]),
+                         "rmse": float(f[4]), "psnr": f[5], "ms": float(f[8]),
+                         "bytes": float(f[10])})
+    return rows
+
+
+def points(args):
+    result = []
+    for scene in args.scenes:
+        for r in validate(args.oitref, scene, args.size, args.threads, "all", []):
+            result.append(dict(r, scene=scene, option=""))
+        for strategy, (option, values) in SWEEPS.items():
+            for v in values:
+                for r in validate(args.oitref, scene, args.size, args.threads, strategy,
+                                  [f"--{option}", str(v)]):
+                    result.append(dict(r, scene=scene, option=f"{option}={v}"))
+        print(f"{scene}: {sum(p['scene'] == scene for p in result)} points", file=sys.stderr)
+    return result
+
+
+COLOURS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
+           "#7f7f7f", "#bcbd22", "#17becf"]
+
+
+def write_svg(scene, pts, path):
+    """Two panels: error against memory per pixel, and against frame time; log axes."""
+    w, h, pad, gap = 1100, 460, 60, 60
+    panel = (w - 2 * pad - gap) / 2
+    floor = 1e-7  # an exact strategy's error is rounding: drawn at the bottom
+    errs = [max(p["mean"], floor) for p in pts]
+    lo_e, hi_e = math.log10(min(errs)), math.log10(max(errs))
+    parts = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" '
+             'font-family="sans-serif" font-size="11">',
+             f'<rect width="{w}" height="{h}" fill="white"/>',
+             f'<text x="{w / 2}" y="18" text-anchor="middle" font-size="14">{scene}: mean abs '
+             'error against memory per pixel and frame time</text>']
+    for k, (key, label, log) in enumerate([("bytes", "bytes per pixel (log)", True),
+                                           ("ms", "ms per frame", False)]):
+        x0 = pad + k * (panel + gap)
+        vals = [p[key] for p in pts]
+        lo_x = math.log10(min(vals)) if log else 0.0
+        hi_x = math.log10(max(vals)) if log else max(vals) * 1.05
+
+        def xy(p):
+            xv = math.log10(p[key]) if log else p[key]
+            ev = math.log10(max(p["mean"], floor))
+            return (x0 + panel * (xv - lo_x) / max(hi_x - lo_x, 1e-9),
+                    h - pad - (h - 2 * pad) * (ev - lo_e) / max(hi_e - lo_e, 1e-9))
+
+        parts += [f'<line x1="{x0}" y1="{h - pad}" x2="{x0 + panel}" y2="{h - pad}" '
+                  'stroke="black"/>',
+                  f'<line x1="{x0}" y1="{pad}" x2="{x0}" y2="{h - pad}" stroke="black"/>',
+                  f'<text x="{x0 + panel / 2}" y="{h - 20}" text-anchor="middle">{label}</text>']
+        for t in range(5):
+            xv = lo_x + (hi_x - lo_x) * t / 4
+            tick = 10 ** xv if log else xv
+            parts.append(f'<text x="{x0 + panel * t / 4}" y="{h - pad + 14}" '
+                         f'text-anchor="middle">{tick:.3g}</text>')
+        for t in range(int(math.floor(lo_e)), int(math.ceil(hi_e)) + 1):
+            y = h - pad - (h - 2 * pad) * (t - lo_e) / max(hi_e - lo_e, 1e-9)
+            if pad <= y <= h - pad:
+                parts.append(f'<text x="{x0 - 4}" y="{y + 4}" text-anchor="end">1e{t}</text>')
+        names = sorted({p["strategy"] for p in pts})
+        for i, name in enumerate(names):
+            colour = COLOURS[i % len(COLOURS)]
+            series = [p for p in pts if p["strategy"] == name]
+            sweep = sorted((p for p in series if p["option"]), key=lambda p: p[key])
+            if len(sweep) > 1:
+                line = " ".join(f"{x:.1f},{y:.1f}" for x, y in map(xy, sweep))
+                parts.append(f'<polyline points="{line}" fill="none" stroke="{colour}"/>')
+            for p in series:
+                x, y = xy(p)
+                parts.append(f'<circle cx="{x:.1f}" cy="{y:.1f}" r="3" fill="{colour}">'
+                             f'<title>{name} {p["option"]}: {p["mean"]:.3g}, {p[key]:.3g}'
+                             '</title></circle>')
+            if k == 1:
+                parts.append(f'<text x="{w - pad + 4}" y="{pad + 12 * i}" fill="{colour}" '
+                             f'font-size="10">{name}</text>')
+    parts.append("</svg>")
+    with open(path, "w") as f:
+        f.write("\n".join(parts) + "\n")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--oitref", default="build/app/oitref")
+    ap.add_argument("--size", type=int, default=256)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--scenes", nargs="*", default=SCENES)
+    ap.add_argument("--csv", default="bench/results/tradeoff.csv")
+    ap.add_argument("--svg-dir", default="bench/results")
+    args = ap.parse_args()
+    pts = points(args)
+    os.makedirs(os.path.dirname(args.csv) or ".", exist_ok=True)
+    with open(args.csv, "w") as f:
+        f.write("scene,strategy,option,class,mean_abs,rmse,psnr,ms,bytes_per_pixel\n")
+        for p in pts:
+            f.write(f"{p['scene']},{p['strategy']},{p['option']},{p['class']},{p['mean']:.4g},"
+                    f"{p['rmse']:.4g},{p['psnr']},{p['ms']:.2f},{p['bytes']:.1f}\n")
+    for scene in args.scenes:
+        write_svg(scene, [p for p in pts if p["scene"] == scene],
+                  os.path.join(args.svg_dir, f"tradeoff-{scene}.svg"))
+
+
+if __name__ == "__main__":
+    main()
