@@ -164,7 +164,9 @@ int main(int argc, char** argv) {
         cmd->add_flag("--quiet", quiet, "No progress line");
     };
     CLI::App* renderCmd = app.add_subcommand("render", "Render a scene with one strategy or all");
-    renderCmd->add_option("--strategy", render.strategy, "Strategy id, or 'all'")
+    renderCmd
+        ->add_option("--strategy", render.strategy,
+                     "Strategy id, ids separated by commas, or 'all'")
         ->capture_default_str();
     addCommon(renderCmd, "x,y: print that pixel's fragments, its exact composite, and each "
                          "strategy's value and error there");
@@ -193,7 +195,9 @@ int main(int argc, char** argv) {
         "Compare strategies with the ground truth; exit 3 when an exact strategy fails");
     validateCmd->add_option("--scene", validate.scene, "Scene file or NAME[:key=value,...]")
         ->capture_default_str();
-    validateCmd->add_option("--strategy", validate.strategy, "Strategy id, or 'all'")
+    validateCmd
+        ->add_option("--strategy", validate.strategy,
+                     "Strategy id, ids separated by commas, or 'all'")
         ->capture_default_str();
     validateCmd->add_option("--out", validate.out, "Write images and error heat maps here");
     validateCmd->add_option("--width", validate.width, "Override the scene's width in pixels");

@@ -14,6 +14,7 @@
 #include "reference/reference_renderer.h"
 #include "scenes/scene_loader.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <ostream>
 #include <vector>
@@ -135,10 +136,18 @@ std::vector<std::string> selectStrategies(const std::string& spec) {
         for (const StrategyEntry& e : strategyRegistry()) ids.emplace_back(e.id);
         return ids;
     }
-    if (!findStrategy(spec))
-        throw InputError("unknown strategy '" + spec + "' (see `oitref list`)");
-    ids.push_back(spec);
-    return ids;
+    // A comma-separated list, in its order.
+    for (std::size_t start = 0;;) {
+        const std::size_t comma = spec.find(',', start);
+        const std::string id = spec.substr(start, comma - start);
+        if (!findStrategy(id))
+            throw InputError("unknown strategy '" + id + "' (see `oitref list`)");
+        if (std::find(ids.begin(), ids.end(), id) != ids.end())
+            throw InputError("strategy '" + id + "' is given twice");
+        ids.push_back(id);
+        if (comma == std::string::npos) return ids;
+        start = comma + 1;
+    }
 }
 
 void applyResolution(const std::optional<int>& width, const std::optional<int>& height,

@@ -58,7 +58,9 @@ def main():
           "error, RMSE, PSNR (dB), share of pixels with a channel off by more than 1/255, frame "
           "time (ms, one frame: compare within a table only), memory per pixel a GPU would need "
           "(Strategy::bytesPerPixel). `peel` and `dual-peel` peel every layer; "
-          "`ppll-postsort` keeps 64 fragments; the * variants stop at saturation 0.98.\n")
+          "`ppll-postsort` keeps 64 fragments; the * variants stop at saturation 0.98; `kbuffer` "
+          "keeps 8 (tail-blend), `mlab` 4 layers, `hybrid` 4 fragments, `stochastic` 16 "
+          "samples.\n")
     ids = strategies(args.oitref)
     for scene in args.scenes:
         rows = validate(args.oitref, scene, ids, args.size, args.threads, [])

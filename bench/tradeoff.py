@@ -52,9 +52,12 @@ def points(args):
             result.append(dict(r, scene=scene, option=""))
         for strategy, (option, values) in SWEEPS.items():
             for v in values:
-                for r in validate(args.oitref, scene, args.size, args.threads, strategy,
-                                  [f"--{option}", str(v)]):
-                    result.append(dict(r, scene=scene, option=f"{option}={v}"))
+                # `opaque` first: a run's first render pays the first touch of the frame's
+                # buffers, which the strategies of the "all" run do not.
+                for r in validate(args.oitref, scene, args.size, args.threads,
+                                  f"opaque,{strategy}", [f"--{option}", str(v)]):
+                    if r["strategy"] == strategy:
+                        result.append(dict(r, scene=scene, option=f"{option}={v}"))
         print(f"{scene}: {sum(p['scene'] == scene for p in result)} points", file=sys.stderr)
     return result
 

@@ -248,6 +248,24 @@ TEST_F(Cli, EveryRegisteredStrategyOptionIsCheckedOnTheCommandLine) {
         EXPECT_NE(list.out.find("--" + std::string(spec->name)), std::string::npos) << list.out;
 }
 
+TEST_F(Cli, StrategyListsRunEachIdInOrder) {
+    const fs::path out = dir_ / "list";
+    const CommandResult r = run("render --scene planes:n=2,width=8,height=8 --strategy "
+                                "wboit,opaque --out " +
+                                out.string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(fs::exists(out / "wboit.exr"));
+    EXPECT_TRUE(fs::exists(out / "opaque.exr"));
+    EXPECT_LT(r.out.find("wboit "), r.out.find("opaque ")) << r.out;
+    EXPECT_EQ(run("render --scene planes --strategy opaque,nope").exitCode, 2);
+    EXPECT_EQ(run("render --scene planes --strategy opaque,opaque").exitCode, 2);
+    EXPECT_EQ(run("validate --scene planes --strategy opaque,").exitCode, 2);
+    const CommandResult v =
+        run("validate --scene planes:width=16,height=16 --strategy presort-lf,kbuffer");
+    EXPECT_EQ(v.exitCode, 0) << v.out;
+    EXPECT_NE(v.out.find("kbuffer "), std::string::npos) << v.out;
+}
+
 TEST_F(Cli, CompareReportsFiguresAndExitsThreeWhenOver) {
     const fs::path a = dir_ / "a", b = dir_ / "b";
     ASSERT_EQ(
