@@ -59,8 +59,8 @@ def main():
           "time (ms, one frame: compare within a table only), memory per pixel a GPU would need "
           "(Strategy::bytesPerPixel). `peel` and `dual-peel` peel every layer; "
           "`ppll-postsort` keeps 64 fragments; the * variants stop at saturation 0.98; `kbuffer` "
-          "keeps 8 (tail-blend), `mlab` 4 layers, `hybrid` 4 fragments, `stochastic` 16 "
-          "samples.\n")
+          "keeps 8 (tail-blend), `mlab` 4 layers, `hybrid` 4 fragments, `adaptive` 8 nodes, "
+          "`stochastic` 16 samples.\n")
     ids = strategies(args.oitref)
     for scene in args.scenes:
         rows = validate(args.oitref, scene, ids, args.size, args.threads, [])

@@ -23,6 +23,7 @@ SWEEPS = {  # strategy -> (option, values): one validate run per value
     "kbuffer": ("kbuffer-k", [1, 2, 4, 8, 16, 32]),
     "mlab": ("mlab-layers", [1, 2, 4, 8, 16]),
     "hybrid": ("hybrid-k", [1, 2, 4, 8, 16]),
+    "adaptive": ("adaptive-nodes", [1, 2, 4, 8, 16]),
     "stochastic": ("stochastic-samples", [8, 16, 32]),
     "peel": ("peel-layers", [1, 2, 4, 8, 16]),
 }

@@ -3,6 +3,7 @@
 #include "registry.h"
 
 #include "abuffer_strategy.h"
+#include "adaptive.h"
 #include "additive_blend.h"
 #include "blend_unsorted.h"
 #include "dual_peel.h"
@@ -106,6 +107,12 @@ constexpr std::array kStrategies = {
                   "the K nearest sorted and exact, the rest a weighted average behind them "
                   "(--hybrid-k; exact within K)",
                   "Maule et al. 2013", &hybridGuarantee, false, &makeHybrid, kHybridOptions},
+    StrategyEntry{"adaptive",
+                  "adaptive transparency: each pixel's visibility function compressed to N nodes "
+                  "(least area change), then every fragment composited with it (--adaptive-nodes; "
+                  "exact within N)",
+                  "Salvi et al. 2011", &adaptiveGuarantee, false, &make<AdaptiveStrategy>,
+                  kAdaptiveOptions},
     StrategyEntry{"stochastic",
                   "stochastic transparency: S coverage samples per pixel, a stochastic depth "
                   "buffer, alpha-corrected (--stochastic-samples; approximate, noise ~ 1/sqrt(S))",

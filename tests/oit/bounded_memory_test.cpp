@@ -199,6 +199,30 @@ TEST(Stochastic, OneLayerIsExactCoverageIsExactAndTheMeanConverges) {
     EXPECT_LT(bias[2], 2e-3);
 }
 
+// Adaptive transparency: with as many nodes as layers nothing is compressed and the
+// visibility function is exact, in either order; with fewer, the removal keeps the last node,
+// so what lies behind every layer is still seen through the exact total transmittance.
+TEST(Adaptive, ExactWithEnoughNodesAndTheBackgroundThroughTheExactTransmittance) {
+    for (const char* order : {"b2f", "f2b"}) {
+        const RenderResult r =
+            renderPlanes(planes(8, order), "adaptive", glm::vec4(0.0f), {{"adaptive-nodes", "8"}});
+        expectWithin(r.image, closedFormOver(8, 0.5), 1e-6, order);
+    }
+    // Black planes of alpha 0.5 over a white background: the colour is the background seen
+    // through the total transmittance alone, whatever the nodes in between.
+    for (const int n : {1, 2, 5}) {
+        Scene scene = loadScene("planes:n=12,alpha=0.5,width=16,height=16,order=f2b");
+        for (Material& m : scene.materials) std::get<UnlitMaterial>(m).color = glm::vec3(0.0f);
+        scene.background = glm::vec4(1.0f);
+        const std::vector<Draw> draws = scene.draws();
+        const RenderResult r =
+            render(frameInput(scene, 0, draws), scene.background, "adaptive",
+                   {2, ExecutionMode::TileParallel, {{"adaptive-nodes", std::to_string(n)}}});
+        const double t = std::pow(0.5, 12);
+        for (const glm::vec4& c : r.image.color) ASSERT_NEAR(c.r, t, 1e-6) << n;
+    }
+}
+
 // Meshkin's sum: sum(alpha_i c_i) + (1 - sum(alpha_i)) C_behind; exact for one layer.
 TEST(WeightedSum, EqualsItsFormula) {
     const glm::vec4 background(0.1f, 0.2f, 0.3f, 1.0f);

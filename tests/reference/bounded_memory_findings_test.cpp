@@ -1,8 +1,9 @@
 // The qualitative claims of the bounded-memory and weighted techniques' papers, measured
 // against the ground truth: the k-buffer's error falls as K grows, and blending the overflow
 // behind the K nearest (nvpro's tail blending) beats dropping it; MLAB's error falls with N
-// and grows with depth; hybrid transparency beats weighted blending; Bavoil & Myers' weighted
-// average repairs the over-bright weighted sum of Meshkin.
+// and grows with depth; hybrid transparency beats weighted blending; adaptive transparency
+// improves with its nodes; Bavoil & Myers' weighted average repairs the over-bright weighted
+// sum of Meshkin; stochastic transparency's noise falls as 1 / sqrt(S).
 #include "app/compare_command.h"
 #include "oit/renderer.h"
 #include "reference/reference_renderer.h"
@@ -70,8 +71,7 @@ TEST_P(DeepScenes, MlabErrorFallsWithNAndHybridBeatsWeightedBlending) {
         const double e = meanError(l, truth, "mlab", {{"mlab-layers", std::to_string(n)}});
         EXPECT_LT(e, last) << GetParam() << " N=" << n;
         last = e;
-        std::cout << "[ measured ] " << GetParam() << " mlab N=" << n << ": mean abs " << e
-                  << "\n";
+        std::cout << "[ measured ] " << GetParam() << " mlab N=" << n << ": mean abs " << e << "\n";
     }
     const double hybrid = meanError(l, truth, "hybrid");
     const double wboit = meanError(l, truth, "wboit");
@@ -88,9 +88,9 @@ TEST_P(DeepScenes, StochasticNoiseFallsAsOneOverTheRootOfTheSamples) {
     const ReferenceResult truth = renderReference(l.input(), l.scene.background, {});
     std::vector<double> rmse;
     for (const char* samples : {"8", "16", "32"}) {
-        const RenderResult r = render(l.input(), l.scene.background, "stochastic",
-                                      {2, ExecutionMode::TileParallel,
-                                       StrategyOptions{{"stochastic-samples", samples}}});
+        const RenderResult r = render(
+            l.input(), l.scene.background, "stochastic",
+            {2, ExecutionMode::TileParallel, StrategyOptions{{"stochastic-samples", samples}}});
         rmse.push_back(compareImages(r.image, truth.image, 1e-5).rmse);
         std::cout << "[ measured ] " << GetParam() << " stochastic S=" << samples << ": RMSE "
                   << rmse.back() << "\n";
@@ -99,6 +99,23 @@ TEST_P(DeepScenes, StochasticNoiseFallsAsOneOverTheRootOfTheSamples) {
     EXPECT_LT(rmse[2], rmse[1]) << GetParam();
     EXPECT_GT(rmse[0] / rmse[2], 2.0 / 1.4) << GetParam();
     EXPECT_LT(rmse[0] / rmse[2], 2.0 * 1.4) << GetParam();
+}
+
+// Salvi et al.: compressing the visibility function to more nodes brings adaptive
+// transparency closer to the exact composite, and with 8 nodes it is far closer than
+// weighted blending.
+TEST_P(DeepScenes, AdaptiveErrorFallsWithTheNodesAndBeatsWeightedBlending) {
+    const Loaded l(GetParam(), 96);
+    const ReferenceResult truth = renderReference(l.input(), l.scene.background, {});
+    double last = 1e9;
+    for (const int n : {1, 2, 4, 8}) {
+        const double e = meanError(l, truth, "adaptive", {{"adaptive-nodes", std::to_string(n)}});
+        EXPECT_LT(e, last) << GetParam() << " N=" << n;
+        last = e;
+        std::cout << "[ measured ] " << GetParam() << " adaptive N=" << n << ": mean abs " << e
+                  << "\n";
+    }
+    EXPECT_LT(last, 0.5 * meanError(l, truth, "wboit")) << GetParam();
 }
 
 // MLAB's error grows with depth complexity: more of the soup's triangles over each pixel,

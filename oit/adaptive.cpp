@@ -1,0 +1,103 @@
+// Adaptive transparency's visibility-function pass (insertion and compression), its
+// compositing pass and resolve (adaptive.h).
+#include "adaptive.h"
+
+namespace oitref {
+
+namespace {
+
+using Targets = AdaptiveStrategy::Targets;
+using Node = Targets::Node;
+
+// Both transparent passes: kBuild adds each fragment to its pixel's visibility function;
+// otherwise each fragment adds its colour times the visibility in front of it.
+template <bool kBuild> struct AdaptiveSink {
+    TileTargets& targets;
+    Targets& at;
+    int nodes;
+
+    bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
+    bool test(int i, const DepthKey& key) const {
+        return precedesWithoutBranches(key, targets.opaque[i]);
+    }
+    template <class F> bool write(int i, const DepthKey& key, const F& f) {
+        if (f.opaque()) return false;
+        add(i, key, f.shaded().premultiplied());
+        return true;
+    }
+    int writeSpan(const UniformSpan& span) {
+        if (span.shaded.opaque()) return 0;
+        const glm::vec4 c = span.shaded.premultiplied();
+        for (int x = span.lo; x <= span.hi; ++x) add(span.local + x, span.key(x), c);
+        return span.size();
+    }
+
+    void add(int i, const DepthKey& key, const glm::vec4& c) {
+        Node* v = &at.nodes[std::size_t(i) * std::size_t(nodes + 1)];
+        int n = at.count[i];
+        if constexpr (kBuild) {
+            int p = n;
+            for (; p > 0 && precedes(key, v[p - 1].key); --p) {
+                v[p] = v[p - 1];
+                v[p].transmittance *= 1.0f - c.a;
+            }
+            v[p] = {key, (p > 0 ? v[p - 1].transmittance : 1.0f) * (1.0f - c.a)};
+            if (++n > nodes) {
+                // The node, other than the last, whose removal changes the area least (the
+                // nearest on a tie).
+                int drop = 0;
+                float least = INFINITY;
+                for (int k = 0; k + 1 < n; ++k) {
+                    const float before = k > 0 ? v[k - 1].transmittance : 1.0f;
+                    const float area =
+                        (before - v[k].transmittance) * (v[k + 1].key.depth - v[k].key.depth);
+                    if (area < least) least = area, drop = k;
+                }
+                std::copy(v + drop + 1, v + n, v + drop);
+                --n;
+            }
+            at.count[i] = std::uint8_t(n);
+        } else {
+            float vis = 1.0f;  // the transmittance of the last node in front of the fragment
+            for (int k = 0; k < n && precedes(v[k].key, key); ++k) vis = v[k].transmittance;
+            at.sum[std::size_t(i)] += c * vis;
+            ++targets.transparentCount[i];
+        }
+    }
+};
+
+}  // namespace
+
+Guarantee adaptiveGuarantee(const StrategyOptions& options) {
+    return {ToleranceClass::ExactWithinLayers, int(options.integer(kAdaptiveNodesOption))};
+}
+
+std::size_t AdaptiveStrategy::bufferBytes() const {
+    return perThreadBytes(sizeof(TileTargets) + std::size_t(TileTargets::kPixels) *
+                                                    (std::size_t(nodes_ + 1) * sizeof(Node) +
+                                                     sizeof(std::uint8_t) + sizeof(glm::vec4)));
+}
+
+void AdaptiveStrategy::renderTile(TileWork& work, Image& out) const {
+    TileTargets& targets = TileTargets::clearedForThisThread(settings_.background);
+    Targets& at = perThreadBuffer<Targets>();
+    const std::size_t pixels = TileTargets::kPixels;
+    at.nodes.resize(pixels * std::size_t(nodes_ + 1));
+    at.count.assign(pixels, 0);
+    at.sum.assign(pixels, glm::vec4(0.0f));
+    OpaquePassSink<false> opaque{targets};
+    work.rasterize(opaque);
+    AdaptiveSink<true> build{targets, at, nodes_};
+    work.rasterize(build);
+    AdaptiveSink<false> composite{targets, at, nodes_};
+    work.rasterize(composite);
+    for (std::size_t i = 0; i < pixels; ++i) {
+        const int n = at.count[i];
+        const float t =
+            n > 0 ? at.nodes[i * std::size_t(nodes_ + 1) + std::size_t(n - 1)].transmittance : 1.0f;
+        targets.color[i] = at.sum[i] + t * targets.color[i];
+    }
+    targets.store(work.rect, out);
+}
+
+}  // namespace oitref
