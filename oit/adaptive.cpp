@@ -43,17 +43,17 @@ template <bool kBuild> struct AdaptiveSink {
             }
             v[p] = {key, (p > 0 ? v[p - 1].transmittance : 1.0f) * (1.0f - c.a)};
             if (++n > nodes) {
-                // The node, other than the last, whose removal changes the area least (the
-                // nearest on a tie).
-                int drop = 0;
+                // Merge the neighbours i, i + 1 whose merge changes the area least: node i
+                // takes i + 1's transmittance, which lowers the curve over [z_i, z_{i+1}).
+                int merge = 0;
                 float least = INFINITY;
                 for (int k = 0; k + 1 < n; ++k) {
-                    const float before = k > 0 ? v[k - 1].transmittance : 1.0f;
-                    const float area =
-                        (before - v[k].transmittance) * (v[k + 1].key.depth - v[k].key.depth);
-                    if (area < least) least = area, drop = k;
+                    const float area = (v[k].transmittance - v[k + 1].transmittance) *
+                                       (v[k + 1].key.depth - v[k].key.depth);
+                    if (area < least) least = area, merge = k;
                 }
-                std::copy(v + drop + 1, v + n, v + drop);
+                v[merge].transmittance = v[merge + 1].transmittance;
+                std::copy(v + merge + 2, v + n, v + merge + 1);
                 --n;
             }
             at.count[i] = std::uint8_t(n);

@@ -2,10 +2,11 @@
 // HPG). Two transparent passes after the opaque one. The first builds each pixel's visibility
 // function, the transmittance vis(z) = prod (1 - a_j) over the fragments j in front of depth z,
 // as a step function of at most N nodes (--adaptive-nodes): a fragment adds a node at its depth
-// and scales the nodes behind it by 1 - a; when the nodes overflow, the one whose removal
-// changes the area under the curve least goes, (t_{i-1} - t_i) (z_{i+1} - z_i) over the window
-// depth z, so that visibility is kept where it changes most. The last node is never removed:
-// it holds the total transmittance, so the coverage stays exact. The second pass composites
+// and scales the nodes behind it by 1 - a; when the nodes overflow, the two neighbours whose
+// merge changes the area under the curve least merge, (t_i - t_{i+1}) (z_{i+1} - z_i) over the
+// window depth z: node i takes node i + 1's transmittance, which lowers the curve between them,
+// so that visibility is kept where it changes most and is never overestimated. The last node
+// keeps the total transmittance, so the coverage stays exact. The second pass composites
 // every fragment, in any order, with the visibility in front of it:
 //   C = sum(c_i a_i vis(z_i)) + vis(behind everything) C_opaque.
 // With at most N transparent surfaces in front of a pixel's nearest opaque one no node is

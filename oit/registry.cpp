@@ -109,8 +109,8 @@ constexpr std::array kStrategies = {
                   "Maule et al. 2013", &hybridGuarantee, false, &makeHybrid, kHybridOptions},
     StrategyEntry{"adaptive",
                   "adaptive transparency: each pixel's visibility function compressed to N nodes "
-                  "(least area change), then every fragment composited with it (--adaptive-nodes; "
-                  "exact within N)",
+                  "(least area change), then every fragment composited with it "
+                  "(--adaptive-nodes; exact within N)",
                   "Salvi et al. 2011", &adaptiveGuarantee, false, &make<AdaptiveStrategy>,
                   kAdaptiveOptions},
     StrategyEntry{"stochastic",
