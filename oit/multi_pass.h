@@ -18,6 +18,7 @@ inline constexpr OptionSpec kPeelLayersOption{
     "0",
     0,
     1 << 20};
+inline constexpr const OptionSpec* kPeelOptions[] = {&kPeelLayersOption};
 
 // Exact when every layer is peeled, approximate with a layer limit.
 Guarantee peelingGuarantee(const StrategyOptions& options);

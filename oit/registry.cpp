@@ -48,8 +48,6 @@ std::unique_ptr<Strategy> makeWeightedAverage(const StrategyOptions&) {
 
 constexpr auto kExact = &fixedGuarantee<ToleranceClass::Exact>;
 constexpr auto kApproximate = &fixedGuarantee<ToleranceClass::Approximate>;
-constexpr const OptionSpec* kWboitOptions[] = {&kWboitWeightOption};
-constexpr const OptionSpec* kPeelOptions[] = {&kPeelLayersOption};
 
 constexpr std::array kStrategies = {
     StrategyEntry{"opaque", "z-buffer only, alpha ignored (exact for opaque scenes)",

@@ -31,6 +31,7 @@ inline constexpr OptionSpec kWboitWeightOption{
     0,
     0,
     wboit::kWeightNames};
+inline constexpr const OptionSpec* kWboitOptions[] = {&kWboitWeightOption};
 
 class WeightedBlendStrategy : public TileTargetsStrategy {
 public:
