@@ -128,7 +128,8 @@ bool StrategyOptions::flag(const OptionSpec& spec) const {
 std::string StrategyOptions::commandLine(std::span<const OptionSpec* const> of) const {
     std::string line;
     for (const auto& [spec, value] : values_) {
-        const auto read = [&](const OptionSpec* o) { return o->name == spec->name; };
+        const std::string_view name = spec->name;  // a structured binding cannot be captured
+        const auto read = [name](const OptionSpec* o) { return o->name == name; };
         if (std::none_of(of.begin(), of.end(), read)) continue;
         if (spec->kind == OptionSpec::Kind::Flag && value == "false") continue;
         line += " --" + std::string(spec->name);
