@@ -4,6 +4,7 @@
 #include "registry.h"
 
 #include "raster/executor.h"
+#include "raster/light_grid_builder.h"
 
 #include <algorithm>
 #include <chrono>
@@ -86,12 +87,10 @@ RenderStats Renderer::render(const FrameInput& input, const glm::vec4& backgroun
 
 LightGridStats Renderer::cullLights(const FrameInput& input) {
     const auto t0 = std::chrono::steady_clock::now();
-    const GridCamera camera{input.view.viewFromWorld, input.view.clipFromView, input.view.width,
-                            input.view.height};
-    lightGrid_.build(*input.lights, camera, options_.lightGrid,
-                     [this](std::size_t count, const std::function<void(std::size_t)>& body) {
-                         executor_->parallelFor(count, body);
-                     });
+    buildLightGrid(lightGrid_, *input.lights, input.view, options_.lightGrid,
+                   [this](std::size_t count, const std::function<void(std::size_t)>& body) {
+                       executor_->parallelFor(count, body);
+                   });
     LightGridStats s;
     s.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     s.culling = options_.lightGrid.culling;

@@ -4,7 +4,8 @@
 // numbered. The shade-compositing pass then lights each fragment with the lights of its cell
 // (LightCell) instead of all of them (§4.4).
 //
-// Two builders, both conservative:
+// The grid is what shading reads; raster/light_grid_builder.h builds it for the pipeline's
+// View, with two builders, both conservative:
 //   Raster   - seed 000's: each light's proxy (a polyhedron around its sphere) is clipped at
 //              the near plane and rasterized conservatively at cell resolution (Fig. 8b: every
 //              cell the polygon overlaps at all), setting the light's bit with an atomic OR.
@@ -31,7 +32,6 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
-#include <functional>
 #include <string_view>
 #include <vector>
 
@@ -50,13 +50,6 @@ struct LightGridSettings {
     LightCulling culling = LightCulling::None;
     int cellSize = 16;    // pixels per cell side
     int depthSlices = 0;  // 0: a 2D grid; else slices of view depth per cell (at most 64)
-};
-
-// The camera the grid is built for: the pipeline's matrices and viewport (raster/mesh.h View).
-struct GridCamera {
-    glm::mat4 viewFromWorld{1.0f};
-    glm::mat4 clipFromView{1.0f};
-    int width = 0, height = 0;
 };
 
 // The lights of one cell (of one depth slice of it), visited as LightSet::forEachSample visits
@@ -90,17 +83,7 @@ struct LightCell {
 
 class LightGrid {
 public:
-    // Calls body(i) for i in [0, count), possibly concurrently (the pipeline's Executor).
-    using ParallelFor =
-        std::function<void(std::size_t count, const std::function<void(std::size_t)>& body)>;
-
-    // Culls and bins `lights` (kept by pointer: it must outlive the grid's use) for `camera`,
-    // one light per parallelFor item (one after another when it is empty). The bits are set
-    // with atomic ORs, so the grid is the same whatever the order. Throws
-    // std::invalid_argument for cells outside 1-1024 pixels or more than 64 depth slices.
-    void build(const LightSet& lights, const GridCamera& camera, const LightGridSettings& settings,
-               const ParallelFor& parallelFor = {});
-
+    // An empty grid: no cells (raster/light_grid_builder.h buildLightGrid fills it).
     int cellsX() const { return cellsX_; }
     int cellsY() const { return cellsY_; }
     int cellSize() const { return cellSize_; }
@@ -130,32 +113,12 @@ public:
     int lightsInSlice(int cx, int cy, int slice) const;
 
 private:
-    struct Sphere {
-        glm::dvec3 centre;
-        double radius;  // 0: unbounded
-    };
-    // A light being binned, and the depth slices its sphere meets.
-    struct Target {
-        std::uint32_t light;
-        int firstSlice, lastSlice;
-    };
-    void binRaster(const Target& t, const Sphere& s);
-    bool binAnalytic(const Target& t, const Sphere& s);
-    void rasterizeConservative(const Target& t, const std::vector<glm::dvec2>& polygon);
-    glm::dvec2 toCells(const glm::dvec4& clip) const;
-    void setRect(const Target& t, int x0, int y0, int x1, int y1);
-    void setBit(const Target& t, int cx, int cy);
-    void setSlices(int requested);
-    double windowDepth(double distance) const;  // of a point at this view distance
-    Target target(std::uint32_t light, const Sphere& s) const;
+    friend class LightGridBuilder;
 
     const LightSet* lights_ = nullptr;
     int cellsX_ = 0, cellsY_ = 0, cellSize_ = 1, layers_ = 0;
-    int width_ = 0, height_ = 0;
     int slices_ = 1;
     std::vector<float> sliceStarts_;  // window depth where each slice starts
-    glm::dmat4 viewFromWorld_{1.0}, clipFromView_{1.0};
-    double viewScale_ = 1.0;  // how much viewFromWorld lengthens a radius (lengthScale)
     std::vector<std::uint32_t> local_;
     // Cell-major, then slice: words_[(cell * slices + slice) * layers + light / 32].
     std::vector<std::uint32_t> words_;

@@ -5,7 +5,7 @@
 // zero) means the strategy, the reference or the scene changed; update a row only when that
 // change is intended. Sorted by scene (the test's order), then strategy (the registry's), the
 // defaults first; one row a line.
-// docs/error-tables.md has the same figures at 256x256.
+// docs/error-tables.md has the same measures at 256x256.
 #pragma once
 
 namespace oitref {

@@ -1,7 +1,8 @@
-// The light grid (shading/light_grid.h): both builders are conservative, checked exhaustively
-// at small resolutions: for every pixel centre's ray and every light, if the ray passes through
-// the light's sphere in front of the near plane (where the light's radiance is non-zero), the
-// light's bit is set in the pixel's cell.
+// The light grid (shading/light_grid.h, built by raster/light_grid_builder.h): both builders are
+// conservative, checked exhaustively at small resolutions: for every pixel centre's ray and every
+// light, if the ray passes through the light's sphere in front of the near plane (where the light's
+// radiance is non-zero), the light's bit is set in the pixel's cell.
+#include "raster/light_grid_builder.h"
 #include "shading/light_grid.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -16,7 +17,7 @@ namespace {
 
 struct Case {
     std::string name;
-    GridCamera camera;
+    View camera;
     double near = 0, far = 0;  // along the view axis, for the ray's extent
     bool orthographic = false;
 };
@@ -112,7 +113,7 @@ TEST_P(Conservative, EveryLightThatReachesAPixelHasItsBit) {
          {perspective(width, height), offCentre(width, height), orthographic(width, height)}) {
         for (const int cellSize : {1, 8, 16}) {
             LightGrid grid;
-            grid.build(lights, c.camera, {GetParam(), cellSize});
+            buildLightGrid(grid, lights, c.camera, {GetParam(), cellSize});
             ASSERT_EQ(grid.layers(), int((grid.gridLights() + 31) / 32));
             int lit = 0, missing = 0;
             for (int y = 0; y < height; ++y)
@@ -151,7 +152,7 @@ TEST_P(ConservativeInDepth, EveryLitPointHasItsBitInItsSlice) {
     const LightSet lights = randomLights(11, 200);
     for (const Case& c : {perspective(width, height), orthographic(width, height)}) {
         LightGrid grid;
-        grid.build(lights, c.camera, {GetParam(), 8, 24});
+        buildLightGrid(grid, lights, c.camera, {GetParam(), 8, 24});
         ASSERT_EQ(grid.slices(), 24) << c.name;
         const glm::dmat4 clipFromWorld =
             glm::dmat4(c.camera.clipFromView) * glm::dmat4(c.camera.viewFromWorld);
@@ -217,7 +218,7 @@ TEST(LightGrid, CullsAndNumbersOnlyVisibleLights) {
     lights.points.push_back({glm::vec3(0.0f, 0.0f, -100.0f), glm::vec3(1.0f), 1.0f, 1.0f});  // far
     for (const LightCulling culling : {LightCulling::Raster, LightCulling::Analytic}) {
         LightGrid grid;
-        grid.build(lights, c.camera, {culling, 8});
+        buildLightGrid(grid, lights, c.camera, {culling, 8});
         EXPECT_EQ(grid.gridLights(), 40u) << lightCullingName(culling);
         EXPECT_EQ(grid.layers(), 2);
         int bits = 0, most = 0;
@@ -232,7 +233,7 @@ TEST(LightGrid, CullsAndNumbersOnlyVisibleLights) {
         EXPECT_LT(most, 12) << lightCullingName(culling);
     }
     LightGrid none;
-    none.build(lights, c.camera, {LightCulling::None, 8});
+    buildLightGrid(none, lights, c.camera, {LightCulling::None, 8});
     EXPECT_EQ(none.lightsInCell(3, 5), 40);
 }
 
@@ -240,10 +241,11 @@ TEST(LightGrid, RejectsAbsurdSettings) {
     const Case c = perspective(32, 32);
     const LightSet lights = randomLights(3, 10);
     LightGrid grid;
-    EXPECT_THROW(grid.build(lights, c.camera, {LightCulling::Raster, 0}), std::invalid_argument);
-    EXPECT_THROW(grid.build(lights, c.camera, {LightCulling::Raster, 16, 65}),
+    EXPECT_THROW(buildLightGrid(grid, lights, c.camera, {LightCulling::Raster, 0}),
                  std::invalid_argument);
-    EXPECT_NO_THROW(grid.build(lights, c.camera, {LightCulling::Raster, 16, 64}));
+    EXPECT_THROW(buildLightGrid(grid, lights, c.camera, {LightCulling::Raster, 16, 65}),
+                 std::invalid_argument);
+    EXPECT_NO_THROW(buildLightGrid(grid, lights, c.camera, {LightCulling::Raster, 16, 64}));
 }
 
 // A cell visits its lights as LightSet does all of them: local lights in ascending order, then
@@ -256,7 +258,7 @@ TEST(LightGrid, CellVisitsItsLightsInTheSetsOrder) {
             {glm::vec3(0.01f * float(i), 0.0f, 0.0f), glm::vec3(1.0f), float(i + 1), 50.0f});
     lights.directionals.push_back({glm::vec3(0, -1, 0), glm::vec3(1.0f), 1000.0f});
     LightGrid grid;
-    grid.build(lights, c.camera, {LightCulling::Analytic, 16});
+    buildLightGrid(grid, lights, c.camera, {LightCulling::Analytic, 16});
     std::vector<float> seen, all;
     grid.cellAt(1, 1).forEachSample(glm::vec3(0.0f),
                                     [&](const LightSample& s) { seen.push_back(s.radiance.x); });
