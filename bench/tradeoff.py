@@ -13,6 +13,7 @@ The CSV has every point; one SVG per scene plots mean abs error (log) against me
 (log) and against frame time, a line through each parameter sweep. Times are comparable only
 within one run on one machine."""
 import argparse
+import colorsys
 import math
 import os
 import subprocess
@@ -63,24 +64,32 @@ def points(args):
     return result
 
 
-COLOURS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
-           "#7f7f7f", "#bcbd22", "#17becf"]
+def colours(n):
+    """n distinguishable colours: hues evenly around the circle, alternately dark and light."""
+    result = []
+    for i in range(n):
+        r, g, b = colorsys.hsv_to_rgb(i / n, 0.8, 0.55 if i % 2 else 0.85)
+        result.append(f"#{int(r * 255):02x}{int(g * 255):02x}{int(b * 255):02x}")
+    return result
 
 
 def write_svg(scene, pts, path):
-    """Two panels: error against memory per pixel, and against frame time; log axes."""
-    w, h, pad, gap = 1100, 460, 60, 60
-    panel = (w - 2 * pad - gap) / 2
+    """Two panels: error against memory per pixel, and against frame time; log axes; a legend
+    at the right. Exact results (error at rounding level) sit on the bottom line."""
+    w, h, pad, gap, legend = 1240, 480, 60, 60, 170
+    panel = (w - 2 * pad - gap - legend) / 2
     floor = 1e-7  # an exact strategy's error is rounding: drawn at the bottom
     errs = [max(p["mean"], floor) for p in pts]
     lo_e, hi_e = math.log10(min(errs)), math.log10(max(errs))
     parts = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" '
              'font-family="sans-serif" font-size="11">',
              f'<rect width="{w}" height="{h}" fill="white"/>',
-             f'<text x="{w / 2}" y="18" text-anchor="middle" font-size="14">{scene}: mean abs '
-             'error against memory per pixel and frame time</text>']
+             f'<text x="{(w - legend) / 2}" y="18" text-anchor="middle" font-size="14">{scene}: '
+             'mean abs error against memory per pixel and frame time (1e-7: exact)</text>']
+    names = sorted({p["strategy"] for p in pts})
+    palette = dict(zip(names, colours(len(names))))
     for k, (key, label, log) in enumerate([("bytes", "bytes per pixel (log)", True),
-                                           ("ms", "ms per frame", False)]):
+                                           ("ms", "ms per frame (log)", True)]):
         x0 = pad + k * (panel + gap)
         vals = [p[key] for p in pts]
         lo_x = math.log10(min(vals)) if log else 0.0
@@ -105,11 +114,12 @@ def write_svg(scene, pts, path):
             y = h - pad - (h - 2 * pad) * (t - lo_e) / max(hi_e - lo_e, 1e-9)
             if pad <= y <= h - pad:
                 parts.append(f'<text x="{x0 - 4}" y="{y + 4}" text-anchor="end">1e{t}</text>')
-        names = sorted({p["strategy"] for p in pts})
         for i, name in enumerate(names):
-            colour = COLOURS[i % len(COLOURS)]
+            colour = palette[name]
             series = [p for p in pts if p["strategy"] == name]
-            sweep = sorted((p for p in series if p["option"]), key=lambda p: p[key])
+            # In the order of the parameter, so that each panel's line follows the sweep.
+            sweep = sorted((p for p in series if p["option"]),
+                           key=lambda p: float(p["option"].split("=")[1]))
             if len(sweep) > 1:
                 line = " ".join(f"{x:.1f},{y:.1f}" for x, y in map(xy, sweep))
                 parts.append(f'<polyline points="{line}" fill="none" stroke="{colour}"/>')
@@ -119,8 +129,9 @@ def write_svg(scene, pts, path):
                              f'<title>{name} {p["option"]}: {p["mean"]:.3g}, {p[key]:.3g}'
                              '</title></circle>')
             if k == 1:
-                parts.append(f'<text x="{w - pad + 4}" y="{pad + 12 * i}" fill="{colour}" '
-                             f'font-size="10">{name}</text>')
+                parts.append(f'<circle cx="{w - legend + 10}" cy="{pad + 14 * i - 4}" r="4" '
+                             f'fill="{colour}"/><text x="{w - legend + 18}" y="{pad + 14 * i}" '
+                             f'font-size="11">{name}</text>')
     parts.append("</svg>")
     with open(path, "w") as f:
         f.write("\n".join(parts) + "\n")
