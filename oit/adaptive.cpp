@@ -11,26 +11,9 @@ using Node = Targets::Node;
 
 // Both transparent passes: kBuild adds each fragment to its pixel's visibility function;
 // otherwise each fragment adds its colour times the visibility in front of it.
-template <bool kBuild> struct AdaptiveSink {
-    TileTargets& targets;
+template <bool kBuild> struct AdaptiveSink : TransparentFragmentSink<AdaptiveSink<kBuild>> {
     Targets& at;
     int nodes;
-
-    bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
-    bool test(int i, const DepthKey& key) const {
-        return precedesWithoutBranches(key, targets.opaque[i]);
-    }
-    template <class F> bool write(int i, const DepthKey& key, const F& f) {
-        if (f.opaque()) return false;
-        add(i, key, f.shaded().premultiplied());
-        return true;
-    }
-    int writeSpan(const UniformSpan& span) {
-        if (span.shaded.opaque()) return 0;
-        const glm::vec4 c = span.shaded.premultiplied();
-        for (int x = span.lo; x <= span.hi; ++x) add(span.local + x, span.key(x), c);
-        return span.size();
-    }
 
     void add(int i, const DepthKey& key, const glm::vec4& c) {
         Node* v = &at.nodes[std::size_t(i) * std::size_t(nodes + 1)];
@@ -61,7 +44,7 @@ template <bool kBuild> struct AdaptiveSink {
             float vis = 1.0f;  // the transmittance of the last node in front of the fragment
             for (int k = 0; k < n && precedes(v[k].key, key); ++k) vis = v[k].transmittance;
             at.sum[std::size_t(i)] += c * vis;
-            ++targets.transparentCount[i];
+            ++this->targets.transparentCount[i];
         }
     }
 };
@@ -87,9 +70,9 @@ void AdaptiveStrategy::renderTile(TileWork& work, Image& out) const {
     at.sum.assign(pixels, glm::vec4(0.0f));
     OpaquePassSink<false> opaque{targets};
     work.rasterize(opaque);
-    AdaptiveSink<true> build{targets, at, nodes_};
+    AdaptiveSink<true> build{{targets}, at, nodes_};
     work.rasterize(build);
-    AdaptiveSink<false> composite{targets, at, nodes_};
+    AdaptiveSink<false> composite{{targets}, at, nodes_};
     work.rasterize(composite);
     for (std::size_t i = 0; i < pixels; ++i) {
         const int n = at.count[i];

@@ -103,6 +103,31 @@ template <class Blend, bool kDepthWrite = false> struct BlendPassSink {
     }
 };
 
+// The transparent pass of a strategy that takes each transparent fragment in front of the
+// opaque surface as a pixel, its depth key and its premultiplied colour: Derived::add(i, key,
+// colour) does the strategy's work (a k-buffer insertion, an accumulation ...). A run of a
+// uniform triangle calls add at each of its pixels.
+template <class Derived> struct TransparentFragmentSink {
+    TileTargets& targets;
+
+    bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
+    bool test(int i, const DepthKey& key) const {
+        return precedesWithoutBranches(key, targets.opaque[i]);
+    }
+    template <class F> bool write(int i, const DepthKey& key, const F& f) {
+        if (f.opaque()) return false;
+        static_cast<Derived&>(*this).add(i, key, f.shaded().premultiplied());
+        return true;
+    }
+    int writeSpan(const UniformSpan& span) {
+        if (span.shaded.opaque()) return 0;
+        const glm::vec4 c = span.shaded.premultiplied();
+        for (int x = span.lo; x <= span.hi; ++x)
+            static_cast<Derived&>(*this).add(span.local + x, span.key(x), c);
+        return span.size();
+    }
+};
+
 // The frame settings and memory accounting of the strategies that render into TileTargets.
 class TileTargetsStrategy : public Strategy {
 public:

@@ -14,30 +14,14 @@ using Entry = KBufferTargets::Entry;
 
 // The k-buffer pass with overflow policy P: sorted insertion into the pixel's slots, then, when
 // they hold K + 1, the policy brings them back to K.
-template <KBufferOverflow P> struct KBufferSink {
-    TileTargets& targets;
+template <KBufferOverflow P> struct KBufferSink : TransparentFragmentSink<KBufferSink<P>> {
     KBufferTargets& kb;
     int k;
     std::uint64_t overflowed = 0;
 
-    bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
-    bool test(int i, const DepthKey& key) const {
-        return precedesWithoutBranches(key, targets.opaque[i]);
-    }
-    template <class F> bool write(int i, const DepthKey& key, const F& f) {
-        if (f.opaque()) return false;
-        insert(i, key, f.shaded().premultiplied());
-        return true;
-    }
-    int writeSpan(const UniformSpan& span) {
-        if (span.shaded.opaque()) return 0;
-        const glm::vec4 color = span.shaded.premultiplied();
-        for (int x = span.lo; x <= span.hi; ++x) insert(span.local + x, span.key(x), color);
-        return span.size();
-    }
-
-    void insert(int i, const DepthKey& key, const glm::vec4& color) {
-        ++targets.transparentCount[i];
+    void add(int i, const DepthKey& key, const glm::vec4& color) {
+        TileTargets& tile = this->targets;
+        ++tile.transparentCount[i];
         Entry* e = &kb.entries[std::size_t(i) * std::size_t(k + 1)];
         int n = kb.count[i];
         int j = n;
@@ -49,7 +33,7 @@ template <KBufferOverflow P> struct KBufferSink {
         }
         ++overflowed;
         if constexpr (P == KBufferOverflow::TailBlend)
-            targets.color[i] = compositing::over(e[k].color, targets.color[i]);
+            tile.color[i] = compositing::over(e[k].color, tile.color[i]);
         if constexpr (P == KBufferOverflow::TailAverage) {
             kb.tailSum[i] += e[k].color;
             ++kb.tailCount[i];
@@ -110,7 +94,7 @@ void KBufferStrategy::renderTile(TileWork& work, Image& out) const {
     OpaquePassSink<false> opaque{targets};
     work.rasterize(opaque);
     const auto pass = [&](auto policy) {
-        KBufferSink<decltype(policy)::value> sink{targets, kb, k_};
+        KBufferSink<decltype(policy)::value> sink{{targets}, kb, k_};
         work.rasterize(sink);
         overflowed_[std::size_t(work.tileIndex)] = sink.overflowed;
     };

@@ -50,27 +50,10 @@ glm::ivec2 pixelOf(const TileRect& rect, int local) {
 
 // Both transparent passes: kDepth keeps each covered sample's nearest fragment; otherwise each
 // fragment adds its colour times its estimated visibility, and its (1 - alpha) to the product.
-template <bool kDepth> struct StochasticSink {
-    TileTargets& targets;
+template <bool kDepth> struct StochasticSink : TransparentFragmentSink<StochasticSink<kDepth>> {
     Targets& st;
     const TileRect& rect;
     int samples;
-
-    bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
-    bool test(int i, const DepthKey& key) const {
-        return precedesWithoutBranches(key, targets.opaque[i]);
-    }
-    template <class F> bool write(int i, const DepthKey& key, const F& f) {
-        if (f.opaque()) return false;
-        add(i, key, f.shaded().premultiplied());
-        return true;
-    }
-    int writeSpan(const UniformSpan& span) {
-        if (span.shaded.opaque()) return 0;
-        const glm::vec4 c = span.shaded.premultiplied();
-        for (int x = span.lo; x <= span.hi; ++x) add(span.local + x, span.key(x), c);
-        return span.size();
-    }
 
     void add(int i, const DepthKey& key, const glm::vec4& c) {
         DepthKey* depth = &st.sampleDepth[std::size_t(i) * std::size_t(samples)];
@@ -87,7 +70,7 @@ template <bool kDepth> struct StochasticSink {
             st.accum[std::size_t(i)] += c * vis;
             st.accumAlpha[std::size_t(i)] += c.a * vis;
             st.transmittance[std::size_t(i)] *= 1.0f - c.a;
-            ++targets.transparentCount[i];
+            ++this->targets.transparentCount[i];
         }
     }
 };
@@ -110,9 +93,9 @@ void StochasticStrategy::renderTile(TileWork& work, Image& out) const {
     st.transmittance.assign(pixels, 1.0f);
     OpaquePassSink<false> opaque{targets};
     work.rasterize(opaque);
-    StochasticSink<true> depth{targets, st, work.rect, samples_};
+    StochasticSink<true> depth{{targets}, st, work.rect, samples_};
     work.rasterize(depth);
-    StochasticSink<false> accumulate{targets, st, work.rect, samples_};
+    StochasticSink<false> accumulate{{targets}, st, work.rect, samples_};
     work.rasterize(accumulate);
     for (std::size_t i = 0; i < pixels; ++i) {
         const float t = st.transmittance[i];

@@ -6,28 +6,12 @@ namespace oitref {
 namespace {
 
 // Adds each transparent fragment in front of the opaque surface to its pixel's sum and count.
-struct SumSink {
-    TileTargets& targets;
+struct SumSink : TransparentFragmentSink<SumSink> {
     std::array<glm::vec4, TileTargets::kPixels>& sum;
 
-    bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
-    bool test(int i, const DepthKey& key) const {
-        return precedesWithoutBranches(key, targets.opaque[i]);
-    }
-    template <class F> bool write(int i, const DepthKey&, const F& f) {
-        if (f.opaque()) return false;
-        sum[i] += f.shaded().premultiplied();
+    void add(int i, const DepthKey&, const glm::vec4& c) {
+        sum[std::size_t(i)] += c;
         ++targets.transparentCount[i];
-        return true;
-    }
-    int writeSpan(const UniformSpan& span) {
-        if (span.shaded.opaque()) return 0;
-        const glm::vec4 c = span.shaded.premultiplied();
-        for (int x = span.lo; x <= span.hi; ++x) {
-            sum[span.local + x] += c;
-            ++targets.transparentCount[span.local + x];
-        }
-        return span.size();
     }
 };
 
@@ -39,7 +23,7 @@ void WeightedAverageStrategy::renderTile(TileWork& work, Image& out) const {
     sums.sum.fill(glm::vec4(0.0f));
     OpaquePassSink<false> opaque{targets};
     work.rasterize(opaque);
-    SumSink sink{targets, sums.sum};
+    SumSink sink{{targets}, sums.sum};
     work.rasterize(sink);
     for (int i = 0; i < TileTargets::kPixels; ++i)
         targets.color[i] = resolve_ == Resolve::Sum
