@@ -1,0 +1,265 @@
+// The A-buffer's geometry pass (abuffer_strategy.cpp's ABufferStrategy runs it): each
+// fragment routed by its alpha to the G-buffer (depth test and write) or, past manual
+// conservative Z-cull, into its pixel's list by the variant's insertion (seed 000 Fig. 6
+// submit_fragment); the per-tile counters it keeps; the blocks the tile-parallel mode runs a
+// tile in. Internal to the A-buffer strategy: included by abuffer_strategy.cpp only.
+#pragma once
+
+#include "abuffer_insert.h"
+#include "abuffer_storage.h"
+#include "abuffer_strategy.h"
+
+#include "raster/limits.h"
+#include "raster/tile_rasterizer.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <vector>
+
+namespace oitref::abuffer {
+
+// Counters of one tile (summed over the threads that worked on it in the contended mode).
+struct TileCounters {
+    std::uint64_t generated = 0, zCulled = 0, opaqueWritten = 0, stored = 0, saturated = 0;
+    std::uint64_t overflow = 0, steps = 0, retries = 0, abandoned = 0, arrayDropped = 0;
+    std::uint64_t pixelsBeyondArray = 0;  // post-sort lists longer than the array
+    std::uint64_t surfacesStored = 0;     // stored fragments whose record holds their surface
+    std::uint64_t composited = 0, maxList = 0, pagesWanted = 0, maxBlockPages = 0;
+    std::uint64_t insertNs = 0, resolveNs = 0;
+
+    void add(const TileCounters& o, bool atomically) {
+        const auto sum = [atomically](std::uint64_t& to, std::uint64_t v) {
+            if (atomically)
+                std::atomic_ref(to).fetch_add(v, std::memory_order_relaxed);
+            else
+                to += v;
+        };
+        sum(generated, o.generated);
+        sum(zCulled, o.zCulled);
+        sum(opaqueWritten, o.opaqueWritten);
+        sum(stored, o.stored);
+        sum(saturated, o.saturated);
+        sum(overflow, o.overflow);
+        sum(steps, o.steps);
+        sum(retries, o.retries);
+        sum(abandoned, o.abandoned);
+        sum(arrayDropped, o.arrayDropped);
+        sum(pixelsBeyondArray, o.pixelsBeyondArray);
+        sum(surfacesStored, o.surfacesStored);
+        sum(composited, o.composited);
+        sum(pagesWanted, o.pagesWanted);
+        sum(insertNs, o.insertNs);
+        sum(resolveNs, o.resolveNs);
+        const auto max = [atomically](std::uint64_t& to, std::uint64_t v) {
+            if (atomically) {
+                std::atomic_ref ref(to);
+                std::uint64_t seen = ref.load(std::memory_order_relaxed);
+                while (seen < v && !ref.compare_exchange_weak(seen, v)) {
+                }
+            } else {
+                to = std::max(to, v);
+            }
+        };
+        max(maxList, o.maxList);
+        max(maxBlockPages, o.maxBlockPages);
+    }
+};
+
+std::uint64_t nsSince(std::chrono::steady_clock::time_point t0) {
+    return std::uint64_t(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0)
+            .count());
+}
+
+// Which of the two merge2 lists a fragment joins: a multiplicative hash of its triangle, so
+// that neighbouring triangles (the two halves of a quad) land in different lists.
+int listOf(std::uint32_t triangle) {
+    return int((triangle * 0x9E3779B1u) >> 31);
+}
+
+// a < b where both are atomic in the contended mode: keeps the smaller key.
+template <bool kAtomic> void lowerKey(FragmentKey& slot, FragmentKey key) {
+    if constexpr (kAtomic) {
+        std::atomic_ref ref(slot);
+        FragmentKey seen = ref.load(std::memory_order_relaxed);
+        while (key < seen && !ref.compare_exchange_weak(seen, key, std::memory_order_relaxed)) {
+        }
+    } else {
+        slot = std::min(slot, key);
+    }
+}
+
+template <bool kAtomic> FragmentKey loadKey(FragmentKey& slot) {
+    if constexpr (kAtomic)
+        return std::atomic_ref(slot).load(std::memory_order_relaxed);
+    else
+        return slot;
+}
+
+// The geometry pass of one tile (or one thread's share of it): seed 000 Fig. 6's
+// submit_fragment. kContended: other threads write the same pixels at the same time.
+template <ABufferVariant V, bool kContended> struct GeometrySink {
+    const ABufferView storage;
+    const int tile;
+    const int localBase;  // tile-local index of the rasterized rectangle's first pixel
+    const float saturation;
+    PoolCursor cursor;
+    InsertCounters insert;
+    TileCounters counters;
+
+    bool accepts(Opacity) const { return true; }
+
+    // Manual conservative Z-cull, before the material runs: depth alone against the cull
+    // depth (the G-buffer's, or a saturated fragment's). Equal depths pass; write() orders them.
+    bool test(int local, const DepthKey& key) {
+        const FragmentKey cull =
+            loadKey<kContended>(storage.cullKey(ABufferStorage::slot(tile, localBase + local)));
+        return depthBits(key.depth) <= std::uint32_t(cull >> 32);
+    }
+
+    template <class F> bool write(int local, const DepthKey& depthKey, const F& f) {
+        const std::size_t slot = ABufferStorage::slot(tile, localBase + local);
+        const FragmentKey key = fragmentKey(depthKey.depth, f.triangle);
+        if (key >= loadKey<kContended>(storage.cullKey(slot))) {
+            ++counters.zCulled;
+            return false;
+        }
+        // Float by float: the material wrote the surface as scalars, and the 16-byte loads of a
+        // struct copy could not take them from the store buffer, so each waited for the record
+        // stores ahead of it to reach the cache (stage 1 129 -> 99 ms on planes-16).
+        static_assert(sizeof(Surface) == 12 * sizeof(float));
+        const float* from = &f.surface.baseColor.x;
+        if (f.opaque())
+            return writeOpaque(slot, key, [&f, from](StoredSurface& s) {
+                float* to = &s.surface.baseColor.x;
+#pragma GCC unroll 12
+                for (int k = 0; k < 12; ++k) to[k] = from[k];
+                s.position = f.input.worldPosition;
+                s.triangle = f.triangle;
+            });
+        const ABufferView& view = storage;
+        const auto record = [&f, from, view](std::uint32_t r) {
+            RecordHead& head = view.record(r);
+            head.triangle = f.triangle;
+            head.alpha = f.surface.alpha;
+            if (f.uniformSurface) return;
+            // The Surface without its alpha (floats 0-2 and 4-11), then the position.
+            float* to = &view.recordSurface(r).baseColor.x;
+#pragma GCC unroll 3
+            for (int k = 0; k < 3; ++k) to[k] = from[k];
+#pragma GCC unroll 8
+            for (int k = 4; k < 12; ++k) to[k - 1] = from[k];
+            view.recordSurface(r).position = f.input.worldPosition;
+        };
+        InsertResult r;
+        if constexpr (V.insertion == ListInsertion::PushFront) {
+            r = pushFront<kContended>(storage, storage.head(slot, 0), key, record, cursor);
+        } else if constexpr (V.backPointer) {
+            r = insertWithTail<kContended>(storage, storage.head(slot, 0), storage.tail(slot), key,
+                                           record, cursor, insert);
+        } else if constexpr (V.insertion == ListInsertion::LockFree) {
+            const int list = V.lists == 2 ? listOf(f.triangle) : 0;
+            r = insertSorted<kContended, V.earlyTermination>(storage, storage.head(slot, list), key,
+                                                             record, cursor, saturation, insert);
+        } else if constexpr (kContended) {
+            const PixelLock lock(storage.lock(slot));
+            r = insertSorted<false, V.earlyTermination>(storage, storage.head(slot, 0), key, record,
+                                                        cursor, saturation, insert);
+        } else {
+            r = insertSorted<false, V.earlyTermination>(storage, storage.head(slot, 0), key, record,
+                                                        cursor, saturation, insert);
+        }
+        switch (r) {
+        case InsertResult::Stored:
+            counters.surfacesStored += f.uniformSurface ? 0 : 1;
+            if constexpr (kContended)
+                std::atomic_ref(storage.listLength(slot)).fetch_add(1, std::memory_order_relaxed);
+            else
+                ++storage.listLength(slot);
+            return true;
+        case InsertResult::Saturated:
+            // Seed 000 Fig. 6: instead of just discarding, write the depth, so that later
+            // fragments behind it are culled before insertion and allocate nothing.
+            ++counters.saturated;
+            lowerKey<kContended>(storage.cullKey(slot), key);
+            return false;
+        case InsertResult::Overflow: ++counters.overflow; return false;
+        }
+        return false;
+    }
+
+    // The G-buffer: depth test and write. In the contended mode the key and the surface must
+    // change together, under the pixel's lock.
+    template <class Fill> bool writeOpaque(std::size_t slot, FragmentKey key, const Fill& fill) {
+        const auto update = [&] {
+            if (key >= storage.opaqueKey(slot)) return false;
+            storage.opaqueKey(slot) = key;
+            fill(storage.opaqueSurface(slot));
+            lowerKey<kContended>(storage.cullKey(slot), key);
+            return true;
+        };
+        bool written;
+        if constexpr (kContended) {
+            const PixelLock lock(storage.lock(slot));
+            written = update();
+        } else {
+            written = update();
+        }
+        counters.opaqueWritten += written ? 1 : 0;
+        return written;
+    }
+};
+
+// The pool pages this thread claimed in the storage's current pass (PoolCursor::reuse). Safe
+// because a tile runs on one thread from start to end and starts no nested parallel work.
+std::vector<std::uint32_t>& workerPages(const ABufferStorage& storage) {
+    thread_local std::uint64_t pass = 0;
+    thread_local std::vector<std::uint32_t> pages;
+    if (pass != storage.pass()) {
+        pass = storage.pass();
+        pages.clear();
+    }
+    return pages;
+}
+
+// The tile-parallel mode runs a tile block by block, the geometry pass of a block and then its
+// shade-compositing pass, so that the resolve finds the block's records in L2 (16x16 pixels of
+// 64 layers are 1.2 MB of records, a 64x64 tile 19 MB): planes-64 stage 2 432 -> 239 ms.
+constexpr int kBlockSize = std::min(16, limits::kTileSize);
+constexpr int kBlocksPerSide = limits::kTileSize / kBlockSize;
+
+// A tile's triangles by the blocks their bounding boxes touch, in submission order.
+class BlockBins {
+public:
+    void fill(const TileWork& work) {
+        for (std::vector<std::uint32_t>& list : lists_) list.clear();
+        const TileRect& r = work.rect;
+        for (const std::uint32_t i : work.triangles) {
+            const SetupTriangle& t = work.frame->triangles[i];
+            const int x0 = std::max(t.minX, r.x0), x1 = std::min(t.maxX, r.x1 - 1);
+            const int y0 = std::max(t.minY, r.y0), y1 = std::min(t.maxY, r.y1 - 1);
+            if (x0 > x1 || y0 > y1) continue;
+            for (int by = (y0 - r.y0) / kBlockSize; by <= (y1 - r.y0) / kBlockSize; ++by)
+                for (int bx = (x0 - r.x0) / kBlockSize; bx <= (x1 - r.x0) / kBlockSize; ++bx)
+                    lists_[std::size_t(by * kBlocksPerSide + bx)].push_back(i);
+        }
+    }
+    std::span<const std::uint32_t> block(int bx, int by) const {
+        return lists_[std::size_t(by * kBlocksPerSide + bx)];
+    }
+
+private:
+    std::array<std::vector<std::uint32_t>, kBlocksPerSide * kBlocksPerSide> lists_;
+};
+
+// False when no material of the frame can give a transparent fragment: the A-buffer path is
+// then left out (no list heads to clear or walk), seed 000's "path removed" case.
+bool mayBeTransparent(const FrameGeometry& frame) {
+    return std::any_of(frame.materials.begin(), frame.materials.end(), [](const Material& m) {
+        return opacityOf(base(m)) != Opacity::AlwaysOpaque;
+    });
+}
+
+}  // namespace oitref::abuffer
