@@ -11,6 +11,8 @@ import argparse
 import subprocess
 import sys
 
+from validate_table import validate
+
 SCENES = ["planes", "planes:order=f2b", "cyclic-triangles", "intersecting", "three-objects",
           "three-objects:two_sided=true", "half-moon", "three-meshes-pan", "wide", "deep",
           "deep-occluded", "particles", "particles:smoke_z=-1", "particles-approach", "engine", "atrium",
@@ -30,22 +32,6 @@ def strategies(oitref):
     return ids
 
 
-def validate(oitref, scene, strategies, size, threads, extra):
-    out = subprocess.run([oitref, "validate", "--scene", scene, "--width", str(size), "--height",
-                          str(size), "--threads", str(threads), "--strategy", "all"] + extra,
-                         capture_output=True, text=True)
-    if out.returncode not in (0, 3):
-        sys.exit(f"validate {scene} failed: {out.stderr}")
-    rows = {}
-    for line in out.stdout.splitlines():
-        f = line.split()
-        if len(f) >= 12 and f[0] in strategies:
-            rows[f[0]] = {"class": f[1], "max": float(f[2]), "mean": float(f[3]),
-                          "rmse": float(f[4]), "psnr": f[5], "over255": float(f[6]),
-                          "ms": float(f[8]), "bytes": float(f[10]), "result": f[11]}
-    return rows
-
-
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--oitref", default="build/app/oitref")
@@ -63,7 +49,7 @@ def main():
           "`stochastic` 16 samples.\n")
     ids = strategies(args.oitref)
     for scene in args.scenes:
-        rows = validate(args.oitref, scene, ids, args.size, args.threads, [])
+        rows = {r["strategy"]: r for r in validate(args.oitref, scene, args.size, args.threads)}
         print(f"### {scene}\n")
         print("| strategy | max abs | mean abs | RMSE | PSNR | > 1/255 | ms | B/pixel | class |")
         print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |")

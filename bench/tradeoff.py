@@ -16,8 +16,9 @@ import argparse
 import colorsys
 import math
 import os
-import subprocess
 import sys
+
+from validate_table import validate
 
 SCENES = ["deep", "hairball", "engine"]
 SWEEPS = {  # strategy -> (option, values): one validate run per value
@@ -28,23 +29,6 @@ SWEEPS = {  # strategy -> (option, values): one validate run per value
     "stochastic": ("stochastic-samples", [8, 16, 32]),
     "peel": ("peel-layers", [1, 2, 4, 8, 16]),
 }
-
-
-def validate(oitref, scene, size, threads, strategy, extra):
-    cmd = [oitref, "validate", "--scene", scene, "--width", str(size), "--height", str(size),
-           "--threads", str(threads), "--strategy", strategy] + extra
-    out = subprocess.run(cmd, capture_output=True, text=True)
-    if out.returncode not in (0, 3):
-        sys.exit(f"{' '.join(cmd)} failed: {out.stderr}")
-    rows = []
-    for line in out.stdout.splitlines():
-        f = line.split()
-        if len(f) >= 12 and f[1] in ("exact", "bounded", "approximate") or (
-                len(f) >= 12 and f[1].startswith("exact<=")):
-            rows.append({"strategy": f[0], "class": f[1], "mean": float(f[3]),
-                         "rmse": float(f[4]), "psnr": f[5], "ms": float(f[8]),
-                         "bytes": float(f[10])})
-    return rows
 
 
 def points(args):
