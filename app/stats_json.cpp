@@ -11,9 +11,17 @@ nlohmann::json buildJson() {
             {"arch", OITREF_ARCH_FLAGS}};
 }
 
+namespace {
+
+template <class C> nlohmann::json countersJson(const C& counters) {
+    nlohmann::json j = nlohmann::json::object();
+    forEachCounter(counters, [&](const char* name, std::uint64_t value) { j[name] = value; });
+    return j;
+}
+
+}  // namespace
+
 nlohmann::json statsJson(const RenderLabel& label, const RenderStats& s) {
-    const GeometryCounters& g = s.geometry;
-    const RasterCounters& r = s.raster;
     nlohmann::json own = nlohmann::json::object();
     for (const auto& [name, value] : s.report.counters) own[name] = value;
     return {
@@ -23,20 +31,8 @@ nlohmann::json statsJson(const RenderLabel& label, const RenderStats& s) {
         {"frame_count", label.frameCount},
         {"resolution", {s.width, s.height}},
         {"threads", s.threads},
-        {"triangles",
-         {{"in", g.trianglesIn},
-          {"clipped", g.clipped},
-          {"culled", g.culled},
-          {"degenerate", g.degenerate},
-          {"outside_viewport", g.outsideViewport},
-          {"non_finite", g.nonFinite},
-          {"set_up", g.emitted}}},
-        {"fragments",
-         {{"generated", r.generated},
-          {"depth_tested", r.depthTested},
-          {"passed", r.depthPassed},
-          {"discarded", r.discarded},
-          {"stored", r.stored}}},
+        {"triangles", countersJson(s.geometry)},
+        {"fragments", countersJson(s.raster)},
         {"ms",
          {{"vertex", s.timings.vertexMs},
           {"setup", s.timings.setupMs},

@@ -25,7 +25,9 @@ SWEEPS = {  # strategy -> (option, values): one validate run per value
     "kbuffer": ("kbuffer-k", [1, 2, 4, 8, 16, 32]),
     "mlab": ("mlab-layers", [1, 2, 4, 8, 16]),
     "hybrid": ("hybrid-k", [1, 2, 4, 8, 16]),
+    "mlab-bucket": ("mlab-buckets", [1, 2, 4, 8]),
     "adaptive": ("adaptive-nodes", [1, 2, 4, 8, 16]),
+    "mboit": ("mboit-moments", ["power4", "power6", "power8", "trig2", "trig3", "trig4"]),
     "stochastic": ("stochastic-samples", [8, 16, 32]),
     "peel": ("peel-layers", [1, 2, 4, 8, 16]),
 }

@@ -9,18 +9,20 @@
 #include "abuffer_storage.h"
 #include "abuffer_strategy.h"
 
+#include "raster/counters.h"
 #include "raster/limits.h"
 #include "raster/tile_rasterizer.h"
 
 #include <algorithm>
-#include <atomic>
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <vector>
 
 namespace oitref::abuffer {
 
-// Counters of one tile (summed over the threads that worked on it in the contended mode).
+// Counters of one tile (summed over the threads that worked on it in the contended mode); the
+// named ones go into the strategy's report as they are.
 struct TileCounters {
     std::uint64_t generated = 0, zCulled = 0, opaqueWritten = 0, stored = 0, saturated = 0;
     std::uint64_t overflow = 0, steps = 0, retries = 0, abandoned = 0, arrayDropped = 0;
@@ -29,41 +31,26 @@ struct TileCounters {
     std::uint64_t composited = 0, maxList = 0, pagesWanted = 0, maxBlockPages = 0;
     std::uint64_t insertNs = 0, resolveNs = 0;
 
-    void add(const TileCounters& o, bool atomically) {
-        const auto sum = [atomically](std::uint64_t& to, std::uint64_t v) {
-            if (atomically)
-                std::atomic_ref(to).fetch_add(v, std::memory_order_relaxed);
-            else
-                to += v;
-        };
-        sum(generated, o.generated);
-        sum(zCulled, o.zCulled);
-        sum(opaqueWritten, o.opaqueWritten);
-        sum(stored, o.stored);
-        sum(saturated, o.saturated);
-        sum(overflow, o.overflow);
-        sum(steps, o.steps);
-        sum(retries, o.retries);
-        sum(abandoned, o.abandoned);
-        sum(arrayDropped, o.arrayDropped);
-        sum(pixelsBeyondArray, o.pixelsBeyondArray);
-        sum(surfacesStored, o.surfacesStored);
-        sum(composited, o.composited);
-        sum(pagesWanted, o.pagesWanted);
-        sum(insertNs, o.insertNs);
-        sum(resolveNs, o.resolveNs);
-        const auto max = [atomically](std::uint64_t& to, std::uint64_t v) {
-            if (atomically) {
-                std::atomic_ref ref(to);
-                std::uint64_t seen = ref.load(std::memory_order_relaxed);
-                while (seen < v && !ref.compare_exchange_weak(seen, v)) {
-                }
-            } else {
-                to = std::max(to, v);
-            }
-        };
-        max(maxList, o.maxList);
-        max(maxBlockPages, o.maxBlockPages);
+    static constexpr auto fields() {
+        using F = CounterField<TileCounters>;
+        return std::array{F{"fragments_generated", &TileCounters::generated},
+                          F{"rejected_zcull", &TileCounters::zCulled},
+                          F{"rejected_saturation", &TileCounters::saturated},
+                          F{"stored", &TileCounters::stored},
+                          F{"dropped_overflow", &TileCounters::overflow},
+                          F{"opaque_written", &TileCounters::opaqueWritten},
+                          F{"max_list_length", &TileCounters::maxList, true},
+                          F{"insert_steps", &TileCounters::steps},
+                          F{"cas_retries", &TileCounters::retries},
+                          F{"abandoned_records", &TileCounters::abandoned},
+                          F{"composited", &TileCounters::composited},
+                          F{"postsort_array_dropped", &TileCounters::arrayDropped},
+                          F{"postsort_pixels_beyond_array", &TileCounters::pixelsBeyondArray},
+                          F{"surfaces_stored", &TileCounters::surfacesStored},
+                          F{nullptr, &TileCounters::pagesWanted},
+                          F{nullptr, &TileCounters::maxBlockPages, true},
+                          F{nullptr, &TileCounters::insertNs},
+                          F{nullptr, &TileCounters::resolveNs}};
     }
 };
 
@@ -212,16 +199,19 @@ template <ABufferVariant V, bool kContended> struct GeometrySink {
     }
 };
 
-// The pool pages this thread claimed in the storage's current pass (PoolCursor::reuse). Safe
-// because a tile runs on one thread from start to end and starts no nested parallel work.
-std::vector<std::uint32_t>& workerPages(const ABufferStorage& storage) {
-    thread_local std::uint64_t pass = 0;
-    thread_local std::vector<std::uint32_t> pages;
-    if (pass != storage.pass()) {
-        pass = storage.pass();
-        pages.clear();
+// The pool pages this worker claimed in the storage's current pass (PoolCursor::reuse), kept in
+// its tile scratch.
+struct WorkerPages {
+    std::uint64_t pass = 0;
+    std::vector<std::uint32_t> pages;
+};
+inline std::vector<std::uint32_t>& workerPages(TileWork& work, const ABufferStorage& storage) {
+    WorkerPages& w = work.scratch<WorkerPages>();
+    if (w.pass != storage.pass()) {
+        w.pass = storage.pass();
+        w.pages.clear();
     }
-    return pages;
+    return w.pages;
 }
 
 // The tile-parallel mode runs a tile block by block, the geometry pass of a block and then its

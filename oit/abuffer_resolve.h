@@ -13,6 +13,8 @@
 
 #include <cstdint>
 #include <type_traits>
+#include <utility>
+#include <vector>
 
 namespace oitref::abuffer {
 
@@ -76,6 +78,13 @@ struct Entry {
     FragmentKey key;
     std::uint32_t record;
     bool operator<(const Entry& o) const { return key < o.key; }
+};
+
+// A worker's resolve scratch, kept from tile to tile: a list's entries, and the heads of its
+// sorted chunks (PostMerge16).
+struct ResolveScratch {
+    std::vector<Entry> entries;
+    std::vector<std::pair<Entry, std::size_t>> heads;  // (head, its index in entries)
 };
 
 void insertionSort(Entry* first, Entry* last) {

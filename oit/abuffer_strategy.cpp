@@ -79,7 +79,7 @@ public:
     // the worker's pool pages reused by its next block.
     void renderTile(TileWork& work, Image& out) const override {
         storage_->clearTile(work.tileIndex, mayBeTransparent(*work.frame));
-        thread_local BlockBins bins;  // a tile runs on one thread from start to end
+        BlockBins& bins = work.scratch<BlockBins>();
         bins.fill(work);
         const TileRect& r = work.rect;
         for (int by = 0; r.y0 + by * kBlockSize < r.y1; ++by)
@@ -100,8 +100,7 @@ public:
     void resolveTile(TileWork& work, Image& out) const override { resolve(work, work.rect, out); }
 
     FrameEnd endFrame() override {
-        totals_ = TileCounters{};
-        for (const TileCounters& t : tiles_) totals_.add(t, false);
+        totals_ = tiles_.total();
         if (totals_.overflow == 0) return FrameEnd::Done;
         if (options_.grow && passes_ < kMaxGrowPasses) {
             // neededPages() is an upper bound in the tile-parallel mode, unless more distinct
@@ -139,44 +138,35 @@ public:
         // The tile-order pass runs on one thread.
         const double threads = inTileOrder_ ? 1.0 : double(std::max(settings_.threads, 1));
         StrategyReport r;
-        r.counters = {
-            {"fragments_generated", double(t.generated)},
-            {"rejected_zcull", double(t.zCulled)},
-            {"rejected_saturation", double(t.saturated)},
-            {"stored", double(t.stored)},
-            {"dropped_overflow", double(t.overflow)},
-            {"opaque_written", double(t.opaqueWritten)},
-            {"max_list_length", double(t.maxList)},
-            {"mean_list_length", pixels > 0 ? double(t.stored) / pixels : 0.0},
-            {"insert_steps", double(t.steps)},
-            {"steps_per_insertion",
-             t.stored + t.saturated > 0 ? double(t.steps) / double(t.stored + t.saturated) : 0.0},
-            {"cas_retries", double(t.retries)},
-            {"abandoned_records", double(t.abandoned)},
-            {"composited", double(t.composited)},
-            {"postsort_array_dropped", double(t.arrayDropped)},
-            {"postsort_pixels_beyond_array", double(t.pixelsBeyondArray)},
-            {"record_bytes", double(kRecordBytes)},
-            {"pool_records", double(storage_->poolRecords())},
-            // What the frame's lists hold at once on a GPU (seed 000's budget question): a pool
-            // of this layout reserves whole records.
-            {"pool_bytes_frame", double(t.stored * kRecordBytes)},
-            // Of them, what the fragments wrote: record heads, and surfaces where they vary.
-            {"surfaces_stored", double(t.surfacesStored)},
-            {"pool_bytes_written",
-             double(t.stored * sizeof(RecordHead) + t.surfacesStored * sizeof(RecordSurface))},
-            // The pages threads claimed: in the tile-parallel mode the blocks in flight (workers
-            // reuse their pages, claimed in runs with guard pages that are never written), so it
-            // depends on the thread count.
-            {"pool_bytes_claimed", double(std::size_t(storage_->pagesClaimed()) *
-                                          ABufferStorage::kPageRecords * kRecordBytes)},
-            {"buffer_bytes", double(storage_->bytes())},
-            // CPU time of each stage summed over tiles, over the thread count: comparable to
-            // wall time when the threads were busy (seed 000 Table 1's 1st and 2nd stage).
-            {"stage1_ms", double(t.insertNs) * 1e-6 / threads},
-            {"stage2_ms", double(t.resolveNs) * 1e-6 / threads},
-            {"passes", double(passes_)},
-        };
+        r.append(t);
+        r.counters.insert(
+            r.counters.end(),
+            {
+                {"mean_list_length", pixels > 0 ? double(t.stored) / pixels : 0.0},
+                {"steps_per_insertion", t.stored + t.saturated > 0
+                                            ? double(t.steps) / double(t.stored + t.saturated)
+                                            : 0.0},
+                {"record_bytes", double(kRecordBytes)},
+                {"pool_records", double(storage_->poolRecords())},
+                // What the frame's lists hold at once on a GPU (seed 000's budget question): a pool
+                // of this layout reserves whole records.
+                {"pool_bytes_frame", double(t.stored * kRecordBytes)},
+                // Of them, what the fragments wrote: record heads, and surfaces where they vary
+                // (surfaces_stored).
+                {"pool_bytes_written",
+                 double(t.stored * sizeof(RecordHead) + t.surfacesStored * sizeof(RecordSurface))},
+                // The pages threads claimed: in the tile-parallel mode the blocks in flight
+                // (workers reuse their pages, claimed in runs with guard pages that are never
+                // written), so it depends on the thread count.
+                {"pool_bytes_claimed", double(std::size_t(storage_->pagesClaimed()) *
+                                              ABufferStorage::kPageRecords * kRecordBytes)},
+                {"buffer_bytes", double(storage_->bytes())},
+                // CPU time of each stage summed over tiles, over the thread count: comparable to
+                // wall time when the threads were busy (seed 000 Table 1's 1st and 2nd stage).
+                {"stage1_ms", double(t.insertNs) * 1e-6 / threads},
+                {"stage2_ms", double(t.resolveNs) * 1e-6 / threads},
+                {"passes", double(passes_)},
+            });
         if (t.overflow > 0) {
             const double needMiB =
                 double(storage_->bytes() - storage_->poolRecords() * kRecordBytes +
@@ -203,8 +193,9 @@ public:
     }
 
     std::size_t bufferBytes() const override { return storage_->bytes(); }
-    // The per-pixel buffers and a reserved record for every stored fragment.
-    double bytesPerPixel() const override {
+    // The per-pixel buffers and a reserved record for every stored fragment; the tile scratch
+    // (block bins, sort arrays) is the CPU's working memory, which a GPU does not keep.
+    double bytesPerPixel(std::size_t) const override {
         const double pixels = double(settings_.width) * double(settings_.height);
         return double(ABufferStorage::perPixelBytes()) +
                (pixels > 0 ? double(totals_.stored * kRecordBytes) / pixels : 0.0);
@@ -245,7 +236,7 @@ private:
     }
 
     void beginPass() {
-        tiles_.assign(std::size_t(grid_.tileCount()), TileCounters{});
+        tiles_.reset(std::size_t(grid_.tileCount()));
         storage_->beginPass(settings_.mode == ExecutionMode::Contended);
     }
 
@@ -261,7 +252,7 @@ private:
         GeometrySink<V, kContended> sink{
             storage_->view(), work.tileIndex, localBase, options_.saturation, {}, {}, {}};
         sink.cursor.storage = storage_.get();
-        if constexpr (!kContended) sink.cursor.reuse = &workerPages(*storage_);
+        if constexpr (!kContended) sink.cursor.reuse = &workerPages(work, *storage_);
         rasterizeTile(*work.frame, triangles, rect, sink, work.counters);
         TileCounters& c = sink.counters;
         c.generated = work.counters.generated - before.generated;
@@ -277,7 +268,7 @@ private:
                                                 ABufferStorage::kPageRecords;
         c.maxBlockPages = c.pagesWanted;
         c.insertNs = nsSince(start);
-        tiles_[std::size_t(work.tileIndex)].add(c, kContended);
+        addCounters(tiles_[std::size_t(work.tileIndex)], c, kContended);
     }
 
     // A pixel of the shade-compositing pass: what its fragments have accumulated so far, and
@@ -310,7 +301,7 @@ private:
         const glm::vec4 background = settings_.background;
         const bool early = V.earlyTermination;
         const float saturation = options_.saturation;
-        thread_local std::vector<Entry> entries;
+        ResolveScratch& scratch = work.scratch<ResolveScratch>();
         const bool lists = mayBeTransparent(frame);
         TileCounters c;
         // Blends one fragment into its pixel; false once compositing should stop.
@@ -349,7 +340,7 @@ private:
                     } else {
                         for (int i = 0; i < n; ++i) {
                             PixelResolve<kGrid>& p = pixels[std::size_t(i)];
-                            gatherAndBlend(p.slot, entries, c,
+                            gatherAndBlend(p.slot, scratch, c,
                                            [&](FragmentKey key, std::uint32_t record) {
                                                return blend(p, key, record);
                                            });
@@ -372,7 +363,8 @@ private:
                 }
             }
         c.resolveNs = nsSince(start);
-        tiles_[std::size_t(work.tileIndex)].add(c, settings_.mode == ExecutionMode::Contended);
+        addCounters(tiles_[std::size_t(work.tileIndex)], c,
+                    settings_.mode == ExecutionMode::Contended);
     }
 
     // The sorted lists of n pixels, nearest first, one step of every pixel's walk after the
@@ -404,8 +396,9 @@ private:
     // Visits the pixel's fragments nearest first, calling blend(key, record) until it returns
     // false: merge2's two lists, or a list sorted at resolve.
     template <class Blend>
-    void gatherAndBlend(std::size_t slot, std::vector<Entry>& entries, TileCounters& c,
+    void gatherAndBlend(std::size_t slot, ResolveScratch& scratch, TileCounters& c,
                         const Blend& blend) const {
+        std::vector<Entry>& entries = scratch.entries;
         const ABufferView st = storage_->view();
         const auto keyOf = [&](Link l) {
             return FragmentKey{linkDepthBits(l)} << 32 | st.record(linkRecord(l)).triangle;
@@ -455,7 +448,7 @@ private:
                 entries.push_back({keyOf(l), linkRecord(l)});
             constexpr std::size_t kChunk = 16;
             const std::size_t n = entries.size();
-            thread_local std::vector<std::pair<Entry, std::size_t>> heads;  // (head, its index)
+            std::vector<std::pair<Entry, std::size_t>>& heads = scratch.heads;
             heads.clear();
             for (std::size_t k = 0; k < n; k += kChunk) {
                 insertionSort(entries.data() + k, entries.data() + std::min(n, k + kChunk));
@@ -482,7 +475,7 @@ private:
     TileGrid grid_;
     std::unique_ptr<ABufferStorage> storage_;
     // Per-tile counters, written by the tiles' tasks (one slot each, or atomically).
-    mutable std::vector<TileCounters> tiles_;
+    mutable PerTileCounters<TileCounters> tiles_;
     TileCounters totals_;
     std::size_t initialRecords_ = 0;
     struct Grown {

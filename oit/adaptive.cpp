@@ -55,15 +55,9 @@ Guarantee adaptiveGuarantee(const StrategyOptions& options) {
     return {ToleranceClass::ExactWithinLayers, int(options.integer(kAdaptiveNodesOption))};
 }
 
-std::size_t AdaptiveStrategy::bufferBytes() const {
-    return perThreadBytes(sizeof(TileTargets) + std::size_t(TileTargets::kPixels) *
-                                                    (std::size_t(nodes_ + 1) * sizeof(Node) +
-                                                     sizeof(std::uint8_t) + sizeof(glm::vec4)));
-}
-
 void AdaptiveStrategy::renderTile(TileWork& work, Image& out) const {
-    TileTargets& targets = TileTargets::clearedForThisThread(settings_.background);
-    Targets& at = perThreadBuffer<Targets>();
+    TileTargets& targets = TileTargets::cleared(work, settings_.background);
+    Targets& at = work.scratch<Targets>();
     const std::size_t pixels = TileTargets::kPixels;
     at.nodes.resize(pixels * std::size_t(nodes_ + 1));
     at.count.assign(pixels, 0);

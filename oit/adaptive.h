@@ -43,7 +43,6 @@ public:
     explicit AdaptiveStrategy(const StrategyOptions& options)
         : nodes_(int(options.integer(kAdaptiveNodesOption))) {}
     void renderTile(TileWork& work, Image& out) const override;
-    std::size_t bufferBytes() const override;
 
     // One tile's visibility functions (N + 1 nodes a pixel, pixel after pixel) and colour sums.
     struct Targets {
@@ -54,6 +53,7 @@ public:
         std::vector<Node> nodes;
         std::vector<std::uint8_t> count;
         std::vector<glm::vec4> sum;
+        std::size_t heapBytes() const { return vectorBytes(nodes, count, sum); }
     };
 
 private:

@@ -66,8 +66,8 @@ bool advanceRange(DualPeelTargets& dual) {
 }  // namespace
 
 void DualDepthPeelingStrategy::renderTile(TileWork& work, Image& out) const {
-    TileTargets& targets = TileTargets::clearedForThisThread(settings_.background);
-    DualPeelTargets& dual = perThreadBuffer<DualPeelTargets>();
+    TileTargets& targets = TileTargets::cleared(work, settings_.background);
+    DualPeelTargets& dual = work.scratch<DualPeelTargets>();
     OpaquePassSink<false> opaque{targets};
     work.rasterize(opaque);
     dual.front.fill(glm::vec4(0.0f));

@@ -23,9 +23,6 @@ class DualDepthPeelingStrategy : public MultiPassStrategy {
 public:
     using MultiPassStrategy::MultiPassStrategy;
     void renderTile(TileWork& work, Image& out) const override;
-    std::size_t bufferBytes() const override {
-        return perThreadBytes(sizeof(TileTargets) + sizeof(DualPeelTargets));
-    }
 };
 
 }  // namespace oitref

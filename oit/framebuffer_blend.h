@@ -13,18 +13,8 @@
 
 #include <algorithm>
 #include <array>
-#include <memory>
 
 namespace oitref {
-
-// This thread's instance of a per-tile buffer: each worker keeps one of each kind for its
-// tiles, since allocating a tile's buffers per tile cost page faults that showed up as a third
-// of frame time. Safe because a tile runs on one thread from start to end: renderTile starts no
-// nested parallel work that could interleave another tile on the same thread.
-template <class T> T& perThreadBuffer() {
-    thread_local std::unique_ptr<T> buffer = std::make_unique<T>();
-    return *buffer;
-}
 
 // One tile's colour, opaque depth and transparent-fragment count.
 struct TileTargets {
@@ -33,9 +23,9 @@ struct TileTargets {
     std::array<glm::vec4, kPixels> color;
     std::array<std::uint32_t, kPixels> transparentCount;
 
-    // This thread's instance (perThreadBuffer), cleared to `background`.
-    static TileTargets& clearedForThisThread(const glm::vec4& background) {
-        TileTargets& targets = perThreadBuffer<TileTargets>();
+    // The worker's instance (TileWork::scratch), cleared to `background`.
+    static TileTargets& cleared(TileWork& work, const glm::vec4& background) {
+        TileTargets& targets = work.scratch<TileTargets>();
         targets.clear(background);
         return targets;
     }
@@ -132,19 +122,13 @@ template <class Derived> struct TransparentFragmentSink {
 class TileTargetsStrategy : public Strategy {
 public:
     void beginFrame(const FrameSettings& settings) override { settings_ = settings; }
-    std::size_t bufferBytes() const override { return perThreadBytes(sizeof(TileTargets)); }
-    // Every buffer of these strategies is one value or array per pixel of a tile in flight.
-    double bytesPerPixel() const override {
-        return double(bufferBytes()) /
-               double(std::size_t(std::max(settings_.threads, 1)) * TileTargets::kPixels);
+    // Every buffer of these strategies is one value or array per pixel of a tile in flight,
+    // in the worker's tile scratch: the measured scratch over the tile's pixels.
+    double bytesPerPixel(std::size_t tileScratch) const override {
+        return double(tileScratch) / double(TileTargets::kPixels);
     }
 
 protected:
-    // A tile's buffers of `tileBytes` for every thread that renders tiles.
-    std::size_t perThreadBytes(std::size_t tileBytes) const {
-        return tileBytes * std::size_t(std::max(settings_.threads, 1));
-    }
-
     FrameSettings settings_;
 };
 
@@ -156,7 +140,7 @@ class FramebufferBlendStrategy : public TileTargetsStrategy {
 public:
     DrawOrder drawOrder() const override { return kOrder; }
     void renderTile(TileWork& work, Image& out) const override {
-        TileTargets& targets = TileTargets::clearedForThisThread(settings_.background);
+        TileTargets& targets = TileTargets::cleared(work, settings_.background);
         OpaquePassSink<false> opaque{targets};
         work.rasterize(opaque);
         BlendPassSink<Blend, kDepthWrite> blend{targets};

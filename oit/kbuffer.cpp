@@ -3,7 +3,6 @@
 #include "kbuffer.h"
 
 #include <algorithm>
-#include <numeric>
 #include <string>
 
 namespace oitref {
@@ -68,23 +67,13 @@ std::unique_ptr<Strategy> makeKBuffer(const StrategyOptions& options) {
 
 void KBufferStrategy::beginFrame(const FrameSettings& settings) {
     TileTargetsStrategy::beginFrame(settings);
-    const std::size_t tiles =
-        std::size_t(TileGrid::forViewport(settings.width, settings.height).tileCount());
-    overflowed_.assign(tiles, 0);
-    pixelsOver_.assign(tiles, 0);
-}
-
-std::size_t KBufferStrategy::bufferBytes() const {
-    const std::size_t tail =
-        overflow_ == KBufferOverflow::TailAverage ? sizeof(glm::vec4) + sizeof(std::uint32_t) : 0;
-    return perThreadBytes(sizeof(TileTargets) +
-                          std::size_t(TileTargets::kPixels) *
-                              (std::size_t(k_ + 1) * sizeof(Entry) + sizeof(std::uint8_t) + tail));
+    counters_.reset(
+        std::size_t(TileGrid::forViewport(settings.width, settings.height).tileCount()));
 }
 
 void KBufferStrategy::renderTile(TileWork& work, Image& out) const {
-    TileTargets& targets = TileTargets::clearedForThisThread(settings_.background);
-    KBufferTargets& kb = perThreadBuffer<KBufferTargets>();
+    TileTargets& targets = TileTargets::cleared(work, settings_.background);
+    KBufferTargets& kb = work.scratch<KBufferTargets>();
     kb.entries.resize(std::size_t(TileTargets::kPixels) * std::size_t(k_ + 1));
     kb.count.assign(TileTargets::kPixels, 0);
     if (overflow_ == KBufferOverflow::TailAverage) {
@@ -96,7 +85,7 @@ void KBufferStrategy::renderTile(TileWork& work, Image& out) const {
     const auto pass = [&](auto policy) {
         KBufferSink<decltype(policy)::value> sink{{targets}, kb, k_};
         work.rasterize(sink);
-        overflowed_[std::size_t(work.tileIndex)] = sink.overflowed;
+        counters_[std::size_t(work.tileIndex)].overflowed = sink.overflowed;
     };
     switch (overflow_) {
     case KBufferOverflow::Drop:
@@ -127,17 +116,16 @@ void KBufferStrategy::renderTile(TileWork& work, Image& out) const {
         targets.color[i] = compositing::under(front, behind);
         over += targets.transparentCount[i] > std::uint32_t(k_) ? 1 : 0;
     }
-    pixelsOver_[std::size_t(work.tileIndex)] = over;
+    counters_[std::size_t(work.tileIndex)].pixelsOver = over;
     targets.store(work.rect, out);
 }
 
 StrategyReport KBufferStrategy::report() const {
     StrategyReport r;
-    const double overflowed = double(std::accumulate(overflowed_.begin(), overflowed_.end(), 0ull));
-    const double pixels = double(std::accumulate(pixelsOver_.begin(), pixelsOver_.end(), 0ull));
-    r.counters = {{"layers_kept", double(k_)},
-                  {"overflow_fragments", overflowed},
-                  {"pixels_beyond_layers", pixels}};
+    const KBufferCounters total = counters_.total();
+    r.counters = {{"layers_kept", double(k_)}};
+    r.append(total);
+    const double pixels = double(total.pixelsOver);
     // Dropping loses surfaces from the image, which the user should hear of; the other
     // policies keep every fragment's contribution, approximately, as they were asked to.
     if (pixels > 0 && overflow_ == KBufferOverflow::Drop)

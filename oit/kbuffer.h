@@ -25,6 +25,9 @@
 #include "framebuffer_blend.h"
 #include "tolerance.h"
 
+#include "raster/counters.h"
+
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -77,6 +80,18 @@ struct KBufferTargets {
     std::vector<std::uint8_t> count;
     std::vector<glm::vec4> tailSum;
     std::vector<std::uint32_t> tailCount;
+    std::size_t heapBytes() const { return vectorBytes(entries, count, tailSum, tailCount); }
+};
+
+// What a k-buffer frame counts, per tile.
+struct KBufferCounters {
+    std::uint64_t overflowed = 0;  // fragments beyond K
+    std::uint64_t pixelsOver = 0;  // pixels that had some
+    static constexpr auto fields() {
+        using F = CounterField<KBufferCounters>;
+        return std::array{F{"overflow_fragments", &KBufferCounters::overflowed},
+                          F{"pixels_beyond_layers", &KBufferCounters::pixelsOver}};
+    }
 };
 
 // The sorted core of the k-buffer, MLAB and hybrid transparency.
@@ -85,14 +100,12 @@ public:
     KBufferStrategy(int k, KBufferOverflow overflow) : k_(k), overflow_(overflow) {}
     void beginFrame(const FrameSettings& settings) override;
     void renderTile(TileWork& work, Image& out) const override;
-    std::size_t bufferBytes() const override;
     StrategyReport report() const override;
 
 private:
     int k_;
     KBufferOverflow overflow_;
-    // Per tile, written by the tile's own thread: fragments beyond K, pixels that had some.
-    mutable std::vector<std::uint64_t> overflowed_, pixelsOver_;
+    mutable PerTileCounters<KBufferCounters> counters_;
 };
 
 }  // namespace oitref

@@ -5,7 +5,7 @@
 namespace oitref {
 
 void OpaqueStrategy::renderTile(TileWork& work, Image& out) const {
-    TileTargets& targets = TileTargets::clearedForThisThread(settings_.background);
+    TileTargets& targets = TileTargets::cleared(work, settings_.background);
     OpaquePassSink<true> sink{targets};
     work.rasterize(sink);
     targets.store(work.rect, out);

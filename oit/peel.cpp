@@ -60,8 +60,8 @@ private:
 }  // namespace
 
 void DepthPeelingStrategy::renderTile(TileWork& work, Image& out) const {
-    TileTargets& targets = TileTargets::clearedForThisThread(settings_.background);
-    PeelTargets& peel = perThreadBuffer<PeelTargets>();
+    TileTargets& targets = TileTargets::cleared(work, settings_.background);
+    PeelTargets& peel = work.scratch<PeelTargets>();
     OpaquePassSink<false> opaque{targets};
     work.rasterize(opaque);
     peel.peeled.fill(DepthKey::nearest());

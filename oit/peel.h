@@ -29,9 +29,6 @@ class DepthPeelingStrategy : public MultiPassStrategy {
 public:
     using MultiPassStrategy::MultiPassStrategy;
     void renderTile(TileWork& work, Image& out) const override;
-    std::size_t bufferBytes() const override {
-        return perThreadBytes(sizeof(TileTargets) + sizeof(PeelTargets));
-    }
 };
 
 }  // namespace oitref

@@ -9,7 +9,9 @@
 #include "dual_peel.h"
 #include "hybrid.h"
 #include "kbuffer.h"
+#include "mboit.h"
 #include "mlab.h"
+#include "mlab_bucket.h"
 #include "multiplicative_blend.h"
 #include "opaque.h"
 #include "peel.h"
@@ -101,6 +103,12 @@ constexpr std::array kStrategies = {
                   "multi-layer alpha blending: N layers sorted per pixel, the two farthest merged "
                   "on overflow (--mlab-layers; exact within N)",
                   "Salvi & Vaidyanathan 2014", &mlabGuarantee, false, &makeMlab, kMlabOptions},
+    StrategyEntry{"mlab-bucket",
+                  "MLAB in depth buckets: each pixel's depth cut into B buckets of N layers, "
+                  "merges kept inside a bucket (--mlab-buckets, --mlab-bucket-layers; exact "
+                  "within N)",
+                  "Kern et al. 2020 (PixelSyncOIT's MLABBucket)", &mlabBucketGuarantee, false,
+                  &make<MlabBucketStrategy>, kMlabBucketOptions},
     StrategyEntry{"hybrid",
                   "the K nearest sorted and exact, the rest a weighted average behind them "
                   "(--hybrid-k; exact within K)",
@@ -111,6 +119,13 @@ constexpr std::array kStrategies = {
                   "(--adaptive-nodes; exact within N)",
                   "Salvi et al. 2011", &adaptiveGuarantee, false, &make<AdaptiveStrategy>,
                   kAdaptiveOptions},
+    StrategyEntry{"mboit",
+                  "moment-based OIT: each pixel's absorbance over depth kept as 4, 6, 8 power or "
+                  "2, 3, 4 trigonometric moments, the transmittance in front of each fragment "
+                  "bounded from them (--mboit-moments, --mboit-storage, --mboit-overestimation; "
+                  "approximate)",
+                  "Münstermann et al. 2018", kApproximate, false, &make<MomentStrategy>,
+                  kMboitOptions},
     StrategyEntry{"stochastic",
                   "stochastic transparency: S coverage samples per pixel, a stochastic depth "
                   "buffer, alpha-corrected (--stochastic-samples; approximate, noise ~ 1/sqrt(S))",

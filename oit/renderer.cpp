@@ -8,8 +8,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <span>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace oitref {
 
@@ -21,6 +24,19 @@ constexpr int kMaxPasses = 8;
 constexpr const char* kNoContendedMode =
     "this strategy has no contended mode (only the A-buffer strategies insert with atomics or "
     "locks)";
+
+// The least and greatest view distance of the set-up triangles' vertices ({0, 0} for none):
+// after clipping, within the camera's planes.
+std::pair<double, double> viewDistanceRange(std::span<const SetupTriangle> triangles) {
+    if (triangles.empty()) return {0.0, 0.0};
+    float nearest = INFINITY, farthest = -INFINITY;
+    for (const SetupTriangle& t : triangles)
+        for (const float d : t.viewDepth) {
+            nearest = std::min(nearest, d);
+            farthest = std::max(farthest, d);
+        }
+    return {nearest, farthest};
+}
 
 }  // namespace
 
@@ -50,8 +66,10 @@ RenderStats Renderer::render(const FrameInput& input, const glm::vec4& backgroun
     const bool contended = options_.mode == ExecutionMode::Contended;
     const int contendedThreads =
         options_.contendedThreads > 0 ? options_.contendedThreads : std::max(options_.threads, 1);
+    const auto [nearest, farthest] = viewDistanceRange(frame_.geometry.triangles);
     strategy.beginFrame({input.view.width, input.view.height, background,
-                         contended ? contendedThreads : options_.threads, options_.mode});
+                         contended ? contendedThreads : options_.threads, options_.mode,
+                         projectionDepth(glm::dmat4(input.view.clipFromView)), nearest, farthest});
     {
         // Reported apart: a new image's first touch costs page faults that no stage owns.
         const auto t0 = std::chrono::steady_clock::now();
@@ -61,10 +79,14 @@ RenderStats Renderer::render(const FrameInput& input, const glm::vec4& backgroun
                 .count();
     }
     const Executor* executor = executor_.get();
+    // The tile scratch this frame uses, measured (raster/worker_scratch.h).
+    WorkerScratch* scratches[] = {&executor_->scratch(), &inOrder_->scratch(), &contendedScratch_};
+    for (WorkerScratch* s : scratches) s->beginFrame();
     for (;;) {
         if (contended)
             stats.raster = runTilesContended(
-                frame_, contendedThreads, [&](TileWork& work) { strategy.insertTile(work); },
+                frame_, contendedThreads, contendedScratch_,
+                [&](TileWork& work) { strategy.insertTile(work); },
                 [&](TileWork& work) { strategy.resolveTile(work, image); }, stats.timings);
         else
             stats.raster = runTiles(
@@ -78,8 +100,13 @@ RenderStats Renderer::render(const FrameInput& input, const glm::vec4& backgroun
         if (end == FrameEnd::RenderAgainInTileOrder) executor = inOrder_.get();
     }
     stats.report = strategy.report();
-    stats.strategyBufferBytes = strategy.bufferBytes();
-    stats.bytesPerPixel = strategy.bytesPerPixel();
+    std::size_t scratchBytes = 0, largest = 0;
+    for (const WorkerScratch* s : scratches) {
+        scratchBytes += s->frameBytes();
+        largest = std::max(largest, s->largestFrameBytes());
+    }
+    stats.strategyBufferBytes = strategy.bufferBytes() + scratchBytes;
+    stats.bytesPerPixel = strategy.bytesPerPixel(largest);
     stats.totalMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return stats;
@@ -128,7 +155,12 @@ void Renderer::check(std::string_view strategyId, int width, int height) {
     const Strategy& s = strategy(strategyId);
     if (options_.mode == ExecutionMode::Contended && !s.supportsContended())
         throw std::invalid_argument(kNoContendedMode);
-    s.checkSettings({width, height, glm::vec4(0.0f), options_.threads, options_.mode});
+    FrameSettings settings;
+    settings.width = width;
+    settings.height = height;
+    settings.threads = options_.threads;
+    settings.mode = options_.mode;
+    s.checkSettings(settings);
 }
 
 RenderStats Renderer::render(const FrameInput& input, const glm::vec4& background,

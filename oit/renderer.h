@@ -56,6 +56,7 @@ struct RenderStats {
     LightGridStats lightGrid;
     double imageAllocMs = 0;  // allocating the image (zero when a reused image fits)
     double totalMs = 0;       // the whole render, stages and image allocation included
+    // The strategy's frame-wide buffers and its tiles' scratch over every worker, measured.
     std::size_t strategyBufferBytes = 0;
     double bytesPerPixel = 0;  // Strategy::bytesPerPixel: what a GPU would need per pixel
     int passes = 1;  // times the tiles ran (a strategy may ask for another, Strategy::endFrame)
@@ -101,6 +102,7 @@ private:
     RenderOptions options_;
     std::unique_ptr<Executor> executor_;
     std::unique_ptr<Executor> inOrder_;  // synchronous: tiles one after another, in order
+    WorkerScratch contendedScratch_;     // the contended mode's shares' (one slot a share)
     PreparedFrame frame_;
     LightGrid lightGrid_;
     std::map<std::string, std::unique_ptr<Strategy>, std::less<>> strategies_;

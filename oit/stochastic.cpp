@@ -77,15 +77,9 @@ template <bool kDepth> struct StochasticSink : TransparentFragmentSink<Stochasti
 
 }  // namespace
 
-std::size_t StochasticStrategy::bufferBytes() const {
-    return perThreadBytes(sizeof(TileTargets) + std::size_t(TileTargets::kPixels) *
-                                                    (std::size_t(samples_) * sizeof(DepthKey) +
-                                                     sizeof(glm::vec4) + 2 * sizeof(float)));
-}
-
 void StochasticStrategy::renderTile(TileWork& work, Image& out) const {
-    TileTargets& targets = TileTargets::clearedForThisThread(settings_.background);
-    Targets& st = perThreadBuffer<Targets>();
+    TileTargets& targets = TileTargets::cleared(work, settings_.background);
+    Targets& st = work.scratch<Targets>();
     const std::size_t pixels = TileTargets::kPixels;
     st.sampleDepth.assign(pixels * std::size_t(samples_), DepthKey::farthest());
     st.accum.assign(pixels, glm::vec4(0.0f));

@@ -46,7 +46,6 @@ public:
     explicit StochasticStrategy(const StrategyOptions& options)
         : samples_(int(options.integer(kStochasticSamplesOption))) {}
     void renderTile(TileWork& work, Image& out) const override;
-    std::size_t bufferBytes() const override;
 
     // The buffers of one tile: S depth keys per pixel (pixel after pixel) and the
     // accumulators.
@@ -55,6 +54,9 @@ public:
         std::vector<glm::vec4> accum;      // sum of premultiplied colour times visibility
         std::vector<float> accumAlpha;     // sum of alpha times visibility
         std::vector<float> transmittance;  // product of (1 - alpha): the exact coverage
+        std::size_t heapBytes() const {
+            return vectorBytes(sampleDepth, accum, accumAlpha, transmittance);
+        }
     };
 
 private:

@@ -9,9 +9,11 @@
 // for the strategy's sink (see raster/tile_rasterizer.h).
 #pragma once
 
+#include "raster/counters.h"
 #include "raster/draw_order.h"
 #include "raster/image.h"
 #include "raster/pipeline.h"
+#include "raster/projection.h"
 #include "strategy_options.h"
 
 #include <glm/glm.hpp>
@@ -41,6 +43,11 @@ struct FrameSettings {
     glm::vec4 background{0.0f};  // premultiplied, behind everything
     int threads = 0;             // concurrency the tiles run with (0 = synchronous)
     ExecutionMode mode = ExecutionMode::TileParallel;
+    // The camera's projection, and the view distances of the frame's nearest and farthest
+    // set-up vertex (0 and 0 without triangles): the depth range of the scene in view, as an
+    // engine takes it from the scene's bounds, for the strategies that warp depth (DepthWarp).
+    ProjectionDepth projection;
+    double nearestDistance = 0.0, farthestDistance = 0.0;
 };
 
 // What a strategy says about its last frame beyond the pipeline's counters: named counters
@@ -49,6 +56,12 @@ struct StrategyReport {
     std::vector<std::pair<std::string, double>> counters;
     std::vector<std::string> warnings;
 
+    // Appends the named counters of a counter struct (raster/counters.h), in its table's order.
+    template <class C> void append(const C& c) {
+        forEachCounter(c, [&](const char* name, std::uint64_t value) {
+            counters.emplace_back(name, double(value));
+        });
+    }
     // The counter's value; 0 when the strategy has no counter of that name.
     double counter(std::string_view name) const {
         for (const auto& [key, value] : counters)
@@ -82,15 +95,18 @@ public:
     // and AOVs), since the image may hold the previous render.
     virtual void renderTile(TileWork& work, Image& out) const = 0;
 
-    // Peak bytes of the strategy's own buffers during the last frame: per-tile scratch times
-    // the tiles in flight, plus frame-wide buffers.
-    virtual std::size_t bufferBytes() const = 0;
+    // Bytes of the strategy's own frame-wide buffers during the last frame (the A-buffer's
+    // pool and heads). Its tiles' scratch, kept per worker (raster/worker_scratch.h), the
+    // renderer measures: RenderStats::strategyBufferBytes is the sum.
+    virtual std::size_t bufferBytes() const { return 0; }
 
     // The memory per pixel of the screen a GPU implementation of the last frame needs, in bytes:
     // the per-pixel buffers, plus, for the strategies that store fragments, their records
     // spread over the frame's pixels (the figure oit/README.md's table gives in formulas, and
-    // bench/tradeoff.py plots errors against).
-    virtual double bytesPerPixel() const = 0;
+    // bench/tradeoff.py plots errors against). `tileScratch`: the largest worker's tile scratch
+    // in the last frame, measured, which holds the per-pixel buffers of the strategies that
+    // keep a tile's state there.
+    virtual double bytesPerPixel(std::size_t tileScratch) const = 0;
 
     // Called after every tile has rendered (or resolved).
     virtual FrameEnd endFrame() { return FrameEnd::Done; }

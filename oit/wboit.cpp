@@ -132,8 +132,8 @@ private:
 }  // namespace
 
 void WeightedBlendStrategy::renderTile(TileWork& work, Image& out) const {
-    TileTargets& targets = TileTargets::clearedForThisThread(settings_.background);
-    WeightedTargets& weighted = perThreadBuffer<WeightedTargets>();
+    TileTargets& targets = TileTargets::cleared(work, settings_.background);
+    WeightedTargets& weighted = work.scratch<WeightedTargets>();
     weighted.accum.fill(glm::vec4(0.0f));
     weighted.revealage.fill(1.0f);
     OpaquePassSink<false> opaque{targets};

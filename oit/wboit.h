@@ -39,9 +39,6 @@ public:
         : weight_(*wboit::parseWeight(options.choice(kWboitWeightOption))), prepass_(depthPrepass) {
     }
     void renderTile(TileWork& work, Image& out) const override;
-    std::size_t bufferBytes() const override {
-        return perThreadBytes(sizeof(TileTargets) + sizeof(WeightedTargets));
-    }
 
 private:
     WboitWeight weight_;

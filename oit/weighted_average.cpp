@@ -18,8 +18,8 @@ struct SumSink : TransparentFragmentSink<SumSink> {
 }  // namespace
 
 void WeightedAverageStrategy::renderTile(TileWork& work, Image& out) const {
-    TileTargets& targets = TileTargets::clearedForThisThread(settings_.background);
-    Sums& sums = perThreadBuffer<Sums>();
+    TileTargets& targets = TileTargets::cleared(work, settings_.background);
+    Sums& sums = work.scratch<Sums>();
     sums.sum.fill(glm::vec4(0.0f));
     OpaquePassSink<false> opaque{targets};
     work.rasterize(opaque);

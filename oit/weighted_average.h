@@ -16,9 +16,6 @@ public:
     enum class Resolve { Sum, Average };
     explicit WeightedAverageStrategy(Resolve resolve) : resolve_(resolve) {}
     void renderTile(TileWork& work, Image& out) const override;
-    std::size_t bufferBytes() const override {
-        return perThreadBytes(sizeof(TileTargets) + sizeof(Sums));
-    }
 
 private:
     struct Sums {

@@ -17,9 +17,17 @@ struct Executor::Arena {
     tbb::task_arena arena;
 };
 
-Executor::Executor(int threads) : threads_(threads) {
+Executor::Executor(int threads) : threads_(threads), scratch_(std::size_t(std::max(threads, 1))) {
     if (threads < 0) throw std::invalid_argument("thread count must be >= 0");
     if (threads > 0) arena_ = std::make_unique<Arena>(threads);
+}
+
+ScratchSlot& Executor::scratchSlot() const {
+    // Inside the arena, each of its threads has a distinct index below its concurrency.
+    const int index = arena_ ? tbb::this_task_arena::current_thread_index() : 0;
+    if (index < 0 || index >= std::max(threads_, 1))
+        throw std::logic_error("Executor::scratchSlot called outside the executor's loops");
+    return scratch_.slot(std::size_t(index));
 }
 
 Executor::~Executor() = default;

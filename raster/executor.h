@@ -4,6 +4,8 @@
 // which thread runs them, so every thread count gives the same bits.
 #pragma once
 
+#include "worker_scratch.h"
+
 #include <cstddef>
 #include <functional>
 #include <memory>
@@ -26,6 +28,11 @@ public:
     void parallelForChunks(std::size_t count, std::size_t chunk,
                            const std::function<void(std::size_t, std::size_t)>& body) const;
 
+    // The tile scratch of this executor's workers, one slot each, and the calling worker's
+    // (raster/worker_scratch.h): call scratchSlot() only from inside parallelFor's body.
+    WorkerScratch& scratch() const { return scratch_; }
+    ScratchSlot& scratchSlot() const;
+
     // The machine's hardware threads, the default thread count.
     static int hardwareThreads();
 
@@ -33,6 +40,7 @@ private:
     int threads_;
     struct Arena;  // wraps tbb::task_arena, kept out of this header
     std::unique_ptr<Arena> arena_;
+    mutable WorkerScratch scratch_;
 };
 
 }  // namespace oitref

@@ -9,17 +9,6 @@
 
 namespace oitref {
 
-GeometryCounters& GeometryCounters::operator+=(const GeometryCounters& o) {
-    trianglesIn += o.trianglesIn;
-    clipped += o.clipped;
-    culled += o.culled;
-    degenerate += o.degenerate;
-    outsideViewport += o.outsideViewport;
-    nonFinite += o.nonFinite;
-    emitted += o.emitted;
-    return *this;
-}
-
 namespace {
 
 void count(SetupOutcome o, GeometryCounters& c) {

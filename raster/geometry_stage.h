@@ -2,11 +2,13 @@
 // output in submission order (draw index, then primitive index): the order the tiles replay.
 #pragma once
 
+#include "counters.h"
 #include "triangle_setup.h"
 #include "vertex_stage.h"
 
 #include "shading/material.h"
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -24,7 +26,21 @@ struct GeometryCounters {
     std::uint64_t nonFinite = 0;        // NaN or infinite clip coordinates
     std::uint64_t emitted = 0;          // set-up triangles handed to binning
 
-    GeometryCounters& operator+=(const GeometryCounters& o);
+    // The stats JSON's "triangles" object.
+    static constexpr auto fields() {
+        using F = CounterField<GeometryCounters>;
+        return std::array{F{"in", &GeometryCounters::trianglesIn},
+                          F{"clipped", &GeometryCounters::clipped},
+                          F{"culled", &GeometryCounters::culled},
+                          F{"degenerate", &GeometryCounters::degenerate},
+                          F{"outside_viewport", &GeometryCounters::outsideViewport},
+                          F{"non_finite", &GeometryCounters::nonFinite},
+                          F{"set_up", &GeometryCounters::emitted}};
+    }
+    GeometryCounters& operator+=(const GeometryCounters& o) {
+        addCounters(*this, o);
+        return *this;
+    }
 };
 
 // A fixed-size run of one draw's triangles, set up by one task.

@@ -2,6 +2,8 @@
 // by its rasterized proxy or its analytic sphere bounds (light_grid_builder.h).
 #include "light_grid_builder.h"
 
+#include "projection.h"
+
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -245,15 +247,10 @@ void LightGridBuilder::setSlices(int requested) {
     g_.slices_ = 1;
     g_.sliceStarts_.assign(1, 0.0f);
     if (requested <= 1) return;
-    const glm::dmat4& P = clipFromView_;
-    const bool depthAlone = P[0][2] == 0.0 && P[1][2] == 0.0 && P[0][3] == 0.0 && P[1][3] == 0.0;
-    const bool perspective = depthAlone && P[2][3] == -1.0 && P[3][3] == 0.0;
-    const bool orthographic = depthAlone && P[2][3] == 0.0 && P[3][3] == 1.0;
-    if (!perspective && !orthographic) return;
-    // z_ndc = -1 and +1: where P22 z + P32 = -/+ (P23 z + P33).
-    const double zNear = -(P[3][2] + P[3][3]) / (P[2][2] + P[2][3]);
-    const double zFar = (P[3][3] - P[3][2]) / (P[2][2] - P[2][3]);
-    const double n = -zNear, f = -zFar;
+    const ProjectionDepth projection = projectionDepth(clipFromView_);
+    const bool perspective = projection.kind == ProjectionDepth::Kind::Perspective;
+    if (projection.kind == ProjectionDepth::Kind::Other) return;
+    const double n = projection.nearDistance, f = projection.farDistance;
     if (!(n > 0.0 && f > n)) return;
     std::vector<float> starts;
     for (int k = 0; k < requested; ++k) {

@@ -101,6 +101,7 @@ RasterCounters runTiles(const PreparedFrame& frame, const Executor& executor,
         w.rect = grid.rect(w.tileIndex);
         w.triangles = frame.bins.tile(w.tileIndex);
         w.frame = &frame.geometry;
+        w.scratchSlot = &executor.scratchSlot();
         program(w);
     });
     RasterCounters total;
@@ -108,7 +109,7 @@ RasterCounters runTiles(const PreparedFrame& frame, const Executor& executor,
     return total;
 }
 
-RasterCounters runTilesContended(const PreparedFrame& frame, int threads,
+RasterCounters runTilesContended(const PreparedFrame& frame, int threads, WorkerScratch& scratch,
                                  const std::function<void(TileWork&)>& insert,
                                  const std::function<void(TileWork&)>& resolve,
                                  PipelineTimings& timings) {
@@ -122,6 +123,7 @@ RasterCounters runTilesContended(const PreparedFrame& frame, int threads,
     // walks the tiles in the same order, so the threads meet in the same pixels.
     const std::size_t n = frame.triangles.size();
     std::vector<RasterCounters> shareCounters(shares);
+    scratch.resize(shares);
     const auto insertShare = [&](std::size_t k) {
         const std::uint32_t first = std::uint32_t(k * n / shares);
         const std::uint32_t last = std::uint32_t((k + 1) * n / shares);
@@ -134,6 +136,7 @@ RasterCounters runTilesContended(const PreparedFrame& frame, int threads,
             w.rect = grid.rect(w.tileIndex);
             w.triangles = std::span<const std::uint32_t>(begin, end);
             w.frame = &frame.geometry;
+            w.scratchSlot = &scratch.slot(k);
             insert(w);
             shareCounters[k] += w.counters;
         }
@@ -144,6 +147,7 @@ RasterCounters runTilesContended(const PreparedFrame& frame, int threads,
             w.tileIndex = int(i);
             w.rect = grid.rect(w.tileIndex);
             w.frame = &frame.geometry;
+            w.scratchSlot = &scratch.slot(k);
             resolve(w);
         }
     };

@@ -8,6 +8,7 @@
 #include "geometry_stage.h"
 #include "mesh.h"
 #include "tile_rasterizer.h"
+#include "worker_scratch.h"
 
 #include "shading/lights.h"
 #include "shading/material.h"
@@ -61,11 +62,14 @@ struct TileWork {
     std::span<const std::uint32_t> triangles;  // draw order (submission order unless sorted)
     const FrameGeometry* frame = nullptr;
     RasterCounters counters;
+    ScratchSlot* scratchSlot = nullptr;  // the worker's (raster/worker_scratch.h)
 
     // One raster pass over the tile's triangles into `sink` (see tile_rasterizer.h).
     template <class Sink> void rasterize(Sink& sink) {
         rasterizeTile(*frame, triangles, rect, sink, counters);
     }
+    // The worker's buffer of type T, kept from tile to tile (its contents are the last tile's).
+    template <class T> T& scratch() { return scratchSlot->get<T>(); }
 };
 
 // Runs `program` on every tile (concurrently unless the executor is synchronous) and sums the
@@ -76,8 +80,9 @@ RasterCounters runTiles(const PreparedFrame& frame, const Executor& executor,
 // The contended mode (triangles in submission order only): the frame's triangles are split into
 // `threads` runs, one thread each; every thread calls insert() on each tile with its run's
 // triangles of that tile, concurrently with the others. Once all have finished, resolve() runs once
-// per tile (work.triangles empty), the tiles spread over the threads.
-RasterCounters runTilesContended(const PreparedFrame& frame, int threads,
+// per tile (work.triangles empty), the tiles spread over the threads. Share k works with
+// `scratch`'s slot k.
+RasterCounters runTilesContended(const PreparedFrame& frame, int threads, WorkerScratch& scratch,
                                  const std::function<void(TileWork&)>& insert,
                                  const std::function<void(TileWork&)>& resolve,
                                  PipelineTimings& timings);

@@ -24,6 +24,7 @@
 #pragma once
 
 #include "binner.h"
+#include "counters.h"
 #include "depth_order.h"
 #include "limits.h"
 #include "triangle_setup.h"
@@ -31,6 +32,7 @@
 #include "shading/material.h"
 
 #include <algorithm>
+#include <array>
 #include <concepts>
 #include <cstdint>
 #include <span>
@@ -44,12 +46,17 @@ struct RasterCounters {
     std::uint64_t discarded = 0;    // fragments the material discarded
     std::uint64_t stored = 0;       // fragments the strategy kept (blended, written or stored)
 
+    // The stats JSON's "fragments" object.
+    static constexpr auto fields() {
+        using F = CounterField<RasterCounters>;
+        return std::array{F{"generated", &RasterCounters::generated},
+                          F{"depth_tested", &RasterCounters::depthTested},
+                          F{"passed", &RasterCounters::depthPassed},
+                          F{"discarded", &RasterCounters::discarded},
+                          F{"stored", &RasterCounters::stored}};
+    }
     RasterCounters& operator+=(const RasterCounters& o) {
-        generated += o.generated;
-        depthTested += o.depthTested;
-        depthPassed += o.depthPassed;
-        discarded += o.discarded;
-        stored += o.stored;
+        addCounters(*this, o);
         return *this;
     }
 };

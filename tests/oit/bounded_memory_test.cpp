@@ -1,8 +1,10 @@
 // The k-buffer and the weighted sum and average on the planes scene, against closed forms
 // written here from the papers' definitions: the k-buffer keeps the K nearest quads whatever the
 // order they arrive in, and each overflow policy leaves what its definition says behind them;
-// the weighted resolves equal their formulas, exact for one layer.
+// the weighted resolves equal their formulas, exact for one layer; moment-based OIT is exact
+// for one layer and keeps the exact coverage.
 #include "oit/compositing.h"
+#include "oit/mboit.h"
 #include "oit/registry.h"
 #include "tests/support/planes.h"
 
@@ -262,6 +264,95 @@ TEST(WeightedAverage, EqualsItsFormulaAndIsExactForOneLayer) {
     EXPECT_NEAR(same.r, 0.4 * 0.875, 1e-6);
     EXPECT_NEAR(same.b, 0.125, 1e-6);
     EXPECT_NEAR(same.a, 1.0, 1e-6);
+}
+
+// Moment-based OIT: one layer is exact whatever the moments and their storage (the resolve
+// normalizes the colour to the exact coverage), and the coverage is exact over any number of
+// layers; a pixel whose total alpha is below 0.1 % keeps what is behind, as the paper's resolve
+// discards it.
+TEST(Mboit, OneLayerIsExactAndTheCoverageAlways) {
+    const glm::vec4 background(0.1f, 0.2f, 0.3f, 1.0f);
+    for (const char* moments : {"power4", "power6", "power8", "trig2", "trig3", "trig4"})
+        for (const char* storage : {"float32", "half", "unorm16"}) {
+            const StrategyOptions o{{"mboit-moments", moments}, {"mboit-storage", storage}};
+            const std::string what = std::string(moments) + " " + storage;
+            const RenderResult one = renderPlanes(planes(1, "b2f"), "mboit", background, o);
+            expectWithin(one.image, premultiplied(0, 0.5) + 0.5 * glm::dvec4(background), 1e-5,
+                         what);
+            const RenderResult six = renderPlanes(planes(6, "f2b"), "mboit", background, o);
+            const double t = std::pow(0.5, 6);
+            for (const glm::vec4& c : six.image.color)
+                ASSERT_NEAR(c.a, 1.0 - t + t * background.a, 1e-5) << what;
+            EXPECT_EQ(six.stats.report.counter("nonfinite_fragments"), 0.0) << what;
+        }
+    const RenderResult faint =
+        renderPlanes("n=1,alpha=0.0009,width=32,height=32", "mboit", background);
+    expectWithin(faint.image, glm::dvec4(background), 0.0, "alpha 0.0009");
+}
+
+// MLAB in depth buckets: one bucket is MLAB, bit for bit; with as many layers a bucket as
+// planes it is exact in either order, and the planes spread over the buckets.
+TEST(MlabBucket, OneBucketIsMlabAndEnoughLayersAreExact) {
+    for (const char* order : {"b2f", "f2b"})
+        for (const int n : {1, 3}) {
+            const std::string what = std::string(order) + " N=" + std::to_string(n);
+            const RenderResult bucket =
+                renderPlanes(planes(8, order), "mlab-bucket", glm::vec4(0.0f),
+                             {{"mlab-buckets", "1"}, {"mlab-bucket-layers", std::to_string(n)}});
+            const RenderResult mlab = renderPlanes(planes(8, order), "mlab", glm::vec4(0.0f),
+                                                   {{"mlab-layers", std::to_string(n)}});
+            EXPECT_EQ(bucket.image.color, mlab.image.color) << what;
+        }
+    for (const char* order : {"b2f", "f2b"}) {
+        const RenderResult r = renderPlanes(planes(8, order), "mlab-bucket", glm::vec4(0.0f),
+                                            {{"mlab-buckets", "4"}, {"mlab-bucket-layers", "8"}});
+        expectWithin(r.image, closedFormOver(8, 0.5), 1e-6, order);
+        EXPECT_EQ(r.stats.report.counter("merged_fragments"), 0.0) << order;
+        EXPECT_EQ(r.stats.bytesPerPixel, 32.0 + 4 * (28.0 * 9 + 1.0)) << order;
+    }
+}
+
+// Memory per pixel: 32 B of TileTargets, b_0 in 4 B, 2n moments in 4 B or 2 B, 16 B of colour.
+TEST(Mboit, BytesPerPixelAreItsBuffers) {
+    const auto bytes = [](const char* moments, const char* storage) {
+        return renderPlanes(planes(2, "b2f"), "mboit", glm::vec4(0.0f),
+                            {{"mboit-moments", moments}, {"mboit-storage", storage}})
+            .stats.bytesPerPixel;
+    };
+    EXPECT_EQ(bytes("power4", "float32"), 32.0 + 4.0 + 4 * 4.0 + 16.0);
+    EXPECT_EQ(bytes("power8", "half"), 32.0 + 4.0 + 8 * 2.0 + 16.0);
+    EXPECT_EQ(bytes("trig3", "unorm16"), 32.0 + 4.0 + 6 * 2.0 + 16.0);
+}
+
+// The depth the moments see: the logarithm of the view distance across the scene's range
+// under a perspective projection (window depth f (d - n) / ((f - n) d) at distance d), the
+// camera's planes where the frame has no range; the distance itself under an orthographic one.
+TEST(Mboit, WarpsDepthAcrossTheScenesRange) {
+    MomentStrategy s{StrategyOptions{}};
+    FrameSettings f;
+    f.width = f.height = 8;
+    f.projection = {ProjectionDepth::Kind::Perspective, 0.1, 1000.0};
+    const auto window = [](double d) { return float(1000.0 * (d - 0.1) / (999.9 * d)); };
+    s.beginFrame(f);
+    EXPECT_NEAR(s.warp(0.0f), -1.0f, 1e-6f);
+    EXPECT_NEAR(s.warp(window(10.0)), 0.0f, 1e-5f);
+    EXPECT_NEAR(s.warp(window(1.0)), -0.5f, 1e-5f);
+    EXPECT_NEAR(s.warp(1.0f), 1.0f, 1e-6f);
+    f.nearestDistance = 2.0;
+    f.farthestDistance = 8.0;
+    s.beginFrame(f);
+    EXPECT_NEAR(s.warp(window(2.0)), -1.0f, 1e-5f);
+    EXPECT_NEAR(s.warp(window(4.0)), 0.0f, 1e-5f);
+    EXPECT_NEAR(s.warp(window(8.0)), 1.0f, 1e-5f);
+    EXPECT_EQ(s.warp(window(1.0)), -1.0f);
+    f.projection = {ProjectionDepth::Kind::Orthographic, 0.0, 10.0};
+    f.nearestDistance = 0.0;
+    f.farthestDistance = 0.0;
+    s.beginFrame(f);
+    EXPECT_NEAR(s.warp(0.25f), -0.5f, 1e-6f);
+    f.projection = {};
+    s.beginFrame(f);
+    EXPECT_EQ(s.warp(0.75f), 0.5f);
 }
 
 }  // namespace

@@ -18,14 +18,15 @@ bool bitIdentical(const Image& a, const Image& b) {
            a.transparentCount == b.transparentCount;
 }
 
+// Every field of a counter struct (raster/counters.h).
+template <class C> void expectSameFields(const C& a, const C& b) {
+    for (const CounterField<C>& f : C::fields())
+        EXPECT_EQ(a.*f.member, b.*f.member) << (f.name ? f.name : "(internal)");
+}
+
 void expectSameCounters(const RenderStats& a, const RenderStats& b) {
-    EXPECT_EQ(a.raster.generated, b.raster.generated);
-    EXPECT_EQ(a.raster.depthTested, b.raster.depthTested);
-    EXPECT_EQ(a.raster.depthPassed, b.raster.depthPassed);
-    EXPECT_EQ(a.raster.discarded, b.raster.discarded);
-    EXPECT_EQ(a.raster.stored, b.raster.stored);
-    EXPECT_EQ(a.geometry.emitted, b.geometry.emitted);
-    EXPECT_EQ(a.geometry.clipped, b.geometry.clipped);
+    expectSameFields(a.raster, b.raster);
+    expectSameFields(a.geometry, b.geometry);
     // The strategy's own counters too, except timings and the pool pages touched, which in the
     // tile-parallel mode are the tiles in flight and so grow with the thread count.
     ASSERT_EQ(a.report.counters.size(), b.report.counters.size());

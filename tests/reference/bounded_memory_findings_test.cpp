@@ -3,7 +3,9 @@
 // behind the K nearest (nvpro's tail blending) beats dropping it; MLAB's error falls with N
 // and grows with depth; hybrid transparency beats weighted blending; adaptive transparency
 // improves with its nodes; Bavoil & Myers' weighted average repairs the over-bright weighted
-// sum of Meshkin; stochastic transparency's noise falls as 1 / sqrt(S).
+// sum of Meshkin; stochastic transparency's noise falls as 1 / sqrt(S); moment-based OIT beats
+// weighted blending and comes closer with more moments; MLAB's depth buckets help as they
+// multiply.
 #include "app/compare_command.h"
 #include "oit/renderer.h"
 #include "reference/reference_renderer.h"
@@ -116,6 +118,65 @@ TEST_P(DeepScenes, AdaptiveErrorFallsWithTheNodesAndBeatsWeightedBlending) {
                   << "\n";
     }
     EXPECT_LT(last, 0.5 * meanError(l, truth, "wboit")) << GetParam();
+}
+
+// Münstermann et al.: moment-based OIT is closer than weighted blending with any moments, and
+// more moments come closer: every step for the trigonometric ones, from 4 to 8 for the power
+// ones (from 6 to 8 the hairball measures no gain: 2.48e-3 and 2.53e-3, the larger bias of 8
+// power moments blurring what they resolve). 16-bit storage costs accuracy.
+TEST_P(DeepScenes, MboitBeatsWeightedBlendingAndMoreMomentsComeCloser) {
+    const Loaded l(GetParam(), 96);
+    const ReferenceResult truth = renderReference(l.input(), l.scene.background, {});
+    const double wboit = meanError(l, truth, "wboit");
+    double last = 1e9;
+    for (const char* moments : {"trig2", "trig3", "trig4"}) {
+        const double e = meanError(l, truth, "mboit", {{"mboit-moments", moments}});
+        EXPECT_LT(e, last) << GetParam() << " " << moments;
+        EXPECT_LT(e, wboit) << GetParam() << " " << moments;
+        last = e;
+        std::cout << "[ measured ] " << GetParam() << " mboit " << moments << ": mean abs " << e
+                  << " (wboit " << wboit << ")\n";
+    }
+    const double power4 = meanError(l, truth, "mboit");
+    const double power8 = meanError(l, truth, "mboit", {{"mboit-moments", "power8"}});
+    const double unorm = meanError(l, truth, "mboit", {{"mboit-storage", "unorm16"}});
+    EXPECT_LT(power4, wboit) << GetParam();
+    EXPECT_LT(power8, power4) << GetParam();
+    EXPECT_LT(power4, unorm) << GetParam();
+    std::cout << "[ measured ] " << GetParam() << " mboit: mean abs power4 " << power4
+              << " (unorm16 " << unorm << "), power8 " << power8 << "\n";
+}
+
+// PixelSyncOIT's depth buckets: at N layers a bucket, more buckets come closer (B = 1 is MLAB
+// with N layers). At equal memory one MLAB of B N layers measures closer on these scenes
+// (deep: 3.3e-5 for 2 buckets of 2 layers, 4.8e-6 for MLAB with 4; the hairball 1.1e-3 and
+// 5.7e-4): keeping the nearest layers exact beats spreading them over depth here.
+TEST_P(DeepScenes, MlabBucketErrorFallsWithTheBuckets) {
+    const Loaded l(GetParam(), 96);
+    const ReferenceResult truth = renderReference(l.input(), l.scene.background, {});
+    double last = 1e9;
+    for (const char* buckets : {"1", "2", "4", "8"}) {
+        const double e = meanError(l, truth, "mlab-bucket",
+                                   {{"mlab-buckets", buckets}, {"mlab-bucket-layers", "2"}});
+        EXPECT_LT(e, last) << GetParam() << " B=" << buckets;
+        last = e;
+        std::cout << "[ measured ] " << GetParam() << " mlab-bucket B=" << buckets
+                  << " N=2: mean abs " << e << "\n";
+    }
+}
+
+// Over many layers spread in depth, more power moments come closer too.
+TEST(MboitFindings, MorePowerMomentsComeCloserOverSpreadLayers) {
+    const Loaded l("planes:alpha=0.3", 96);
+    const ReferenceResult truth = renderReference(l.input(), l.scene.background, {});
+    double last = 1e9;
+    for (const char* moments : {"power4", "power6", "power8"}) {
+        const double e = meanError(l, truth, "mboit", {{"mboit-moments", moments}});
+        EXPECT_LT(e, last) << moments;
+        last = e;
+        std::cout << "[ measured ] planes:alpha=0.3 mboit " << moments << ": mean abs " << e
+                  << "\n";
+    }
 }
 
 // MLAB's error grows with depth complexity: more of the soup's triangles over each pixel,

@@ -1,0 +1,23 @@
+// The depth of a projection matrix: its kind and the view distances of its planes
+// (projection.h).
+#include "projection.h"
+
+namespace oitref {
+
+ProjectionDepth projectionDepth(const glm::dmat4& P) {
+    // P[column][row]: z_clip and w_clip from z alone.
+    const bool depthAlone = P[0][2] == 0.0 && P[1][2] == 0.0 && P[0][3] == 0.0 && P[1][3] == 0.0;
+    ProjectionDepth d;
+    if (depthAlone && P[2][3] == -1.0 && P[3][3] == 0.0)
+        d.kind = ProjectionDepth::Kind::Perspective;
+    else if (depthAlone && P[2][3] == 0.0 && P[3][3] == 1.0)
+        d.kind = ProjectionDepth::Kind::Orthographic;
+    else
+        return d;
+    // z_ndc = -1 and +1: where P22 z + P32 = -/+ (P23 z + P33).
+    d.nearDistance = (P[3][2] + P[3][3]) / (P[2][2] + P[2][3]);
+    d.farDistance = (P[3][2] - P[3][3]) / (P[2][2] - P[2][3]);
+    return d;
+}
+
+}  // namespace oitref
