@@ -45,8 +45,9 @@ def main():
           "time (ms, one frame: compare within a table only), memory per pixel a GPU would need "
           "(Strategy::bytesPerPixel). `peel` and `dual-peel` peel every layer; "
           "`ppll-postsort` keeps 64 fragments; the * variants stop at saturation 0.98; `kbuffer` "
-          "keeps 8 (tail-blend), `mlab` 4 layers, `hybrid` 4 fragments, `adaptive` 8 nodes, "
-          "`stochastic` 16 samples.\n")
+          "keeps 8 (tail-blend), `mlab` 4 layers, `mlab-bucket` 4 buckets of 2 layers, `hybrid` 4 "
+          "fragments, `adaptive` 8 nodes, `mboit` 4 power moments in float32 (overestimation "
+          "0.25), `stochastic` 16 samples.\n")
     ids = strategies(args.oitref)
     for scene in args.scenes:
         rows = {r["strategy"]: r for r in validate(args.oitref, scene, args.size, args.threads)}

@@ -5,15 +5,16 @@ ones over their size parameter, validated against the ground truth on `deep`, `h
 `engine`, in one run on one machine.
 
     python3 bench/tradeoff.py [--oitref build/app/oitref] [--size 256] [--threads 2] \\
-        [--csv bench/results/tradeoff.csv] [--svg-dir bench/results]
+        [--csv bench/results/tradeoff.csv] [--svg-dir bench/results] [--from-csv]
 
 Each point is one `oitref validate` row: mean abs error, RMSE, PSNR, frame time (ms) and the
 memory per pixel a GPU implementation of that frame needs (`B/pixel`, Strategy::bytesPerPixel).
 The CSV has every point; one SVG per scene plots mean abs error (log) against memory per pixel
 (log) and against frame time, a line through each parameter sweep. Times are comparable only
-within one run on one machine."""
+within one run on one machine. --from-csv redraws the SVGs from the CSV without measuring."""
 import argparse
 import colorsys
+import csv
 import math
 import os
 import sys
@@ -104,8 +105,9 @@ def write_svg(scene, pts, path):
             colour = palette[name]
             series = [p for p in pts if p["strategy"] == name]
             # In the order of the parameter, so that each panel's line follows the sweep.
+            values = [str(v) for v in SWEEPS[name][1]] if name in SWEEPS else []
             sweep = sorted((p for p in series if p["option"]),
-                           key=lambda p: float(p["option"].split("=")[1]))
+                           key=lambda p: values.index(p["option"].split("=")[1]))
             if len(sweep) > 1:
                 line = " ".join(f"{x:.1f},{y:.1f}" for x, y in map(xy, sweep))
                 parts.append(f'<polyline points="{line}" fill="none" stroke="{colour}"/>')
@@ -123,6 +125,15 @@ def write_svg(scene, pts, path):
         f.write("\n".join(parts) + "\n")
 
 
+def read_csv(path):
+    """The points of a CSV this script wrote."""
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return [dict(scene=r["scene"], strategy=r["strategy"], option=r["option"], **{"class": r["class"]},
+                 mean=float(r["mean_abs"]), rmse=float(r["rmse"]), psnr=r["psnr"],
+                 ms=float(r["ms"]), bytes=float(r["bytes_per_pixel"])) for r in rows]
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--oitref", default="build/app/oitref")
@@ -131,14 +142,20 @@ def main():
     ap.add_argument("--scenes", nargs="*", default=SCENES)
     ap.add_argument("--csv", default="bench/results/tradeoff.csv")
     ap.add_argument("--svg-dir", default="bench/results")
+    ap.add_argument("--from-csv", action="store_true",
+                    help="plot the points of an earlier run's CSV instead of measuring")
     args = ap.parse_args()
-    pts = points(args)
-    os.makedirs(os.path.dirname(args.csv) or ".", exist_ok=True)
-    with open(args.csv, "w") as f:
-        f.write("scene,strategy,option,class,mean_abs,rmse,psnr,ms,bytes_per_pixel\n")
-        for p in pts:
-            f.write(f"{p['scene']},{p['strategy']},{p['option']},{p['class']},{p['mean']:.4g},"
-                    f"{p['rmse']:.4g},{p['psnr']},{p['ms']:.2f},{p['bytes']:.1f}\n")
+    if args.from_csv:
+        pts = read_csv(args.csv)
+    else:
+        pts = points(args)
+        os.makedirs(os.path.dirname(args.csv) or ".", exist_ok=True)
+        with open(args.csv, "w") as f:
+            f.write("scene,strategy,option,class,mean_abs,rmse,psnr,ms,bytes_per_pixel\n")
+            for p in pts:
+                f.write(f"{p['scene']},{p['strategy']},{p['option']},{p['class']},"
+                        f"{p['mean']:.4g},{p['rmse']:.4g},{p['psnr']},{p['ms']:.2f},"
+                        f"{p['bytes']:.1f}\n")
     for scene in args.scenes:
         write_svg(scene, [p for p in pts if p["scene"] == scene],
                   os.path.join(args.svg_dir, f"tradeoff-{scene}.svg"))
