@@ -204,6 +204,7 @@ template <ABufferVariant V, bool kContended> struct GeometrySink {
 struct WorkerPages {
     std::uint64_t pass = 0;
     std::vector<std::uint32_t> pages;
+    std::size_t heapBytes() const { return vectorBytes(pages); }
 };
 inline std::vector<std::uint32_t>& workerPages(TileWork& work, const ABufferStorage& storage) {
     WorkerPages& w = work.scratch<WorkerPages>();
@@ -238,6 +239,12 @@ public:
     }
     std::span<const std::uint32_t> block(int bx, int by) const {
         return lists_[std::size_t(by * kBlocksPerSide + bx)];
+    }
+
+    std::size_t heapBytes() const {
+        std::size_t bytes = 0;
+        for (const std::vector<std::uint32_t>& list : lists_) bytes += vectorBytes(list);
+        return bytes;
     }
 
 private:

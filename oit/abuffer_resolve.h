@@ -85,6 +85,7 @@ struct Entry {
 struct ResolveScratch {
     std::vector<Entry> entries;
     std::vector<std::pair<Entry, std::size_t>> heads;  // (head, its index in entries)
+    std::size_t heapBytes() const { return vectorBytes(entries, heads); }
 };
 
 void insertionSort(Entry* first, Entry* last) {

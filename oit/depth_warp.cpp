@@ -16,7 +16,11 @@ DepthWarp::DepthWarp(const ProjectionDepth& p, double nearest, double farthest)
     }
     // The scene's range, within the planes; the planes themselves where it is empty.
     const double lo = std::clamp(nearest, near_, far_), hi = std::clamp(farthest, near_, far_);
-    const bool range = hi > lo;
+    const bool range = hi > lo && std::isfinite(hi);
+    if (!range && std::isinf(far_)) {  // nothing finite to warp across
+        kind_ = Kind::Other;
+        return;
+    }
     if (kind_ == Kind::Perspective) {
         offset_ = std::log(range ? lo : near_);
         scale_ = 1.0 / (std::log(range ? hi : far_) - offset_);
@@ -27,11 +31,14 @@ DepthWarp::DepthWarp(const ProjectionDepth& p, double nearest, double farthest)
 }
 
 float DepthWarp::operator()(float windowDepth) const {
-    const double w = std::clamp(double(windowDepth), 0.0, 1.0);
+    const double w = windowDepth > 0.0f ? std::min(double(windowDepth), 1.0) : 0.0;  // NaN: 0
     double u = w;
     if (kind_ == ProjectionDepth::Kind::Perspective) {
-        // A perspective projection's window depth at view distance d is f (d - n) / ((f - n) d).
-        u = (std::log(far_ * near_ / (far_ - w * (far_ - near_))) - offset_) * scale_;
+        // A perspective projection's window depth at view distance d is f (d - n) / ((f - n) d),
+        // n / (1 - w) with the far plane at infinity.
+        const double distance =
+            std::isinf(far_) ? near_ / (1.0 - w) : far_ * near_ / (far_ - w * (far_ - near_));
+        u = (std::log(distance) - offset_) * scale_;
     } else if (kind_ == ProjectionDepth::Kind::Orthographic) {
         u = (near_ + w * (far_ - near_) - offset_) * scale_;
     }

@@ -79,6 +79,9 @@ void KBufferStrategy::renderTile(TileWork& work, Image& out) const {
     if (overflow_ == KBufferOverflow::TailAverage) {
         kb.tailSum.assign(TileTargets::kPixels, glm::vec4(0.0f));
         kb.tailCount.assign(TileTargets::kPixels, 0);
+    } else {
+        kb.tailSum.clear();  // left by an earlier hybrid frame: not this frame's memory
+        kb.tailCount.clear();
     }
     OpaquePassSink<false> opaque{targets};
     work.rasterize(opaque);

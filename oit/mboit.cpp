@@ -41,7 +41,7 @@ template <Storage S> struct GenerateSink : TransparentFragmentSink<GenerateSink<
     void add(int i, const DepthKey& key, const glm::vec4& c) {
         ++this->targets.transparentCount[i];
         if (c.a < kMinAlpha) return;
-        const float absorbance = std::min(-std::log(1.0f - c.a), kMaxAbsorbance);
+        const float absorbance = std::min(-std::log1p(-c.a), kMaxAbsorbance);
         float values[moments::kMaxReals];
         moments::basisAt(bound.basis, bound.n, strategy.warp(key.depth), bound.zone, values);
         moments::accumulate<S>(bound.basis, bound.n, pixels.mt.b0[std::size_t(i)], pixels.at(i),
@@ -104,10 +104,15 @@ template <Storage S> void MomentStrategy::render(TileWork& work, TileTargets& ta
     Targets& mt = work.scratch<Targets>();
     const std::size_t pixels = TileTargets::kPixels;
     mt.b0.assign(pixels, 0.0f);
-    if constexpr (S == Storage::Float32)
+    // The other storage's vector is cleared: what it holds is an earlier frame's, not this one's
+    // memory.
+    if constexpr (S == Storage::Float32) {
         mt.wide.assign(pixels * std::size_t(2 * bound_.n), 0.0f);
-    else
+        mt.narrow.clear();
+    } else {
         mt.narrow.assign(pixels * std::size_t(2 * bound_.n), 0);
+        mt.wide.clear();
+    }
     mt.accum.assign(pixels, glm::vec4(0.0f));
     const PixelMoments<S> pixelMoments{mt, 2 * bound_.n};
     GenerateSink<S> generate{{targets}, pixelMoments, *this, bound_};
@@ -117,11 +122,12 @@ template <Storage S> void MomentStrategy::render(TileWork& work, TileTargets& ta
     counters_[std::size_t(work.tileIndex)].nonfinite = composite.nonfinite;
     for (std::size_t i = 0; i < pixels; ++i) {
         const float b0 = mt.b0[i];
-        if (b0 < kMinB0) continue;
-        const float t = std::exp(-b0);
         const glm::vec4 sum = mt.accum[i];
-        const glm::vec3 front =
-            sum.a > 0.0f ? glm::vec3(sum) * ((1.0f - t) / sum.a) : glm::vec3(0.0f);
+        // A pixel whose fragments were all left out (no finite transmittance) keeps what is
+        // behind them, as one below the threshold does.
+        if (b0 < kMinB0 || !(sum.a > 0.0f)) continue;
+        const float t = std::exp(-b0);
+        const glm::vec3 front = glm::vec3(sum) * ((1.0f - t) / sum.a);
         targets.color[i] = glm::vec4(front, 1.0f - t) + t * targets.color[i];
     }
 }
@@ -141,7 +147,7 @@ void MomentStrategy::renderTile(TileWork& work, Image& out) const {
 StrategyReport MomentStrategy::report() const {
     StrategyReport r;
     const MomentCounters total = counters_.total();
-    r.counters = {{"moments", double(2 * bound_.n)}};
+    r.counters = {{"moment_values", double(2 * bound_.n)}};  // real values beside b_0
     r.append(total);
     if (total.nonfinite > 0)
         r.warnings.push_back("mboit: " + std::to_string(total.nonfinite) +

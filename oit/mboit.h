@@ -21,12 +21,15 @@
 // The moments' storage (--mboit-storage float32|half|unorm16, moment_storage.h) is where
 // precision hurts: the reconstruction's factorization subtracts nearly equal numbers, so that
 // rounding in the stored moments grows into errors of the bound; the paper's moment bias for
-// each configuration trades that against blur. A fragment whose
-// transmittance comes out NaN all the same (the matrix not positive definite) is left out of
-// the colour sums and counted (nonfinite_fragments), which a GPU would show as a NaN pixel.
+// each configuration trades that against blur. A fragment whose moments are not those of any
+// distribution all the same (a pivot of the factorization not positive, or complex points of
+// support: moment_math.h) has no transmittance; it is left out of the colour sums and counted
+// (nonfinite_fragments), as the paper's HLSL leaves out a power-moment fragment (its saturate
+// turns the NaN into 0).
+// A pixel whose fragments were all left out keeps what is behind them.
 //
 // Memory per pixel: b_0 in 4 B, 2n moments in 4 B (float32) or 2 B (half, unorm16), the
-// colour sum in 16 B (RGBA32F), plus 32 B of TileTargets: 52 to 84 B. On a GPU float32 and
+// colour sum in 16 B (RGBA32F), plus 32 B of TileTargets: 60 to 84 B. On a GPU float32 and
 // half need only additive blending; unorm16 reads, normalizes and writes each pixel's moments
 // per fragment, which needs pixel synchronization (rasterizer ordered views, fragment-shader
 // interlock). Here a tile runs on one thread in draw order: deterministic.

@@ -58,6 +58,8 @@ void MlabBucketStrategy::renderTile(TileWork& work, Image& out) const {
     const std::size_t buckets = std::size_t(TileTargets::kPixels) * std::size_t(buckets_);
     kb.entries.resize(buckets * std::size_t(layers_ + 1));
     kb.count.assign(buckets, 0);
+    kb.tailSum.clear();  // left by an earlier hybrid frame: not this frame's memory
+    kb.tailCount.clear();
     OpaquePassSink<false> opaque{targets};
     work.rasterize(opaque);
     BucketSink sink{{targets}, *this, kb, buckets_, layers_};

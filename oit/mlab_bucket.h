@@ -1,12 +1,13 @@
 // `mlab-bucket`: multi-layer alpha blending in depth buckets (the MLABBucket renderer of
 // PixelSyncOIT, the testbed of Kern, Neuhauser, Maack, Han, Usher & Westermann 2020, "A
 // Comparison of Rendering Techniques for 3D Line Sets with Transparency", IEEE TVCG; its
-// depth-bucket mode). Each pixel's depth range is cut into B buckets (--mlab-buckets) by the
-// logarithmic warp of the camera's planes (DepthWarp): bucket floor(B u) for a fragment at
-// warped depth u. Each bucket is an MLAB of N layers (--mlab-bucket-layers; mlab.h): sorted
-// insertion, the two farthest merged (nearer over farther, at the nearer's depth) on overflow.
-// The resolve composites the buckets front to back, each one's layers front to back. A merge
-// stays inside its bucket, so the error of a crowded range does not spill into the others: at
+// depth-bucket mode). The depth range of the scene in view (all its set-up vertices, opaque
+// ones too, so a distant backdrop stretches every bucket; the camera's planes without one) is
+// cut into B buckets (--mlab-buckets) by its logarithmic warp (DepthWarp): bucket floor(B u)
+// for a fragment at warped depth u. Each bucket is an MLAB of N layers (--mlab-bucket-layers;
+// mlab.h): sorted insertion, the two farthest merged (nearer over farther, at the nearer's depth)
+// on overflow. The resolve composites the buckets front to back, each one's layers front to back. A
+// merge stays inside its bucket, so the error of a crowded range does not spill into the others: at
 // the same memory as one MLAB of B N layers it trades the exactness of the B N nearest for
 // exactness per depth range. A pixel with at most N transparent surfaces in front of its
 // nearest opaque one is exact (ToleranceClass::ExactWithinLayers with N), and so is one whose

@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 namespace oitref::moments {
 
@@ -53,17 +56,25 @@ inline double conj(double x) {
 // the others; it stops when no root moves by more than a few units of the last place. Leading
 // coefficients below 2^-20 of the largest are roots at infinity, which the canonical
 // distribution gives no weight (where the query depth is itself a point of support, the
-// solution's top coefficient is zero); the finite roots are returned, their count in `found`.
+// solution's top coefficient is zero; a root that far out changes the interpolant by O(1/r),
+// so dropping it is the limit, in float and double alike); the finite roots are returned,
+// their count in `found`. Non-finite coefficients give NaN roots.
 template <int N, class R>
 std::array<std::complex<double>, N> roots(const std::array<Complex<R>, N + 1>& a, int& found) {
     using C = std::complex<double>;
     double largest = 0.0;
     for (const Complex<R>& c : a) largest = std::max(largest, double(std::hypot(c.re, c.im)));
+    found = 0;
+    std::array<std::complex<double>, N> z{};
+    if (!std::isfinite(largest)) {
+        z.fill(std::numeric_limits<double>::quiet_NaN());
+        found = N;
+        return z;
+    }
     int degree = N;
     while (degree > 0 && !(double(std::hypot(a[degree].re, a[degree].im)) > 0x1p-20 * largest))
         --degree;
     found = degree;
-    std::array<C, N> z{};
     if (degree == 0) return z;
     std::array<C, N + 1> p{};
     const C lead(a[degree].re, a[degree].im);
@@ -113,15 +124,18 @@ std::array<T, N + 1> interpolate(const std::array<T, N + 1>& x, const std::array
 }
 
 // Solves the Hermitian positive definite M c = v through M = L D L^H (the unrolled
-// factorization of the paper's code, in loops): only M's lower triangle is read.
+// factorization of the paper's code, in loops): only M's lower triangle is read. False, and c
+// unusable, where a pivot is not positive: M is not positive definite, and the moments are not
+// those of any distribution (the paper's code goes on and takes the square root of a negative
+// number, or returns garbage).
 template <int N, class R, class T>
-std::array<T, N + 1> solve(const std::array<std::array<T, N + 1>, N + 1>& m,
-                           std::array<T, N + 1> c) {
+bool solve(const std::array<std::array<T, N + 1>, N + 1>& m, std::array<T, N + 1>& c) {
     std::array<std::array<T, N + 1>, N + 1> l{};
     std::array<R, N + 1> d{};
     for (int j = 0; j <= N; ++j) {
         R dj = re(m[j][j]);
         for (int k = 0; k < j; ++k) dj -= d[k] * re(l[j][k] * conj(l[j][k]));
+        if (!(dj > 0)) return false;
         d[j] = dj;
         for (int i = j + 1; i <= N; ++i) {
             T s = m[i][j];
@@ -134,7 +148,7 @@ std::array<T, N + 1> solve(const std::array<std::array<T, N + 1>, N + 1>& m,
     for (int i = 0; i <= N; ++i) c[i] = (R(1) / d[i]) * c[i];
     for (int i = N; i >= 0; --i)
         for (int k = i + 1; k <= N; ++k) c[i] = c[i] - conj(l[k][i]) * c[k];
-    return c;
+    return true;
 }
 
 template <class R> R clampedTransmittance(R b0, R absorbance) {
@@ -153,14 +167,15 @@ template <int N, class R> R powerTransmittance(const Bound& bound, R b0, const R
     std::array<R, 2 * N + 1> b;
     b[0] = 1;
     for (int k = 0; k < 2 * N; ++k)
-        b[k + 1] = moments[k] * (1 - bias) + R(bound.biasVector[k]) * bias;
+        b[k + 1] = moments[k] * (1 - bias) + (bound.biasVector ? R(bound.biasVector[k]) : 0) * bias;
     std::array<std::array<R, N + 1>, N + 1> hankel;
     for (int i = 0; i <= N; ++i)
         for (int j = 0; j <= N; ++j) hankel[i][j] = b[i + j];
     std::array<R, N + 1> v;
     v[0] = 1;
     for (int i = 1; i <= N; ++i) v[i] = v[i - 1] * z;
-    const std::array<R, N + 1> c = solve<N, R>(hankel, v);
+    std::array<R, N + 1> c = v;
+    if (!solve<N, R>(hankel, c)) return std::numeric_limits<R>::quiet_NaN();
     std::array<Complex<R>, N + 1> coefficients;
     for (int i = 0; i <= N; ++i) coefficients[i] = {c[i], 0};
     int found;
@@ -169,6 +184,11 @@ template <int N, class R> R powerTransmittance(const Bound& bound, R b0, const R
     x[0] = z;
     f[0] = bound.overestimation;
     for (int i = 0; i < found; ++i) {
+        // The points of support are real; a complex pair means the moments were not valid
+        // after all (the paper's quadratic takes the root of a negative discriminant there).
+        if (!(std::abs(r[i].imag()) <= 1e-6 * std::max(1.0, std::abs(r[i])))) {
+            return std::numeric_limits<R>::quiet_NaN();
+        }
         x[i + 1] = R(r[i].real());
         f[i + 1] = x[i + 1] < z ? 1 : 0;
     }
@@ -195,7 +215,8 @@ R trigonometricTransmittance(const Bound& bound, R b0, const R* moments, R z) {
     std::array<C, N + 1> v;
     v[0] = {1, 0};
     for (int i = 1; i <= N; ++i) v[i] = v[i - 1] * w;
-    const std::array<C, N + 1> c = solve<N, R>(toeplitz, v);
+    std::array<C, N + 1> c = v;
+    if (!solve<N, R>(toeplitz, c)) return std::numeric_limits<R>::quiet_NaN();
     std::array<C, N + 1> coefficients;
     for (int i = 0; i <= N; ++i) coefficients[i] = conj(c[i]);
     int found;
@@ -219,6 +240,8 @@ R trigonometricTransmittance(const Bound& bound, R b0, const R* moments, R z) {
 }
 
 template <class R> R transmittanceIn(const Bound& bound, R b0, const R* b, R z) {
+    if (bound.n < 2 || bound.n > kMaxPoints)
+        throw std::invalid_argument("moments: n must be 2, 3 or 4, got " + std::to_string(bound.n));
     const bool power = bound.basis == Basis::Power;
     switch (bound.n) {
     case 2:
@@ -238,6 +261,7 @@ template <class R> R transmittanceIn(const Bound& bound, R b0, const R* b, R z) 
 WrappingZone WrappingZone::forAngle(double angle) {
     WrappingZone zone;
     zone.phaseScale = float(std::numbers::pi - 0.5 * angle);
+    if (!(angle > 0.0)) return zone;  // no zone: no ramp
     // The ramp runs from the zone's start to the parameter's end, 7 (circleParameter).
     const float begin = circleParameter(float(std::cos(2.0 * std::numbers::pi - angle)),
                                         float(std::sin(2.0 * std::numbers::pi - angle)));

@@ -34,12 +34,13 @@ inline constexpr int kMaxPoints = 4;
 // Real values of the moments beyond b_0: 2n in both bases.
 inline constexpr int kMaxReals = 2 * kMaxPoints;
 
-// The wrapping zone of the trigonometric moments: the arc, 0.1 pi as in the
-// paper's code, that no depth maps to, where the weight of a root ramps from 1 to 0 so that
-// the circle's wrap-around does not count the far surfaces in front of the near ones.
+// The wrapping zone of the trigonometric moments: the arc, 0.1 pi as in the paper's code, that
+// no depth maps to, where the weight of a root ramps from 0 to 1 so that the circle's
+// wrap-around does not count the far surfaces in front of the near ones. An angle of 0 or less
+// is no zone (no ramp).
 struct WrappingZone {
-    float phaseScale;  // phi(z) = phaseScale * (z + 1)
-    float rampScale, rampOffset;
+    float phaseScale = 0.0f;  // phi(z) = phaseScale * (z + 1)
+    float rampScale = 0.0f, rampOffset = 0.0f;
     static WrappingZone forAngle(double angle);
 };
 inline constexpr double kWrappingZoneAngle = 0.1 * std::numbers::pi;
@@ -59,13 +60,15 @@ struct Bound {
     float momentBias = 0.0f;
     const float* biasVector = nullptr;  // power moments: 2n values (the bias's target)
     float overestimation = 0.25f;
-    WrappingZone zone{};
+    WrappingZone zone = WrappingZone::forAngle(kWrappingZoneAngle);
 };
 
 // The transmittance in front of depth z of a pixel with zeroth moment b0 > 0 and normalized
 // moments b[0 ... 2n - 1] (b_k / b_0, in basisAt's layout): exp(-b0 * absorbance), clamped to
-// [0, 1]. NaN where the matrix is not positive definite even after the bias, or two points of
-// support coincide: what a GPU's shader would compute there too; the caller decides.
+// [0, 1]. NaN where the moments are not those of any distribution even after the bias: a
+// pivot of the factorization not positive, complex points of support for power moments, or
+// two points of support that coincide; the caller decides. Throws std::invalid_argument for n
+// outside 2 ... 4.
 float transmittance(const Bound& bound, float b0, const float* b, float z);
 // The same in double (the bias and the other parameters as given): what the float computation
 // would give without its rounding, for measuring that rounding.

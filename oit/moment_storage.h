@@ -7,8 +7,9 @@
 //   RGBA32F targets): no pixel synchronization needed; the moments are normalized by b_0 at
 //   resolve.
 // - half: the same sums, rounded to binary16 after every addition (additive blending into
-//   RGBA16F targets, the engines' cheap choice); the paper has no bias for it, so it gets the
-//   paper's 16-bit biases.
+//   RGBA16F targets, the engines' cheap choice). The paper has no bias for it: it gets the
+//   paper's 16-bit bias strengths, blending towards the 32-bit vectors (the 16-bit vectors
+//   belong to the quantized path, and half stores the plain moments as float32 does).
 // - unorm16: the paper's 16-bit path, which needs pixel synchronization (rasterizer ordered
 //   views): each fragment reads the pixel's normalized moments, adds its own and writes them
 //   back normalized by the new b_0, rounded to 16-bit UNORM. Power moments go through the

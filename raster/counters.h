@@ -21,6 +21,8 @@ template <class C> struct CounterField {
 
 // to += from, field by field; atomically when other threads add to `to` at the same time.
 template <class C> void addCounters(C& to, const C& from, bool atomically = false) {
+    static_assert(alignof(std::uint64_t) >= std::atomic_ref<std::uint64_t>::required_alignment,
+                  "counters are added with std::atomic_ref");
     for (const CounterField<C>& f : C::fields()) {
         std::uint64_t& t = to.*f.member;
         const std::uint64_t v = from.*f.member;
@@ -43,8 +45,9 @@ template <class C, class Visit> void forEachCounter(const C& c, Visit&& visit) {
         if (f.name) visit(f.name, c.*f.member);
 }
 
-// A frame's counters of type C per tile, each written only by its tile's thread, and their
-// total, summed in tile order: the same for every thread count.
+// A frame's counters of type C per tile, each written by the thread that runs the tile (in the
+// A-buffer's contended mode by several threads at once, through addCounters' atomic path),
+// and their total, summed in tile order: the same for every thread count.
 template <class C> class PerTileCounters {
 public:
     void reset(std::size_t tiles) { tiles_.assign(tiles, C{}); }

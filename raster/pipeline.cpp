@@ -103,6 +103,7 @@ RasterCounters runTiles(const PreparedFrame& frame, const Executor& executor,
         w.frame = &frame.geometry;
         w.scratchSlot = &executor.scratchSlot();
         program(w);
+        w.scratchSlot->endTile();
     });
     RasterCounters total;
     for (const TileWork& w : work) total += w.counters;
@@ -138,6 +139,7 @@ RasterCounters runTilesContended(const PreparedFrame& frame, int threads, Worker
             w.frame = &frame.geometry;
             w.scratchSlot = &scratch.slot(k);
             insert(w);
+            w.scratchSlot->endTile();
             shareCounters[k] += w.counters;
         }
     };
@@ -149,6 +151,7 @@ RasterCounters runTilesContended(const PreparedFrame& frame, int threads, Worker
             w.frame = &frame.geometry;
             w.scratchSlot = &scratch.slot(k);
             resolve(w);
+            w.scratchSlot->endTile();
         }
     };
     // Plain threads, started for the frame: each share really runs at the same time as the

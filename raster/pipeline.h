@@ -13,6 +13,7 @@
 #include "shading/lights.h"
 #include "shading/material.h"
 
+#include <cassert>
 #include <functional>
 #include <span>
 #include <vector>
@@ -69,7 +70,10 @@ struct TileWork {
         rasterizeTile(*frame, triangles, rect, sink, counters);
     }
     // The worker's buffer of type T, kept from tile to tile (its contents are the last tile's).
-    template <class T> T& scratch() { return scratchSlot->get<T>(); }
+    template <class T> T& scratch() {
+        assert(scratchSlot && "TileWork::scratch without a worker's slot (runTiles sets it)");
+        return scratchSlot->get<T>();
+    }
 };
 
 // Runs `program` on every tile (concurrently unless the executor is synchronous) and sums the

@@ -11,12 +11,13 @@ namespace oitref {
 struct ProjectionDepth {
     enum class Kind { Perspective, Orthographic, Other };
     Kind kind = Kind::Other;
-    // View distances (-z_view) of NDC z = -1 and z = +1; 0 for Kind::Other.
+    // View distances (-z_view) of NDC z = -1 and z = +1 (infinity for an infinite far plane);
+    // 0 for Kind::Other.
     double nearDistance = 0.0, farDistance = 0.0;
 };
 
 // The kind and planes of an OpenGL-style projection (NDC z in [-1, 1]); Other for a matrix
-// whose depth also depends on x or y, or whose w is neither -z nor 1.
+// whose depth also depends on x or y, or whose w is neither -k z nor k (k > 0).
 ProjectionDepth projectionDepth(const glm::dmat4& clipFromView);
 
 }  // namespace oitref

@@ -4,10 +4,11 @@
 // worker keeps one buffer of each kind. Safe because a tile runs on one worker from start to
 // end and starts no nested parallel work that could interleave another tile on it.
 //
-// A slot also measures what the frame used: the bytes of every buffer a program asked for
-// since the frame began, sizeof(T) or, for a type with `heapBytes()`, the bytes its vectors
-// hold (their size, not their capacity: what this frame needed, not what an earlier, larger
-// one left allocated). That is each strategy's tile memory, measured rather than modelled.
+// A slot also measures what the frame used: after each tile, the bytes of every buffer a
+// program asked for since the frame began, sizeof(T) or, for a type with `heapBytes()`, the
+// bytes its vectors hold (their size, not their capacity: what this tile needed, not what an
+// earlier, larger one left allocated), and the frame's peak of that sum. That is each
+// strategy's tile memory, measured rather than modelled.
 #pragma once
 
 #include <algorithm>
@@ -38,14 +39,14 @@ public:
         return *static_cast<T*>(entries_.back().object.get());
     }
 
-    void beginFrame(std::uint64_t frame) { frame_ = frame; }
-    // The bytes of the buffers used since beginFrame.
-    std::size_t frameBytes() const {
-        std::size_t bytes = 0;
-        for (const Entry& e : entries_)
-            if (e.frame == frame_) bytes += e.bytes(e.object.get());
-        return bytes;
+    void beginFrame(std::uint64_t frame) {
+        frame_ = frame;
+        peak_ = 0;
     }
+    // Call when a tile is done: updates the frame's peak.
+    void endTile() { peak_ = std::max(peak_, currentBytes()); }
+    // The peak over the frame's tiles of the bytes of the buffers used since beginFrame.
+    std::size_t frameBytes() const { return peak_; }
 
 private:
     using Object = std::unique_ptr<void, void (*)(void*)>;
@@ -55,10 +56,15 @@ private:
         std::size_t (*bytes)(const void*);
         std::uint64_t frame;
     };
-    template <class T> static const void* typeKey() {
-        static const char key = 0;
-        return &key;
+    std::size_t currentBytes() const {
+        std::size_t bytes = 0;
+        for (const Entry& e : entries_)
+            if (e.frame == frame_) bytes += e.bytes(e.object.get());
+        return bytes;
     }
+    // A distinct address per type: writable, so that no linker folds two of them into one.
+    template <class T> static inline char typeKey_ = 0;
+    template <class T> static const void* typeKey() { return &typeKey_<T>; }
     template <class T> static std::size_t bytesOf(const void* object) {
         const T& t = *static_cast<const T*>(object);
         if constexpr (requires { t.heapBytes(); })
@@ -69,6 +75,7 @@ private:
 
     std::vector<Entry> entries_;
     std::uint64_t frame_ = 1;
+    std::size_t peak_ = 0;
 };
 
 // One ScratchSlot per worker.
@@ -76,7 +83,10 @@ class WorkerScratch {
 public:
     explicit WorkerScratch(std::size_t workers = 1) { resize(workers); }
     void resize(std::size_t workers) {
-        while (slots_.size() < workers) slots_.push_back(std::make_unique<ScratchSlot>());
+        while (slots_.size() < workers) {
+            slots_.push_back(std::make_unique<ScratchSlot>());
+            slots_.back()->beginFrame(frame_);
+        }
     }
     ScratchSlot& slot(std::size_t worker) { return *slots_[worker]; }
 

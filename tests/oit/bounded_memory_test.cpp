@@ -6,6 +6,7 @@
 #include "oit/compositing.h"
 #include "oit/mboit.h"
 #include "oit/registry.h"
+#include "oit/renderer.h"
 #include "tests/support/planes.h"
 
 #include <gtest/gtest.h>
@@ -125,6 +126,18 @@ TEST(KBuffer, BytesPerPixelAreItsBuffers) {
         EXPECT_EQ(h.stats.bytesPerPixel, 32.0 + 28.0 * (k + 1) + 1.0 + 20.0) << k;
     }
     EXPECT_EQ(renderPlanes(planes(4, "b2f"), "weighted-average").stats.bytesPerPixel, 48.0);
+    // Measured, not modelled: one renderer running hybrid and then the k-buffer (which share
+    // their scratch type) reports each its own bytes.
+    Scene scene = loadScene("planes:" + planes(4, "b2f"));
+    const std::vector<Draw> draws = scene.draws();
+    Renderer renderer(RenderOptions{2, ExecutionMode::TileParallel});
+    Image image;
+    renderer.render(frameInput(scene, 0, draws), scene.background, "hybrid", image);
+    const RenderStats k =
+        renderer.render(frameInput(scene, 0, draws), scene.background, "kbuffer", image);
+    EXPECT_EQ(k.bytesPerPixel, 32.0 + 28.0 * (8 + 1) + 1.0);
+    // A 32x32 frame is one tile: one worker's scratch.
+    EXPECT_EQ(k.strategyBufferBytes, std::size_t(4096 * (32 + 28 * 9 + 1)));
     EXPECT_EQ(renderPlanes(planes(4, "b2f"), "opaque").stats.bytesPerPixel, 32.0);
 }
 
@@ -345,6 +358,11 @@ TEST(Mboit, WarpsDepthAcrossTheScenesRange) {
     EXPECT_NEAR(s.warp(window(4.0)), 0.0f, 1e-5f);
     EXPECT_NEAR(s.warp(window(8.0)), 1.0f, 1e-5f);
     EXPECT_EQ(s.warp(window(1.0)), -1.0f);
+    EXPECT_EQ(s.warp(NAN), -1.0f);
+    // An infinite far plane: window depth 1 - n / d.
+    f.projection = {ProjectionDepth::Kind::Perspective, 0.1, INFINITY};
+    s.beginFrame(f);
+    EXPECT_NEAR(s.warp(float(1.0 - 0.1 / 4.0)), 0.0f, 1e-5f);
     f.projection = {ProjectionDepth::Kind::Orthographic, 0.0, 10.0};
     f.nearestDistance = 0.0;
     f.farthestDistance = 0.0;

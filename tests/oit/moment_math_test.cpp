@@ -8,9 +8,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <cstdint>
 #include <iostream>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 namespace oitref::moments {
@@ -241,6 +243,30 @@ TEST(MomentBound, IsExactForAtMostNFragments) {
         // Measured: at most 1.5e-4 (power8, whose Hankel matrix is the worst conditioned).
         EXPECT_LT(worstDouble, 1e-3) << c.name;
     }
+}
+
+// Moments of no distribution (a second moment below the square of the first: negative
+// variance), even after the bias: no transmittance, in either precision; n outside 2 ... 4 is
+// refused; no wrapping zone is a finite ramp of zero.
+TEST(MomentBound, InvalidMomentsHaveNoTransmittance) {
+    for (const Configuration& c : kConfigurations) {
+        const Bound b = boundFor(c, 0.25f);
+        float invalid[kMaxReals] = {0.5f, 0.1f, 0.5f, 0.1f, 0.5f, 0.1f, 0.5f, 0.1f};
+        if (c.basis == Basis::Trigonometric) invalid[0] = 1.5f;  // |b_1| > b_0
+        EXPECT_TRUE(std::isnan(transmittance(b, 1.0f, invalid, 0.0f))) << c.name;
+        double wide[kMaxReals];
+        for (int k = 0; k < kMaxReals; ++k) wide[k] = invalid[k];
+        EXPECT_TRUE(std::isnan(transmittance(b, 1.0, wide, 0.0))) << c.name;
+    }
+    Bound five = boundFor(kConfigurations[0], 0.25f);
+    five.n = 5;
+    const float b[kMaxReals] = {};
+    EXPECT_THROW(transmittance(five, 1.0f, b, 0.0f), std::invalid_argument);
+    const WrappingZone none = WrappingZone::forAngle(0.0);
+    EXPECT_EQ(none.rampScale, 0.0f);
+    EXPECT_EQ(none.rampOffset, 0.0f);
+    // A default Bound has the paper's zone: depths over phases 0 ... 2 pi - 0.1 pi.
+    EXPECT_FLOAT_EQ(Bound{}.zone.phaseScale, float(0.95 * std::numbers::pi));
 }
 
 }  // namespace
