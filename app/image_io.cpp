@@ -114,6 +114,9 @@ void writeExr(const fs::path& file, const FrameChannels& frame) {
 void writePng(const fs::path& file, const Image& image) {
     OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::UINT8);
     spec.alpha_channel = 3;
+    // The values below are straight already; without this OpenImageIO's PNG writer takes them
+    // for premultiplied ones and divides them by alpha again.
+    spec.attribute("oiio:UnassociatedAlpha", 1);
     std::vector<unsigned char> pixels(std::size_t(image.width) * image.height * 4);
     const auto quantize = [](float v) {
         return static_cast<unsigned char>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));

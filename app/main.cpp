@@ -69,6 +69,19 @@ CLI::Validator finiteNumber(bool nonNegative) {
         nonNegative ? "FINITE>=0" : "FINITE");
 }
 
+// A percentage: a finite number in [0, 100] (CLI::Range lets a NaN through, as above).
+CLI::Validator percentage() {
+    return CLI::Validator(
+        [](const std::string& text) {
+            double v = 0;
+            const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+            if (ec != std::errc() || end != text.data() + text.size() || !(v >= 0 && v <= 100))
+                return "expected a percentage in [0, 100], got '" + text + "'";
+            return std::string();
+        },
+        "0..100");
+}
+
 // How --help shows the values an option takes.
 std::string typeName(const oitref::OptionSpec& spec) {
     switch (spec.kind) {
@@ -133,6 +146,40 @@ void addStrategyOptions(CLI::App* cmd, oitref::StrategyOptions& s, oitref::Execu
         ->check(CLI::Range(0, 64));
 }
 
+// How an image made elsewhere is read: its colour space, alpha convention and row order.
+void addForeignImageOptions(CLI::App* cmd, oitref::ForeignImageOptions& input, const char* which) {
+    cmd->add_option_function<std::string>(
+           "--input-colorspace",
+           [&input](const std::string& text) {
+               input.colorSpace = oitref::parseInputColorSpace(text);
+           },
+           std::string("Colour space of ") + which +
+               " (default from the file: PNG/JPEG sRGB, EXR linear)")
+        ->check(CLI::IsMember({"srgb", "linear"}));
+    cmd->add_option_function<std::string>(
+           "--input-alpha",
+           [&input](const std::string& text) { input.alpha = oitref::parseInputAlpha(text); },
+           std::string("Alpha convention of ") + which +
+               " (default from the file: PNG straight, EXR premultiplied)")
+        ->check(CLI::IsMember({"straight", "premultiplied"}));
+    cmd->add_flag("--flip-y", input.flipY,
+                  std::string("The first row of ") + which +
+                      " is the bottom one (a glReadPixels read-back)");
+}
+
+// idiff's pass/fail thresholds.
+void addThresholdOptions(CLI::App* cmd, oitref::CompareThresholds& t, const char* failNames) {
+    cmd->add_option(failNames, t.fail,
+                    "Per-channel error beyond which a pixel fails (after quantization)")
+        ->capture_default_str()
+        ->check(finiteNumber(true));
+    cmd->add_option("--failpercent", t.failPercent, "Pass while at most this % of the pixels fail")
+        ->capture_default_str()
+        ->check(percentage());
+    cmd->add_option("--hardfail", t.hardFail, "Fail when any pixel is off by more than this")
+        ->check(finiteNumber(true));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -179,13 +226,23 @@ int main(int argc, char** argv) {
 
     oitref::CompareCommandOptions compare;
     CLI::App* compareCmd = app.add_subcommand(
-        "compare", "Error figures between two images (RGBA): max, mean, RMSE, PSNR, pixels over "
-                   "the tolerance, the worst pixel; exit 3 when some pixel is over");
-    compareCmd->add_option("A", compare.a, "First image (EXR)")->required();
-    compareCmd->add_option("B", compare.b, "Second image (EXR)")->required();
-    compareCmd->add_option("--tolerance", compare.tolerance, "Per-channel tolerance")
-        ->capture_default_str()
+        "compare", "Error figures between an image and a reference (RGBA, or RGB when one has no "
+                   "alpha): max, mean, RMSE, PSNR, pixels over the threshold, the worst pixel; "
+                   "exit 3 when it fails");
+    compareCmd->add_option("A", compare.a, "The image under test (EXR, PNG, JPEG, TIFF, ...)")
+        ->required();
+    compareCmd->add_option("B", compare.b, "The reference (usually oitref's EXR)")->required();
+    addThresholdOptions(compareCmd, compare.thresholds, "--fail,--tolerance");
+    compareCmd
+        ->add_option("--warn", compare.thresholds.warn,
+                     "Warn (without failing) when pixels are off by more than this")
         ->check(finiteNumber(true));
+    compareCmd
+        ->add_option("--warnpercent", compare.thresholds.warnPercent,
+                     "Warn only when more than this % of the pixels are over --warn")
+        ->capture_default_str()
+        ->check(percentage());
+    addForeignImageOptions(compareCmd, compare.input, "A");
     compareCmd->add_option("--diff", compare.diff, "Write an error heat map (PNG) here");
 
     oitref::ValidateCommandOptions validate;
@@ -217,6 +274,11 @@ int main(int argc, char** argv) {
     validateCmd->add_flag("--exact", validate.exact,
                           "Hold every selected strategy to the exact class (e.g. blend-unsorted on "
                           "a scene drawn back to front)");
+    validateCmd->add_option("--image", validate.images,
+                            "Validate this image made elsewhere (EXR, PNG, ...) as if it were a "
+                            "strategy; repeatable. Without --strategy, no strategy is run");
+    addForeignImageOptions(validateCmd, validate.input, "the --image files");
+    addThresholdOptions(validateCmd, validate.imageThresholds, "--fail");
     validateCmd->add_flag("--strict", validate.strict,
                           "Exact within K layers (ppll-postsort): judge the pixels deeper than its "
                           "array too");
@@ -238,7 +300,11 @@ int main(int argc, char** argv) {
                 return 0;
             }
             if (app.got_subcommand("compare")) return oitref::runCompare(compare, std::cout);
-            if (app.got_subcommand("validate")) return oitref::runValidate(validate, std::cout);
+            if (app.got_subcommand("validate")) {
+                if (!validate.images.empty() && validateCmd->count("--strategy") == 0)
+                    validate.strategy.clear();
+                return oitref::runValidate(validate, std::cout);
+            }
             render.reference = app.got_subcommand("reference");
             CLI::App* cmd = render.reference ? referenceCmd : renderCmd;
             render.progress = !quiet && isatty(STDERR_FILENO);

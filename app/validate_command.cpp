@@ -2,7 +2,6 @@
 // figures, and each strategy's verdict by its tolerance class.
 #include "validate_command.h"
 
-#include "compare_command.h"
 #include "image_io.h"
 #include "printf.h"
 #include "render_command.h"
@@ -122,14 +121,59 @@ void printClassDetails(const std::string& id, const Verdict& v, const ValidateCo
                          id.c_str(), g.saturation, v.worstX, v.worstY, v.worstRatio);
 }
 
+// One row of the table for an image made elsewhere (validate --image); true when it passes.
+bool validateImage(const ForeignImage& image, const Scene& scene, const ReferenceResult& reference,
+                   const ValidateCommandOptions& o,
+                   const std::optional<std::filesystem::path>& heatMap, std::ostream& out) {
+    const CompareThresholds& t = o.imageThresholds;
+    const ImageComparison c =
+        compareImages(image, reference.image, t, reference.edgeAmbiguous, heatMap);
+    const std::string name = image.file.filename().string();
+    out << strprintf("%-20s %-11s %10.3e %10.3e %10.3e %7.2f %9.4g %10llu %9s %7s %8s  %s\n",
+                     name.c_str(), "image", c.maxAbs, c.meanAbs, c.rmse, c.psnr,
+                     100.0 * c.shareOver8Bit, (unsigned long long)c.pixelsOverTolerance, "-", "-",
+                     "-", c.pass ? "pass" : "FAIL");
+    out << strprintf("  %s: %s; %s over %.3e counted (at most %g %% may be), %llu edge-ambiguous "
+                     "pixels excluded (%llu of them over)\n",
+                     name.c_str(), image.encoding.c_str(),
+                     c.channels == 4 ? "pixels with a channel" : "pixels with a colour channel",
+                     t.fail, t.failPercent, (unsigned long long)c.excluded,
+                     (unsigned long long)c.excludedOver);
+    if (c.quantized)
+        out << strprintf("  %s: errors within the step of a stored code count 0 (decoded values' "
+                         "max abs %.3e)\n",
+                         name.c_str(), c.rawMaxAbs);
+    if (!c.pass && c.worstCountedX >= 0)
+        out << strprintf("  worst counted pixel %d,%d; its surfaces and exact composite: oitref "
+                         "reference --scene '%s' --width %d --height %d --debug-pixel %d,%d\n",
+                         c.worstCountedX, c.worstCountedY, o.scene.c_str(), scene.camera.width,
+                         scene.camera.height, c.worstCountedX, c.worstCountedY);
+    return c.pass;
+}
+
 }  // namespace
 
 int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
     if (o.tolerance && !(std::isfinite(*o.tolerance) && *o.tolerance >= 0))
         throw InputError(strprintf("--tolerance %g: expected a finite number >= 0", *o.tolerance));
     Scene scene = loadScene(o.scene);
-    applyResolution(o.width, o.height, scene);
-    const std::vector<std::string> ids = selectStrategies(o.strategy);
+    // The images are read and checked before anything is rendered; the scene renders at the
+    // size of the first unless --width or --height says otherwise.
+    std::vector<ForeignImage> images;
+    for (const std::filesystem::path& file : o.images)
+        images.push_back(readForeignImage(file, o.input));
+    if (images.empty())
+        applyResolution(o.width, o.height, scene);
+    else
+        applyResolution(o.width.value_or(images.front().width),
+                        o.height.value_or(images.front().height), scene);
+    for (const ForeignImage& f : images)
+        if (f.width != scene.camera.width || f.height != scene.camera.height)
+            throw InputError(strprintf("%s is %dx%d but the scene renders %dx%d", f.file.c_str(),
+                                       f.width, f.height, scene.camera.width, scene.camera.height));
+    checkThresholds(o.imageThresholds);
+    const std::vector<std::string> ids =
+        o.strategy.empty() ? std::vector<std::string>{} : selectStrategies(o.strategy);
     const std::vector<Draw> draws = scene.draws();
     if (o.frames && (*o.frames < 1 || *o.frames > scene.frameCount()))
         throw InputError(strprintf("--frames %d is outside 1..%d (the scene's frames)", *o.frames,
@@ -216,7 +260,15 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
                 v.worstY, o.strategyOptions.commandLine(findStrategy(id)->options).c_str());
         if (staged) writeExr(staged->path(strategyFileStem(id) + ".exr"), {image});
     }
+    int imagesPassed = 0;
+    for (const ForeignImage& foreign : images)
+        imagesPassed +=
+            validateImage(foreign, scene, reference, o,
+                          path("image-" + foreign.file.filename().string() + ".error.png"), out);
+    failed |= imagesPassed < int(o.images.size());
     std::string summary;
+    if (!o.images.empty())
+        summary += strprintf(" image: %d of %zu pass;", imagesPassed, o.images.size());
     for (const auto& [key, counts] : byClass)
         summary +=
             key.first == ToleranceClass::Approximate

@@ -3,6 +3,9 @@
 // the guarantee of its tolerance class (app/verdict.h) on some pixel.
 #pragma once
 
+#include "compare_command.h"
+#include "foreign_image.h"
+
 #include "oit/strategy.h"
 #include "shading/light_grid.h"
 
@@ -10,12 +13,19 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace oitref {
 
 struct ValidateCommandOptions {
     std::string scene = "planes";
-    std::string strategy = "all";
+    std::string strategy = "all";  // empty: none (only --image)
+    // Images made elsewhere, each validated as if it were a strategy against frame 0's ground
+    // truth: read as `input` says (foreign_image.h), judged by `imageThresholds` with the
+    // edge-ambiguous pixels excluded.
+    std::vector<std::filesystem::path> images;
+    ForeignImageOptions input;
+    CompareThresholds imageThresholds = visibleThresholds();
     std::optional<std::filesystem::path> out;  // heat maps and images, if given
     std::optional<int> width, height;
     // Frames of the scene's camera path to validate (default 1). With more than one, a second
@@ -37,8 +47,8 @@ struct ValidateCommandOptions {
 };
 
 // The figures of the first frame are the main table. Exit code 0 when every strategy keeps its
-// guarantee on every frame validated, 3 when one does not (its row says FAIL, and the command
-// that shows its worst pixel is printed).
+// guarantee on every frame validated and every image passes, 3 when one does not (its row says
+// FAIL, and the command that shows its worst pixel is printed).
 int runValidate(const ValidateCommandOptions& options, std::ostream& out);
 
 }  // namespace oitref

@@ -57,6 +57,10 @@ BadInput command(std::string name, std::string args, std::string mentions, int e
     return {std::move(name),     {},       std::move(args),
             std::move(mentions), exitCode, std::move(shellPrefix)};
 }
+BadInput withFile(BadInput c, std::string file, std::string text) {
+    c.files.emplace_back(std::move(file), std::move(text));
+    return c;
+}
 BadInput scene(std::string name, std::string text, std::string mentions) {
     BadInput c = command(std::move(name), "render --scene {dir}/s.json", std::move(mentions));
     c.files = {{"s.json", std::move(text)}};
@@ -127,7 +131,22 @@ const BadInput kCases[] = {
             "--tolerance"),
     command("ToleranceInfinite", "validate --scene planes --strategy opaque --tolerance inf",
             "--tolerance"),
-    command("CompareToleranceNaN", "compare a.exr b.exr --tolerance nan", "--tolerance"),
+    // --tolerance is an alias of --fail, named so in the message.
+    command("CompareToleranceNaN", "compare a.exr b.exr --tolerance nan", "--fail"),
+    command("CompareFailInfinite", "compare a.exr b.exr --fail inf", "--fail"),
+    command("CompareFailPercentNaN", "compare a.exr b.exr --failpercent nan", "--failpercent"),
+    command("CompareWarnPercentOver", "compare a.exr b.exr --warnpercent 101", "--warnpercent"),
+    command("CompareHardFailNegative", "compare a.exr b.exr --hardfail -1", "--hardfail"),
+    command("CompareUnknownColorspace", "compare a.exr b.exr --input-colorspace rec2020",
+            "--input-colorspace"),
+    command("CompareUnknownAlpha", "compare a.exr b.exr --input-alpha associated", "--input-alpha"),
+    command("ValidateMissingImage", "validate --scene planes --image missing.png",
+            "missing.png: no such image file"),
+    withFile(command("ValidateDamagedImage", "validate --scene planes --image {dir}/a.png",
+                     "a.png: cannot read"),
+             "a.png", std::string("\x89PNG\r\n\x1a\n", 8) + "not the rest of a PNG"),
+    command("ValidateFailPercentNaN", "validate --scene planes --image a.png --failpercent nan",
+            "--failpercent"),
     command("AbufferMbNaN", "render --strategy presort-lf --abuffer-mb nan", "--abuffer-mb"),
     command("AbufferMbInfinite", "render --strategy presort-lf --abuffer-mb inf", "--abuffer-mb"),
     command("SaturationNaN", "render --strategy presort-lf* --saturation nan", "--saturation"),

@@ -292,6 +292,40 @@ TEST_F(Cli, CompareReportsFiguresAndExitsThreeWhenOver) {
               2);
 }
 
+// Images made elsewhere: oitref's own PNGs of an exact and an approximate strategy, validated
+// as outside images at their own size; the exact one passes, the other fails until
+// --failpercent allows it, and the heat maps are written.
+TEST_F(Cli, ValidateImageJudgesOutsideImages) {
+    const fs::path a = dir_ / "a";
+    ASSERT_EQ(run("render --scene three-objects --width 48 --height 32 --strategy presort-lf,wboit "
+                  "--out " +
+                  a.string())
+                  .exitCode,
+              0);
+    const std::string images =
+        " --image " + (a / "presort-lf.png").string() + " --image " + (a / "wboit.png").string();
+    const CommandResult r =
+        run("validate --scene three-objects" + images + " --out " + (dir_ / "v").string());
+    EXPECT_EQ(r.exitCode, 3) << r.out << r.err;
+    EXPECT_NE(r.out.find("scene three-objects, 48x32"), std::string::npos) << r.out;
+    EXPECT_TRUE(std::regex_search(r.out, std::regex("presort-lf.png +image .* pass\n"))) << r.out;
+    EXPECT_TRUE(std::regex_search(r.out, std::regex("wboit.png +image .* FAIL\n"))) << r.out;
+    EXPECT_NE(r.out.find("8-bit sRGB (from the file), straight alpha (from the file)"),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("--debug-pixel"), std::string::npos) << "the reproducer";
+    EXPECT_NE(r.out.find("image: 1 of 2 pass"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("\nopaque "), std::string::npos) << "no strategy without --strategy";
+    EXPECT_TRUE(fs::exists(dir_ / "v" / "image-wboit.png.error.png"));
+    const CommandResult allowed =
+        run("validate --scene three-objects" + images + " --failpercent 100");
+    EXPECT_EQ(allowed.exitCode, 0) << allowed.out;
+    const CommandResult wrongSize = run("validate --scene three-objects --width 40" + images);
+    EXPECT_EQ(wrongSize.exitCode, 2);
+    EXPECT_NE(wrongSize.err.find("is 48x32 but the scene renders 40x32"), std::string::npos)
+        << wrongSize.err;
+}
+
 TEST_F(Cli, DebugPixelPrintsFragmentsAndErrors) {
     const CommandResult r =
         run("render --scene planes:n=3,width=16,height=16 --strategy blend-unsorted "

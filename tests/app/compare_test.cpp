@@ -36,7 +36,7 @@ TEST_F(CompareTest, FiguresMatchTheKnownDifferences) {
     writeExr(dir_ / "a.exr", {a});
     writeExr(dir_ / "b.exr", {b});
     const ImageComparison c =
-        compareImageFiles(dir_ / "a.exr", dir_ / "b.exr", 1e-5, dir_ / "diff.png");
+        compareImageFiles(dir_ / "a.exr", dir_ / "b.exr", {}, {}, dir_ / "diff.png");
     EXPECT_NEAR(c.maxAbs, 0.25, 1e-7);
     EXPECT_EQ(c.worstX, 3);
     EXPECT_EQ(c.worstY, 1);
@@ -78,7 +78,9 @@ TEST_F(CompareTest, ExcludedPixelsAreNotTheWorstCountedOne) {
 TEST_F(CompareTest, IdenticalImagesAreWithinAnyTolerance) {
     Image a(3, 3);
     writeExr(dir_ / "a.exr", {a});
-    const ImageComparison c = compareImageFiles(dir_ / "a.exr", dir_ / "a.exr", 0.0);
+    CompareThresholds thresholds;
+    thresholds.fail = 0.0;
+    const ImageComparison c = compareImageFiles(dir_ / "a.exr", dir_ / "a.exr", thresholds);
     EXPECT_EQ(c.maxAbs, 0.0);
     EXPECT_EQ(c.pixelsOverTolerance, 0u);
 }
@@ -86,10 +88,10 @@ TEST_F(CompareTest, IdenticalImagesAreWithinAnyTolerance) {
 TEST_F(CompareTest, BadInputIsAnInputError) {
     writeExr(dir_ / "a.exr", {Image(4, 2)});
     writeExr(dir_ / "b.exr", {Image(2, 4)});
-    EXPECT_THROW(compareImageFiles(dir_ / "a.exr", dir_ / "b.exr", 1e-5), InputError);
-    EXPECT_THROW(compareImageFiles(dir_ / "a.exr", dir_ / "missing.exr", 1e-5), InputError);
+    EXPECT_THROW(compareImageFiles(dir_ / "a.exr", dir_ / "b.exr", {}), InputError);
+    EXPECT_THROW(compareImageFiles(dir_ / "a.exr", dir_ / "missing.exr", {}), InputError);
     std::ofstream(dir_ / "junk.exr") << "not an image";
-    EXPECT_THROW(compareImageFiles(dir_ / "junk.exr", dir_ / "a.exr", 1e-5), InputError);
+    EXPECT_THROW(compareImageFiles(dir_ / "junk.exr", dir_ / "a.exr", {}), InputError);
 }
 
 }  // namespace

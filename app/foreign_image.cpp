@@ -1,0 +1,254 @@
+// Reading another program's image into linear premultiplied RGBA with the interval each value's
+// encoding stands for (foreign_image.h): OpenImageIO reads the stored values and decodes sRGB;
+// this file picks the channels, the conventions and the quantization step.
+#include "foreign_image.h"
+
+#include "printf.h"
+#include "render_command.h"
+
+#include "raster/limits.h"
+
+#include <OpenImageIO/color.h>
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+namespace oitref {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+// OpenImageIO's messages may span lines ("PNG read error: ...\nPNG library error"); the
+// command's error is one line.
+std::string oneLine(std::string text) {
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+    for (std::size_t at; (at = text.find('\n')) != std::string::npos;) text.replace(at, 1, "; ");
+    return text;
+}
+
+// libpng writes its own line to stderr on a damaged file before OpenImageIO reports the error;
+// while an image is read, stderr goes to /dev/null so that the command's one-line error is the
+// only one. The message is not lost: OpenImageIO keeps it for geterror().
+class QuietStderr {
+public:
+    QuietStderr() : saved_(::dup(STDERR_FILENO)) {
+        const int null = ::open("/dev/null", O_WRONLY);
+        if (saved_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
+        if (null >= 0) ::close(null);
+    }
+    ~QuietStderr() {
+        if (saved_ < 0) return;
+        ::dup2(saved_, STDERR_FILENO);
+        ::close(saved_);
+    }
+    QuietStderr(const QuietStderr&) = delete;
+    QuietStderr& operator=(const QuietStderr&) = delete;
+
+private:
+    int saved_;
+};
+
+int channelIndex(const OIIO::ImageSpec& spec, std::string_view name) {
+    for (int c = 0; c < spec.nchannels; ++c)
+        if (spec.channelnames[std::size_t(c)] == name) return c;
+    return -1;
+}
+
+std::string channelList(const OIIO::ImageSpec& spec) {
+    std::string names;
+    for (const std::string& n : spec.channelnames) names += (names.empty() ? "" : ",") + n;
+    return names;
+}
+
+// What the file says its colour space is; nullopt when it names one that is neither.
+std::optional<InputColorSpace> colorSpaceOfFile(const OIIO::ImageSpec& spec, std::string& name) {
+    name = spec.get_string_attribute("oiio:ColorSpace");
+    std::string lower = name;
+    std::transform(lower.begin(), lower.end(), lower.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    if (lower.empty())  // integer data is display-referred by custom, float data linear
+        return spec.format.is_floating_point() ? InputColorSpace::Linear : InputColorSpace::Srgb;
+    if (lower.find("srgb") != std::string::npos) return InputColorSpace::Srgb;
+    if (lower.find("linear") != std::string::npos) return InputColorSpace::Linear;
+    return std::nullopt;
+}
+
+// Half a unit in the last place of `v` as a binary16 value (the spacing of halfs around it).
+float halfHalfUlp(float v) {
+    const float a = std::abs(v);
+    if (!(a >= 0x1p-14f)) return 0x1p-25f;  // subnormal halfs are 2^-24 apart
+    return std::ldexp(1.0f, std::ilogb(a) - 11);
+}
+
+}  // namespace
+
+std::optional<InputColorSpace> parseInputColorSpace(std::string_view text) {
+    if (text == "srgb") return InputColorSpace::Srgb;
+    if (text == "linear") return InputColorSpace::Linear;
+    return std::nullopt;
+}
+
+std::optional<InputAlpha> parseInputAlpha(std::string_view text) {
+    if (text == "straight") return InputAlpha::Straight;
+    if (text == "premultiplied") return InputAlpha::Premultiplied;
+    return std::nullopt;
+}
+
+ForeignImage readForeignImage(const fs::path& file, const ForeignImageOptions& options) {
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) throw InputError(file.string() + ": no such image file");
+    // Unassociated alpha is read as stored: OpenImageIO would otherwise multiply a PNG's
+    // sRGB-encoded values by alpha, which is not premultiplication in linear light.
+    OIIO::ImageSpec hint;
+    hint.attribute("oiio:UnassociatedAlpha", 1);
+    std::optional<QuietStderr> quiet(std::in_place);
+    auto in = OIIO::ImageInput::open(file.string(), &hint);
+    if (!in)
+        throw InputError(file.string() +
+                         ": cannot read it as an image: " + oneLine(OIIO::geterror()));
+    const OIIO::ImageSpec spec = in->spec();
+    if (spec.deep)
+        throw InputError(file.string() + ": a deep image; compare reads flat images (flatten it "
+                                         "with oiiotool --flatten)");
+    if (spec.width < 1 || spec.height < 1 || spec.width > limits::kMaxViewport ||
+        spec.height > limits::kMaxViewport || spec.depth > 1)
+        throw InputError(strprintf("%s: %dx%d is outside the 1..%d of oitref's images",
+                                   file.c_str(), spec.width, spec.height, limits::kMaxViewport));
+    const int r = channelIndex(spec, "R"), g = channelIndex(spec, "G"), b = channelIndex(spec, "B");
+    const int a = channelIndex(spec, "A");
+    if (r < 0 || g < 0 || b < 0)
+        throw InputError(file.string() + ": no R, G and B channels (it has " + channelList(spec) +
+                         ")");
+    const int n = spec.nchannels;
+    const std::size_t pixels = std::size_t(spec.width) * std::size_t(spec.height);
+    std::vector<float> raw(pixels * std::size_t(n));
+    if (!in->read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, raw.data()))
+        throw InputError(file.string() + ": cannot read its pixels (truncated or damaged?): " +
+                         oneLine(in->geterror()));
+    in.reset();
+    quiet.reset();
+
+    ForeignImage image;
+    image.file = file;
+    image.width = spec.width;
+    image.height = spec.height;
+    image.hasAlpha = a >= 0;
+    std::string fileSpace;
+    const std::optional<InputColorSpace> fromFile = colorSpaceOfFile(spec, fileSpace);
+    if (!options.colorSpace && !fromFile)
+        throw InputError(file.string() + ": its colour space '" + fileSpace +
+                         "' is neither sRGB nor linear; say which with --input-colorspace");
+    const InputColorSpace space = options.colorSpace ? *options.colorSpace : *fromFile;
+    const InputAlpha alpha = options.alpha.value_or(
+        spec.get_int_attribute("oiio:UnassociatedAlpha", 0) != 0 ? InputAlpha::Straight
+                                                                 : InputAlpha::Premultiplied);
+
+    // Per channel, the stored value and, for quantized data, the ends of its code's step.
+    const bool integer = !spec.format.is_floating_point();
+    const bool half = spec.format == OIIO::TypeDesc::HALF;
+    const int bits = spec.get_int_attribute("oiio:BitsPerSample", int(spec.format.size()) * 8);
+    const double maxCode = integer ? std::ldexp(1.0, std::clamp(bits, 1, 32)) - 1.0 : 0.0;
+    image.quantized = integer || half;
+    struct Stored {
+        float v, lo, hi;
+    };
+    const auto stored = [&](float v) -> Stored {
+        if (integer) {
+            const double code = std::round(double(v) * maxCode);
+            return {v, float(std::max(0.0, (code - 0.5) / maxCode)),
+                    code >= maxCode ? kInf : float((code + 0.5) / maxCode)};
+        }
+        if (half) return {v, v - halfHalfUlp(v), v + halfHalfUlp(v)};
+        return {v, v, v};
+    };
+    const bool srgb = space == InputColorSpace::Srgb;
+    const bool straight = alpha == InputAlpha::Straight || !image.hasAlpha;
+    // OpenImageIO's scalar decoding (powf); its SIMD colorconvert uses a fast pow that is off by
+    // up to 1.4e-5 relative, as much as a 16-bit code's step.
+    const auto decode = [&](float e) { return srgb ? OIIO::sRGB_to_linear(e) : e; };
+    // Decoding and premultiplying round; the ends of a quantized step are widened by 2^-20
+    // relative so that a value on the edge of a step stays inside it. Linear premultiplied
+    // values are taken as stored, with nothing to round.
+    const bool computed = srgb || straight;
+    const auto widen = [&](float& lo, float& hi) {
+        if (!image.quantized || !computed) return;
+        lo -= std::abs(lo) * 0x1p-20f;
+        hi += std::abs(hi) * 0x1p-20f;
+    };
+    image.value.resize(pixels);
+    image.low.resize(pixels);
+    image.high.resize(pixels);
+    for (std::size_t i = 0; i < pixels; ++i) {
+        const float* p = &raw[i * std::size_t(n)];
+        const Stored al = a >= 0 ? stored(p[a]) : Stored{1.0f, 1.0f, 1.0f};
+        // A surface covers at most all of the pixel: alpha's top code stands for up to 1.
+        const float alHi = std::min(al.hi, 1.0f);
+        glm::vec4& v = image.value[i];
+        glm::vec4& lo = image.low[i];
+        glm::vec4& hi = image.high[i];
+        for (int c = 0; c < 3; ++c) {
+            const Stored e = stored(p[c == 0 ? r : c == 1 ? g : b]);
+            if (straight) {  // sRGB's decoding rises, so a step's ends stay its ends
+                v[c] = decode(e.v) * al.v;
+                lo[c] = decode(e.lo) * al.lo;
+                hi[c] = std::isinf(e.hi) ? kInf : decode(e.hi) * alHi;
+            } else if (!srgb) {  // linear premultiplied, as stored
+                v[c] = e.v;
+                lo[c] = e.lo;
+                hi[c] = e.hi;
+            } else {
+                // Premultiplied sRGB: a * lin(c / a) rises with c and, sRGB's decoding being
+                // convex through 0, falls with a: its extremes are at two corners of the steps.
+                const auto premultiplied = [&](float ce, float ae) {
+                    return ae > 0.0f ? ae * decode(ce / ae) : ce > 0.0f ? kInf : 0.0f;
+                };
+                v[c] = al.v > 0.0f ? al.v * decode(e.v / al.v) : decode(e.v);
+                lo[c] = std::min(premultiplied(e.lo, alHi), v[c]);
+                hi[c] = std::max(premultiplied(e.hi, al.lo), v[c]);
+            }
+            widen(lo[c], hi[c]);
+        }
+        v.a = al.v;
+        lo.a = al.lo;
+        hi.a = al.hi;
+    }
+    if (const int m = channelIndex(spec, "edgeAmbiguous"); m >= 0) {
+        image.edgeAmbiguous.resize(pixels);
+        for (std::size_t i = 0; i < pixels; ++i)
+            image.edgeAmbiguous[i] = raw[i * std::size_t(n) + std::size_t(m)] > 0.5f;
+    }
+    if (options.flipY) {
+        const auto flip = [&](auto& rows) {
+            if (rows.empty()) return;
+            for (int y = 0; y < spec.height / 2; ++y)
+                std::swap_ranges(rows.begin() + std::ptrdiff_t(y) * spec.width,
+                                 rows.begin() + std::ptrdiff_t(y + 1) * spec.width,
+                                 rows.begin() + std::ptrdiff_t(spec.height - 1 - y) * spec.width);
+        };
+        flip(image.value);
+        flip(image.low);
+        flip(image.high);
+        flip(image.edgeAmbiguous);
+    }
+
+    const auto from = [](bool overridden) { return overridden ? "given" : "from the file"; };
+    const std::string depth = integer ? strprintf("%d-bit", bits) : half ? "half" : "float";
+    const std::string alphaText =
+        !image.hasAlpha ? std::string("no alpha channel: colour only")
+                        : strprintf("%s alpha (%s)", straight ? "straight" : "premultiplied",
+                                    from(options.alpha.has_value()));
+    image.encoding = strprintf("%s %s (%s), %s", depth.c_str(), srgb ? "sRGB" : "linear",
+                               from(options.colorSpace.has_value()), alphaText.c_str());
+    if (options.flipY) image.encoding += ", rows flipped";
+    return image;
+}
+
+}  // namespace oitref
