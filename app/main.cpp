@@ -1,7 +1,8 @@
-// The `oitref` command line: its subcommands (render, reference, compare, validate, list) and
-// their options; exit_status.h decides the exit status.
+// The `oitref` command line: its subcommands (render, reference, compare, validate, export, list)
+// and their options; exit_status.h decides the exit status.
 #include "compare_command.h"
 #include "exit_status.h"
+#include "export_command.h"
 #include "printf.h"
 #include "render_command.h"
 #include "staged_output.h"
@@ -283,6 +284,19 @@ int main(int argc, char** argv) {
                           "Exact within K layers (ppll-postsort): judge the pixels deeper than its "
                           "array too");
 
+    oitref::ExportCommandOptions exportOptions;
+    CLI::App* exportCmd = app.add_subcommand(
+        "export", "Write one frame of a scene for a GPU program: scene.gltf + scene.bin (glTF 2.0) "
+                  "and frame.json (the exact matrices, draw order, materials, lights)");
+    exportCmd->add_option("--scene", exportOptions.scene, "Scene file or NAME[:key=value,...]")
+        ->capture_default_str();
+    exportCmd->add_option("--out", exportOptions.out, "Output folder")->capture_default_str();
+    exportCmd->add_option("--width", exportOptions.width, "Override the scene's width in pixels");
+    exportCmd->add_option("--height", exportOptions.height,
+                          "Override the scene's height in pixels");
+    exportCmd->add_option("--frame", exportOptions.frame, "Frame of the scene's camera path")
+        ->capture_default_str();
+
     app.add_subcommand("list", "List built-in scenes, catalogue scene files and strategies");
 
     try {
@@ -300,6 +314,8 @@ int main(int argc, char** argv) {
                 return 0;
             }
             if (app.got_subcommand("compare")) return oitref::runCompare(compare, std::cout);
+            if (app.got_subcommand("export"))
+                return oitref::runExport(exportOptions, std::cout, std::cerr);
             if (app.got_subcommand("validate")) {
                 if (!validate.images.empty() && validateCmd->count("--strategy") == 0)
                     validate.strategy.clear();

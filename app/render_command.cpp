@@ -163,6 +163,7 @@ void applyResolution(const std::optional<int>& width, const std::optional<int>& 
 
 int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& err) {
     Scene scene = loadScene(o.scene);
+    for (const std::string& w : scene.warnings) err << "oitref: warning: " << w << "\n";
     applyOverrides(o, scene);
     const std::vector<std::string> strategies =
         o.reference ? std::vector<std::string>{"reference"} : selectStrategies(o.strategy);

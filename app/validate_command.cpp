@@ -157,6 +157,7 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
     if (o.tolerance && !(std::isfinite(*o.tolerance) && *o.tolerance >= 0))
         throw InputError(strprintf("--tolerance %g: expected a finite number >= 0", *o.tolerance));
     Scene scene = loadScene(o.scene);
+    for (const std::string& w : scene.warnings) out << "warning: " << w << "\n";
     // The images are read and checked before anything is rendered; the scene renders at the
     // size of the first unless --width or --height says otherwise.
     std::vector<ForeignImage> images;

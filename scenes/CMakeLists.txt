@@ -3,7 +3,7 @@
 add_library(oitref_scenes STATIC
     builtin_scenes.cpp camera_reader.cpp generator_reader.cpp generators.cpp json_parse.cpp
     json_reader.cpp light_reader.cpp material_reader.cpp memory_budget.cpp mesh_check.cpp
-    mesh_header.cpp mesh_import.cpp scene.cpp scene_assembly.cpp scene_file.cpp scene_loader.cpp
+    mesh_header.cpp mesh_import.cpp assimp_file.cpp scene.cpp frame_description.cpp gltf_scene.cpp gltf_writer.cpp scene_assembly.cpp scene_file.cpp scene_loader.cpp
     scene_parameters.cpp)
 add_library(oitref::scenes ALIAS oitref_scenes)
 target_link_libraries(oitref_scenes

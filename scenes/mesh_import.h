@@ -1,5 +1,5 @@
-// Mesh files through Assimp (glTF/GLB, OBJ, PLY, DAE and whatever else Assimp reads). Every
-// Assimp call of oitref is in mesh_import.cpp.
+// Mesh files through Assimp (glTF/GLB, OBJ, PLY, DAE and whatever else Assimp reads), flattened
+// into one mesh.
 #pragma once
 
 #include "raster/mesh.h"

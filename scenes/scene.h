@@ -61,6 +61,9 @@ struct Scene {
     std::vector<SceneObject> objects;
     LightSet lights;
     glm::vec4 background{0.0f};  // premultiplied linear RGBA
+    // What loading left out that the file had (a glTF's textures, skins, ...): one line each,
+    // printed by the commands.
+    std::vector<std::string> warnings;
 
     // Changes the framebuffer size. Screen-space parameters given in the scene's pixels (the
     // lens of AlphaProgram::Kind::ScreenLens) scale with it, so the lens keeps its place and

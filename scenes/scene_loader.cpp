@@ -3,6 +3,7 @@
 #include "scene_loader.h"
 
 #include "builtin_scenes.h"
+#include "gltf_scene.h"
 #include "scene_file.h"
 #include "scene_parameters.h"
 
@@ -16,7 +17,7 @@ namespace fs = std::filesystem;
 namespace {
 
 bool looksLikePath(std::string_view name) {
-    return name.find('/') != std::string_view::npos || name.ends_with(".json");
+    return name.find('/') != std::string_view::npos || name.ends_with(".json") || isGltfPath(name);
 }
 
 std::vector<fs::path> sceneFiles() {
@@ -39,6 +40,7 @@ std::string knownScenes() {
 
 Scene loadSceneFile(const fs::path& file,
                     const std::vector<std::pair<std::string, std::string>>& parameters) {
+    if (isGltfPath(file.string())) return loadGltfScene(file, parameters);
     return readSceneFile(file, parameters);
 }
 

@@ -1,0 +1,111 @@
+// Reading a file through Assimp with oitref's checks (assimp_file.h).
+#include "assimp_file.h"
+
+#include "mesh_header.h"
+#include "scene.h"
+
+#include <assimp/DefaultLogger.hpp>
+#include <assimp/Importer.hpp>
+#include <assimp/LogStream.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <cmath>
+#include <mutex>
+#include <optional>
+
+namespace oitref {
+
+namespace {
+
+// Assimp reports some repairs only as log warnings: glTF faces with out-of-range indices are
+// "dropped" (IndexOutOfRange.gltf imports with one triangle fewer and no error). A scene that
+// silently misses triangles is bad input, so those warnings are collected and become errors.
+// The logger is process-wide: it is installed only while no one else has one, and imports are
+// serialised while it is.
+class DroppedDataLog : public Assimp::LogStream {
+public:
+    DroppedDataLog() : owner_(Assimp::DefaultLogger::isNullLogger()) {
+        if (!owner_) return;
+        Assimp::DefaultLogger::create(nullptr, Assimp::Logger::NORMAL, 0);
+        Assimp::DefaultLogger::get()->attachStream(this, Assimp::Logger::Warn);
+    }
+    ~DroppedDataLog() override {
+        if (owner_) {
+            Assimp::DefaultLogger::get()->detachStream(this, Assimp::Logger::Warn);
+            Assimp::DefaultLogger::kill();
+        }
+    }
+    DroppedDataLog(const DroppedDataLog&) = delete;
+    DroppedDataLog& operator=(const DroppedDataLog&) = delete;
+
+    void write(const char* message) override {
+        if (std::string_view(message).find("dropped") != std::string_view::npos)
+            dropped_ += message;
+    }
+    const std::string& dropped() const { return dropped_; }
+
+private:
+    bool owner_;
+    std::string dropped_;
+};
+
+std::mutex importMutex;
+
+// Refuses a file whose positions or normals are not finite, naming the first one.
+void checkFinite(const aiScene& scene, const std::string& name) {
+    for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+        const aiMesh& mesh = *scene.mMeshes[m];
+        for (const auto& [values, what] :
+             {std::pair{mesh.mVertices, "position"}, std::pair{mesh.mNormals, "normal"}}) {
+            if (!values) continue;
+            for (unsigned v = 0; v < mesh.mNumVertices; ++v)
+                if (!std::isfinite(values[v].x) || !std::isfinite(values[v].y) ||
+                    !std::isfinite(values[v].z))
+                    throw SceneError(name + ": mesh " + std::to_string(m) + ": " + what + " " +
+                                     std::to_string(v) + " is not finite (NaN or infinity)");
+        }
+    }
+}
+
+}  // namespace
+
+struct AssimpFile::Impl {
+    std::unique_lock<std::mutex> lock{importMutex};
+    std::optional<DroppedDataLog> log{std::in_place};
+    Assimp::Importer importer;
+};
+
+AssimpFile::AssimpFile(const std::filesystem::path& file, unsigned postProcessing)
+    : name_(file.string()) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec))
+        throw SceneError(name_ + ": mesh file not found");
+    checkMeshHeader(file, name_);
+    impl_ = std::make_unique<Impl>();
+    // Read as the file has it, check its numbers, then post-process. The check comes first
+    // because aiProcess_JoinIdenticalVertices merges a NaN vertex into another one (NaN
+    // compares equal to nothing, so it matches by accident), which would turn it into a
+    // degenerate triangle instead of an error. aiProcess_FindInvalidData is left out on
+    // purpose: it would silently repair NaN/infinite data that we report.
+    Assimp::Importer& importer = impl_->importer;
+    const aiScene* scene = importer.ReadFile(name_, aiProcess_ValidateDataStructure);
+    if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode)
+        throw SceneError(name_ + ": Assimp cannot import the file: " + importer.GetErrorString());
+    checkFinite(*scene, name_);
+    scene = importer.ApplyPostProcessing(postProcessing);
+    if (!scene)
+        throw SceneError(name_ + ": Assimp cannot import the file: " + importer.GetErrorString());
+    if (!impl_->log->dropped().empty()) {
+        std::string message = impl_->log->dropped();
+        while (!message.empty() && message.back() == '\n') message.pop_back();
+        throw SceneError(name_ + ": Assimp dropped part of the file: " + message);
+    }
+    // The logger goes while the lock is still held; the scene stays with the importer.
+    impl_->log.reset();
+    scene_ = scene;
+}
+
+AssimpFile::~AssimpFile() = default;
+
+}  // namespace oitref

@@ -1,0 +1,434 @@
+// Loading a glTF 2.0 scene (gltf_scene.h): Assimp gives the meshes, their nodes' transforms and
+// the materials; the camera and lights come from the JSON, because Assimp 5.2's glTF importer
+// stores yfov times aspectRatio as the horizontal field of view and folds light intensities into
+// colours; extras.oitref, when present, restores an exported frame exactly.
+#include "gltf_scene.h"
+
+#include "assimp_file.h"
+#include "assimp_glm.h"
+#include "frame_description.h"
+#include "json_parse.h"
+#include "mesh_check.h"
+
+#include "raster/limits.h"
+
+#include <assimp/GltfMaterial.h>
+#include <assimp/material.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <set>
+
+namespace oitref {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The extensions a file may require: those oitref reads, and those whose absence changes only
+// what oitref leaves out anyway (texture transforms).
+const std::set<std::string> kSupportedRequired = {"KHR_materials_unlit", "KHR_lights_punctual",
+                                                  "KHR_texture_transform"};
+
+// The JSON of a .gltf file, or the JSON chunk of a .glb one.
+Json readGltfJson(const fs::path& file, const std::string& name) {
+    std::ifstream in(file, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (!in.good() && !in.eof()) throw SceneError(name + ": cannot read the file");
+    if (bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0) {
+        const auto u32 = [&](std::size_t at) {
+            std::uint32_t v = 0;
+            if (at + 4 <= bytes.size()) std::memcpy(&v, &bytes[at], 4);
+            return v;
+        };
+        // Header (magic, version, length), then the first chunk: length, type "JSON", data.
+        const std::uint32_t length = u32(12), type = u32(16);
+        if (bytes.size() < 20 || u32(4) != 2 || type != 0x4E4F534Au ||
+            20 + std::size_t(length) > bytes.size())
+            throw SceneError(name + ": not a glTF 2.0 binary file (header or JSON chunk damaged)");
+        return parseJson(std::string_view(bytes).substr(20, length), name);
+    }
+    return parseJson(bytes, name);
+}
+
+std::vector<double> numbersOf(const Json& j, std::size_t count, const std::string& what,
+                              const std::string& name) {
+    if (!j.is_array() || j.size() != count)
+        throw SceneError(name + ": " + what + ": expected " + std::to_string(count) + " numbers");
+    std::vector<double> v;
+    for (const Json& x : j) {
+        if (!x.is_number() || !std::isfinite(x.get<double>()))
+            throw SceneError(name + ": " + what + ": expected finite numbers");
+        v.push_back(x.get<double>());
+    }
+    return v;
+}
+
+// A node's local transform: its matrix, or translation * rotation * scale.
+glm::dmat4 localTransform(const Json& node, const std::string& what, const std::string& name) {
+    if (node.contains("matrix")) {
+        const std::vector<double> m = numbersOf(node["matrix"], 16, what + ".matrix", name);
+        glm::dmat4 out;
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r) out[c][r] = m[std::size_t(c * 4 + r)];
+        return out;
+    }
+    glm::dmat4 t(1.0), r(1.0), s(1.0);
+    if (node.contains("translation")) {
+        const auto v = numbersOf(node["translation"], 3, what + ".translation", name);
+        t = glm::translate(glm::dmat4(1.0), {v[0], v[1], v[2]});
+    }
+    if (node.contains("rotation")) {
+        const auto q = numbersOf(node["rotation"], 4, what + ".rotation", name);
+        r = glm::mat4_cast(glm::normalize(glm::dquat(q[3], q[0], q[1], q[2])));
+    }
+    if (node.contains("scale")) {
+        const auto v = numbersOf(node["scale"], 3, what + ".scale", name);
+        s = glm::scale(glm::dmat4(1.0), {v[0], v[1], v[2]});
+    }
+    return t * r * s;
+}
+
+// Every node of the default scene with its world transform, in depth-first order.
+std::vector<std::pair<std::size_t, glm::dmat4>> placedNodes(const Json& g,
+                                                            const std::string& name) {
+    std::vector<std::pair<std::size_t, glm::dmat4>> placed;
+    const Json nodes = g.value("nodes", Json::array());
+    const std::size_t sceneIndex = g.value("scene", 0u);
+    if (!g.contains("scenes") || !g["scenes"].is_array() || sceneIndex >= g["scenes"].size())
+        return placed;
+    std::vector<bool> visited(nodes.size(), false);
+    const auto visit = [&](auto& self, std::size_t i, const glm::dmat4& parent) -> void {
+        if (i >= nodes.size() || visited[i])
+            throw SceneError(name + ": nodes[" + std::to_string(i) +
+                             "]: missing, or reached twice (a cycle?)");
+        visited[i] = true;
+        const glm::dmat4 world =
+            parent * localTransform(nodes[i], "nodes[" + std::to_string(i) + "]", name);
+        placed.emplace_back(i, world);
+        for (const Json& c : nodes[i].value("children", Json::array()))
+            self(self, c.get<std::size_t>(), world);
+    };
+    for (const Json& n : g["scenes"][sceneIndex].value("nodes", Json::array()))
+        visit(visit, n.get<std::size_t>(), glm::dmat4(1.0));
+    return placed;
+}
+
+// glTF's projection matrices (glTF 2.0 specification, "Projection Matrices").
+glm::mat4 gltfProjection(const Json& camera, const std::string& what, const std::string& name,
+                         float& aspect) {
+    const std::string type = camera.value("type", "");
+    const auto number = [&](const Json& j, const char* key, std::optional<double> fallback = {}) {
+        if (!j.contains(key)) {
+            if (fallback) return *fallback;
+            throw SceneError(name + ": " + what + ": no " + key);
+        }
+        const double v = j[key].is_number() ? j[key].get<double>() : NAN;
+        if (!(std::isfinite(v) && v > 0))
+            throw SceneError(name + ": " + what + "." + key + ": expected a number > 0");
+        return v;
+    };
+    glm::dmat4 p(0.0);
+    if (type == "perspective" && camera.contains("perspective")) {
+        const Json& c = camera["perspective"];
+        const double yfov = number(c, "yfov"), n = number(c, "znear");
+        const double a = number(c, "aspectRatio", 1.0);
+        if (!(yfov < M_PI)) throw SceneError(name + ": " + what + ".yfov: expected less than pi");
+        const double t = std::tan(0.5 * yfov);
+        p[0][0] = 1.0 / (a * t);
+        p[1][1] = 1.0 / t;
+        p[2][3] = -1.0;
+        if (c.contains("zfar")) {
+            const double f = number(c, "zfar");
+            if (!(f > n)) throw SceneError(name + ": " + what + ": zfar must exceed znear");
+            p[2][2] = (f + n) / (n - f);
+            p[3][2] = 2.0 * f * n / (n - f);
+        } else {  // infinite far plane
+            p[2][2] = -1.0;
+            p[3][2] = -2.0 * n;
+        }
+        aspect = float(a);
+    } else if (type == "orthographic" && camera.contains("orthographic")) {
+        const Json& c = camera["orthographic"];
+        const double x = number(c, "xmag"), y = number(c, "ymag"), f = number(c, "zfar");
+        const double n =
+            c.contains("znear") && c["znear"].is_number() ? c["znear"].get<double>() : 0.0;
+        if (!(f > n)) throw SceneError(name + ": " + what + ": zfar must exceed znear");
+        p[0][0] = 1.0 / x;
+        p[1][1] = 1.0 / y;
+        p[2][2] = 2.0 / (n - f);
+        p[3][2] = (f + n) / (n - f);
+        p[3][3] = 1.0;
+        aspect = float(x / y);
+    } else {
+        throw SceneError(name + ": " + what + ": expected a perspective or orthographic camera");
+    }
+    return glm::mat4(p);
+}
+
+// The camera `index` of the file, placed by the first node that uses it.
+bool readCamera(const Json& g, const std::vector<std::pair<std::size_t, glm::dmat4>>& placed,
+                std::size_t index, Camera& camera, const std::string& name) {
+    const Json cameras = g.value("cameras", Json::array());
+    if (index >= cameras.size()) return false;
+    const std::string what = "cameras[" + std::to_string(index) + "]";
+    for (const auto& [node, world] : placed) {
+        const Json& n = g["nodes"][node];
+        if (!n.contains("camera") || n["camera"] != index) continue;
+        float aspect = 1.0f;
+        camera.clipFromView = gltfProjection(cameras[index], what, name, aspect);
+        camera.viewFromWorld = glm::mat4(glm::inverse(world));
+        camera.explicitMatrices = true;
+        camera.width = 1024;
+        camera.height = std::clamp(int(std::lround(1024.0f / aspect)), 1, limits::kMaxViewport);
+        return true;
+    }
+    throw SceneError(name + ": " + what + " is not placed by any node of the scene");
+}
+
+// KHR_lights_punctual: point and spot intensity in candela, directional in lux, which is what
+// oitref's intensity scales (radiance I / d^2, or I).
+void readLights(const Json& g, const std::vector<std::pair<std::size_t, glm::dmat4>>& placed,
+                LightSet& lights, const std::string& name) {
+    const Json defs = g.contains("extensions") && g["extensions"].contains("KHR_lights_punctual")
+                          ? g["extensions"]["KHR_lights_punctual"].value("lights", Json::array())
+                          : Json::array();
+    for (const auto& [node, world] : placed) {
+        const Json& n = g["nodes"][node];
+        if (!n.contains("extensions") || !n["extensions"].contains("KHR_lights_punctual")) continue;
+        const std::size_t index =
+            n["extensions"]["KHR_lights_punctual"].value("light", defs.size());
+        if (index >= defs.size())
+            throw SceneError(name + ": nodes[" + std::to_string(node) + "]: no such light");
+        const Json& l = defs[index];
+        const std::string what = "KHR_lights_punctual.lights[" + std::to_string(index) + "]";
+        const std::vector<double> c = l.contains("color")
+                                          ? numbersOf(l["color"], 3, what + ".color", name)
+                                          : std::vector<double>{1, 1, 1};
+        const glm::vec3 color{float(c[0]), float(c[1]), float(c[2])};
+        const float intensity = float(l.value("intensity", 1.0));
+        const float range = float(l.value("range", 0.0));
+        const glm::vec3 position(world * glm::dvec4(0, 0, 0, 1));
+        const glm::vec3 direction(glm::normalize(glm::dvec3(world * glm::dvec4(0, 0, -1, 0))));
+        const std::string type = l.value("type", "");
+        if (type == "point") {
+            lights.points.push_back({position, color, intensity, range});
+        } else if (type == "spot") {
+            const Json spot = l.value("spot", Json::object());
+            lights.spots.push_back({position, direction, color, intensity, range,
+                                    float(std::cos(spot.value("innerConeAngle", 0.0))),
+                                    float(std::cos(spot.value("outerConeAngle", M_PI / 4)))});
+        } else if (type == "directional") {
+            lights.directionals.push_back({direction, color, intensity});
+        } else {
+            throw SceneError(name + ": " + what + ".type: expected point, spot or directional");
+        }
+    }
+}
+
+Material gltfMaterial(const aiMaterial& m, std::size_t index, std::set<std::string>& ignored) {
+    aiColor4D base(1.0f, 1.0f, 1.0f, 1.0f);
+    if (m.Get(AI_MATKEY_BASE_COLOR, base) != AI_SUCCESS) m.Get(AI_MATKEY_COLOR_DIFFUSE, base);
+    aiColor3D emissive(0.0f, 0.0f, 0.0f);
+    m.Get(AI_MATKEY_COLOR_EMISSIVE, emissive);
+    float metallic = 1.0f, roughness = 1.0f, cutoff = 0.5f;  // glTF's defaults
+    m.Get(AI_MATKEY_METALLIC_FACTOR, metallic);
+    m.Get(AI_MATKEY_ROUGHNESS_FACTOR, roughness);
+    m.Get(AI_MATKEY_GLTF_ALPHACUTOFF, cutoff);
+    int twoSided = 0, shading = 0;
+    m.Get(AI_MATKEY_TWOSIDED, twoSided);
+    m.Get(AI_MATKEY_SHADING_MODEL, shading);
+    aiString modeName;
+    const std::string mode =
+        m.Get(AI_MATKEY_GLTF_ALPHAMODE, modeName) == AI_SUCCESS ? modeName.C_Str() : "OPAQUE";
+    for (int t = aiTextureType_NONE; t <= aiTextureType_TRANSMISSION; ++t)
+        if (m.GetTextureCount(aiTextureType(t)) > 0) ignored.insert("textures");
+
+    MaterialBase common;
+    aiString materialName;
+    common.name = m.Get(AI_MATKEY_NAME, materialName) == AI_SUCCESS && materialName.length > 0
+                      ? materialName.C_Str()
+                      : "material " + std::to_string(index);
+    common.cull = twoSided ? CullMode::None : CullMode::Back;
+    // OPAQUE ignores alpha; MASK is opaque at or above the cutoff and absent below it (the
+    // factor is one value for the whole material, textures being left out); BLEND blends.
+    const float a = std::clamp(base.a, 0.0f, 1.0f);
+    if (mode == "BLEND") {
+        common.alpha.value = a;
+    } else if (mode == "MASK") {
+        common.alpha.value = a >= cutoff ? 1.0f : 0.0f;
+        common.alphaCutoff = a >= cutoff ? 0.0f : 1.0f;
+    }
+    const glm::vec3 color(std::max(base.r, 0.0f), std::max(base.g, 0.0f), std::max(base.b, 0.0f));
+    const glm::vec3 glow(std::max(emissive.r, 0.0f), std::max(emissive.g, 0.0f),
+                         std::max(emissive.b, 0.0f));
+    if (shading == aiShadingMode_Unlit) {
+        UnlitMaterial u;
+        static_cast<MaterialBase&>(u) = common;
+        u.color = color;
+        u.emissive = glow;
+        return u;
+    }
+    PbrMaterial p;
+    static_cast<MaterialBase&>(p) = common;
+    p.color = color;
+    p.emissive = glow;
+    p.metallic = std::clamp(metallic, 0.0f, 1.0f);
+    p.roughness = std::clamp(roughness, 0.0f, 1.0f);
+    return p;
+}
+
+Mesh toMesh(const aiMesh& m, std::set<std::string>& ignored) {
+    Mesh mesh;
+    mesh.positions.reserve(m.mNumVertices);
+    for (unsigned v = 0; v < m.mNumVertices; ++v) {
+        const aiVector3D& p = m.mVertices[v];
+        mesh.positions.emplace_back(p.x, p.y, p.z);
+        if (m.mNormals)
+            mesh.normals.emplace_back(m.mNormals[v].x, m.mNormals[v].y, m.mNormals[v].z);
+        if (m.mTextureCoords[0])
+            mesh.uvs.emplace_back(m.mTextureCoords[0][v].x, m.mTextureCoords[0][v].y);
+    }
+    for (unsigned f = 0; f < m.mNumFaces; ++f)
+        for (unsigned k = 0; k < 3; ++k) mesh.indices.push_back(m.mFaces[f].mIndices[k]);
+    if (m.HasVertexColors(0)) ignored.insert("vertex colours");
+    if (m.mNumBones > 0) ignored.insert("skins (meshes are in their bind pose)");
+    if (m.mNumAnimMeshes > 0) ignored.insert("morph targets");
+    return mesh;
+}
+
+// A camera that frames every object: looking down -Z at the centre of their bounds, 45 degrees
+// vertically, the planes just outside the bounding sphere.
+void frameEverything(Scene& scene) {
+    glm::dvec3 lo(INFINITY), hi(-INFINITY);
+    for (const SceneObject& o : scene.objects)
+        for (const glm::vec3& p : scene.meshes[o.mesh].positions) {
+            const glm::dvec3 w(glm::dmat4(o.worldFromObject) * glm::dvec4(p, 1.0));
+            lo = glm::min(lo, w);
+            hi = glm::max(hi, w);
+        }
+    if (!(lo.x <= hi.x)) lo = hi = glm::dvec3(0.0);
+    const glm::dvec3 centre = 0.5 * (lo + hi);
+    const double radius = std::max(0.5 * glm::length(hi - lo), 1e-3);
+    const double distance = radius / std::sin(glm::radians(22.5));
+    Camera& c = scene.camera;
+    c.pose = {glm::vec3(centre + glm::dvec3(0, 0, distance)), glm::vec3(centre), {0, 1, 0}};
+    c.fovYDegrees = 45.0f;
+    c.nearPlane = float(std::max(distance - 1.1 * radius, distance * 1e-3));
+    c.farPlane = float(distance + 1.1 * radius);
+}
+
+}  // namespace
+
+bool isGltfPath(std::string_view path) {
+    return path.ends_with(".gltf") || path.ends_with(".glb");
+}
+
+Scene loadGltfScene(const fs::path& file,
+                    const std::vector<std::pair<std::string, std::string>>& parameters) {
+    const std::string name = file.string();
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) throw SceneError(name + ": scene file not found");
+    std::size_t cameraIndex = 0;
+    bool cameraGiven = false;
+    for (const auto& [key, value] : parameters) {
+        if (key != "camera")
+            throw SceneError(name + ": unknown parameter '" + key +
+                             "' (a glTF scene takes camera=N)");
+        char* end = nullptr;
+        const unsigned long n = std::strtoul(value.c_str(), &end, 10);
+        if (value.empty() || *end != '\0' || n > 1'000'000)
+            throw SceneError(name + ": camera=" + value + ": expected a camera index");
+        cameraIndex = n;
+        cameraGiven = true;
+    }
+    const Json g = readGltfJson(file, name);
+    for (const Json& e : g.value("extensionsRequired", Json::array()))
+        if (!e.is_string() || !kSupportedRequired.count(e.get<std::string>()))
+            throw SceneError(name + ": requires the extension " + e.dump() +
+                             ", which oitref does not implement");
+
+    // Triangles as the file orders them: no vertex joining, no generated normals (glTF's
+    // meshes without normals are flat, as oitref's are).
+    const AssimpFile read(file, aiProcess_Triangulate | aiProcess_SortByPType |
+                                    aiProcess_ValidateDataStructure);
+    const aiScene& ai = read.scene();
+    Scene scene;
+    scene.name = file.stem().string();
+    scene.source = name;
+    scene.summary = "glTF scene " + file.filename().string();
+    std::set<std::string> ignored;
+    for (unsigned i = 0; i < ai.mNumMaterials; ++i)
+        scene.materials.push_back(gltfMaterial(*ai.mMaterials[i], i, ignored));
+    if (scene.materials.empty()) scene.materials.push_back(PbrMaterial{});
+    std::map<unsigned, std::size_t> meshOf;
+    const auto visit = [&](auto& self, const aiNode& node, const glm::mat4& parent) -> void {
+        const glm::mat4 world = parent * toGlm(node.mTransformation);
+        for (unsigned i = 0; i < node.mNumMeshes; ++i) {
+            const unsigned index = node.mMeshes[i];
+            const aiMesh& m = *ai.mMeshes[index];
+            if (m.mPrimitiveTypes != aiPrimitiveType_TRIANGLE) {
+                ignored.insert("points and lines");
+                continue;
+            }
+            if (!meshOf.count(index)) {
+                scene.meshes.push_back(toMesh(m, ignored));
+                checkMesh(scene.meshes.back(), name + ": mesh " + std::to_string(index));
+                meshOf[index] = scene.meshes.size() - 1;
+            }
+            SceneObject o;
+            o.name = node.mName.length > 0 ? node.mName.C_Str() : "node";
+            o.mesh = meshOf[index];
+            o.material = std::min<std::uint32_t>(m.mMaterialIndex,
+                                                 std::uint32_t(scene.materials.size() - 1));
+            o.worldFromObject = world;
+            o.objectId = std::uint32_t(scene.objects.size());
+            scene.objects.push_back(std::move(o));
+        }
+        for (unsigned i = 0; i < node.mNumChildren; ++i) self(self, *node.mChildren[i], world);
+    };
+    visit(visit, *ai.mRootNode, glm::mat4(1.0f));
+    if (ai.mNumAnimations > 0) ignored.insert("animations (the scene is in its rest pose)");
+
+    if (g.contains("extras") && g["extras"].contains("oitref")) {
+        if (cameraGiven)
+            throw SceneError(name + ": camera=N: an exported frame has its own camera");
+        const Json& frame = g["extras"]["oitref"];
+        applyFrameDescription(JsonReader(frame, "extras.oitref", name), scene);
+    } else {
+        const auto placed = placedNodes(g, name);
+        if (!readCamera(g, placed, cameraIndex, scene.camera, name)) {
+            if (cameraGiven)
+                throw SceneError(
+                    name + ": camera=" + std::to_string(cameraIndex) + ": the file has " +
+                    std::to_string(g.value("cameras", Json::array()).size()) + " cameras");
+            frameEverything(scene);
+        }
+        readLights(g, placed, scene.lights, name);
+        // Without lights a lit material would be black: a light from the camera, of intensity
+        // pi so that a white Lambert surface facing it is 1.
+        if (scene.lights.points.empty() && scene.lights.spots.empty() &&
+            scene.lights.directionals.empty()) {
+            const View v = scene.view(0);
+            const glm::vec3 forward = -glm::vec3(glm::inverse(v.viewFromWorld)[2]);
+            scene.lights.directionals.push_back(
+                {glm::normalize(forward), glm::vec3(1.0f), float(M_PI)});
+        }
+    }
+    if (!ignored.empty()) {
+        std::string list;
+        for (const std::string& i : ignored) list += (list.empty() ? "" : ", ") + i;
+        scene.warnings.push_back(name + ": left out: " + list);
+    }
+    return scene;
+}
+
+}  // namespace oitref

@@ -1,0 +1,246 @@
+// Building the glTF 2.0 document and its buffer for one frame of a scene (gltf_writer.h).
+#include "gltf_writer.h"
+
+#include "frame_description.h"
+
+#include "raster/projection.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <optional>
+
+namespace oitref {
+
+namespace {
+
+// glTF's component types and targets.
+constexpr int kFloat = 5126, kUnsignedInt = 5125;
+constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
+
+Json floats(std::initializer_list<float> values) {
+    Json a = Json::array();
+    for (const float v : values) a.push_back(double(v));
+    return a;
+}
+
+class Builder {
+public:
+    explicit Builder(Json& gltf) : gltf_(gltf) {}
+
+    // Appends the values as a buffer view and an accessor; returns the accessor's index.
+    template <class T>
+    int accessor(const std::vector<T>& values, int components, int componentType, int target,
+                 const char* type, bool withBounds) {
+        const std::size_t offset = bin_.size();
+        bin_.resize(offset + values.size() * sizeof(T));
+        if (!values.empty()) std::memcpy(&bin_[offset], values.data(), values.size() * sizeof(T));
+        while (bin_.size() % 4 != 0) bin_.push_back(0);  // every view starts 4-aligned
+        Json& views = gltf_["bufferViews"];
+        views.push_back({{"buffer", 0},
+                         {"byteOffset", offset},
+                         {"byteLength", values.size() * sizeof(T)},
+                         {"target", target}});
+        Json a = {{"bufferView", views.size() - 1},
+                  {"componentType", componentType},
+                  // Both component types are 4 bytes.
+                  {"count", values.size() * sizeof(T) / (4 * std::size_t(components))},
+                  {"type", type}};
+        if (withBounds) {  // POSITION must have them
+            glm::vec3 lo(0.0f), hi(0.0f);
+            if constexpr (std::is_same_v<T, glm::vec3>) {
+                if (!values.empty()) lo = hi = values[0];
+                for (const glm::vec3& v : values) lo = glm::min(lo, v), hi = glm::max(hi, v);
+            }
+            a["min"] = floats({lo.x, lo.y, lo.z});
+            a["max"] = floats({hi.x, hi.y, hi.z});
+        }
+        Json& accessors = gltf_["accessors"];
+        accessors.push_back(a);
+        return int(accessors.size()) - 1;
+    }
+
+    std::vector<std::uint8_t>& bin() { return bin_; }
+
+private:
+    Json& gltf_;
+    std::vector<std::uint8_t> bin_;
+};
+
+Json gltfMaterial(const Material& material, bool& anyUnlit) {
+    const MaterialBase& b = base(material);
+    Json m = {{"name", b.name}};
+    glm::vec3 color(1.0f), emissive(0.0f);
+    float metallic = 0.0f, roughness = 1.0f;
+    std::visit(
+        [&]<class M>(const M& v) {
+            color = v.color;
+            emissive = v.emissive;
+            if constexpr (std::is_same_v<M, PbrMaterial>) {
+                metallic = v.metallic;
+                roughness = v.roughness;
+            }
+        },
+        material);
+    // A programmable alpha has no glTF equivalent; its constant value stands in for it here,
+    // and extras.oitref has the program.
+    const float alpha = b.alpha.value;
+    m["pbrMetallicRoughness"] = {{"baseColorFactor", floats({color.r, color.g, color.b, alpha})},
+                                 {"metallicFactor", double(metallic)},
+                                 {"roughnessFactor", double(roughness)}};
+    const glm::vec3 e = glm::clamp(emissive, 0.0f, 1.0f);  // glTF's range
+    if (e != glm::vec3(0.0f)) m["emissiveFactor"] = floats({e.r, e.g, e.b});
+    const bool opaque = b.alpha.isConstant() && alpha >= 1.0f && b.alphaCutoff <= 0.0f;
+    m["alphaMode"] = opaque ? "OPAQUE" : "BLEND";
+    if (b.cull == CullMode::None) m["doubleSided"] = true;
+    if (std::holds_alternative<UnlitMaterial>(material)) {
+        m["extensions"] = {{"KHR_materials_unlit", Json::object()}};
+        anyUnlit = true;
+    }
+    return m;
+}
+
+// A node placing a light or camera at `position` looking down `direction` (its local -Z), with
+// local +Y as close to world +Y as the direction allows.
+glm::mat4 lookingAlong(const glm::vec3& position, const glm::vec3& direction) {
+    const glm::vec3 z = -glm::normalize(direction);
+    const glm::vec3 up = std::abs(z.y) > 0.999f ? glm::vec3(1.0f, 0.0f, 0.0f) : glm::vec3(0, 1, 0);
+    const glm::vec3 x = glm::normalize(glm::cross(up, z));
+    const glm::vec3 y = glm::cross(z, x);
+    return glm::mat4(glm::vec4(x, 0.0f), glm::vec4(y, 0.0f), glm::vec4(z, 0.0f),
+                     glm::vec4(position, 1.0f));
+}
+
+// The glTF camera of a projection, where glTF can express it: a perspective or orthographic
+// projection along -Z with 0 <= near < far (the exact matrix is in extras.oitref either way).
+std::optional<Json> gltfCamera(const glm::mat4& p) {
+    const ProjectionDepth depth = projectionDepth(glm::dmat4(p));
+    const bool planes = depth.nearDistance >= 0.0 && depth.farDistance > depth.nearDistance;
+    if (depth.kind == ProjectionDepth::Kind::Orthographic && planes &&
+        std::isfinite(depth.farDistance))
+        return Json{{"type", "orthographic"},
+                    {"orthographic",
+                     {{"xmag", 1.0 / double(p[0][0])},
+                      {"ymag", 1.0 / double(p[1][1])},
+                      {"znear", depth.nearDistance},
+                      {"zfar", depth.farDistance}}}};
+    if (depth.kind != ProjectionDepth::Kind::Perspective || !planes || depth.nearDistance <= 0.0)
+        return std::nullopt;
+    Json perspective = {{"yfov", 2.0 * std::atan(1.0 / double(p[1][1]))},
+                        {"aspectRatio", double(p[1][1]) / double(p[0][0])},
+                        {"znear", depth.nearDistance}};
+    if (std::isfinite(depth.farDistance)) perspective["zfar"] = depth.farDistance;
+    return Json{{"type", "perspective"}, {"perspective", perspective}};
+}
+
+}  // namespace
+
+GltfDocument exportGltf(const Scene& scene, int frame, const std::string& binName) {
+    GltfDocument doc;
+    Json& g = doc.gltf;
+    g["asset"] = {{"version", "2.0"}, {"generator", "oitref export"}};
+    g["scene"] = 0;
+    for (const char* key : {"nodes", "meshes", "materials", "accessors", "bufferViews"})
+        g[key] = Json::array();
+    Builder build(g);
+    bool anyUnlit = false;
+    for (const Material& m : scene.materials) g["materials"].push_back(gltfMaterial(m, anyUnlit));
+
+    // Each scene mesh's accessors once; a glTF mesh per (mesh, material) pair, since glTF puts
+    // the material on the primitive.
+    std::map<std::size_t, Json> attributesOf;  // scene mesh -> primitive without material
+    std::map<std::pair<std::size_t, std::uint32_t>, std::size_t> gltfMeshOf;
+    std::vector<std::size_t> meshOfDraw;
+    Json sceneNodes = Json::array();
+    for (const SceneObject& o : scene.objects) {
+        const Mesh& mesh = scene.meshes.at(o.mesh);
+        if (!attributesOf.count(o.mesh)) {
+            Json attributes = {{"POSITION", build.accessor(mesh.positions, 3, kFloat, kArrayBuffer,
+                                                           "VEC3", true)}};
+            // No normals: glTF's flat normals, which is what oitref does without them.
+            if (!mesh.normals.empty())
+                attributes["NORMAL"] =
+                    build.accessor(mesh.normals, 3, kFloat, kArrayBuffer, "VEC3", false);
+            if (!mesh.uvs.empty())
+                attributes["TEXCOORD_0"] =
+                    build.accessor(mesh.uvs, 2, kFloat, kArrayBuffer, "VEC2", false);
+            const int indices =
+                build.accessor(mesh.indices, 1, kUnsignedInt, kElementArrayBuffer, "SCALAR", false);
+            attributesOf[o.mesh] = {{"attributes", attributes}, {"indices", indices}, {"mode", 4}};
+        }
+        const auto key = std::pair{o.mesh, o.material};
+        if (!gltfMeshOf.count(key)) {
+            Json primitive = attributesOf[o.mesh];
+            primitive["material"] = o.material;
+            g["meshes"].push_back({{"primitives", Json::array({primitive})}});
+            gltfMeshOf[key] = g["meshes"].size() - 1;
+        }
+        meshOfDraw.push_back(gltfMeshOf[key]);
+        g["nodes"].push_back({{"name", o.name},
+                              {"mesh", meshOfDraw.back()},
+                              {"matrix", matrixJson(o.worldFromObject)}});
+        sceneNodes.push_back(g["nodes"].size() - 1);
+    }
+
+    const View view = scene.view(frame);
+    if (const std::optional<Json> camera = gltfCamera(view.clipFromView)) {
+        g["cameras"] = Json::array({*camera});
+        const glm::mat4 worldFromView(glm::inverse(glm::dmat4(view.viewFromWorld)));
+        g["nodes"].push_back(
+            {{"name", "camera"}, {"camera", 0}, {"matrix", matrixJson(worldFromView)}});
+        sceneNodes.push_back(g["nodes"].size() - 1);
+    }
+
+    // Lights: glTF's point and spot intensity is in candela and directional in lux, which is
+    // what oitref's intensity scales (radiance I / d^2, or I).
+    Json lights = Json::array();
+    const auto addLight = [&](Json light, const glm::mat4& place) {
+        lights.push_back(std::move(light));
+        g["nodes"].push_back(
+            {{"name", "light " + std::to_string(lights.size() - 1)},
+             {"extensions", {{"KHR_lights_punctual", {{"light", lights.size() - 1}}}}},
+             {"matrix", matrixJson(place)}});
+        sceneNodes.push_back(g["nodes"].size() - 1);
+    };
+    for (const PointLight& l : scene.lights.points) {
+        Json light = {{"type", "point"},
+                      {"color", floats({l.color.r, l.color.g, l.color.b})},
+                      {"intensity", double(l.intensity)}};
+        if (l.range > 0.0f) light["range"] = double(l.range);
+        addLight(light, glm::translate(glm::mat4(1.0f), l.position));
+    }
+    for (const SpotLight& l : scene.lights.spots) {
+        Json light = {{"type", "spot"},
+                      {"color", floats({l.color.r, l.color.g, l.color.b})},
+                      {"intensity", double(l.intensity)},
+                      {"spot",
+                       {{"innerConeAngle", std::acos(double(l.cosInner))},
+                        {"outerConeAngle", std::acos(double(l.cosOuter))}}}};
+        if (l.range > 0.0f) light["range"] = double(l.range);
+        addLight(light, lookingAlong(l.position, l.direction));
+    }
+    for (const DirectionalLight& l : scene.lights.directionals)
+        addLight({{"type", "directional"},
+                  {"color", floats({l.color.r, l.color.g, l.color.b})},
+                  {"intensity", double(l.intensity)}},
+                 lookingAlong(glm::vec3(0.0f), l.direction));
+    Json used = Json::array();
+    if (!lights.empty()) {
+        g["extensions"] = {{"KHR_lights_punctual", {{"lights", lights}}}};
+        used.push_back("KHR_lights_punctual");
+    }
+    if (anyUnlit) used.push_back("KHR_materials_unlit");
+    if (!used.empty()) g["extensionsUsed"] = used;
+    g["scenes"] = Json::array({{{"nodes", sceneNodes}}});
+
+    doc.bin = std::move(build.bin());
+    g["buffers"] = Json::array({{{"uri", binName}, {"byteLength", doc.bin.size()}}});
+    doc.frame = describeFrame(scene, frame, meshOfDraw);
+    g["extras"] = {{"oitref", doc.frame}};
+    return doc;
+}
+
+}  // namespace oitref

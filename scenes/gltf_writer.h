@@ -1,0 +1,27 @@
+// One frame of a scene as glTF 2.0 (docs/interop.md "Export"): a node per draw in draw order with
+// its exact world-from-object matrix and mesh (positions, normals and uvs where the mesh has
+// them, indices in primitive order), materials with base colour, alpha, alphaMode and
+// doubleSided (KHR_materials_unlit for unlit ones), the camera where glTF can express its
+// projection (a perspective or orthographic one along -Z; never the identity), the lights
+// (KHR_lights_punctual), and the frame's exact description (frame_description.h) in
+// extras.oitref, from which importing the file restores the frame bit for bit.
+#pragma once
+
+#include "json_reader.h"
+#include "scene.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace oitref {
+
+struct GltfDocument {
+    Json gltf;                      // the .gltf JSON
+    std::vector<std::uint8_t> bin;  // its one buffer, named by `binName`
+    Json frame;                     // the frame description, also in gltf.extras.oitref
+};
+
+GltfDocument exportGltf(const Scene& scene, int frame, const std::string& binName);
+
+}  // namespace oitref

@@ -1,0 +1,256 @@
+// glTF 2.0 in and out (scenes/gltf_scene.h, gltf_writer.h, frame_description.h): an exported
+// frame imports as the same image bit for bit, on every catalogue scene kind (lit meshes, lights,
+// programmable alpha, an identity projection glTF cannot express, a frame of a camera path);
+// the frame description's matrices are the pipeline's; the samples of Debian's
+// assimp-testmodels load with their cameras (checked against glTF's projection formulas) and
+// validate; glTF materials map by alphaMode; what cannot be loaded is refused with its reason.
+#include "app/verdict.h"
+#include "oit/registry.h"
+#include "oit/renderer.h"
+#include "reference/reference_renderer.h"
+#include "scenes/gltf_writer.h"
+#include "scenes/json_parse.h"
+#include "scenes/scene_loader.h"
+
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cstring>
+#include <fstream>
+#include <random>
+
+namespace oitref {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kModels = "/usr/share/assimp/models/glTF2";
+
+class GltfTest : public testing::Test {
+protected:
+    void SetUp() override {
+        dir_ =
+            fs::temp_directory_path() / ("oitref-gltf-" + std::to_string(std::random_device{}()));
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    // Writes the export of `scene`'s frame into dir_/NAME.gltf (+ .bin); returns the path.
+    fs::path write(const Scene& scene, int frame, const std::string& name,
+                   GltfDocument* out = nullptr) const {
+        GltfDocument doc = exportGltf(scene, frame, name + ".bin");
+        std::ofstream(dir_ / (name + ".gltf")) << doc.gltf.dump(1);
+        std::ofstream(dir_ / (name + ".bin"), std::ios::binary)
+            .write(reinterpret_cast<const char*>(doc.bin.data()), std::streamsize(doc.bin.size()));
+        if (out) *out = std::move(doc);
+        return dir_ / (name + ".gltf");
+    }
+    fs::path dir_;
+};
+
+Image renderFrame(const Scene& scene, int frame, const std::string& strategy) {
+    const std::vector<Draw> draws = scene.draws();
+    return render(frameInput(scene, frame, draws), scene.background, strategy,
+                  {2, ExecutionMode::TileParallel, {}})
+        .image;
+}
+
+bool sameBits(const Image& a, const Image& b) {
+    return a.width == b.width && a.height == b.height &&
+           std::memcmp(a.color.data(), b.color.data(), a.color.size() * sizeof(glm::vec4)) == 0 &&
+           a.depth == b.depth && a.transparentCount == b.transparentCount;
+}
+
+// The acceptance: export then import gives the same image bit for bit.
+TEST_F(GltfTest, ExportThenImportGivesTheSameImageBitForBit) {
+    struct Case {
+        const char* spec;
+        int frame;
+    };
+    // Lit meshes (engine), three materials with two-sided glass (three-objects), an identity
+    // projection (planes), lights (many-lights), a lens alpha (half-moon), a camera path's
+    // frame 3 (three-meshes-pan), a camera inside the scene (atrium).
+    for (const Case c :
+         {Case{"engine", 0}, Case{"three-objects", 0}, Case{"planes", 0}, Case{"many-lights", 0},
+          Case{"half-moon", 0}, Case{"three-meshes-pan", 3}, Case{"atrium", 0}}) {
+        Scene scene = loadScene(c.spec);
+        scene.setResolution(64, 48);
+        const fs::path file = write(scene, c.frame, "rt");
+        const Scene back = loadScene(file.string());
+        EXPECT_TRUE(back.warnings.empty()) << c.spec;
+        for (const char* id : {"presort-lf", "wboit", "blend-unsorted"})
+            EXPECT_TRUE(sameBits(renderFrame(scene, c.frame, id), renderFrame(back, 0, id)))
+                << c.spec << " " << id;
+    }
+}
+
+// The frame description holds the pipeline's matrices, the draws in order and every material.
+TEST_F(GltfTest, FrameDescriptionIsThePipelinesFrame) {
+    Scene scene = loadScene("three-objects");
+    scene.setResolution(80, 60);
+    GltfDocument doc;
+    write(scene, 0, "f", &doc);
+    const Json& f = doc.frame;
+    EXPECT_EQ(f["viewport"]["width"], 80);
+    const View v = scene.view(0);
+    ASSERT_EQ(f["draws"].size(), scene.objects.size());
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const Json& d = f["draws"][i];
+        EXPECT_EQ(d["name"], scene.objects[i].name);
+        EXPECT_EQ(d["triangles"], scene.meshes[scene.objects[i].mesh].triangleCount());
+        const glm::dmat4 expected =
+            glm::dmat4(v.clipFromView) *
+            (glm::dmat4(v.viewFromWorld) * glm::dmat4(scene.objects[i].worldFromObject));
+        for (int k = 0; k < 16; ++k)
+            EXPECT_EQ(d["clip_from_object"][k].get<double>(),
+                      double(float(expected[k / 4][k % 4])));
+        // The glTF node of draw i is node i, with the object's exact matrix.
+        const Json& node = doc.gltf["nodes"][i];
+        for (int k = 0; k < 16; ++k)
+            EXPECT_EQ(node["matrix"][k].get<double>(),
+                      double(scene.objects[i].worldFromObject[k / 4][k % 4]));
+    }
+    EXPECT_EQ(f["materials"].size(), scene.materials.size());
+    EXPECT_EQ(doc.gltf["extras"]["oitref"], f);
+    // The glTF camera is the perspective of the scene's camera.
+    const Json& cam = doc.gltf["cameras"][0]["perspective"];
+    EXPECT_NEAR(cam["yfov"].get<double>(), glm::radians(double(scene.camera.fovYDegrees)), 1e-6);
+    EXPECT_NEAR(cam["aspectRatio"].get<double>(), 80.0 / 60.0, 1e-6);
+}
+
+// Cameras.gltf: a perspective and an orthographic camera at (0.5, 0.5, 3) looking down -Z;
+// their matrices are glTF's formulas, computed here independently.
+TEST_F(GltfTest, CamerasSampleLoadsBothCameras) {
+    const std::string file = (kModels / "cameras/Cameras.gltf").string();
+    const Scene persp = loadScene(file);
+    const double t = std::tan(0.35), n = 0.01, f = 100.0;
+    const glm::mat4 p = persp.camera.clipFromView;
+    EXPECT_FLOAT_EQ(p[0][0], float(1.0 / t));
+    EXPECT_FLOAT_EQ(p[1][1], float(1.0 / t));
+    EXPECT_FLOAT_EQ(p[2][2], float((f + n) / (n - f)));
+    EXPECT_FLOAT_EQ(p[3][2], float(2.0 * f * n / (n - f)));
+    EXPECT_EQ(p[2][3], -1.0f);
+    EXPECT_EQ(persp.camera.viewFromWorld[3], glm::vec4(-0.5f, -0.5f, -3.0f, 1.0f));
+    const Scene ortho = loadScene(file + ":camera=1");
+    EXPECT_FLOAT_EQ(ortho.camera.clipFromView[2][2], float(2.0 / (n - f)));
+    EXPECT_EQ(ortho.camera.clipFromView[3][3], 1.0f);
+    EXPECT_THROW(loadScene(file + ":camera=2"), SceneError);
+    for (const Scene* s : {&persp, &ortho}) {
+        Scene scene = *s;
+        scene.setResolution(48, 48);
+        const std::vector<Draw> draws = scene.draws();
+        const FrameInput input = frameInput(scene, 0, draws);
+        const ReferenceResult truth = renderReference(input, scene.background, {2, false, {}});
+        int covered = 0;
+        for (const glm::vec4& c : truth.image.color) covered += c.a > 0.0f;
+        EXPECT_GT(covered, 48 * 48 / 10) << "the square is in view";
+        const RenderResult r =
+            render(input, scene.background, "presort-lf", {2, ExecutionMode::TileParallel, {}});
+        EXPECT_TRUE(judge(r.image, truth, guaranteeOf(*findStrategy("presort-lf"), {}), {}).pass);
+    }
+}
+
+// 2CylinderEngine.glb: 34 meshes under a node hierarchy, the file's camera; exact strategies
+// validate against the ground truth.
+TEST_F(GltfTest, TwoCylinderEngineLoadsAndValidates) {
+    Scene scene = loadScene((kModels / "2CylinderEngine-glTF-Binary/2CylinderEngine.glb").string());
+    EXPECT_GE(scene.objects.size(), 34u);
+    EXPECT_TRUE(scene.camera.explicitMatrices) << "the file's camera";
+    scene.setResolution(64, 48);
+    const std::vector<Draw> draws = scene.draws();
+    const FrameInput input = frameInput(scene, 0, draws);
+    const ReferenceResult truth = renderReference(input, scene.background, {2, false, {}});
+    int covered = 0;
+    for (const glm::vec4& c : truth.image.color) covered += c.a > 0.0f;
+    EXPECT_GT(covered, 64 * 48 / 4);
+    for (const char* id : {"presort-lf", "peel"}) {
+        const RenderResult r =
+            render(input, scene.background, id, {2, ExecutionMode::TileParallel, {}});
+        EXPECT_TRUE(judge(r.image, truth, guaranteeOf(*findStrategy(id), {}), {}).pass) << id;
+    }
+}
+
+// A glTF made elsewhere (an export with its extras removed): alphaMode, alphaCutoff,
+// doubleSided and KHR_materials_unlit map onto oitref's materials.
+TEST_F(GltfTest, GltfMaterialsMapByAlphaMode) {
+    Scene scene = loadScene("planes:n=4");
+    scene.setResolution(32, 32);
+    GltfDocument doc;
+    write(scene, 0, "m", &doc);
+    Json g = doc.gltf;
+    g.erase("extras");
+    // The glTF material of draw d (Assimp lists materials in an order of its own; each draw
+    // keeps its own).
+    ASSERT_GE(scene.objects.size(), 4u);
+    const auto materialOf = [&](int d) -> Json& {
+        const std::size_t mesh = g["nodes"][d]["mesh"].get<std::size_t>();
+        return g["materials"][g["meshes"][mesh]["primitives"][0]["material"].get<std::size_t>()];
+    };
+    materialOf(0) = {{"pbrMetallicRoughness", {{"baseColorFactor", {1, 0, 0, 0.4}}}},
+                     {"alphaMode", "BLEND"}};
+    materialOf(1) = {{"pbrMetallicRoughness", {{"baseColorFactor", {0, 1, 0, 0.4}}}},
+                     {"alphaMode", "MASK"},
+                     {"alphaCutoff", 0.3},
+                     {"doubleSided", true}};
+    materialOf(2) = {{"pbrMetallicRoughness", {{"baseColorFactor", {0, 0, 1, 0.4}}}},
+                     {"alphaMode", "MASK"}};
+    materialOf(3) = {{"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1, 0.4}}}},
+                     {"extensions", {{"KHR_materials_unlit", Json::object()}}}};
+    g["extensionsUsed"] = {"KHR_materials_unlit"};
+    std::ofstream(dir_ / "m.gltf") << g.dump();
+    const Scene s = loadScene((dir_ / "m.gltf").string());
+    ASSERT_EQ(s.objects.size(), scene.objects.size());
+    const auto of = [&](int d) -> const Material& { return s.materials.at(s.objects[d].material); };
+    EXPECT_EQ(base(of(0)).alpha.value, 0.4f);
+    EXPECT_EQ(base(of(1)).alpha.value, 1.0f) << "MASK at or above the cutoff: opaque";
+    EXPECT_EQ(base(of(1)).cull, CullMode::None);
+    EXPECT_EQ(base(of(0)).cull, CullMode::Back);
+    EXPECT_EQ(base(of(2)).alphaCutoff, 1.0f) << "below the default 0.5: cut away";
+    EXPECT_EQ(base(of(3)).alpha.value, 1.0f) << "OPAQUE by default";
+    EXPECT_TRUE(std::holds_alternative<UnlitMaterial>(of(3)));
+    EXPECT_TRUE(std::holds_alternative<PbrMaterial>(of(0)));
+    EXPECT_EQ(std::get<PbrMaterial>(of(0)).color, glm::vec3(1, 0, 0));
+    EXPECT_EQ(s.lights.directionals.size(), 1u) << "a light from the camera when the file has none";
+}
+
+// Unsupported features: left out with one warning, or refused when the frame would be wrong.
+TEST_F(GltfTest, UnsupportedFeaturesWarnOrAreRefused) {
+    const Scene textured = loadScene((kModels / "BoxTextured-glTF/BoxTextured.gltf").string());
+    ASSERT_EQ(textured.warnings.size(), 1u);
+    EXPECT_NE(textured.warnings[0].find("left out: textures"), std::string::npos);
+    const Scene skinned = loadScene((kModels / "simple_skin/simple_skin.gltf").string());
+    ASSERT_EQ(skinned.warnings.size(), 1u);
+    EXPECT_NE(skinned.warnings[0].find("skins"), std::string::npos);
+    const auto refused = [](const std::string& spec, const std::string& mentions) {
+        try {
+            loadScene(spec);
+            ADD_FAILURE() << spec << " loaded";
+        } catch (const SceneError& e) {
+            EXPECT_NE(std::string(e.what()).find(mentions), std::string::npos) << e.what();
+        }
+    };
+    refused((kModels / "draco/2CylinderEngine.gltf").string(), "KHR_draco_mesh_compression");
+    refused((kModels / "BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb").string(), "not finite");
+    refused((kModels / "MissingBin/BoxTextured.gltf").string(), "BoxTextured0.bin");
+    std::ofstream(dir_ / "junk.glb") << "glTF\x02\0\0\0 not really";
+    refused((dir_ / "junk.glb").string(), "junk.glb");
+
+    // An export whose extras.oitref disagrees with its nodes, or is damaged.
+    Scene scene = loadScene("three-objects");
+    scene.setResolution(32, 32);
+    GltfDocument doc;
+    write(scene, 0, "x", &doc);
+    Json g = doc.gltf;
+    g["extras"]["oitref"]["draws"].erase(0);
+    std::ofstream(dir_ / "x.gltf") << g.dump();
+    refused((dir_ / "x.gltf").string(), "extras.oitref.draws");
+    g = doc.gltf;
+    g["extras"]["oitref"]["materials"][0]["model"] = "toon";
+    std::ofstream(dir_ / "x.gltf") << g.dump();
+    refused((dir_ / "x.gltf").string(), "extras.oitref.materials[0].model");
+    refused((dir_ / "x.gltf").string() + ":camera=0", "x.gltf");
+}
+
+}  // namespace
+}  // namespace oitref
