@@ -1,5 +1,5 @@
 # The `oitref` command line. Its commands live in a library so that the tests can run them.
-add_library(oitref_app STATIC bitmap_font.cpp compare_command.cpp exit_status.cpp export_command.cpp foreign_image.cpp image_io.cpp
+add_library(oitref_app STATIC bitmap_font.cpp compare_command.cpp composite_command.cpp deep_image.cpp exit_status.cpp export_command.cpp foreign_image.cpp image_input.cpp image_io.cpp
     output_channels.cpp render_command.cpp staged_output.cpp stats_json.cpp validate_command.cpp
     verdict.cpp)
 target_include_directories(oitref_app PUBLIC ${PROJECT_SOURCE_DIR})

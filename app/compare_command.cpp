@@ -41,7 +41,9 @@ Side sideOf(const ForeignImage& image) {
 float distance(float av, float alo, float ahi, float bv, float blo, float bhi) {
     if (av == bv || (std::isnan(av) && std::isnan(bv))) return 0.0f;
     if (std::isnan(av) || std::isnan(bv)) return std::numeric_limits<float>::infinity();
-    return std::max({0.0f, alo - bhi, blo - ahi});
+    // An end at infinity on both sides (an infinite value against a top code) meets: inf - inf
+    // is NaN, and fmax drops it.
+    return std::fmax(0.0f, std::fmax(alo - bhi, blo - ahi));
 }
 
 ImageComparison compareSides(const Side& A, const Side& B, const CompareThresholds& t,
@@ -201,6 +203,21 @@ void printComparison(const ImageComparison& c, const CompareThresholds& t, std::
 
 int runCompare(const CompareCommandOptions& o, std::ostream& out) {
     checkThresholds(o.thresholds);
+    if (o.diff) {
+        std::error_code ec;
+        const fs::path folder = fs::absolute(*o.diff).parent_path();
+        if (!fs::is_directory(folder, ec))
+            throw InputError("--diff " + o.diff->string() + ": no folder " + folder.string());
+        for (const fs::path& input : {o.a, o.b})
+            if (fs::weakly_canonical(*o.diff, ec) == fs::weakly_canonical(input, ec))
+                throw InputError("--diff " + o.diff->string() + " is one of the images compared");
+    }
+    // The sizes first, from the headers: two images that cannot be compared are not read.
+    const auto [aw, ah] = foreignImageSize(o.a);
+    const auto [bw, bh] = foreignImageSize(o.b);
+    if (aw != bw || ah != bh)
+        throw InputError(
+            strprintf("%s is %dx%d but %s is %dx%d", o.a.c_str(), aw, ah, o.b.c_str(), bw, bh));
     const ForeignImage A = readForeignImage(o.a, o.input), B = readForeignImage(o.b);
     const ImageComparison c = compareFiles(A, B, o.thresholds, o.diff);
     out << strprintf("%dx%d, %s\n", c.width, c.height,

@@ -3,20 +3,18 @@
 // this file picks the channels, the conventions and the quantization step.
 #include "foreign_image.h"
 
+#include "image_input.h"
 #include "printf.h"
+#include "quiet_stderr.h"
 #include "render_command.h"
 
-#include "raster/limits.h"
+#include "scenes/memory_budget.h"
 
 #include <OpenImageIO/color.h>
-#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include <fcntl.h>
-#include <unistd.h>
 
 namespace oitref {
 
@@ -25,36 +23,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
-
-// OpenImageIO's messages may span lines ("PNG read error: ...\nPNG library error"); the
-// command's error is one line.
-std::string oneLine(std::string text) {
-    while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-    for (std::size_t at; (at = text.find('\n')) != std::string::npos;) text.replace(at, 1, "; ");
-    return text;
-}
-
-// libpng writes its own line to stderr on a damaged file before OpenImageIO reports the error;
-// while an image is read, stderr goes to /dev/null so that the command's one-line error is the
-// only one. The message is not lost: OpenImageIO keeps it for geterror().
-class QuietStderr {
-public:
-    QuietStderr() : saved_(::dup(STDERR_FILENO)) {
-        const int null = ::open("/dev/null", O_WRONLY);
-        if (saved_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
-        if (null >= 0) ::close(null);
-    }
-    ~QuietStderr() {
-        if (saved_ < 0) return;
-        ::dup2(saved_, STDERR_FILENO);
-        ::close(saved_);
-    }
-    QuietStderr(const QuietStderr&) = delete;
-    QuietStderr& operator=(const QuietStderr&) = delete;
-
-private:
-    int saved_;
-};
 
 int channelIndex(const OIIO::ImageSpec& spec, std::string_view name) {
     for (int c = 0; c < spec.nchannels; ++c)
@@ -102,26 +70,23 @@ std::optional<InputAlpha> parseInputAlpha(std::string_view text) {
     return std::nullopt;
 }
 
+std::pair<int, int> foreignImageSize(const fs::path& file) {
+    const QuietStderr quiet;
+    const auto in = openImage(file);
+    return {in->spec().width, in->spec().height};
+}
+
 ForeignImage readForeignImage(const fs::path& file, const ForeignImageOptions& options) {
-    std::error_code ec;
-    if (!fs::is_regular_file(file, ec)) throw InputError(file.string() + ": no such image file");
     // Unassociated alpha is read as stored: OpenImageIO would otherwise multiply a PNG's
     // sRGB-encoded values by alpha, which is not premultiplication in linear light.
     OIIO::ImageSpec hint;
     hint.attribute("oiio:UnassociatedAlpha", 1);
     std::optional<QuietStderr> quiet(std::in_place);
-    auto in = OIIO::ImageInput::open(file.string(), &hint);
-    if (!in)
-        throw InputError(file.string() +
-                         ": cannot read it as an image: " + oneLine(OIIO::geterror()));
+    auto in = openImage(file, &hint);
     const OIIO::ImageSpec spec = in->spec();
     if (spec.deep)
         throw InputError(file.string() + ": a deep image; compare reads flat images (flatten it "
                                          "with oiiotool --flatten)");
-    if (spec.width < 1 || spec.height < 1 || spec.width > limits::kMaxViewport ||
-        spec.height > limits::kMaxViewport || spec.depth > 1)
-        throw InputError(strprintf("%s: %dx%d is outside the 1..%d of oitref's images",
-                                   file.c_str(), spec.width, spec.height, limits::kMaxViewport));
     const int r = channelIndex(spec, "R"), g = channelIndex(spec, "G"), b = channelIndex(spec, "B");
     const int a = channelIndex(spec, "A");
     if (r < 0 || g < 0 || b < 0)
@@ -129,6 +94,14 @@ ForeignImage readForeignImage(const fs::path& file, const ForeignImageOptions& o
                          ")");
     const int n = spec.nchannels;
     const std::size_t pixels = std::size_t(spec.width) * std::size_t(spec.height);
+    // The stored values, then value, low and high per pixel (and the mask).
+    const std::uint64_t bytes = std::uint64_t(pixels) * (std::uint64_t(n) * 4 + 3 * 16 + 1);
+    if (bytes > memoryAvailable())
+        throw InputError(strprintf("%s: %dx%d with %d channels needs %llu MiB to compare, more "
+                                   "than the %llu MiB this run may use",
+                                   file.c_str(), spec.width, spec.height, n,
+                                   (unsigned long long)(bytes >> 20),
+                                   (unsigned long long)(memoryAvailable() >> 20)));
     std::vector<float> raw(pixels * std::size_t(n));
     if (!in->read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, raw.data()))
         throw InputError(file.string() + ": cannot read its pixels (truncated or damaged?): " +
@@ -166,7 +139,8 @@ ForeignImage readForeignImage(const fs::path& file, const ForeignImageOptions& o
             return {v, float(std::max(0.0, (code - 0.5) / maxCode)),
                     code >= maxCode ? kInf : float((code + 0.5) / maxCode)};
         }
-        if (half) return {v, v - halfHalfUlp(v), v + halfHalfUlp(v)};
+        // An infinity (or a half beyond 65504, stored as one) stands for itself.
+        if (half && std::isfinite(v)) return {v, v - halfHalfUlp(v), v + halfHalfUlp(v)};
         return {v, v, v};
     };
     const bool srgb = space == InputColorSpace::Srgb;
@@ -177,7 +151,7 @@ ForeignImage readForeignImage(const fs::path& file, const ForeignImageOptions& o
     // Decoding and premultiplying round; the ends of a quantized step are widened by 2^-20
     // relative so that a value on the edge of a step stays inside it. Linear premultiplied
     // values are taken as stored, with nothing to round.
-    const bool computed = srgb || straight;
+    const bool computed = srgb || (straight && image.hasAlpha);
     const auto widen = [&](float& lo, float& hi) {
         if (!image.quantized || !computed) return;
         lo -= std::abs(lo) * 0x1p-20f;
@@ -200,19 +174,13 @@ ForeignImage readForeignImage(const fs::path& file, const ForeignImageOptions& o
                 v[c] = decode(e.v) * al.v;
                 lo[c] = decode(e.lo) * al.lo;
                 hi[c] = std::isinf(e.hi) ? kInf : decode(e.hi) * alHi;
-            } else if (!srgb) {  // linear premultiplied, as stored
-                v[c] = e.v;
-                lo[c] = e.lo;
-                hi[c] = e.hi;
             } else {
-                // Premultiplied sRGB: a * lin(c / a) rises with c and, sRGB's decoding being
-                // convex through 0, falls with a: its extremes are at two corners of the steps.
-                const auto premultiplied = [&](float ce, float ae) {
-                    return ae > 0.0f ? ae * decode(ce / ae) : ce > 0.0f ? kInf : 0.0f;
-                };
-                v[c] = al.v > 0.0f ? al.v * decode(e.v / al.v) : decode(e.v);
-                lo[c] = std::min(premultiplied(e.lo, alHi), v[c]);
-                hi[c] = std::max(premultiplied(e.hi, al.lo), v[c]);
+                // Premultiplied: the stored value encodes the premultiplied colour, as an sRGB
+                // render target under premultiplied blending stores it (the blend is linear,
+                // the store encodes), and as OpenImageIO converts associated alpha.
+                v[c] = decode(e.v);
+                lo[c] = decode(e.lo);
+                hi[c] = std::isinf(e.hi) ? kInf : decode(e.hi);
             }
             widen(lo[c], hi[c]);
         }

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace oitref {
@@ -44,11 +45,16 @@ struct ForeignImage {
 // Reads `file` through OpenImageIO. The defaults come from the file: the colour space OpenImageIO
 // reports for it (PNG and JPEG sRGB, EXR linear; integer data without one is taken as sRGB,
 // float data as linear), and straight alpha where the file stores unassociated alpha (PNG),
-// premultiplied otherwise (EXR). Throws InputError for a missing, unreadable or truncated file,
-// channels that are not there by name (R, G, B; A optional), or a size beyond the viewport
-// limit.
+// premultiplied otherwise (EXR); premultiplied data encodes the premultiplied colour (an sRGB
+// render target under premultiplied blending). Throws InputError for a missing, unreadable or
+// truncated file, channels that are not there by name (R, G, B; A optional), a size beyond the
+// viewport limit, or pixels that would need more memory than the run may use.
 ForeignImage readForeignImage(const std::filesystem::path& file,
                               const ForeignImageOptions& options = {});
+
+// The width and height in the file's header, read without its pixels; throws InputError as
+// readForeignImage does for a file that is missing or not an image.
+std::pair<int, int> foreignImageSize(const std::filesystem::path& file);
 
 // The choices' names on the command line ("srgb", "linear", "straight", "premultiplied").
 std::optional<InputColorSpace> parseInputColorSpace(std::string_view text);

@@ -36,24 +36,6 @@ fs::path temporaryPath(const fs::path& file) {
     return file.parent_path() / name;
 }
 
-// Runs write(tmp), then renames tmp to file; removes tmp if anything fails. The error names
-// the file the user asked for, not the temporary one.
-template <class Write> void writeAtomically(const fs::path& file, Write&& write) {
-    const fs::path tmp = temporaryPath(file);
-    try {
-        write(tmp);
-        fs::rename(tmp, file);
-    } catch (const std::bad_alloc&) {
-        std::error_code ec;
-        fs::remove(tmp, ec);
-        throw;
-    } catch (const std::exception& e) {
-        std::error_code ec;
-        fs::remove(tmp, ec);
-        throw std::runtime_error("cannot write " + file.string() + ": " + e.what());
-    }
-}
-
 void writeOiio(const fs::path& file, const OIIO::ImageSpec& spec, OIIO::TypeDesc type,
                const void* pixels) {
     auto out = OIIO::ImageOutput::create(file.string());
@@ -87,6 +69,22 @@ std::string legendText(float maxValue) {
 }
 
 }  // namespace
+
+void writeAtomically(const fs::path& file, const std::function<void(const fs::path&)>& write) {
+    const fs::path tmp = temporaryPath(file);
+    try {
+        write(tmp);
+        fs::rename(tmp, file);
+    } catch (const std::bad_alloc&) {
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        throw;
+    } catch (const std::exception& e) {
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        throw std::runtime_error("cannot write " + file.string() + ": " + e.what());
+    }
+}
 
 float linearToSrgb(float v) {
     v = std::clamp(v, 0.0f, 1.0f);

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -29,6 +30,11 @@ void writePng(const std::filesystem::path& file, const Image& image);
 // 26 rows in all) and the scale in the description.
 void writeHeatMapPng(const std::filesystem::path& file, int width, int height,
                      std::span<const float> values, float maxValue);
+
+// Runs write(tmp) on a temporary file beside `file`, then renames it to `file`; removes it if
+// anything fails, with an error naming `file`.
+void writeAtomically(const std::filesystem::path& file,
+                     const std::function<void(const std::filesystem::path&)>& write);
 
 // Writes `text` to `file` atomically.
 void writeTextFile(const std::filesystem::path& file, const std::string& text);

@@ -1,6 +1,7 @@
-// The `oitref` command line: its subcommands (render, reference, compare, validate, export, list)
-// and their options; exit_status.h decides the exit status.
+// The `oitref` command line: its subcommands (render, reference, compare, validate, export,
+// composite, list) and their options; exit_status.h decides the exit status.
 #include "compare_command.h"
+#include "composite_command.h"
 #include "exit_status.h"
 #include "export_command.h"
 #include "printf.h"
@@ -224,6 +225,13 @@ int main(int argc, char** argv) {
                      "composited exactly");
     addCommon(referenceCmd, "x,y: print that pixel's fragments and exact composite, and the "
                             "reference's value there");
+    referenceCmd->add_flag("--deep", render.deep,
+                           "Also write reference.deep.exr: every pixel's surfaces, nearest first "
+                           "(R, G, B, A premultiplied, Z = ZBack = window depth, drawIndex, "
+                           "primitiveId, objectId)");
+    renderCmd->add_flag("--deep", render.deep,
+                        "A-buffer strategies: also write STRATEGY.deep.exr, the surfaces each "
+                        "pixel composited, nearest first (channels as reference --deep)");
 
     oitref::CompareCommandOptions compare;
     CLI::App* compareCmd = app.add_subcommand(
@@ -279,6 +287,10 @@ int main(int argc, char** argv) {
                             "Validate this image made elsewhere (EXR, PNG, ...) as if it were a "
                             "strategy; repeatable. Without --strategy, no strategy is run");
     addForeignImageOptions(validateCmd, validate.input, "the --image files");
+    std::string validateDebugPixel;
+    validateCmd->add_option("--debug-pixel", validateDebugPixel,
+                            "x,y: for a deep --image, print its samples and the truth's surfaces "
+                            "at that pixel");
     addThresholdOptions(validateCmd, validate.imageThresholds, "--fail");
     validateCmd->add_flag("--strict", validate.strict,
                           "Exact within K layers (ppll-postsort): judge the pixels deeper than its "
@@ -297,6 +309,12 @@ int main(int argc, char** argv) {
     exportCmd->add_option("--frame", exportOptions.frame, "Frame of the scene's camera path")
         ->capture_default_str();
 
+    oitref::CompositeCommandOptions composite;
+    CLI::App* compositeCmd = app.add_subcommand(
+        "composite", "Composite a deep EXR exactly (front to back, in double) into a flat EXR");
+    compositeCmd->add_option("DEEP", composite.in, "The deep image")->required();
+    compositeCmd->add_option("--out", composite.out, "The flat EXR to write")->required();
+
     app.add_subcommand("list", "List built-in scenes, catalogue scene files and strategies");
 
     try {
@@ -314,11 +332,14 @@ int main(int argc, char** argv) {
                 return 0;
             }
             if (app.got_subcommand("compare")) return oitref::runCompare(compare, std::cout);
+            if (app.got_subcommand("composite")) return oitref::runComposite(composite, std::cout);
             if (app.got_subcommand("export"))
                 return oitref::runExport(exportOptions, std::cout, std::cerr);
             if (app.got_subcommand("validate")) {
                 if (!validate.images.empty() && validateCmd->count("--strategy") == 0)
                     validate.strategy.clear();
+                if (validateCmd->count("--debug-pixel") > 0)
+                    validate.debugPixel = parsePixel(validateDebugPixel);
                 return oitref::runValidate(validate, std::cout);
             }
             render.reference = app.got_subcommand("reference");

@@ -2,6 +2,7 @@
 // light heat maps, summary.json), --debug-pixel printouts and input checks (render_command.h).
 #include "render_command.h"
 
+#include "deep_image.h"
 #include "image_io.h"
 #include "printf.h"
 #include "staged_output.h"
@@ -199,6 +200,12 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
     renderOptions.lightGrid = o.lightGrid;
     Renderer renderer(renderOptions);
     if (!o.reference) checkStrategies(renderer, strategies, scene);
+    if (o.deep && !o.reference)
+        for (const std::string& id : strategies)
+            if (!renderer.capturesDeep(id))
+                throw InputError("--deep: " + id +
+                                 " keeps no per-pixel lists to write (the A-buffer strategies "
+                                 "do: ppll-*, presort-*)");
     Image image;  // reused: every render overwrites all of it
     std::vector<PixelProbe> probes;
     if (o.debugPixel)
@@ -227,8 +234,11 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
                 std::optional<glm::ivec2> debug;
                 if (o.debugPixel) debug = glm::ivec2(o.debugPixel->first, o.debugPixel->second);
                 ReferenceResult ref = renderReference(frameInput(scene, f, draws), scene.background,
-                                                      {o.threads, false, debug});
+                                                      {o.threads, false, debug, o.deep});
                 if (debug) printDebugCandidates(ref.debugCandidates, out);
+                if (o.deep)
+                    writeDeepExr(output.path(stem + ".deep.exr"),
+                                 referenceDeepImage(ref, draws, scene.background));
                 image = std::move(ref.image);
                 stats = referenceStatsJson(label, ref.stats);
                 warnNonFinite(id, f, ref.stats.nonFinite, err);
@@ -239,11 +249,16 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
                 stored = ref.stats.surfaces;
             } else {
                 RenderStats r;
+                DeepFrame deep;
                 try {
-                    r = renderer.render(frameInput(scene, f, draws), scene.background, id, image);
+                    r = renderer.render(frameInput(scene, f, draws), scene.background, id, image,
+                                        o.deep ? &deep : nullptr);
                 } catch (const std::invalid_argument& e) {
                     throw InputError(id + ": " + e.what());
                 }
+                if (o.deep)
+                    writeDeepExr(output.path(stem + ".deep.exr"),
+                                 deepImageOf(deep, image.width, image.height, scene.background));
                 stats = statsJson(label, r);
                 for (const std::string& w : r.report.warnings)
                     err << "\r" << id << " frame " << f << ": warning: " << w << "\n";

@@ -20,6 +20,7 @@ struct RenderCommandOptions {
     std::string scene = "planes";
     std::string strategy = "all";  // an id from the registry, or "all"; ignored for reference
     bool reference = false;        // render the Embree ground truth instead of strategies
+    bool deep = false;             // reference: also write every pixel's surfaces (deep EXR)
     std::filesystem::path out = "out";
     std::optional<int> width, height;  // override the scene's resolution
     int threads = 0;                   // 0 = synchronous

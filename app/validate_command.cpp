@@ -2,6 +2,7 @@
 // figures, and each strategy's verdict by its tolerance class.
 #include "validate_command.h"
 
+#include "deep_image.h"
 #include "image_io.h"
 #include "printf.h"
 #include "render_command.h"
@@ -30,8 +31,11 @@ Guarantee guaranteeFor(const StrategyEntry& entry, const ValidateCommandOptions&
 // a strategy that ignores alpha. Rendered once each, when first needed.
 class Truths {
 public:
-    Truths(const FrameInput& input, const glm::vec4& background, int threads)
-        : input_(input), background_(background), threads_(threads) {}
+    // `recordSurfaces`: the composited truth keeps every pixel's surfaces (deep images).
+    Truths(const FrameInput& input, const glm::vec4& background, int threads,
+           bool recordSurfaces = false)
+        : input_(input), background_(background), threads_(threads),
+          recordSurfaces_(recordSurfaces) {}
     const ReferenceResult& of(const StrategyEntry& entry) { return get(entry.ignoresAlpha); }
     const ReferenceResult& composited() { return get(false); }
 
@@ -42,6 +46,7 @@ private:
             ReferenceOptions options;
             options.threads = threads_;
             options.allOpaque = allOpaque;
+            options.recordSurfaces = recordSurfaces_ && !allOpaque;
             r = renderReference(input_, background_, options);
         }
         return *r;
@@ -50,6 +55,7 @@ private:
     FrameInput input_;
     glm::vec4 background_;
     int threads_;
+    bool recordSurfaces_;
     std::optional<ReferenceResult> composited_, opaque_;
 };
 
@@ -121,13 +127,39 @@ void printClassDetails(const std::string& id, const Verdict& v, const ValidateCo
                          id.c_str(), g.saturation, v.worstX, v.worstY, v.worstRatio);
 }
 
+// An image made elsewhere: flat, or deep with its exact composite as the flat image.
+struct OutsideImage {
+    ForeignImage flat;
+    std::optional<DeepImage> deep;
+};
+
+OutsideImage readOutsideImage(const std::filesystem::path& file, const ForeignImageOptions& input) {
+    if (!isDeepImage(file)) return {readForeignImage(file, input), std::nullopt};
+    OutsideImage o{{}, readDeepExr(file)};
+    const Image flat = compositeDeep(*o.deep);
+    o.flat.file = file;
+    o.flat.width = flat.width;
+    o.flat.height = flat.height;
+    o.flat.value = o.flat.low = o.flat.high = flat.color;
+    o.flat.encoding = strprintf("deep, %zu samples, composited exactly", o.deep->samples.size());
+    return o;
+}
+
 // One row of the table for an image made elsewhere (validate --image); true when it passes.
-bool validateImage(const ForeignImage& image, const Scene& scene, const ReferenceResult& reference,
-                   const ValidateCommandOptions& o,
+bool validateImage(const OutsideImage& outside, const Scene& scene, const std::vector<Draw>& draws,
+                   const ReferenceResult& reference, const ValidateCommandOptions& o,
                    const std::optional<std::filesystem::path>& heatMap, std::ostream& out) {
+    const ForeignImage& image = outside.flat;
     const CompareThresholds& t = o.imageThresholds;
-    const ImageComparison c =
-        compareImages(image, reference.image, t, reference.edgeAmbiguous, heatMap);
+    ImageComparison c = compareImages(image, reference.image, t, reference.edgeAmbiguous, heatMap);
+    std::optional<DeepListComparison> lists;
+    if (outside.deep) {
+        lists =
+            compareDeepLists(*outside.deep, referenceDeepImage(reference, draws, scene.background),
+                             reference.edgeAmbiguous);
+        const double judged = double(reference.image.color.size() - c.excluded);
+        c.pass = c.pass && 100.0 * double(lists->pixelsDiffering) <= t.failPercent * judged;
+    }
     const std::string name = image.file.filename().string();
     out << strprintf("%-20s %-11s %10.3e %10.3e %10.3e %7.2f %9.4g %10llu %9s %7s %8s  %s\n",
                      name.c_str(), "image", c.maxAbs, c.meanAbs, c.rmse, c.psnr,
@@ -143,6 +175,30 @@ bool validateImage(const ForeignImage& image, const Scene& scene, const Referenc
         out << strprintf("  %s: errors within the step of a stored code count 0 (decoded values' "
                          "max abs %.3e)\n",
                          name.c_str(), c.rawMaxAbs);
+    if (lists) {
+        const char* matching = lists->matching == DeepListComparison::Matching::DrawAndPrimitive
+                                   ? "matched by drawIndex and primitiveId"
+                               : lists->matching == DeepListComparison::Matching::ObjectAndPrimitive
+                                   ? "matched by objectId and primitiveId"
+                                   : "no id channels: only counted";
+        out << strprintf("  %s: surfaces (%s): %llu pixels whose lists differ from the truth's "
+                         "(%llu missing, %llu extra, %llu misordered), %llu more edge-ambiguous\n",
+                         name.c_str(), matching, (unsigned long long)lists->pixelsDiffering,
+                         (unsigned long long)lists->missing, (unsigned long long)lists->extra,
+                         (unsigned long long)lists->misordered,
+                         (unsigned long long)lists->excludedDiffering);
+        if (lists->firstX >= 0)
+            out << strprintf("  first such pixel %d,%d: both lists with validate ... --debug-pixel "
+                             "%d,%d\n",
+                             lists->firstX, lists->firstY, lists->firstX, lists->firstY);
+    }
+    if (outside.deep && o.debugPixel) {
+        const std::size_t i = reference.image.index(o.debugPixel->first, o.debugPixel->second);
+        out << strprintf(
+            "  %s at %d,%d:\n%s  the truth's surfaces there:\n%s", name.c_str(),
+            o.debugPixel->first, o.debugPixel->second, describeDeepPixel(*outside.deep, i).c_str(),
+            describeDeepPixel(referenceDeepImage(reference, draws, scene.background), i).c_str());
+    }
     if (!c.pass && c.worstCountedX >= 0)
         out << strprintf("  worst counted pixel %d,%d; its surfaces and exact composite: oitref "
                          "reference --scene '%s' --width %d --height %d --debug-pixel %d,%d\n",
@@ -160,16 +216,25 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
     for (const std::string& w : scene.warnings) out << "warning: " << w << "\n";
     // The images are read and checked before anything is rendered; the scene renders at the
     // size of the first unless --width or --height says otherwise.
-    std::vector<ForeignImage> images;
-    for (const std::filesystem::path& file : o.images)
-        images.push_back(readForeignImage(file, o.input));
+    std::vector<OutsideImage> images;
+    bool anyDeep = false;
+    for (const std::filesystem::path& file : o.images) {
+        for (const OutsideImage& earlier : images)
+            if (earlier.flat.file.filename() == file.filename())
+                throw InputError("--image " + file.string() + " and " + earlier.flat.file.string() +
+                                 " have the same name: their rows and heat maps would be one; "
+                                 "rename one");
+        images.push_back(readOutsideImage(file, o.input));
+        anyDeep |= images.back().deep.has_value();
+    }
     if (images.empty())
         applyResolution(o.width, o.height, scene);
     else
-        applyResolution(o.width.value_or(images.front().width),
-                        o.height.value_or(images.front().height), scene);
-    for (const ForeignImage& f : images)
-        if (f.width != scene.camera.width || f.height != scene.camera.height)
+        applyResolution(o.width.value_or(images.front().flat.width),
+                        o.height.value_or(images.front().flat.height), scene);
+    for (const OutsideImage& outside : images)
+        if (const ForeignImage& f = outside.flat;
+            f.width != scene.camera.width || f.height != scene.camera.height)
             throw InputError(strprintf("%s is %dx%d but the scene renders %dx%d", f.file.c_str(),
                                        f.width, f.height, scene.camera.width, scene.camera.height));
     checkThresholds(o.imageThresholds);
@@ -199,7 +264,12 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
         return staged->path(name);
     };
 
-    Truths truths(input, scene.background, o.threads);
+    if (o.debugPixel &&
+        (o.debugPixel->first >= scene.camera.width || o.debugPixel->second >= scene.camera.height))
+        throw InputError(strprintf("--debug-pixel %d,%d is outside the %dx%d image",
+                                   o.debugPixel->first, o.debugPixel->second, scene.camera.width,
+                                   scene.camera.height));
+    Truths truths(input, scene.background, o.threads, anyDeep);
     const ReferenceResult& reference = truths.composited();
     out << strprintf("scene %s, %dx%d, %d threads: reference %.2f ms, %llu edge-ambiguous pixels "
                      "(a boundary edge within a sub-pixel of the centre: a GPU may differ there, "
@@ -262,10 +332,10 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
         if (staged) writeExr(staged->path(strategyFileStem(id) + ".exr"), {image});
     }
     int imagesPassed = 0;
-    for (const ForeignImage& foreign : images)
-        imagesPassed +=
-            validateImage(foreign, scene, reference, o,
-                          path("image-" + foreign.file.filename().string() + ".error.png"), out);
+    for (const OutsideImage& outside : images)
+        imagesPassed += validateImage(
+            outside, scene, draws, reference, o,
+            path("image-" + outside.flat.file.filename().string() + ".error.png"), out);
     failed |= imagesPassed < int(o.images.size());
     std::string summary;
     if (!o.images.empty())

@@ -13,6 +13,7 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace oitref {
@@ -26,6 +27,8 @@ struct ValidateCommandOptions {
     std::vector<std::filesystem::path> images;
     ForeignImageOptions input;
     CompareThresholds imageThresholds = visibleThresholds();
+    // A deep --image: print its samples and the truth's surfaces at this pixel.
+    std::optional<std::pair<int, int>> debugPixel;
     std::optional<std::filesystem::path> out;  // heat maps and images, if given
     std::optional<int> width, height;
     // Frames of the scene's camera path to validate (default 1). With more than one, a second

@@ -94,6 +94,7 @@ public:
 
     bool supportsContended() const override { return true; }
     bool usesLightGrid() const override { return true; }
+    bool capturesDeep() const override { return true; }
     void insertTile(TileWork& work) const override {
         insert<true>(work, work.rect, work.triangles);
     }
@@ -277,6 +278,7 @@ private:
     struct NoCell {};
     template <bool kGrid> struct PixelResolve {
         std::size_t slot = 0;
+        std::size_t pixel = 0;  // in the image
         FragmentKey opaque = kFarthestKey;
         compositing::Rgba acc{0.0f};
         std::uint64_t composited = 0;
@@ -314,9 +316,18 @@ private:
             else
                 return *frame.lights;
         };
+        // render --deep: each composited surface of the pixel, recorded as it is blended.
+        DeepFrame* const deep = settings_.deep;
+        const auto capture = [&](std::size_t pixel, FragmentKey key, const glm::vec4& color) {
+            const SetupTriangle& t = frame.triangles[std::uint32_t(key)];
+            deep->pixels[pixel].push_back(
+                {color, keyDepth(key), t.drawIndex, t.primitiveIndex, t.objectId});
+        };
         const auto blend = [&](PixelResolve<kGrid>& p, FragmentKey key, std::uint32_t record) {
             if (key >= p.opaque) return false;
-            p.acc = compositing::under(p.acc, shader.premultiplied(record, lightsOf(p, key)));
+            const glm::vec4 shaded = shader.premultiplied(record, lightsOf(p, key));
+            p.acc = compositing::under(p.acc, shaded);
+            if (deep) capture(p.pixel, key, shaded);
             ++p.composited;
             return !(early && p.acc.a >= saturation);
         };
@@ -328,7 +339,13 @@ private:
                     PixelResolve<kGrid>& p = pixels[std::size_t(i)];
                     const int local =
                         (y - work.rect.y0) * limits::kTileSize + (x0 + i - work.rect.x0);
-                    p = {ABufferStorage::slot(work.tileIndex, local), kFarthestKey, {}, 0, {}};
+                    p = {ABufferStorage::slot(work.tileIndex, local),
+                         out.index(x0 + i, y),
+                         kFarthestKey,
+                         {},
+                         0,
+                         {}};
+                    if (deep) deep->pixels[p.pixel].clear();  // a pass again: its last one counts
                     if constexpr (kGrid) p.cell = frame.lightGrid->cellOfPixel(x0 + i, y);
                     p.opaque = view.opaqueKey(p.slot);
                     if (lists)
@@ -353,6 +370,7 @@ private:
                         const glm::vec3 lit =
                             radiance(frame, view.opaqueSurface(p.slot), lightsOf(p, p.opaque));
                         p.acc = compositing::under(p.acc, glm::vec4(lit, 1.0f));
+                        if (deep) capture(p.pixel, p.opaque, glm::vec4(lit, 1.0f));
                     }
                     p.acc = compositing::under(p.acc, background);
                     const std::size_t o = out.index(x0 + i, y);

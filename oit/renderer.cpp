@@ -21,6 +21,10 @@ namespace {
 // A strategy that keeps asking for another pass is broken; the renderer stops it.
 constexpr int kMaxPasses = 8;
 
+constexpr const char* kNoDeep =
+    "this strategy keeps no per-pixel lists to write as a deep image (only the A-buffer "
+    "strategies do)";
+
 constexpr const char* kNoContendedMode =
     "this strategy has no contended mode (only the A-buffer strategies insert with atomics or "
     "locks)";
@@ -47,7 +51,7 @@ Renderer::Renderer(const RenderOptions& options)
 Renderer::~Renderer() = default;
 
 RenderStats Renderer::render(const FrameInput& input, const glm::vec4& background,
-                             Strategy& strategy, Image& image) {
+                             Strategy& strategy, Image& image, DeepFrame* deep) {
     const auto start = std::chrono::steady_clock::now();
     RenderStats stats;
     stats.width = input.view.width;
@@ -56,6 +60,10 @@ RenderStats Renderer::render(const FrameInput& input, const glm::vec4& backgroun
 
     if (options_.mode == ExecutionMode::Contended && !strategy.supportsContended())
         throw std::invalid_argument(kNoContendedMode);
+    if (deep && !strategy.capturesDeep()) throw std::invalid_argument(kNoDeep);
+    if (deep) {
+        deep->pixels.assign(std::size_t(input.view.width) * std::size_t(input.view.height), {});
+    }
     prepareFrame(input, *executor_, stats.timings, frame_, strategy.drawOrder());
     stats.geometry = frame_.counters;
     frame_.geometry.lightGrid = nullptr;
@@ -69,7 +77,8 @@ RenderStats Renderer::render(const FrameInput& input, const glm::vec4& backgroun
     const auto [nearest, farthest] = viewDistanceRange(frame_.geometry.triangles);
     strategy.beginFrame({input.view.width, input.view.height, background,
                          contended ? contendedThreads : options_.threads, options_.mode,
-                         projectionDepth(glm::dmat4(input.view.clipFromView)), nearest, farthest});
+                         projectionDepth(glm::dmat4(input.view.clipFromView)), nearest, farthest,
+                         deep});
     {
         // Reported apart: a new image's first touch costs page faults that no stage owns.
         const auto t0 = std::chrono::steady_clock::now();
@@ -164,8 +173,8 @@ void Renderer::check(std::string_view strategyId, int width, int height) {
 }
 
 RenderStats Renderer::render(const FrameInput& input, const glm::vec4& background,
-                             std::string_view strategyId, Image& image) {
-    RenderStats stats = render(input, background, strategy(strategyId), image);
+                             std::string_view strategyId, Image& image, DeepFrame* deep) {
+    RenderStats stats = render(input, background, strategy(strategyId), image, deep);
     stats.strategy = std::string(strategyId);
     return stats;
 }

@@ -79,17 +79,21 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
+    // With `deep`, the strategy also records every pixel's surfaces there (std::invalid_argument
+    // for a strategy that keeps no per-pixel lists: Strategy::capturesDeep).
     RenderStats render(const FrameInput& input, const glm::vec4& background, Strategy& strategy,
-                       Image& image);
+                       Image& image, DeepFrame* deep = nullptr);
     // The strategy looked up in the registry by id, created with options.strategy on first
     // use and kept, with its buffers, for the next render.
     RenderStats render(const FrameInput& input, const glm::vec4& background,
-                       std::string_view strategyId, Image& image);
+                       std::string_view strategyId, Image& image, DeepFrame* deep = nullptr);
 
     // Throws std::invalid_argument when the strategy cannot render a width x height frame with
     // these options (unknown id, no contended mode, a budget too small), before any render:
     // creates and keeps the strategy, allocating none of its buffers.
     void check(std::string_view strategyId, int width, int height);
+    // Whether the strategy can record a deep image (Strategy::capturesDeep).
+    bool capturesDeep(std::string_view strategyId) { return strategy(strategyId).capturesDeep(); }
 
     // The light grid of the last render that built one. It refers to that render's LightSet:
     // valid while the frame's input lives.

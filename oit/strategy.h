@@ -38,6 +38,18 @@ enum class ExecutionMode {
     Contended,
 };
 
+// Every pixel's composited surfaces, nearest first, as a strategy that keeps per-pixel lists
+// (the A-buffer's) resolved them: `render --deep`. The last one of a pixel is its opaque surface
+// (alpha 1) where it has one; the background is not among them.
+struct DeepFragment {
+    glm::vec4 premultiplied{0.0f};
+    float depth = 0.0f;  // window depth
+    std::uint32_t drawIndex = 0, primitiveIndex = 0, objectId = 0;
+};
+struct DeepFrame {
+    std::vector<std::vector<DeepFragment>> pixels;  // row by row
+};
+
 struct FrameSettings {
     int width = 0, height = 0;
     glm::vec4 background{0.0f};  // premultiplied, behind everything
@@ -48,6 +60,8 @@ struct FrameSettings {
     // engine takes it from the scene's bounds, for the strategies that warp depth (DepthWarp).
     ProjectionDepth projection;
     double nearestDistance = 0.0, farthestDistance = 0.0;
+    // Where a strategy that capturesDeep() records each pixel's surfaces; null: nowhere.
+    DeepFrame* deep = nullptr;
 };
 
 // What a strategy says about its last frame beyond the pipeline's counters: named counters
@@ -124,6 +138,8 @@ public:
     // True when the strategy lights at resolve and takes its lights from the frame's light
     // grid (FrameGeometry::lightGrid): the renderer builds the grid only for such strategies.
     virtual bool usesLightGrid() const { return false; }
+    // Whether it records each pixel's surfaces into FrameSettings::deep.
+    virtual bool capturesDeep() const { return false; }
     virtual void insertTile(TileWork& work) const;
     virtual void resolveTile(TileWork& work, Image& out) const;
 };

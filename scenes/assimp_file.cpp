@@ -68,6 +68,14 @@ void checkFinite(const aiScene& scene, const std::string& name) {
     }
 }
 
+// Assimp's message on one line, or what to say when it gives none.
+std::string reason(const char* message) {
+    std::string text = message ? message : "";
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+    for (std::size_t at; (at = text.find('\n')) != std::string::npos;) text.replace(at, 1, "; ");
+    return text.empty() ? "(Assimp gives no reason)" : text;
+}
+
 }  // namespace
 
 struct AssimpFile::Impl {
@@ -91,15 +99,16 @@ AssimpFile::AssimpFile(const std::filesystem::path& file, unsigned postProcessin
     Assimp::Importer& importer = impl_->importer;
     const aiScene* scene = importer.ReadFile(name_, aiProcess_ValidateDataStructure);
     if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode)
-        throw SceneError(name_ + ": Assimp cannot import the file: " + importer.GetErrorString());
+        throw SceneError(name_ +
+                         ": Assimp cannot import the file: " + reason(importer.GetErrorString()));
     checkFinite(*scene, name_);
     scene = importer.ApplyPostProcessing(postProcessing);
     if (!scene)
-        throw SceneError(name_ + ": Assimp cannot import the file: " + importer.GetErrorString());
+        throw SceneError(name_ +
+                         ": Assimp cannot import the file: " + reason(importer.GetErrorString()));
     if (!impl_->log->dropped().empty()) {
-        std::string message = impl_->log->dropped();
-        while (!message.empty() && message.back() == '\n') message.pop_back();
-        throw SceneError(name_ + ": Assimp dropped part of the file: " + message);
+        throw SceneError(
+            name_ + ": Assimp dropped part of the file: " + reason(impl_->log->dropped().c_str()));
     }
     // The logger goes while the lock is still held; the scene stays with the importer.
     impl_->log.reset();

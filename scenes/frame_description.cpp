@@ -295,7 +295,12 @@ void applyFrameDescription(JsonReader r, Scene& scene) {
     for (std::size_t i = 0; i < draws.size(); ++i) {
         JsonReader d = draws.element(i);
         SceneObject& o = scene.objects[i];
-        o.name = d.at("name").string();
+        // The draw must be the file's node i: its name and its exact matrix.
+        if (d.at("name").string() != o.name)
+            d.at("name").fail("is \"" + d.at("name").string() + "\", but the file's draw " +
+                              std::to_string(i) + " is the node \"" + o.name + "\"");
+        if (d.at("world_from_object").matrix() != o.worldFromObject)
+            d.at("world_from_object").fail("differs from the matrix of the file's node");
         o.objectId = std::uint32_t(d.at("object_id").integer(0, INT32_MAX));
         o.material = std::uint32_t(
             d.at("material").integer(0, int(std::max<std::size_t>(scene.materials.size(), 1)) - 1));
@@ -304,7 +309,8 @@ void applyFrameDescription(JsonReader r, Scene& scene) {
             d.at("triangles")
                 .fail("the file's mesh of this draw has " +
                       std::to_string(scene.meshes.at(o.mesh).triangleCount()) + " triangles");
-        for (const char* key : {"mesh", "world_from_object", "clip_from_object"}) d.find(key);
+        d.at("mesh").integer(0, INT32_MAX);
+        d.at("clip_from_object").matrix();
         d.finish();
     }
     scene.lights = readLights(r.at("lights"));

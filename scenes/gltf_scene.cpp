@@ -122,6 +122,39 @@ std::vector<std::pair<std::size_t, glm::dmat4>> placedNodes(const Json& g,
     return placed;
 }
 
+// Assimp walks the node hierarchy recursively, and a chain of 200,000 nodes overflows its
+// stack: a hierarchy deeper than any model's is refused first. Iterative, so that this walk
+// does not overflow either; a cycle is Assimp's to report.
+constexpr int kMaxNodeDepth = 1000;
+void checkNodeDepth(const Json& g, const std::string& name) {
+    const Json nodes = g.value("nodes", Json::array());
+    if (!nodes.is_array()) throw SceneError(name + ": nodes: expected a list");
+    const auto children = [&](std::size_t i) {
+        return nodes[i].is_object() ? nodes[i].value("children", Json::array()) : Json::array();
+    };
+    std::vector<bool> hasParent(nodes.size(), false), seen(nodes.size(), false);
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+        for (const Json& c : children(i))
+            if (c.is_number_unsigned() && c.get<std::size_t>() < nodes.size())
+                hasParent[c.get<std::size_t>()] = true;
+    std::vector<std::pair<std::size_t, int>> stack;
+    for (std::size_t root = 0; root < nodes.size(); ++root) {
+        if (hasParent[root]) continue;
+        stack.emplace_back(root, 1);
+        while (!stack.empty()) {
+            const auto [i, depth] = stack.back();
+            stack.pop_back();
+            if (i >= nodes.size() || seen[i]) continue;
+            seen[i] = true;
+            if (depth > kMaxNodeDepth)
+                throw SceneError(name + ": the node hierarchy is deeper than " +
+                                 std::to_string(kMaxNodeDepth) + " levels");
+            for (const Json& c : children(i))
+                if (c.is_number_unsigned()) stack.emplace_back(c.get<std::size_t>(), depth + 1);
+        }
+    }
+}
+
 // glTF's projection matrices (glTF 2.0 specification, "Projection Matrices").
 glm::mat4 gltfProjection(const Json& camera, const std::string& what, const std::string& name,
                          float& aspect) {
@@ -159,8 +192,9 @@ glm::mat4 gltfProjection(const Json& camera, const std::string& what, const std:
     } else if (type == "orthographic" && camera.contains("orthographic")) {
         const Json& c = camera["orthographic"];
         const double x = number(c, "xmag"), y = number(c, "ymag"), f = number(c, "zfar");
-        const double n =
-            c.contains("znear") && c["znear"].is_number() ? c["znear"].get<double>() : 0.0;
+        const double n = c.value("znear", 0.0);
+        if (!(n >= 0.0 && std::isfinite(n)))
+            throw SceneError(name + ": " + what + ".znear: expected a number >= 0");
         if (!(f > n)) throw SceneError(name + ": " + what + ": zfar must exceed znear");
         p[0][0] = 1.0 / x;
         p[1][1] = 1.0 / y;
@@ -185,6 +219,10 @@ bool readCamera(const Json& g, const std::vector<std::pair<std::size_t, glm::dma
         if (!n.contains("camera") || n["camera"] != index) continue;
         float aspect = 1.0f;
         camera.clipFromView = gltfProjection(cameras[index], what, name, aspect);
+        const double det = glm::determinant(world);
+        if (!(std::abs(det) > 0.0) || !std::isfinite(det))
+            throw SceneError(name + ": nodes[" + std::to_string(node) +
+                             "]: the camera's node transform is singular (a zero scale?)");
         camera.viewFromWorld = glm::mat4(glm::inverse(world));
         camera.explicitMatrices = true;
         camera.width = 1024;
@@ -214,18 +252,37 @@ void readLights(const Json& g, const std::vector<std::pair<std::size_t, glm::dma
                                           ? numbersOf(l["color"], 3, what + ".color", name)
                                           : std::vector<double>{1, 1, 1};
         const glm::vec3 color{float(c[0]), float(c[1]), float(c[2])};
-        const float intensity = float(l.value("intensity", 1.0));
-        const float range = float(l.value("range", 0.0));
+        if (!(c[0] >= 0 && c[1] >= 0 && c[2] >= 0 && std::isfinite(float(c[0] + c[1] + c[2]))))
+            throw SceneError(name + ": " + what + ".color: expected finite components >= 0");
+        // glTF's ranges: intensity >= 0, range > 0, 0 <= inner < outer <= pi / 2; in float.
+        const auto number = [&](const Json& j, const char* key, double fallback, double lo,
+                                double hi) {
+            const double v = j.contains(key) ? j[key].get<double>() : fallback;
+            if (!(v >= lo && v <= hi))
+                throw SceneError(name + ": " + what + "." + key + ": expected a number in [" +
+                                 std::to_string(lo) + ", " + std::to_string(hi) + "]");
+            return v;
+        };
+        const float intensity = float(number(l, "intensity", 1.0, 0.0, 1e30));
+        const float range = float(number(l, "range", 0.0, 0.0, 1e30));
         const glm::vec3 position(world * glm::dvec4(0, 0, 0, 1));
-        const glm::vec3 direction(glm::normalize(glm::dvec3(world * glm::dvec4(0, 0, -1, 0))));
+        const glm::dvec3 axis(world * glm::dvec4(0, 0, -1, 0));
+        if (!(glm::length(axis) > 0.0) || !std::isfinite(position.x + position.y + position.z))
+            throw SceneError(name + ": nodes[" + std::to_string(node) +
+                             "]: the light's node transform is degenerate (a zero scale?)");
+        const glm::vec3 direction(glm::normalize(axis));
         const std::string type = l.value("type", "");
         if (type == "point") {
             lights.points.push_back({position, color, intensity, range});
         } else if (type == "spot") {
             const Json spot = l.value("spot", Json::object());
+            const double outer = number(spot, "outerConeAngle", M_PI / 4, 0.0, M_PI / 2);
+            const double inner = number(spot, "innerConeAngle", 0.0, 0.0, M_PI / 2);
+            if (!(inner < outer))
+                throw SceneError(name + ": " + what +
+                                 ".spot: innerConeAngle must be less than outerConeAngle");
             lights.spots.push_back({position, direction, color, intensity, range,
-                                    float(std::cos(spot.value("innerConeAngle", 0.0))),
-                                    float(std::cos(spot.value("outerConeAngle", M_PI / 4)))});
+                                    float(std::cos(inner)), float(std::cos(outer))});
         } else if (type == "directional") {
             lights.directionals.push_back({direction, color, intensity});
         } else {
@@ -326,35 +383,16 @@ void frameEverything(Scene& scene) {
     c.farPlane = float(distance + 1.1 * radius);
 }
 
-}  // namespace
-
-bool isGltfPath(std::string_view path) {
-    return path.ends_with(".gltf") || path.ends_with(".glb");
-}
-
-Scene loadGltfScene(const fs::path& file,
-                    const std::vector<std::pair<std::string, std::string>>& parameters) {
+// The scene of the parsed file `g`.
+Scene loadGltf(const fs::path& file, const Json& g, std::size_t cameraIndex, bool cameraGiven) {
     const std::string name = file.string();
-    std::error_code ec;
-    if (!fs::is_regular_file(file, ec)) throw SceneError(name + ": scene file not found");
-    std::size_t cameraIndex = 0;
-    bool cameraGiven = false;
-    for (const auto& [key, value] : parameters) {
-        if (key != "camera")
-            throw SceneError(name + ": unknown parameter '" + key +
-                             "' (a glTF scene takes camera=N)");
-        char* end = nullptr;
-        const unsigned long n = std::strtoul(value.c_str(), &end, 10);
-        if (value.empty() || *end != '\0' || n > 1'000'000)
-            throw SceneError(name + ": camera=" + value + ": expected a camera index");
-        cameraIndex = n;
-        cameraGiven = true;
-    }
-    const Json g = readGltfJson(file, name);
-    for (const Json& e : g.value("extensionsRequired", Json::array()))
+    const Json required = g.value("extensionsRequired", Json::array());
+    if (!required.is_array()) throw SceneError(name + ": extensionsRequired: expected a list");
+    for (const Json& e : required)
         if (!e.is_string() || !kSupportedRequired.count(e.get<std::string>()))
             throw SceneError(name + ": requires the extension " + e.dump() +
                              ", which oitref does not implement");
+    checkNodeDepth(g, name);
 
     // Triangles as the file orders them: no vertex joining, no generated normals (glTF's
     // meshes without normals are flat, as oitref's are).
@@ -429,6 +467,40 @@ Scene loadGltfScene(const fs::path& file,
         scene.warnings.push_back(name + ": left out: " + list);
     }
     return scene;
+}
+
+}  // namespace
+
+bool isGltfPath(std::string_view path) {
+    return path.ends_with(".gltf") || path.ends_with(".glb");
+}
+
+Scene loadGltfScene(const fs::path& file,
+                    const std::vector<std::pair<std::string, std::string>>& parameters) {
+    const std::string name = file.string();
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) throw SceneError(name + ": scene file not found");
+    std::size_t cameraIndex = 0;
+    bool cameraGiven = false;
+    for (const auto& [key, value] : parameters) {
+        if (key != "camera")
+            throw SceneError(name + ": unknown parameter '" + key +
+                             "' (a glTF scene takes camera=N)");
+        char* end = nullptr;
+        const unsigned long n = std::strtoul(value.c_str(), &end, 10);
+        if (value.empty() || *end != '\0' || n > 1'000'000)
+            throw SceneError(name + ": camera=" + value + ": expected a camera index");
+        cameraIndex = n;
+        cameraGiven = true;
+    }
+    const Json g = readGltfJson(file, name);
+    if (!g.is_object()) throw SceneError(name + ": not a glTF document (expected a JSON object)");
+    try {
+        return loadGltf(file, g, cameraIndex, cameraGiven);
+    } catch (const Json::exception& e) {
+        // A member of the wrong type where the loader reads it (a string for a number, ...).
+        throw SceneError(name + ": malformed glTF: " + e.what());
+    }
 }
 
 }  // namespace oitref

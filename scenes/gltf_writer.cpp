@@ -117,6 +117,14 @@ glm::mat4 lookingAlong(const glm::vec3& position, const glm::vec3& direction) {
 // The glTF camera of a projection, where glTF can express it: a perspective or orthographic
 // projection along -Z with 0 <= near < far (the exact matrix is in extras.oitref either way).
 std::optional<Json> gltfCamera(const glm::mat4& p) {
+    // glTF's matrices have nothing but the diagonal scales and the depth terms: an off-axis
+    // projection (p[2][0], p[2][1]) or one that scales w has no glTF camera.
+    for (const auto& [c, r] :
+         {std::pair{0, 1}, {0, 2}, {0, 3}, {1, 0}, {1, 2}, {1, 3}, {2, 0}, {2, 1}, {3, 0}, {3, 1}})
+        if (p[c][r] != 0.0f) return std::nullopt;
+    const bool perspectiveForm = p[2][3] == -1.0f && p[3][3] == 0.0f;
+    const bool orthographicForm = p[2][3] == 0.0f && p[3][3] == 1.0f;
+    if (!perspectiveForm && !orthographicForm) return std::nullopt;
     const ProjectionDepth depth = projectionDepth(glm::dmat4(p));
     const bool planes = depth.nearDistance >= 0.0 && depth.farDistance > depth.nearDistance;
     if (depth.kind == ProjectionDepth::Kind::Orthographic && planes &&

@@ -145,13 +145,14 @@ TEST_F(ForeignImageTest, StraightSrgbStepsHoldTheWrittenValues) {
     }
 }
 
-// Premultiplied sRGB data (an associated-alpha TIFF) and linear premultiplied 8-bit data.
+// Premultiplied sRGB data (an associated-alpha TIFF: the premultiplied colour encoded, as an
+// sRGB render target stores it) and linear premultiplied 8-bit data.
 TEST_F(ForeignImageTest, PremultipliedStepsHoldTheWrittenValues) {
     const Image truth = randomImage(41, 17, 9);
     std::vector<float> srgb, linear;
     for (const glm::vec4& c : truth.color) {
         for (int k = 0; k < 3; ++k) {
-            srgb.push_back(c.a > 0 ? float(srgbEncode(std::min(c[k] / c.a, 1.0f)) * c.a) : 0.0f);
+            srgb.push_back(float(srgbEncode(c[k])));  // the premultiplied colour, encoded
             linear.push_back(c[k]);
         }
         srgb.push_back(c.a);
@@ -181,6 +182,14 @@ TEST_F(ForeignImageTest, HalfStepsHoldTheWrittenValues) {
     const ForeignImage read = readForeignImage(dir_ / "h.exr");
     EXPECT_NE(read.encoding.find("half linear"), std::string::npos) << read.encoding;
     EXPECT_TRUE(intervalsHold(read, truth));
+    // An infinity, or a value beyond half's range that became one, is infinitely off a
+    // finite value, not within a step of it.
+    raw[0] = INFINITY;
+    raw[5] = 1e6f;
+    writeRaw(dir_ / "inf.exr", 19, 11, raw, OIIO::TypeDesc::HALF);
+    const ImageComparison c = compareImages(readForeignImage(dir_ / "inf.exr"), truth, {});
+    EXPECT_TRUE(std::isinf(c.maxAbs));
+    EXPECT_EQ(c.pixelsOverTolerance, 2u);
     for (std::size_t i = 0; i < truth.color.size(); ++i)
         EXPECT_LE(read.high[i].g - read.low[i].g, std::max(read.value[i].g, 6.2e-5f) / 1024.0f)
             << "half's 11 bits";

@@ -252,5 +252,85 @@ TEST_F(GltfTest, UnsupportedFeaturesWarnOrAreRefused) {
     refused((dir_ / "x.gltf").string() + ":camera=0", "x.gltf");
 }
 
+// Hand-edited files, as a tester from outside made them: members of the wrong type, lights out
+// of glTF's ranges, degenerate nodes, a 5000-deep hierarchy, an export whose nodes were
+// reordered: each is a SceneError naming the file, never a JSON exception or a wrong image.
+TEST_F(GltfTest, MalformedFilesAreSceneErrors) {
+    Scene scene = loadScene("many-lights");
+    scene.setResolution(32, 32);
+    GltfDocument doc;
+    write(scene, 0, "b", &doc);
+    Json plain = doc.gltf;
+    plain.erase("extras");
+    const auto refused = [&](const Json& g, const std::string& mentions) {
+        std::ofstream(dir_ / "e.gltf") << g.dump();
+        try {
+            loadScene((dir_ / "e.gltf").string());
+            ADD_FAILURE() << "loaded; expected: " << mentions;
+        } catch (const SceneError& e) {
+            EXPECT_NE(std::string(e.what()).find(mentions), std::string::npos) << e.what();
+        }
+    };
+    refused(Json::array(), "not a glTF document");
+    Json g = plain;
+    g["nodes"][0]["children"] = {"1"};
+    refused(g, "malformed glTF");
+    g = plain;
+    g["cameras"][0]["type"] = 3;
+    refused(g, "malformed glTF");
+    Json& lights = plain["extensions"]["KHR_lights_punctual"]["lights"];
+    ASSERT_FALSE(lights.empty());
+    for (const auto& [key, value] : std::vector<std::pair<std::string, Json>>{
+             {"intensity", -10}, {"intensity", "x"}, {"range", -1}, {"color", {1, -1, 0}}}) {
+        g = plain;
+        g["extensions"]["KHR_lights_punctual"]["lights"][0][key] = value;
+        refused(g, value.is_string() ? "malformed glTF" : "lights[0]");
+    }
+    g = plain;
+    g["extensions"]["KHR_lights_punctual"]["lights"][0] = {
+        {"type", "spot"}, {"spot", {{"innerConeAngle", 0.6}, {"outerConeAngle", 0.5}}}};
+    refused(g, "Cone");  // Assimp's validation refuses it before oitref's check does
+    g["extensions"]["KHR_lights_punctual"]["lights"][0] = {{"type", "area"}};
+    refused(g, "Light");  // Assimp reads an unknown type as a spot without its parameters
+    g = plain;
+    const std::size_t lightNode = g["nodes"].size() - 1;
+    g["nodes"][lightNode]["matrix"] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1};
+    refused(g, "degenerate");
+    g = plain;
+    for (Json& n : g["nodes"])
+        if (n.contains("camera")) n["matrix"] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1};
+    refused(g, "singular");
+    g = plain;
+    g["extensionsRequired"] = {{"a", 1}};
+    refused(g, "extensionsRequired: expected a list");
+    // A chain of 5000 nodes: refused before Assimp recurses through it.
+    g = plain;
+    const std::size_t first = g["nodes"].size();
+    for (std::size_t i = 0; i < 5000; ++i)
+        g["nodes"].push_back(i + 1 < 5000 ? Json{{"children", {first + i + 1}}} : Json::object());
+    g["scenes"][0]["nodes"].push_back(first);
+    refused(g, "deeper than 1000 levels");
+    // The export with two of its draws' nodes swapped: extras.oitref no longer matches.
+    g = doc.gltf;
+    std::swap(g["scenes"][0]["nodes"][0], g["scenes"][0]["nodes"][1]);
+    refused(g, "extras.oitref.draws[0]");
+}
+
+// A projection glTF cannot express (off-axis) gets no glTF camera; frame.json has it exactly.
+TEST_F(GltfTest, OffAxisProjectionsHaveNoGltfCamera) {
+    Scene scene = loadScene("three-objects");
+    scene.setResolution(32, 32);
+    scene.camera.explicitMatrices = true;
+    scene.camera.viewFromWorld = scene.view(0).viewFromWorld;
+    scene.camera.clipFromView = scene.view(0).clipFromView;
+    scene.camera.clipFromView[2][0] = 0.4f;
+    GltfDocument doc;
+    const fs::path file = write(scene, 0, "o", &doc);
+    EXPECT_FALSE(doc.gltf.contains("cameras"));
+    EXPECT_EQ(doc.frame["camera"]["clip_from_view"][8].get<double>(), double(0.4f));
+    EXPECT_TRUE(sameBits(renderFrame(scene, 0, "presort-lf"),
+                         renderFrame(loadScene(file.string()), 0, "presort-lf")));
+}
+
 }  // namespace
 }  // namespace oitref
