@@ -4,12 +4,19 @@
 #include "deep_image.h"
 #include "image_io.h"
 #include "printf.h"
+#include "render_command.h"
 
 #include <ostream>
 
 namespace oitref {
 
 int runComposite(const CompositeCommandOptions& o, std::ostream& out) {
+    if (o.out.extension() != ".exr")
+        throw InputError("--out " + o.out.string() + ": the composite is written as EXR (.exr)");
+    std::error_code ec;
+    const std::filesystem::path folder = std::filesystem::absolute(o.out).parent_path();
+    if (!std::filesystem::is_directory(folder, ec))
+        throw InputError("--out " + o.out.string() + ": no folder " + folder.string());
     const DeepImage deep = readDeepExr(o.in);
     const Image flat = compositeDeep(deep);
     writeExr(o.out, {flat});

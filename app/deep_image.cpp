@@ -147,10 +147,17 @@ DeepImage readDeepExr(const fs::path& file) {
     const auto id = [&](std::int64_t p, int channel, int s) {
         const int c = at[std::size_t(channel)];
         if (c < 0) return DeepSample::kNoId;
-        // Ids written as floats by some renderers: taken as the integer they hold.
-        return data.channeltype(c) == OIIO::TypeDesc::UINT
-                   ? data.deep_value_uint(p, c, s)
-                   : std::uint32_t(std::max(0.0f, data.deep_value(p, c, s)));
+        if (data.channeltype(c) == OIIO::TypeDesc::UINT) return data.deep_value_uint(p, c, s);
+        // Ids written as floats by some renderers: the integer they hold, -1 for none. A
+        // fraction is not an id (oiiotool --ch turns uint ids into normalised floats).
+        const float v = data.deep_value(p, c, s);
+        if (v == -1.0f) return DeepSample::kNoId;
+        if (!(v >= 0.0f && v < 0x1p32f && v == std::floor(v)))
+            throw InputError(strprintf("%s: pixel %lld, sample %d: %s %g is not an id (an "
+                                       "integer >= 0, or -1 for none)",
+                                       file.c_str(), (long long)p, s, kNames[std::size_t(channel)],
+                                       double(v)));
+        return std::uint32_t(v);
     };
     image.first.reserve(image.pixels() + 1);
     for (std::size_t i = 0; i < image.pixels(); ++i) {
@@ -185,6 +192,8 @@ Image compositeDeep(const DeepImage& deep) {
                                  i % std::size_t(deep.width), i / std::size_t(deep.width), s);
             };
             if (!(d.z <= d.zBack)) throw InputError(where() + ": Z > ZBack (or not a number)");
+            if (!allFinite(d.color) || !(d.color.a >= 0.0f && d.color.a <= 1.0f))
+                throw InputError(where() + ": colour not finite, or alpha outside [0, 1]");
             if (s > 0 && d.z < px[s - 1].z)
                 throw InputError(where() +
                                  ": out of order (its Z is less than the previous one's)");
@@ -212,12 +221,16 @@ namespace {
 
 using Key = std::pair<std::uint32_t, std::uint32_t>;
 
-// The surfaces of a pixel's list that a composite sees, as keys in list order.
-std::vector<Key> visibleKeys(std::span<const DeepSample> px, DeepListComparison::Matching m) {
+// The surfaces of a pixel's list that a composite sees, as keys in list order. A sample
+// without ids is the background where the file has ids (the truth's always has), and a surface
+// where it has none: its Z need not be window depth.
+std::vector<Key> visibleKeys(std::span<const DeepSample> px, DeepListComparison::Matching m,
+                             bool withIds) {
     std::vector<Key> keys;
     for (const DeepSample& d : px) {
-        if (d.drawIndex == DeepSample::kNoId && d.objectId == DeepSample::kNoId &&
-            d.primitiveId == DeepSample::kNoId && d.z >= kBackgroundDepth)
+        if (withIds && d.primitiveId == DeepSample::kNoId &&
+            (m == DeepListComparison::Matching::DrawAndPrimitive ? d.drawIndex : d.objectId) ==
+                DeepSample::kNoId)
             continue;  // the background sample
         keys.emplace_back(m == DeepListComparison::Matching::DrawAndPrimitive ? d.drawIndex
                                                                               : d.objectId,
@@ -249,8 +262,9 @@ DeepListComparison compareDeepLists(const DeepImage& image, const DeepImage& tru
                          : image.hasObjectIds ? Matching::ObjectAndPrimitive
                                               : Matching::CountOnly};
     for (std::size_t i = 0; i < image.pixels(); ++i) {
-        const std::vector<Key> a = visibleKeys(image.at(i), c.matching);
-        const std::vector<Key> t = visibleKeys(truth.at(i), c.matching);
+        const bool ids = c.matching != Matching::CountOnly;
+        const std::vector<Key> a = visibleKeys(image.at(i), c.matching, ids);
+        const std::vector<Key> t = visibleKeys(truth.at(i), c.matching, true);
         std::uint64_t missing = 0, extra = 0, misordered = 0;
         if (c.matching == Matching::CountOnly) {
             missing = t.size() > a.size() ? t.size() - a.size() : 0;

@@ -139,8 +139,16 @@ void writeHeatMapPng(const fs::path& file, int width, int height, std::span<cons
     const int barTop = height + kGap, textTop = barTop + kBar + kTextGap;
     const int total = textTop + kGlyphHeight + 1;
     std::vector<float> scaled(std::size_t(width) * total, 0.0f);
+    // A non-finite error (a NaN or infinite pixel) shows at the top of a scale set by the
+    // largest finite one, which the legend gives.
+    if (!std::isfinite(maxValue)) {
+        maxValue = 0.0f;
+        for (const float v : values)
+            if (std::isfinite(v)) maxValue = std::max(maxValue, v);
+    }
     const float scale = maxValue > 0.0f ? 1.0f / maxValue : 0.0f;
-    for (std::size_t i = 0; i < values.size(); ++i) scaled[i] = std::min(values[i] * scale, 1.0f);
+    for (std::size_t i = 0; i < values.size(); ++i)
+        scaled[i] = std::isfinite(values[i]) ? std::min(values[i] * scale, 1.0f) : 1.0f;
     for (int y = barTop; y < barTop + kBar; ++y)
         for (int x = 0; x < width; ++x)
             scaled[std::size_t(y) * width + x] = width > 1 ? float(x) / float(width - 1) : 0.0f;

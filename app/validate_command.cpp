@@ -264,6 +264,8 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out) {
         return staged->path(name);
     };
 
+    if (o.debugPixel && !anyDeep)
+        throw InputError("--debug-pixel: only a deep --image has surface lists to print");
     if (o.debugPixel &&
         (o.debugPixel->first >= scene.camera.width || o.debugPixel->second >= scene.camera.height))
         throw InputError(strprintf("--debug-pixel %d,%d is outside the %dx%d image",

@@ -146,8 +146,12 @@ const BadInput kCases[] = {
                      "a.png: cannot read"),
              "a.png", std::string("\x89PNG\r\n\x1a\n", 8) + "not the rest of a PNG"),
     command("RenderDeepWithoutLists", "render --strategy wboit --deep", "--deep: wboit"),
-    command("CompositeMissing", "composite missing.exr", "missing.exr: no such image file"),
-    withFile(command("CompositeDamaged", "composite {dir}/deep.exr", "deep.exr: cannot read"),
+    command("CompositeMissing", "composite missing.exr --out {dir}/o.exr",
+            "missing.exr: no such image file"),
+    command("CompositeOutNotExr", "composite missing.exr --out {dir}/o.png", "is written as EXR"),
+    command("CompositeOutNoFolder", "composite missing.exr --out {dir}/none/o.exr", "no folder"),
+    withFile(command("CompositeDamaged", "composite {dir}/deep.exr --out {dir}/o.exr",
+                     "deep.exr: cannot read"),
              "deep.exr", "v/1\x01 not an EXR at all"),
     command("ValidateFailPercentNaN", "validate --scene planes --image a.png --failpercent nan",
             "--failpercent"),
@@ -190,7 +194,8 @@ TEST_P(BadInputTest, ExitsWithOneLineNamingTheProblemBeforeRendering) {
         quoted += "' ";
         start = end + 1;
     }
-    if (!args.starts_with("compare")) quoted += "--out " + out.string();
+    if (!args.starts_with("compare") && !args.starts_with("composite"))
+        quoted += "--out " + out.string();
     const test::CommandResult r = test::runOitref(quoted, dir_, c.shellPrefix);
     EXPECT_EQ(r.exitCode, c.exitCode) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;

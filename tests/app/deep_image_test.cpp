@@ -15,6 +15,9 @@
 
 #include <gtest/gtest.h>
 
+#include <OpenImageIO/deepdata.h>
+#include <OpenImageIO/imageio.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -153,10 +156,25 @@ TEST_F(DeepImageTest, ListComparisonCountsMissingExtraAndMisordered) {
     EXPECT_EQ(c.excludedDiffering, 1u);
     edited.hasDrawIds = false;  // objectId and primitiveId still identify the surfaces
     EXPECT_EQ(compareDeepLists(edited, t.deep, {}).misordered, 1u);
+    // Without ids every sample is a surface: the background sample goes.
     edited.hasObjectIds = false;
+    DeepImage noIds = edited;
+    noIds.samples.clear();
+    noIds.first.clear();
+    for (std::size_t i = 0; i < edited.pixels(); ++i) {
+        noIds.first.push_back(std::uint32_t(noIds.samples.size()));
+        for (const DeepSample& d : edited.at(i))
+            if (d.primitiveId != DeepSample::kNoId) noIds.samples.push_back(d);
+    }
+    noIds.first.push_back(std::uint32_t(noIds.samples.size()));
+    edited = noIds;
     c = compareDeepLists(edited, t.deep, {});
     EXPECT_EQ(c.matching, DeepListComparison::Matching::CountOnly);
     EXPECT_EQ(c.pixelsDiffering, 2u) << "a swap keeps the counts";
+    // Without ids every sample counts, whatever its Z (a camera distance, say): none is taken
+    // for the background.
+    for (DeepSample& d : edited.samples) d.z = d.zBack = d.z + 5.0f;
+    EXPECT_EQ(compareDeepLists(edited, t.deep, {}).pixelsDiffering, 2u);
 }
 
 // render --deep: the lists an exact A-buffer strategy composites are the truth's, surface for
@@ -195,8 +213,8 @@ TEST_F(DeepImageTest, AbufferStrategiesRecordTheTruthsLists) {
         Image image;
         DeepFrame frame;
         renderer.render(input, hair.scene.background, "presort-lf*", image, &frame);
-        const DeepListComparison c = compareDeepLists(
-            deepImageOf(frame, 48, 40, hair.scene.background), hair.deep, {});
+        const DeepListComparison c =
+            compareDeepLists(deepImageOf(frame, 48, 40, hair.scene.background), hair.deep, {});
         EXPECT_GT(c.missing, 0u);
         EXPECT_EQ(c.extra, 0u);
         EXPECT_EQ(c.misordered, 0u);
@@ -215,6 +233,35 @@ TEST_F(DeepImageTest, AbufferStrategiesRecordTheTruthsLists) {
         DeepFrame none;
         EXPECT_THROW(renderer.render(input, hair.scene.background, "wboit", unused, &none),
                      std::invalid_argument);
+    }
+}
+
+// Ids written as floats: integers are ids, -1 is none, a fraction (what oiiotool --ch makes of
+// uint ids) is refused rather than read as id 0.
+TEST_F(DeepImageTest, FloatIdsAreIntegersOrRefused) {
+    const auto write = [&](float id) {
+        OIIO::ImageSpec spec(1, 1, 6, OIIO::TypeDesc::FLOAT);
+        spec.deep = true;
+        spec.channelnames = {"R", "G", "B", "A", "Z", "objectId"};
+        OIIO::DeepData data;
+        data.init(spec);
+        data.set_samples(0, 1);
+        for (int c = 0; c < 4; ++c) data.set_deep_value(0, c, 0, 0.5f);
+        data.set_deep_value(0, 4, 0, 0.25f);
+        data.set_deep_value(0, 5, 0, id);
+        auto out = OIIO::ImageOutput::create((dir_ / "ids.exr").string());
+        ASSERT_TRUE(out->open((dir_ / "ids.exr").string(), spec));
+        ASSERT_TRUE(out->write_deep_image(data));
+        out->close();
+    };
+    write(7.0f);
+    EXPECT_EQ(readDeepExr(dir_ / "ids.exr").samples.at(0).objectId, 7u);
+    EXPECT_EQ(readDeepExr(dir_ / "ids.exr").samples.at(0).zBack, 0.25f) << "ZBack = Z";
+    write(-1.0f);
+    EXPECT_EQ(readDeepExr(dir_ / "ids.exr").samples.at(0).objectId, DeepSample::kNoId);
+    for (const float bad : {1.58e-7f, -2.0f, 1e10f, std::nanf("")}) {
+        write(bad);
+        EXPECT_THROW(readDeepExr(dir_ / "ids.exr"), InputError) << bad;
     }
 }
 
@@ -238,6 +285,12 @@ TEST_F(DeepImageTest, UnsortedOverlappingAndDamagedFilesAreRefused) {
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("pixel 0,0, sample 1: overlaps"), std::string::npos)
             << e.what();
+    }
+    d.samples[0].zBack = 0.5f;
+    for (const float alpha : {std::nanf(""), 3.0f, -0.5f}) {
+        d.samples[0].color.a = alpha;
+        writeDeepExr(dir_ / "alpha.exr", d);
+        EXPECT_THROW(compositeDeep(readDeepExr(dir_ / "alpha.exr")), InputError) << alpha;
     }
     writeExr(dir_ / "flat.exr", {Image(2, 2)});
     EXPECT_THROW(readDeepExr(dir_ / "flat.exr"), InputError);
@@ -280,6 +333,17 @@ TEST_F(DeepImageTest, CommandsWriteValidateAndComposite) {
     EXPECT_EQ(flat.exitCode, 2);
     EXPECT_NE(flat.err.find("not a deep image"), std::string::npos) << flat.err;
     EXPECT_FALSE(fs::exists(dir_ / "g.exr"));
+    const test::CommandResult png =
+        test::runOitref("composite " + (ref / "reference.deep.exr").string() + " --out " +
+                            (dir_ / "g.png").string(),
+                        dir_);
+    EXPECT_EQ(png.exitCode, 2) << png.err;
+    const test::CommandResult flatDebug =
+        test::runOitref("validate --scene three-objects --image " +
+                            (ref / "reference.exr").string() + " --debug-pixel 1,1",
+                        dir_);
+    EXPECT_EQ(flatDebug.exitCode, 2) << flatDebug.out;
+    EXPECT_NE(flatDebug.err.find("only a deep --image"), std::string::npos) << flatDebug.err;
 }
 
 }  // namespace

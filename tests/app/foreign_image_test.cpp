@@ -309,7 +309,10 @@ TEST_F(ForeignImageTest, ThresholdsDecideAsIdiffDoes) {
 
     raw[4] = std::nanf("");
     writeRaw(dir_ / "n.exr", 10, 10, raw, OIIO::TypeDesc::FLOAT);
-    const ImageComparison n = compareImages(readForeignImage(dir_ / "n.exr"), truth, {});
+    // The heat map of an infinite error: scaled to the largest finite one.
+    const ImageComparison n =
+        compareImages(readForeignImage(dir_ / "n.exr"), truth, {}, {}, dir_ / "n.png");
+    EXPECT_TRUE(fs::exists(dir_ / "n.png"));
     EXPECT_TRUE(std::isinf(n.maxAbs));
     EXPECT_FALSE(n.pass);
 }
