@@ -6,7 +6,8 @@
 #
 # Two bad-input cases are left out: they cap the address space with `ulimit -v`, and
 # AddressSanitizer reserves terabytes of shadow memory at start, so under it they test the
-# sanitizer, not oitref. The Release run (tools/run-tests.sh) runs them.
+# sanitizer, not oitref. The Release run (tools/run-tests.sh) runs them, and the hairball's
+# registry validation (below).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
@@ -20,8 +21,14 @@ cmake --build build-asan -j"$(nproc)" --target oitref oitref_tests
 # Leak checking stays on; the fuzzer's children exit through _exit and are not leak-checked.
 export ASAN_OPTIONS="abort_on_error=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+# A leak inside OpenImageIO on a truncated PNG, the only one suppressed (see the file).
+export LSAN_OPTIONS="suppressions=$PWD/tools/lsan.supp"
 # The fuzz campaign is smaller here: a sanitized execution costs several times a Release one.
 export OITREF_FUZZ_ITERATIONS="${OITREF_ASAN_FUZZ_ITERATIONS:-100}"
-ctest --test-dir build-asan --output-on-failure -j"$(nproc)" \
-    -E 'GeneratorBeyondUlimit|OutOfMemoryIsExitOne'
+# One more job than cores: the command-line and fault tests wait on child processes and sleeps.
+# The hairball's registry validation (every strategy on it) is left to the Release run: under
+# the sanitizers it alone takes 125 s of the CI's 30 minutes, and every strategy's code runs
+# here on the other catalogue scenes.
+ctest --test-dir build-asan --output-on-failure -j"$(($(nproc) + 1))" \
+    -E 'GeneratorBeyondUlimit|OutOfMemoryIsExitOne|RegistryValidation.EveryStrategyKeepsItsClass/hairball'
 grep -h "\[ measured \] fuzz" build-asan/Testing/Temporary/LastTest.log || true

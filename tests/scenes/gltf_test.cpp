@@ -212,6 +212,17 @@ TEST_F(GltfTest, GltfMaterialsMapByAlphaMode) {
     EXPECT_TRUE(std::holds_alternative<PbrMaterial>(of(0)));
     EXPECT_EQ(std::get<PbrMaterial>(of(0)).color, glm::vec3(1, 0, 0));
     EXPECT_EQ(s.lights.directionals.size(), 1u) << "a light from the camera when the file has none";
+    // planes' identity projection has no glTF camera: the framing camera looks down -Z at the
+    // centre of the draws' bounds, and sees all of them.
+    EXPECT_FALSE(s.camera.explicitMatrices);
+    EXPECT_EQ(s.camera.pose.eye.x, s.camera.pose.target.x);
+    EXPECT_GT(s.camera.pose.eye.z, s.camera.pose.target.z);
+    Scene framed = s;
+    framed.setResolution(32, 32);
+    const std::vector<Draw> draws = framed.draws();
+    const ReferenceResult truth =
+        renderReference(frameInput(framed, 0, draws), framed.background, {2, false, {}});
+    EXPECT_GT(truth.image.transparentCount[truth.image.index(16, 16)], 0u);
 }
 
 // Unsupported features: left out with one warning, or refused when the frame would be wrong.
