@@ -170,9 +170,10 @@ void addForeignImageOptions(CLI::App* cmd, oitref::ForeignImageOptions& input, c
 }
 
 // idiff's pass/fail thresholds.
-void addThresholdOptions(CLI::App* cmd, oitref::CompareThresholds& t, const char* failNames) {
+void addThresholdOptions(CLI::App* cmd, oitref::CompareThresholds& t, const char* failNames,
+                         const std::string& of) {
     cmd->add_option(failNames, t.fail,
-                    "Per-channel error beyond which a pixel fails (after quantization)")
+                    "Per-channel error beyond which a pixel " + of + " fails (after quantization)")
         ->capture_default_str()
         ->check(finiteNumber(true));
     cmd->add_option("--failpercent", t.failPercent, "Pass while at most this % of the pixels fail")
@@ -241,7 +242,7 @@ int main(int argc, char** argv) {
     compareCmd->add_option("A", compare.a, "The image under test (EXR, PNG, JPEG, TIFF, ...)")
         ->required();
     compareCmd->add_option("B", compare.b, "The reference (usually oitref's EXR)")->required();
-    addThresholdOptions(compareCmd, compare.thresholds, "--fail,--tolerance");
+    addThresholdOptions(compareCmd, compare.thresholds, "--fail,--tolerance", "of A");
     compareCmd
         ->add_option("--warn", compare.thresholds.warn,
                      "Warn (without failing) when pixels are off by more than this")
@@ -258,7 +259,8 @@ int main(int argc, char** argv) {
     validate.threads = render.threads;
     CLI::App* validateCmd = app.add_subcommand(
         "validate",
-        "Compare strategies with the ground truth; exit 3 when an exact strategy fails");
+        "Compare strategies, or images made elsewhere (--image), with the ground truth; exit 3 "
+        "when a strategy breaks its guarantee or an image fails");
     validateCmd->add_option("--scene", validate.scene, "Scene file or NAME[:key=value,...]")
         ->capture_default_str();
     validateCmd
@@ -291,7 +293,7 @@ int main(int argc, char** argv) {
     validateCmd->add_option("--debug-pixel", validateDebugPixel,
                             "x,y: for a deep --image, print its samples and the truth's surfaces "
                             "at that pixel");
-    addThresholdOptions(validateCmd, validate.imageThresholds, "--fail");
+    addThresholdOptions(validateCmd, validate.imageThresholds, "--fail", "of an --image");
     validateCmd->add_flag("--strict", validate.strict,
                           "Exact within K layers (ppll-postsort): judge the pixels deeper than its "
                           "array too");
