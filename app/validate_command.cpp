@@ -153,10 +153,10 @@ bool validateImage(const OutsideImage& outside, const Scene& scene, const std::v
     const CompareThresholds& t = o.imageThresholds;
     ImageComparison c = compareImages(image, reference.image, t, reference.edgeAmbiguous, heatMap);
     std::optional<DeepListComparison> lists;
+    std::optional<DeepImage> truthLists;  // the truth's surfaces, for a deep image
     if (outside.deep) {
-        lists =
-            compareDeepLists(*outside.deep, referenceDeepImage(reference, draws, scene.background),
-                             reference.edgeAmbiguous);
+        truthLists = referenceDeepImage(reference, draws, scene.background);
+        lists = compareDeepLists(*outside.deep, *truthLists, reference.edgeAmbiguous);
         const double judged = double(reference.image.color.size() - c.excluded);
         c.pass = c.pass && 100.0 * double(lists->pixelsDiffering) <= t.failPercent * judged;
     }
@@ -194,10 +194,10 @@ bool validateImage(const OutsideImage& outside, const Scene& scene, const std::v
     }
     if (outside.deep && o.debugPixel) {
         const std::size_t i = reference.image.index(o.debugPixel->first, o.debugPixel->second);
-        out << strprintf(
-            "  %s at %d,%d:\n%s  the truth's surfaces there:\n%s", name.c_str(),
-            o.debugPixel->first, o.debugPixel->second, describeDeepPixel(*outside.deep, i).c_str(),
-            describeDeepPixel(referenceDeepImage(reference, draws, scene.background), i).c_str());
+        out << strprintf("  %s at %d,%d:\n%s  the truth's surfaces there:\n%s", name.c_str(),
+                         o.debugPixel->first, o.debugPixel->second,
+                         describeDeepPixel(*outside.deep, i).c_str(),
+                         describeDeepPixel(*truthLists, i).c_str());
     }
     if (!c.pass && c.worstCountedX >= 0)
         out << strprintf("  worst counted pixel %d,%d; its surfaces and exact composite: oitref "

@@ -62,6 +62,16 @@ bool sameBits(const Image& a, const Image& b) {
            a.depth == b.depth && a.transparentCount == b.transparentCount;
 }
 
+// Expects loading `spec` to throw a SceneError that mentions `mentions`.
+void expectRefused(const std::string& spec, const std::string& mentions) {
+    try {
+        loadScene(spec);
+        ADD_FAILURE() << spec << " loaded; expected: " << mentions;
+    } catch (const SceneError& e) {
+        EXPECT_NE(std::string(e.what()).find(mentions), std::string::npos) << e.what();
+    }
+}
+
 // The acceptance: export then import gives the same image bit for bit.
 TEST_F(GltfTest, ExportThenImportGivesTheSameImageBitForBit) {
     struct Case {
@@ -233,14 +243,7 @@ TEST_F(GltfTest, UnsupportedFeaturesWarnOrAreRefused) {
     const Scene skinned = loadScene((kModels / "simple_skin/simple_skin.gltf").string());
     ASSERT_EQ(skinned.warnings.size(), 1u);
     EXPECT_NE(skinned.warnings[0].find("skins"), std::string::npos);
-    const auto refused = [](const std::string& spec, const std::string& mentions) {
-        try {
-            loadScene(spec);
-            ADD_FAILURE() << spec << " loaded";
-        } catch (const SceneError& e) {
-            EXPECT_NE(std::string(e.what()).find(mentions), std::string::npos) << e.what();
-        }
-    };
+    const auto refused = expectRefused;
     refused((kModels / "draco/2CylinderEngine.gltf").string(), "KHR_draco_mesh_compression");
     refused((kModels / "BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb").string(), "not finite");
     refused((kModels / "MissingBin/BoxTextured.gltf").string(), "BoxTextured0.bin");
@@ -275,12 +278,7 @@ TEST_F(GltfTest, MalformedFilesAreSceneErrors) {
     plain.erase("extras");
     const auto refused = [&](const Json& g, const std::string& mentions) {
         std::ofstream(dir_ / "e.gltf") << g.dump();
-        try {
-            loadScene((dir_ / "e.gltf").string());
-            ADD_FAILURE() << "loaded; expected: " << mentions;
-        } catch (const SceneError& e) {
-            EXPECT_NE(std::string(e.what()).find(mentions), std::string::npos) << e.what();
-        }
+        expectRefused((dir_ / "e.gltf").string(), mentions);
     };
     refused(Json::array(), "not a glTF document");
     Json g = plain;
