@@ -25,3 +25,10 @@ add_executable(classic_bench classic_bench.cpp)
 target_include_directories(classic_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(classic_bench PRIVATE oitref_oit oitref_scenes benchmark::benchmark
                       oitref_warnings oitref_opt)
+
+# Not a Google Benchmark program: oitref's side of bench/compare_llvmpipe.sh, with the command
+# line of the GL peer in bench/peers/llvmpipe.
+add_executable(peer_workloads peer_workloads.cpp)
+target_include_directories(peer_workloads PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(peer_workloads PRIVATE oitref_app oitref_oit oitref_scenes CLI11::CLI11
+                      oitref_warnings oitref_opt)

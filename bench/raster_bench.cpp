@@ -1,6 +1,8 @@
 // Raster throughput at 1024x1024: triangles/s and fragments/s for large triangles (the planes
 // scene: full-screen quads) and small ones (a full-screen grid of 8-pixel triangles), with the
 // opaque and blend-unsorted strategies, on 1 and 2 threads. Each iteration renders one frame.
+#include "grid_scene.h"
+
 #include "oit/renderer.h"
 #include "scenes/scene_loader.h"
 
@@ -44,33 +46,9 @@ BENCHMARK(BM_PlanesLargeTriangles)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// A full-screen grid of 4x4-pixel cells split in two: 131072 triangles of 8 pixels each.
-Scene smallTriangleScene() {
-    constexpr int kSize = 1024, kCell = 4, kCells = kSize / kCell;
-    Scene s;
-    s.name = "grid-small";
-    s.camera.explicitMatrices = true;  // identity: positions are NDC
-    s.camera.width = s.camera.height = kSize;
-    Mesh& m = s.meshes.emplace_back();
-    for (int j = 0; j <= kCells; ++j)
-        for (int i = 0; i <= kCells; ++i)
-            m.positions.push_back(
-                {2.0f * float(i) / kCells - 1.0f, 2.0f * float(j) / kCells - 1.0f, 0.0f});
-    for (std::uint32_t j = 0; j < kCells; ++j)
-        for (std::uint32_t i = 0; i < kCells; ++i) {
-            const std::uint32_t a = j * (kCells + 1) + i, b = a + 1, c = a + kCells + 1, d = c + 1;
-            m.indices.insert(m.indices.end(), {a, b, d, a, d, c});
-        }
-    UnlitMaterial mat;
-    mat.alpha.value = 0.5f;
-    s.materials.push_back(mat);
-    s.objects.push_back({"grid", 0, 0, glm::mat4(1.0f), 0});
-    return s;
-}
-
 // args: strategy index, threads
 void BM_GridSmallTriangles(benchmark::State& state) {
-    static const Scene scene = smallTriangleScene();
+    static const Scene scene = bench::smallTriangleScene();
     runFrame(state, scene, kStrategies[state.range(0)], int(state.range(1)));
 }
 BENCHMARK(BM_GridSmallTriangles)

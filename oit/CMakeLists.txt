@@ -5,5 +5,7 @@ file(GLOB oit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 file(GLOB oit_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 add_library(oitref_oit STATIC ${oit_sources})
 add_library(oitref::oit ALIAS oitref_oit)
-target_link_libraries(oitref_oit PUBLIC oitref_raster PRIVATE oitref_warnings oitref_opt)
+# Google Highway: the SIMD row kernels (framebuffer_rows.cpp), compiled for every target it has.
+find_package(hwy CONFIG REQUIRED)
+target_link_libraries(oitref_oit PUBLIC oitref_raster PRIVATE hwy::hwy oitref_warnings oitref_opt)
 install(FILES ${oit_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/oitref/oit)

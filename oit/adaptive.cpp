@@ -72,7 +72,7 @@ void AdaptiveStrategy::renderTile(TileWork& work, Image& out) const {
         const int n = at.count[i];
         const float t =
             n > 0 ? at.nodes[i * std::size_t(nodes_ + 1) + std::size_t(n - 1)].transmittance : 1.0f;
-        targets.color[i] = at.sum[i] + t * targets.color[i];
+        targets.color.set(i, at.sum[i] + t * targets.color.get(i));
     }
     targets.store(work.rect, out);
 }

@@ -6,6 +6,8 @@
 namespace oitref {
 
 struct OverBlend {
+    static constexpr RowOp kRowOp = RowOp::Over;
+    static glm::vec4 rowSource(const ShadedFragment& f) { return f.premultiplied(); }
     static glm::vec4 apply(const glm::vec4& destination, const ShadedFragment& f) {
         return compositing::over(f.premultiplied(), destination);
     }

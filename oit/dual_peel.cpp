@@ -26,7 +26,7 @@ struct RangeSink {
 // its far end over the back buffer; those strictly inside give the next range.
 struct DualPassSink {
     DualPeelTargets& dual;
-    std::array<std::uint32_t, TileTargets::kPixels>& peeledCount;
+    decltype(TileTargets::transparentCount)& peeledCount;
     bool peelBack;  // false on the last pass of an odd layer limit: K layers, not K + 1
 
     bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
@@ -86,8 +86,9 @@ void DualDepthPeelingStrategy::renderTile(TileWork& work, Image& out) const {
     }
     countPasses(work.tileIndex, passes);
     for (int i = 0; i < DualPeelTargets::kPixels; ++i)
-        targets.color[i] =
-            compositing::under(dual.front[i], compositing::over(dual.back[i], targets.color[i]));
+        targets.color.set(
+            i, compositing::under(dual.front[i],
+                                  compositing::over(dual.back[i], targets.color.get(i))));
     targets.store(work.rect, out);
 }
 

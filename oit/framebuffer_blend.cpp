@@ -11,7 +11,7 @@ void TileTargets::store(const TileRect& rect, Image& out) const {
     for (int y = rect.y0; y < rect.y1; ++y) {
         const int row = (y - rect.y0) * limits::kTileSize;
         const std::size_t o = out.index(rect.x0, y);
-        std::copy_n(&color[row], w, &out.color[o]);
+        for (int x = 0; x < w; ++x) out.color[o + x] = color.get(std::size_t(row + x));
         std::copy_n(&transparentCount[row], w, &out.transparentCount[o]);
         for (int x = 0; x < w; ++x)  // infinity (nothing opaque) reads as the far plane
             out.depth[o + x] = std::min(opaque[row + x].depth, 1.0f);

@@ -6,8 +6,10 @@
 #pragma once
 
 #include "compositing.h"
+#include "framebuffer_rows.h"
 #include "strategy.h"
 
+#include "raster/color_array.h"
 #include "raster/depth_order.h"
 #include "raster/limits.h"
 
@@ -20,8 +22,12 @@ namespace oitref {
 struct TileTargets {
     static constexpr int kPixels = limits::kTileSize * limits::kTileSize;
     DepthKeyArray<kPixels> opaque;
-    std::array<glm::vec4, kPixels> color;
-    std::array<std::uint32_t, kPixels> transparentCount;
+    ColorArray<kPixels> color;
+    // Padded like the colour, for the row kernels' whole-vector loads.
+    std::array<std::uint32_t, kPixels + limits::kSimdPad> transparentCount;
+    static constexpr std::size_t kPaddingBytes = DepthKeyArray<kPixels>::kPaddingBytes +
+                                                 ColorArray<kPixels>::kPaddingBytes +
+                                                 limits::kSimdPad * sizeof(std::uint32_t);
 
     // The worker's instance (TileWork::scratch), cleared to `background`.
     static TileTargets& cleared(TileWork& work, const glm::vec4& background) {
@@ -37,7 +43,20 @@ struct TileTargets {
     }
     // Copies the tile into the output image.
     void store(const TileRect& rect, Image& out) const;
+    // The targets from pixel i on, for a row kernel.
+    RowTargets row(int i) {
+        return {color.channel(0) + i,     color.channel(1) + i,         color.channel(2) + i,
+                color.channel(3) + i,     transparentCount.data() + i,  opaque.depths() + i,
+                opaque.drawIndices() + i, opaque.primitiveIndices() + i};
+    }
 };
+
+// The row kernel's view of a row of a uniform triangle: its fragments lo ... hi with colour
+// `source`.
+inline RowFragments rowFragments(const UniformSpan& span, const glm::vec4& source, bool writeKeys) {
+    return {span.plane,          span.lo, span.size(), span.drawIndex,
+            span.primitiveIndex, source,  writeKeys};
+}
 
 // Depth test and write for opaque fragments. With kAllOpaque every fragment counts as opaque
 // (the `opaque` strategy: alpha ignored); otherwise transparent fragments are left for later.
@@ -51,15 +70,15 @@ template <bool kAllOpaque> struct OpaquePassSink {
     template <class F> bool write(int i, const DepthKey& key, const F& f) {
         if (!kAllOpaque && !f.opaque()) return false;
         targets.opaque[i] = key;
-        targets.color[i] = glm::vec4(f.radiance(), 1.0f);
+        targets.color.set(i, glm::vec4(f.radiance(), 1.0f));
         return true;
     }
-    int writeSpan(const UniformSpan& span) {
-        if (!kAllOpaque && !span.shaded.opaque()) return 0;
-        const glm::vec4 color(span.shaded.color, 1.0f);
-        span.storeKeys(targets.opaque);
-        std::fill_n(&targets.color[span.local + span.lo], span.size(), color);
-        return span.size();
+    RowCounts writeRow(const UniformSpan& span) {
+        const bool keep = kAllOpaque || span.shaded.opaque();
+        const int passed =
+            blendRow(keep ? RowOp::Opaque : RowOp::Count, targets.row(span.local + span.lo),
+                     rowFragments(span, glm::vec4(span.shaded.color, 1.0f), true));
+        return {passed, keep ? passed : 0};
     }
 };
 
@@ -75,21 +94,23 @@ template <class Blend, bool kDepthWrite = false> struct BlendPassSink {
     }
     template <class F> bool write(int i, const DepthKey& key, const F& f) {
         if (f.opaque()) return false;
-        targets.color[i] = Blend::apply(targets.color[i], f.shaded());
+        targets.color.set(i, Blend::apply(targets.color.get(i), f.shaded()));
         ++targets.transparentCount[i];
         if constexpr (kDepthWrite) targets.opaque[i] = key;
         return true;
     }
-    int writeSpan(const UniformSpan& span) {
-        const ShadedFragment f = span.shaded;  // a copy the stores below cannot alias
-        if (f.opaque()) return 0;
-        for (int k = span.lo; k <= span.hi; ++k) {
-            const int i = span.local + k;
-            targets.color[i] = Blend::apply(targets.color[i], f);
-            ++targets.transparentCount[i];
+    // Blend::kRowOp is Blend::apply as a row kernel (framebuffer_rows.h), with Blend::rowSource
+    // the colour it takes.
+    RowCounts writeRow(const UniformSpan& span) {
+        const ShadedFragment& f = span.shaded;
+        if (f.opaque()) {
+            return {blendRow(RowOp::Count, targets.row(span.local + span.lo),
+                             rowFragments(span, glm::vec4(0.0f), false)),
+                    0};
         }
-        if constexpr (kDepthWrite) span.storeKeys(targets.opaque);
-        return span.size();
+        const int passed = blendRow(Blend::kRowOp, targets.row(span.local + span.lo),
+                                    rowFragments(span, Blend::rowSource(f), kDepthWrite));
+        return {passed, passed};
     }
 };
 
@@ -123,12 +144,15 @@ class TileTargetsStrategy : public Strategy {
 public:
     void beginFrame(const FrameSettings& settings) override { settings_ = settings; }
     // Every buffer of these strategies is one value or array per pixel of a tile in flight,
-    // in the worker's tile scratch: the measured scratch over the tile's pixels.
+    // in the worker's tile scratch: the measured scratch, less the row kernels' padding, over
+    // the tile's pixels.
     double bytesPerPixel(std::size_t tileScratch) const override {
-        return double(tileScratch) / double(TileTargets::kPixels);
+        return double(tileScratch - scratchPadding()) / double(TileTargets::kPixels);
     }
 
 protected:
+    // The padding bytes of the strategy's scratch (kPaddingBytes of its padded arrays).
+    virtual std::size_t scratchPadding() const { return TileTargets::kPaddingBytes; }
     FrameSettings settings_;
 };
 

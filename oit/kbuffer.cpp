@@ -32,7 +32,7 @@ template <KBufferOverflow P> struct KBufferSink : TransparentFragmentSink<KBuffe
         }
         ++overflowed;
         if constexpr (P == KBufferOverflow::TailBlend)
-            tile.color[i] = compositing::over(e[k].color, tile.color[i]);
+            tile.color.set(i, compositing::over(e[k].color, tile.color.get(i)));
         if constexpr (P == KBufferOverflow::TailAverage) {
             kb.tailSum[i] += e[k].color;
             ++kb.tailCount[i];
@@ -114,9 +114,9 @@ void KBufferStrategy::renderTile(TileWork& work, Image& out) const {
         for (int j = 0; j < kb.count[i]; ++j) front = compositing::under(front, e[j].color);
         const glm::vec4 behind =
             overflow_ == KBufferOverflow::TailAverage
-                ? compositing::weightedAverage(kb.tailSum[i], kb.tailCount[i], targets.color[i])
-                : targets.color[i];
-        targets.color[i] = compositing::under(front, behind);
+                ? compositing::weightedAverage(kb.tailSum[i], kb.tailCount[i], targets.color.get(i))
+                : targets.color.get(i);
+        targets.color.set(i, compositing::under(front, behind));
         over += targets.transparentCount[i] > std::uint32_t(k_) ? 1 : 0;
     }
     counters_[std::size_t(work.tileIndex)].pixelsOver = over;

@@ -128,7 +128,7 @@ template <Storage S> void MomentStrategy::render(TileWork& work, TileTargets& ta
         if (b0 < kMinB0 || !(sum.a > 0.0f)) continue;
         const float t = std::exp(-b0);
         const glm::vec3 front = glm::vec3(sum) * ((1.0f - t) / sum.a);
-        targets.color[i] = glm::vec4(front, 1.0f - t) + t * targets.color[i];
+        targets.color.set(i, glm::vec4(front, 1.0f - t) + t * targets.color.get(i));
     }
 }
 

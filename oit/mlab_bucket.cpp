@@ -71,7 +71,7 @@ void MlabBucketStrategy::renderTile(TileWork& work, Image& out) const {
             const Entry* e = &kb.entries[b * std::size_t(layers_ + 1)];
             for (int j = 0; j < kb.count[b]; ++j) front = compositing::under(front, e[j].color);
         }
-        targets.color[i] = compositing::under(front, targets.color[i]);
+        targets.color.set(i, compositing::under(front, targets.color.get(i)));
     }
     targets.store(work.rect, out);
 }

@@ -84,7 +84,7 @@ void DepthPeelingStrategy::renderTile(TileWork& work, Image& out) const {
     }
     countPasses(work.tileIndex, passes);
     for (int i = 0; i < PeelTargets::kPixels; ++i)
-        targets.color[i] = compositing::under(peel.front[i], targets.color[i]);
+        targets.color.set(i, compositing::under(peel.front[i], targets.color.get(i)));
     targets.store(work.rect, out);
 }
 

@@ -23,12 +23,18 @@ struct PeelTargets {
     std::array<glm::vec4, kPixels> layer;
     std::array<std::uint32_t, kPixels> layerTriangle;
     std::array<glm::vec4, kPixels> front;  // layers so far, composited front to back
+    static constexpr std::size_t kPaddingBytes = 2 * DepthKeyArray<kPixels>::kPaddingBytes;
 };
 
 class DepthPeelingStrategy : public MultiPassStrategy {
 public:
     using MultiPassStrategy::MultiPassStrategy;
     void renderTile(TileWork& work, Image& out) const override;
+
+protected:
+    std::size_t scratchPadding() const override {
+        return TileTargets::kPaddingBytes + PeelTargets::kPaddingBytes;
+    }
 };
 
 }  // namespace oitref

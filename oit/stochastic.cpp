@@ -95,7 +95,7 @@ void StochasticStrategy::renderTile(TileWork& work, Image& out) const {
         const float t = st.transmittance[i];
         if (!(st.accumAlpha[i] > 0.0f)) continue;  // nothing transparent in front
         const glm::vec4 c = st.accum[i] * ((1.0f - t) / st.accumAlpha[i]);
-        targets.color[i] = glm::vec4(glm::vec3(c), 1.0f - t) + t * targets.color[i];
+        targets.color.set(i, glm::vec4(glm::vec3(c), 1.0f - t) + t * targets.color.get(i));
     }
     targets.store(work.rect, out);
 }

@@ -156,8 +156,8 @@ void WeightedBlendStrategy::renderTile(TileWork& work, Image& out) const {
         }
     });
     for (int i = 0; i < WeightedTargets::kPixels; ++i)
-        targets.color[i] = compositing::weightedResolve(weighted.accum[i], weighted.revealage[i],
-                                                        targets.color[i]);
+        targets.color.set(i, compositing::weightedResolve(weighted.accum[i], weighted.revealage[i],
+                                                          targets.color.get(i)));
     targets.store(work.rect, out);
 }
 

@@ -25,11 +25,13 @@ void WeightedAverageStrategy::renderTile(TileWork& work, Image& out) const {
     work.rasterize(opaque);
     SumSink sink{{targets}, sums.sum};
     work.rasterize(sink);
-    for (int i = 0; i < TileTargets::kPixels; ++i)
-        targets.color[i] = resolve_ == Resolve::Sum
-                               ? compositing::weightedSum(sums.sum[i], targets.color[i])
-                               : compositing::weightedAverage(
-                                     sums.sum[i], targets.transparentCount[i], targets.color[i]);
+    for (int i = 0; i < TileTargets::kPixels; ++i) {
+        const glm::vec4 behind = targets.color.get(i);
+        targets.color.set(i, resolve_ == Resolve::Sum
+                                 ? compositing::weightedSum(sums.sum[i], behind)
+                                 : compositing::weightedAverage(
+                                       sums.sum[i], targets.transparentCount[i], behind));
+    }
     targets.store(work.rect, out);
 }
 

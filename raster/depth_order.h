@@ -4,6 +4,8 @@
 // both sides.
 #pragma once
 
+#include "limits.h"
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -43,9 +45,14 @@ inline bool precedesWithoutBranches(const DepthKey& a, const DepthKey& b) {
 
 // N depth keys, one per pixel of a tile, stored as three arrays (depths, draw indices,
 // primitive indices) rather than as DepthKeys: a row's depth tests then read neighbouring
-// pixels with one vector load per field. Indexing reads and assigns whole DepthKeys.
+// pixels with one vector load per field. Indexing reads and assigns whole DepthKeys. Like
+// ColorArray, each array has limits::kSimdPad lanes past its end for whole-vector loads.
 template <std::size_t N> class DepthKeyArray {
 public:
+    // The padding's bytes: scratch a GPU would not need (Strategy::bytesPerPixel leaves it out).
+    static constexpr std::size_t kPaddingBytes =
+        limits::kSimdPad * (sizeof(float) + 2 * sizeof(std::uint32_t));
+
     class Reference {
     public:
         Reference(DepthKeyArray& keys, std::size_t i) : keys_(keys), i_(i) {}
@@ -78,10 +85,13 @@ public:
         draw_.fill(k.drawIndex);
         primitive_.fill(k.primitiveIndex);
     }
+    float* depths() { return depth_.data(); }
+    std::uint32_t* drawIndices() { return draw_.data(); }
+    std::uint32_t* primitiveIndices() { return primitive_.data(); }
 
 private:
-    std::array<float, N> depth_;
-    std::array<std::uint32_t, N> draw_, primitive_;
+    std::array<float, N + limits::kSimdPad> depth_{};
+    std::array<std::uint32_t, N + limits::kSimdPad> draw_{}, primitive_{};
 };
 
 }  // namespace oitref

@@ -46,6 +46,10 @@ inline constexpr int kTileSize = OITREF_TILE_SIZE;
 static_assert(kTileSize >= 8 && (kTileSize & (kTileSize - 1)) == 0,
               "tiles are a power of two of at least 8 pixels");
 
+// Lanes of the widest vector of 32-bit values the SIMD row kernels use (AVX-512): the padding
+// past the end of the per-pixel arrays they load whole vectors from (raster/color_array.h).
+inline constexpr int kSimdPad = 16;
+
 // The ceiling on triangles in one frame after clipping, so that a triangle index fits 32 bits
 // with room for the clipper's fan triangles.
 inline constexpr std::uint64_t kMaxTriangles = std::uint64_t{1} << 31;

@@ -20,13 +20,18 @@
 // whose surface is uniform (UniformSpan, below): where its loops over the run are cheaper than
 // a write() per fragment. It must give the bits and counts the write() calls would. test() and
 // write() may touch only pixel `local`'s state (besides the sink's own): the rasterizer tests
-// a run's fragments before it writes any of them.
+// a run's fragments before it writes any of them. Or, in place of writeSpan,
+//   RowCounts writeRow(const UniformSpan& span); // the fragments that passed, and those kept
+// which takes all the covered fragments of a row of such a triangle, untested: the sink runs
+// the depth tests and the writes of the row together, in SIMD (oit/framebuffer_rows.h), with
+// the bits and counts of test() and write() per fragment, computing the depths from span.plane.
 #pragma once
 
 #include "binner.h"
 #include "counters.h"
 #include "depth_order.h"
 #include "limits.h"
+#include "row_plane.h"
 #include "triangle_setup.h"
 
 #include "shading/material.h"
@@ -109,7 +114,8 @@ template <class M> struct Fragment {
 // A run of fragments of one row of a triangle whose material reads no fragment input: the same
 // surface and shaded colour at each (uniformShading), not discarded. Fragment k (lo <= k <= hi)
 // lies at tile pixel local + k, at window depth depth[k] and screen-space barycentrics l1[k],
-// l2[k].
+// l2[k], which `plane` gives too. A RowSink's writeRow gets only `plane`: depth, l1 and l2 are
+// not filled for it.
 struct UniformSpan {
     const SetupTriangle& triangle;
     std::uint32_t index;  // of the triangle in FrameGeometry::triangles
@@ -117,6 +123,7 @@ struct UniformSpan {
     std::uint32_t drawIndex, primitiveIndex;
     int local, lo, hi;
     const float *depth, *l1, *l2;
+    RowPlane plane;
 
     DepthKey key(int k) const { return {depth[k], drawIndex, primitiveIndex}; }
     int size() const { return hi - lo + 1; }
@@ -130,6 +137,15 @@ struct UniformSpan {
 template <class Sink>
 concept SpanSink = requires(Sink& sink, const UniformSpan& span) {
     { sink.writeSpan(span) } -> std::convertible_to<int>;
+};
+
+struct RowCounts {
+    int passed, stored;
+};
+
+template <class Sink>
+concept RowSink = requires(Sink& sink, const UniformSpan& span) {
+    { sink.writeRow(span) } -> std::same_as<RowCounts>;
 };
 
 // The fragment input that is the same at each fragment of t.
@@ -174,21 +190,14 @@ inline void clipToEdge(std::int64_t value, std::int64_t step, int n, int& lo, in
     if (hi >= n) hi = n - 1;
 }
 
-// Window depth and screen-space barycentrics (l1, l2) of the pixels [lo, hi] of a row whose
-// unbiased edge values at its first pixel are e1, e2. In double, the edge values are exact
-// (|E| <= 2^kEdgeBits < 2^53), and converting an exact value to float rounds it once, as the
-// int64 to float conversion does: these are the bits of computing pixel by pixel, in a loop the
-// compiler vectorizes.
-inline void rowDepths(double e1, double s1, double e2, double s2, float invArea, float z0,
-                      float dz1, float dz2, int lo, int hi, float* l1, float* l2, float* depth) {
-    static_assert(limits::kEdgeBits < 53, "edge values must be exact in double");
+// Window depth and screen-space barycentrics (l1, l2) of the pixels [lo, hi] of a row
+// (RowPlane), in a loop the compiler vectorizes: the bits of computing pixel by pixel.
+inline void rowDepths(const RowPlane& plane, int lo, int hi, float* l1, float* l2, float* depth) {
     for (int k = lo; k <= hi; ++k) {
-        const double dk = k;
-        const float a = static_cast<float>(e1 + dk * s1) * invArea;
-        const float b = static_cast<float>(e2 + dk * s2) * invArea;
+        const float a = plane.l1(k), b = plane.l2(k);
         l1[k] = a;
         l2[k] = b;
-        depth[k] = planeDepth(z0, dz1, dz2, a, b);
+        depth[k] = plane.depth(a, b);
     }
 }
 
@@ -215,10 +224,11 @@ void writeRuns(Sink& sink, UniformSpan& span, int lo, int hi, std::uint64_t& pas
 
 template <bool kAttributes, class M, class Sink>
 void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeometry& frame,
-                       const TileRect& rect, Sink& sink, RasterCounters& totals) {
+                       const TileRect& rect, int rowBegin, int rowEnd, Sink& sink,
+                       RasterCounters& totals) {
     const SetupTriangle& t = frame.triangles[index];
     const int x0 = std::max(rect.x0, t.minX), x1 = std::min(rect.x1 - 1, t.maxX);
-    const int y0 = std::max(rect.y0, t.minY), y1 = std::min(rect.y1 - 1, t.maxY);
+    const int y0 = std::max(rowBegin, t.minY), y1 = std::min(rowEnd - 1, t.maxY);
     if (x0 > x1 || y0 > y1) return;
 
     const std::int64_t s = limits::kSubPixelScale;
@@ -242,13 +252,22 @@ void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeomet
     Surface uniform;
     if constexpr (!kAttributes) uniform = evaluateSurface(material, in);
     float l1[limits::kTileSize], l2[limits::kTileSize], depth[limits::kTileSize];
-    // The run interface (SpanSink) for such triangles: their fragments all shade alike.
-    constexpr bool kSpans = !kAttributes && SpanSink<Sink>;
+    // The run and row interfaces (SpanSink, RowSink) for such triangles: their fragments all
+    // shade alike.
+    constexpr bool kRows = !kAttributes && RowSink<Sink>;
+    constexpr bool kSpans = !kAttributes && (SpanSink<Sink> || kRows);
     ShadedFragment uniformShaded;
     if constexpr (kSpans) uniformShaded = uniformShading(material, t, frame);
     const bool spans = kSpans && !uniformShaded.discarded;
-    UniformSpan span{t,  index, uniformShaded, t.drawIndex, t.primitiveIndex, 0, 0, -1, depth,
-                     l1, l2};
+    UniformSpan span{t,  index, uniformShaded, t.drawIndex, t.primitiveIndex, 0, 0, -1, depth, l1,
+                     l2, {}};
+    RowPlane& plane = span.plane;
+    plane.s1 = double(stepX[1]);
+    plane.s2 = double(stepX[2]);
+    plane.invArea = invArea;
+    plane.z0 = z0;
+    plane.dz1 = dz1;
+    plane.dz2 = dz2;
     // Counted locally: increments through the caller's reference would go to memory per pixel.
     std::uint64_t generated = 0, passed = 0, discarded = 0, stored = 0;
 
@@ -258,16 +277,27 @@ void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeomet
         // one by one.
         int lo = 0, hi = n - 1;
         for (int k = 0; k < 3; ++k) clipToEdge(row[k], stepX[k], n, lo, hi);
+        plane.e1 = double(row[1] - t.bias[1]);
+        plane.e2 = double(row[2] - t.bias[2]);
         if (lo <= hi) {
-            rowDepths(double(row[1] - t.bias[1]), double(stepX[1]), double(row[2] - t.bias[2]),
-                      double(stepX[2]), invArea, z0, dz1, dz2, lo, hi, l1, l2, depth);
+            if (!(kRows && spans)) rowDepths(plane, lo, hi, l1, l2, depth);
             generated += std::uint64_t(hi - lo + 1);
         }
         const int rowLocal = (y - rect.y0) * limits::kTileSize + (x0 - rect.x0);
         if constexpr (kSpans) {
             if (spans) {
                 span.local = rowLocal;
-                writeRuns(sink, span, lo, hi, passed, stored);
+                if constexpr (kRows) {
+                    if (lo <= hi) {
+                        span.lo = lo;
+                        span.hi = hi;
+                        const RowCounts c = sink.writeRow(span);
+                        passed += std::uint64_t(c.passed);
+                        stored += std::uint64_t(c.stored);
+                    }
+                } else {
+                    writeRuns(sink, span, lo, hi, passed, stored);
+                }
                 continue;
             }
         }
@@ -303,23 +333,30 @@ void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeomet
     totals.stored += stored;
 }
 
+// Rasterizes the rows [rowBegin, rowEnd) of triangle i inside `rect` into `sink`.
+template <class Sink>
+void rasterizeRows(const FrameGeometry& frame, std::uint32_t i, const TileRect& rect, int rowBegin,
+                   int rowEnd, Sink& sink, RasterCounters& counters) {
+    std::visit(
+        [&](const auto& material) {
+            if (!sink.accepts(opacityOf(material))) return;
+            if (readsAttributes(material))
+                rasterizeTriangle<true>(i, material, frame, rect, rowBegin, rowEnd, sink, counters);
+            else
+                rasterizeTriangle<false>(i, material, frame, rect, rowBegin, rowEnd, sink,
+                                         counters);
+        },
+        frame.materials[frame.triangles[i].materialIndex]);
+}
+
 }  // namespace detail
 
 // Rasterizes the triangles `indices` of `frame` inside `rect` into `sink`.
 template <class Sink>
 void rasterizeTile(const FrameGeometry& frame, std::span<const std::uint32_t> indices,
                    const TileRect& rect, Sink& sink, RasterCounters& counters) {
-    for (const std::uint32_t i : indices) {
-        std::visit(
-            [&](const auto& material) {
-                if (!sink.accepts(opacityOf(material))) return;
-                if (readsAttributes(material))
-                    detail::rasterizeTriangle<true>(i, material, frame, rect, sink, counters);
-                else
-                    detail::rasterizeTriangle<false>(i, material, frame, rect, sink, counters);
-            },
-            frame.materials[frame.triangles[i].materialIndex]);
-    }
+    for (const std::uint32_t i : indices)
+        detail::rasterizeRows(frame, i, rect, rect.y0, rect.y1, sink, counters);
 }
 
 }  // namespace oitref

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian packages oitref builds and tests with, and only those missing.
+# Installs the Debian packages oitref builds and tests with, and only those missing; with
+# arguments, those packages instead (bench/compare_llvmpipe.sh's OpenGL packages).
 # Idempotent: a second run installs nothing and does not touch the network.
 set -euo pipefail
 
@@ -7,9 +8,10 @@ packages=(
   cmake g++ make pkg-config
   libembree-dev libglm-dev libopenimageio-dev openimageio-tools libopenexr-dev
   libtbb-dev libassimp-dev assimp-testmodels nlohmann-json3-dev libcli11-dev
-  libgtest-dev libbenchmark-dev
+  libgtest-dev libbenchmark-dev libhwy-dev
   clang libclang-rt-14-dev  # the AddressSanitizer + UBSan build (tools/run-asan.sh)
 )
+if (($# > 0)); then packages=("$@"); fi
 
 missing=()
 for p in "${packages[@]}"; do

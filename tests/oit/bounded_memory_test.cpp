@@ -4,6 +4,7 @@
 // the weighted resolves equal their formulas, exact for one layer; moment-based OIT is exact
 // for one layer and keeps the exact coverage.
 #include "oit/compositing.h"
+#include "oit/framebuffer_blend.h"
 #include "oit/mboit.h"
 #include "oit/registry.h"
 #include "oit/renderer.h"
@@ -136,8 +137,10 @@ TEST(KBuffer, BytesPerPixelAreItsBuffers) {
     const RenderStats k =
         renderer.render(frameInput(scene, 0, draws), scene.background, "kbuffer", image);
     EXPECT_EQ(k.bytesPerPixel, 32.0 + 28.0 * (8 + 1) + 1.0);
-    // A 32x32 frame is one tile: one worker's scratch.
-    EXPECT_EQ(k.strategyBufferBytes, std::size_t(4096 * (32 + 28 * 9 + 1)));
+    // A 32x32 frame is one tile: one worker's scratch, which holds the row kernels' padding too
+    // (left out of the bytes per pixel, as a GPU would not need it).
+    EXPECT_EQ(k.strategyBufferBytes,
+              std::size_t(4096 * (32 + 28 * 9 + 1)) + TileTargets::kPaddingBytes);
     EXPECT_EQ(renderPlanes(planes(4, "b2f"), "opaque").stats.bytesPerPixel, 32.0);
 }
 

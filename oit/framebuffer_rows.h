@@ -1,0 +1,61 @@
+// The SIMD row kernels of the framebuffer strategies: the depth test and the blend of a run of
+// fragments of one row of a uniform triangle (one colour for all of them) into a tile's
+// targets, several pixels per instruction. Written with Google Highway and compiled for every
+// x86 target it has (scalar emulation, SSSE3, SSE4, AVX2, AVX-512), the best one this CPU runs
+// chosen at the first call (docs/pipeline.md "SIMD"). Each lane does the scalar code's operations
+// in the same order (no fused multiply-add), so every target gives the scalar path's bits.
+#pragma once
+
+#include "raster/row_plane.h"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace oitref {
+
+// What a row does to the pixels whose depth test passes.
+enum class RowOp {
+    Count,           // nothing: the fragments are only counted
+    Opaque,          // colour = (source.rgb, 1), depth key = the fragment's
+    Over,            // colour = source + (1 - source.a) colour (source premultiplied)
+    Additive,        // compositing::additive (source straight)
+    Multiplicative,  // compositing::multiplicative (source straight)
+};
+
+// A tile's targets at the row's first fragment: colour channels, transparent-fragment counts
+// and depth keys, each array with at least limits::kSimdPad lanes after the row's last pixel.
+struct RowTargets {
+    float *r, *g, *b, *a;
+    std::uint32_t* transparentCount;
+    float* keyDepth;
+    std::uint32_t *keyDraw, *keyPrimitive;
+};
+
+// n fragments at neighbouring pixels, the pixels lo ... lo + n - 1 of `plane`'s row, whose
+// window depths the kernel computes as RowPlane does; one draw and primitive index, one colour.
+struct RowFragments {
+    RowPlane plane;
+    int lo, n;
+    std::uint32_t drawIndex, primitiveIndex;
+    glm::vec4 source;
+    // The blends: also write the fragment's depth key (depth-sorted modes); Opaque always does.
+    bool writeKeys;
+};
+
+// Tests each fragment against the key stored at its pixel (precedesWithoutBranches: depth, then
+// draw, then primitive index), applies `op` to those that pass (the blends add 1 to their pixel's
+// transparent count), and returns how many passed.
+int blendRow(RowOp op, const RowTargets& targets, const RowFragments& fragments);
+
+// Highway's names of the targets the kernels were compiled for that this CPU runs, best first,
+// and the one in use.
+std::vector<std::string> simdTargets();
+std::string simdTarget();
+// Uses target `name` (one of simdTargets()) from now on, or the best again for "". Throws
+// std::invalid_argument for another name. For the tests that compare the targets' bits.
+void useSimdTarget(const std::string& name);
+
+}  // namespace oitref

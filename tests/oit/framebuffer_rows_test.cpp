@@ -1,0 +1,254 @@
+// The SIMD row kernels (oit/framebuffer_rows.h) give the bits of the scalar operations at every
+// Highway target this machine runs: against a per-pixel oracle on random rows built to break
+// them (ties in depth, draw and primitive index, NaN and infinite depths, colours past 1, NaN
+// colours, every length and offset), and on whole images of the framebuffer strategies at
+// every thread count, against the rasterizer's per-fragment path.
+#include "oit/compositing.h"
+#include "oit/framebuffer_rows.h"
+#include "oit/renderer.h"
+#include "raster/depth_order.h"
+#include "raster/limits.h"
+#include "scenes/scene_loader.h"
+#include "shading/alpha_program.h"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <vector>
+
+namespace oitref {
+namespace {
+
+// Restores Highway's own choice of target when a test ends, whatever it asserted.
+struct TargetGuard {
+    ~TargetGuard() { useSimdTarget(""); }
+};
+
+constexpr int kPixels = 64 + limits::kSimdPad;
+
+// One row's worth of tile state, as plain arrays the oracle reads pixel by pixel.
+struct Row {
+    float r[kPixels], g[kPixels], b[kPixels], a[kPixels];
+    std::uint32_t count[kPixels];
+    float keyDepth[kPixels];
+    std::uint32_t keyDraw[kPixels], keyPrimitive[kPixels];
+
+    RowTargets targets(int first) {
+        return {r + first,     g + first,        b + first,       a + first,
+                count + first, keyDepth + first, keyDraw + first, keyPrimitive + first};
+    }
+    bool operator==(const Row& o) const { return std::memcmp(this, &o, sizeof(Row)) == 0; }
+};
+
+float pick(std::mt19937& rng, std::initializer_list<float> special, float lo, float hi) {
+    std::uniform_int_distribution<int> which(0, int(special.size()) * 2);
+    const int i = which(rng);
+    if (i < int(special.size())) return special.begin()[i];
+    return std::uniform_real_distribution<float>(lo, hi)(rng);
+}
+
+Row randomRow(std::mt19937& rng) {
+    const float inf = std::numeric_limits<float>::infinity(),
+                nan = std::numeric_limits<float>::quiet_NaN();
+    Row row;
+    std::uniform_int_distribution<std::uint32_t> index(0, 3);
+    for (int i = 0; i < kPixels; ++i) {
+        row.r[i] = pick(rng, {0.0f, 1.0f, 2.5f, nan}, 0.0f, 1.5f);
+        row.g[i] = pick(rng, {0.0f, 1.0f}, 0.0f, 1.0f);
+        row.b[i] = pick(rng, {-0.0f, 0.75f}, 0.0f, 1.0f);
+        row.a[i] = pick(rng, {0.0f, 1.0f}, 0.0f, 1.0f);
+        row.count[i] = index(rng);
+        row.keyDepth[i] = pick(rng, {0.5f, inf, -inf, nan, 0.25f}, 0.0f, 1.0f);
+        row.keyDraw[i] = index(rng) == 0 ? 0xFFFFFFFFu : index(rng);
+        row.keyPrimitive[i] = index(rng) == 0 ? 0xFFFFFFFFu : index(rng);
+    }
+    return row;
+}
+
+// Fragment k's window depth, as the scalar row loop computes it (tile_rasterizer.h's rowDepths).
+float depthOf(const RowFragments& f, int k) {
+    return f.plane.depth(f.plane.l1(f.lo + k), f.plane.l2(f.lo + k));
+}
+
+// The scalar path's operations on pixel i (framebuffer_blend.h's per-fragment write()).
+void oracle(RowOp op, Row& row, int i, const RowFragments& f, int k) {
+    const DepthKey key{depthOf(f, k), f.drawIndex, f.primitiveIndex};
+    if (!precedesWithoutBranches(key, {row.keyDepth[i], row.keyDraw[i], row.keyPrimitive[i]}))
+        return;
+    const glm::vec4 c{row.r[i], row.g[i], row.b[i], row.a[i]};
+    glm::vec4 out = c;
+    switch (op) {
+    case RowOp::Count: return;
+    case RowOp::Opaque: out = glm::vec4(glm::vec3(f.source), 1.0f); break;
+    case RowOp::Over: out = compositing::over(f.source, c); break;
+    case RowOp::Additive: out = compositing::additive(c, f.source); break;
+    case RowOp::Multiplicative: out = compositing::multiplicative(c, f.source); break;
+    }
+    row.r[i] = out.r;
+    row.g[i] = out.g;
+    row.b[i] = out.b;
+    row.a[i] = out.a;
+    if (op != RowOp::Opaque) ++row.count[i];
+    if (op == RowOp::Opaque || f.writeKeys) {
+        row.keyDepth[i] = key.depth;
+        row.keyDraw[i] = key.drawIndex;
+        row.keyPrimitive[i] = key.primitiveIndex;
+    }
+}
+
+TEST(FramebufferRows, EveryTargetGivesTheScalarBits) {
+    const TargetGuard guard;
+    const std::vector<std::string> targets = simdTargets();
+    ASSERT_FALSE(targets.empty());
+    const float inf = std::numeric_limits<float>::infinity(),
+                nan = std::numeric_limits<float>::quiet_NaN();
+    const RowOp ops[] = {RowOp::Count, RowOp::Opaque, RowOp::Over, RowOp::Additive,
+                         RowOp::Multiplicative};
+    std::mt19937 rng(19);
+    int checked = 0, passedSome = 0, failedSome = 0;
+    for (int trial = 0; trial < 400; ++trial) {
+        Row start = randomRow(rng);
+        const int first = std::uniform_int_distribution<int>(0, 63)(rng);
+        const int n = std::uniform_int_distribution<int>(1, 64 - first)(rng);
+        const int lo = std::uniform_int_distribution<int>(0, 64 - n)(rng);
+        std::uniform_int_distribution<std::uint32_t> index(0, 3);
+        // Edge values as the rasterizer has them: whole numbers of sub-pixel units, a
+        // triangle's doubled area up to 2^kEdgeBits, the barycentrics mostly in [0, 1] along the
+        // row, or a depth constant along it; now and then a NaN or an infinite depth slope.
+        const double area =
+            std::floor(std::ldexp(std::uniform_real_distribution<double>(0.5, 1.0)(rng),
+                                  std::uniform_int_distribution<int>(1, limits::kEdgeBits)(rng)));
+        std::uniform_real_distribution<double> edge(-0.1 * area, area), step(-area / 32, area / 32);
+        const bool flat = trial % 3 == 0;
+        const RowPlane plane{std::floor(edge(rng)),
+                             flat ? 0.0 : std::floor(step(rng)),
+                             std::floor(edge(rng)),
+                             flat ? 0.0 : std::floor(step(rng)),
+                             1.0f / static_cast<float>(area),
+                             pick(rng, {0.0f, 1.0f, nan}, 0.0f, 1.0f),
+                             pick(rng, {0.0f, inf}, -1.0f, 1.0f),
+                             pick(rng, {0.0f, -inf}, -1.0f, 1.0f)};
+        RowFragments f{plane,
+                       lo,
+                       n,
+                       index(rng),
+                       index(rng),
+                       {pick(rng, {0.0f, 1.0f, nan}, 0.0f, 2.0f), pick(rng, {1.0f}, 0.0f, 1.0f),
+                        pick(rng, {0.5f}, 0.0f, 1.0f), pick(rng, {0.0f, 1.0f}, 0.0f, 1.0f)},
+                       trial % 2 == 1};
+        // Ties: a third of the pixels hold the fragment's own depth, so the draw and primitive
+        // indices decide.
+        for (int k = 0; k < n; ++k)
+            if (index(rng) == 0) start.keyDepth[first + k] = depthOf(f, k);
+        for (const RowOp op : ops) {
+            Row expected = start;
+            int expectedPassed = 0;
+            for (int k = 0; k < n; ++k) {
+                const Row before = expected;
+                oracle(op, expected, first + k, f, k);
+                const DepthKey key{depthOf(f, k), f.drawIndex, f.primitiveIndex};
+                expectedPassed += precedesWithoutBranches(key, {before.keyDepth[first + k],
+                                                                before.keyDraw[first + k],
+                                                                before.keyPrimitive[first + k]});
+            }
+            passedSome += expectedPassed > 0;
+            failedSome += expectedPassed < n;
+            for (const std::string& target : targets) {
+                useSimdTarget(target);
+                Row got = start;
+                const int passed = blendRow(op, got.targets(first), f);
+                ASSERT_EQ(passed, expectedPassed) << target << " trial " << trial;
+                ASSERT_TRUE(got == expected) << target << " trial " << trial << " op " << int(op)
+                                             << " first " << first << " n " << n;
+                ++checked;
+            }
+        }
+    }
+    EXPECT_GT(passedSome, 1000);
+    EXPECT_GT(failedSome, 1000);
+    EXPECT_EQ(checked, 400 * 5 * int(targets.size()));
+}
+
+TEST(FramebufferRows, UnknownTargetIsRefused) {
+    const TargetGuard guard;
+    EXPECT_THROW(useSimdTarget("AVX9"), std::invalid_argument);
+    EXPECT_EQ(simdTarget(), simdTargets().front());
+}
+
+bool sameBits(const Image& a, const Image& b) {
+    return a.color.size() == b.color.size() &&
+           std::memcmp(a.color.data(), b.color.data(), a.color.size() * sizeof(glm::vec4)) == 0 &&
+           std::memcmp(a.depth.data(), b.depth.data(), a.depth.size() * sizeof(float)) == 0 &&
+           a.transparentCount == b.transparentCount;
+}
+
+// Unlit scenes (one colour per triangle: the row kernels' case) with opaque and transparent
+// triangles: a soup with every third material made opaque, and planes all at one depth, where
+// every test is decided by the draw index.
+std::vector<Scene> uniformScenes() {
+    std::vector<Scene> scenes;
+    Scene soup = loadScene("soup:count=1500,seed=5,width=160,height=120");
+    for (std::size_t i = 0; i < soup.materials.size(); i += 3)
+        std::get<UnlitMaterial>(soup.materials[i]).alpha.value = 1.0f;
+    scenes.push_back(std::move(soup));
+    Scene ties = loadScene("planes:n=12,width=96,height=80");
+    for (Mesh& m : ties.meshes)
+        for (glm::vec3& p : m.positions) p.z = 0.0f;
+    for (std::size_t i = 0; i < ties.materials.size(); i += 4)
+        std::get<UnlitMaterial>(ties.materials[i]).alpha.value = 1.0f;
+    scenes.push_back(std::move(ties));
+    return scenes;
+}
+
+// The same scene with every material's alpha a ScreenLens program whose lens covers no pixel
+// centre: the same alpha at every fragment, but a program that reads the fragment's pixel, so
+// the rasterizer takes the per-fragment path (test() and write() per fragment, no row kernel).
+Scene perFragment(Scene scene) {
+    for (Material& m : scene.materials) {
+        AlphaProgram& alpha = std::get<UnlitMaterial>(m).alpha;
+        alpha.kind = AlphaProgram::Kind::ScreenLens;
+        alpha.lensRadius = 0.0f;
+    }
+    return scene;
+}
+
+TEST(FramebufferRows, ImagesAreThePerFragmentBitsAtEveryTargetAndThreadCount) {
+    const TargetGuard guard;
+    const std::vector<std::string> targets = simdTargets();
+    for (const Scene& scene : uniformScenes()) {
+        const std::vector<Draw> draws = scene.draws();
+        const FrameInput in = frameInput(scene, 0, draws);
+        const Scene reference = perFragment(scene);
+        const std::vector<Draw> referenceDraws = reference.draws();
+        const FrameInput referenceIn = frameInput(reference, 0, referenceDraws);
+        for (const char* strategy : {"opaque", "blend-unsorted", "additive", "multiplicative",
+                                     "sorted-object-zwrite", "wboit"}) {
+            const RenderResult expected =
+                render(referenceIn, scene.background, strategy, RenderOptions{0});
+            ASSERT_GT(expected.stats.raster.depthPassed, 1000u) << scene.name << " " << strategy;
+            // The per-fragment scene's opaque passes test its transparent triangles too (their
+            // opacity is not known before shading), so only the stored fragments compare; the
+            // tests passed compare between the targets.
+            std::uint64_t passed = 0;
+            for (const std::string& target : targets) {
+                useSimdTarget(target);
+                for (const int threads : {0, 2}) {
+                    const RenderResult got =
+                        render(in, scene.background, strategy, RenderOptions{threads});
+                    EXPECT_TRUE(sameBits(got.image, expected.image))
+                        << scene.name << " " << strategy << " " << target << " " << threads;
+                    EXPECT_EQ(got.stats.raster.stored, expected.stats.raster.stored);
+                    if (passed == 0) passed = got.stats.raster.depthPassed;
+                    EXPECT_EQ(got.stats.raster.depthPassed, passed) << target << " " << threads;
+                }
+            }
+        }
+    }
+}
+
+}  // namespace
+}  // namespace oitref
