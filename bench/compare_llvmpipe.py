@@ -78,12 +78,14 @@ def main():
     p.add_argument("--only", default="",
                    help="run only the rows whose name contains one of these (comma-separated)")
     p.add_argument("--json", default="", help="write every run here")
+    p.add_argument("--simd", default="", help="oitref's SIMD target (peer_workloads --simd)")
     args = p.parse_args()
 
     ours_bin = os.path.join(args.oitref_build, "bench", "peer_workloads")
     oitref_cli = os.path.join(args.oitref_build, "app", "oitref")
     gl_env = dict(os.environ, LIBGL_ALWAYS_SOFTWARE="1", LP_NUM_THREADS=str(args.threads))
     timing = ["--frames", str(args.frames), "--warmup", str(args.warmup)]
+    simd = ["--simd", args.simd] if args.simd else []
     selected = [r for r in rows([int(n) for n in args.n.split(",")]) if any(o in r[0] for o in args.only.split(","))]
     images = tempfile.mkdtemp(prefix="oitref-llvmpipe-")
     log = {"date": str(date.today()), "machine": cpu_name(),
@@ -101,7 +103,8 @@ def main():
                 for s in strategies:
                     image = os.path.join(images, f"oitref-{s}.exr")
                     run = run_json([ours_bin, *scene, "--strategy", s, *option_args, "--threads",
-                                    str(threads), *timing, "--image", image])
+                                    str(threads), *timing, *simd, "--image", image])
+                    log["oitref_simd"] = run["simd"]
                     store[s].append(run["median_ms"])
 
             def gl():
@@ -133,6 +136,7 @@ def main():
 
     print(f"\n{log['date']}, {log['machine']}, {log['cpus']} CPUs, 1024x1024, {args.threads} "
           f"threads, median of {args.rounds} alternating rounds of {args.frames} frames; "
+          f"oitref's SIMD target {log.get('oitref_simd', '?')}; "
           f"{gl_run['peer'] if gl_run else ''}\n")
     header = "| workload | oitref strategy | oitref ms | llvmpipe ms | llvmpipe / oitref |"
     rule = "| --- | --- | ---: | ---: | ---: |"

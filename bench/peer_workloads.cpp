@@ -5,6 +5,7 @@
 #include "grid_scene.h"
 
 #include "app/image_io.h"
+#include "oit/framebuffer_rows.h"
 #include "oit/renderer.h"
 #include "scenes/scene_loader.h"
 
@@ -35,7 +36,11 @@ int run(int argc, char** argv) {
     app.add_option("--frames", frames, "timed frames")->check(CLI::Range(1, 1 << 20));
     app.add_option("--warmup", warmup, "untimed frames first")->check(CLI::Range(0, 1 << 20));
     app.add_option("--image", image, "write the last frame here (EXR)");
+    std::string simd;
+    app.add_option("--simd", simd, "SIMD target of the row kernels (default: the best)")
+        ->check(CLI::IsMember(simdTargets()));
     CLI11_PARSE(app, argc, argv);
+    useSimdTarget(simd);
 
     StrategyOptions options;
     for (const std::string& text : optionTexts) {
@@ -63,11 +68,12 @@ int run(int argc, char** argv) {
     std::vector<double> sorted = ms;
     std::sort(sorted.begin(), sorted.end());
     std::printf("{\"peer\": \"oitref\", \"scene\": \"%s\", \"n\": %d, \"order\": \"%s\", "
-                "\"strategy\": \"%s\", \"threads\": %d, \"fragments\": %llu, \"triangles\": %llu, "
+                "\"strategy\": \"%s\", \"simd\": \"%s\", \"threads\": %d, \"fragments\": %llu, "
+                "\"triangles\": %llu, "
                 "\"stages_ms\": {\"vertex\": %.3f, \"setup\": %.3f, \"sort\": %.3f, \"bin\": %.3f, "
                 "\"tiles\": %.3f}, \"ms\": [",
-                sceneName.c_str(), n, order.c_str(), strategy.c_str(), threads,
-                static_cast<unsigned long long>(last.raster.generated),
+                sceneName.c_str(), n, order.c_str(), strategy.c_str(), simdTarget().c_str(),
+                threads, static_cast<unsigned long long>(last.raster.generated),
                 static_cast<unsigned long long>(last.geometry.trianglesIn), last.timings.vertexMs,
                 last.timings.setupMs, last.timings.sortMs, last.timings.binMs,
                 last.timings.tilesMs);

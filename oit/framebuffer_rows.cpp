@@ -54,41 +54,62 @@ inline VF edgeValues(double e, double s, double first) {
 #endif
 }
 
-// RowPlane's window depth of the lanes' pixels: clamp(z0 + l1 dz1 + l2 dz2, 0, 1), the clamp as
-// std::clamp's selects.
-inline VF planeDepths(const RowPlane& p, double first) {
+// RowPlane's barycentrics l1 and l2 of the lanes' pixels.
+inline VF planeL1(const RowPlane& p, double first) {
+    return hn::Mul(edgeValues(p.e1, p.s1, first), hn::Set(DF(), p.invArea));
+}
+inline VF planeL2(const RowPlane& p, double first) {
+    return hn::Mul(edgeValues(p.e2, p.s2, first), hn::Set(DF(), p.invArea));
+}
+
+// RowPlane's window depth: clamp(z0 + l1 dz1 + l2 dz2, 0, 1), the clamp as std::clamp's selects.
+inline VF planeDepth(const RowPlane& p, VF l1, VF l2) {
     const DF df;
-    const VF invArea = hn::Set(df, p.invArea);
-    const VF l1 = hn::Mul(edgeValues(p.e1, p.s1, first), invArea);
-    const VF l2 = hn::Mul(edgeValues(p.e2, p.s2, first), invArea);
     const VF z = hn::Add(hn::Add(hn::Set(df, p.z0), hn::Mul(l1, hn::Set(df, p.dz1))),
                          hn::Mul(l2, hn::Set(df, p.dz2)));
     const VF zero = hn::Zero(df), one = hn::Set(df, 1.0f);
     return hn::IfThenElse(z < zero, zero, hn::IfThenElse(one < z, one, z));
 }
 
-// The row loop: the fragments' depths, precedesWithoutBranches(fragment key, stored key) per
-// lane, then `op`, which writes the passing lanes at offset k.
-template <class Op> int testRow(const RowTargets& t, const RowFragments& f, const Op& op) {
+// precedesWithoutBranches per lane: key a in front of key b.
+inline MF precedesLanes(VF aDepth, VU aDraw, VU aPrimitive, VF bDepth, VU bDraw, VU bPrimitive) {
+    const DF df;
+    const auto tie = hn::Or(aDraw < bDraw, hn::And(aDraw == bDraw, aPrimitive < bPrimitive));
+    return hn::Or(aDepth < bDepth, hn::And(aDepth == bDepth, hn::RebindMask(df, tie)));
+}
+
+// The loop of every row kernel: for each vector of the row's fragments, `op` gets its offset k,
+// the lanes' barycentrics and window depths (RowPlane's), the fragments' draw and primitive
+// index, and the mask of the lanes inside the row; it returns the mask of those that passed,
+// which are counted.
+template <class Op> int rowLoop(const RowFragments& f, const Op& op) {
     const DF df;
     const DU du;
     const int lanes = int(hn::Lanes(df));
     const VU draw = hn::Set(du, f.drawIndex), primitive = hn::Set(du, f.primitiveIndex);
     int passed = 0;
     for (int k = 0; k < f.n; k += lanes) {
-        const VF depth = planeDepths(f.plane, double(f.lo + k));
-        const VF stored = hn::LoadU(df, t.keyDepth + k);
-        const VU storedDraw = hn::LoadU(du, t.keyDraw + k);
-        const auto tie =
-            hn::Or(draw < storedDraw,
-                   hn::And(draw == storedDraw, primitive < hn::LoadU(du, t.keyPrimitive + k)));
-        const MF pass =
-            hn::And(hn::FirstN(df, std::size_t(f.n - k)),
-                    hn::Or(depth < stored, hn::And(depth == stored, hn::RebindMask(df, tie))));
-        passed += int(hn::CountTrue(df, pass));
-        op(pass, k, depth, draw, primitive);
+        const double first = double(f.lo + k);
+        const VF l1 = planeL1(f.plane, first), l2 = planeL2(f.plane, first);
+        const MF inRow = hn::FirstN(df, std::size_t(f.n - k));
+        passed += int(
+            hn::CountTrue(df, op(k, l1, l2, planeDepth(f.plane, l1, l2), draw, primitive, inRow)));
     }
     return passed;
+}
+
+// rowLoop with the depth test against `t`'s keys (precedesWithoutBranches(fragment, stored)),
+// then `op` on the lanes that pass.
+template <class Op> int testRow(const RowTargets& t, const RowFragments& f, const Op& op) {
+    return rowLoop(f, [&](int k, VF, VF, VF depth, VU draw, VU primitive, MF inRow) {
+        const DF df;
+        const DU du;
+        const MF pass = hn::And(
+            inRow, precedesLanes(depth, draw, primitive, hn::LoadU(df, t.keyDepth + k),
+                                 hn::LoadU(du, t.keyDraw + k), hn::LoadU(du, t.keyPrimitive + k)));
+        op(pass, k, depth, draw, primitive);
+        return pass;
+    });
 }
 
 // The blends' bookkeeping of a passing fragment: one more transparent fragment, and its key
@@ -170,6 +191,139 @@ int MultiplicativeRow(const RowTargets& t, const RowFragments& f) {
     });
 }
 
+// Depth peeling's pass (peel.cpp's PeelPassSink): peeled before the fragment, the fragment
+// before the candidate.
+int PeelRow(const PeelRowTargets& t, const RowFragments& f, std::uint32_t triangle, bool keep) {
+    const DF df;
+    const DU du;
+    const VU layer = hn::Set(du, triangle);
+    return rowLoop(f, [&](int k, VF, VF, VF depth, VU draw, VU primitive, MF inRow) {
+        const MF behindPeeled =
+            precedesLanes(hn::LoadU(df, t.peeledDepth + k), hn::LoadU(du, t.peeledDraw + k),
+                          hn::LoadU(du, t.peeledPrimitive + k), depth, draw, primitive);
+        const MF beforeNearest =
+            precedesLanes(depth, draw, primitive, hn::LoadU(df, t.nearestDepth + k),
+                          hn::LoadU(du, t.nearestDraw + k), hn::LoadU(du, t.nearestPrimitive + k));
+        const MF pass = hn::And(inRow, hn::And(behindPeeled, beforeNearest));
+        if (keep) {
+            storeWhere(pass, depth, t.nearestDepth + k);
+            storeWhere(pass, draw, t.nearestDraw + k);
+            storeWhere(pass, primitive, t.nearestPrimitive + k);
+            storeWhere(pass, layer, t.layerTriangle + k);
+        }
+        return pass;
+    });
+}
+
+// wboit_weights.h's arithmetic on lanes.
+struct VectorMath {
+    using V = VF;
+    static VF k(float c) { return hn::Set(DF(), c); }
+    static MF less(VF a, VF b) { return a < b; }
+    static MF atLeast(VF a, VF b) { return a >= b; }
+    static VF select(MF m, VF a, VF b) { return hn::IfThenElse(m, a, b); }
+    static VF absolute(VF x) { return hn::Abs(x); }
+};
+
+// The weight formulas, compiled here for this target (they call its always-inline operations).
+namespace lanes {
+#include "oit/wboit_weights-inl.h"
+}  // namespace lanes
+
+// interpolateViewDepth per lane: perspectiveWeights, then the view depth, in their order of
+// operations.
+inline VF viewDepths(const WboitRowTriangle& tri, VF l1, VF l2) {
+    const DF df;
+    const VF one = hn::Set(df, 1.0f);
+    const VF w1 = hn::Mul(l1, hn::Set(df, tri.invW[1])), w2 = hn::Mul(l2, hn::Set(df, tri.invW[2]));
+    const VF w0 = hn::Mul(hn::Sub(hn::Sub(one, l1), l2), hn::Set(df, tri.invW[0]));
+    const VF inv = hn::Div(one, hn::Add(hn::Add(w0, w1), w2));
+    const VF m1 = hn::Mul(w1, inv), m2 = hn::Mul(w2, inv);
+    const VF m0 = hn::Sub(hn::Sub(one, m1), m2);
+    return hn::Add(hn::Add(hn::Mul(m0, hn::Set(df, tri.viewDepth[0])),
+                           hn::Mul(m1, hn::Set(df, tri.viewDepth[1]))),
+                   hn::Mul(m2, hn::Set(df, tri.viewDepth[2])));
+}
+
+// wboit-prepass's pre-pass (wboit.cpp's NearestTransparentSink), per lane: in front of the
+// opaque key and nearer than the nearest so far, it becomes the nearest (window and view depth).
+int NearestRow(const WboitRowTargets& t, const RowFragments& f, const WboitRowTriangle& tri,
+               float* nearestWindow, float* nearestView) {
+    const DF df;
+    const DU du;
+    return rowLoop(f, [&](int k, VF l1, VF l2, VF depth, VU draw, VU primitive, MF inRow) {
+        const MF inFront =
+            precedesLanes(depth, draw, primitive, hn::LoadU(df, t.keyDepth + k),
+                          hn::LoadU(du, t.keyDraw + k), hn::LoadU(du, t.keyPrimitive + k));
+        const MF pass = hn::And(inRow, hn::And(inFront, depth < hn::LoadU(df, nearestWindow + k)));
+        storeWhere(pass, depth, nearestWindow + k);
+        storeWhere(pass, viewDepths(tri, l1, l2), nearestView + k);
+        return pass;
+    });
+}
+
+// compositing::weightedResolve per lane: behind where no fragment had weight (!(accum.a > 0)),
+// else (accum.rgb / accum.a * coverage, coverage) + revealage * behind.
+void WboitResolveRow(const WboitRowTargets& t, float* r, float* g, float* b, float* a, int n) {
+    const DF df;
+    const int lanes = int(hn::Lanes(df));
+    const VF one = hn::Set(df, 1.0f);
+    const float* const accum[3] = {t.accumR, t.accumG, t.accumB};
+    float* const color[3] = {r, g, b};
+    for (int k = 0; k < n; k += lanes) {
+        const VF weight = hn::LoadU(df, t.accumA + k);
+        const MF weighted = hn::And(hn::FirstN(df, std::size_t(n - k)), hn::Zero(df) < weight);
+        const VF revealage = hn::LoadU(df, t.revealage + k);
+        const VF coverage = hn::Sub(one, revealage);
+        for (int c = 0; c < 3; ++c) {
+            const VF resolved =
+                hn::Add(hn::Mul(hn::Div(hn::LoadU(df, accum[c] + k), weight), coverage),
+                        hn::Mul(revealage, hn::LoadU(df, color[c] + k)));
+            storeWhere(weighted, resolved, color[c] + k);
+        }
+        storeWhere(weighted, hn::Add(coverage, hn::Mul(revealage, hn::LoadU(df, a + k))), a + k);
+    }
+}
+
+// wboit.cpp's AccumulateSink::writeSpan, per lane: the barycentrics and depth, the test against
+// the opaque key, the view depth (interpolateViewDepth), the weight, weightedAccumulate.
+template <WboitWeight W, bool kRelative>
+int wboitLoop(const WboitRowTargets& t, const RowFragments& f, const WboitRowTriangle& tri) {
+    const DF df;
+    const DU du;
+    const VF color[4] = {hn::Set(df, f.source.r), hn::Set(df, f.source.g), hn::Set(df, f.source.b),
+                         hn::Set(df, f.source.a)};
+    const VF transmit = hn::Set(df, 1.0f - f.source.a);
+    float* const accum[4] = {t.accumR, t.accumG, t.accumB, t.accumA};
+    return rowLoop(f, [&](int k, VF l1, VF l2, VF depth, VU draw, VU primitive, MF inRow) {
+        const MF pass = hn::And(
+            inRow, precedesLanes(depth, draw, primitive, hn::LoadU(df, t.keyDepth + k),
+                                 hn::LoadU(du, t.keyDraw + k), hn::LoadU(du, t.keyPrimitive + k)));
+        VF z = viewDepths(tri, l1, l2);
+        VF window = depth;
+        if constexpr (kRelative) {
+            z = hn::Sub(z, hn::LoadU(df, t.nearestView + k));
+            window = hn::Sub(depth, hn::LoadU(df, t.nearestWindow + k));
+        }
+        const VF w = lanes::weight<W, VectorMath>(z, window, color[3]);
+        for (int c = 0; c < 4; ++c)
+            storeWhere(pass, hn::Add(hn::LoadU(df, accum[c] + k), hn::Mul(color[c], w)),
+                       accum[c] + k);
+        storeWhere(pass, hn::Mul(hn::LoadU(df, t.revealage + k), transmit), t.revealage + k);
+        storeWhere(pass, hn::Add(hn::LoadU(du, t.transparentCount + k), hn::Set(du, 1u)),
+                   t.transparentCount + k);
+        return pass;
+    });
+}
+
+int WboitRow(const WboitRowTargets& t, const RowFragments& f, const WboitRowTriangle& tri,
+             WboitWeight weight, bool relative) {
+    return wboit::withWeight(weight, [&](auto w) {
+        return relative ? wboitLoop<w.value, true>(t, f, tri)
+                        : wboitLoop<w.value, false>(t, f, tri);
+    });
+}
+
 }  // namespace oitref::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
@@ -183,6 +337,10 @@ HWY_EXPORT(OpaqueRow);
 HWY_EXPORT(OverRow);
 HWY_EXPORT(AdditiveRow);
 HWY_EXPORT(MultiplicativeRow);
+HWY_EXPORT(PeelRow);
+HWY_EXPORT(WboitRow);
+HWY_EXPORT(NearestRow);
+HWY_EXPORT(WboitResolveRow);
 
 int blendRow(RowOp op, const RowTargets& targets, const RowFragments& fragments) {
     switch (op) {
@@ -193,6 +351,27 @@ int blendRow(RowOp op, const RowTargets& targets, const RowFragments& fragments)
     case RowOp::Multiplicative: return HWY_DYNAMIC_DISPATCH(MultiplicativeRow)(targets, fragments);
     }
     throw std::logic_error("unknown row operation");
+}
+
+int peelRow(const PeelRowTargets& targets, const RowFragments& fragments, std::uint32_t triangle,
+            bool keep) {
+    return HWY_DYNAMIC_DISPATCH(PeelRow)(targets, fragments, triangle, keep);
+}
+
+int wboitRow(const WboitRowTargets& targets, const RowFragments& fragments,
+             const WboitRowTriangle& triangle, WboitWeight weight, bool relative) {
+    return HWY_DYNAMIC_DISPATCH(WboitRow)(targets, fragments, triangle, weight, relative);
+}
+
+int nearestRow(const WboitRowTargets& targets, const RowFragments& fragments,
+               const WboitRowTriangle& triangle, float* nearestWindow, float* nearestView) {
+    return HWY_DYNAMIC_DISPATCH(NearestRow)(targets, fragments, triangle, nearestWindow,
+                                            nearestView);
+}
+
+void wboitResolveRow(const WboitRowTargets& targets, float* r, float* g, float* b, float* a,
+                     int n) {
+    HWY_DYNAMIC_DISPATCH(WboitResolveRow)(targets, r, g, b, a, n);
 }
 
 std::vector<std::string> simdTargets() {

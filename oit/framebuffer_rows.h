@@ -6,6 +6,7 @@
 // in the same order (no fused multiply-add), so every target gives the scalar path's bits.
 #pragma once
 
+#include "oit/wboit_weights.h"
 #include "raster/row_plane.h"
 
 #include <glm/glm.hpp>
@@ -49,6 +50,54 @@ struct RowFragments {
 // draw, then primitive index), applies `op` to those that pass (the blends add 1 to their pixel's
 // transparent count), and returns how many passed.
 int blendRow(RowOp op, const RowTargets& targets, const RowFragments& fragments);
+
+// A peeling pass's state at the row's first fragment (oit/peel.h): the layer peeled before, the
+// nearest candidate so far, and the triangle whose uniform colour the candidate has.
+struct PeelRowTargets {
+    const float* peeledDepth;
+    const std::uint32_t *peeledDraw, *peeledPrimitive;
+    float* nearestDepth;
+    std::uint32_t *nearestDraw, *nearestPrimitive;
+    std::uint32_t* layerTriangle;
+};
+
+// The two depth tests of depth peeling per fragment: behind the peeled layer and in front of the
+// nearest candidate. With `keep`, a fragment that passes becomes the candidate (its key, and
+// `triangle` as its layer's triangle). Returns how many passed.
+int peelRow(const PeelRowTargets& targets, const RowFragments& fragments, std::uint32_t triangle,
+            bool keep);
+
+// Weighted blended OIT's accumulation (oit/wboit.h) at the row's first fragment: the opaque
+// depth keys it tests against, the accumulated colour and revealage, the transparent count,
+// and, for wboit-prepass, the nearest transparent surface's window and view depth.
+struct WboitRowTargets {
+    const float* keyDepth;
+    const std::uint32_t *keyDraw, *keyPrimitive;
+    float *accumR, *accumG, *accumB, *accumA, *revealage;
+    std::uint32_t* transparentCount;
+    const float *nearestWindow, *nearestView;
+};
+
+// What the weights read of the triangle (perspectiveWeights, interpolateViewDepth).
+struct WboitRowTriangle {
+    float invW[3], viewDepth[3];
+};
+
+// The depth test against the opaque keys, then weightedAccumulate of fragments.source
+// (premultiplied) with wboit::weight<weight>, at the fragment's view and window depth or, with
+// `relative`, at their differences from the nearest surface's. Returns how many passed.
+int wboitRow(const WboitRowTargets& targets, const RowFragments& fragments,
+             const WboitRowTriangle& triangle, WboitWeight weight, bool relative);
+
+// wboit-prepass's pre-pass: a fragment in front of the opaque key and nearer than
+// nearestWindow becomes the nearest (its window depth and view depth). The accumulation's
+// pointers of `targets` are not used. Returns how many passed.
+int nearestRow(const WboitRowTargets& targets, const RowFragments& fragments,
+               const WboitRowTriangle& triangle, float* nearestWindow, float* nearestView);
+
+// WBOIT's resolve of pixels 0 ... n - 1: colour = compositing::weightedResolve(accum,
+// revealage, colour), the colour's channels in place.
+void wboitResolveRow(const WboitRowTargets& targets, float* r, float* g, float* b, float* a, int n);
 
 // Highway's names of the targets the kernels were compiled for that this CPU runs, best first,
 // and the one in use.

@@ -26,11 +26,12 @@ struct PeelPassSink {
         peel.layerTriangle[i] = PeelTargets::kShaded;
         return true;
     }
-    int writeSpan(const UniformSpan& span) {
-        if (span.shaded.opaque()) return 0;
-        span.storeKeys(peel.nearest);
-        std::fill_n(&peel.layerTriangle[span.local + span.lo], span.size(), span.index);
-        return span.size();
+    // The two tests and the candidate's key and triangle in the row kernel (peelRow).
+    RowCounts writeRow(const UniformSpan& span) {
+        const bool keep = !span.shaded.opaque();
+        const int passed = peelRow(peel.row(span.local + span.lo),
+                                   rowFragments(span, glm::vec4(0.0f), true), span.index, keep);
+        return {passed, keep ? passed : 0};
     }
 };
 

@@ -21,9 +21,18 @@ struct PeelTargets {
     // uniform triangle stores 4 bytes per fragment instead of 16.
     static constexpr std::uint32_t kShaded = ~std::uint32_t{0};
     std::array<glm::vec4, kPixels> layer;
-    std::array<std::uint32_t, kPixels> layerTriangle;
+    // Padded, like the depth keys, for the row kernel (peelRow).
+    std::array<std::uint32_t, kPixels + limits::kSimdPad> layerTriangle;
     std::array<glm::vec4, kPixels> front;  // layers so far, composited front to back
-    static constexpr std::size_t kPaddingBytes = 2 * DepthKeyArray<kPixels>::kPaddingBytes;
+    static constexpr std::size_t kPaddingBytes =
+        2 * DepthKeyArray<kPixels>::kPaddingBytes + limits::kSimdPad * sizeof(std::uint32_t);
+
+    // The pass's state from pixel i on, for the row kernel.
+    PeelRowTargets row(int i) {
+        return {peeled.depths() + i,     peeled.drawIndices() + i,  peeled.primitiveIndices() + i,
+                nearest.depths() + i,    nearest.drawIndices() + i, nearest.primitiveIndices() + i,
+                layerTriangle.data() + i};
+    }
 };
 
 class DepthPeelingStrategy : public MultiPassStrategy {

@@ -16,10 +16,15 @@ namespace oitref {
 
 namespace {
 
+// What the row kernels read of a triangle to interpolate its view depth.
+WboitRowTriangle rowTriangle(const SetupTriangle& t) {
+    return {{t.invW[0], t.invW[1], t.invW[2]}, {t.viewDepth[0], t.viewDepth[1], t.viewDepth[2]}};
+}
+
 // The pre-pass: nearest transparent surface in front of the opaque one (depth test and write
 // on a second z-buffer; colour writes off).
 struct NearestTransparentSink {
-    const TileTargets& targets;
+    TileTargets& targets;
     WeightedTargets& weighted;
 
     bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
@@ -31,6 +36,20 @@ struct NearestTransparentSink {
         weighted.nearestWindow[i] = key.depth;
         weighted.nearestView[i] = f.viewDepth();
         return true;
+    }
+    // A row of a uniform triangle in the row kernel (nearestRow).
+    RowCounts writeRow(const UniformSpan& span) {
+        const int i = span.local + span.lo;
+        if (span.shaded.opaque()) {
+            return {
+                blendRow(RowOp::Count, targets.row(i), rowFragments(span, glm::vec4(0.0f), false)),
+                0};
+        }
+        const int passed =
+            nearestRow(weighted.row(targets, i), rowFragments(span, glm::vec4(0.0f), false),
+                       rowTriangle(span.triangle), weighted.nearestWindow.data() + i,
+                       weighted.nearestView.data() + i);
+        return {passed, passed};
     }
 };
 
@@ -73,28 +92,19 @@ public:
         if (count_ == kBatch) flush();
         return true;
     }
-    // A run of fragments of a uniform triangle: weighted in one vectorized loop, then added,
+    // A row of a uniform triangle: tested, weighted and added in the row kernel (wboitRow),
     // after the fragments waiting in the batch, which came first.
-    int writeSpan(const UniformSpan& span) {
-        if (span.shaded.opaque()) return 0;
+    RowCounts writeRow(const UniformSpan& span) {
         flush();
-        const glm::vec4 color = span.shaded.premultiplied();
-        float weight[limits::kTileSize];
-        for (int k = span.lo; k <= span.hi; ++k) {
-            const int i = span.local + k;
-            const float z = interpolateViewDepth(span.triangle, span.l1[k], span.l2[k]);
-            const float depth =
-                kRelative ? span.depth[k] - weighted_.nearestWindow[i] : span.depth[k];
-            weight[k] = wboit::weight<kWeight>(kRelative ? z - weighted_.nearestView[i] : z, depth,
-                                               color.a);
+        if (span.shaded.opaque()) {
+            return {blendRow(RowOp::Count, targets_.row(span.local + span.lo),
+                             rowFragments(span, glm::vec4(0.0f), false)),
+                    0};
         }
-        for (int k = span.lo; k <= span.hi; ++k) {
-            const int i = span.local + k;
-            compositing::weightedAccumulate(weighted_.accum[i], weighted_.revealage[i], color,
-                                            weight[k]);
-            ++targets_.transparentCount[i];
-        }
-        return span.size();
+        const int passed = wboitRow(weighted_.row(targets_, span.local + span.lo),
+                                    rowFragments(span, span.shaded.premultiplied(), false),
+                                    rowTriangle(span.triangle), kWeight, kRelative);
+        return {passed, passed};
     }
     // Adds the fragments still waiting; call after the pass.
     void finish() { flush(); }
@@ -113,8 +123,9 @@ private:
         }
         for (int k = 0; k < count_; ++k) {
             const int i = pixel_[k];
-            compositing::weightedAccumulate(weighted_.accum[i], weighted_.revealage[i], color_[k],
-                                            weight[k]);
+            glm::vec4 accum = weighted_.accum.get(i);
+            compositing::weightedAccumulate(accum, weighted_.revealage[i], color_[k], weight[k]);
+            weighted_.accum.set(i, accum);
             ++targets_.transparentCount[i];
         }
         count_ = 0;
@@ -155,9 +166,9 @@ void WeightedBlendStrategy::renderTile(TileWork& work, Image& out) const {
             accumulate.finish();
         }
     });
-    for (int i = 0; i < WeightedTargets::kPixels; ++i)
-        targets.color.set(i, compositing::weightedResolve(weighted.accum[i], weighted.revealage[i],
-                                                          targets.color.get(i)));
+    // The resolve (compositing::weightedResolve), in the row kernel over the whole tile.
+    wboitResolveRow(weighted.row(targets, 0), targets.color.channel(0), targets.color.channel(1),
+                    targets.color.channel(2), targets.color.channel(3), WeightedTargets::kPixels);
     targets.store(work.rect, out);
 }
 

@@ -14,11 +14,29 @@ namespace oitref {
 // A tile's weighted-blending buffers beside its TileTargets.
 struct WeightedTargets {
     static constexpr int kPixels = TileTargets::kPixels;
-    std::array<glm::vec4, kPixels> accum;  // sum of weight * premultiplied colour
-    std::array<float, kPixels> revealage;  // product of (1 - alpha)
+    ColorArray<kPixels> accum;  // sum of weight * premultiplied colour
+    // Padded, like the colour, for the row kernel (wboitRow).
+    std::array<float, kPixels + limits::kSimdPad> revealage;  // product of (1 - alpha)
     // The pre-pass's nearest transparent surface: window depth (the z-buffer it tests) and
     // view depth (what weights a, b, c, eq7-9 read).
-    std::array<float, kPixels> nearestWindow, nearestView;
+    std::array<float, kPixels + limits::kSimdPad> nearestWindow, nearestView;
+    static constexpr std::size_t kPaddingBytes =
+        ColorArray<kPixels>::kPaddingBytes + 3 * limits::kSimdPad * sizeof(float);
+
+    // The accumulation's state from pixel i on, with the opaque keys of `targets`.
+    WboitRowTargets row(TileTargets& targets, int i) {
+        return {targets.opaque.depths() + i,
+                targets.opaque.drawIndices() + i,
+                targets.opaque.primitiveIndices() + i,
+                accum.channel(0) + i,
+                accum.channel(1) + i,
+                accum.channel(2) + i,
+                accum.channel(3) + i,
+                revealage.data() + i,
+                targets.transparentCount.data() + i,
+                nearestWindow.data() + i,
+                nearestView.data() + i};
+    }
 };
 
 // --wboit-weight, of wboit and wboit-prepass.
@@ -39,6 +57,11 @@ public:
         : weight_(*wboit::parseWeight(options.choice(kWboitWeightOption))), prepass_(depthPrepass) {
     }
     void renderTile(TileWork& work, Image& out) const override;
+
+protected:
+    std::size_t scratchPadding() const override {
+        return TileTargets::kPaddingBytes + WeightedTargets::kPaddingBytes;
+    }
 
 private:
     WboitWeight weight_;

@@ -49,56 +49,25 @@ namespace oitref::wboit {
 inline constexpr std::string_view kWeightNames[] = {"a",   "b",   "c",   "d",
                                                     "eq7", "eq8", "eq9", "eq10"};
 
-// x^N by squaring, unrolled at compile time: a short chain of multiplications, and straight-line
-// code that the compiler vectorizes over a batch of fragments.
-template <int N> constexpr float power(float x) {
-    if constexpr (N == 0)
-        return 1.0f;
-    else if constexpr (N % 2 == 1)
-        return x * power<N - 1>(x);
-    else
-        return power<N / 2>(x * x);
-}
+// The arithmetic the weights are written in, so that one definition serves one fragment
+// (ScalarMath, float) and a vector of them (oit/framebuffer_rows.cpp's Highway lanes) with the
+// same operations in the same order: k(c) is the constant c, less(a, b) is a < b, atLeast(a, b)
+// is a >= b (false for a NaN, like less), select(m, a, b) is m ? a : b, and absolute is |x|
+// (clearing the sign bit).
+struct ScalarMath {
+    using V = float;
+    static float k(float c) { return c; }
+    static bool less(float a, float b) { return a < b; }
+    static bool atLeast(float a, float b) { return a >= b; }
+    static float select(bool m, float a, float b) { return m ? a : b; }
+    static float absolute(float x) { return std::abs(x); }
+};
 
-// min and max written as selects, without branches.
-inline float clampWeight(float x, float lo, float hi) {
-    const float low = x < lo ? lo : x;
-    return low > hi ? hi : low;
-}
+#include "wboit_weights-inl.h"  // power, clampWeight, seed001Total, mcguireTotal, weight<W, M>
 
-inline float seed001Total(float depthTerm, float alpha) {
-    const float a = alpha + 0.01f;
-    return clampWeight(depthTerm, 0.01f, 3000.0f) + a * a * a * a;
-}
-
-inline float mcguireTotal(float depthTerm, float alpha) {
-    return alpha * clampWeight(depthTerm, 1e-2f, 3e3f);
-}
-
-// The weight of a fragment at view depth z (any sign), window depth d, with opacity alpha.
-// Divisions by the constants are multiplications by their reciprocals: the weights are a
-// heuristic, and a division per term was most of the time of a WBOIT frame.
+// The weight of a fragment for one float (see wboit_weights-inl.h).
 template <WboitWeight W> float weight(float viewDepth, float windowDepth, float alpha) {
-    const float z = std::abs(viewDepth);
-    const float near = 1.0f - windowDepth;
-    if constexpr (W == WboitWeight::A)
-        return seed001Total(100.0f / (power<2>(z * 0.2f) + power<6>(z * 0.005f)), alpha);
-    else if constexpr (W == WboitWeight::B)
-        return seed001Total(100.0f / (power<3>(z * 0.1f) + power<6>(z * 0.005f)), alpha);
-    else if constexpr (W == WboitWeight::C)
-        return seed001Total(100.0f / power<4>(z * 0.005f), alpha);
-    else if constexpr (W == WboitWeight::D)
-        return seed001Total(3e9f * power<3>(near), alpha);
-    else if constexpr (W == WboitWeight::Eq7)
-        return mcguireTotal(10.0f / (1e-5f + power<2>(z * 0.2f) + power<6>(z * 0.005f)), alpha);
-    else if constexpr (W == WboitWeight::Eq8)
-        return mcguireTotal(10.0f / (1e-5f + power<3>(z * 0.1f) + power<6>(z * 0.005f)), alpha);
-    else if constexpr (W == WboitWeight::Eq9)
-        return mcguireTotal(0.03f / (1e-5f + power<4>(z * 0.005f)), alpha);
-    else {
-        const float t = 3e3f * power<3>(near);
-        return alpha * (!(t >= 1e-2f) ? 1e-2f : t);  // max(1e-2, t), 1e-2 for NaN
-    }
+    return weight<W, ScalarMath>(viewDepth, windowDepth, alpha);
 }
 
 // Calls f(std::integral_constant<WboitWeight, w>()): a strategy picks the weight once per tile

@@ -6,6 +6,7 @@
 #include "oit/compositing.h"
 #include "oit/framebuffer_rows.h"
 #include "oit/renderer.h"
+#include "oit/wboit_weights.h"
 #include "raster/depth_order.h"
 #include "raster/limits.h"
 #include "scenes/scene_loader.h"
@@ -13,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -173,6 +175,108 @@ TEST(FramebufferRows, EveryTargetGivesTheScalarBits) {
     EXPECT_EQ(checked, 400 * 5 * int(targets.size()));
 }
 
+// peelRow against precedesWithoutBranches twice per pixel, on random peeled and nearest keys
+// (ties included: a third hold the fragment's own depth).
+TEST(FramebufferRows, PeelRowGivesTheScalarTests) {
+    const TargetGuard guard;
+    const std::vector<std::string> targets = simdTargets();
+    std::mt19937 rng(23);
+    std::uniform_int_distribution<std::uint32_t> index(0, 3);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    int checked = 0, passedSome = 0;
+    for (int trial = 0; trial < 300; ++trial) {
+        const int first = std::uniform_int_distribution<int>(0, 63)(rng);
+        const int n = std::uniform_int_distribution<int>(1, 64 - first)(rng);
+        const double area = 1 << 20;
+        const RowPlane plane{std::floor(unit(rng) * area),    std::floor((unit(rng) - 0.5) * 1e4),
+                             std::floor(unit(rng) * area),    std::floor((unit(rng) - 0.5) * 1e4),
+                             1.0f / static_cast<float>(area), float(unit(rng)),
+                             float(unit(rng) - 0.5),          float(unit(rng) - 0.5)};
+        const RowFragments f{plane, 0, n, index(rng), index(rng), glm::vec4(0.0f), true};
+        Row peeled = randomRow(rng), nearest = randomRow(rng);
+        std::uint32_t layer[kPixels];
+        for (std::uint32_t& t : layer) t = index(rng);
+        for (int k = 0; k < n; ++k) {
+            if (index(rng) == 0) peeled.keyDepth[first + k] = depthOf(f, k);
+            if (index(rng) == 0) nearest.keyDepth[first + k] = depthOf(f, k);
+        }
+        Row expectedNearest = nearest;
+        std::uint32_t expectedLayer[kPixels];
+        std::copy(layer, layer + kPixels, expectedLayer);
+        int expectedPassed = 0;
+        for (int k = 0; k < n; ++k) {
+            const int i = first + k;
+            const DepthKey key{depthOf(f, k), f.drawIndex, f.primitiveIndex};
+            if (!precedesWithoutBranches(
+                    {peeled.keyDepth[i], peeled.keyDraw[i], peeled.keyPrimitive[i]}, key) ||
+                !precedesWithoutBranches(
+                    key, {nearest.keyDepth[i], nearest.keyDraw[i], nearest.keyPrimitive[i]}))
+                continue;
+            ++expectedPassed;
+            expectedNearest.keyDepth[i] = key.depth;
+            expectedNearest.keyDraw[i] = key.drawIndex;
+            expectedNearest.keyPrimitive[i] = key.primitiveIndex;
+            expectedLayer[i] = 7;
+        }
+        passedSome += expectedPassed > 0;
+        for (const std::string& target : targets) {
+            useSimdTarget(target);
+            Row gotNearest = nearest;
+            std::uint32_t gotLayer[kPixels];
+            std::copy(layer, layer + kPixels, gotLayer);
+            const PeelRowTargets t{peeled.keyDepth + first,
+                                   peeled.keyDraw + first,
+                                   peeled.keyPrimitive + first,
+                                   gotNearest.keyDepth + first,
+                                   gotNearest.keyDraw + first,
+                                   gotNearest.keyPrimitive + first,
+                                   gotLayer + first};
+            ASSERT_EQ(peelRow(t, f, 7, true), expectedPassed) << target << " trial " << trial;
+            ASSERT_TRUE(gotNearest == expectedNearest) << target << " trial " << trial;
+            ASSERT_TRUE(std::equal(gotLayer, gotLayer + kPixels, expectedLayer)) << target;
+            ++checked;
+        }
+    }
+    EXPECT_GT(passedSome, 100);
+    EXPECT_EQ(checked, 300 * int(targets.size()));
+}
+
+// wboitResolveRow against compositing::weightedResolve per pixel: weights zero, negative, NaN
+// and tiny among ordinary ones.
+TEST(FramebufferRows, WboitResolveGivesTheScalarBits) {
+    const TargetGuard guard;
+    const std::vector<std::string> targets = simdTargets();
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    std::mt19937 rng(29);
+    for (int trial = 0; trial < 100; ++trial) {
+        const int n = std::uniform_int_distribution<int>(1, 64)(rng);
+        Row accum = randomRow(rng), color = randomRow(rng);
+        float revealage[kPixels];
+        for (int i = 0; i < kPixels; ++i) {
+            accum.a[i] = pick(rng, {0.0f, -0.0f, -1.0f, nan, 1e-30f}, 0.0f, 3000.0f);
+            revealage[i] = pick(rng, {0.0f, 1.0f}, 0.0f, 1.0f);
+        }
+        Row expected = color;
+        for (int i = 0; i < n; ++i) {
+            const glm::vec4 c = compositing::weightedResolve(
+                {accum.r[i], accum.g[i], accum.b[i], accum.a[i]}, revealage[i],
+                {color.r[i], color.g[i], color.b[i], color.a[i]});
+            expected.r[i] = c.r;
+            expected.g[i] = c.g;
+            expected.b[i] = c.b;
+            expected.a[i] = c.a;
+        }
+        for (const std::string& target : targets) {
+            useSimdTarget(target);
+            Row got = color;
+            const WboitRowTargets t{nullptr, nullptr,   nullptr, accum.r, accum.g, accum.b,
+                                    accum.a, revealage, nullptr, nullptr, nullptr};
+            wboitResolveRow(t, got.r, got.g, got.b, got.a, n);
+            ASSERT_TRUE(got == expected) << target << " trial " << trial;
+        }
+    }
+}
+
 TEST(FramebufferRows, UnknownTargetIsRefused) {
     const TargetGuard guard;
     EXPECT_THROW(useSimdTarget("AVX9"), std::invalid_argument);
@@ -225,10 +329,18 @@ TEST(FramebufferRows, ImagesAreThePerFragmentBitsAtEveryTargetAndThreadCount) {
         const Scene reference = perFragment(scene);
         const std::vector<Draw> referenceDraws = reference.draws();
         const FrameInput referenceIn = frameInput(reference, 0, referenceDraws);
+        // Every strategy with a row kernel, WBOIT with each weight and with the pre-pass.
+        std::vector<std::pair<std::string, StrategyOptions>> cases;
         for (const char* strategy : {"opaque", "blend-unsorted", "additive", "multiplicative",
-                                     "sorted-object-zwrite", "wboit"}) {
+                                     "sorted-object-zwrite", "peel"})
+            cases.emplace_back(strategy, StrategyOptions{});
+        for (const std::string_view weight : wboit::kWeightNames)
+            for (const char* strategy : {"wboit", "wboit-prepass"})
+                cases.emplace_back(strategy, StrategyOptions{{"wboit-weight", weight}});
+        for (const auto& [strategy, options] : cases) {
             const RenderResult expected =
-                render(referenceIn, scene.background, strategy, RenderOptions{0});
+                render(referenceIn, scene.background, strategy,
+                       RenderOptions{0, ExecutionMode::TileParallel, options});
             ASSERT_GT(expected.stats.raster.depthPassed, 1000u) << scene.name << " " << strategy;
             // The per-fragment scene's opaque passes test its transparent triangles too (their
             // opacity is not known before shading), so only the stored fragments compare; the
@@ -238,7 +350,8 @@ TEST(FramebufferRows, ImagesAreThePerFragmentBitsAtEveryTargetAndThreadCount) {
                 useSimdTarget(target);
                 for (const int threads : {0, 2}) {
                     const RenderResult got =
-                        render(in, scene.background, strategy, RenderOptions{threads});
+                        render(in, scene.background, strategy,
+                               RenderOptions{threads, ExecutionMode::TileParallel, options});
                     EXPECT_TRUE(sameBits(got.image, expected.image))
                         << scene.name << " " << strategy << " " << target << " " << threads;
                     EXPECT_EQ(got.stats.raster.stored, expected.stats.raster.stored);
