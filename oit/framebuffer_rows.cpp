@@ -71,11 +71,25 @@ inline VF planeDepth(const RowPlane& p, VF l1, VF l2) {
     return hn::IfThenElse(z < zero, zero, hn::IfThenElse(one < z, one, z));
 }
 
-// precedesWithoutBranches per lane: key a in front of key b.
-inline MF precedesLanes(VF aDepth, VU aDraw, VU aPrimitive, VF bDepth, VU bDraw, VU bPrimitive) {
+// precedesWithoutBranches per lane between the fragments' keys (depth, draw, primitive) and the
+// keys stored at `depths`, `draws`, `primitives`: fragments in front of the stored keys, or, with
+// kStoredFirst, the stored keys in front of the fragments. The index fields break ties only:
+// they are loaded only where a lane's depths are equal, which is rare.
+template <bool kStoredFirst>
+inline MF keyOrder(VF depth, VU draw, VU primitive, const float* depths, const std::uint32_t* draws,
+                   const std::uint32_t* primitives) {
     const DF df;
-    const auto tie = hn::Or(aDraw < bDraw, hn::And(aDraw == bDraw, aPrimitive < bPrimitive));
-    return hn::Or(aDepth < bDepth, hn::And(aDepth == bDepth, hn::RebindMask(df, tie)));
+    const DU du;
+    const VF stored = hn::LoadU(df, depths);
+    const MF nearer = kStoredFirst ? stored < depth : depth < stored;
+    const MF equal = depth == stored;
+    if (hn::AllFalse(df, equal)) return nearer;
+    const VU storedDraw = hn::LoadU(du, draws), storedPrimitive = hn::LoadU(du, primitives);
+    const auto tie =
+        kStoredFirst
+            ? hn::Or(storedDraw < draw, hn::And(storedDraw == draw, storedPrimitive < primitive))
+            : hn::Or(draw < storedDraw, hn::And(draw == storedDraw, primitive < storedPrimitive));
+    return hn::Or(nearer, hn::And(equal, hn::RebindMask(df, tie)));
 }
 
 // The loop of every row kernel: for each vector of the row's fragments, `op` gets its offset k,
@@ -104,9 +118,8 @@ template <class Op> int testRow(const RowTargets& t, const RowFragments& f, cons
     return rowLoop(f, [&](int k, VF, VF, VF depth, VU draw, VU primitive, MF inRow) {
         const DF df;
         const DU du;
-        const MF pass = hn::And(
-            inRow, precedesLanes(depth, draw, primitive, hn::LoadU(df, t.keyDepth + k),
-                                 hn::LoadU(du, t.keyDraw + k), hn::LoadU(du, t.keyPrimitive + k)));
+        const MF pass = hn::And(inRow, keyOrder<false>(depth, draw, primitive, t.keyDepth + k,
+                                                       t.keyDraw + k, t.keyPrimitive + k));
         op(pass, k, depth, draw, primitive);
         return pass;
     });
@@ -198,12 +211,10 @@ int PeelRow(const PeelRowTargets& t, const RowFragments& f, std::uint32_t triang
     const DU du;
     const VU layer = hn::Set(du, triangle);
     return rowLoop(f, [&](int k, VF, VF, VF depth, VU draw, VU primitive, MF inRow) {
-        const MF behindPeeled =
-            precedesLanes(hn::LoadU(df, t.peeledDepth + k), hn::LoadU(du, t.peeledDraw + k),
-                          hn::LoadU(du, t.peeledPrimitive + k), depth, draw, primitive);
-        const MF beforeNearest =
-            precedesLanes(depth, draw, primitive, hn::LoadU(df, t.nearestDepth + k),
-                          hn::LoadU(du, t.nearestDraw + k), hn::LoadU(du, t.nearestPrimitive + k));
+        const MF behindPeeled = keyOrder<true>(depth, draw, primitive, t.peeledDepth + k,
+                                               t.peeledDraw + k, t.peeledPrimitive + k);
+        const MF beforeNearest = keyOrder<false>(depth, draw, primitive, t.nearestDepth + k,
+                                                 t.nearestDraw + k, t.nearestPrimitive + k);
         const MF pass = hn::And(inRow, hn::And(behindPeeled, beforeNearest));
         if (keep) {
             storeWhere(pass, depth, t.nearestDepth + k);
@@ -252,9 +263,8 @@ int NearestRow(const WboitRowTargets& t, const RowFragments& f, const WboitRowTr
     const DF df;
     const DU du;
     return rowLoop(f, [&](int k, VF l1, VF l2, VF depth, VU draw, VU primitive, MF inRow) {
-        const MF inFront =
-            precedesLanes(depth, draw, primitive, hn::LoadU(df, t.keyDepth + k),
-                          hn::LoadU(du, t.keyDraw + k), hn::LoadU(du, t.keyPrimitive + k));
+        const MF inFront = keyOrder<false>(depth, draw, primitive, t.keyDepth + k, t.keyDraw + k,
+                                           t.keyPrimitive + k);
         const MF pass = hn::And(inRow, hn::And(inFront, depth < hn::LoadU(df, nearestWindow + k)));
         storeWhere(pass, depth, nearestWindow + k);
         storeWhere(pass, viewDepths(tri, l1, l2), nearestView + k);
@@ -296,9 +306,8 @@ int wboitLoop(const WboitRowTargets& t, const RowFragments& f, const WboitRowTri
     const VF transmit = hn::Set(df, 1.0f - f.source.a);
     float* const accum[4] = {t.accumR, t.accumG, t.accumB, t.accumA};
     return rowLoop(f, [&](int k, VF l1, VF l2, VF depth, VU draw, VU primitive, MF inRow) {
-        const MF pass = hn::And(
-            inRow, precedesLanes(depth, draw, primitive, hn::LoadU(df, t.keyDepth + k),
-                                 hn::LoadU(du, t.keyDraw + k), hn::LoadU(du, t.keyPrimitive + k)));
+        const MF pass = hn::And(inRow, keyOrder<false>(depth, draw, primitive, t.keyDepth + k,
+                                                       t.keyDraw + k, t.keyPrimitive + k));
         VF z = viewDepths(tri, l1, l2);
         VF window = depth;
         if constexpr (kRelative) {
