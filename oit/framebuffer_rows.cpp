@@ -23,6 +23,10 @@ using VF = hn::Vec<DF>;
 using VU = hn::Vec<DU>;
 using MF = hn::Mask<DF>;
 
+// The per-pixel arrays are padded for one whole vector past their last pixel.
+static_assert(HWY_MAX_BYTES / sizeof(float) <= std::size_t(limits::kSimdPad),
+              "a vector of this target is longer than the arrays' padding (limits::kSimdPad)");
+
 // p[0 ... lanes) = v where `pass`, unchanged elsewhere. The row's lanes past its last fragment
 // fail, and the tile's pixels there belong to this thread: loading and storing them back is safe.
 inline void storeWhere(MF pass, VF v, float* p) {
@@ -116,8 +120,6 @@ template <class Op> int rowLoop(const RowFragments& f, const Op& op) {
 // then `op` on the lanes that pass.
 template <class Op> int testRow(const RowTargets& t, const RowFragments& f, const Op& op) {
     return rowLoop(f, [&](int k, VF, VF, VF depth, VU draw, VU primitive, MF inRow) {
-        const DF df;
-        const DU du;
         const MF pass = hn::And(inRow, keyOrder<false>(depth, draw, primitive, t.keyDepth + k,
                                                        t.keyDraw + k, t.keyPrimitive + k));
         op(pass, k, depth, draw, primitive);
@@ -207,7 +209,6 @@ int MultiplicativeRow(const RowTargets& t, const RowFragments& f) {
 // Depth peeling's pass (peel.cpp's PeelPassSink): peeled before the fragment, the fragment
 // before the candidate.
 int PeelRow(const PeelRowTargets& t, const RowFragments& f, std::uint32_t triangle, bool keep) {
-    const DF df;
     const DU du;
     const VU layer = hn::Set(du, triangle);
     return rowLoop(f, [&](int k, VF, VF, VF depth, VU draw, VU primitive, MF inRow) {
@@ -259,15 +260,17 @@ inline VF viewDepths(const WboitRowTriangle& tri, VF l1, VF l2) {
 // wboit-prepass's pre-pass (wboit.cpp's NearestTransparentSink), per lane: in front of the
 // opaque key and nearer than the nearest so far, it becomes the nearest (window and view depth).
 int NearestRow(const WboitRowTargets& t, const RowFragments& f, const WboitRowTriangle& tri,
-               float* nearestWindow, float* nearestView) {
+               bool keep) {
     const DF df;
-    const DU du;
     return rowLoop(f, [&](int k, VF l1, VF l2, VF depth, VU draw, VU primitive, MF inRow) {
         const MF inFront = keyOrder<false>(depth, draw, primitive, t.keyDepth + k, t.keyDraw + k,
                                            t.keyPrimitive + k);
-        const MF pass = hn::And(inRow, hn::And(inFront, depth < hn::LoadU(df, nearestWindow + k)));
-        storeWhere(pass, depth, nearestWindow + k);
-        storeWhere(pass, viewDepths(tri, l1, l2), nearestView + k);
+        const MF pass =
+            hn::And(inRow, hn::And(inFront, depth < hn::LoadU(df, t.nearestWindow + k)));
+        if (keep) {
+            storeWhere(pass, depth, t.nearestWindow + k);
+            storeWhere(pass, viewDepths(tri, l1, l2), t.nearestView + k);
+        }
         return pass;
     });
 }
@@ -295,7 +298,7 @@ void WboitResolveRow(const WboitRowTargets& t, float* r, float* g, float* b, flo
     }
 }
 
-// wboit.cpp's AccumulateSink::writeSpan, per lane: the barycentrics and depth, the test against
+// wboit.cpp's AccumulateSink::writeRow, per lane: the barycentrics and depth, the test against
 // the opaque key, the view depth (interpolateViewDepth), the weight, weightedAccumulate.
 template <WboitWeight W, bool kRelative>
 int wboitLoop(const WboitRowTargets& t, const RowFragments& f, const WboitRowTriangle& tri) {
@@ -373,9 +376,8 @@ int wboitRow(const WboitRowTargets& targets, const RowFragments& fragments,
 }
 
 int nearestRow(const WboitRowTargets& targets, const RowFragments& fragments,
-               const WboitRowTriangle& triangle, float* nearestWindow, float* nearestView) {
-    return HWY_DYNAMIC_DISPATCH(NearestRow)(targets, fragments, triangle, nearestWindow,
-                                            nearestView);
+               const WboitRowTriangle& triangle, bool keep) {
+    return HWY_DYNAMIC_DISPATCH(NearestRow)(targets, fragments, triangle, keep);
 }
 
 void wboitResolveRow(const WboitRowTargets& targets, float* r, float* g, float* b, float* a,
@@ -383,26 +385,38 @@ void wboitResolveRow(const WboitRowTargets& targets, float* r, float* g, float* 
     HWY_DYNAMIC_DISPATCH(WboitResolveRow)(targets, r, g, b, a, n);
 }
 
+namespace {
+std::int64_t pinned = 0;  // the target useSimdTarget pinned; 0: Highway's own choice
+}  // namespace
+
 std::vector<std::string> simdTargets() {
+    hwy::SetSupportedTargetsForTest(0);  // every target, whatever is pinned
     std::vector<std::string> names;
     for (const std::int64_t t : hwy::SupportedAndGeneratedTargets())
         names.emplace_back(hwy::TargetName(t));
+    hwy::SetSupportedTargetsForTest(pinned);
     return names;
 }
 
 // Highway numbers its targets best first: the lowest bit is the best.
 std::string simdTarget() {
-    return simdTargets().front();
+    return pinned != 0 ? hwy::TargetName(pinned) : simdTargets().front();
 }
 
+// Highway's test hook is the way it offers to pin a target; the benchmark (peer_workloads
+// --simd) uses it too, to time a level. An unknown name leaves the target as it was.
 void useSimdTarget(const std::string& name) {
-    std::int64_t chosen = 0;  // 0: Highway's own choice again
+    std::int64_t chosen = 0;
     if (!name.empty()) {
         hwy::SetSupportedTargetsForTest(0);
         for (const std::int64_t t : hwy::SupportedAndGeneratedTargets())
             if (name == hwy::TargetName(t)) chosen = t;
-        if (chosen == 0) throw std::invalid_argument("unknown SIMD target '" + name + "'");
+        if (chosen == 0) {
+            hwy::SetSupportedTargetsForTest(pinned);
+            throw std::invalid_argument("unknown SIMD target '" + name + "'");
+        }
     }
+    pinned = chosen;
     hwy::SetSupportedTargetsForTest(chosen);
     hwy::GetChosenTarget().Update(hwy::SupportedTargets());
 }

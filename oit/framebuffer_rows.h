@@ -75,7 +75,7 @@ struct WboitRowTargets {
     const std::uint32_t *keyDraw, *keyPrimitive;
     float *accumR, *accumG, *accumB, *accumA, *revealage;
     std::uint32_t* transparentCount;
-    const float *nearestWindow, *nearestView;
+    float *nearestWindow, *nearestView;
 };
 
 // What the weights read of the triangle (perspectiveWeights, interpolateViewDepth).
@@ -89,22 +89,24 @@ struct WboitRowTriangle {
 int wboitRow(const WboitRowTargets& targets, const RowFragments& fragments,
              const WboitRowTriangle& triangle, WboitWeight weight, bool relative);
 
-// wboit-prepass's pre-pass: a fragment in front of the opaque key and nearer than
-// nearestWindow becomes the nearest (its window depth and view depth). The accumulation's
-// pointers of `targets` are not used. Returns how many passed.
+// wboit-prepass's pre-pass: the tests of a fragment in front of the opaque key and nearer than
+// targets.nearestWindow; with `keep`, one that passes becomes the nearest (its window and view
+// depth). The accumulation's pointers of `targets` are not used. Returns how many passed.
 int nearestRow(const WboitRowTargets& targets, const RowFragments& fragments,
-               const WboitRowTriangle& triangle, float* nearestWindow, float* nearestView);
+               const WboitRowTriangle& triangle, bool keep);
 
 // WBOIT's resolve of pixels 0 ... n - 1: colour = compositing::weightedResolve(accum,
 // revealage, colour), the colour's channels in place.
 void wboitResolveRow(const WboitRowTargets& targets, float* r, float* g, float* b, float* a, int n);
 
 // Highway's names of the targets the kernels were compiled for that this CPU runs, best first,
-// and the one in use.
+// and the one in use (the pinned one, else the best).
 std::vector<std::string> simdTargets();
 std::string simdTarget();
-// Uses target `name` (one of simdTargets()) from now on, or the best again for "". Throws
-// std::invalid_argument for another name. For the tests that compare the targets' bits.
+// Pins target `name` (one of simdTargets()) from now on, or lets Highway choose the best again
+// for "". Throws std::invalid_argument for another name, leaving the target as it was. Not to
+// be called while a frame renders: the choice is global. For the tests that compare the
+// targets' bits, and the benchmark that times one.
 void useSimdTarget(const std::string& name);
 
 }  // namespace oitref

@@ -37,19 +37,14 @@ struct NearestTransparentSink {
         weighted.nearestView[i] = f.viewDepth();
         return true;
     }
-    // A row of a uniform triangle in the row kernel (nearestRow).
+    // A row of a uniform triangle: both tests, and the nearest's depths, in the row kernel
+    // (nearestRow); an opaque row is tested and not kept, as write() does.
     RowCounts writeRow(const UniformSpan& span) {
-        const int i = span.local + span.lo;
-        if (span.shaded.opaque()) {
-            return {
-                blendRow(RowOp::Count, targets.row(i), rowFragments(span, glm::vec4(0.0f), false)),
-                0};
-        }
-        const int passed =
-            nearestRow(weighted.row(targets, i), rowFragments(span, glm::vec4(0.0f), false),
-                       rowTriangle(span.triangle), weighted.nearestWindow.data() + i,
-                       weighted.nearestView.data() + i);
-        return {passed, passed};
+        const bool keep = !span.shaded.opaque();
+        const int passed = nearestRow(weighted.row(targets, span.local + span.lo),
+                                      rowFragments(span, glm::vec4(0.0f), false),
+                                      rowTriangle(span.triangle), keep);
+        return {passed, keep ? passed : 0};
     }
 };
 

@@ -224,11 +224,10 @@ void writeRuns(Sink& sink, UniformSpan& span, int lo, int hi, std::uint64_t& pas
 
 template <bool kAttributes, class M, class Sink>
 void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeometry& frame,
-                       const TileRect& rect, int rowBegin, int rowEnd, Sink& sink,
-                       RasterCounters& totals) {
+                       const TileRect& rect, Sink& sink, RasterCounters& totals) {
     const SetupTriangle& t = frame.triangles[index];
     const int x0 = std::max(rect.x0, t.minX), x1 = std::min(rect.x1 - 1, t.maxX);
-    const int y0 = std::max(rowBegin, t.minY), y1 = std::min(rowEnd - 1, t.maxY);
+    const int y0 = std::max(rect.y0, t.minY), y1 = std::min(rect.y1 - 1, t.maxY);
     if (x0 > x1 || y0 > y1) return;
 
     const std::int64_t s = limits::kSubPixelScale;
@@ -333,30 +332,23 @@ void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeomet
     totals.stored += stored;
 }
 
-// Rasterizes the rows [rowBegin, rowEnd) of triangle i inside `rect` into `sink`.
-template <class Sink>
-void rasterizeRows(const FrameGeometry& frame, std::uint32_t i, const TileRect& rect, int rowBegin,
-                   int rowEnd, Sink& sink, RasterCounters& counters) {
-    std::visit(
-        [&](const auto& material) {
-            if (!sink.accepts(opacityOf(material))) return;
-            if (readsAttributes(material))
-                rasterizeTriangle<true>(i, material, frame, rect, rowBegin, rowEnd, sink, counters);
-            else
-                rasterizeTriangle<false>(i, material, frame, rect, rowBegin, rowEnd, sink,
-                                         counters);
-        },
-        frame.materials[frame.triangles[i].materialIndex]);
-}
-
 }  // namespace detail
 
 // Rasterizes the triangles `indices` of `frame` inside `rect` into `sink`.
 template <class Sink>
 void rasterizeTile(const FrameGeometry& frame, std::span<const std::uint32_t> indices,
                    const TileRect& rect, Sink& sink, RasterCounters& counters) {
-    for (const std::uint32_t i : indices)
-        detail::rasterizeRows(frame, i, rect, rect.y0, rect.y1, sink, counters);
+    for (const std::uint32_t i : indices) {
+        std::visit(
+            [&](const auto& material) {
+                if (!sink.accepts(opacityOf(material))) return;
+                if (readsAttributes(material))
+                    detail::rasterizeTriangle<true>(i, material, frame, rect, sink, counters);
+                else
+                    detail::rasterizeTriangle<false>(i, material, frame, rect, sink, counters);
+            },
+            frame.materials[frame.triangles[i].materialIndex]);
+    }
 }
 
 }  // namespace oitref

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -64,7 +65,7 @@ Row randomRow(std::mt19937& rng) {
         row.b[i] = pick(rng, {-0.0f, 0.75f}, 0.0f, 1.0f);
         row.a[i] = pick(rng, {0.0f, 1.0f}, 0.0f, 1.0f);
         row.count[i] = index(rng);
-        row.keyDepth[i] = pick(rng, {0.5f, inf, -inf, nan, 0.25f}, 0.0f, 1.0f);
+        row.keyDepth[i] = pick(rng, {0.5f, inf, -inf, nan, 0.25f, 0.0f, -0.0f}, 0.0f, 1.0f);
         row.keyDraw[i] = index(rng) == 0 ? 0xFFFFFFFFu : index(rng);
         row.keyPrimitive[i] = index(rng) == 0 ? 0xFFFFFFFFu : index(rng);
     }
@@ -105,7 +106,9 @@ void oracle(RowOp op, Row& row, int i, const RowFragments& f, int k) {
 TEST(FramebufferRows, EveryTargetGivesTheScalarBits) {
     const TargetGuard guard;
     const std::vector<std::string> targets = simdTargets();
-    ASSERT_FALSE(targets.empty());
+    // Every x86-64 CPU runs at least the scalar fallback and SSSE3: more than one level compares.
+    ASSERT_GE(targets.size(), 2u);
+    for (const std::string& t : targets) std::printf("SIMD target %s\n", t.c_str());
     const float inf = std::numeric_limits<float>::infinity(),
                 nan = std::numeric_limits<float>::quiet_NaN();
     const RowOp ops[] = {RowOp::Count, RowOp::Opaque, RowOp::Over, RowOp::Additive,
@@ -131,7 +134,7 @@ TEST(FramebufferRows, EveryTargetGivesTheScalarBits) {
                              std::floor(edge(rng)),
                              flat ? 0.0 : std::floor(step(rng)),
                              1.0f / static_cast<float>(area),
-                             pick(rng, {0.0f, 1.0f, nan}, 0.0f, 1.0f),
+                             pick(rng, {0.0f, -0.0f, 1.0f, nan}, 0.0f, 1.0f),
                              pick(rng, {0.0f, inf}, -1.0f, 1.0f),
                              pick(rng, {0.0f, -inf}, -1.0f, 1.0f)};
         RowFragments f{plane,
@@ -277,10 +280,20 @@ TEST(FramebufferRows, WboitResolveGivesTheScalarBits) {
     }
 }
 
-TEST(FramebufferRows, UnknownTargetIsRefused) {
+// Pinning a target uses it, an unknown name leaves the pin as it was, and "" lets Highway choose
+// the best again.
+TEST(FramebufferRows, TargetsArePinnedAndUnknownOnesRefused) {
     const TargetGuard guard;
+    const std::vector<std::string> targets = simdTargets();
+    const std::string best = simdTarget();
+    EXPECT_EQ(best, targets.front());
+    useSimdTarget(targets.back());
+    EXPECT_EQ(simdTarget(), targets.back());
+    EXPECT_EQ(simdTargets(), targets) << "the list does not depend on the pin";
     EXPECT_THROW(useSimdTarget("AVX9"), std::invalid_argument);
-    EXPECT_EQ(simdTarget(), simdTargets().front());
+    EXPECT_EQ(simdTarget(), targets.back());
+    useSimdTarget("");
+    EXPECT_EQ(simdTarget(), best);
 }
 
 bool sameBits(const Image& a, const Image& b) {

@@ -246,17 +246,15 @@ Workload wboit(std::shared_ptr<Objects> o, bool prepass) {
     const GLuint result = makeTexture(GL_RGBA32F, o->width, o->height);
     const GLuint nearView = makeTexture(GL_R32F, o->width, o->height);
     const GLuint nearDepth = makeTexture(GL_DEPTH_COMPONENT32F, o->width, o->height);
-    // The accumulation tests against the opaque depth (here: cleared, no opaque surface); with
-    // the pre-pass there is no opaque surface to test against either, and it reads the nearest
-    // view depth as a texture.
-    const GLuint accumFbo = makeFramebuffer(accum, revealage, prepass ? 0 : depth);
+    // The accumulation tests against the opaque depth (here: cleared, no opaque surface), as
+    // oitref's does, with or without the pre-pass, which it reads as a texture.
+    const GLuint accumFbo = makeFramebuffer(accum, revealage, depth);
     const GLuint nearFbo = makeFramebuffer(nearView, 0, nearDepth);
     const GLuint resultFbo = makeFramebuffer(result, 0, 0);
     const std::string accumulate =
         std::string("layout(location = 0) out vec4 accum;\n"
-                    "layout(location = 1) out vec4 revealage;\n"
-                    "layout(binding = 0) uniform sampler2D nearViewTexture;\n") +
-        kWeight +
+                    "layout(location = 1) out vec4 revealage;\n") +
+        (prepass ? "layout(binding = 0) uniform sampler2D nearViewTexture;\n" : "") + kWeight +
         (prepass ? "void main() {\n"
                    "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
                    "    float z = vViewDepth - texelFetch(nearViewTexture, p, 0).r;\n"
@@ -293,14 +291,10 @@ Workload wboit(std::shared_ptr<Objects> o, bool prepass) {
         glBindFramebuffer(GL_FRAMEBUFFER, accumFbo);
         glClearNamedFramebufferfv(accumFbo, GL_COLOR, 0, kZero);
         glClearNamedFramebufferfv(accumFbo, GL_COLOR, 1, kOne);
-        if (prepass) {
-            glDisable(GL_DEPTH_TEST);
-            glBindTextureUnit(0, nearView);
-        } else {
-            clearDepth(accumFbo);
-            glEnable(GL_DEPTH_TEST);
-            glDepthFunc(GL_LESS);
-        }
+        if (prepass) glBindTextureUnit(0, nearView);
+        clearDepth(accumFbo);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
         glDepthMask(GL_FALSE);
         glEnable(GL_BLEND);
         glBlendFunci(0, GL_ONE, GL_ONE);
@@ -315,6 +309,9 @@ Workload wboit(std::shared_ptr<Objects> o, bool prepass) {
         glBindTextureUnit(1, revealage);
         glUseProgram(resolveProgram);
         o->drawFullScreen();
+        // The next frame renders into these: no texture unit may still sample them.
+        glBindTextureUnit(0, 0);
+        glBindTextureUnit(1, 0);
     };
     return w;
 }
