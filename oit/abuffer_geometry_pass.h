@@ -109,29 +109,19 @@ template <ABufferVariant V, bool kContended> struct GeometrySink {
     template <class F> bool write(int local, const DepthKey& depthKey, const F& f) {
         const std::size_t slot = ABufferStorage::slot(tile, localBase + local);
         const FragmentKey key = fragmentKey(depthKey.depth, f.triangle);
-        if (key >= loadKey<kContended>(storage.cullKey(slot))) {
-            ++counters.zCulled;
-            return false;
-        }
+        if (culled(slot, key)) return false;
+        if (f.opaque()) return writeOpaque(slot, key, f.surface, f.input.worldPosition, f.triangle);
+        if (f.uniformSurface) return place(slot, key, uniformRecord(f.triangle, f.surface.alpha));
         // Float by float: the material wrote the surface as scalars, and the 16-byte loads of a
         // struct copy could not take them from the store buffer, so each waited for the record
         // stores ahead of it to reach the cache (stage 1 129 -> 99 ms on planes-16).
         static_assert(sizeof(Surface) == 12 * sizeof(float));
         const float* from = &f.surface.baseColor.x;
-        if (f.opaque())
-            return writeOpaque(slot, key, [&f, from](StoredSurface& s) {
-                float* to = &s.surface.baseColor.x;
-#pragma GCC unroll 12
-                for (int k = 0; k < 12; ++k) to[k] = from[k];
-                s.position = f.input.worldPosition;
-                s.triangle = f.triangle;
-            });
         const ABufferView& view = storage;
         const auto record = [&f, from, view](std::uint32_t r) {
             RecordHead& head = view.record(r);
             head.triangle = f.triangle;
             head.alpha = f.surface.alpha;
-            if (f.uniformSurface) return;
             // The Surface without its alpha (floats 0-2 and 4-11), then the position.
             float* to = &view.recordSurface(r).baseColor.x;
 #pragma GCC unroll 3
@@ -140,6 +130,68 @@ template <ABufferVariant V, bool kContended> struct GeometrySink {
             for (int k = 4; k < 12; ++k) to[k - 1] = from[k];
             view.recordSurface(r).position = f.input.worldPosition;
         };
+        const bool stored = place(slot, key, record);
+        counters.surfacesStored += stored ? 1 : 0;
+        return stored;
+    }
+
+    // A row of a uniform triangle's fragments, untested (the rasterizer's RowSink): test()'s
+    // and write()'s work for each, in one loop, with what is the same over the row (its
+    // opacity, its records' fill, where its pixels' state lies) decided once. The depths come
+    // first, in a loop the compiler vectorizes (RowPlane: the bits of the scalar path); the
+    // insertion into a linked list is a fragment's own. Only where one thread owns the tile.
+    RowCounts writeRow(const UniformSpan& span) requires(!kContended) {
+        const RowPlane& plane = span.plane;
+        float depth[limits::kTileSize];
+        for (int k = span.lo; k <= span.hi; ++k) depth[k] = plane.depth(plane.l1(k), plane.l2(k));
+        const Surface& surface = span.surface;
+        const std::uint32_t triangle = span.index;
+        // What the rasterizer gives a uniform surface's fragment: no position.
+        const glm::vec3 position = FragmentInput{}.worldPosition;
+        const auto record = uniformRecord(triangle, surface.alpha);
+        const bool opaque = surface.alpha >= 1.0f;
+        const std::size_t first = ABufferStorage::slot(tile, localBase + span.local);
+        RowCounts counts{0, 0};
+        for (int k = span.lo; k <= span.hi; ++k) {
+            const std::size_t slot = first + std::size_t(k);
+            const FragmentKey stored = storage.cullKey(slot);
+            if (depthBits(depth[k]) > std::uint32_t(stored >> 32)) continue;  // test()
+            ++counts.passed;
+            const FragmentKey key = fragmentKey(depth[k], triangle);
+            if (key >= stored) {
+                ++counters.zCulled;
+                continue;
+            }
+            counts.stored += (opaque ? writeOpaque(slot, key, surface, position, triangle)
+                                     : place(slot, key, record))
+                                 ? 1
+                                 : 0;
+        }
+        return counts;
+    }
+
+private:
+    // write()'s test of the whole key against the cull key (test() compared depths only).
+    bool culled(std::size_t slot, FragmentKey key) {
+        if (key < loadKey<kContended>(storage.cullKey(slot))) return false;
+        ++counters.zCulled;
+        return true;
+    }
+
+    // The record of a fragment whose surface is uniform over its triangle: its head alone.
+    auto uniformRecord(std::uint32_t triangle, float alpha) const {
+        const ABufferView& view = storage;
+        return [view, triangle, alpha](std::uint32_t r) {
+            RecordHead& head = view.record(r);
+            head.triangle = triangle;
+            head.alpha = alpha;
+        };
+    }
+
+    // Links the fragment `key` into the pixel's list by the variant's insertion, `record(r)`
+    // filling its record; true when it was stored.
+    template <class Record>
+    [[gnu::always_inline]] bool place(std::size_t slot, FragmentKey key, const Record& record) {
         InsertResult r;
         if constexpr (V.insertion == ListInsertion::PushFront) {
             r = pushFront<kContended>(storage, storage.head(slot, 0), key, record, cursor);
@@ -147,7 +199,7 @@ template <ABufferVariant V, bool kContended> struct GeometrySink {
             r = insertWithTail<kContended>(storage, storage.head(slot, 0), storage.tail(slot), key,
                                            record, cursor, insert);
         } else if constexpr (V.insertion == ListInsertion::LockFree) {
-            const int list = V.lists == 2 ? listOf(f.triangle) : 0;
+            const int list = V.lists == 2 ? listOf(std::uint32_t(key)) : 0;
             r = insertSorted<kContended, V.earlyTermination>(storage, storage.head(slot, list), key,
                                                              record, cursor, saturation, insert);
         } else if constexpr (kContended) {
@@ -160,7 +212,6 @@ template <ABufferVariant V, bool kContended> struct GeometrySink {
         }
         switch (r) {
         case InsertResult::Stored:
-            counters.surfacesStored += f.uniformSurface ? 0 : 1;
             if constexpr (kContended)
                 std::atomic_ref(storage.listLength(slot)).fetch_add(1, std::memory_order_relaxed);
             else
@@ -177,13 +228,21 @@ template <ABufferVariant V, bool kContended> struct GeometrySink {
         return false;
     }
 
-    // The G-buffer: depth test and write. In the contended mode the key and the surface must
-    // change together, under the pixel's lock.
-    template <class Fill> bool writeOpaque(std::size_t slot, FragmentKey key, const Fill& fill) {
+    // The G-buffer: depth test and write of the surface (copied float by float, as write()'s
+    // records are). In the contended mode the key and the surface must change together, under
+    // the pixel's lock.
+    bool writeOpaque(std::size_t slot, FragmentKey key, const Surface& surface,
+                     const glm::vec3& position, std::uint32_t triangle) {
         const auto update = [&] {
             if (key >= storage.opaqueKey(slot)) return false;
             storage.opaqueKey(slot) = key;
-            fill(storage.opaqueSurface(slot));
+            StoredSurface& s = storage.opaqueSurface(slot);
+            const float* from = &surface.baseColor.x;
+            float* to = &s.surface.baseColor.x;
+#pragma GCC unroll 12
+            for (int k = 0; k < 12; ++k) to[k] = from[k];
+            s.position = position;
+            s.triangle = triangle;
             lowerKey<kContended>(storage.cullKey(slot), key);
             return true;
         };

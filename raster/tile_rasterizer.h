@@ -119,6 +119,7 @@ template <class M> struct Fragment {
 struct UniformSpan {
     const SetupTriangle& triangle;
     std::uint32_t index;  // of the triangle in FrameGeometry::triangles
+    const Surface& surface;  // the material's, before lighting: for a sink that shades later
     const ShadedFragment& shaded;
     std::uint32_t drawIndex, primitiveIndex;
     int local, lo, hi;
@@ -258,8 +259,8 @@ void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeomet
     ShadedFragment uniformShaded;
     if constexpr (kSpans) uniformShaded = uniformShading(material, t, frame);
     const bool spans = kSpans && !uniformShaded.discarded;
-    UniformSpan span{t,  index, uniformShaded, t.drawIndex, t.primitiveIndex, 0, 0, -1, depth, l1,
-                     l2, {}};
+    UniformSpan span{t,     index, uniform, uniformShaded, t.drawIndex, t.primitiveIndex, 0, 0, -1,
+                     depth, l1,    l2,      {}};
     RowPlane& plane = span.plane;
     plane.s1 = double(stepX[1]);
     plane.s2 = double(stepX[2]);

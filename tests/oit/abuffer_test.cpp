@@ -7,12 +7,14 @@
 #include "scenes/scene_loader.h"
 
 #include "tests/support/loaded_scene.h"
+#include "tests/support/uniform_scenes.h"
 
 #include <gtest/gtest.h>
 
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -238,6 +240,71 @@ TEST(ABufferPool, BudgetBelowThePerPixelBuffersIsRejected) {
     const Frame f("planes:width=512,height=512");
     EXPECT_THROW(renderWith(f, "presort-lf", {0, ExecutionMode::TileParallel, o}),
                  std::invalid_argument);
+}
+
+// The geometry pass's row path (GeometrySink::writeRow, taken for uniform surfaces) against its
+// per-fragment path: every variant, on the row tests' scenes, with early termination that
+// saturates, a post-sort array that drops, and a pool that overflows, with 0 and 2 threads. Same
+// images and counters; only what depends on the records' layout differs (a per-fragment surface is
+// stored whole).
+TEST(ABufferRows, EveryVariantGivesThePerFragmentBitsAndCounters) {
+    const auto render = [](const FrameInput& in, const glm::vec4& background, const char* id,
+                           const RenderOptions& options) {
+        RenderResult r;
+        Renderer renderer(options);
+        r.stats = renderer.render(in, background, id, r.image);
+        return r;
+    };
+    std::vector<std::pair<const char*, StrategyOptions>> cases;
+    for (const char* id :
+         {"ppll-postsort", "ppll-postmerge16", "presort-lf", "presort-lf*", "presort-lf-merge2",
+          "presort-lf-merge2*", "presort-lf-bp", "presort-cs", "presort-cs*"})
+        cases.emplace_back(id, StrategyOptions{});
+    cases.emplace_back("presort-lf*", StrategyOptions{{"saturation", "0.6"}});
+    cases.emplace_back("presort-cs*", StrategyOptions{{"saturation", "0.6"}});
+    cases.emplace_back("ppll-postsort", StrategyOptions{{"postsort-array", "16"}});
+    std::vector<Scene> scenes = test::uniformScenes();
+    // 40 layers, the farthest opaque, and a pool of a few pages: a block needs 40.
+    scenes.push_back(loadScene("planes:n=40,width=64,height=48,order=f2b"));
+    std::get<UnlitMaterial>(scenes.back().materials.back()).alpha.value = 1.0f;
+    const std::vector<std::pair<const char*, StrategyOptions>> deepCases = {
+        {"presort-lf", {{"abuffer-mb", "0.6"}}}, {"ppll-postsort", {{"abuffer-mb", "0.6"}}}};
+    const std::set<std::string> layoutCounters = {"surfaces_stored", "pool_bytes_written",
+                                                  "stage1_ms", "stage2_ms"};
+    bool saturated = false, dropped = false, overflowed = false;
+    for (const Scene& scene : scenes) {
+        const std::vector<Draw> draws = scene.draws();
+        const FrameInput in = frameInput(scene, 0, draws);
+        const Scene reference = test::perFragment(scene);
+        const std::vector<Draw> referenceDraws = reference.draws();
+        const FrameInput referenceIn = frameInput(reference, 0, referenceDraws);
+        std::vector<std::pair<const char*, StrategyOptions>> sceneCases = cases;
+        if (&scene == &scenes.back())
+            sceneCases.insert(sceneCases.end(), deepCases.begin(), deepCases.end());
+        for (const auto& [id, options] : sceneCases)
+            for (const int threads : {0, 2}) {
+                const RenderOptions o{threads, ExecutionMode::TileParallel, options};
+                const RenderResult expected = render(referenceIn, scene.background, id, o);
+                const RenderResult got = render(in, scene.background, id, o);
+                const std::string what = scene.name + " " + id + " " + std::to_string(threads);
+                EXPECT_TRUE(bitIdentical(got.image, expected.image)) << what;
+                EXPECT_EQ(got.stats.raster.depthPassed, expected.stats.raster.depthPassed) << what;
+                EXPECT_EQ(got.stats.raster.stored, expected.stats.raster.stored) << what;
+                const auto& want = expected.stats.report.counters;
+                ASSERT_EQ(got.stats.report.counters.size(), want.size()) << what;
+                for (std::size_t i = 0; i < want.size(); ++i) {
+                    if (!layoutCounters.contains(want[i].first)) {
+                        EXPECT_EQ(got.stats.report.counters[i], want[i]) << what;
+                    }
+                }
+                EXPECT_GT(expected.stats.report.counter("surfaces_stored"), 0) << what;
+                EXPECT_EQ(got.stats.report.counter("surfaces_stored"), 0) << what;
+                saturated |= expected.stats.report.counter("rejected_saturation") > 0;
+                dropped |= expected.stats.report.counter("postsort_array_dropped") > 0;
+                overflowed |= expected.stats.report.counter("dropped_overflow") > 0;
+            }
+    }
+    EXPECT_TRUE(saturated && dropped && overflowed) << saturated << dropped << overflowed;
 }
 
 // Several threads insert into the same pixels at once; after resolve every exact variant gives

@@ -10,7 +10,7 @@
 #include "raster/depth_order.h"
 #include "raster/limits.h"
 #include "scenes/scene_loader.h"
-#include "shading/alpha_program.h"
+#include "tests/support/uniform_scenes.h"
 
 #include <gtest/gtest.h>
 
@@ -303,43 +303,13 @@ bool sameBits(const Image& a, const Image& b) {
            a.transparentCount == b.transparentCount;
 }
 
-// Unlit scenes (one colour per triangle: the row kernels' case) with opaque and transparent
-// triangles: a soup with every third material made opaque, and planes all at one depth, where
-// every test is decided by the draw index.
-std::vector<Scene> uniformScenes() {
-    std::vector<Scene> scenes;
-    Scene soup = loadScene("soup:count=1500,seed=5,width=160,height=120");
-    for (std::size_t i = 0; i < soup.materials.size(); i += 3)
-        std::get<UnlitMaterial>(soup.materials[i]).alpha.value = 1.0f;
-    scenes.push_back(std::move(soup));
-    Scene ties = loadScene("planes:n=12,width=96,height=80");
-    for (Mesh& m : ties.meshes)
-        for (glm::vec3& p : m.positions) p.z = 0.0f;
-    for (std::size_t i = 0; i < ties.materials.size(); i += 4)
-        std::get<UnlitMaterial>(ties.materials[i]).alpha.value = 1.0f;
-    scenes.push_back(std::move(ties));
-    return scenes;
-}
-
-// The same scene with every material's alpha a ScreenLens program whose lens covers no pixel
-// centre: the same alpha at every fragment, but a program that reads the fragment's pixel, so
-// the rasterizer takes the per-fragment path (test() and write() per fragment, no row kernel).
-Scene perFragment(Scene scene) {
-    for (Material& m : scene.materials) {
-        AlphaProgram& alpha = std::get<UnlitMaterial>(m).alpha;
-        alpha.kind = AlphaProgram::Kind::ScreenLens;
-        alpha.lensRadius = 0.0f;
-    }
-    return scene;
-}
-
 TEST(FramebufferRows, ImagesAreThePerFragmentBitsAtEveryTargetAndThreadCount) {
     const TargetGuard guard;
     const std::vector<std::string> targets = simdTargets();
-    for (const Scene& scene : uniformScenes()) {
+    for (const Scene& scene : test::uniformScenes()) {
         const std::vector<Draw> draws = scene.draws();
         const FrameInput in = frameInput(scene, 0, draws);
-        const Scene reference = perFragment(scene);
+        const Scene reference = test::perFragment(scene);
         const std::vector<Draw> referenceDraws = reference.draws();
         const FrameInput referenceIn = frameInput(reference, 0, referenceDraws);
         // Every strategy with a row kernel, WBOIT with each weight and with the pre-pass.
