@@ -14,8 +14,10 @@ Guarantee peelingGuarantee(const StrategyOptions& options) {
 
 void MultiPassStrategy::beginFrame(const FrameSettings& settings) {
     TileTargetsStrategy::beginFrame(settings);
-    passes_.assign(std::size_t(TileGrid::forViewport(settings.width, settings.height).tileCount()),
-                   0);
+    const std::size_t tiles =
+        std::size_t(TileGrid::forViewport(settings.width, settings.height).tileCount());
+    passes_.assign(tiles, 0);
+    culled_.assign(tiles, 0);
 }
 
 StrategyReport MultiPassStrategy::report() const {
@@ -26,7 +28,11 @@ StrategyReport MultiPassStrategy::report() const {
     StrategyReport r;
     r.counters = {{"transparent_passes_frame", most},
                   {"transparent_passes_tile_mean", mean},
-                  {"peel_layers_limit", double(layers_)}};
+                  {"peel_layers_limit", double(layers_)},
+                  // Triangles a pass skipped whole in a tile, summed over the passes and tiles:
+                  // their fragments were not generated.
+                  {"triangles_tile_culled",
+                   double(std::accumulate(culled_.begin(), culled_.end(), std::uint64_t{0}))}};
     return r;
 }
 

@@ -4,6 +4,7 @@
 #include "framebuffer_blend.h"
 #include "tolerance.h"
 
+#include <cstdint>
 #include <vector>
 
 namespace oitref {
@@ -34,13 +35,19 @@ public:
     StrategyReport report() const override;
 
 protected:
-    // Records that tile `tile` ran `passes` transparent geometry passes.
-    void countPasses(int tile, int passes) const { passes_[std::size_t(tile)] = passes; }
+    // Records that tile `tile` ran `passes` transparent geometry passes, and that the tile's
+    // hierarchical depth test culled `culled` triangles over them.
+    void countPasses(int tile, int passes, std::uint64_t culled = 0) const {
+        passes_[std::size_t(tile)] = passes;
+        culled_[std::size_t(tile)] = culled;
+    }
 
     int layers_;  // --peel-layers
 
 private:
-    mutable std::vector<int> passes_;  // one per tile, written by the tile's own thread
+    // One per tile, written by the tile's own thread.
+    mutable std::vector<int> passes_;
+    mutable std::vector<std::uint64_t> culled_;
 };
 
 }  // namespace oitref

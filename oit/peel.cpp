@@ -8,12 +8,32 @@ namespace oitref {
 
 namespace {
 
+// How far above its vertices' largest window depth a fragment's can lie: RowPlane's
+// z0 + l1 dz1 + l2 dz2 rounds the barycentrics (their conversion to float and the product
+// with the rounded inverse area, 3 ulp each) and each product and sum once, under
+// 12 * 2^-24 ~ 7.2e-7 for depths and barycentrics in [0, 1]; 4e-6 leaves room.
+constexpr float kDepthSlack = 4e-6f;
+
 // One peeling pass: the nearest transparent fragment behind the peeled layer and in front of
 // the opaque surface (the two depth tests of Listing 2.1).
 struct PeelPassSink {
     PeelTargets& peel;
+    // The nearest layer the pass before peeled at a pixel where it found one (-inf before the
+    // first pass): the other pixels have nothing left to peel, no fragment passes there.
+    float peeledMin;
+    std::uint64_t culled = 0;  // triangles culled()
 
     bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
+    // The tile's hierarchical depth test: a triangle whose every vertex lies in front of
+    // peeledMin has all its fragments in front of every pixel's peeled layer (its depths
+    // interpolate its vertices' within kDepthSlack), so none passes the first test.
+    bool culls(const SetupTriangle& t) {
+        const auto inFront = [&](float z) { return z + kDepthSlack < peeledMin; };
+        const bool all =
+            inFront(t.windowDepth[0]) && inFront(t.windowDepth[1]) && inFront(t.windowDepth[2]);
+        culled += all ? 1 : 0;
+        return all;
+    }
     bool test(int i, const DepthKey& key) const {
         // Both tests, without a branch between them: the row loop stays straight-line code.
         return (int(precedesWithoutBranches(peel.peeled[i], key)) &
@@ -68,22 +88,27 @@ void DepthPeelingStrategy::renderTile(TileWork& work, Image& out) const {
     peel.peeled.fill(DepthKey::nearest());
     peel.front.fill(glm::vec4(0.0f));
     int passes = 0;
+    std::uint64_t culled = 0;
+    float peeledMin = DepthKey::nearest().depth;
     for (bool found = true; found && (layers_ == 0 || passes < layers_);) {
         peel.nearest = targets.opaque;
-        PeelPassSink sink{peel};
+        PeelPassSink sink{peel, peeledMin};
         work.rasterize(sink);
+        culled += sink.culled;
         ++passes;
         found = false;
+        peeledMin = DepthKey::farthest().depth;
         LayerColor layerColor(*work.frame);
         for (int i = 0; i < PeelTargets::kPixels; ++i) {
             if (!precedes(peel.nearest[i], targets.opaque[i])) continue;  // nothing left here
             peel.front[i] = compositing::under(peel.front[i], layerColor(peel, i));
             peel.peeled[i] = peel.nearest[i];
+            peeledMin = std::min(peeledMin, peel.nearest.depths()[i]);
             ++targets.transparentCount[i];
             found = true;
         }
     }
-    countPasses(work.tileIndex, passes);
+    countPasses(work.tileIndex, passes, culled);
     for (int i = 0; i < PeelTargets::kPixels; ++i)
         targets.color.set(i, compositing::under(peel.front[i], targets.color.get(i)));
     targets.store(work.rect, out);

@@ -25,6 +25,11 @@
 // which takes all the covered fragments of a row of such a triangle, untested: the sink runs
 // the depth tests and the writes of the row together, in SIMD (oit/framebuffer_rows.h), with
 // the bits and counts of test() and write() per fragment, computing the depths from span.plane.
+// And a sink may provide
+//   bool culls(const SetupTriangle& t);          // true: no fragment of t passes test() here
+// the tile's hierarchical depth test, as a GPU's Hi-Z culls a triangle against a tile's depth
+// bounds before it rasterizes: a triangle it culls is skipped whole, and its fragments are not
+// generated (nor counted).
 #pragma once
 
 #include "binner.h"
@@ -118,7 +123,7 @@ template <class M> struct Fragment {
 // not filled for it.
 struct UniformSpan {
     const SetupTriangle& triangle;
-    std::uint32_t index;  // of the triangle in FrameGeometry::triangles
+    std::uint32_t index;     // of the triangle in FrameGeometry::triangles
     const Surface& surface;  // the material's, before lighting: for a sink that shades later
     const ShadedFragment& shaded;
     std::uint32_t drawIndex, primitiveIndex;
@@ -147,6 +152,11 @@ struct RowCounts {
 template <class Sink>
 concept RowSink = requires(Sink& sink, const UniformSpan& span) {
     { sink.writeRow(span) } -> std::same_as<RowCounts>;
+};
+
+template <class Sink>
+concept CullingSink = requires(Sink& sink, const SetupTriangle& t) {
+    { sink.culls(t) } -> std::same_as<bool>;
 };
 
 // The fragment input that is the same at each fragment of t.
@@ -259,8 +269,9 @@ void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeomet
     ShadedFragment uniformShaded;
     if constexpr (kSpans) uniformShaded = uniformShading(material, t, frame);
     const bool spans = kSpans && !uniformShaded.discarded;
-    UniformSpan span{t,     index, uniform, uniformShaded, t.drawIndex, t.primitiveIndex, 0, 0, -1,
-                     depth, l1,    l2,      {}};
+    UniformSpan span{t, index, uniform, uniformShaded, t.drawIndex, t.primitiveIndex,
+                     0, 0,     -1,      depth,         l1,          l2,
+                     {}};
     RowPlane& plane = span.plane;
     plane.s1 = double(stepX[1]);
     plane.s2 = double(stepX[2]);
@@ -340,6 +351,8 @@ template <class Sink>
 void rasterizeTile(const FrameGeometry& frame, std::span<const std::uint32_t> indices,
                    const TileRect& rect, Sink& sink, RasterCounters& counters) {
     for (const std::uint32_t i : indices) {
+        if constexpr (CullingSink<Sink>)
+            if (sink.culls(frame.triangles[i])) continue;
         std::visit(
             [&](const auto& material) {
                 if (!sink.accepts(opacityOf(material))) return;

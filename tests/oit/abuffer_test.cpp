@@ -245,8 +245,8 @@ TEST(ABufferPool, BudgetBelowThePerPixelBuffersIsRejected) {
 // The geometry pass's row path (GeometrySink::writeRow, taken for uniform surfaces) against its
 // per-fragment path: every variant, on the row tests' scenes, with early termination that
 // saturates, a post-sort array that drops, and a pool that overflows, with 0 and 2 threads. Same
-// images and counters; only what depends on the records' layout differs (a per-fragment surface is
-// stored whole).
+// images and counters, but those that depend on the records' layout (a per-fragment surface is
+// stored whole) or on the threads' timing.
 TEST(ABufferRows, EveryVariantGivesThePerFragmentBitsAndCounters) {
     const auto render = [](const FrameInput& in, const glm::vec4& background, const char* id,
                            const RenderOptions& options) {
@@ -269,8 +269,10 @@ TEST(ABufferRows, EveryVariantGivesThePerFragmentBitsAndCounters) {
     std::get<UnlitMaterial>(scenes.back().materials.back()).alpha.value = 1.0f;
     const std::vector<std::pair<const char*, StrategyOptions>> deepCases = {
         {"presort-lf", {{"abuffer-mb", "0.6"}}}, {"ppll-postsort", {{"abuffer-mb", "0.6"}}}};
-    const std::set<std::string> layoutCounters = {"surfaces_stored", "pool_bytes_written",
-                                                  "stage1_ms", "stage2_ms"};
+    // Besides the records' layout, the times, and the pages claimed, which depend on how many
+    // of the task arena's threads took a tile.
+    const std::set<std::string> uncompared = {"surfaces_stored", "pool_bytes_written", "stage1_ms",
+                                              "stage2_ms", "pool_bytes_claimed"};
     bool saturated = false, dropped = false, overflowed = false;
     for (const Scene& scene : scenes) {
         const std::vector<Draw> draws = scene.draws();
@@ -293,7 +295,7 @@ TEST(ABufferRows, EveryVariantGivesThePerFragmentBitsAndCounters) {
                 const auto& want = expected.stats.report.counters;
                 ASSERT_EQ(got.stats.report.counters.size(), want.size()) << what;
                 for (std::size_t i = 0; i < want.size(); ++i) {
-                    if (!layoutCounters.contains(want[i].first)) {
+                    if (!uncompared.contains(want[i].first)) {
                         EXPECT_EQ(got.stats.report.counters[i], want[i]) << what;
                     }
                 }

@@ -6,6 +6,7 @@
 #include "oit/wboit_weights.h"
 #include "raster/draw_order.h"
 #include "tests/support/planes.h"
+#include "tests/support/uniform_scenes.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -188,6 +189,41 @@ TEST(Peel, UnlimitedIsExactAndRunsOneEmptyPass) {
         expectWithin(r.image, closedFormOver(16, 0.5), 1e-6, order);
         EXPECT_EQ(r.stats.report.counter("transparent_passes_frame"), 17.0) << order;
         for (const std::uint32_t c : r.image.transparentCount) ASSERT_EQ(c, 16u);
+    }
+}
+
+// The tile's hierarchical depth test culls a triangle only where none of its fragments is behind
+// a pixel's peeled layer: unlimited peeling then peels every pixel's transparent fragments in
+// front of its opaque one, as many as the exact A-buffer composites there, in the same order.
+// On the row tests' scenes (a soup with opaque triangles, planes all at one depth) and on a
+// stack of planes a few ulps of depth apart, some tilted, where the slack decides.
+TEST(Peel, TileCullSkipsOnlyTrianglesWithNothingLeftToPeel) {
+    std::vector<Scene> scenes = test::uniformScenes();
+    for (const float spacing : {3e-7f, 3e-6f, 3e-5f}) {
+        Scene stack = loadScene("planes:n=24,width=72,height=40,order=f2b");
+        for (std::size_t i = 0; i < stack.meshes.size(); ++i)
+            for (glm::vec3& p : stack.meshes[i].positions)
+                p.z = float(i) * spacing + float(int(i % 3) - 1) * 0.5f * spacing * p.x;
+        scenes.push_back(std::move(stack));
+    }
+    // The soup and the widest stack have triangles to cull.
+    const std::vector<bool> culls = {true, false, false, false, true};
+    for (std::size_t k = 0; k < scenes.size(); ++k) {
+        const Scene& scene = scenes[k];
+        const std::vector<Draw> draws = scene.draws();
+        const FrameInput in = frameInput(scene, 0, draws);
+        const RenderResult exact = render(in, scene.background, "presort-lf", RenderOptions{0});
+        for (const int threads : {0, 2}) {
+            const RenderResult peel = render(in, scene.background, "peel", RenderOptions{threads});
+            EXPECT_EQ(peel.image.transparentCount, exact.image.transparentCount) << scene.name;
+            const test::ImageDiff d = test::compareImage(peel.image, [&](int x, int y) {
+                return glm::dvec4(exact.image.color[exact.image.index(x, y)]);
+            });
+            EXPECT_LE(d.maxAbs, 1e-6) << scene.name << " " << d;
+            if (culls[k]) {
+                EXPECT_GT(peel.stats.report.counter("triangles_tile_culled"), 0) << k;
+            }
+        }
     }
 }
 
