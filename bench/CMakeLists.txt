@@ -1,6 +1,7 @@
 # Google Benchmark programs. Run with --benchmark_format=json for machine-readable results;
 # bench/RESULTS.md keeps the latest figures.
 find_package(benchmark CONFIG REQUIRED)
+find_package(Threads REQUIRED)
 add_executable(raster_bench raster_bench.cpp)
 target_include_directories(raster_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(raster_bench PRIVATE oitref_oit oitref_scenes benchmark::benchmark
@@ -32,3 +33,9 @@ add_executable(peer_workloads peer_workloads.cpp)
 target_include_directories(peer_workloads PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(peer_workloads PRIVATE oitref_app oitref_oit oitref_scenes CLI11::CLI11
                       oitref_warnings oitref_opt)
+
+# Not a Google Benchmark program: the machine's clock, float throughput and bandwidth, the floors
+# bench/profile_workloads.py states each workload's time against.
+add_executable(machine_limits machine_limits.cpp)
+target_link_libraries(machine_limits PRIVATE CLI11::CLI11 Threads::Threads oitref_warnings
+                      oitref_opt)

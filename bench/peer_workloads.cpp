@@ -1,7 +1,8 @@
 // oitref's side of the llvmpipe peer benchmark (bench/compare_llvmpipe.sh): renders planes or the
-// small-triangle grid at 1024x1024 with one strategy, prints each frame's time and the stages'
-// times of the last frame as one JSON line, and writes the last frame as an EXR, the command line
-// of bench/peers/llvmpipe's llvmpipe_peer, so that a script runs the two alike.
+// small-triangle grid at 1024x1024 with one strategy, prints each frame's time, and the stages'
+// times and the strategy's counters of the last frame, as one JSON line, and writes the last
+// frame as an EXR, the command line of bench/peers/llvmpipe's llvmpipe_peer, so that a script
+// runs the two alike.
 #include "grid_scene.h"
 
 #include "app/image_io.h"
@@ -78,7 +79,11 @@ int run(int argc, char** argv) {
                 last.timings.setupMs, last.timings.sortMs, last.timings.binMs,
                 last.timings.tilesMs);
     for (std::size_t i = 0; i < ms.size(); ++i) std::printf("%s%.3f", i ? ", " : "", ms[i]);
-    std::printf("], \"median_ms\": %.3f}\n", sorted[sorted.size() / 2]);
+    std::printf("], \"median_ms\": %.3f, \"report\": {", sorted[sorted.size() / 2]);
+    for (std::size_t i = 0; i < last.report.counters.size(); ++i)
+        std::printf("%s\"%s\": %.17g", i ? ", " : "", last.report.counters[i].first.c_str(),
+                    last.report.counters[i].second);
+    std::printf("}}\n");
     return 0;
 }
 

@@ -3,7 +3,8 @@
 // targets, several pixels per instruction. Written with Google Highway and compiled for every
 // x86 target it has (scalar emulation, SSSE3, SSE4, AVX2, AVX-512), the best one this CPU runs
 // chosen at the first call (docs/pipeline.md "SIMD"). Each lane does the scalar code's operations
-// in the same order (no fused multiply-add), so every target gives the scalar path's bits.
+// in the same order (no fused multiply-add), so every target gives the scalar path's bits (a
+// NaN's sign and payload excepted: which NaN operand a sum passes on is the compiler's choice).
 #pragma once
 
 #include "oit/wboit_weights.h"

@@ -97,14 +97,19 @@ void runGeometryStage(std::span<const Draw> draws,
         setupChunk(draw, chunk.draw, vertices[chunk.draw], materials[draw.materialIndex], width,
                    height, band, chunk);
     });
+    // The join, in parallel too: each chunk's triangles copied to its place. On the grid of
+    // 131,072 small triangles a serial copy was most of the stage on 2 threads.
     std::size_t total = 0;
-    for (const GeometryChunk& chunk : chunks) total += chunk.out.size();
-    result.clear();
-    result.reserve(total);
-    for (const GeometryChunk& chunk : chunks) {
-        result.insert(result.end(), chunk.out.begin(), chunk.out.end());
+    for (GeometryChunk& chunk : chunks) {
+        chunk.offset = total;
+        total += chunk.out.size();
         counters += chunk.counters;
     }
+    result.resize(total);  // no construction when a frame has as many as the one before
+    executor.parallelFor(chunks.size(), [&](std::size_t i) {
+        std::copy(chunks[i].out.begin(), chunks[i].out.end(),
+                  result.begin() + std::ptrdiff_t(chunks[i].offset));
+    });
 }
 
 }  // namespace oitref

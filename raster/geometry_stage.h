@@ -49,6 +49,7 @@ struct GeometryChunk {
     std::size_t firstTriangle = 0, endTriangle = 0;
     std::vector<SetupTriangle> out;
     GeometryCounters counters;
+    std::size_t offset = 0;  // where `out` goes in the frame's triangles
 };
 
 // Sets up the triangles of all draws into `result`, in submission order. vertices[d] are draw

@@ -9,6 +9,7 @@
 #include "oit/wboit_weights.h"
 #include "raster/depth_order.h"
 #include "raster/limits.h"
+#include "raster/triangle_setup.h"
 #include "scenes/scene_loader.h"
 #include "tests/support/uniform_scenes.h"
 
@@ -278,6 +279,178 @@ TEST(FramebufferRows, WboitResolveGivesTheScalarBits) {
             ASSERT_TRUE(got == expected) << target << " trial " << trial;
         }
     }
+}
+
+// The same bits in every lane, but for NaNs, which need only both be NaN: which operand's NaN an
+// operation passes on depends on the order the compiler gives the operands of a sum or a product,
+// in the scalar code too (oit/framebuffer_rows.h).
+bool sameOrNaN(const float (&got)[kPixels], const float (&expected)[kPixels]) {
+    for (int i = 0; i < kPixels; ++i)
+        if (std::bit_cast<std::uint32_t>(got[i]) != std::bit_cast<std::uint32_t>(expected[i]) &&
+            !(std::isnan(got[i]) && std::isnan(expected[i])))
+            return false;
+    return true;
+}
+
+// A random row across a triangle for the WBOIT kernels: edge values over a 2^20 area, depths in
+// [0, 1] with slopes of either sign.
+RowFragments randomWboitRow(std::mt19937& rng, int n, const glm::vec4& source) {
+    std::uniform_int_distribution<std::uint32_t> index(0, 3);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const double area = 1 << 20;
+    const RowPlane plane{std::floor(unit(rng) * area),    std::floor((unit(rng) - 0.5) * 1e4),
+                         std::floor(unit(rng) * area),    std::floor((unit(rng) - 0.5) * 1e4),
+                         1.0f / static_cast<float>(area), float(unit(rng)),
+                         float(unit(rng) - 0.5),          float(unit(rng) - 0.5)};
+    return {plane, 0, n, index(rng), index(rng), source, false};
+}
+
+// The triangle's perspective: 1 / w and view depth per vertex, now and then a 0 or an infinity.
+SetupTriangle randomPerspective(std::mt19937& rng) {
+    const float inf = std::numeric_limits<float>::infinity();
+    SetupTriangle t;
+    for (int v = 0; v < 3; ++v) {
+        t.invW[std::size_t(v)] = pick(rng, {1.0f, 0.0f, inf}, 0.01f, 10.0f);
+        t.viewDepth[std::size_t(v)] = pick(rng, {0.0f, 1.0f}, 0.1f, 100.0f);
+    }
+    return t;
+}
+
+// wboitRow against the scalar path per pixel (wboit.cpp's AccumulateSink: the opaque key's
+// test, interpolateViewDepth, wboit::weight and weightedAccumulate), and nearestRow against
+// NearestTransparentSink's test and write, for every weight, with and without the pre-pass's
+// relative depths; opaque keys tie with a third of the fragments, and the accumulations, the
+// nearest depths and the colours include zeros, NaN and infinities.
+TEST(FramebufferRows, WboitAndNearestRowsGiveTheScalarBits) {
+    const TargetGuard guard;
+    const std::vector<std::string> targets = simdTargets();
+    const float inf = std::numeric_limits<float>::infinity(),
+                nan = std::numeric_limits<float>::quiet_NaN();
+    std::mt19937 rng(31);
+    std::uniform_int_distribution<std::uint32_t> index(0, 3);
+    int checked = 0, passedSome = 0, failedSome = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+        const int first = std::uniform_int_distribution<int>(0, 63)(rng);
+        const int n = std::uniform_int_distribution<int>(1, 64 - first)(rng);
+        const glm::vec4 source{pick(rng, {0.0f, nan}, 0.0f, 1.0f), pick(rng, {inf}, 0.0f, 1.0f),
+                               pick(rng, {0.0f}, 0.0f, 1.0f), pick(rng, {0.0f, 1.0f}, 0.0f, 1.0f)};
+        const RowFragments f = randomWboitRow(rng, n, source);
+        const SetupTriangle t = randomPerspective(rng);
+        const WboitRowTriangle triangle{{t.invW[0], t.invW[1], t.invW[2]},
+                                        {t.viewDepth[0], t.viewDepth[1], t.viewDepth[2]}};
+        const Row opaque = [&] {
+            Row o = randomRow(rng);
+            for (int k = 0; k < n; ++k)
+                if (index(rng) == 0) o.keyDepth[first + k] = depthOf(f, k);
+            return o;
+        }();
+        const Row startAccum = randomRow(rng);
+        float startRevealage[kPixels], nearWindow[kPixels], nearView[kPixels];
+        for (int i = 0; i < kPixels; ++i) {
+            startRevealage[i] = pick(rng, {0.0f, 1.0f, nan}, 0.0f, 1.0f);
+            nearWindow[i] = pick(rng, {0.0f, 1.0f, inf}, 0.0f, 1.0f);
+            nearView[i] = pick(rng, {0.0f, inf}, 0.0f, 50.0f);
+        }
+        const auto targetsOf = [&](Row& accum, float* revealage, float* window, float* view) {
+            return WboitRowTargets{opaque.keyDepth + first,
+                                   opaque.keyDraw + first,
+                                   opaque.keyPrimitive + first,
+                                   accum.r + first,
+                                   accum.g + first,
+                                   accum.b + first,
+                                   accum.a + first,
+                                   revealage + first,
+                                   accum.count + first,
+                                   window + first,
+                                   view + first};
+        };
+        const auto viewDepthOf = [&](int k) {
+            return interpolateViewDepth(t, f.plane.l1(f.lo + k), f.plane.l2(f.lo + k));
+        };
+        for (const std::string_view name : wboit::kWeightNames)
+            for (const bool relative : {false, true}) {
+                const WboitWeight weight = *wboit::parseWeight(name);
+                Row expected = startAccum;
+                float expectedRevealage[kPixels];
+                std::copy(startRevealage, startRevealage + kPixels, expectedRevealage);
+                int expectedPassed = 0;
+                for (int k = 0; k < n; ++k) {
+                    const int i = first + k;
+                    const DepthKey key{depthOf(f, k), f.drawIndex, f.primitiveIndex};
+                    if (!precedesWithoutBranches(
+                            key, {opaque.keyDepth[i], opaque.keyDraw[i], opaque.keyPrimitive[i]}))
+                        continue;
+                    ++expectedPassed;
+                    const float z = viewDepthOf(k);
+                    const float w =
+                        wboit::weight(weight, relative ? z - nearView[i] : z,
+                                      relative ? key.depth - nearWindow[i] : key.depth, source.a);
+                    glm::vec4 accum{expected.r[i], expected.g[i], expected.b[i], expected.a[i]};
+                    compositing::weightedAccumulate(accum, expectedRevealage[i], source, w);
+                    expected.r[i] = accum.r;
+                    expected.g[i] = accum.g;
+                    expected.b[i] = accum.b;
+                    expected.a[i] = accum.a;
+                    ++expected.count[i];
+                }
+                passedSome += expectedPassed > 0;
+                failedSome += expectedPassed < n;
+                for (const std::string& target : targets) {
+                    useSimdTarget(target);
+                    Row got = startAccum;
+                    float revealage[kPixels], window[kPixels], view[kPixels];
+                    std::copy(startRevealage, startRevealage + kPixels, revealage);
+                    std::copy(nearWindow, nearWindow + kPixels, window);
+                    std::copy(nearView, nearView + kPixels, view);
+                    ASSERT_EQ(wboitRow(targetsOf(got, revealage, window, view), f, triangle, weight,
+                                       relative),
+                              expectedPassed)
+                        << target << " trial " << trial << " " << name;
+                    ASSERT_TRUE(sameOrNaN(got.r, expected.r) && sameOrNaN(got.g, expected.g) &&
+                                sameOrNaN(got.b, expected.b) && sameOrNaN(got.a, expected.a) &&
+                                std::equal(got.count, got.count + kPixels, expected.count))
+                        << target << " trial " << trial << " " << name;
+                    ASSERT_TRUE(sameOrNaN(revealage, expectedRevealage))
+                        << target << " trial " << trial << " " << name;
+                    ++checked;
+                }
+            }
+        // The pre-pass: in front of the opaque key and nearer than the nearest so far.
+        for (const bool keep : {false, true}) {
+            float expectedWindow[kPixels], expectedView[kPixels];
+            std::copy(nearWindow, nearWindow + kPixels, expectedWindow);
+            std::copy(nearView, nearView + kPixels, expectedView);
+            int expectedPassed = 0;
+            for (int k = 0; k < n; ++k) {
+                const int i = first + k;
+                const DepthKey key{depthOf(f, k), f.drawIndex, f.primitiveIndex};
+                if (!(precedes(key,
+                               {opaque.keyDepth[i], opaque.keyDraw[i], opaque.keyPrimitive[i]}) &&
+                      key.depth < expectedWindow[i]))
+                    continue;
+                ++expectedPassed;
+                if (!keep) continue;
+                expectedWindow[i] = key.depth;
+                expectedView[i] = viewDepthOf(k);
+            }
+            for (const std::string& target : targets) {
+                useSimdTarget(target);
+                Row unused = startAccum;
+                float revealage[kPixels], window[kPixels], view[kPixels];
+                std::copy(nearWindow, nearWindow + kPixels, window);
+                std::copy(nearView, nearView + kPixels, view);
+                ASSERT_EQ(nearestRow(targetsOf(unused, revealage, window, view), f, triangle, keep),
+                          expectedPassed)
+                    << target << " trial " << trial;
+                ASSERT_TRUE(sameOrNaN(window, expectedWindow)) << target << " trial " << trial;
+                ASSERT_TRUE(sameOrNaN(view, expectedView)) << target << " trial " << trial;
+                ++checked;
+            }
+        }
+    }
+    EXPECT_GT(passedSome, 1000);
+    EXPECT_GT(failedSome, 1000);
+    EXPECT_EQ(checked, 200 * (16 + 2) * int(targets.size()));
 }
 
 // Pinning a target uses it, an unknown name leaves the pin as it was, and "" lets Highway choose
