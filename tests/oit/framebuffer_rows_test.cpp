@@ -179,6 +179,19 @@ TEST(FramebufferRows, EveryTargetGivesTheScalarBits) {
     EXPECT_EQ(checked, 400 * 5 * int(targets.size()));
 }
 
+// A random row across a triangle: edge values over a 2^20 area, depths in [0, 1] with slopes of
+// either sign.
+RowFragments randomTriangleRow(std::mt19937& rng, int n, const glm::vec4& source) {
+    std::uniform_int_distribution<std::uint32_t> index(0, 3);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const double area = 1 << 20;
+    const RowPlane plane{std::floor(unit(rng) * area),    std::floor((unit(rng) - 0.5) * 1e4),
+                         std::floor(unit(rng) * area),    std::floor((unit(rng) - 0.5) * 1e4),
+                         1.0f / static_cast<float>(area), float(unit(rng)),
+                         float(unit(rng) - 0.5),          float(unit(rng) - 0.5)};
+    return {plane, 0, n, index(rng), index(rng), source, false};
+}
+
 // peelRow against precedesWithoutBranches twice per pixel, on random peeled and nearest keys
 // (ties included: a third hold the fragment's own depth).
 TEST(FramebufferRows, PeelRowGivesTheScalarTests) {
@@ -186,17 +199,11 @@ TEST(FramebufferRows, PeelRowGivesTheScalarTests) {
     const std::vector<std::string> targets = simdTargets();
     std::mt19937 rng(23);
     std::uniform_int_distribution<std::uint32_t> index(0, 3);
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
     int checked = 0, passedSome = 0;
     for (int trial = 0; trial < 300; ++trial) {
         const int first = std::uniform_int_distribution<int>(0, 63)(rng);
         const int n = std::uniform_int_distribution<int>(1, 64 - first)(rng);
-        const double area = 1 << 20;
-        const RowPlane plane{std::floor(unit(rng) * area),    std::floor((unit(rng) - 0.5) * 1e4),
-                             std::floor(unit(rng) * area),    std::floor((unit(rng) - 0.5) * 1e4),
-                             1.0f / static_cast<float>(area), float(unit(rng)),
-                             float(unit(rng) - 0.5),          float(unit(rng) - 0.5)};
-        const RowFragments f{plane, 0, n, index(rng), index(rng), glm::vec4(0.0f), true};
+        const RowFragments f = randomTriangleRow(rng, n, glm::vec4(0.0f));
         Row peeled = randomRow(rng), nearest = randomRow(rng);
         std::uint32_t layer[kPixels];
         for (std::uint32_t& t : layer) t = index(rng);
@@ -292,19 +299,6 @@ bool sameOrNaN(const float (&got)[kPixels], const float (&expected)[kPixels]) {
     return true;
 }
 
-// A random row across a triangle for the WBOIT kernels: edge values over a 2^20 area, depths in
-// [0, 1] with slopes of either sign.
-RowFragments randomWboitRow(std::mt19937& rng, int n, const glm::vec4& source) {
-    std::uniform_int_distribution<std::uint32_t> index(0, 3);
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
-    const double area = 1 << 20;
-    const RowPlane plane{std::floor(unit(rng) * area),    std::floor((unit(rng) - 0.5) * 1e4),
-                         std::floor(unit(rng) * area),    std::floor((unit(rng) - 0.5) * 1e4),
-                         1.0f / static_cast<float>(area), float(unit(rng)),
-                         float(unit(rng) - 0.5),          float(unit(rng) - 0.5)};
-    return {plane, 0, n, index(rng), index(rng), source, false};
-}
-
 // The triangle's perspective: 1 / w and view depth per vertex, now and then a 0 or an infinity.
 SetupTriangle randomPerspective(std::mt19937& rng) {
     const float inf = std::numeric_limits<float>::infinity();
@@ -334,7 +328,7 @@ TEST(FramebufferRows, WboitAndNearestRowsGiveTheScalarBits) {
         const int n = std::uniform_int_distribution<int>(1, 64 - first)(rng);
         const glm::vec4 source{pick(rng, {0.0f, nan}, 0.0f, 1.0f), pick(rng, {inf}, 0.0f, 1.0f),
                                pick(rng, {0.0f}, 0.0f, 1.0f), pick(rng, {0.0f, 1.0f}, 0.0f, 1.0f)};
-        const RowFragments f = randomWboitRow(rng, n, source);
+        const RowFragments f = randomTriangleRow(rng, n, source);
         const SetupTriangle t = randomPerspective(rng);
         const WboitRowTriangle triangle{{t.invW[0], t.invW[1], t.invW[2]},
                                         {t.viewDepth[0], t.viewDepth[1], t.viewDepth[2]}};
