@@ -10,7 +10,7 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
-#include <string>
+#include <functional>
 #include <thread>
 #include <vector>
 
@@ -40,36 +40,23 @@ double clockHz() {
     constexpr std::uint64_t kIterations = 20'000'000;
     const double seconds = bestSeconds(5, [] {
         std::uint64_t x = 0;
-        for (std::uint64_t i = 0; i < kIterations; ++i) {
-#define OITREF_ADD10                                                                               \
-    asm volatile("add $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\t"          \
-                 "add $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0"              \
-                 : "+r"(x))
-            OITREF_ADD10;
-            OITREF_ADD10;
-            OITREF_ADD10;
-            OITREF_ADD10;
-            OITREF_ADD10;
-            OITREF_ADD10;
-            OITREF_ADD10;
-            OITREF_ADD10;
-            OITREF_ADD10;
-            OITREF_ADD10;
-#undef OITREF_ADD10
-        }
+        for (std::uint64_t i = 0; i < kIterations; ++i)
+            asm volatile(".rept 100\n\tadd $1, %0\n\t.endr" : "+r"(x));
         asm volatile("" ::"r"(x));
     });
     return double(kIterations) * 100.0 / seconds;
 }
 
-// 8 floats: one AVX2 register; an AVX-512 core of this kind has the same float throughput.
+// 8 floats: one AVX2 register, the build's vector width. A core whose AVX-512 runs as two 256-bit
+// halves (this VM's Zen 4) has the same float throughput; one with full 512-bit pipes has twice.
 using Vec = float __attribute__((vector_size(32)));
 constexpr int kLanes = 8;
 
-// Float operations per second of one core: 16 chains of adds and 16 of multiplies, independent
-// of each other, enough to cover the latency of both pipes.
+// Float operations per second of one core: 6 chains of adds and 6 of multiplies, independent of
+// each other: enough to cover a latency of 3 cycles on 2 pipes of each, and few enough (14 live
+// vectors) for the 16 vector registers, so that nothing spills.
 double flopsPerSecond() {
-    constexpr int kChains = 16;
+    constexpr int kChains = 6;
     constexpr std::uint64_t kIterations = 5'000'000;
     double flops = 0;
     const double seconds = bestSeconds(5, [&] {
@@ -81,7 +68,7 @@ double flopsPerSecond() {
         Vec step = Vec{} + 1e-7f, scale = Vec{} + 0.9999999f;
         asm volatile("" : "+x"(step), "+x"(scale));
         for (std::uint64_t i = 0; i < kIterations; ++i)
-#pragma GCC unroll 16
+#pragma GCC unroll 6
             for (int c = 0; c < kChains; ++c) {
                 sums[c] += step;
                 products[c] *= scale;
@@ -106,17 +93,19 @@ double bandwidth(std::size_t bytes, int threads, bool write) {
                 asm volatile("" ::"r"(b.data()) : "memory");
             }
         } else {
-            Vec acc[4] = {};
+            // 12 chains of adds: the loads, not the adds' latency, must be the limit (2-3 loads
+            // of 32 bytes a cycle from L1 against 12 adds in flight over 3 cycles).
+            constexpr std::size_t kChains = 12;
+            Vec acc[kChains] = {};
             for (std::size_t p = 0; p < passes; ++p) {
-                for (std::size_t i = 0; i + 3 < n; i += 4) {
-                    acc[0] += b[i];
-                    acc[1] += b[i + 1];
-                    acc[2] += b[i + 2];
-                    acc[3] += b[i + 3];
-                }
+                for (std::size_t i = 0; i + kChains <= n; i += kChains)
+#pragma GCC unroll 12
+                    for (std::size_t c = 0; c < kChains; ++c) acc[c] += b[i + c];
                 asm volatile("" ::"r"(b.data()) : "memory");
             }
-            asm volatile("" ::"x"(acc[0] + acc[1] + acc[2] + acc[3]));
+            Vec sum = {};
+            for (const Vec& a : acc) sum += a;
+            asm volatile("" ::"x"(sum));
         }
     };
     const double seconds = bestSeconds(3, [&] {

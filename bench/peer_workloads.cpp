@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -80,9 +81,14 @@ int run(int argc, char** argv) {
                 last.timings.tilesMs);
     for (std::size_t i = 0; i < ms.size(); ++i) std::printf("%s%.3f", i ? ", " : "", ms[i]);
     std::printf("], \"median_ms\": %.3f, \"report\": {", sorted[sorted.size() / 2]);
-    for (std::size_t i = 0; i < last.report.counters.size(); ++i)
-        std::printf("%s\"%s\": %.17g", i ? ", " : "", last.report.counters[i].first.c_str(),
-                    last.report.counters[i].second);
+    for (std::size_t i = 0; i < last.report.counters.size(); ++i) {
+        const auto& [name, value] = last.report.counters[i];
+        // JSON has no NaN or infinity.
+        if (std::isfinite(value))
+            std::printf("%s\"%s\": %.17g", i ? ", " : "", name.c_str(), value);
+        else
+            std::printf("%s\"%s\": null", i ? ", " : "", name.c_str());
+    }
     std::printf("}}\n");
     return 0;
 }

@@ -8,6 +8,8 @@ part of the code. The floor is the least time the work could take on this machin
 float operations and bytes per fragment (FLOOR below, counted from the kernels) against the
 clock, float throughput and L2 bandwidth bench/machine_limits measures in the same run; each
 figure is then stated as the floor's fraction of it. Prints a markdown table; --json keeps all.
+The frame's time is the median frame's; the stages' (geometry: vertex, set-up, sort, binning;
+the A-buffer's stage 1 and 2) are the last frame's.
 
     python3 bench/profile_workloads.py [--frames 5] [--cpu 1] [--only peel,wboit] [--no-perf]
 """
@@ -43,9 +45,12 @@ FLOOR = {
     # 5 products and 5 sums into accumulation and revealage
     "wboit": (DEPTH + 1 + 7 + 10 + 10, 4 + 32 + 8 + 8,
               "depth, test, view depth, weight, accumulation and revealage, count"),
-    # the pre-pass (depth, 2 tests, nearest written) and the accumulation with the relative depth
-    "wboit-prepass": (2 * DEPTH + 3 + 7 + 10 + 12, 4 + 8 + 8 + 32 + 8 + 8,
-                      "pre-pass, then wboit's accumulation at the depth past the nearest"),
+    # Two passes, each fragment generated in both, so per generated fragment the mean of the
+    # pre-pass (depth, 2 tests, the view depth of the nearest: 19 flops; opaque and nearest
+    # depths read, nearest window and view depth written: 16 B) and the accumulation (wboit's
+    # with the two relative depths: 40 flops, 60 B with the nearest's read)
+    "wboit-prepass": ((DEPTH + 2 + 7 + DEPTH + 1 + 7 + 10 + 10 + 2) / 2, (16 + 60) / 2,
+                      "per pass: the pre-pass, or wboit's accumulation past the nearest"),
     # per pass and fragment: depth, 2 tests (peeled and nearest depths read); the candidate's
     # key and triangle written is rarer than that and left out
     "peel": (DEPTH + 2, 8, "per pass: depth, both tests"),
@@ -59,23 +64,43 @@ FLOOR = {
                       "push in front, then copy, sort and over (the sort's moves left out)"),
 }
 
-# Which part of the code a sample's symbol belongs to, first match wins.
+# Which part of the code a sample's function belongs to, first match wins; `name` is the
+# function's qualified name without template arguments and parameters.
 PARTS = [
-    ("start-up", lambda dso, sym, k: dso.startswith("ld-linux") or "_dl_" in sym),
-    ("kernel", lambda dso, sym, k: k == "k"),
+    ("start-up", lambda dso, name, k: dso.startswith("ld-linux")),
+    ("kernel", lambda dso, name, k: k == "k"),
     ("SIMD row kernels",
-     lambda dso, sym, k: re.search(r"::N_[A-Z0-9_]+::", sym) is not None or sym.endswith("Row")),
-    ("A-buffer resolve", lambda dso, sym, k: "resolveWith" in sym or "gatherAndBlend" in sym),
+     lambda dso, name, k: re.search(r"::N_[A-Z0-9_]+::", name) is not None
+     or name.endswith("Row")),
+    ("A-buffer resolve",
+     lambda dso, name, k: name.endswith(("::resolveWith", "::gatherAndBlend", "::walkInLockstep"))),
     ("rasterizer (rows, per fragment)",
-     lambda dso, sym, k: "rasterizeTriangle" in sym or "writeRuns" in sym or "place<" in sym),
-    ("tile clear, store, composite",
-     lambda dso, sym, k: "renderTile" in sym or "store" in sym or "clear" in sym
-     or "Tile" in sym),
+     lambda dso, name, k: name.endswith(("::rasterizeTriangle", "::writeRuns", "::place",
+                                         "::writeRow", "::rasterizeTile"))),
+    ("tile set-up, clear, store, composite",
+     lambda dso, name, k: name.endswith(("::renderTile", "::store", "::clearTile", "::cleared",
+                                         "::fill", "::insert", "::resolve"))),
     ("allocation (libc), frame set-up",
-     lambda dso, sym, k: "Renderer::render" in sym or dso.startswith("libc")),
+     lambda dso, name, k: name.endswith("Renderer::render") or dso.startswith("libc")),
     ("geometry (vertex, set-up, binning)",
-     lambda dso, sym, k: any(w in sym for w in ("Vertex", "setup", "Setup", "bin", "Bin", "clip"))),
+     lambda dso, name, k: name.endswith(("::setupChunk", "::setupTriangle", "::binTriangles",
+                                         "::insideAllPlanes", "::clipTriangle",
+                                         "::runVertexStage", "::runGeometryStage",
+                                         "::triangleMayCoverRect"))),
 ]
+
+
+def bare(symbol):
+    """The symbol's qualified name without its template arguments and parameters."""
+    out, depth = [], 0
+    for ch in symbol.split(" [clone")[0]:
+        if ch in "<(":
+            depth += 1
+        elif ch in ">)":
+            depth -= 1
+        elif depth == 0:
+            out.append(ch)
+    return "".join(out).strip()
 
 
 def run_json(command):
@@ -97,7 +122,7 @@ def perf_parts(command):
         if record.returncode != 0:
             return None
         report = subprocess.run(["perf", "report", "-i", data, "--no-children", "--stdio",
-                                 "--sort", "dso,symbol", "--percent-limit", "0.05"],
+                                 "--sort", "dso,symbol", "--percent-limit", "0"],
                                 capture_output=True, text=True).stdout
     parts = {name: 0.0 for name, _ in PARTS}
     parts["other"] = 0.0
@@ -106,8 +131,9 @@ def perf_parts(command):
         m = line.match(text)
         if not m:
             continue
-        share, dso, kind, sym = float(m.group(1)), m.group(2), m.group(3), m.group(4)
-        name = next((n for n, test in PARTS if test(dso, sym, kind)), "other")
+        share, dso, kind = float(m.group(1)), m.group(2), m.group(3)
+        sym = re.sub(r"\s+-\s+-\s*$", "", m.group(4)).strip()  # perf's empty columns after it
+        name = next((n for n, test in PARTS if test(dso, bare(sym), kind)), "other")
         parts[name] += share
     startup = parts.pop("start-up")
     return {k: 100 * v / (100 - startup) for k, v in parts.items()} if startup < 100 else None
@@ -166,7 +192,7 @@ def main():
     print(f"\n{log['machine']}, 1 thread on CPU {args.cpu}, 1024x1024, median of {args.frames} "
           f"frames; measured: clock {limits['clock_ghz']:.2f} GHz, {limits['gflops_core']:.1f} "
           f"GFLOP/s a core, L2 {l2_bytes_per_s * 1e-9:.0f} GB/s a core\n")
-    print("| workload | strategy | ms | M fragments | set-up + binning ms | ns / fragment | "
+    print("| workload | strategy | ms | M fragments | geometry ms | ns / fragment | "
           "cycles / fragment | floor ns (flops, bytes) | floor / time | where the samples are |")
     print("| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |")
     for r in table:

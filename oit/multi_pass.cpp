@@ -1,5 +1,5 @@
-// The multi-pass strategies' guarantee, their per-tile pass counts reset each frame, and the
-// report of the frame's passes and the mean per tile (multi_pass.h).
+// The multi-pass strategies' guarantee, their per-tile pass and cull counts reset each frame,
+// and the report of the frame's passes and the mean per tile (multi_pass.h).
 #include "multi_pass.h"
 
 #include <algorithm>
@@ -20,6 +20,10 @@ void MultiPassStrategy::beginFrame(const FrameSettings& settings) {
     culled_.assign(tiles, 0);
 }
 
+std::uint64_t MultiPassStrategy::culledTriangles() const {
+    return std::accumulate(culled_.begin(), culled_.end(), std::uint64_t{0});
+}
+
 StrategyReport MultiPassStrategy::report() const {
     const double most = passes_.empty() ? 0.0 : *std::max_element(passes_.begin(), passes_.end());
     const double mean = passes_.empty() ? 0.0
@@ -28,11 +32,7 @@ StrategyReport MultiPassStrategy::report() const {
     StrategyReport r;
     r.counters = {{"transparent_passes_frame", most},
                   {"transparent_passes_tile_mean", mean},
-                  {"peel_layers_limit", double(layers_)},
-                  // Triangles a pass skipped whole in a tile, summed over the passes and tiles:
-                  // their fragments were not generated.
-                  {"triangles_tile_culled",
-                   double(std::accumulate(culled_.begin(), culled_.end(), std::uint64_t{0}))}};
+                  {"peel_layers_limit", double(layers_)}};
     return r;
 }
 

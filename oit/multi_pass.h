@@ -41,6 +41,8 @@ protected:
         passes_[std::size_t(tile)] = passes;
         culled_[std::size_t(tile)] = culled;
     }
+    // The triangles culled over the frame's tiles and passes.
+    std::uint64_t culledTriangles() const;
 
     int layers_;  // --peel-layers
 

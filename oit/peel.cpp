@@ -2,33 +2,29 @@
 // per layer with the two depth tests (peel.h).
 #include "peel.h"
 
+#include "raster/row_plane.h"
+
 #include <algorithm>
 
 namespace oitref {
 
 namespace {
 
-// How far above its vertices' largest window depth a fragment's can lie: RowPlane's
-// z0 + l1 dz1 + l2 dz2 rounds the barycentrics (their conversion to float and the product
-// with the rounded inverse area, 3 ulp each) and each product and sum once, under
-// 12 * 2^-24 ~ 7.2e-7 for depths and barycentrics in [0, 1]; 4e-6 leaves room.
-constexpr float kDepthSlack = 4e-6f;
-
 // One peeling pass: the nearest transparent fragment behind the peeled layer and in front of
 // the opaque surface (the two depth tests of Listing 2.1).
 struct PeelPassSink {
     PeelTargets& peel;
     // The nearest layer the pass before peeled at a pixel where it found one (-inf before the
-    // first pass): the other pixels have nothing left to peel, no fragment passes there.
+    // first pass): the other pixels have nothing left to peel, no fragment is kept there.
     float peeledMin;
     std::uint64_t culled = 0;  // triangles culled()
 
     bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
     // The tile's hierarchical depth test: a triangle whose every vertex lies in front of
     // peeledMin has all its fragments in front of every pixel's peeled layer (its depths
-    // interpolate its vertices' within kDepthSlack), so none passes the first test.
+    // interpolate its vertices' within kPlaneDepthSlack), so none passes the first test.
     bool culls(const SetupTriangle& t) {
-        const auto inFront = [&](float z) { return z + kDepthSlack < peeledMin; };
+        const auto inFront = [&](float z) { return z + kPlaneDepthSlack < peeledMin; };
         const bool all =
             inFront(t.windowDepth[0]) && inFront(t.windowDepth[1]) && inFront(t.windowDepth[2]);
         culled += all ? 1 : 0;
@@ -79,6 +75,12 @@ private:
 };
 
 }  // namespace
+
+StrategyReport DepthPeelingStrategy::report() const {
+    StrategyReport r = MultiPassStrategy::report();
+    r.counters.emplace_back("triangles_tile_culled", double(culledTriangles()));
+    return r;
+}
 
 void DepthPeelingStrategy::renderTile(TileWork& work, Image& out) const {
     TileTargets& targets = TileTargets::cleared(work, settings_.background);

@@ -39,6 +39,9 @@ class DepthPeelingStrategy : public MultiPassStrategy {
 public:
     using MultiPassStrategy::MultiPassStrategy;
     void renderTile(TileWork& work, Image& out) const override;
+    // The passes' counters and triangles_tile_culled: the triangles a pass skipped whole in a
+    // tile (its hierarchical depth test), summed over the passes and tiles.
+    StrategyReport report() const override;
 
 protected:
     std::size_t scratchPadding() const override {

@@ -22,4 +22,12 @@ struct RowPlane {
 };
 static_assert(limits::kEdgeBits < 53, "edge values must be exact in double");
 
+// How far above the largest of its triangle's vertex depths a covered pixel's RowPlane depth can
+// lie (its exact barycentrics are in [0, 1], so the exact plane lies between the vertices'
+// depths): each barycentric is rounded 4 times (the edge value to float, the area to float, its
+// inverse, the product), dz1 and dz2 once, the products and the two sums once each, under
+// 16 * 2^-24 ~ 9.5e-7 for depths in [0, 1]; 4e-6 leaves room. Depth peeling's tile cull
+// (oit/peel.cpp) relies on it.
+inline constexpr float kPlaneDepthSlack = 4e-6f;
+
 }  // namespace oitref

@@ -26,10 +26,11 @@
 // the depth tests and the writes of the row together, in SIMD (oit/framebuffer_rows.h), with
 // the bits and counts of test() and write() per fragment, computing the depths from span.plane.
 // And a sink may provide
-//   bool culls(const SetupTriangle& t);          // true: no fragment of t passes test() here
-// the tile's hierarchical depth test, as a GPU's Hi-Z culls a triangle against a tile's depth
-// bounds before it rasterizes: a triangle it culls is skipped whole, and its fragments are not
-// generated (nor counted).
+//   bool culls(const SetupTriangle& t);          // true: no fragment of t would be kept here
+// the tile's hierarchical depth test, asked of the triangles it accepts, as a GPU's Hi-Z culls a
+// triangle against a tile's depth bounds before it rasterizes: a triangle it culls is skipped
+// whole, which changes no pixel, only the counts (its fragments are not generated, tested or
+// discarded).
 #pragma once
 
 #include "binner.h"
@@ -351,11 +352,11 @@ template <class Sink>
 void rasterizeTile(const FrameGeometry& frame, std::span<const std::uint32_t> indices,
                    const TileRect& rect, Sink& sink, RasterCounters& counters) {
     for (const std::uint32_t i : indices) {
-        if constexpr (CullingSink<Sink>)
-            if (sink.culls(frame.triangles[i])) continue;
         std::visit(
             [&](const auto& material) {
                 if (!sink.accepts(opacityOf(material))) return;
+                if constexpr (CullingSink<Sink>)
+                    if (sink.culls(frame.triangles[i])) return;
                 if (readsAttributes(material))
                     detail::rasterizeTriangle<true>(i, material, frame, rect, sink, counters);
                 else

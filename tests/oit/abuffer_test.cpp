@@ -246,7 +246,8 @@ TEST(ABufferPool, BudgetBelowThePerPixelBuffersIsRejected) {
 // per-fragment path: every variant, on the row tests' scenes, with early termination that
 // saturates, a post-sort array that drops, and a pool that overflows, with 0 and 2 threads. Same
 // images and counters, but those that depend on the records' layout (a per-fragment surface is
-// stored whole) or on the threads' timing.
+// stored whole) or on the threads' timing. The oracle is the attribute-reading path, so the
+// G-buffer's position and triangle that the row writes compare only through the unlit images.
 TEST(ABufferRows, EveryVariantGivesThePerFragmentBitsAndCounters) {
     const auto render = [](const FrameInput& in, const glm::vec4& background, const char* id,
                            const RenderOptions& options) {

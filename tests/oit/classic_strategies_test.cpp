@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
 
 namespace oitref {
@@ -198,18 +199,29 @@ TEST(Peel, UnlimitedIsExactAndRunsOneEmptyPass) {
 // On the row tests' scenes (a soup with opaque triangles, planes all at one depth) and on a
 // stack of planes a few ulps of depth apart, some tilted, where the slack decides.
 TEST(Peel, TileCullSkipsOnlyTrianglesWithNothingLeftToPeel) {
-    std::vector<Scene> scenes = test::uniformScenes();
+    // Each scene with the culls it must have: exactly so many, or some.
+    struct Case {
+        Scene scene;
+        std::optional<double> exactly;
+        bool some;
+    };
+    std::vector<Case> cases;
+    std::vector<Scene> uniform = test::uniformScenes();
+    cases.push_back({std::move(uniform[0]), {}, true});  // the soup
+    cases.push_back({std::move(uniform[1]), 0, false});  // planes at one depth: none in front
+    // Parallel planes, nearest first: pass p (from 1) culls the p - 2 planes in front of the
+    // layer pass p - 1 peeled (that one ties, and is kept), both triangles of each in each of
+    // the 2 tiles, over 24 layers and the empty 25th pass: 2 * 2 * (0 + 1 + ... + 23).
+    cases.push_back({loadScene("planes:n=24,width=72,height=40,order=f2b"), 2 * 2 * 276, true});
     for (const float spacing : {3e-7f, 3e-6f, 3e-5f}) {
         Scene stack = loadScene("planes:n=24,width=72,height=40,order=f2b");
         for (std::size_t i = 0; i < stack.meshes.size(); ++i)
             for (glm::vec3& p : stack.meshes[i].positions)
                 p.z = float(i) * spacing + float(int(i % 3) - 1) * 0.5f * spacing * p.x;
-        scenes.push_back(std::move(stack));
+        cases.push_back({std::move(stack), {}, spacing > 1e-5f});
     }
-    // The soup and the widest stack have triangles to cull.
-    const std::vector<bool> culls = {true, false, false, false, true};
-    for (std::size_t k = 0; k < scenes.size(); ++k) {
-        const Scene& scene = scenes[k];
+    for (const Case& c : cases) {
+        const Scene& scene = c.scene;
         const std::vector<Draw> draws = scene.draws();
         const FrameInput in = frameInput(scene, 0, draws);
         const RenderResult exact = render(in, scene.background, "presort-lf", RenderOptions{0});
@@ -220,8 +232,12 @@ TEST(Peel, TileCullSkipsOnlyTrianglesWithNothingLeftToPeel) {
                 return glm::dvec4(exact.image.color[exact.image.index(x, y)]);
             });
             EXPECT_LE(d.maxAbs, 1e-6) << scene.name << " " << d;
-            if (culls[k]) {
-                EXPECT_GT(peel.stats.report.counter("triangles_tile_culled"), 0) << k;
+            const double culled = peel.stats.report.counter("triangles_tile_culled");
+            if (c.exactly) {
+                EXPECT_EQ(culled, *c.exactly) << scene.name;
+            }
+            if (c.some) {
+                EXPECT_GT(culled, 0) << scene.name;
             }
         }
     }

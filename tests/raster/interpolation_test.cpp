@@ -1,4 +1,6 @@
-// Perspective-correct attributes and window depth against a closed form (the ray oracle).
+// Perspective-correct attributes and window depth against a closed form (the ray oracle), and
+// the rounding of the window depth's plane against its bound.
+#include "raster/row_plane.h"
 #include "ray_oracle.h"
 #include "tests/support/raster_harness.h"
 
@@ -6,8 +8,46 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <random>
+
 namespace oitref::test {
 namespace {
+
+// kPlaneDepthSlack bounds how far a covered pixel's window depth (RowPlane) lies above its
+// triangle's largest vertex depth, on random triangles of every size: edge values whose exact
+// barycentrics are in [0, 1], vertex depths in [0, 1] far apart and a few ulps apart. The
+// rounding does go above the vertices now and then: the slack is needed.
+TEST(Interpolation, PlaneDepthStaysWithinItsSlackOfTheVertices) {
+    std::mt19937 rng(41);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::uniform_int_distribution<int> bits(1, limits::kEdgeBits);
+    int above = 0;
+    double worst = 0;
+    for (int trial = 0; trial < 1'000'000; ++trial) {
+        const double area = std::max(1.0, std::floor(std::ldexp(0.5 + 0.5 * unit(rng), bits(rng))));
+        // A third of the pixels at or next to vertex 1, where l1 rounds to about 1.
+        const double e1 = trial % 3 == 0 ? std::max(0.0, area - std::floor(4 * unit(rng)))
+                                         : std::floor(unit(rng) * area);
+        const double e2 = std::floor(unit(rng) * (area - e1));
+        const float base = trial % 2 ? 1.0f - float(unit(rng)) * 1e-3f : float(unit(rng));
+        const float spread = trial % 3 == 0 ? 1.0f : trial % 3 == 1 ? 1e-3f : 1e-6f;
+        float z[3];
+        for (float& v : z) v = std::clamp(base + spread * float(unit(rng) - 0.5), 0.0f, 1.0f);
+        const RowPlane plane{e1,   0,           e2,         0, 1.0f / static_cast<float>(area),
+                             z[0], z[1] - z[0], z[2] - z[0]};
+        const float depth = plane.depth(plane.l1(0), plane.l2(0));
+        const float top = std::max({z[0], z[1], z[2]});
+        ASSERT_LE(depth, top + kPlaneDepthSlack) << trial;
+        above += depth > top ? 1 : 0;
+        worst = std::max(worst, double(depth) - double(top));
+    }
+    EXPECT_GT(above, 0);
+    std::cout << "[ measured ] plane depth: " << above << " of 1e6 above the vertices, by at most "
+              << worst << " (slack " << kPlaneDepthSlack << ")\n";
+}
 
 TEST(Interpolation, PerspectiveCorrectUvAndDepthMatchClosedForm) {
     constexpr double fovY = 0.9;
