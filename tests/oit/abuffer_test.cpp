@@ -249,13 +249,6 @@ TEST(ABufferPool, BudgetBelowThePerPixelBuffersIsRejected) {
 // stored whole) or on the threads' timing. The oracle is the attribute-reading path, so the
 // G-buffer's position and triangle that the row writes compare only through the unlit images.
 TEST(ABufferRows, EveryVariantGivesThePerFragmentBitsAndCounters) {
-    const auto render = [](const FrameInput& in, const glm::vec4& background, const char* id,
-                           const RenderOptions& options) {
-        RenderResult r;
-        Renderer renderer(options);
-        r.stats = renderer.render(in, background, id, r.image);
-        return r;
-    };
     std::vector<std::pair<const char*, StrategyOptions>> cases;
     for (const char* id :
          {"ppll-postsort", "ppll-postmerge16", "presort-lf", "presort-lf*", "presort-lf-merge2",
