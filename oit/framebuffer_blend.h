@@ -67,6 +67,7 @@ template <bool kAllOpaque> struct OpaquePassSink {
     bool test(int i, const DepthKey& key) const {
         return precedesWithoutBranches(key, targets.opaque[i]);
     }
+    bool shades(const Surface& s) const { return kAllOpaque || s.alpha >= 1.0f; }
     template <class F> bool write(int i, const DepthKey& key, const F& f) {
         if (!kAllOpaque && !f.opaque()) return false;
         targets.opaque[i] = key;
@@ -92,6 +93,7 @@ template <class Blend, bool kDepthWrite = false> struct BlendPassSink {
     bool test(int i, const DepthKey& key) const {
         return precedesWithoutBranches(key, targets.opaque[i]);
     }
+    bool shades(const Surface& s) const { return !(s.alpha >= 1.0f); }
     template <class F> bool write(int i, const DepthKey& key, const F& f) {
         if (f.opaque()) return false;
         targets.color.set(i, Blend::apply(targets.color.get(i), f.shaded()));
@@ -125,6 +127,7 @@ template <class Derived> struct TransparentFragmentSink {
     bool test(int i, const DepthKey& key) const {
         return precedesWithoutBranches(key, targets.opaque[i]);
     }
+    bool shades(const Surface& s) const { return !(s.alpha >= 1.0f); }
     template <class F> bool write(int i, const DepthKey& key, const F& f) {
         if (f.opaque()) return false;
         static_cast<Derived&>(*this).add(i, key, f.shaded().premultiplied());

@@ -62,6 +62,7 @@ public:
     bool test(int i, const DepthKey& key) const {
         return precedesWithoutBranches(key, targets_.opaque[i]);
     }
+    bool shades(const Surface& s) const { return !(s.alpha >= 1.0f); }
     template <class F> bool write(int i, const DepthKey& key, const F& f) {
         if (f.opaque()) return false;
         const int n = count_++;

@@ -30,13 +30,19 @@
 // the tile's hierarchical depth test, asked of the triangles it accepts, as a GPU's Hi-Z culls a
 // triangle against a tile's depth bounds before it rasterizes: a triangle it culls is skipped
 // whole, which changes no pixel, only the counts (its fragments are not generated, tested or
-// discarded).
+// discarded). And a sink may provide
+//   bool shades(const Surface& s);               // true: write() lights a fragment of s
+// which lets the rasterizer light, a vector of fragments at a time (lit_rows.h), the fragments
+// of a lit material that write() would light one by one: it lights those that pass test(),
+// are not discarded and whose surface shades() accepts, and the Fragment's radiance() returns
+// what it computed, the bits evaluateLighting gives.
 #pragma once
 
 #include "binner.h"
 #include "counters.h"
 #include "depth_order.h"
 #include "limits.h"
+#include "lit_rows.h"
 #include "row_plane.h"
 #include "triangle_setup.h"
 
@@ -47,6 +53,7 @@
 #include <concepts>
 #include <cstdint>
 #include <span>
+#include <type_traits>
 
 namespace oitref {
 
@@ -103,6 +110,8 @@ template <class M> struct Fragment {
     bool uniformSurface;
     // Screen-space barycentrics of vertices 1 and 2 (interpolateAttributes' l1, l2).
     float l1, l2;
+    // The radiance, where the rasterizer lit the fragment in a row (LightingSink).
+    const glm::vec3* lit = nullptr;
 
     bool opaque() const { return surface.alpha >= 1.0f; }
     // The view depth also where the material reads no attributes (input.viewDepth is then not
@@ -112,7 +121,9 @@ template <class M> struct Fragment {
                               : input.viewDepth;
     }
     glm::vec3 radiance() const {
-        return evaluateLighting(material, surface, input.worldPosition, *frame.lights, frame.eye);
+        return lit != nullptr ? *lit
+                              : evaluateLighting(material, surface, input.worldPosition,
+                                                 *frame.lights, frame.eye);
     }
     ShadedFragment shaded() const { return {radiance(), surface.alpha, false}; }
 };
@@ -153,6 +164,11 @@ struct RowCounts {
 template <class Sink>
 concept RowSink = requires(Sink& sink, const UniformSpan& span) {
     { sink.writeRow(span) } -> std::same_as<RowCounts>;
+};
+
+template <class Sink>
+concept LightingSink = requires(const Sink& sink, const Surface& s) {
+    { sink.shades(s) } -> std::same_as<bool>;
 };
 
 template <class Sink>
@@ -234,6 +250,123 @@ void writeRuns(Sink& sink, UniformSpan& span, int lo, int hi, std::uint64_t& pas
     }
 }
 
+// The fragments of a triangle whose material reads fragment inputs, a batch of up to a tile's
+// row at a time, gathered over its rows so that a thin triangle's short rows fill vectors too:
+// the depth tests as the rows come (add), then for the fragments that passed (flush) their
+// attributes (AttributeRow) and surfaces, then, where the sink lights fragments as it writes them
+// and the model is lit, their light evaluation (lightRow), each a vector of fragments at a time;
+// then the writes, in the order the fragments came. A fragment's write may follow the tests of
+// later rows: test() and write() touch only their own pixel.
+struct NoBatch {
+    template <class... A> explicit NoBatch(const A&...) {}
+};
+
+template <class M, class Sink> class ShadedBatch {
+public:
+    ShadedBatch(std::uint32_t index, const M& material, const FrameGeometry& frame, Sink& sink,
+                FragmentInput& in, const DepthKey& key)
+        : index_(index), material_(material), frame_(frame), sink_(sink), in_(in), key_(key) {}
+
+    // Tests the fragments lo ... hi of a row at tile pixels rowLocal + k (window x0 + k, y).
+    void add(int rowLocal, int x0, int y, int lo, int hi, const float* l1, const float* l2,
+             const float* depth) {
+        if (n_ + (hi - lo + 1) > limits::kTileSize) flush();
+        for (int k = lo; k <= hi; ++k) {
+            key_.depth = depth[k];
+            if (!sink_.test(rowLocal + k, key_)) continue;
+            local_[n_] = rowLocal + k;
+            x_[n_] = x0 + k;
+            y_[n_] = y;
+            depth_[n_] = depth[k];
+            l1_[n_] = l1[k];
+            l2_[n_] = l2[k];
+            ++n_;
+        }
+    }
+
+    void flush();
+
+    std::uint64_t passed = 0, discarded = 0, stored = 0;
+
+private:
+    void fill(int j) {
+        in_.pixel = {x_[j], y_[j]};
+        in_.windowDepth = depth_[j];
+        attributes_.input(j, in_);
+    }
+
+    std::uint32_t index_;
+    const M& material_;
+    const FrameGeometry& frame_;
+    Sink& sink_;
+    FragmentInput& in_;
+    DepthKey key_;
+    int n_ = 0;
+    int local_[limits::kTileSize], x_[limits::kTileSize], y_[limits::kTileSize];
+    float depth_[limits::kTileSize], l1_[limits::kTileSize], l2_[limits::kTileSize];
+    AttributeRow attributes_;
+};
+
+template <class M, class Sink> void ShadedBatch<M, Sink>::flush() {
+    const int n = n_;
+    if (n == 0) return;
+    n_ = 0;
+    passed += std::uint64_t(n);
+    attributes_.interpolate(frame_.triangles[index_], l1_, l2_, n);
+    Surface surface[limits::kTileSize];
+    for (int j = 0; j < n; ++j) {
+        fill(j);
+        // Field by field: a whole-struct copy of the material's result loaded it in 16 bytes
+        // while its fields were still in the store buffer, a failed store-to-load forward each
+        // (half the frame on planes-16 in Lambert).
+        const Surface f = evaluateSurface(material_, in_);
+        Surface& to = surface[j];
+        to.baseColor = f.baseColor;
+        to.alpha = f.alpha;
+        to.emissive = f.emissive;
+        to.normal = f.normal;
+        to.roughness = f.roughness;
+        to.metallic = f.metallic;
+    }
+    constexpr bool kLitRows = LightingSink<Sink> && !std::is_same_v<M, UnlitMaterial>;
+    [[maybe_unused]] LitRow lit;
+    [[maybe_unused]] RadianceRow radiance;
+    int litIndex[limits::kTileSize];
+    if constexpr (kLitRows) {
+        for (int j = 0; j < n; ++j) {
+            litIndex[j] = -1;
+            if (discards(material_, surface[j]) || !sink_.shades(surface[j])) continue;
+            litIndex[j] = lit.n;
+            lit.push(surface[j],
+                     {attributes_.value[0][j], attributes_.value[1][j], attributes_.value[2][j]});
+        }
+        if (lit.n > 0) lightRow(material_, lit, *frame_.lights, frame_.eye, radiance);
+    }
+    int discardedHere = 0, storedHere = 0;
+    for (int j = 0; j < n; ++j) {
+        if (discards(material_, surface[j])) {
+            ++discardedHere;
+            continue;
+        }
+        fill(j);
+        glm::vec3 c;
+        const glm::vec3* litColor = nullptr;
+        if constexpr (kLitRows) {
+            if (litIndex[j] >= 0) {
+                c = radiance.at(litIndex[j]);
+                litColor = &c;
+            }
+        }
+        key_.depth = depth_[j];
+        if (sink_.write(local_[j], key_,
+                        Fragment<M>{in_, surface[j], material_, frame_, index_, false, l1_[j],
+                                    l2_[j], litColor}))
+            ++storedHere;
+    }
+    discarded += std::uint64_t(discardedHere);
+    stored += std::uint64_t(storedHere);
+}
+
 template <bool kAttributes, class M, class Sink>
 void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeometry& frame,
                        const TileRect& rect, Sink& sink, RasterCounters& totals) {
@@ -282,6 +415,9 @@ void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeomet
     plane.dz2 = dz2;
     // Counted locally: increments through the caller's reference would go to memory per pixel.
     std::uint64_t generated = 0, passed = 0, discarded = 0, stored = 0;
+    // The fragments of a triangle that reads fragment inputs go through a ShadedBatch.
+    using Batch = std::conditional_t<kAttributes, ShadedBatch<M, Sink>, NoBatch>;
+    Batch batch(index, material, frame, sink, in, key);
 
     for (int y = y0; y <= y1; ++y, row[0] += stepY[0], row[1] += stepY[1], row[2] += stepY[2]) {
         // The covered pixels of a row of a triangle are one interval: find it, then compute
@@ -296,6 +432,10 @@ void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeomet
             generated += std::uint64_t(hi - lo + 1);
         }
         const int rowLocal = (y - rect.y0) * limits::kTileSize + (x0 - rect.x0);
+        if constexpr (kAttributes) {
+            if (lo <= hi) batch.add(rowLocal, x0, y, lo, hi, l1, l2, depth);
+            continue;
+        }
         if constexpr (kSpans) {
             if (spans) {
                 span.local = rowLocal;
@@ -320,23 +460,19 @@ void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeomet
             ++passed;
             in.pixel = {x0 + k, y};
             in.windowDepth = key.depth;
-            const auto emit = [&](const Surface& surface) {
-                if (discards(material, surface))
-                    ++discarded;
-                else
-                    stored += sink.write(local, key,
-                                         Fragment<M>{in, surface, material, frame, index,
-                                                     !kAttributes, l1[k], l2[k]})
-                                  ? 1
-                                  : 0;
-            };
-            if constexpr (kAttributes) {
-                interpolateAttributes(t, l1[k], l2[k], in);
-                emit(evaluateSurface(material, in));
-            } else {
-                emit(uniform);
-            }
+            if (discards(material, uniform))
+                ++discarded;
+            else if (sink.write(
+                         local, key,
+                         Fragment<M>{in, uniform, material, frame, index, true, l1[k], l2[k]}))
+                ++stored;
         }
+    }
+    if constexpr (kAttributes) {
+        batch.flush();
+        passed = batch.passed;
+        discarded = batch.discarded;
+        stored = batch.stored;
     }
     totals.generated += generated;
     totals.depthTested += generated;  // every covered sample takes the early test

@@ -92,6 +92,45 @@ inline void interpolateAttributes(const SetupTriangle& t, float l1, float l2, Fr
     in.viewDepth = m0 * t.viewDepth[0] + m1 * t.viewDepth[1] + m2 * t.viewDepth[2];
 }
 
+// The attributes of fragments j < n of a row at screen-space barycentrics l1[j], l2[j], one
+// array per value, in loops the compiler vectorizes: interpolateAttributes' operations in its
+// order, so its bits.
+struct AttributeRow {
+    static constexpr int kValues = 9;  // world position, normal, uv, view depth
+    float m0[limits::kTileSize], m1[limits::kTileSize], m2[limits::kTileSize];
+    float value[kValues][limits::kTileSize];
+
+    void interpolate(const SetupTriangle& t, const float* l1, const float* l2, int n) {
+        for (int j = 0; j < n; ++j) {
+            const glm::vec3 m = perspectiveWeights(t, l1[j], l2[j]);
+            m0[j] = m[0];
+            m1[j] = m[1];
+            m2[j] = m[2];
+        }
+        const float vertex[kValues][3] = {{t.world[0].x, t.world[1].x, t.world[2].x},
+                                          {t.world[0].y, t.world[1].y, t.world[2].y},
+                                          {t.world[0].z, t.world[1].z, t.world[2].z},
+                                          {t.normal[0].x, t.normal[1].x, t.normal[2].x},
+                                          {t.normal[0].y, t.normal[1].y, t.normal[2].y},
+                                          {t.normal[0].z, t.normal[1].z, t.normal[2].z},
+                                          {t.uv[0].x, t.uv[1].x, t.uv[2].x},
+                                          {t.uv[0].y, t.uv[1].y, t.uv[2].y},
+                                          {t.viewDepth[0], t.viewDepth[1], t.viewDepth[2]}};
+        for (int a = 0; a < kValues; ++a) {
+            const float v0 = vertex[a][0], v1 = vertex[a][1], v2 = vertex[a][2];
+            float* out = value[a];
+            for (int j = 0; j < n; ++j) out[j] = m0[j] * v0 + m1[j] * v1 + m2[j] * v2;
+        }
+    }
+    // Fragment j's interpolated inputs.
+    void input(int j, FragmentInput& in) const {
+        in.worldPosition = {value[0][j], value[1][j], value[2][j]};
+        in.normal = {value[3][j], value[4][j], value[5][j]};
+        in.uv = {value[6][j], value[7][j]};
+        in.viewDepth = value[8][j];
+    }
+};
+
 // The first pixel whose centre lies at or after the sub-pixel coordinate v, and the last whose
 // centre lies at or before it (pixel i's centre is at i * 256 + 128; exact for negative v too).
 inline std::int64_t firstPixelAtOrAfter(std::int64_t v) {

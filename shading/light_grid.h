@@ -52,7 +52,7 @@ struct LightGridSettings {
     int depthSlices = 0;  // 0: a 2D grid; else slices of view depth per cell (at most 64)
 };
 
-// The lights of one cell (of one depth slice of it), visited as LightSet::forEachSample visits
+// The lights of one cell (of one depth slice of it), visited as LightSet::forEachLight visits
 // all of them: local lights whose bit is set, in ascending order, then every directional light.
 struct LightCell {
     const LightSet* lights = nullptr;
@@ -67,17 +67,17 @@ struct LightCell {
         return c;
     }
 
-    template <class F> void forEachSample(const glm::vec3& p, F&& f) const {
+    template <class F> void forEachLight(F&& f) const {
         const std::uint32_t points = std::uint32_t(lights->points.size());
         for (int k = 0; k < layers; ++k)
             for (std::uint32_t w = words[k]; w != 0; w &= w - 1) {
                 const std::uint32_t i = local[std::size_t(k) * 32 + std::countr_zero(w)];
                 if (i < points)
-                    f(sampleLight(lights->points[i], p));
+                    f(lights->points[i]);
                 else
-                    f(sampleLight(lights->spots[i - points], p));
+                    f(lights->spots[i - points]);
             }
-        for (const DirectionalLight& l : lights->directionals) f(sampleLight(l, p));
+        for (const DirectionalLight& l : lights->directionals) f(l);
     }
 };
 

@@ -35,38 +35,6 @@ struct DirectionalLight {
     float intensity = 1.0f;
 };
 
-// Incident irradiance scale and direction towards the light, for one light at a point.
-struct LightSample {
-    glm::vec3 toLight{0.0f};  // unit
-    glm::vec3 radiance{0.0f};
-};
-
-inline LightSample sampleLight(const PointLight& light, const glm::vec3& p) {
-    const glm::vec3 d = light.position - p;
-    const float dist2 = glm::max(glm::dot(d, d), 1e-8f);
-    float window = 1.0f;
-    if (light.range > 0.0f) {
-        const float r = dist2 / (light.range * light.range);
-        const float w = glm::clamp(1.0f - r * r, 0.0f, 1.0f);
-        window = w * w;
-    }
-    return {d * (1.0f / glm::sqrt(dist2)), light.color * (light.intensity * window / dist2)};
-}
-
-inline LightSample sampleLight(const SpotLight& light, const glm::vec3& p) {
-    LightSample s =
-        sampleLight(PointLight{light.position, light.color, light.intensity, light.range}, p);
-    const float t = glm::clamp((glm::dot(-s.toLight, light.direction) - light.cosOuter) /
-                                   (light.cosInner - light.cosOuter),
-                               0.0f, 1.0f);
-    s.radiance *= t * t;
-    return s;
-}
-
-inline LightSample sampleLight(const DirectionalLight& light, const glm::vec3&) {
-    return {-glm::normalize(light.direction), light.color * light.intensity};
-}
-
 struct LightSet {
     std::vector<PointLight> points;
     std::vector<SpotLight> spots;
@@ -76,13 +44,13 @@ struct LightSet {
     // Point and spot lights, numbered points first: what a light grid culls.
     std::size_t localCount() const { return points.size() + spots.size(); }
 
-    // Calls f(LightSample) for every light at p, in the order points, spots, directionals.
-    // Shading sums in this order, so a light grid that visits a subset in the same order gives
-    // the same sum whenever the lights left out contribute exactly zero.
-    template <class F> void forEachSample(const glm::vec3& p, F&& f) const {
-        for (const PointLight& l : points) f(sampleLight(l, p));
-        for (const SpotLight& l : spots) f(sampleLight(l, p));
-        for (const DirectionalLight& l : directionals) f(sampleLight(l, p));
+    // Calls f(light) for every light, in the order points, spots, directionals. Shading sums
+    // in this order (shading/lighting-inl.h), so a light grid that visits a subset in the same
+    // order gives the same sum whenever the lights left out contribute exactly zero.
+    template <class F> void forEachLight(F&& f) const {
+        for (const PointLight& l : points) f(l);
+        for (const SpotLight& l : spots) f(l);
+        for (const DirectionalLight& l : directionals) f(l);
     }
 };
 

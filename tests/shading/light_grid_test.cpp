@@ -4,6 +4,7 @@
 // radiance is non-zero), the light's bit is set in the pixel's cell.
 #include "raster/light_grid_builder.h"
 #include "shading/light_grid.h"
+#include "shading/lighting.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -260,10 +261,13 @@ TEST(LightGrid, CellVisitsItsLightsInTheSetsOrder) {
     LightGrid grid;
     buildLightGrid(grid, lights, c.camera, {LightCulling::Analytic, 16});
     std::vector<float> seen, all;
-    grid.cellAt(1, 1).forEachSample(glm::vec3(0.0f),
-                                    [&](const LightSample& s) { seen.push_back(s.radiance.x); });
-    lights.forEachSample(glm::vec3(0.0f),
-                         [&](const LightSample& s) { all.push_back(s.radiance.x); });
+    const auto radiance = [](std::vector<float>& out) {
+        return [&out](const auto& light) {
+            out.push_back(lighting::sampleLight(light, glm::vec3(0.0f)).radiance.x);
+        };
+    };
+    grid.cellAt(1, 1).forEachLight(radiance(seen));
+    lights.forEachLight(radiance(all));
     EXPECT_EQ(seen, all);
 }
 

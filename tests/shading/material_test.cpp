@@ -1,4 +1,5 @@
 // Materials and lights against closed forms.
+#include "shading/lighting.h"
 #include "shading/material.h"
 
 #include <gtest/gtest.h>
@@ -249,7 +250,7 @@ TEST(SpotLight, FullInsideTheInnerConeZeroOutsideTheOuter) {
     s.cosOuter = std::cos(glm::radians(40.0f));
     const auto at = [&](float degrees) {
         const glm::vec3 p(std::tan(glm::radians(degrees)), 0.0f, 0.0f);
-        return sampleLight(s, p).radiance.x * glm::dot(s.position - p, s.position - p);
+        return lighting::sampleLight(s, p).radiance.x * glm::dot(s.position - p, s.position - p);
     };
     EXPECT_NEAR(at(0.0f), 1.0f, 1e-6f);
     EXPECT_NEAR(at(15.0f), 1.0f, 1e-6f);
@@ -261,9 +262,9 @@ TEST(SpotLight, FullInsideTheInnerConeZeroOutsideTheOuter) {
 // The windowed falloff reaches exactly zero at the range, so culling by it changes nothing.
 TEST(PointLight, RadianceIsExactlyZeroFromItsRangeOn) {
     const PointLight l{glm::vec3(0.0f), glm::vec3(1.0f), 5.0f, 2.0f};
-    EXPECT_GT(sampleLight(l, glm::vec3(1.999f, 0.0f, 0.0f)).radiance.x, 0.0f);
-    EXPECT_EQ(sampleLight(l, glm::vec3(2.0f, 0.0f, 0.0f)).radiance.x, 0.0f);
-    EXPECT_EQ(sampleLight(l, glm::vec3(0.0f, 3.0f, 0.0f)).radiance.x, 0.0f);
+    EXPECT_GT(lighting::sampleLight(l, glm::vec3(1.999f, 0.0f, 0.0f)).radiance.x, 0.0f);
+    EXPECT_EQ(lighting::sampleLight(l, glm::vec3(2.0f, 0.0f, 0.0f)).radiance.x, 0.0f);
+    EXPECT_EQ(lighting::sampleLight(l, glm::vec3(0.0f, 3.0f, 0.0f)).radiance.x, 0.0f);
 }
 
 // Karis 2013 at normal incidence (n = l = v = h): D = 1 / (pi alpha^2), G = 1, F = F0, so the
