@@ -6,11 +6,13 @@
 
 #include "abuffer_storage.h"
 
+#include "raster/lit_rows.h"
 #include "raster/tile_rasterizer.h"
 #include "shading/material.h"
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <cstdint>
 #include <type_traits>
 #include <utility>
@@ -73,6 +75,90 @@ private:
     glm::vec4 cached_{0.0f};
 };
 
+// Pixels of a row resolved side by side (ABufferStrategy's walkInLockstep).
+inline constexpr int kResolveLanes = 8;
+
+// A fragment the resolve composites, its premultiplied colour once shaded.
+struct Composited {
+    FragmentKey key;
+    std::uint32_t record;
+    glm::vec4 color;
+};
+
+// Whether a material's fragments are lit from a stored surface (lit models are never uniform).
+inline bool litModel(const Material& m) {
+    return !std::holds_alternative<UnlitMaterial>(m);
+}
+
+// Whether two light sources are the same lights: the frame's set, or one cell in one slice.
+inline bool sameLights(const LightSet& a, const LightSet& b) {
+    return &a == &b;
+}
+inline bool sameLights(const LightCell& a, const LightCell& b) {
+    return a.lights == b.lights && a.words == b.words;
+}
+
+// Shades the fragments the resolve collected for up to kResolveLanes pixels (their order, and
+// where compositing stops, decided by their alphas alone, which the colours do not change):
+// those of lit materials a vector at a time (lightRow), runs of one material under the same
+// lights together, across the pixels; the others one by one (RecordShader). The colours are the
+// bits RecordShader gives, fragment by fragment. lightsOf(lane, key) gives a fragment's lights.
+template <class LightsOf>
+void shadeCollected(const FrameGeometry& frame, const ABufferView& view, RecordShader& shader,
+                    std::array<std::vector<Composited>, kResolveLanes>& lanes, int n,
+                    const LightsOf& lightsOf) {
+    using Lights = std::decay_t<decltype(lightsOf(0, FragmentKey{}))>;
+    // The batch's lights: a cell by value, the frame's set by address.
+    using Held = std::conditional_t<std::is_same_v<Lights, LightCell>, LightCell, const LightSet*>;
+    Held held{};
+    const auto heldLights = [&held]() -> const Lights& {
+        if constexpr (std::is_same_v<Held, LightCell>)
+            return held;
+        else
+            return *held;
+    };
+    LitRow row;
+    RadianceRow radiance;
+    Composited* waiting[LitRow::kCapacity];
+    std::uint32_t material = 0;
+    const auto flush = [&] {
+        if (row.n == 0) return;
+        visitMaterial(frame.materials[material], [&](const auto& m) {
+            if constexpr (!std::is_same_v<std::decay_t<decltype(m)>, UnlitMaterial>)
+                lightRow(m, row, heldLights(), frame.eye, radiance);
+        });
+        for (int j = 0; j < row.n; ++j)
+            waiting[j]->color =
+                ShadedFragment{radiance.at(j), view.record(waiting[j]->record).alpha, false}
+                    .premultiplied();
+        row.n = 0;
+    };
+    for (int i = 0; i < n; ++i)
+        for (Composited& f : lanes[std::size_t(i)]) {
+            decltype(auto) lights = lightsOf(i, f.key);
+            const std::uint32_t m = frame.triangles[view.record(f.record).triangle].materialIndex;
+            if (!litModel(frame.materials[m])) {
+                f.color = shader.premultiplied(f.record, lights);
+                continue;
+            }
+            const bool same = row.n > 0 && m == material && sameLights(lights, heldLights());
+            if (!same || row.n == limits::kTileSize) {
+                flush();
+                material = m;
+                if constexpr (std::is_same_v<Held, LightCell>)
+                    held = lights;
+                else
+                    held = &lights;
+            }
+            const RecordHead& head = view.record(f.record);
+            const RecordSurface& s = view.recordSurface(f.record);
+            row.push({s.baseColor, head.alpha, s.emissive, s.normal, s.roughness, s.metallic},
+                     s.position);
+            waiting[row.n - 1] = &f;
+        }
+    flush();
+}
+
 // A fragment of a pixel's list, in the order the resolve composites.
 struct Entry {
     FragmentKey key;
@@ -80,12 +166,17 @@ struct Entry {
     bool operator<(const Entry& o) const { return key < o.key; }
 };
 
-// A worker's resolve scratch, kept from tile to tile: a list's entries, and the heads of its
-// sorted chunks (PostMerge16).
+// A worker's resolve scratch, kept from tile to tile: a list's entries, the heads of its
+// sorted chunks (PostMerge16), and the fragments each pixel of a lit frame composites.
 struct ResolveScratch {
     std::vector<Entry> entries;
     std::vector<std::pair<Entry, std::size_t>> heads;  // (head, its index in entries)
-    std::size_t heapBytes() const { return vectorBytes(entries, heads); }
+    std::array<std::vector<Composited>, kResolveLanes> composited;
+    std::size_t heapBytes() const {
+        std::size_t bytes = vectorBytes(entries, heads);
+        for (const std::vector<Composited>& v : composited) bytes += vectorBytes(v);
+        return bytes;
+    }
 };
 
 void insertionSort(Entry* first, Entry* last) {

@@ -285,7 +285,7 @@ private:
         [[no_unique_address]] std::conditional_t<kGrid, LightCell, NoCell> cell{};
     };
     // Pixels of a row resolved side by side (see walkInLockstep).
-    static constexpr int kLanes = 8;
+    static constexpr int kLanes = kResolveLanes;
 
     // The shade-compositing pass over `rect`, a block of the work's tile or the whole tile.
     void resolve(TileWork& work, const TileRect& r, Image& out) const {
@@ -332,6 +332,49 @@ private:
             return !(early && p.acc.a >= saturation);
         };
         std::array<PixelResolve<kGrid>, kLanes> pixels;
+        // A frame with lit materials composites in two steps, so that their fragments are lit a
+        // vector at a time (shadeCollected): collect walks the lists, accumulating only the
+        // alpha, which is all that decides where compositing stops (under()'s alpha channel, the
+        // same operations), and keeps the fragments; then they are shaded, and composited in
+        // the order they came. The same bits as blend.
+        const bool batched = std::any_of(frame.materials.begin(), frame.materials.end(), litModel);
+        const auto collect = [&](PixelResolve<kGrid>& p, FragmentKey key, std::uint32_t record) {
+            if (key >= p.opaque) return false;
+            const float a =
+                ShadedFragment{glm::vec3(0.0f), view.record(record).alpha, false}.premultiplied().a;
+            p.acc.a = p.acc.a + (1.0f - p.acc.a) * a;
+            scratch.composited[std::size_t(&p - pixels.data())].push_back({key, record, {}});
+            ++p.composited;
+            return !(early && p.acc.a >= saturation);
+        };
+        const auto visitLists = [&](int n, const auto& step) {
+            if constexpr (V.resolve == ListResolve::Walk && V.lists == 1) {
+                walkInLockstep(view, pixels, n, step);
+            } else {
+                for (int i = 0; i < n; ++i) {
+                    PixelResolve<kGrid>& p = pixels[std::size_t(i)];
+                    gatherAndBlend(p.slot, scratch, c, [&](FragmentKey key, std::uint32_t record) {
+                        return step(p, key, record);
+                    });
+                }
+            }
+        };
+        const auto shadeAndComposite = [&](int n) {
+            shadeCollected(frame, view, shader, scratch.composited, n,
+                           [&](int i, FragmentKey key) -> decltype(auto) {
+                               return lightsOf(pixels[std::size_t(i)], key);
+                           });
+            for (int i = 0; i < n; ++i) {
+                PixelResolve<kGrid>& p = pixels[std::size_t(i)];
+                std::vector<Composited>& fragments = scratch.composited[std::size_t(i)];
+                p.acc = compositing::Rgba(0.0f);
+                for (const Composited& f : fragments) {
+                    p.acc = compositing::under(p.acc, f.color);
+                    if (deep) capture(p.pixel, f.key, f.color);
+                }
+                fragments.clear();
+            }
+        };
         for (int y = r.y0; y < r.y1; ++y)
             for (int x0 = r.x0; x0 < r.x1; x0 += kLanes) {
                 const int n = std::min(kLanes, r.x1 - x0);
@@ -352,16 +395,11 @@ private:
                         c.maxList = std::max<std::uint64_t>(c.maxList, view.listLength(p.slot));
                 }
                 if (lists) {
-                    if constexpr (V.resolve == ListResolve::Walk && V.lists == 1) {
-                        walkInLockstep(view, pixels, n, blend);
+                    if (batched) {
+                        visitLists(n, collect);
+                        shadeAndComposite(n);
                     } else {
-                        for (int i = 0; i < n; ++i) {
-                            PixelResolve<kGrid>& p = pixels[std::size_t(i)];
-                            gatherAndBlend(p.slot, scratch, c,
-                                           [&](FragmentKey key, std::uint32_t record) {
-                                               return blend(p, key, record);
-                                           });
-                        }
+                        visitLists(n, blend);
                     }
                 }
                 for (int i = 0; i < n; ++i) {

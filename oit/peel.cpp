@@ -35,6 +35,7 @@ struct PeelPassSink {
         return (int(precedesWithoutBranches(peel.peeled[i], key)) &
                 int(precedesWithoutBranches(key, peel.nearest[i]))) != 0;
     }
+    bool shades(const Surface& s) const { return !(s.alpha >= 1.0f); }
     template <class F> bool write(int i, const DepthKey& key, const F& f) {
         if (f.opaque()) return false;
         peel.nearest[i] = key;

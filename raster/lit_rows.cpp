@@ -64,7 +64,7 @@ inline V3F load3(const float* x, const float* y, const float* z, int j) {
 template <class Model> void lightLanes(LitRow& row, RadianceRow& out, const Model& model) {
     const DF df;
     const int width = int(hn::Lanes(df));
-    // The lanes past the last fragment compute on zeros rather than on what the arrays held.
+    // The lanes past the last fragment compute on zeros rather than on uninitialized memory.
     for (float* a :
          {row.px, row.py, row.pz, row.nx, row.ny, row.nz, row.baseR, row.baseG, row.baseB,
           row.emissiveR, row.emissiveG, row.emissiveB, row.roughness, row.metallic})
@@ -81,25 +81,52 @@ template <class Model> void lightLanes(LitRow& row, RadianceRow& out, const Mode
     }
 }
 
-void LambertRow(const LambertMaterial&, LitRow& row, const LightSet& lights, const glm::vec3&,
-                RadianceRow& out) {
+template <class Lights>
+void lambertRow(LitRow& row, const Lights& lights, const glm::vec3& ambient, RadianceRow& out) {
     lightLanes(row, out, [&](const lanes::SurfaceOf<VectorMath>& s, const V3F& p) {
-        return lanes::lambert<VectorMath>(s, p, lights, lights.ambient);
+        return lanes::lambert<VectorMath>(s, p, lights, ambient);
     });
 }
-
-void BlinnPhongRow(const BlinnPhongMaterial& m, LitRow& row, const LightSet& lights,
-                   const glm::vec3& eye, RadianceRow& out) {
+template <class Lights>
+void blinnPhongRow(const BlinnPhongMaterial& m, LitRow& row, const Lights& lights,
+                   const glm::vec3& ambient, const glm::vec3& eye, RadianceRow& out) {
     lightLanes(row, out, [&](const lanes::SurfaceOf<VectorMath>& s, const V3F& p) {
-        return lanes::blinnPhong<VectorMath>(m, s, p, lights, lights.ambient, eye);
+        return lanes::blinnPhong<VectorMath>(m, s, p, lights, ambient, eye);
     });
 }
-
-void PbrRow(const PbrMaterial&, LitRow& row, const LightSet& lights, const glm::vec3& eye,
+template <class Lights>
+void pbrRow(LitRow& row, const Lights& lights, const glm::vec3& ambient, const glm::vec3& eye,
             RadianceRow& out) {
     lightLanes(row, out, [&](const lanes::SurfaceOf<VectorMath>& s, const V3F& p) {
-        return lanes::pbr<VectorMath>(s, p, lights, lights.ambient, eye);
+        return lanes::pbr<VectorMath>(s, p, lights, ambient, eye);
     });
+}
+
+// The exported entry points, one per model and kind of lights (HWY_EXPORT takes functions, not
+// templates).
+void LambertSetRow(const LambertMaterial&, LitRow& row, const LightSet& lights, const glm::vec3&,
+                   RadianceRow& out) {
+    lambertRow(row, lights, lights.ambient, out);
+}
+void LambertCellRow(const LambertMaterial&, LitRow& row, const LightCell& cell, const glm::vec3&,
+                    RadianceRow& out) {
+    lambertRow(row, cell, cell.lights->ambient, out);
+}
+void BlinnPhongSetRow(const BlinnPhongMaterial& m, LitRow& row, const LightSet& lights,
+                      const glm::vec3& eye, RadianceRow& out) {
+    blinnPhongRow(m, row, lights, lights.ambient, eye, out);
+}
+void BlinnPhongCellRow(const BlinnPhongMaterial& m, LitRow& row, const LightCell& cell,
+                       const glm::vec3& eye, RadianceRow& out) {
+    blinnPhongRow(m, row, cell, cell.lights->ambient, eye, out);
+}
+void PbrSetRow(const PbrMaterial&, LitRow& row, const LightSet& lights, const glm::vec3& eye,
+               RadianceRow& out) {
+    pbrRow(row, lights, lights.ambient, eye, out);
+}
+void PbrCellRow(const PbrMaterial&, LitRow& row, const LightCell& cell, const glm::vec3& eye,
+                RadianceRow& out) {
+    pbrRow(row, cell, cell.lights->ambient, eye, out);
 }
 
 }  // namespace oitref::HWY_NAMESPACE
@@ -108,21 +135,36 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace oitref {
 
-HWY_EXPORT(LambertRow);
-HWY_EXPORT(BlinnPhongRow);
-HWY_EXPORT(PbrRow);
+HWY_EXPORT(LambertSetRow);
+HWY_EXPORT(LambertCellRow);
+HWY_EXPORT(BlinnPhongSetRow);
+HWY_EXPORT(BlinnPhongCellRow);
+HWY_EXPORT(PbrSetRow);
+HWY_EXPORT(PbrCellRow);
 
 void lightRow(const LambertMaterial& m, LitRow& row, const LightSet& lights, const glm::vec3& eye,
               RadianceRow& out) {
-    HWY_DYNAMIC_DISPATCH(LambertRow)(m, row, lights, eye, out);
+    HWY_DYNAMIC_DISPATCH(LambertSetRow)(m, row, lights, eye, out);
+}
+void lightRow(const LambertMaterial& m, LitRow& row, const LightCell& cell, const glm::vec3& eye,
+              RadianceRow& out) {
+    HWY_DYNAMIC_DISPATCH(LambertCellRow)(m, row, cell, eye, out);
 }
 void lightRow(const BlinnPhongMaterial& m, LitRow& row, const LightSet& lights,
               const glm::vec3& eye, RadianceRow& out) {
-    HWY_DYNAMIC_DISPATCH(BlinnPhongRow)(m, row, lights, eye, out);
+    HWY_DYNAMIC_DISPATCH(BlinnPhongSetRow)(m, row, lights, eye, out);
+}
+void lightRow(const BlinnPhongMaterial& m, LitRow& row, const LightCell& cell, const glm::vec3& eye,
+              RadianceRow& out) {
+    HWY_DYNAMIC_DISPATCH(BlinnPhongCellRow)(m, row, cell, eye, out);
 }
 void lightRow(const PbrMaterial& m, LitRow& row, const LightSet& lights, const glm::vec3& eye,
               RadianceRow& out) {
-    HWY_DYNAMIC_DISPATCH(PbrRow)(m, row, lights, eye, out);
+    HWY_DYNAMIC_DISPATCH(PbrSetRow)(m, row, lights, eye, out);
+}
+void lightRow(const PbrMaterial& m, LitRow& row, const LightCell& cell, const glm::vec3& eye,
+              RadianceRow& out) {
+    HWY_DYNAMIC_DISPATCH(PbrCellRow)(m, row, cell, eye, out);
 }
 
 }  // namespace oitref

@@ -1,12 +1,13 @@
 // Light evaluation of a row of fragments at once: the formulas of shading/lighting-inl.h over
 // Highway's vectors (lit_rows.cpp), for the rasterizer's lit rows (tile_rasterizer.h). Each
-// fragment gets the bits evaluateLighting gives it, at every SIMD target (tested). The lights
-// are a LightSet's, all of them: the rows run where a fragment is lit as it is rasterized, and a
-// light grid's cells serve the resolves.
+// fragment gets the bits evaluateLighting gives it, at every SIMD target (tested). The lights are
+// a LightSet's, all of them, where a fragment is lit as it is rasterized, or one light-grid
+// cell's (one depth slice's) for all the row's fragments, where the A-buffer lights at resolve.
 #pragma once
 
 #include "limits.h"
 
+#include "shading/light_grid.h"
 #include "shading/lights.h"
 #include "shading/material.h"
 
@@ -44,13 +45,21 @@ struct RadianceRow {
 };
 
 // evaluateLighting(m, surface j, position j, lights, eye) for each fragment j of `row`, into
-// `out`. `row`'s arrays past its n fragments are read (a vector's worth) and their results
-// discarded.
+// `out`. The last vector runs past the n fragments: `row`'s arrays are zeroed there first (so
+// that no lane computes on what they held before), hence not const, and `out` is written there
+// too.
 void lightRow(const LambertMaterial& m, LitRow& row, const LightSet& lights, const glm::vec3& eye,
               RadianceRow& out);
 void lightRow(const BlinnPhongMaterial& m, LitRow& row, const LightSet& lights,
               const glm::vec3& eye, RadianceRow& out);
 void lightRow(const PbrMaterial& m, LitRow& row, const LightSet& lights, const glm::vec3& eye,
+              RadianceRow& out);
+// The same under one light-grid cell's lights (LightCell, in its slice).
+void lightRow(const LambertMaterial& m, LitRow& row, const LightCell& cell, const glm::vec3& eye,
+              RadianceRow& out);
+void lightRow(const BlinnPhongMaterial& m, LitRow& row, const LightCell& cell, const glm::vec3& eye,
+              RadianceRow& out);
+void lightRow(const PbrMaterial& m, LitRow& row, const LightCell& cell, const glm::vec3& eye,
               RadianceRow& out);
 
 }  // namespace oitref

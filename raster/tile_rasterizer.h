@@ -18,9 +18,10 @@
 //   int writeSpan(const UniformSpan& span);      // the number of fragments kept
 // which takes, in one call, a run of neighbouring fragments of one row that passed test() and
 // whose surface is uniform (UniformSpan, below): where its loops over the run are cheaper than
-// a write() per fragment. It must give the bits and counts the write() calls would. test() and
-// write() may touch only pixel `local`'s state (besides the sink's own): the rasterizer tests
-// a run's fragments before it writes any of them. Or, in place of writeSpan,
+// a write() per fragment. It must give the bits and counts the write() calls would. test() may
+// depend on nothing that write() changes but pixel `local`'s state: the rasterizer tests a
+// run's fragments before it writes any of them, and a triangle's fragments over several rows
+// before it writes them (ShadedBatch, below). Or, in place of writeSpan,
 //   RowCounts writeRow(const UniformSpan& span); // the fragments that passed, and those kept
 // which takes all the covered fragments of a row of such a triangle, untested: the sink runs
 // the depth tests and the writes of the row together, in SIMD (oit/framebuffer_rows.h), with
@@ -250,6 +251,11 @@ void writeRuns(Sink& sink, UniformSpan& span, int lo, int hi, std::uint64_t& pas
     }
 }
 
+// What a triangle whose material reads no fragment input has in place of a ShadedBatch.
+struct NoBatch {
+    template <class... A> explicit NoBatch(const A&...) {}
+};
+
 // The fragments of a triangle whose material reads fragment inputs, a batch of up to a tile's
 // row at a time, gathered over its rows so that a thin triangle's short rows fill vectors too:
 // the depth tests as the rows come (add), then for the fragments that passed (flush) their
@@ -257,10 +263,6 @@ void writeRuns(Sink& sink, UniformSpan& span, int lo, int hi, std::uint64_t& pas
 // and the model is lit, their light evaluation (lightRow), each a vector of fragments at a time;
 // then the writes, in the order the fragments came. A fragment's write may follow the tests of
 // later rows: test() and write() touch only their own pixel.
-struct NoBatch {
-    template <class... A> explicit NoBatch(const A&...) {}
-};
-
 template <class M, class Sink> class ShadedBatch {
 public:
     ShadedBatch(std::uint32_t index, const M& material, const FrameGeometry& frame, Sink& sink,
@@ -313,55 +315,62 @@ template <class M, class Sink> void ShadedBatch<M, Sink>::flush() {
     n_ = 0;
     passed += std::uint64_t(n);
     attributes_.interpolate(frame_.triangles[index_], l1_, l2_, n);
-    Surface surface[limits::kTileSize];
-    for (int j = 0; j < n; ++j) {
-        fill(j);
-        // Field by field: a whole-struct copy of the material's result loaded it in 16 bytes
-        // while its fields were still in the store buffer, a failed store-to-load forward each
-        // (half the frame on planes-16 in Lambert).
-        const Surface f = evaluateSurface(material_, in_);
-        Surface& to = surface[j];
-        to.baseColor = f.baseColor;
-        to.alpha = f.alpha;
-        to.emissive = f.emissive;
-        to.normal = f.normal;
-        to.roughness = f.roughness;
-        to.metallic = f.metallic;
-    }
-    constexpr bool kLitRows = LightingSink<Sink> && !std::is_same_v<M, UnlitMaterial>;
-    [[maybe_unused]] LitRow lit;
-    [[maybe_unused]] RadianceRow radiance;
-    int litIndex[limits::kTileSize];
-    if constexpr (kLitRows) {
-        for (int j = 0; j < n; ++j) {
-            litIndex[j] = -1;
-            if (discards(material_, surface[j]) || !sink_.shades(surface[j])) continue;
-            litIndex[j] = lit.n;
-            lit.push(surface[j],
-                     {attributes_.value[0][j], attributes_.value[1][j], attributes_.value[2][j]});
-        }
-        if (lit.n > 0) lightRow(material_, lit, *frame_.lights, frame_.eye, radiance);
-    }
     int discardedHere = 0, storedHere = 0;
-    for (int j = 0; j < n; ++j) {
-        if (discards(material_, surface[j])) {
-            ++discardedHere;
-            continue;
-        }
-        fill(j);
-        glm::vec3 c;
-        const glm::vec3* litColor = nullptr;
-        if constexpr (kLitRows) {
-            if (litIndex[j] >= 0) {
-                c = radiance.at(litIndex[j]);
-                litColor = &c;
-            }
-        }
+    const auto write = [&](int j, const Surface& surface, const glm::vec3* radiance) {
         key_.depth = depth_[j];
         if (sink_.write(local_[j], key_,
-                        Fragment<M>{in_, surface[j], material_, frame_, index_, false, l1_[j],
-                                    l2_[j], litColor}))
+                        Fragment<M>{in_, surface, material_, frame_, index_, false, l1_[j], l2_[j],
+                                    radiance}))
             ++storedHere;
+    };
+    constexpr bool kLitRows = LightingSink<Sink> && !std::is_same_v<M, UnlitMaterial>;
+    if constexpr (!kLitRows) {
+        // Nothing to light in between: each surface goes from the callback to the sink.
+        for (int j = 0; j < n; ++j) {
+            fill(j);
+            const Surface surface = evaluateSurface(material_, in_);
+            if (discards(material_, surface))
+                ++discardedHere;
+            else
+                write(j, surface, nullptr);
+        }
+    } else {
+        Surface surface[limits::kTileSize];
+        LitRow lit;
+        RadianceRow radiance;
+        int litIndex[limits::kTileSize];
+        for (int j = 0; j < n; ++j) {
+            fill(j);
+            // Field by field: a whole-struct copy of the material's result loaded it in 16-byte
+            // pieces while its fields were still in the store buffer, a failed store-to-load
+            // forward each (bench/RESULTS.md "Lit fragments in rows").
+            const Surface f = evaluateSurface(material_, in_);
+            Surface& to = surface[j];
+            to.baseColor = f.baseColor;
+            to.alpha = f.alpha;
+            to.emissive = f.emissive;
+            to.normal = f.normal;
+            to.roughness = f.roughness;
+            to.metallic = f.metallic;
+            litIndex[j] = -1;
+            if (discards(material_, to) || !sink_.shades(to)) continue;
+            litIndex[j] = lit.n;
+            lit.push(to, in_.worldPosition);
+        }
+        if (lit.n > 0) lightRow(material_, lit, *frame_.lights, frame_.eye, radiance);
+        for (int j = 0; j < n; ++j) {
+            if (discards(material_, surface[j])) {
+                ++discardedHere;
+                continue;
+            }
+            fill(j);
+            if (litIndex[j] < 0) {
+                write(j, surface[j], nullptr);
+            } else {
+                const glm::vec3 c = radiance.at(litIndex[j]);
+                write(j, surface[j], &c);
+            }
+        }
     }
     discarded += std::uint64_t(discardedHere);
     stored += std::uint64_t(storedHere);

@@ -1,6 +1,6 @@
 // The light evaluation of the lit models (material.h), written once for one fragment and for a
 // vector of them: templates over an arithmetic M (lighting.h's ScalarMath, float, or the Highway
-// lanes of shading/lighting_rows.cpp, which includes this file inside each SIMD target's
+// lanes of raster/lit_rows.cpp, which includes this file inside each SIMD target's
 // namespace). The operations and their order are glm's (dot, normalize, min, max, clamp, mix),
 // so that the scalar instantiation gives the bits the glm code gave and every target gives the
 // scalar bits. No include guard, on purpose: it is included once per target; include lighting.h

@@ -1,6 +1,6 @@
 // Light evaluation of one fragment: the formulas of lighting-inl.h in float (ScalarMath), with
 // glm at the edges. materials.cpp's evaluateLighting and the tests call these; the rows of
-// lighting_rows.h run the same formulas over vectors of fragments, with the same bits.
+// raster/lit_rows.h run the same formulas over vectors of fragments, with the same bits.
 #pragma once
 
 #include "lights.h"
@@ -26,19 +26,20 @@ struct ScalarMath {
 
 #include "lighting-inl.h"  // V3, sample, accumulateLights, SurfaceOf, lambert, blinnPhong, pbr
 
-using Scalar = V3<ScalarMath>;
+using ScalarV3 = V3<ScalarMath>;
 
-inline Scalar scalar(const glm::vec3& v) {
+inline ScalarV3 scalar(const glm::vec3& v) {
     return {v.x, v.y, v.z};
 }
-inline glm::vec3 toGlm(const Scalar& v) {
+inline glm::vec3 toGlm(const ScalarV3& v) {
     return {v.x, v.y, v.z};
 }
 inline SurfaceOf<ScalarMath> surfaceOf(const Surface& s) {
     return {scalar(s.baseColor), scalar(s.emissive), scalar(s.normal), s.roughness, s.metallic};
 }
 
-// One light at a point: the unit direction towards it and the incident radiance.
+// One light at a point: the unit direction towards it and the incident radiance (for the tests
+// of the lights' falloff and of the light grid's order).
 struct LightSample {
     glm::vec3 toLight{0.0f};
     glm::vec3 radiance{0.0f};

@@ -145,7 +145,7 @@ inline bool discards(const MaterialBase& m, const Surface& s) {
 
 // Step 2, light evaluation: the radiance leaving `s` at `position` towards `eye`, under
 // `lights`: a LightSet (all of them) or a LightCell of a light grid (those that may reach the
-// cell), anything with LightSet's forEachSample. Unlit is inline because the analytic scenes
+// cell), anything with LightSet's forEachLight. Unlit is inline because the analytic scenes
 // and benchmarks run it on every pixel; the others are defined, for both light sources, in
 // materials.cpp.
 template <class Lights>

@@ -242,6 +242,19 @@ TEST(ABufferPool, BudgetBelowThePerPixelBuffersIsRejected) {
                  std::invalid_argument);
 }
 
+// Every variant with its defaults, then early termination that saturates and a post-sort array
+// that drops.
+std::vector<std::pair<const char*, StrategyOptions>> variantCases() {
+    std::vector<std::pair<const char*, StrategyOptions>> cases;
+    for (const char* id :
+         {"ppll-postsort", "ppll-postmerge16", "presort-lf", "presort-lf*", "presort-lf-merge2",
+          "presort-lf-merge2*", "presort-lf-bp", "presort-cs", "presort-cs*"})
+        cases.emplace_back(id, StrategyOptions{});
+    cases.emplace_back("presort-lf*", StrategyOptions{{"saturation", "0.6"}});
+    cases.emplace_back("ppll-postsort", StrategyOptions{{"postsort-array", "16"}});
+    return cases;
+}
+
 // The geometry pass's row path (GeometrySink::writeRow, taken for uniform surfaces) against its
 // per-fragment path: every variant, on the row tests' scenes, with early termination that
 // saturates, a post-sort array that drops, and a pool that overflows, with 0 and 2 threads. Same
@@ -249,14 +262,8 @@ TEST(ABufferPool, BudgetBelowThePerPixelBuffersIsRejected) {
 // stored whole) or on the threads' timing. The oracle is the attribute-reading path, so the
 // G-buffer's position and triangle that the row writes compare only through the unlit images.
 TEST(ABufferRows, EveryVariantGivesThePerFragmentBitsAndCounters) {
-    std::vector<std::pair<const char*, StrategyOptions>> cases;
-    for (const char* id :
-         {"ppll-postsort", "ppll-postmerge16", "presort-lf", "presort-lf*", "presort-lf-merge2",
-          "presort-lf-merge2*", "presort-lf-bp", "presort-cs", "presort-cs*"})
-        cases.emplace_back(id, StrategyOptions{});
-    cases.emplace_back("presort-lf*", StrategyOptions{{"saturation", "0.6"}});
+    std::vector<std::pair<const char*, StrategyOptions>> cases = variantCases();
     cases.emplace_back("presort-cs*", StrategyOptions{{"saturation", "0.6"}});
-    cases.emplace_back("ppll-postsort", StrategyOptions{{"postsort-array", "16"}});
     std::vector<Scene> scenes = test::uniformScenes();
     // 40 layers, the farthest opaque, and a pool of a few pages: a block needs 40.
     scenes.push_back(loadScene("planes:n=40,width=64,height=48,order=f2b"));
@@ -301,6 +308,77 @@ TEST(ABufferRows, EveryVariantGivesThePerFragmentBitsAndCounters) {
             }
     }
     EXPECT_TRUE(saturated && dropped && overflowed) << saturated << dropped << overflowed;
+}
+
+// The same scene lit by no light: every unlit material (colour c, emissive e) turned into a
+// Lambert one whose radiance is then exactly its emissive, set to c + e, which is the unlit
+// radiance; and, as the oracle, the unlit twin (colour 0, emissive c + e). With a lit material
+// the resolve collects a pixel's fragments first and shades them in vectors (shadeCollected);
+// without, it shades and composites as it walks. Both must composite the same colours in the
+// same order and stop at the same fragment.
+Scene litTwin(Scene scene, bool lit) {
+    scene.lights = LightSet{};
+    for (Material& m : scene.materials) {
+        const UnlitMaterial u = std::get<UnlitMaterial>(m);
+        const glm::vec3 radiance = u.color + u.emissive;
+        if (lit) {
+            LambertMaterial l;
+            static_cast<MaterialBase&>(l) = u;
+            l.color = glm::vec3(0.25f, 0.5f, 0.75f);
+            l.emissive = radiance;
+            m = l;
+        } else {
+            UnlitMaterial twin = u;
+            twin.color = glm::vec3(0.0f);
+            twin.emissive = radiance;
+            m = twin;
+        }
+    }
+    return scene;
+}
+
+// The lit resolve against the unlit one, every variant, with early termination that saturates
+// and a post-sort array that drops, on 0 and 2 threads: the same images and counts.
+TEST(ABufferResolve, LitFramesCompositeAsUnlitOnes) {
+    const std::vector<std::pair<const char*, StrategyOptions>> cases = variantCases();
+    std::vector<Scene> scenes = test::uniformScenes();
+    scenes.push_back(loadScene("planes:n=40,width=64,height=48,order=f2b"));
+    std::get<UnlitMaterial>(scenes.back().materials.back()).alpha.value = 1.0f;
+    // Varying alphas too: the lens's soft edge, through the stored surfaces of the unlit twin.
+    Scene lens = loadScene("soup:count=800,seed=9,width=120,height=90");
+    for (Material& m : lens.materials) {
+        AlphaProgram& alpha = std::get<UnlitMaterial>(m).alpha;
+        const float outside = alpha.value;
+        alpha = AlphaProgram{};
+        alpha.kind = AlphaProgram::Kind::ScreenLens;
+        alpha.value = outside;
+        alpha.lensCenter = {60.0f, 45.0f};
+        alpha.lensRadius = 20.0f;
+        alpha.lensFeather = 15.0f;
+        alpha.lensAlpha = 1.0f;
+    }
+    scenes.push_back(std::move(lens));
+    bool saturated = false, dropped = false;
+    for (const Scene& scene : scenes) {
+        const Scene lit = litTwin(scene, true), unlit = litTwin(scene, false);
+        const std::vector<Draw> litDraws = lit.draws(), unlitDraws = unlit.draws();
+        const FrameInput litIn = frameInput(lit, 0, litDraws);
+        const FrameInput unlitIn = frameInput(unlit, 0, unlitDraws);
+        for (const auto& [id, options] : cases)
+            for (const int threads : {0, 2}) {
+                const RenderOptions o{threads, ExecutionMode::TileParallel, options};
+                const RenderResult expected = render(unlitIn, scene.background, id, o);
+                const RenderResult got = render(litIn, scene.background, id, o);
+                const std::string what = scene.name + " " + id + " " + std::to_string(threads);
+                EXPECT_TRUE(bitIdentical(got.image, expected.image)) << what;
+                EXPECT_EQ(got.stats.report.counter("composited"),
+                          expected.stats.report.counter("composited"))
+                    << what;
+                saturated |= expected.stats.report.counter("rejected_saturation") > 0;
+                dropped |= expected.stats.report.counter("postsort_array_dropped") > 0;
+            }
+    }
+    EXPECT_TRUE(saturated && dropped) << saturated << dropped;
 }
 
 // Several threads insert into the same pixels at once; after resolve every exact variant gives
