@@ -12,6 +12,7 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <type_traits>
@@ -85,10 +86,13 @@ struct Composited {
     glm::vec4 color;
 };
 
-// Whether a material's fragments are lit from a stored surface (lit models are never uniform).
+// Whether a material's fragments are lit from a stored surface: a lit model is never uniform,
+// so its fragments always store one.
 inline bool litModel(const Material& m) {
     return !std::holds_alternative<UnlitMaterial>(m);
 }
+static_assert(!LambertMaterial::kMayBeUniform && !BlinnPhongMaterial::kMayBeUniform &&
+              !PbrMaterial::kMayBeUniform);
 
 // Whether two light sources are the same lights: the frame's set, or one cell in one slice.
 inline bool sameLights(const LightSet& a, const LightSet& b) {
@@ -103,6 +107,9 @@ inline bool sameLights(const LightCell& a, const LightCell& b) {
 // those of lit materials a vector at a time (lightRow), runs of one material under the same
 // lights together, across the pixels; the others one by one (RecordShader). The colours are the
 // bits RecordShader gives, fragment by fragment. lightsOf(lane, key) gives a fragment's lights.
+// The fragments are visited step by step across the pixels, as the lockstep walk met them:
+// neighbouring pixels' layers at one step tend to be one triangle (RecordShader's cache) and one
+// material (longer runs).
 template <class LightsOf>
 void shadeCollected(const FrameGeometry& frame, const ABufferView& view, RecordShader& shader,
                     std::array<std::vector<Composited>, kResolveLanes>& lanes, int n,
@@ -133,8 +140,12 @@ void shadeCollected(const FrameGeometry& frame, const ABufferView& view, RecordS
                     .premultiplied();
         row.n = 0;
     };
-    for (int i = 0; i < n; ++i)
-        for (Composited& f : lanes[std::size_t(i)]) {
+    std::size_t steps = 0;
+    for (int i = 0; i < n; ++i) steps = std::max(steps, lanes[std::size_t(i)].size());
+    for (std::size_t k = 0; k < steps; ++k)
+        for (int i = 0; i < n; ++i) {
+            if (k >= lanes[std::size_t(i)].size()) continue;
+            Composited& f = lanes[std::size_t(i)][k];
             decltype(auto) lights = lightsOf(i, f.key);
             const std::uint32_t m = frame.triangles[view.record(f.record).triangle].materialIndex;
             if (!litModel(frame.materials[m])) {

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <bit>
 #include <chrono>
 #include <cmath>
@@ -38,6 +39,9 @@ constexpr std::size_t kDefaultMinRecords =
     4 * 256 * std::size_t(limits::kTileSize) * std::size_t(limits::kTileSize);
 // Render attempts --abuffer-grow makes before it reports the overflow anyway.
 constexpr int kMaxGrowPasses = 4;
+
+// setLitResolveInVectors's switch.
+std::atomic<bool> litResolveInVectors{true};
 
 // The A-buffer options as the strategy uses them.
 struct ABufferOptions {
@@ -337,7 +341,11 @@ private:
         // alpha, which is all that decides where compositing stops (under()'s alpha channel, the
         // same operations), and keeps the fragments; then they are shaded, and composited in
         // the order they came. The same bits as blend.
-        const bool batched = std::any_of(frame.materials.begin(), frame.materials.end(), litModel);
+        const bool batched =
+            litResolveInVectors.load(std::memory_order_relaxed) &&
+            std::any_of(frame.materials.begin(), frame.materials.end(), [](const Material& m) {
+                return litModel(m) && opacityOf(base(m)) != Opacity::AlwaysOpaque;
+            });
         const auto collect = [&](PixelResolve<kGrid>& p, FragmentKey key, std::uint32_t record) {
             if (key >= p.opaque) return false;
             const float a =
@@ -544,6 +552,10 @@ private:
 };
 
 }  // namespace
+
+void setLitResolveInVectors(bool on) {
+    litResolveInVectors.store(on, std::memory_order_relaxed);
+}
 
 template <ABufferVariant V>
 std::unique_ptr<Strategy> makeABufferStrategy(const StrategyOptions& options) {

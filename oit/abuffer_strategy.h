@@ -108,4 +108,10 @@ template <ABufferVariant V> Guarantee abufferGuarantee(const StrategyOptions& op
 
 template <ABufferVariant V> std::unique_ptr<Strategy> makeABufferStrategy(const StrategyOptions&);
 
+// For the tests that compare the resolve's two ways of compositing a frame with lit transparent
+// materials: true (the default) lights its fragments in vectors after the walk; false shades and
+// composites each as the walk meets it, as for an unlit frame. The images, counters and deep
+// captures must not differ. Global; not to be called while a frame renders.
+void setLitResolveInVectors(bool on);
+
 }  // namespace oitref

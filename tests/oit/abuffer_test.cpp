@@ -1,6 +1,7 @@
 // The A-buffer strategies' own behaviour: counters with the shape seed 000 Fig. 10 describes,
 // the post-sort array's limit, pool overflow and growth, and the contended mode.
 #include "oit/abuffer_storage.h"
+#include "oit/abuffer_strategy.h"
 #include "oit/compositing.h"
 #include "oit/registry.h"
 #include "oit/renderer.h"
@@ -379,6 +380,73 @@ TEST(ABufferResolve, LitFramesCompositeAsUnlitOnes) {
             }
     }
     EXPECT_TRUE(saturated && dropped) << saturated << dropped;
+}
+
+// Lit frames, lit in vectors after the walk (the default) and shaded as the walk meets each
+// fragment (setLitResolveInVectors(false), the unlit frames' path): the same images, counters
+// and deep captures, for every variant, on 0 and 2 threads, without a light grid, and for three
+// of them with a 2D and a sliced one. The scenes mix materials: Lambert, Blinn-Phong and physically
+// based ones, unlit smoke among lit ones (particles), many lights.
+TEST(ABufferResolve, LitVectorsGiveTheWalksBitsCountersAndDeepCaptures) {
+    struct Restore {
+        ~Restore() { setLitResolveInVectors(true); }
+    } restore;
+    const std::vector<std::pair<const char*, StrategyOptions>> cases = variantCases();
+    const LightGridSettings grids[] = {{LightCulling::None, 16, 0},
+                                       {LightCulling::Raster, 16, 0},
+                                       {LightCulling::Analytic, 16, 8}};
+    std::uint64_t gridded = 0;
+    for (const char* name :
+         {"many-lights", "particles", "engine:material=glass", "hairball:count=300"}) {
+        Scene scene = loadScene(name);
+        scene.camera.width = 120;
+        scene.camera.height = 90;
+        const std::vector<Draw> draws = scene.draws();
+        const FrameInput in = frameInput(scene, 0, draws);
+        // Every variant without a grid; three, on 2 threads, with one where there are lights.
+        const bool lights = scene.lights.localCount() > 0;
+        for (const LightGridSettings& grid : grids)
+            for (const auto& [id, options] : cases)
+                for (const int threads : {0, 2}) {
+                    if (grid.culling != LightCulling::None &&
+                        (!lights || threads == 0 ||
+                         !std::set<std::string>{"presort-lf", "ppll-postmerge16", "presort-lf*"}
+                              .contains(id)))
+                        continue;
+                    RenderOptions o{threads, ExecutionMode::TileParallel, options};
+                    o.lightGrid = grid;
+                    const auto run = [&](bool vectors, Image& image, DeepFrame& deep) {
+                        setLitResolveInVectors(vectors);
+                        Renderer renderer(o);
+                        return renderer.render(in, scene.background, id, image, &deep);
+                    };
+                    Image walked, vectored;
+                    DeepFrame walkedDeep, vectoredDeep;
+                    const RenderStats expected = run(false, walked, walkedDeep);
+                    const RenderStats got = run(true, vectored, vectoredDeep);
+                    const std::string what = std::string(name) + " " + id + " " +
+                                             std::to_string(threads) + " threads, grid " +
+                                             std::to_string(int(grid.culling));
+                    EXPECT_TRUE(bitIdentical(vectored, walked)) << what;
+                    EXPECT_EQ(got.report.counter("composited"),
+                              expected.report.counter("composited"))
+                        << what;
+                    ASSERT_EQ(vectoredDeep.pixels.size(), walkedDeep.pixels.size()) << what;
+                    std::size_t differ = 0;
+                    for (std::size_t p = 0; p < walkedDeep.pixels.size(); ++p) {
+                        const auto& a = walkedDeep.pixels[p];
+                        const auto& b = vectoredDeep.pixels[p];
+                        differ += a.size() != b.size() ||
+                                          (!a.empty() && std::memcmp(a.data(), b.data(),
+                                                                     a.size() * sizeof(a[0])) != 0)
+                                      ? 1
+                                      : 0;
+                    }
+                    EXPECT_EQ(differ, 0u) << what;
+                    gridded += got.lightGrid.culling != LightCulling::None ? 1 : 0;
+                }
+    }
+    EXPECT_GT(gridded, 0u);
 }
 
 // Several threads insert into the same pixels at once; after resolve every exact variant gives
