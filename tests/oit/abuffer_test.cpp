@@ -415,10 +415,11 @@ TEST(ABufferResolve, LitVectorsGiveTheWalksBitsCountersAndDeepCaptures) {
                         continue;
                     RenderOptions o{threads, ExecutionMode::TileParallel, options};
                     o.lightGrid = grid;
+                    const char* const strategy = id;  // a lambda may not capture a binding
                     const auto run = [&](bool vectors, Image& image, DeepFrame& deep) {
                         setLitResolveInVectors(vectors);
                         Renderer renderer(o);
-                        return renderer.render(in, scene.background, id, image, &deep);
+                        return renderer.render(in, scene.background, strategy, image, &deep);
                     };
                     Image walked, vectored;
                     DeepFrame walkedDeep, vectoredDeep;
