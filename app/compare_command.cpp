@@ -8,6 +8,8 @@
 #include "raster/image.h"
 #include "render_command.h"
 
+#include "scenes/input_file.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -209,7 +211,7 @@ int runCompare(const CompareCommandOptions& o, std::ostream& out) {
         if (!fs::is_directory(folder, ec))
             throw InputError("--diff " + o.diff->string() + ": no folder " + folder.string());
         for (const fs::path& input : {o.a, o.b})
-            if (fs::weakly_canonical(*o.diff, ec) == fs::weakly_canonical(input, ec))
+            if (sameFile(*o.diff, input) || normalPath(*o.diff) == normalPath(input))
                 throw InputError("--diff " + o.diff->string() + " is one of the images compared");
     }
     // The sizes first, from the headers: two images that cannot be compared are not read.

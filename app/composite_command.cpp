@@ -6,6 +6,8 @@
 #include "printf.h"
 #include "render_command.h"
 
+#include "scenes/input_file.h"
+
 #include <ostream>
 
 namespace oitref {
@@ -17,6 +19,10 @@ int runComposite(const CompositeCommandOptions& o, std::ostream& out) {
     const std::filesystem::path folder = std::filesystem::absolute(o.out).parent_path();
     if (!std::filesystem::is_directory(folder, ec))
         throw InputError("--out " + o.out.string() + ": no folder " + folder.string());
+    if (sameFile(o.out, o.in) || normalPath(o.out) == normalPath(o.in))
+        throw InputError("--out " + o.out.string() +
+                         " is the deep image composited: oitref never "
+                         "writes over a file it reads");
     const DeepImage deep = readDeepExr(o.in);
     const Image flat = compositeDeep(deep);
     writeExr(o.out, {flat});

@@ -115,15 +115,20 @@ void writeDeepExr(const fs::path& file, const DeepImage& image) {
 
 bool isDeepImage(const fs::path& file) {
     const QuietStderr quiet;
-    auto in = OIIO::ImageInput::open(file.string());
-    return in && in->spec().deep;
+    return ImageFile(file).spec().deep;
 }
 
 DeepImage readDeepExr(const fs::path& file) {
     const QuietStderr quiet;
-    auto in = openImage(file);
-    const OIIO::ImageSpec spec = in->spec();
+    ImageFile in(file);
+    const OIIO::ImageSpec spec = in.spec();
     if (!spec.deep) throw InputError(file.string() + ": not a deep image");
+    if (spec.full_width > 0 && (spec.x != spec.full_x || spec.y != spec.full_y ||
+                                spec.width != spec.full_width || spec.height != spec.full_height))
+        throw InputError(strprintf("%s: its data window (%d,%d) %dx%d is not its display window "
+                                   "(%d,%d) %dx%d: oitref reads deep images of the whole frame",
+                                   file.c_str(), spec.x, spec.y, spec.width, spec.height,
+                                   spec.full_x, spec.full_y, spec.full_width, spec.full_height));
     std::array<int, kChannels> at{};
     for (int c = 0; c < kChannels; ++c) {
         at[std::size_t(c)] = -1;
@@ -135,9 +140,9 @@ DeepImage readDeepExr(const fs::path& file) {
             throw InputError(file.string() + ": a deep image without the channel " +
                              kNames[std::size_t(c)]);
     OIIO::DeepData data;
-    if (!in->read_native_deep_image(0, 0, data))
+    if (!in.input().read_native_deep_image(0, 0, data))
         throw InputError(file.string() + ": cannot read its samples (truncated or damaged?): " +
-                         oneLine(in->geterror()));
+                         oneLine(in.input().geterror()));
     DeepImage image;
     image.file = file;
     image.width = spec.width;

@@ -63,7 +63,8 @@ void writeDeepExr(const std::filesystem::path& file, const DeepImage& image);
 // without those channels.
 DeepImage readDeepExr(const std::filesystem::path& file);
 
-// Whether `file` is a deep image (false for a flat or unreadable one).
+// Whether `file` is a deep image; throws InputError, as ImageFile does (image_input.h), for a
+// file that is missing or not an image oitref reads.
 bool isDeepImage(const std::filesystem::path& file);
 
 // Composites every pixel's samples front to back in double precision, as `over`: samples must

@@ -56,6 +56,34 @@ float halfHalfUlp(float v) {
     return std::ldexp(1.0f, std::ilogb(a) - 11);
 }
 
+// The frame an image covers: its display window, where the file has one (OpenEXR), else its
+// data window. Throws InputError for data outside the frame.
+struct Frame {
+    int width, height;
+    int dx, dy;  // where the data window's first pixel lies in the frame
+};
+Frame frameOf(const OIIO::ImageSpec& spec, const fs::path& file) {
+    if (spec.full_width < 1 || spec.full_height < 1) return {spec.width, spec.height, 0, 0};
+    const Frame f{spec.full_width, spec.full_height, spec.x - spec.full_x, spec.y - spec.full_y};
+    if (f.dx < 0 || f.dy < 0 || f.dx + spec.width > f.width || f.dy + spec.height > f.height)
+        throw InputError(strprintf("%s: its data window (%d,%d) %dx%d reaches outside its display "
+                                   "window (%d,%d) %dx%d, the frame oitref compares",
+                                   file.c_str(), spec.x, spec.y, spec.width, spec.height,
+                                   spec.full_x, spec.full_y, spec.full_width, spec.full_height));
+    return f;
+}
+
+// Rows of the data window moved to their place in the frame, the rest `outside`.
+template <class T>
+void placeInFrame(std::vector<T>& rows, const Frame& f, int width, int height, const T& outside) {
+    if (rows.empty() || (f.width == width && f.height == height)) return;
+    std::vector<T> framed(std::size_t(f.width) * std::size_t(f.height), outside);
+    for (int y = 0; y < height; ++y)
+        std::copy_n(rows.begin() + std::ptrdiff_t(y) * width, width,
+                    framed.begin() + std::ptrdiff_t(y + f.dy) * f.width + f.dx);
+    rows = std::move(framed);
+}
+
 }  // namespace
 
 std::optional<InputColorSpace> parseInputColorSpace(std::string_view text) {
@@ -72,8 +100,9 @@ std::optional<InputAlpha> parseInputAlpha(std::string_view text) {
 
 std::pair<int, int> foreignImageSize(const fs::path& file) {
     const QuietStderr quiet;
-    const auto in = openImage(file);
-    return {in->spec().width, in->spec().height};
+    const ImageFile in(file);
+    const Frame f = frameOf(in.spec(), file);
+    return {f.width, f.height};
 }
 
 ForeignImage readForeignImage(const fs::path& file, const ForeignImageOptions& options) {
@@ -82,8 +111,9 @@ ForeignImage readForeignImage(const fs::path& file, const ForeignImageOptions& o
     OIIO::ImageSpec hint;
     hint.attribute("oiio:UnassociatedAlpha", 1);
     std::optional<QuietStderr> quiet(std::in_place);
-    auto in = openImage(file, &hint);
+    auto in = std::make_unique<ImageFile>(file, &hint);
     const OIIO::ImageSpec spec = in->spec();
+    const Frame frame = frameOf(spec, file);
     if (spec.deep)
         throw InputError(file.string() + ": a deep image; compare reads flat images (flatten it "
                                          "with oiiotool --flatten)");
@@ -94,25 +124,26 @@ ForeignImage readForeignImage(const fs::path& file, const ForeignImageOptions& o
                          ")");
     const int n = spec.nchannels;
     const std::size_t pixels = std::size_t(spec.width) * std::size_t(spec.height);
-    // The stored values, then value, low and high per pixel (and the mask).
-    const std::uint64_t bytes = std::uint64_t(pixels) * (std::uint64_t(n) * 4 + 3 * 16 + 1);
+    // The stored values, then value, low and high per pixel of the frame (and the mask).
+    const std::uint64_t bytes = std::uint64_t(pixels) * (std::uint64_t(n) * 4) +
+                                std::uint64_t(frame.width) * std::uint64_t(frame.height) * 49;
     if (bytes > memoryAvailable())
         throw InputError(strprintf("%s: %dx%d with %d channels needs %llu MiB to compare, more "
                                    "than the %llu MiB this run may use",
-                                   file.c_str(), spec.width, spec.height, n,
+                                   file.c_str(), frame.width, frame.height, n,
                                    (unsigned long long)(bytes >> 20),
                                    (unsigned long long)(memoryAvailable() >> 20)));
     std::vector<float> raw(pixels * std::size_t(n));
-    if (!in->read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, raw.data()))
+    if (!in->input().read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, raw.data()))
         throw InputError(file.string() + ": cannot read its pixels (truncated or damaged?): " +
-                         oneLine(in->geterror()));
+                         oneLine(in->input().geterror()));
     in.reset();
     quiet.reset();
 
     ForeignImage image;
     image.file = file;
-    image.width = spec.width;
-    image.height = spec.height;
+    image.width = frame.width;
+    image.height = frame.height;
     image.hasAlpha = a >= 0;
     std::string fileSpace;
     const std::optional<InputColorSpace> fromFile = colorSpaceOfFile(spec, fileSpace);
@@ -193,13 +224,19 @@ ForeignImage readForeignImage(const fs::path& file, const ForeignImageOptions& o
         for (std::size_t i = 0; i < pixels; ++i)
             image.edgeAmbiguous[i] = raw[i * std::size_t(n) + std::size_t(m)] > 0.5f;
     }
+    // Outside the data window a file holds nothing: transparent black, exactly (OpenEXR's
+    // convention); the colour of an image without alpha is black there.
+    const glm::vec4 empty(0.0f, 0.0f, 0.0f, image.hasAlpha ? 0.0f : 1.0f);
+    for (std::vector<glm::vec4>* rows : {&image.value, &image.low, &image.high})
+        placeInFrame(*rows, frame, spec.width, spec.height, empty);
+    placeInFrame(image.edgeAmbiguous, frame, spec.width, spec.height, std::uint8_t(0));
     if (options.flipY) {
         const auto flip = [&](auto& rows) {
             if (rows.empty()) return;
-            for (int y = 0; y < spec.height / 2; ++y)
-                std::swap_ranges(rows.begin() + std::ptrdiff_t(y) * spec.width,
-                                 rows.begin() + std::ptrdiff_t(y + 1) * spec.width,
-                                 rows.begin() + std::ptrdiff_t(spec.height - 1 - y) * spec.width);
+            for (int y = 0; y < image.height / 2; ++y)
+                std::swap_ranges(rows.begin() + std::ptrdiff_t(y) * image.width,
+                                 rows.begin() + std::ptrdiff_t(y + 1) * image.width,
+                                 rows.begin() + std::ptrdiff_t(image.height - 1 - y) * image.width);
         };
         flip(image.value);
         flip(image.low);
@@ -216,6 +253,9 @@ ForeignImage readForeignImage(const fs::path& file, const ForeignImageOptions& o
     image.encoding = strprintf("%s %s (%s), %s", depth.c_str(), srgb ? "sRGB" : "linear",
                                from(options.colorSpace.has_value()), alphaText.c_str());
     if (options.flipY) image.encoding += ", rows flipped";
+    if (frame.width != spec.width || frame.height != spec.height)
+        image.encoding += strprintf(", data window %dx%d at (%d,%d) of the frame", spec.width,
+                                    spec.height, frame.dx, frame.dy);
     return image;
 }
 

@@ -6,6 +6,8 @@
 #include "printf.h"
 #include "render_command.h"
 
+#include "scenes/input_file.h"
+
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
@@ -74,6 +76,7 @@ std::string legendText(float maxValue) {
 }  // namespace
 
 void writeAtomically(const fs::path& file, const std::function<void(const fs::path&)>& write) {
+    checkNotAnInput(file, "the output");
     const fs::path tmp = temporaryPath(file);
     try {
         write(tmp);

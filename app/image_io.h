@@ -33,7 +33,8 @@ void writeHeatMapPng(const std::filesystem::path& file, int width, int height,
                      std::span<const float> values, float maxValue);
 
 // Runs write(tmp) on a temporary file beside `file`, then renames it to `file`; removes it if
-// anything fails, with an error naming `file`.
+// anything fails, with an error naming `file`. Refuses first, with SceneError, when `file` is
+// a file this run read (scenes/input_file.h): an output never replaces an input.
 void writeAtomically(const std::filesystem::path& file,
                      const std::function<void(const std::filesystem::path&)>& write);
 

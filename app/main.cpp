@@ -15,6 +15,7 @@
 
 #include "oit/registry.h"
 #include "raster/executor.h"
+#include "scenes/input_file.h"
 #include "scenes/scene_loader.h"
 
 #include <CLI/CLI.hpp>
@@ -262,8 +263,20 @@ void checkValidateArgs(const std::vector<std::string>& args) {
     try {
         parser.parse(reversed);
     } catch (const CLI::ParseError& e) {
+        // --help and --version end a parse as "successes" whose message is CLI11's note to
+        // the programmer; for a job they are options it cannot take.
+        if (e.get_exit_code() == 0)
+            throw oitref::InputError("asks for help (--help or -h): not an option a job can take");
         throw oitref::InputError(e.what());
     }
+}
+
+// --allow-path, for every command that reads files named inside other files.
+void addAllowPath(CLI::App* cmd, std::vector<std::string>& roots) {
+    cmd->add_option("--allow-path", roots,
+                    "A folder where files named inside other files (meshes, glTF buffers, "
+                    "images, scenes) may lie besides the naming file's own folder; repeatable "
+                    "(docs/security.md)");
 }
 
 }  // namespace
@@ -394,6 +407,10 @@ int main(int argc, char** argv) {
     sweepCmd->require_subcommand(0, 1);
 
     app.add_subcommand("list", "List built-in scenes, catalogue scene files and strategies");
+    std::vector<std::string> allowedRoots;
+    for (CLI::App* cmd :
+         {renderCmd, referenceCmd, validateCmd, exportCmd, reportCmd, sweepCmd, mergeCmd})
+        addAllowPath(cmd, allowedRoots);
 
     try {
         app.parse(argc, argv);
@@ -405,6 +422,7 @@ int main(int argc, char** argv) {
 
     return oitref::runReportingErrors(
         [&] {
+            for (const std::string& root : allowedRoots) oitref::allowInputRoot(root);
             if (app.got_subcommand("list")) {
                 listAll();
                 return 0;
@@ -418,7 +436,7 @@ int main(int argc, char** argv) {
                 sweep.report = !noReport;
                 if (mergeCmd->parsed())
                     return oitref::runSweepMerge(sweep, checkValidateArgs, std::cout);
-                if (!shard.empty()) sweep.shard = oitref::parseShard(shard);
+                if (sweepCmd->count("--shard") > 0) sweep.shard = oitref::parseShard(shard);
                 return oitref::runSweep(sweep, checkValidateArgs, std::cout);
             }
             if (app.got_subcommand("composite")) return oitref::runComposite(composite, std::cout);

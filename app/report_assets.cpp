@@ -28,6 +28,7 @@ tr.fail td { background: #fdd; } td.pass { color: #060; } td.fail { color: #a00;
 .compare img.test { position: absolute; left: 0; top: 0; }
 .compare .label { position: absolute; top: 4px; font: 12px system-ui; line-height: 1.2;
   background: rgba(0,0,0,.6); color: #fff; padding: 1px 4px; }
+.compare .label.truth { left: 4px; }
 .maps { display: flex; flex-wrap: wrap; gap: 8px; }
 figure { margin: 0; } figcaption { font-size: 12px; color: #444; }
 .gallery { display: flex; flex-wrap: wrap; gap: 8px; margin-top: 12px; }

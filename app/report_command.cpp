@@ -2,20 +2,23 @@
 // and embedded as data URIs, the page's tables, plots and viewers written as one HTML file.
 #include "report_command.h"
 
+#include "image_input.h"
 #include "image_io.h"
 #include "printf.h"
 #include "render_command.h"
 #include "report_assets.h"
+#include "sha256.h"
 #include "svg_plot.h"
 #include "validate_results.h"
 
 #include "raster/limits.h"
+#include "scenes/input_file.h"
+#include "scenes/json_parse.h"
+#include "scenes/scene_error.h"
 
 #include <cstdint>
-#include <fstream>
 #include <map>
 #include <ostream>
-#include <sstream>
 
 namespace oitref {
 
@@ -24,7 +27,7 @@ using nlohmann::json;
 
 namespace {
 
-std::string base64(const std::string& bytes) {
+template <class Bytes> std::string base64(const Bytes& bytes) {
     static const char* const kDigits =
         "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     std::string out;
@@ -36,13 +39,6 @@ std::string base64(const std::string& bytes) {
         for (std::size_t k = 0; k < 4; ++k) out += k <= n ? kDigits[v >> (18 - 6 * k) & 63] : '=';
     }
     return out;
-}
-
-std::string readBytes(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
 }
 
 // A figure, or 0 for a null (a figure that does not apply). Throws std::invalid_argument for
@@ -65,17 +61,26 @@ std::string fixed(const json& v, const char* format) {
 struct Results {
     fs::path file;
     json doc;
-    std::optional<fs::path> images;  // the output folder, when the run wrote one
+    std::optional<std::string> out;  // the output folder as the document names it, if any
 };
 
-// The data URI of a PNG that a document names, or "" when it names none.
+// The data URI of a PNG that a document names, or "" when it names none. The file is one named
+// inside the document: it must lie beside it (scenes/input_file.h), and be a PNG.
 std::string imageUri(const Results& r, const json& files, const char* role) {
-    if (!r.images || !files.contains(role)) return "";
-    const fs::path file = *r.images / files.at(role).get<std::string>();
-    if (!fs::is_regular_file(file))
-        throw InputError(strprintf("%s names the image %s, which is not in %s", r.file.c_str(),
-                                   files.at(role).get<std::string>().c_str(), r.images->c_str()));
-    return "data:image/png;base64," + base64(readBytes(file));
+    if (!r.out || !files.contains(role)) return "";
+    const std::string name = files.at(role).get<std::string>();
+    const std::string where = r.file.string() + ": the " + role + " image " + name;
+    std::string bytes;
+    try {
+        bytes = readInputFile(
+            resolveReference(r.file, (fs::path(*r.out) / name).string(), "image", where), "image");
+    } catch (const SceneError& e) {
+        throw InputError(r.file.string() + ": " + e.what());
+    }
+    const char* format = imageFormatOf(bytes);
+    if (!format || std::string_view(format) != "png")
+        throw InputError(where + " is not a PNG image: the report embeds only PNG images");
+    return "data:image/png;base64," + base64(bytes);
 }
 
 // Per role, the URIs of every frame, for the page's script.
@@ -172,7 +177,7 @@ std::string plots(const json& doc) {
 
 std::string viewer(const Results& r) {
     const json& doc = r.doc;
-    if (!r.images) return "<p class=\"note\">No images: this run of validate had no --out.</p>\n";
+    if (!r.out) return "<p class=\"note\">No images: this run of validate had no --out.</p>\n";
     json data = {{"truth", frameUris(r, doc.at("truth"), {"image", "depth_complexity"})},
                  {"first_frame", doc.at("scene").at("first_frame")},
                  {"strategies", json::array()}};
@@ -189,11 +194,11 @@ std::string viewer(const Results& r) {
     for (const json& s : doc.at("strategies"))
         options += strprintf("<option value=\"%s\">%s</option>", escapeHtml(s.at("id")).c_str(),
                              escapeHtml(s.at("id")).c_str());
-    // "</" cannot appear inside a script element; base64 does not hold it, but a strategy id
-    // read from a document might.
-    std::string block = data.dump();
-    for (std::size_t at = 0; (at = block.find("</", at)) != std::string::npos; at += 3)
-        block.replace(at, 2, "<\\/");
+    // Inside a script element, "</script" ends it and "<!--" starts an escape in which a later
+    // "</script>" does not: no '<' may appear there. In JSON one appears only inside strings
+    // (a strategy id read from a document), where \u003c stands for it.
+    std::string block;
+    for (const char c : data.dump()) block += c == '<' ? std::string("\\u003c") : std::string(1, c);
     std::string html = strprintf("<script type=\"application/json\" class=\"images\">%s</script>\n",
                                  block.c_str());
     html += "<div class=\"controls\"><label>strategy <select class=\"pick\">" + options +
@@ -207,8 +212,8 @@ std::string viewer(const Results& r) {
     html += "</div>\n<div class=\"viewer\">\n";
     const std::string size = strprintf("width=\"%d\" height=\"%d\"", width, height);
     html += strprintf("<figure><div class=\"compare\"><img class=\"truth\" alt=\"reference\" %s>"
-                      "<img class=\"test\" alt=\"strategy\" %s><span class=\"label\" "
-                      "style=\"left:4px\">reference</span><span class=\"label test\"></span>"
+                      "<img class=\"test\" alt=\"strategy\" %s><span class=\"label truth\">"
+                      "reference</span><span class=\"label test\"></span>"
                       "</div><figcaption>left of the wipe: the reference; right: the strategy"
                       "</figcaption></figure>\n",
                       size.c_str(), size.c_str());
@@ -314,14 +319,7 @@ void checkShape(const json& doc) {
 }  // namespace
 
 json readResults(const fs::path& file) {
-    std::ifstream in(file);
-    if (!in) throw InputError("cannot read " + file.string());
-    json doc;
-    try {
-        doc = json::parse(in);
-    } catch (const json::exception& e) {
-        throw InputError(file.string() + ": not JSON: " + e.what());
-    }
+    const json doc = readPlainJsonFile(file, "results file");
     const auto at = [&](const char* key) {
         return doc.is_object() && doc.contains(key) ? doc[key] : json();
     };
@@ -338,13 +336,13 @@ int runReport(const ReportCommandOptions& o, std::ostream& out) {
     if (o.results.empty()) throw InputError("report: no results files given");
     checkWritableFile(o.out, "--out");
     for (const fs::path& file : o.results)
-        if (normalPath(file) == normalPath(o.out))
+        if (sameFile(file, o.out) || normalPath(file) == normalPath(o.out))
             throw InputError("--out " + o.out.string() + " is one of the results files");
     std::vector<Results> all;
     for (const fs::path& file : o.results) {
         Results r{file, readResults(file), std::nullopt};
         if (const auto at = r.doc.find("out"); at != r.doc.end() && at->is_string())
-            r.images = file.parent_path() / at->get<std::string>();
+            r.out = at->get<std::string>();
         all.push_back(std::move(r));
     }
     std::string body;
@@ -363,10 +361,16 @@ int runReport(const ReportCommandOptions& o, std::ostream& out) {
         }
     }
     summary += "</tbody></table>\n";
+    // Only the page's own style sheet and script run: the policy names their hashes, so that
+    // no element or attribute a results document might smuggle in is styled or run.
+    const auto hash = [](const char* text) { return "'sha256-" + base64(sha256(text)) + "'"; };
     const std::string page =
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
         "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; img-src "
-        "data:; style-src 'unsafe-inline'; script-src 'unsafe-inline'\">\n<title>" +
+        "data:; style-src " +
+        hash(kReportCss) + "; script-src " + hash(kReportJs) +
+        "; base-uri 'none'; form-action "
+        "'none'\">\n<title>" +
         escapeHtml(o.title) + "</title>\n<style>" + kReportCss + "</style></head><body>\n<h1>" +
         escapeHtml(o.title) + "</h1>\n" + summary + body + "<script>" + kReportJs +
         "</script>\n</body></html>\n";

@@ -1,6 +1,8 @@
 // The output folder's lock, staging, atomic switch and interrupt cleanup (staged_output.h).
 #include "staged_output.h"
 
+#include "scenes/input_file.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <csignal>
@@ -172,11 +174,15 @@ void StagedOutput::commit() {
         faultPoint("commit-after-switch");
         return;
     }
-    // Check every name first, so that a folder in the way stops the commit before any change.
+    // Check every name first, so that a folder in the way, or an input of the run that a file
+    // would replace, stops the commit before any change.
     for (const fs::directory_entry& e : fs::directory_iterator(staging_))
         if (fs::is_directory(destination_ / e.path().filename()))
             throw std::runtime_error((destination_ / e.path().filename()).string() +
                                      " is a folder; cannot replace it with a file");
+    for (const fs::directory_entry& e : fs::recursive_directory_iterator(staging_))
+        if (!e.is_directory())
+            checkNotAnInput(destination_ / fs::relative(e.path(), staging_), "the output");
     linkMissing(destination_, staging_);
     fs::permissions(staging_, fs::status(destination_).permissions());
     faultPoint("commit-before-switch");

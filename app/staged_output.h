@@ -29,7 +29,8 @@ public:
     std::filesystem::path path(const std::string& name) const { return staging_ / name; }
     // Replaces the destination's files with the staged ones, keeping the others, atomically.
     // Throws std::runtime_error (the destination unchanged) when a staged file's name is a
-    // folder in the destination.
+    // folder in the destination, and SceneError when it would replace a file the run read
+    // (scenes/input_file.h).
     void commit();
 
     const std::filesystem::path& destination() const { return destination_; }

@@ -9,14 +9,18 @@
 #include "sweep_manifest.h"
 #include "validate_results.h"
 
+#include "scenes/input_file.h"
+#include "scenes/json_parse.h"
+#include "scenes/scene_error.h"
+
 #include <cerrno>
 #include <chrono>
 #include <cstring>
 #include <fcntl.h>
-#include <fstream>
 #include <map>
 #include <ostream>
 #include <signal.h>
+#include <sstream>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <tuple>
@@ -59,6 +63,16 @@ std::optional<json> jobResults(const SweepCommandOptions& o, const SweepJob& j) 
         throw InputError(file.string() +
                          " holds the results of another job (of another manifest?): "
                          "remove it, or sweep into another --out");
+    // Its strategies are the job's, each once and in order, whatever its command line says.
+    std::vector<std::string> ids;
+    try {
+        for (const json& s : doc.at("strategies")) ids.push_back(s.at("id").get<std::string>());
+    } catch (const json::exception& e) {
+        throw InputError(file.string() + ": not a well-formed results document: " + e.what());
+    }
+    if (ids != j.strategies)
+        throw InputError(file.string() + " lists the strategies " + strategyList(ids) +
+                         "; its job " + j.id + " runs " + strategyList(j.strategies));
     return doc;
 }
 
@@ -75,6 +89,8 @@ int runJob(const SweepCommandOptions& o, const SweepJob& j) {
     args.insert(args.end(),
                 {"--quiet", "--json", resultsOf(o, j).string(), "--csv",
                  (folder / (j.id + ".csv")).string(), "--out", (folder / j.id).string()});
+    for (const fs::path& root : allowedInputRoots())
+        args.insert(args.end(), {"--allow-path", root.string()});
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -179,13 +195,17 @@ json mergeGroup(const SweepManifest& m, const std::vector<const SweepJob*>& jobs
     return merged;
 }
 
-// Every file a merged document names, checked before anything is written.
+// Every file a merged document names, checked before anything is written: inside the sweep's
+// folder (a job's results may have been edited: scenes/input_file.h) and there.
 void checkFiles(const json& merged, const SweepCommandOptions& o) {
     const auto check = [&](const json& files) {
-        for (const auto& [role, name] : files.items())
-            if (!fs::is_regular_file(o.out / name.get<std::string>()))
+        for (const auto& [role, name] : files.items()) {
+            const fs::path file = containedPath(o.out / name.get<std::string>(), o.out,
+                                                "the merged results", role + " image");
+            if (!fs::is_regular_file(file))
                 throw InputError(strprintf("%s is missing: run its job's shard again",
                                            (o.out / name.get<std::string>()).c_str()));
+        }
     };
     for (const json& t : merged.at("truth")) check(t.at("files"));
     for (const json& s : merged.at("strategies"))
@@ -196,8 +216,10 @@ void checkFiles(const json& merged, const SweepCommandOptions& o) {
 std::string mergedCsv(const SweepCommandOptions& o, const std::vector<SweepJob>& jobs) {
     std::string csv;
     for (const SweepJob& j : jobs) {
-        std::ifstream in(jobsFolder(o) / (j.id + ".csv"));
-        if (!in) throw InputError("job " + j.id + " has no CSV: run its shard again");
+        const fs::path file = jobsFolder(o) / (j.id + ".csv");
+        if (!fs::exists(fs::symlink_status(file)))
+            throw InputError("job " + j.id + " has no CSV: run its shard again");
+        std::istringstream in(readInputFile(file, "job's CSV file"));
         std::string line;
         for (bool header = true; std::getline(in, line); header = false) {
             if (header) {
@@ -235,11 +257,11 @@ void claimFolder(const SweepManifest& m, const SweepCommandOptions& o) {
         if (linked != 0 && error != EEXIST)
             throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(error));
     }
-    std::ifstream in(file);
+    const std::string text = readInputFile(file, "sweep's manifest record");
     json recorded;
     try {
-        recorded = json::parse(in);
-    } catch (const json::exception&) {
+        recorded = parsePlainJson(text, file.string());
+    } catch (const SceneError&) {
         recorded = nullptr;
     }
     if (recorded != m.source)
@@ -291,12 +313,11 @@ int runSweep(const SweepCommandOptions& o, const ValidateArgsCheck& check, std::
         broken += !ran;
         failed += ran && code == 3;
     }
-    if (broken > 0) {
-        out << strprintf("%d job(s) did not finish; run the same command again to run them "
-                         "(the finished ones are kept)\n",
-                         broken);
-        return 1;
-    }
+    if (broken > 0)
+        throw std::runtime_error(strprintf("%d job(s) did not finish (their logs are named above); "
+                                           "run the same command again to run them (the "
+                                           "finished ones are kept)",
+                                           broken));
     if (!o.shard) return runSweepMerge(o, check, out);
     // The verdict is the merge's: a shard whose jobs all ran ends well, so that a scheduler
     // starts the merge after it (Slurm's afterok), and says how many strategies failed.
@@ -343,7 +364,6 @@ int runSweepMerge(const SweepCommandOptions& o, const ValidateArgsCheck& check, 
         groups[{std::size_t(j.sceneIndex), j.optionSet}].push_back(&j);
     }
     const fs::path folder = o.out / "results";
-    fs::create_directories(folder);
     std::vector<fs::path> files;
     json summary = {{"schema", "oitref-sweep"},
                     {"schema_version", 1},
@@ -367,6 +387,12 @@ int runSweepMerge(const SweepCommandOptions& o, const ValidateArgsCheck& check, 
                                  strprintf("%0*zu-o%d.json", sceneDigits, key.first, key.second),
                              std::move(merged), key.second);
     }
+    // Nothing is written while any file would replace one the merge read (a job's results
+    // linked in under a name the merge writes).
+    for (const auto& [file, merged, optionSet] : results) checkNotAnInput(file, "the merge's");
+    for (const char* name : {"results.csv", "sweep.json", "report.html"})
+        checkNotAnInput(o.out / name, "the merge's");
+    fs::create_directories(folder);
     for (const auto& [file, merged, optionSet] : results) {
         writeTextFile(file, merged.dump(2) + "\n");
         files.push_back(file);
@@ -380,6 +406,8 @@ int runSweepMerge(const SweepCommandOptions& o, const ValidateArgsCheck& check, 
     writeTextFile(o.out / "results.csv", mergedCsv(o, jobs));
     writeTextFile(o.out / "sweep.json", summary.dump(2) + "\n");
     if (o.report) {
+        // The merged documents name images in the jobs' folders: the report reads them there.
+        allowInputRoot(o.out);
         ReportCommandOptions report;
         report.results = files;
         report.out = o.out / "report.html";

@@ -4,10 +4,12 @@
 #include "printf.h"
 #include "render_command.h"
 
+#include "raster/limits.h"
+#include "scenes/input_file.h"
+#include "scenes/json_parse.h"
 #include "scenes/scene_loader.h"
 
 #include <charconv>
-#include <fstream>
 #include <set>
 
 namespace oitref {
@@ -51,8 +53,9 @@ std::string slug(const std::string& text) {
 
 // The validate flags that the manifest's own keys or the sweep set, refused in an option set.
 constexpr std::string_view kReservedFlags[] = {
-    "--scene", "--strategy", "--frames", "--first-frame", "--threads", "--width",      "--height",
-    "--json",  "--csv",      "--out",    "--quiet",       "--image",   "--debug-pixel"};
+    "--scene", "--strategy", "--frames",      "--first-frame", "--threads",
+    "--width", "--height",   "--json",        "--csv",         "--out",
+    "--quiet", "--image",    "--debug-pixel", "--allow-path"};
 
 int digits(std::size_t n) {
     return std::max(4, int(std::to_string(n).size()));
@@ -69,18 +72,38 @@ std::string strategyList(const std::vector<std::string>& ids) {
     return s;
 }
 
+namespace {
+
+// The scene spec a job runs for the manifest's `spec`: a file it names (the whole spec, or its
+// part before a ':' and the parameters) is a file named inside the manifest, resolved beside it
+// and held to the rule of scenes/input_file.h; a built-in or catalogue name stays as it is.
+std::string jobScene(const std::filesystem::path& manifest, const std::string& spec) {
+    const std::string where = manifest.string() + ": scene '" + spec + "'";
+    std::vector<std::size_t> splits = {spec.size()};
+    for (std::size_t colon = spec.rfind(':'); colon != std::string::npos && colon > 0;
+         colon = spec.rfind(':', colon - 1))
+        splits.push_back(colon);
+    bool anyFile = false;
+    for (const std::size_t at : splits) {
+        const std::string file = spec.substr(0, at);
+        if (!namesSceneFile(file)) continue;
+        anyFile = true;
+        const std::filesystem::path resolved =
+            resolveReference(manifest, file, "scene file", where);
+        std::error_code ec;
+        if (std::filesystem::exists(resolved, ec)) return resolved.string() + spec.substr(at);
+    }
+    if (anyFile) throw InputError(where + ": no such scene file beside the manifest");
+    return spec;
+}
+
+}  // namespace
+
 SweepManifest
 readSweepManifest(const std::filesystem::path& file,
                   const std::function<void(const std::vector<std::string>&)>& checkArgs) {
     const std::string where = file.string();
-    std::ifstream in(file);
-    if (!in) throw InputError("cannot read the manifest " + where);
-    json doc;
-    try {
-        doc = json::parse(in);
-    } catch (const json::exception& e) {
-        throw InputError(where + ": not JSON: " + e.what());
-    }
+    const json doc = readPlainJsonFile(file, "sweep manifest");
     if (!doc.is_object()) throw InputError(where + ": a manifest is a JSON object");
     for (const auto& [key, value] : doc.items())
         if (!kKeys.contains(key))
@@ -114,8 +137,8 @@ readSweepManifest(const std::filesystem::path& file,
     if (m.strategies.empty()) throw InputError(where + ": \"strategies\" names no strategy");
     m.strategiesPerJob = integer(doc, "strategies_per_job", 0, 0, 1000, where);
     m.frames = integer(doc, "frames", 1, 1, 100000, where);
-    m.width = integer(doc, "width", 0, 1, 1 << 15, where);
-    m.height = integer(doc, "height", 0, 1, 1 << 15, where);
+    m.width = integer(doc, "width", 0, 1, limits::kMaxViewport, where);
+    m.height = integer(doc, "height", 0, 1, limits::kMaxViewport, where);
     m.threads = integer(doc, "threads", 1, 0, 1024, where);
     if (doc.contains("options")) {
         if (!doc["options"].is_array() || doc["options"].empty())
@@ -134,13 +157,7 @@ readSweepManifest(const std::filesystem::path& file,
                                                "keys or the sweep set",
                                                where.c_str(), k, std::string(flag).c_str()));
     for (const std::string& scene : m.scenes) {
-        const std::filesystem::path beside = file.parent_path() / scene;
-        std::error_code ec;
-        m.sceneArgs.push_back(std::filesystem::path(scene).is_relative() &&
-                                      scene.find(':') == std::string::npos &&
-                                      std::filesystem::is_regular_file(beside, ec)
-                                  ? std::filesystem::absolute(beside).lexically_normal().string()
-                                  : scene);
+        m.sceneArgs.push_back(jobScene(file, scene));
         int frames = 0;
         try {
             frames = loadScene(m.sceneArgs.back()).frameCount();

@@ -16,6 +16,12 @@ inline constexpr std::int64_t kHalfPixel = kSubPixelScale / 2;  // offset of a p
 // The largest framebuffer side. Larger requests are bad input, not a reason to overflow.
 inline constexpr int kMaxViewport = 16384;
 
+// The brightest radiance a scene may be able to shade (shading's radianceBound): far beyond any
+// real light, and far enough below float's 3.4e38 that composites, additive blends of many
+// layers and the error figures stay finite. A scene whose lights and materials could go beyond
+// it is bad input.
+inline constexpr double kMaxRadiance = 1e30;
+
 // Vertices are clipped to a guard band so that every snapped window coordinate lies in
 // [-kGuardBandLimit, kGuardBandLimit] pixels, whatever the viewport: the band is the viewport
 // plus a margin on each side, and the margin is what is left of the limit after the largest

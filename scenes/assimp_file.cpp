@@ -1,17 +1,23 @@
 // Reading a file through Assimp with oitref's checks (assimp_file.h).
 #include "assimp_file.h"
 
+#include "gltf_file.h"
+#include "input_file.h"
 #include "mesh_header.h"
 #include "scene.h"
 
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/DefaultLogger.hpp>
 #include <assimp/Importer.hpp>
 #include <assimp/LogStream.hpp>
+#include <assimp/MemoryIOWrapper.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <cmath>
+#include <cstring>
 #include <mutex>
+#include <new>
 #include <optional>
 
 namespace oitref {
@@ -52,6 +58,59 @@ private:
 
 std::mutex importMutex;
 
+// The files Assimp opens, under input_file.h's rule: the file itself from the bytes read
+// already, any other (a glTF buffer, an OBJ's material library) only inside the file's folder or
+// an allowed root, read whole through InputFile. A refusal is kept and reported after the
+// import, whether Assimp gave up on it or went on without the file.
+class ContainedIOSystem : public Assimp::DefaultIOSystem {
+public:
+    ContainedIOSystem(std::filesystem::path file, std::string name, std::string bytes,
+                      FileNames names)
+        : file_(std::move(file)), name_(std::move(name)), bytes_(std::move(bytes)), names_(names) {}
+
+    bool Exists(const char* path) const override { return open(path, false).has_value(); }
+
+    Assimp::IOStream* Open(const char* path, const char* mode) override {
+        if (std::strchr(mode, 'w') || std::strchr(mode, 'a')) return nullptr;
+        std::optional<std::string> bytes = open(path, true);
+        if (!bytes) return nullptr;
+        auto* buffer = new std::uint8_t[std::max<std::size_t>(bytes->size(), 1)];
+        std::memcpy(buffer, bytes->data(), bytes->size());
+        return new Assimp::MemoryIOStream(buffer, bytes->size(), true);
+    }
+
+    void Close(Assimp::IOStream* stream) override { delete stream; }
+
+    const std::string& refused() const { return refused_; }
+
+private:
+    // The bytes of `path` (none unless `read`), or nothing, its refusal recorded, when the rule
+    // refuses it.
+    std::optional<std::string> open(const char* path, bool read) const {
+        try {
+            std::filesystem::path p(path);
+            std::error_code ec;
+            if (std::filesystem::equivalent(p, file_, ec)) return read ? bytes_ : std::string();
+            // Assimp joins the file's folder and the URI as written: the URI part is decoded.
+            const std::string folder = file_.parent_path().string() + "/";
+            if (names_ == FileNames::Uris && p.string().rfind(folder, 0) == 0)
+                if (const auto decoded = percentDecoded(p.string().substr(folder.size())))
+                    p = folder + *decoded;
+            const InputFile in(containedPath(p, file_.parent_path(), name_, "file"), "file");
+            return read ? in.read() : std::string();
+        } catch (const SceneError& e) {
+            if (refused_.empty()) refused_ = e.what();
+            return std::nullopt;
+        }
+    }
+
+    std::filesystem::path file_;
+    std::string name_;
+    std::string bytes_;
+    FileNames names_;
+    mutable std::string refused_;
+};
+
 // Refuses a file whose positions or normals are not finite, naming the first one.
 void checkFinite(const aiScene& scene, const std::string& name) {
     for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
@@ -84,23 +143,30 @@ struct AssimpFile::Impl {
     Assimp::Importer importer;
 };
 
-AssimpFile::AssimpFile(const std::filesystem::path& file, unsigned postProcessing)
+AssimpFile::AssimpFile(const std::filesystem::path& file, std::string bytes,
+                       unsigned postProcessing, FileNames names)
     : name_(file.string()) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec))
-        throw SceneError(name_ + ": mesh file not found");
-    checkMeshHeader(file, name_);
+    checkMeshHeader(bytes, file, name_);
     impl_ = std::make_unique<Impl>();
+    // The importer owns its IO system.
+    auto* io =
+        new ContainedIOSystem(std::filesystem::absolute(file), name_, std::move(bytes), names);
+    impl_->importer.SetIOHandler(io);
     // Read as the file has it, check its numbers, then post-process. The check comes first
     // because aiProcess_JoinIdenticalVertices merges a NaN vertex into another one (NaN
     // compares equal to nothing, so it matches by accident), which would turn it into a
     // degenerate triangle instead of an error. aiProcess_FindInvalidData is left out on
     // purpose: it would silently repair NaN/infinite data that we report.
     Assimp::Importer& importer = impl_->importer;
-    const aiScene* scene = importer.ReadFile(name_, aiProcess_ValidateDataStructure);
-    if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode)
+    const aiScene* scene = importer.ReadFile(std::filesystem::absolute(file).string(),
+                                             aiProcess_ValidateDataStructure);
+    if (!io->refused().empty()) throw SceneError(io->refused());
+    if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode) {
+        // Assimp turns running out of memory into an error string; it is not bad input.
+        if (std::strstr(importer.GetErrorString(), "bad_alloc")) throw std::bad_alloc();
         throw SceneError(name_ +
                          ": Assimp cannot import the file: " + reason(importer.GetErrorString()));
+    }
     checkFinite(*scene, name_);
     scene = importer.ApplyPostProcessing(postProcessing);
     if (!scene)

@@ -1,6 +1,9 @@
 // A file read through Assimp with oitref's checks: its header sanity-checked, its positions and
 // normals finite, nothing dropped in silence (Assimp's "dropped" warnings become errors), then
-// post-processed. Every Assimp read of oitref goes through here (mesh_import.cpp, gltf_scene.cpp).
+// post-processed. Every file Assimp opens (the file itself, a glTF's buffers, an OBJ's
+// materials) is opened under the rule of input_file.h: inside the file's folder or an allowed
+// root, a regular file within the memory budget. Every Assimp read of oitref goes through here
+// (mesh_import.cpp, gltf_scene.cpp).
 #pragma once
 
 #include <filesystem>
@@ -11,12 +14,19 @@ struct aiScene;
 
 namespace oitref {
 
+// How a file spells the names of the files it refers to: as paths (an OBJ's material
+// library), or as URIs with percent-encoding (glTF 2.0 "URIs"), which Assimp 5.2 passes on
+// undecoded ("a%20b.bin" for "a b.bin").
+enum class FileNames { Paths, Uris };
+
 class AssimpFile {
 public:
-    // Reads `file` and applies `postProcessing` (aiPostProcessSteps flags) after the checks.
-    // Throws SceneError naming the file when it is missing, Assimp fails or drops data, or a
+    // Reads `file`, whose bytes are `bytes` (read by the caller through InputFile), and applies
+    // `postProcessing` (aiPostProcessSteps flags) after the checks. Throws SceneError naming
+    // the file when Assimp fails or drops data, when a file it opens breaks the rule, or when a
     // position or normal is not finite. Imports are serialised: Assimp's logger is global.
-    AssimpFile(const std::filesystem::path& file, unsigned postProcessing);
+    AssimpFile(const std::filesystem::path& file, std::string bytes, unsigned postProcessing,
+               FileNames names = FileNames::Paths);
     ~AssimpFile();
     AssimpFile(const AssimpFile&) = delete;
     AssimpFile& operator=(const AssimpFile&) = delete;

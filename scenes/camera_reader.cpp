@@ -20,10 +20,7 @@ CameraPose readPose(JsonReader& r, CameraPose pose) {
     pose.eye = r.vec<3>("eye", pose.eye);
     pose.target = r.vec<3>("target", pose.target);
     pose.up = r.vec<3>("up", pose.up);
-    const glm::vec3 forward = pose.target - pose.eye;
-    if (glm::length(forward) == 0.0f) r.fail("eye and target are the same point");
-    if (glm::length(glm::cross(forward, pose.up)) <= 1e-6f * glm::length(forward))
-        r.fail("up is parallel to the view direction (or zero)");
+    if (const std::optional<std::string> problem = poseProblem(pose)) r.fail(*problem);
     return pose;
 }
 

@@ -7,7 +7,7 @@
 #include "assimp_file.h"
 #include "assimp_glm.h"
 #include "frame_description.h"
-#include "json_parse.h"
+#include "gltf_file.h"
 #include "mesh_check.h"
 
 #include "raster/limits.h"
@@ -21,8 +21,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <set>
@@ -37,27 +35,6 @@ namespace {
 // what oitref leaves out anyway (texture transforms).
 const std::set<std::string> kSupportedRequired = {"KHR_materials_unlit", "KHR_lights_punctual",
                                                   "KHR_texture_transform"};
-
-// The JSON of a .gltf file, or the JSON chunk of a .glb one.
-Json readGltfJson(const fs::path& file, const std::string& name) {
-    std::ifstream in(file, std::ios::binary);
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (!in.good() && !in.eof()) throw SceneError(name + ": cannot read the file");
-    if (bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0) {
-        const auto u32 = [&](std::size_t at) {
-            std::uint32_t v = 0;
-            if (at + 4 <= bytes.size()) std::memcpy(&v, &bytes[at], 4);
-            return v;
-        };
-        // Header (magic, version, length), then the first chunk: length, type "JSON", data.
-        const std::uint32_t length = u32(12), type = u32(16);
-        if (bytes.size() < 20 || u32(4) != 2 || type != 0x4E4F534Au ||
-            20 + std::size_t(length) > bytes.size())
-            throw SceneError(name + ": not a glTF 2.0 binary file (header or JSON chunk damaged)");
-        return parseJson(std::string_view(bytes).substr(20, length), name);
-    }
-    return parseJson(bytes, name);
-}
 
 std::vector<double> numbersOf(const Json& j, std::size_t count, const std::string& what,
                               const std::string& name) {
@@ -120,39 +97,6 @@ std::vector<std::pair<std::size_t, glm::dmat4>> placedNodes(const Json& g,
     for (const Json& n : g["scenes"][sceneIndex].value("nodes", Json::array()))
         visit(visit, n.get<std::size_t>(), glm::dmat4(1.0));
     return placed;
-}
-
-// Assimp walks the node hierarchy recursively, and a chain of 200,000 nodes overflows its
-// stack: a hierarchy deeper than any model's is refused first. Iterative, so that this walk
-// does not overflow either; a cycle is Assimp's to report.
-constexpr int kMaxNodeDepth = 1000;
-void checkNodeDepth(const Json& g, const std::string& name) {
-    const Json nodes = g.value("nodes", Json::array());
-    if (!nodes.is_array()) throw SceneError(name + ": nodes: expected a list");
-    const auto children = [&](std::size_t i) {
-        return nodes[i].is_object() ? nodes[i].value("children", Json::array()) : Json::array();
-    };
-    std::vector<bool> hasParent(nodes.size(), false), seen(nodes.size(), false);
-    for (std::size_t i = 0; i < nodes.size(); ++i)
-        for (const Json& c : children(i))
-            if (c.is_number_unsigned() && c.get<std::size_t>() < nodes.size())
-                hasParent[c.get<std::size_t>()] = true;
-    std::vector<std::pair<std::size_t, int>> stack;
-    for (std::size_t root = 0; root < nodes.size(); ++root) {
-        if (hasParent[root]) continue;
-        stack.emplace_back(root, 1);
-        while (!stack.empty()) {
-            const auto [i, depth] = stack.back();
-            stack.pop_back();
-            if (i >= nodes.size() || seen[i]) continue;
-            seen[i] = true;
-            if (depth > kMaxNodeDepth)
-                throw SceneError(name + ": the node hierarchy is deeper than " +
-                                 std::to_string(kMaxNodeDepth) + " levels");
-            for (const Json& c : children(i))
-                if (c.is_number_unsigned()) stack.emplace_back(c.get<std::size_t>(), depth + 1);
-        }
-    }
 }
 
 // glTF's projection matrices (glTF 2.0 specification, "Projection Matrices").
@@ -383,21 +327,24 @@ void frameEverything(Scene& scene) {
     c.farPlane = float(distance + 1.1 * radius);
 }
 
-// The scene of the parsed file `g`.
-Scene loadGltf(const fs::path& file, const Json& g, std::size_t cameraIndex, bool cameraGiven) {
+// The scene of the file read as `d`.
+Scene loadGltf(const fs::path& file, GltfFile d, std::size_t cameraIndex, bool cameraGiven) {
     const std::string name = file.string();
+    const Json& g = d.json;
     const Json required = g.value("extensionsRequired", Json::array());
     if (!required.is_array()) throw SceneError(name + ": extensionsRequired: expected a list");
     for (const Json& e : required)
         if (!e.is_string() || !kSupportedRequired.count(e.get<std::string>()))
             throw SceneError(name + ": requires the extension " + e.dump() +
                              ", which oitref does not implement");
-    checkNodeDepth(g, name);
+    checkGltfFile(d, file);
 
     // Triangles as the file orders them: no vertex joining, no generated normals (glTF's
     // meshes without normals are flat, as oitref's are).
-    const AssimpFile read(file, aiProcess_Triangulate | aiProcess_SortByPType |
-                                    aiProcess_ValidateDataStructure);
+    const AssimpFile read(file, std::move(d.bytes),
+                          aiProcess_Triangulate | aiProcess_SortByPType |
+                              aiProcess_ValidateDataStructure,
+                          FileNames::Uris);
     const aiScene& ai = read.scene();
     Scene scene;
     scene.name = file.stem().string();
@@ -434,6 +381,12 @@ Scene loadGltf(const fs::path& file, const Json& g, std::size_t cameraIndex, boo
         for (unsigned i = 0; i < node.mNumChildren; ++i) self(self, *node.mChildren[i], world);
     };
     visit(visit, *ai.mRootNode, glm::mat4(1.0f));
+    // As a JSON scene without objects is refused: a file that can only pass is a mistake.
+    if (scene.objects.empty())
+        throw SceneError(name + ": nothing to draw: " +
+                         (ignored.count("points and lines")
+                              ? std::string("the scene's meshes hold only points and lines")
+                              : std::string("no node of the scene has a mesh")));
     if (ai.mNumAnimations > 0) ignored.insert("animations (the scene is in its rest pose)");
 
     if (g.contains("extras") && g["extras"].contains("oitref")) {
@@ -478,8 +431,6 @@ bool isGltfPath(std::string_view path) {
 Scene loadGltfScene(const fs::path& file,
                     const std::vector<std::pair<std::string, std::string>>& parameters) {
     const std::string name = file.string();
-    std::error_code ec;
-    if (!fs::is_regular_file(file, ec)) throw SceneError(name + ": scene file not found");
     std::size_t cameraIndex = 0;
     bool cameraGiven = false;
     for (const auto& [key, value] : parameters) {
@@ -493,10 +444,11 @@ Scene loadGltfScene(const fs::path& file,
         cameraIndex = n;
         cameraGiven = true;
     }
-    const Json g = readGltfJson(file, name);
-    if (!g.is_object()) throw SceneError(name + ": not a glTF document (expected a JSON object)");
+    GltfFile d = readGltfFile(file);
+    if (!d.json.is_object())
+        throw SceneError(name + ": not a glTF document (expected a JSON object)");
     try {
-        return loadGltf(file, g, cameraIndex, cameraGiven);
+        return loadGltf(file, std::move(d), cameraIndex, cameraGiven);
     } catch (const Json::exception& e) {
         // A member of the wrong type where the loader reads it (a string for a number, ...).
         throw SceneError(name + ": malformed glTF: " + e.what());

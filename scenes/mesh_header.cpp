@@ -1,11 +1,10 @@
 // Mesh file headers (mesh_header.h).
 #include "mesh_header.h"
 
-#include "scene.h"
+#include "scene_error.h"
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -13,6 +12,9 @@
 namespace oitref {
 
 namespace {
+
+// A header is read from the first MiB of the file only: no header of these formats is longer.
+constexpr std::size_t kHeaderBytes = 1 << 20;
 
 struct DeclaredCounts {
     std::uint64_t vertices = 0, faces = 0;
@@ -47,7 +49,11 @@ std::optional<DeclaredCounts> off(std::istream& in) {
     if (magic.size() < 3 || lower(magic.substr(magic.size() - 3)) != "off") return std::nullopt;
     std::string v, f;
     in >> v >> f;
-    const auto nv = count(v), nf = count(f);
+    // Assimp reads a count's leading digits and ignores what follows them ("6[[[[" is 6).
+    const auto digits = [](const std::string& token) {
+        return token.substr(0, token.find_first_not_of("0123456789"));
+    };
+    const auto nv = count(digits(v)), nf = count(digits(f));
     if (!nv || !nf) return std::nullopt;
     return DeclaredCounts{*nv, *nf, *nv * 6 + *nf * 8};
 }
@@ -116,7 +122,8 @@ std::optional<DeclaredCounts> ply(std::istream& in, const std::string& name) {
             return d;
         }
     }
-    throw SceneError(name + ": the PLY header does not end in an end_header line");
+    throw SceneError(name + ": the PLY header does not end in an end_header line (within the "
+                            "file's first MiB)");
 }
 
 // Binary STL: an 80-byte header, a 32-bit triangle count, 50 bytes per triangle. (An ASCII STL
@@ -132,10 +139,9 @@ std::optional<DeclaredCounts> stl(std::istream& in) {
 }
 
 // Nothing for other formats, or a header it cannot read.
-std::optional<DeclaredCounts> declaredCounts(const std::filesystem::path& file,
-                                             const std::string& name) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) return std::nullopt;
+std::optional<DeclaredCounts>
+declaredCounts(std::string_view bytes, const std::filesystem::path& file, const std::string& name) {
+    std::istringstream in{std::string(bytes.substr(0, kHeaderBytes))};
     const std::string ext = lower(file.extension().string());
     if (ext == ".off") return off(in);
     if (ext == ".ply") return ply(in, name);
@@ -145,11 +151,11 @@ std::optional<DeclaredCounts> declaredCounts(const std::filesystem::path& file,
 
 }  // namespace
 
-void checkMeshHeader(const std::filesystem::path& file, const std::string& name) {
-    const std::optional<DeclaredCounts> d = declaredCounts(file, name);
-    std::error_code ec;
-    const std::uintmax_t size = std::filesystem::file_size(file, ec);
-    if (d && !ec && d->minimumBytes > size)
+void checkMeshHeader(std::string_view bytes, const std::filesystem::path& file,
+                     const std::string& name) {
+    const std::optional<DeclaredCounts> d = declaredCounts(bytes, file, name);
+    const std::uint64_t size = bytes.size();
+    if (d && d->minimumBytes > size)
         throw SceneError(name + ": the header declares " + std::to_string(d->vertices) +
                          " vertices and " + std::to_string(d->faces) +
                          " faces, which take at least " + std::to_string(d->minimumBytes) +

@@ -6,12 +6,15 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace oitref {
 
 // Throws SceneError, prefixed by `name`, for a header that promises more than the file holds,
 // and for a PLY header that does not end in an "end_header" line (Assimp 5.2 reads such a file
-// forever). Other formats, and headers it cannot read, are left to Assimp to report.
-void checkMeshHeader(const std::filesystem::path& file, const std::string& name);
+// forever). `bytes` are the file's, `file` gives its format by extension. Other formats, and
+// headers it cannot read, are left to Assimp to report.
+void checkMeshHeader(std::string_view bytes, const std::filesystem::path& file,
+                     const std::string& name);
 
 }  // namespace oitref

@@ -3,6 +3,7 @@
 
 #include "assimp_file.h"
 #include "assimp_glm.h"
+#include "input_file.h"
 #include "mesh_check.h"
 
 #include <assimp/postprocess.h>
@@ -55,9 +56,10 @@ struct Flattener {
 Mesh importMesh(const std::filesystem::path& file) {
     // Triangulated, points and lines dropped so that every face left has three indices, and
     // normals generated only where the file has none.
-    const AssimpFile read(file, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                    aiProcess_SortByPType | aiProcess_GenSmoothNormals |
-                                    aiProcess_ValidateDataStructure);
+    const AssimpFile read(file, readInputFile(file, "mesh file"),
+                          aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                              aiProcess_SortByPType | aiProcess_GenSmoothNormals |
+                              aiProcess_ValidateDataStructure);
     Flattener flat{read.scene(), {}};
     flat.node(*read.scene().mRootNode, glm::mat4(1.0f));
     if (!flat.anyUvs) flat.out.uvs.clear();

@@ -2,9 +2,13 @@
 // checks of checkSceneGeometry, and frameInput (scene.h).
 #include "scene.h"
 
+#include "raster/limits.h"
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <string>
 
 namespace oitref {
@@ -68,16 +72,26 @@ bool finite(const glm::mat4& m) {
 }
 
 void checkPose(const CameraPose& p, const std::string& what) {
-    if (!finite(p.eye) || !finite(p.target) || !finite(p.up))
-        throw SceneError(what + ": eye, target and up must be finite");
-    const glm::dvec3 view = glm::dvec3(p.target) - glm::dvec3(p.eye), up(p.up);
-    if (!(glm::length(view) > 0.0) || !std::isfinite(glm::length(glm::vec3(view))))
-        throw SceneError(what + ": the eye and the target must differ by a finite distance");
-    if (!(glm::length(glm::cross(glm::normalize(view), up)) > 1e-6 * glm::length(up)))
-        throw SceneError(what + ": up must not be zero or parallel to the view direction");
+    if (const std::optional<std::string> problem = poseProblem(p))
+        throw SceneError(what + ": " + *problem);
 }
 
 }  // namespace
+
+std::optional<std::string> poseProblem(const CameraPose& p) {
+    if (!finite(p.eye) || !finite(p.target) || !finite(p.up))
+        return "eye, target and up must be finite";
+    // In double: in float, the length of a difference or of a cross product of two far points
+    // overflows, and an infinity compared with an infinity would call any up parallel.
+    const glm::dvec3 view = glm::dvec3(p.target) - glm::dvec3(p.eye), up(p.up);
+    const double distance = glm::length(view);
+    if (distance == 0.0) return "eye and target are the same point";
+    if (!(distance <= double(std::numeric_limits<float>::max())))
+        return "the eye and the target must differ by a finite distance (in float)";
+    if (!(glm::length(glm::cross(view / distance, up / glm::length(up))) > 1e-6))
+        return "up is parallel to the view direction (or zero)";
+    return std::nullopt;
+}
 
 void checkSceneGeometry(const Scene& scene, const std::string& where) {
     const Camera& c = scene.camera;
@@ -107,6 +121,9 @@ void checkSceneGeometry(const Scene& scene, const std::string& where) {
         const SceneObject& o = scene.objects[i];
         const std::string what = where + ": objects[" + std::to_string(i) + "] '" + o.name + "'";
         if (!finite(o.worldFromObject)) throw SceneError(what + ": its transform is not finite");
+        if (glm::determinant(glm::dmat4(o.worldFromObject)) == 0.0)
+            throw SceneError(what + ": its transform is singular (a zero scale?): it would draw "
+                                    "nothing");
         const Mesh& mesh = scene.meshes.at(o.mesh);
         if (mesh.positions.empty()) continue;
         glm::vec3 lo = mesh.positions[0], hi = lo;
@@ -119,6 +136,20 @@ void checkSceneGeometry(const Scene& scene, const std::string& where) {
                 throw SceneError(what + ": its transform takes the mesh's positions beyond "
                                         "float range");
         }
+    }
+}
+
+void checkSceneRadiance(const Scene& scene, const std::string& where) {
+    for (const Material& m : scene.materials) {
+        const double bound = radianceBound(m, scene.lights);
+        if (bound <= limits::kMaxRadiance) continue;
+        char figures[96];
+        std::snprintf(figures, sizeof figures, "could reach %.3g, beyond the %.0e", bound,
+                      limits::kMaxRadiance);
+        throw SceneError(where + ": material '" + base(m).name +
+                         "': under the scene's lights its radiance " + figures +
+                         " oitref shades (a colour, emissive, shininess or light intensity too "
+                         "large?)");
     }
 }
 

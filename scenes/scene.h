@@ -2,6 +2,8 @@
 // materials, objects, lights, background. Turns into the pipeline's FrameInput per frame.
 #pragma once
 
+#include "scene_error.h"
+
 #include "raster/mesh.h"
 #include "raster/pipeline.h"
 
@@ -11,17 +13,11 @@
 #include <glm/glm.hpp>
 
 #include <deque>
-#include <stdexcept>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace oitref {
-
-// Bad scene input: the message names the file (or built-in scene) and the key or item.
-class SceneError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
 
 struct CameraPose {
     glm::vec3 eye{0.0f, 0.0f, 3.0f};
@@ -78,11 +74,21 @@ struct Scene {
 // The FrameInput of one frame; `draws` must outlive the result (it is a view).
 FrameInput frameInput(const Scene& scene, int frame, const std::vector<Draw>& draws);
 
+// What is wrong with a look-at pose, if anything: not finite, its eye at its target or farther
+// from it than float reaches, or its up zero or parallel to the view.
+std::optional<std::string> poseProblem(const CameraPose& pose);
+
 // Throws SceneError naming the camera, pose or object when the scene cannot be seen as given:
 // a look-at pose that is not finite, whose eye is its target or whose up is parallel to the view;
 // view or projection matrices (of any frame) that are not finite or are singular; an object
-// transform that is not finite or takes the mesh's positions beyond float range. `where`
-// names the scene in the message. loadScene calls it; scenes built in code may.
+// transform that is not finite, is singular (a zero scale: the object would draw nothing), or
+// takes the mesh's positions beyond float range. `where` names the scene in the message.
+// loadScene calls it; scenes built in code may.
 void checkSceneGeometry(const Scene& scene, const std::string& where);
+
+// Throws SceneError naming the material when its radiance under the scene's lights could reach
+// beyond limits::kMaxRadiance (shading's radianceBound), so that no scene shades an infinity.
+// loadScene calls it.
+void checkSceneRadiance(const Scene& scene, const std::string& where);
 
 }  // namespace oitref

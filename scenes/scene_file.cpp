@@ -5,6 +5,7 @@
 
 #include "camera_reader.h"
 #include "generator_reader.h"
+#include "input_file.h"
 #include "json_parse.h"
 #include "json_reader.h"
 #include "light_reader.h"
@@ -14,7 +15,6 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include <fstream>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -25,19 +25,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string readText(const fs::path& file) {
-    std::error_code ec;
-    if (fs::is_directory(file, ec))
-        throw SceneError(file.string() + ": is a folder, not a scene file");
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw SceneError(file.string() + ": cannot open the scene file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
 Json parseDocument(const fs::path& file) {
-    return parseJson(readText(file), file.string());
+    return parseJson(readInputFile(file, "scene file"), file.string());
 }
 
 // A mesh reference inside an object, before it becomes objects: `copies` multiplies them.
@@ -51,8 +40,8 @@ struct MeshPart {
 
 class SceneFileReader {
 public:
-    explicit SceneFileReader(const fs::path& file)
-        : dir_(file.parent_path()), where_(file.string()) {
+    SceneFileReader(const fs::path& file, MeshReferences references)
+        : file_(file), where_(file.string()), references_(references) {
         scene_.name = file.stem().string();
         scene_.source = file.string();
     }
@@ -227,7 +216,10 @@ private:
 
     std::size_t fileMesh(const JsonReader& f) {
         const fs::path given = f.string();
-        const fs::path path = (given.is_absolute() ? given : dir_ / given).lexically_normal();
+        const fs::path path =
+            references_ == MeshReferences::Anywhere
+                ? (given.is_absolute() ? given : file_.parent_path() / given).lexically_normal()
+                : resolveReference(file_, f.string(), "mesh file", where_ + ": " + f.path());
         // Objects that share a file share its mesh.
         const auto it = fileMeshes_.find(path.string());
         if (it != fileMeshes_.end()) return it->second;
@@ -266,8 +258,9 @@ private:
     }
 
     Scene scene_;
-    fs::path dir_;
+    fs::path file_;
     std::string where_;
+    MeshReferences references_;
     std::map<std::string, std::uint32_t> materialIndex_;
     std::map<std::string, std::size_t> fileMeshes_;
     bool viewGiven_ = false;
@@ -289,10 +282,11 @@ Json loadDocument(const fs::path& file, const ParameterOverrides& overrides) {
 
 }  // namespace
 
-Scene readSceneFile(const fs::path& file, const ParameterOverrides& overrides) {
+Scene readSceneFile(const fs::path& file, const ParameterOverrides& overrides,
+                    MeshReferences references) {
     const Json doc = loadDocument(file, overrides);
     JsonReader top(doc, "", file.string());
-    return SceneFileReader(file).read(top);
+    return SceneFileReader(file, references).read(top);
 }
 
 std::string readSceneSummary(const fs::path& file) {

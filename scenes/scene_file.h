@@ -10,8 +10,15 @@
 
 namespace oitref {
 
+// Where the mesh files a scene file names may lie: beside it, under the rule of input_file.h,
+// or anywhere, for the files of the scene directory (oitref's catalogue, or the folder
+// $OITREF_SCENE_DIR names), which are not other people's: the catalogue's engine names
+// Debian's Assimp samples.
+enum class MeshReferences { Contained, Anywhere };
+
 // Throws SceneError naming the file and the key path (or line and column, for malformed JSON).
-Scene readSceneFile(const std::filesystem::path& file, const ParameterOverrides& overrides);
+Scene readSceneFile(const std::filesystem::path& file, const ParameterOverrides& overrides,
+                    MeshReferences references = MeshReferences::Contained);
 
 // The file's one-line "summary", or a line saying why it cannot be read.
 std::string readSceneSummary(const std::filesystem::path& file);

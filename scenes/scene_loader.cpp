@@ -16,10 +16,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool looksLikePath(std::string_view name) {
-    return name.find('/') != std::string_view::npos || name.ends_with(".json") || isGltfPath(name);
-}
-
 std::vector<fs::path> sceneFiles() {
     std::vector<fs::path> files;
     std::error_code ec;
@@ -38,10 +34,18 @@ std::string knownScenes() {
 
 }  // namespace
 
+bool namesSceneFile(std::string_view name) {
+    return name.find('/') != std::string_view::npos || name.ends_with(".json") || isGltfPath(name);
+}
+
 Scene loadSceneFile(const fs::path& file,
                     const std::vector<std::pair<std::string, std::string>>& parameters) {
     if (isGltfPath(file.string())) return loadGltfScene(file, parameters);
-    return readSceneFile(file, parameters);
+    std::error_code ec;
+    const bool own = fs::equivalent(file.has_parent_path() ? file.parent_path() : fs::path("."),
+                                    sceneDirectory(), ec);
+    return readSceneFile(file, parameters,
+                         own ? MeshReferences::Anywhere : MeshReferences::Contained);
 }
 
 namespace {
@@ -51,18 +55,18 @@ Scene loadUnchecked(std::string_view spec) {
     // A file path may itself hold ':', so try the whole spec, then each ':' from the right as
     // the start of the parameters; a bare name (`planes`) is never taken for a file in the
     // current folder.
-    if (looksLikePath(spec)) {
+    if (namesSceneFile(spec)) {
         if (fs::is_regular_file(fs::path(spec), ec)) return loadSceneFile(fs::path(spec));
         for (std::size_t colon = spec.rfind(':'); colon != std::string_view::npos && colon > 0;
              colon = spec.rfind(':', colon - 1)) {
             const fs::path file(spec.substr(0, colon));
-            if (looksLikePath(spec.substr(0, colon)) && fs::is_regular_file(file, ec))
+            if (namesSceneFile(spec.substr(0, colon)) && fs::is_regular_file(file, ec))
                 return loadSceneFile(
                     file, splitSceneSpec("file:" + std::string(spec.substr(colon + 1))).second);
         }
     }
     auto [name, overrides] = splitSceneSpec(spec);
-    if (looksLikePath(name)) return loadSceneFile(fs::path(name), overrides);
+    if (namesSceneFile(name)) return loadSceneFile(fs::path(name), overrides);
     if (const BuiltinScene* builtin = findBuiltinScene(name)) {
         const Json values = resolveParameters(builtin->defaults(), overrides, name);
         JsonReader reader(values, "", name);
@@ -81,6 +85,7 @@ Scene loadUnchecked(std::string_view spec) {
 Scene loadScene(std::string_view spec) {
     Scene scene = loadUnchecked(spec);
     checkSceneGeometry(scene, std::string(spec));
+    checkSceneRadiance(scene, std::string(spec));
     return scene;
 }
 

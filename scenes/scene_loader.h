@@ -22,6 +22,10 @@ inline constexpr std::string_view kDefaultScene = "planes";
 // Throws SceneError with a message naming the file or scene and the key or item at fault.
 Scene loadScene(std::string_view spec);
 
+// Whether a spec (or its part before a ':') is taken for a file: it holds a '/' or ends in
+// .json, .gltf or .glb. Anything else is a built-in or catalogue scene's name.
+bool namesSceneFile(std::string_view name);
+
 // Loads a JSON scene file; `parameters` override the file's "parameters" defaults.
 Scene loadSceneFile(const std::filesystem::path& file,
                     const std::vector<std::pair<std::string, std::string>>& parameters = {});

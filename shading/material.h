@@ -163,6 +163,12 @@ template <class Lights>
 glm::vec3 evaluateLighting(const PbrMaterial& m, const Surface& s, const glm::vec3& position,
                            const Lights& lights, const glm::vec3& eye);
 
+// An upper bound, in double, of every channel of the radiance evaluateLighting can return for a
+// fragment of `m` under `lights`, wherever the fragment lies and whichever way it faces (the
+// derivation is beside it, in materials.cpp). A scene whose bound is beyond float's range could
+// shade an infinity; scenes/scene.h refuses it.
+double radianceBound(const Material& m, const LightSet& lights);
+
 // Both steps: what the rasterizer and the reference call for every fragment.
 template <class M>
 ShadedFragment shade(const M& m, const FragmentInput& in, const LightSet& lights,

@@ -1,10 +1,12 @@
 // Light evaluation of the Lambert, Blinn-Phong and physically based models for one fragment, for
 // all the lights of a LightSet or the lights of a light-grid cell: lighting-inl.h's formulas in
-// float.
+// float; and the bound of what they can return.
 #include "material.h"
 
 #include "light_grid.h"
 #include "lighting.h"
+
+#include <algorithm>
 
 namespace oitref {
 
@@ -55,5 +57,50 @@ OITREF_LIGHTING(BlinnPhongMaterial, LightCell)
 OITREF_LIGHTING(PbrMaterial, LightSet)
 OITREF_LIGHTING(PbrMaterial, LightCell)
 #undef OITREF_LIGHTING
+
+namespace {
+
+double largest(const glm::vec3& v) {
+    return std::max({double(v.x), double(v.y), double(v.z), 0.0});
+}
+
+// Per unit of incident radiance, what a model's BRDF times the cosine can reach (lighting-inl.h):
+// Lambert base / pi; Blinn-Phong adds specular (n + 8) / (8 pi), as cos(n, h)^n <= 1; GGX adds
+// F D G / (4 n.l n.v) with F <= max(1, F0), D = a2 / (pi q^2) <= 1 / (pi a2) as q >= a2, and
+// G / (4 n.l n.v) = 1 / (4 (n.v (1 - k) + k) (n.l (1 - k) + k)) <= 1 / (4 k^2) <= 16 as
+// k >= 1/8.
+double brdfBound(const LambertMaterial& m) {
+    return largest(m.color) * kInvPi;
+}
+double brdfBound(const BlinnPhongMaterial& m) {
+    return largest(m.color) * kInvPi +
+           largest(m.specular) * (double(m.shininess) + 8.0) * (kInvPi / 8.0);
+}
+double brdfBound(const PbrMaterial& m) {
+    const double alpha = std::max(double(m.roughness) * m.roughness, 1e-3);
+    const double f = std::max({1.0, 0.04, largest(m.color)});
+    return largest(m.color) * kInvPi + f * 16.0 / (M_PI * alpha * alpha);
+}
+
+}  // namespace
+
+double radianceBound(const Material& material, const LightSet& lights) {
+    // Incident radiance: a point or spot light's colour * intensity over the squared distance,
+    // which lighting-inl.h keeps at 1e-8 or more; a directional light's colour * intensity.
+    double incident = 0.0;
+    for (const PointLight& l : lights.points) incident += largest(l.color) * l.intensity / 1e-8;
+    for (const SpotLight& l : lights.spots) incident += largest(l.color) * l.intensity / 1e-8;
+    for (const DirectionalLight& l : lights.directionals)
+        incident += largest(l.color) * l.intensity;
+    return std::visit(
+        [&](const auto& m) {
+            const double base = largest(m.color), glow = largest(m.emissive);
+            if constexpr (std::is_same_v<std::decay_t<decltype(m)>, UnlitMaterial>)
+                return base + glow;
+            else
+                return glow + base * largest(lights.ambient) + brdfBound(m) * incident;
+        },
+        material);
+}
 
 }  // namespace oitref

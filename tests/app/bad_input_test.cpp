@@ -101,7 +101,7 @@ const BadInput kCases[] = {
           withPath(R"([{"eye": [0, 0, 3]}, {"eye": [0, 3, 0], "up": [0, 1, 0]}])"),
           "camera_path[1]: up is parallel to the view direction"),
     scene("PanRadiusOverflows", withPath(R"({"pan": {"frames": 3, "radius": 3e38}})"),
-          "camera_path[0]"),
+          "frame 0: view_from_world is not finite"),
     // 8: duplicate keys and empty scenes.
     scene("DuplicateObjectsKey", "{" + kMaterial + ", " + kQuad + ", \"objects\": []}",
           "the key \"objects\" is given twice"),

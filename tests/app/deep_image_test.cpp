@@ -85,10 +85,13 @@ TEST_F(DeepImageTest, OiiotoolFlattenGivesTheFlatReference) {
 // to float (the reference composites the double values it shaded), and the file keeps every
 // sample and id.
 TEST_F(DeepImageTest, CompositeOfTheTruthsDeepFileIsTheReference) {
+    int files = 0;
     for (const char* spec : {"three-objects", "planes:n=8,order=f2b", "hairball"}) {
         const Truth t = truthOf(spec, 48, 40);
-        writeDeepExr(dir_ / "d.exr", t.deep);
-        const DeepImage back = readDeepExr(dir_ / "d.exr");
+        // A file of its own each: the process may not write over a file it has read.
+        const fs::path file = dir_ / ("d" + std::to_string(files++) + ".exr");
+        writeDeepExr(file, t.deep);
+        const DeepImage back = readDeepExr(file);
         ASSERT_EQ(back.samples.size(), t.deep.samples.size()) << spec;
         EXPECT_TRUE(back.hasDrawIds && back.hasObjectIds);
         for (std::size_t s = 0; s < back.samples.size(); ++s) {
@@ -289,8 +292,9 @@ TEST_F(DeepImageTest, UnsortedOverlappingAndDamagedFilesAreRefused) {
     d.samples[0].zBack = 0.5f;
     for (const float alpha : {std::nanf(""), 3.0f, -0.5f}) {
         d.samples[0].color.a = alpha;
-        writeDeepExr(dir_ / "alpha.exr", d);
-        EXPECT_THROW(compositeDeep(readDeepExr(dir_ / "alpha.exr")), InputError) << alpha;
+        const fs::path file = dir_ / ("alpha" + std::to_string(alpha) + ".exr");
+        writeDeepExr(file, d);
+        EXPECT_THROW(compositeDeep(readDeepExr(file)), InputError) << alpha;
     }
     writeExr(dir_ / "flat.exr", {Image(2, 2)});
     EXPECT_THROW(readDeepExr(dir_ / "flat.exr"), InputError);

@@ -127,8 +127,9 @@ TEST_F(ForeignImageTest, OitrefPngsCompareLikeTheirExrs) {
 TEST_F(ForeignImageTest, StraightSrgbStepsHoldTheWrittenValues) {
     for (std::uint32_t seed = 1; seed <= 4; ++seed) {
         const Image truth = randomImage(37, 23, seed);
-        writePng(dir_ / "a.png", truth);
-        const ForeignImage read = readForeignImage(dir_ / "a.png");
+        const fs::path png = dir_ / ("a" + std::to_string(seed) + ".png");
+        writePng(png, truth);
+        const ForeignImage read = readForeignImage(png);
         EXPECT_TRUE(read.quantized);
         EXPECT_TRUE(intervalsHold(read, truth)) << "seed " << seed;
         // 16 bits, written here with an independent encoder.

@@ -10,6 +10,7 @@ they are not vacuous. Exits 77 (skipped) only when no browser is installed.
 
     report_browser_test.py OITREF WORK_DIR"""
 import base64
+import hashlib
 import json
 import os
 import shutil
@@ -203,6 +204,44 @@ def check_page(browser, page, docs, name):
     return found + problems(browser)
 
 
+# Strategy ids a results file from elsewhere may hold, each an attempt to run a script or to
+# break the page's own: an HTML comment opening inside the JSON block ("<!--<script>" once
+# stopped the page's script), a block closed early, an attribute broken out of, an event handler.
+HOSTILE_IDS = ["<!--<script>", "</script><script>window.pwned = 1</script>",
+               '"><img src=x onerror="window.pwned = 2">', "x' onmouseover='window.pwned = 3"]
+
+
+def check_hostile_ids(browser, doc, file, w):
+    """A report of a results file whose strategy ids are HOSTILE_IDS still works, shows the ids
+    as text, and runs nothing of theirs; its policy allows no inline script or style but the
+    page's own."""
+    hostile = json.loads(json.dumps(doc))
+    for s, text in zip(hostile["strategies"], HOSTILE_IDS):
+        s["id"] = text
+    # Beside the original, so that its images are found.
+    path = os.path.join(os.path.dirname(file), "hostile.json")
+    with open(path, "w") as f:
+        json.dump(hostile, f)
+    run(["report", path, "--out", w("hostile.html")])
+    page = open(w("hostile.html")).read()
+    policy = page[page.index("Content-Security-Policy"):].split(">", 1)[0]
+    check("unsafe-inline" not in policy and "script-src 'sha256-" in policy and
+          "style-src 'sha256-" in policy, f"the policy: {policy}")
+    found = check_page(browser, w("hostile.html"), [hostile], "hostile")
+    check(not found, "the report of hostile ids: " + "; ".join(found))
+    state = browser.evaluate("""(() => ({
+        pwned: window.pwned === undefined ? null : window.pwned,
+        options: [...document.querySelectorAll('select.pick option')].map(o => o.textContent),
+        rows: [...document.querySelectorAll('table.errors code')].map(c => c.textContent),
+        scripts: document.querySelectorAll('script').length }))()""")
+    check(state["pwned"] is None, f"a hostile id ran a script: {state['pwned']}")
+    ids = [s["id"] for s in hostile["strategies"]]
+    check(state["options"] == ids and state["rows"][:len(ids)] == ids,
+          f"the ids shown: {state['options']}, {state['rows']}, expected {ids}")
+    check(state["scripts"] == 2, f"{state['scripts']} script elements, expected the data and the "
+          "page's own")
+
+
 def run(args, expect=0):
     r = subprocess.run([OITREF] + args, capture_output=True, text=True)
     if r.returncode != expect:
@@ -249,6 +288,10 @@ def main():
                                 '<script>undefinedFunction();</script>'
                                 '<img src="https://example.invalid/x.png"></body>')
         broken = broken.replace("img-src data:", "img-src data: https:")
+        # The policy runs only the page's own script: the broken copy's is allowed by its hash
+        # (hashlib's, which also checks oitref's own SHA-256, as the real page's script runs).
+        digest = base64.b64encode(hashlib.sha256(b"undefinedFunction();").digest()).decode()
+        broken = broken.replace("script-src ", f"script-src 'sha256-{digest}' ", 1)
         with open(w("broken.html"), "w") as f:
             f.write(broken)
         found = check_page(browser, w("broken.html"), docs, "broken")
@@ -256,6 +299,7 @@ def main():
                      "a request"):
             check(any(what in f for f in found), f"the broken page passes the '{what}' check: "
                   f"{found}")
+        check_hostile_ids(browser, docs[1], files[1], w)
     finally:
         browser.close()
     for f in failures:

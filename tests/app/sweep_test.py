@@ -102,7 +102,7 @@ def main():
           f"{len(merged_ids)} jobs merged ({len(set(merged_ids))} distinct), {jobs} expected")
 
     # Bad input: exit 2, naming the problem, before any job.
-    bad = [("not JSON", "{", "not JSON"), ("an unknown key", '{"sweep":"x","scenes":["planes"],'
+    bad = [("not JSON", "{", "malformed JSON"), ("an unknown key", '{"sweep":"x","scenes":["planes"],'
             '"colour":1}', "unknown key"), ("an unknown scene", '{"sweep":"x","scenes":["nope"]}',
             "nope"), ("a bad option", '{"sweep":"x","scenes":["planes"],"options":[["--peel-'
             'layers","-3"]]}', "peel-layers"), ("an unknown strategy", '{"sweep":"x","scenes":'

@@ -4,6 +4,7 @@
 #include "app/exit_status.h"
 #include "app/validate_command.h"
 #include "oit/registry.h"
+#include "scenes/input_file.h"
 
 #include <chrono>
 #include <csignal>
@@ -56,6 +57,10 @@ void writeInput(const FuzzInput& input, const fs::path& work) {
 [[noreturn]] void validateInChild(const std::string& scene, const std::string& strategy,
                                   const fs::path& work) {
     ::setenv("OITREF_MEMORY_MB", kMemoryMb, 1);
+    // As a user would with --allow-path: the catalogue's meshes (linked into the work folder)
+    // and the Assimp samples (the engine scene's model) may be read.
+    allowInputRoot(fs::path(OITREF_SOURCE_DIR) / "scenes" / "meshes");
+    allowInputRoot("/usr/share/assimp/models");
 #ifndef OITREF_ASAN
     // AddressSanitizer reserves terabytes of address space for its shadow memory.
     const rlimit limit{rlim_t{4} << 30, rlim_t{4} << 30};

@@ -283,7 +283,7 @@ TEST_F(GltfTest, MalformedFilesAreSceneErrors) {
     refused(Json::array(), "not a glTF document");
     Json g = plain;
     g["nodes"][0]["children"] = {"1"};
-    refused(g, "malformed glTF");
+    refused(g, "nodes[0].children[0]: \"1\" is not an index");
     g = plain;
     g["cameras"][0]["type"] = 3;
     refused(g, "malformed glTF");
@@ -293,7 +293,7 @@ TEST_F(GltfTest, MalformedFilesAreSceneErrors) {
              {"intensity", -10}, {"intensity", "x"}, {"range", -1}, {"color", {1, -1, 0}}}) {
         g = plain;
         g["extensions"]["KHR_lights_punctual"]["lights"][0][key] = value;
-        refused(g, value.is_string() ? "malformed glTF" : "lights[0]");
+        refused(g, "lights[0]");
     }
     g = plain;
     g["extensions"]["KHR_lights_punctual"]["lights"][0] = {

@@ -119,25 +119,30 @@ TEST(SceneLoader, MissingMeshFileIsAnError) {
     const auto file = dir.write(
         "missing.json",
         sceneWith("", kMaterial, R"({"material": "m", "mesh": {"file": "nowhere/gone.ply"}})"));
-    expectMentions(errorOf(file), {"objects[0].mesh.file", "gone.ply", "not found"});
+    expectMentions(errorOf(file), {"objects[0].mesh.file", "gone.ply", "no such mesh file"});
+}
+
+// A sample beside the scene that names it (a mesh file must lie beside its scene).
+void copySample(const TempSceneDir& dir, const std::string& sample) {
+    for (const auto& e : std::filesystem::directory_iterator(kModels + sample))
+        std::filesystem::copy_file(e.path(), dir.path() / e.path().filename());
 }
 
 TEST(SceneLoader, AssimpIndexOutOfRangeIsAnError) {
     TempSceneDir dir;
-    const auto file = dir.write(
-        "ior.json", sceneWith("", kMaterial,
-                              objectWithMesh(R"({"file": ")" + kModels +
-                                             R"(IndexOutOfRange/IndexOutOfRange.gltf"})")));
+    copySample(dir, "IndexOutOfRange");
+    const auto file =
+        dir.write("ior.json",
+                  sceneWith("", kMaterial, objectWithMesh(R"({"file": "IndexOutOfRange.gltf"})")));
     expectMentions(errorOf(file), {"IndexOutOfRange.gltf", "out-of-range"});
 }
 
 TEST(SceneLoader, AssimpInfinitePositionsAreAnError) {
     TempSceneDir dir;
-    const auto file = dir.write(
-        "inf.json",
-        sceneWith("", kMaterial,
-                  objectWithMesh(R"({"file": ")" + kModels +
-                                 R"(BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb"})")));
+    copySample(dir, "BoxWithInfinites-glTF-Binary");
+    const auto file =
+        dir.write("inf.json",
+                  sceneWith("", kMaterial, objectWithMesh(R"({"file": "BoxWithInfinites.glb"})")));
     expectMentions(errorOf(file), {"BoxWithInfinites.glb", "not finite"});
 }
 

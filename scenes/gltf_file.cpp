@@ -1,0 +1,422 @@
+// Reading a glTF file's container and JSON, and the checks made before Assimp reads it
+// (gltf_file.h).
+#include "gltf_file.h"
+
+#include "input_file.h"
+#include "json_parse.h"
+#include "scene_error.h"
+
+#include <cctype>
+#include <cfloat>
+#include <cmath>
+#include <cstring>
+#include <string_view>
+#include <vector>
+
+namespace oitref {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The chunk types of a GLB container ("JSON" and "BIN\0" read as little-endian words).
+constexpr std::uint32_t kJsonChunk = 0x4E4F534Au, kBinChunk = 0x004E4942u;
+
+std::uint32_t u32(std::string_view b, std::size_t at) {
+    std::uint32_t v = 0;
+    std::memcpy(&v, b.data() + at, 4);
+    return v;
+}
+
+// The checks of one document, each failure "FILE: KEY: problem".
+class Checker {
+public:
+    Checker(const GltfFile& d, const fs::path& file)
+        : g_(d.json), d_(d), file_(file), name_(file.string()) {}
+
+    void run() {
+        checkNodes();
+        checkScenes();
+        checkBuffers();
+        checkImages();
+        checkMaterials();
+        checkLights();
+    }
+
+private:
+    [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
+        throw SceneError(name_ + ": " + key + ": " + problem);
+    }
+
+    // The member `key` of `object` when it is there, else nullptr.
+    static const Json* member(const Json& object, const char* key) {
+        if (!object.is_object()) return nullptr;
+        const auto it = object.find(key);
+        return it == object.end() ? nullptr : &*it;
+    }
+
+    // The list at the top-level `key`, or an empty one.
+    const Json& list(const char* key) const {
+        static const Json kEmpty = Json::array();
+        const Json* l = member(g_, key);
+        if (!l) return kEmpty;
+        if (!l->is_array()) fail(key, "expected a list");
+        return *l;
+    }
+
+    std::size_t index(const Json& v, std::size_t count, const std::string& key) const {
+        if (!v.is_number_unsigned() || v.get<std::uint64_t>() >= count)
+            fail(key, v.dump() + " is not an index below " + std::to_string(count));
+        return std::size_t(v.get<std::uint64_t>());
+    }
+
+    std::uint64_t length(const Json& object, const char* key, const std::string& where,
+                         std::uint64_t fallback, std::uint64_t low) const {
+        const Json* v = member(object, key);
+        if (!v) return fallback;
+        if (!v->is_number_unsigned() || v->get<std::uint64_t>() < low)
+            fail(where + "." + key, v->dump() + " is not a whole number >= " + std::to_string(low));
+        return v->get<std::uint64_t>();
+    }
+
+    // `count` numbers (or one, for count 0) in [low, high]; nothing when the key is absent.
+    void numbers(const Json& object, const char* key, const std::string& where, std::size_t count,
+                 double low, double high, const char* range) const {
+        const Json* v = member(object, key);
+        if (!v) return;
+        const std::string k = where + "." + key;
+        const auto check = [&](const Json& x, const std::string& at) {
+            const double d = x.is_number() ? x.get<double>() : NAN;
+            if (!(d >= low && d <= high))
+                fail(at, (x.is_number() ? x.dump() : "a " + std::string(x.type_name())) +
+                             " is outside " + range);
+        };
+        if (count == 0) return check(*v, k);
+        if (!v->is_array() || v->size() != count)
+            fail(k, "expected " + std::to_string(count) + " numbers");
+        for (std::size_t i = 0; i < count; ++i) check((*v)[i], k + "[" + std::to_string(i) + "]");
+    }
+
+    // glTF 2.0 "Nodes and Hierarchy": the hierarchy is a set of disjoint strict trees, each node
+    // with at most one parent. Shared children, cycles (even among nodes no scene reaches) and
+    // chains deeper than kMaxGltfNodeDepth are refused, iteratively, before Assimp recurses.
+    void checkNodes() {
+        const Json& nodes = list("nodes");
+        const std::size_t n = nodes.size();
+        if (n > kMaxGltfNodes)
+            fail("nodes", std::to_string(n) + " nodes, more than the " +
+                              std::to_string(kMaxGltfNodes) + " oitref reads");
+        parent_.assign(n, kNone);
+        const Json& meshes = list("meshes");
+        const Json& cameras = list("cameras");
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::string key = "nodes[" + std::to_string(i) + "]";
+            const Json& node = nodes[i];
+            if (!node.is_object()) fail(key, "expected an object");
+            if (const Json* m = member(node, "mesh")) index(*m, meshes.size(), key + ".mesh");
+            if (const Json* c = member(node, "camera")) index(*c, cameras.size(), key + ".camera");
+            numbers(node, "matrix", key, 16, -FLT_MAX, FLT_MAX, "float's range");
+            numbers(node, "translation", key, 3, -FLT_MAX, FLT_MAX, "float's range");
+            numbers(node, "rotation", key, 4, -1.0, 1.0, "[-1, 1] (a unit quaternion)");
+            numbers(node, "scale", key, 3, -FLT_MAX, FLT_MAX, "float's range");
+            const Json* children = member(node, "children");
+            if (!children) continue;
+            if (!children->is_array()) fail(key + ".children", "expected a list");
+            for (std::size_t k = 0; k < children->size(); ++k) {
+                const std::string at = key + ".children[" + std::to_string(k) + "]";
+                const std::size_t c = index((*children)[k], n, at);
+                if (c == i) fail(at, "a node cannot be its own child");
+                if (parent_[c] != kNone)
+                    fail(at, "nodes[" + std::to_string(c) + "] is a child of nodes[" +
+                                 std::to_string(parent_[c]) +
+                                 "] already: glTF's node hierarchy "
+                                 "is a set of disjoint trees, each node with at most one parent");
+                parent_[c] = i;
+            }
+        }
+        // Each node's depth, walking up to a node whose depth is known; a walk that meets its own
+        // path is a cycle. Every node is on one finished walk: linear.
+        std::vector<int> depth(n, 0);
+        std::vector<std::size_t> path;
+        std::vector<char> onPath(n, 0);
+        for (std::size_t start = 0; start < n; ++start) {
+            std::size_t i = start;
+            while (i != kNone && depth[i] == 0) {
+                if (onPath[i])
+                    fail("nodes[" + std::to_string(i) + "]",
+                         "its ancestors form a cycle: glTF's node hierarchy has no cycles");
+                onPath[i] = 1;
+                path.push_back(i);
+                i = parent_[i];
+            }
+            int d = i == kNone ? 0 : depth[i];
+            for (auto it = path.rbegin(); it != path.rend(); ++it) {
+                depth[*it] = ++d;
+                onPath[*it] = 0;
+                if (d > kMaxGltfNodeDepth)
+                    fail("nodes[" + std::to_string(*it) + "]",
+                         "the node hierarchy is deeper than " + std::to_string(kMaxGltfNodeDepth) +
+                             " levels");
+            }
+            path.clear();
+        }
+    }
+
+    void checkScenes() {
+        const Json& scenes = list("scenes");
+        if (const Json* s = member(g_, "scene")) index(*s, scenes.size(), "scene");
+        for (std::size_t s = 0; s < scenes.size(); ++s) {
+            const std::string key = "scenes[" + std::to_string(s) + "]";
+            const Json* roots = member(scenes[s], "nodes");
+            if (!roots) continue;
+            if (!roots->is_array()) fail(key + ".nodes", "expected a list");
+            std::vector<char> seen(parent_.size(), 0);
+            for (std::size_t k = 0; k < roots->size(); ++k) {
+                const std::string at = key + ".nodes[" + std::to_string(k) + "]";
+                const std::size_t r = index((*roots)[k], parent_.size(), at);
+                if (parent_[r] != kNone)
+                    fail(at, "nodes[" + std::to_string(r) + "] is a child of nodes[" +
+                                 std::to_string(parent_[r]) + "]: a scene lists root nodes only");
+                if (seen[r]) fail(at, "nodes[" + std::to_string(r) + "] is listed twice");
+                seen[r] = 1;
+            }
+        }
+        // The scene drawn (the default one, else the first) must reach a mesh: a file that can
+        // only pass is a mistake, as a JSON scene without objects is.
+        const Json* chosen = member(g_, "scene");
+        const std::size_t s = chosen ? std::size_t(chosen->get<std::uint64_t>()) : 0;
+        if (s >= scenes.size()) fail("scenes", "nothing to draw: the file has no scene");
+        std::vector<std::size_t> stack;
+        if (const Json* roots = member(scenes[s], "nodes"))
+            for (const Json& r : *roots) stack.push_back(std::size_t(r.get<std::uint64_t>()));
+        const Json& nodes = list("nodes");
+        while (!stack.empty()) {
+            const Json& node = nodes[stack.back()];
+            stack.pop_back();
+            if (member(node, "mesh")) return;
+            if (const Json* children = member(node, "children"))
+                for (const Json& c : *children)
+                    stack.push_back(std::size_t(c.get<std::uint64_t>()));
+        }
+        fail("scenes[" + std::to_string(s) + "]",
+             "nothing to draw: no node of the scene has a mesh");
+    }
+
+    // glTF 2.0 "Buffers and Buffer Views" and "GLB-stored Buffer": each buffer's bytes are
+    // there, in the BIN chunk, a data URI or a file beside this one, and each view lies within
+    // its buffer.
+    void checkBuffers() {
+        const Json& buffers = list("buffers");
+        std::vector<std::uint64_t> sizes;
+        for (std::size_t b = 0; b < buffers.size(); ++b) {
+            const std::string key = "buffers[" + std::to_string(b) + "]";
+            if (!buffers[b].is_object()) fail(key, "expected an object");
+            const Json* bytes = member(buffers[b], "byteLength");
+            if (!bytes) fail(key, "no byteLength");
+            const std::uint64_t size = length(buffers[b], "byteLength", key, 0, 1);
+            sizes.push_back(size);
+            const Json* uri = member(buffers[b], "uri");
+            std::uint64_t held = 0;
+            std::string source;
+            if (!uri) {
+                if (b != 0 || !d_.binLength)
+                    fail(key, "no uri, and it is not the first buffer of a GLB with a BIN chunk");
+                held = *d_.binLength;
+                source = "the BIN chunk";
+            } else {
+                if (!uri->is_string()) fail(key + ".uri", "expected a string");
+                const std::string text = uri->get<std::string>();
+                if (text.rfind("data:", 0) == 0) {
+                    held = dataUriBytes(text, key + ".uri");
+                    source = "its data URI";
+                } else {
+                    const fs::path path = referenced(text, key + ".uri", "buffer");
+                    try {
+                        held = InputFile(path, "buffer").size();
+                    } catch (const SceneError& e) {
+                        fail(key + ".uri", e.what());
+                    }
+                    source = "its file";
+                }
+            }
+            if (held < size)
+                fail(key, "byteLength " + std::to_string(size) + " is more than the " +
+                              std::to_string(held) + " bytes of " + source);
+        }
+        const Json& views = list("bufferViews");
+        for (std::size_t v = 0; v < views.size(); ++v) {
+            const std::string key = "bufferViews[" + std::to_string(v) + "]";
+            if (!views[v].is_object()) fail(key, "expected an object");
+            const Json* buffer = member(views[v], "buffer");
+            if (!buffer) fail(key, "no buffer");
+            const std::size_t b = index(*buffer, sizes.size(), key + ".buffer");
+            const std::uint64_t offset = length(views[v], "byteOffset", key, 0, 0);
+            if (!member(views[v], "byteLength")) fail(key, "no byteLength");
+            const std::uint64_t size = length(views[v], "byteLength", key, 0, 1);
+            if (offset > sizes[b] || size > sizes[b] - offset)
+                fail(key, "bytes " + std::to_string(offset) + " to " +
+                              std::to_string(offset + size) + " lie beyond buffers[" +
+                              std::to_string(b) + "]'s " + std::to_string(sizes[b]));
+        }
+    }
+
+    // Images are not read yet (their textures are left out), but a file they name is held to
+    // the rule all the same.
+    void checkImages() {
+        const Json& images = list("images");
+        for (std::size_t i = 0; i < images.size(); ++i) {
+            const Json* uri = member(images[i], "uri");
+            const std::string key = "images[" + std::to_string(i) + "].uri";
+            if (!uri) continue;
+            if (!uri->is_string()) fail(key, "expected a string");
+            if (uri->get<std::string>().rfind("data:", 0) != 0)
+                referenced(uri->get<std::string>(), key, "image");
+        }
+    }
+
+    // glTF 2.0 "Materials" (and KHR_materials_emissive_strength): factors in their ranges.
+    void checkMaterials() {
+        const Json& materials = list("materials");
+        for (std::size_t m = 0; m < materials.size(); ++m) {
+            const std::string key = "materials[" + std::to_string(m) + "]";
+            const Json& material = materials[m];
+            if (!material.is_object()) fail(key, "expected an object");
+            if (const Json* pbr = member(material, "pbrMetallicRoughness")) {
+                const std::string k = key + ".pbrMetallicRoughness";
+                numbers(*pbr, "baseColorFactor", k, 4, 0.0, 1.0, "glTF's [0, 1]");
+                numbers(*pbr, "metallicFactor", k, 0, 0.0, 1.0, "glTF's [0, 1]");
+                numbers(*pbr, "roughnessFactor", k, 0, 0.0, 1.0, "glTF's [0, 1]");
+            }
+            numbers(material, "emissiveFactor", key, 3, 0.0, 1.0, "glTF's [0, 1]");
+            numbers(material, "alphaCutoff", key, 0, 0.0, FLT_MAX, "[0, float's largest]");
+            if (const Json* ext = member(material, "extensions"))
+                if (const Json* s = member(*ext, "KHR_materials_emissive_strength"))
+                    numbers(*s, "emissiveStrength",
+                            key + ".extensions.KHR_materials_emissive_strength", 0, 0.0, FLT_MAX,
+                            "[0, float's largest]");
+        }
+    }
+
+    // KHR_lights_punctual: colour in [0, 1], intensity and range within float.
+    void checkLights() {
+        const Json* ext = member(g_, "extensions");
+        const Json* punctual = ext ? member(*ext, "KHR_lights_punctual") : nullptr;
+        const Json* lights = punctual ? member(*punctual, "lights") : nullptr;
+        if (!lights) return;
+        if (!lights->is_array()) fail("KHR_lights_punctual.lights", "expected a list");
+        for (std::size_t l = 0; l < lights->size(); ++l) {
+            const std::string key = "KHR_lights_punctual.lights[" + std::to_string(l) + "]";
+            numbers((*lights)[l], "color", key, 3, 0.0, 1.0, "[0, 1]");
+            numbers((*lights)[l], "intensity", key, 0, 0.0, FLT_MAX, "[0, float's largest]");
+            numbers((*lights)[l], "range", key, 0, FLT_MIN, FLT_MAX, "(0, float's largest]");
+        }
+    }
+
+    // The file a URI names, held to the rule (input_file.h). A URI is a relative reference
+    // with percent-encoding (glTF 2.0 "URIs"); one with a scheme or a host is not a file here.
+    fs::path referenced(const std::string& uri, const std::string& key, const char* what) const {
+        std::size_t scheme = 0;
+        while (scheme < uri.size() &&
+               (std::isalnum(static_cast<unsigned char>(uri[scheme])) || uri[scheme] == '+' ||
+                uri[scheme] == '-' || uri[scheme] == '.'))
+            ++scheme;
+        if ((scheme > 0 && scheme < uri.size() && uri[scheme] == ':') || uri.rfind("//", 0) == 0)
+            fail(key, "'" + uri + "': only relative file names and data: URIs are read");
+        const std::optional<std::string> path = percentDecoded(uri);
+        if (!path) fail(key, "'" + uri + "': a % not followed by two hex digits");
+        return resolveReference(file_, *path, what, name_ + ": " + key);
+    }
+
+    // The bytes a data URI holds ("data:[type][;base64],DATA"), decoded.
+    std::uint64_t dataUriBytes(const std::string& uri, const std::string& key) const {
+        const std::size_t comma = uri.find(',');
+        if (comma == std::string::npos) fail(key, "a data URI without a comma");
+        const std::string_view header(uri.data() + 5, comma - 5);
+        const std::string_view data(uri.data() + comma + 1, uri.size() - comma - 1);
+        if (header.size() < 7 || header.substr(header.size() - 7) != ";base64")
+            fail(key, "a data URI that is not base64");
+        std::uint64_t digits = 0, padding = 0;
+        for (const char c : data) {
+            const bool digit = std::isalnum(static_cast<unsigned char>(c)) || c == '+' || c == '/';
+            if (!(digit && padding == 0) && c != '=')
+                fail(key, "a data URI holding a character that is not base64, or one after '='");
+            (digit ? digits : padding) += 1;
+        }
+        if ((digits + padding) % 4 != 0 || padding > 2)
+            fail(key, "a data URI whose base64 length is not a multiple of 4");
+        return (digits + padding) / 4 * 3 - padding;
+    }
+
+    static constexpr std::size_t kNone = std::size_t(-1);
+    const Json& g_;
+    const GltfFile& d_;
+    fs::path file_;
+    std::string name_;
+    std::vector<std::size_t> parent_;
+};
+
+}  // namespace
+
+std::optional<std::string> percentDecoded(std::string_view uri) {
+    const auto hex = [&](std::size_t at) {
+        const int c = at < uri.size() ? std::tolower(static_cast<unsigned char>(uri[at])) : 0;
+        return c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1;
+    };
+    std::string out;
+    for (std::size_t i = 0; i < uri.size(); ++i) {
+        if (uri[i] != '%') {
+            out += uri[i];
+            continue;
+        }
+        const int hi = hex(i + 1), lo = hex(i + 2);
+        if (hi < 0 || lo < 0) return std::nullopt;
+        out += char(hi * 16 + lo);
+        i += 2;
+    }
+    return out;
+}
+
+GltfFile readGltfFile(const fs::path& file) {
+    const std::string name = file.string();
+    GltfFile d;
+    d.bytes = readInputFile(file, "scene file");
+    const std::string_view b = d.bytes;
+    if (b.size() < 4 || b.compare(0, 4, "glTF") != 0) {
+        d.json = parseJson(b, name);
+        return d;
+    }
+    // glTF 2.0 "GLB File Format Specification": a 12-byte header (magic, version 2, the length
+    // of the whole file), a JSON chunk, then an optional BIN chunk and chunks to ignore; each
+    // chunk a length, a type and its data.
+    const auto damaged = [&](const std::string& what) {
+        return SceneError(name + ": not a glTF 2.0 binary file: " + what);
+    };
+    if (b.size() < 12) throw damaged("the header is cut short");
+    if (u32(b, 4) != 2) throw damaged("version " + std::to_string(u32(b, 4)) + ", not 2");
+    if (u32(b, 8) != b.size())
+        throw damaged("the header gives a length of " + std::to_string(u32(b, 8)) +
+                      " bytes; the file has " + std::to_string(b.size()));
+    std::optional<std::string_view> json;
+    for (std::size_t at = 12, chunk = 0; at < b.size(); ++chunk) {
+        if (b.size() - at < 8) throw damaged("chunk " + std::to_string(chunk) + " is cut short");
+        const std::uint64_t length = u32(b, at), type = u32(b, at + 4);
+        if (length > b.size() - at - 8)
+            throw damaged("chunk " + std::to_string(chunk) + " claims " + std::to_string(length) +
+                          " bytes; " + std::to_string(b.size() - at - 8) + " follow it");
+        if (chunk == 0 && type != kJsonChunk) throw damaged("the first chunk is not JSON");
+        if (chunk == 0) json = b.substr(at + 8, length);
+        if (chunk == 1 && type == kBinChunk) d.binLength = length;
+        if (chunk > 0 && type == kJsonChunk) throw damaged("a second JSON chunk");
+        if (chunk > 1 && type == kBinChunk) throw damaged("a BIN chunk that is not the second");
+        at += 8 + length;
+    }
+    if (!json) throw damaged("no JSON chunk");
+    d.json = parseJson(*json, name);
+    return d;
+}
+
+void checkGltfFile(const GltfFile& document, const fs::path& file) {
+    Checker(document, file).run();
+}
+
+}  // namespace oitref

@@ -1,0 +1,215 @@
+// The rule for reading files other people made (input_file.h): containment of named files, no
+// read of anything but a regular file, the memory budget, and the record of what was read.
+#include "input_file.h"
+
+#include "memory_budget.h"
+#include "scene_error.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <map>
+#include <mutex>
+#include <utility>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace oitref {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::mutex stateMutex;
+
+std::vector<fs::path>& roots() {
+    static std::vector<fs::path> r;
+    return r;
+}
+
+// Every file read so far, by identity, with its inode's change time (an inode number freed by a
+// deleted input and given to a new file is not the input) and the path it was read by.
+struct ReadFile {
+    timespec changed;
+    fs::path path;
+};
+std::map<std::pair<dev_t, ino_t>, ReadFile>& filesRead() {
+    static std::map<std::pair<dev_t, ino_t>, ReadFile> r;
+    return r;
+}
+
+bool sameTime(const timespec& a, const timespec& b) {
+    return a.tv_sec == b.tv_sec && a.tv_nsec == b.tv_nsec;
+}
+
+// `p` made absolute, its symbolic links resolved as far as it exists, and lexically normal.
+fs::path resolved(const fs::path& p) {
+    std::error_code ec;
+    const fs::path absolute = fs::absolute(p, ec);
+    if (ec) return p.lexically_normal();
+    fs::path r = fs::weakly_canonical(absolute, ec);
+    // A loop of links: the open that follows fails on it, naming the file as given.
+    return ec ? absolute.lexically_normal() : r;
+}
+
+// Whether `file` is `folder` or lies below it; both resolved.
+bool inside(const fs::path& file, const fs::path& folder) {
+    auto f = file.begin();
+    for (auto d = folder.begin(); d != folder.end(); ++d, ++f) {
+        if (d->empty() && std::next(d) == folder.end()) break;  // a trailing separator
+        if (f == file.end() || *f != *d) return false;
+    }
+    return true;
+}
+
+// What a path that is not a regular file is, for "FILE: is a FIFO, not a scene file".
+std::string kindOf(mode_t mode) {
+    if (S_ISDIR(mode)) return "a folder";
+    if (S_ISFIFO(mode)) return "a FIFO (named pipe)";
+    if (S_ISSOCK(mode)) return "a socket";
+    if (S_ISCHR(mode) || S_ISBLK(mode)) return "a device";
+    return "not a regular file";
+}
+
+SceneError notAFile(const std::string& name, mode_t mode, const std::string& what) {
+    return SceneError(name + ": is " + kindOf(mode) + "; the " + what + " must be a regular file");
+}
+
+std::string mib(std::uint64_t bytes) {
+    return std::to_string((bytes + (1u << 20) - 1) >> 20) + " MiB";
+}
+
+}  // namespace
+
+void allowInputRoot(const fs::path& folder) {
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec))
+        throw SceneError("--allow-path " + folder.string() + ": not a folder");
+    const std::lock_guard guard(stateMutex);
+    roots().push_back(resolved(folder));
+}
+
+std::vector<fs::path> allowedInputRoots() {
+    const std::lock_guard guard(stateMutex);
+    return roots();
+}
+
+InputFile::InputFile(const fs::path& file, std::string_view what) : path_(file), what_(what) {
+    const std::string name = file.string();
+    // Decided from the path first, without opening it: opening a FIFO blocks until a writer
+    // comes, and opening a device can have effects of its own.
+    struct stat st {};
+    if (::stat(file.c_str(), &st) != 0) {
+        if (errno == ENOENT || errno == ENOTDIR) throw SceneError(name + ": no such " + what_);
+        throw SceneError(name + ": cannot open the " + what_ + ": " + std::strerror(errno));
+    }
+    if (!S_ISREG(st.st_mode)) throw notAFile(name, st.st_mode, what_);
+    // Non-blocking, in case the path was replaced by a FIFO since; the type is checked again on
+    // what was opened.
+    fd_ = ::open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK);
+    if (fd_ < 0)
+        throw SceneError(name + ": cannot open the " + what_ + ": " + std::strerror(errno));
+    if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
+        ::close(fd_);
+        throw notAFile(name, st.st_mode, what_);
+    }
+    size_ = std::uint64_t(st.st_size);
+    const std::uint64_t budget = memoryAvailable();
+    if (size_ > budget) {
+        ::close(fd_);
+        throw SceneError(name + ": the " + what_ + " holds " + mib(size_) + ", more than the " +
+                         mib(budget) + " of memory this run may use");
+    }
+    const std::lock_guard guard(stateMutex);
+    filesRead().insert_or_assign(std::pair{st.st_dev, st.st_ino},
+                                 ReadFile{st.st_ctim, resolved(file)});
+}
+
+InputFile::~InputFile() {
+    if (fd_ >= 0) ::close(fd_);
+}
+
+std::string InputFile::read() const {
+    std::string bytes(size_, '\0');
+    std::size_t done = 0;
+    while (done < bytes.size()) {
+        const ssize_t n = ::pread(fd_, bytes.data() + done, bytes.size() - done, off_t(done));
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0)
+            throw SceneError(path_.string() + ": cannot read the " + what_ + ": " +
+                             std::strerror(errno));
+        if (n == 0) break;  // shortened while being read: what there is
+        done += std::size_t(n);
+    }
+    bytes.resize(done);
+    return bytes;
+}
+
+std::string readInputFile(const fs::path& file, std::string_view what) {
+    return InputFile(file, what).read();
+}
+
+namespace {
+
+// Whether `target` (resolved) may be read as a file named inside a file of `base` (resolved).
+bool mayRead(const fs::path& target, const fs::path& base) {
+    if (inside(target, base)) return true;
+    for (const fs::path& root : allowedInputRoots())
+        if (inside(target, root)) return true;
+    return false;
+}
+
+[[noreturn]] void refuseOutside(std::string_view referencing, std::string_view what,
+                                const std::string& shown, const fs::path& base) {
+    throw SceneError(std::string(referencing) + ": the " + std::string(what) + " '" + shown +
+                     "' lies outside " + base.string() +
+                     ", the folder of the file that names it: oitref reads only files beside the "
+                     "file naming them (--allow-path DIR allows another folder; "
+                     "docs/security.md)");
+}
+
+}  // namespace
+
+fs::path containedPath(const fs::path& file, const fs::path& folder, std::string_view referencing,
+                       std::string_view what) {
+    const fs::path target = resolved(file), base = resolved(folder);
+    if (!mayRead(target, base)) refuseOutside(referencing, what, file.string(), base);
+    return target;
+}
+
+fs::path resolveReference(const fs::path& referencing, std::string_view name, std::string_view what,
+                          std::string_view place) {
+    const std::string where = place.empty() ? referencing.string() : std::string(place);
+    if (name.empty()) throw SceneError(where + ": an empty file name for a " + std::string(what));
+    if (name.find('\0') != std::string_view::npos)
+        throw SceneError(where + ": a " + std::string(what) + " name holding a NUL character");
+    const fs::path folder = referencing.has_parent_path() ? referencing.parent_path() : ".";
+    const fs::path given(name);
+    const fs::path target = resolved(given.is_absolute() ? given : folder / given);
+    const fs::path base = resolved(folder);
+    if (!mayRead(target, base)) refuseOutside(where, what, std::string(name), base);
+    return target;
+}
+
+bool sameFile(const fs::path& a, const fs::path& b) {
+    struct stat sa {
+    }, sb{};
+    return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev &&
+           sa.st_ino == sb.st_ino;
+}
+
+void checkNotAnInput(const fs::path& output, std::string_view what) {
+    struct stat st {};
+    if (::stat(output.c_str(), &st) != 0) return;
+    const std::lock_guard guard(stateMutex);
+    const auto it = filesRead().find({st.st_dev, st.st_ino});
+    if (it == filesRead().end() || !sameTime(it->second.changed, st.st_ctim)) return;
+    throw SceneError(std::string(what) + " " + output.string() + " is the input " +
+                     it->second.path.string() +
+                     " (the same file): oitref never writes over a file it reads; choose "
+                     "another output");
+}
+
+}  // namespace oitref

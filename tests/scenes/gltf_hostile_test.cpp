@@ -1,0 +1,338 @@
+// glTF files built to break the loader (scenes/gltf_file.h): node graphs that crash or explode
+// Assimp (cycles no scene reaches, shared children, deep chains, roots with parents), GLB
+// containers whose lengths lie, buffers that lie about their size or live outside the file's
+// folder (.., absolute, schemes, percent-encoded escapes, links out, FIFOs, devices), numbers
+// beyond the specification's ranges, and files with nothing to draw. Each is refused with a
+// SceneError naming the file and the key; a well-formed quad beside them loads.
+#include "scenes/scene_loader.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <sys/stat.h>
+
+namespace oitref {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+
+// A unit quad: four positions (48 bytes) and six 16-bit indices (12 bytes).
+std::string quadBytes() {
+    const float p[12] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
+    const std::uint16_t i[6] = {0, 1, 2, 0, 2, 3};
+    std::string b(60, '\0');
+    std::memcpy(b.data(), p, 48);
+    std::memcpy(b.data() + 48, i, 12);
+    return b;
+}
+
+std::string base64(const std::string& bytes) {
+    static const char* d = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    for (std::size_t k = 0; k < bytes.size(); k += 3) {
+        const std::size_t n = std::min<std::size_t>(3, bytes.size() - k);
+        std::uint32_t v = 0;
+        for (std::size_t j = 0; j < 3; ++j) v = v << 8 | (j < n ? std::uint8_t(bytes[k + j]) : 0u);
+        for (std::size_t j = 0; j < 4; ++j) out += j <= n ? d[v >> (18 - 6 * j) & 63] : '=';
+    }
+    return out;
+}
+
+// The quad as a glTF document whose one buffer has `uri` (none: a GLB's BIN chunk).
+ordered_json quad(const std::optional<std::string>& uri) {
+    ordered_json buffer = {{"byteLength", 60}};
+    if (uri) buffer["uri"] = *uri;
+    return {{"asset", {{"version", "2.0"}}},
+            {"scene", 0},
+            {"scenes", {{{"nodes", {0}}}}},
+            {"nodes", {{{"mesh", 0}}}},
+            {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}}}, {"indices", 1}}}}}}},
+            {"buffers", {buffer}},
+            {"bufferViews",
+             {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 48}},
+              {{"buffer", 0}, {"byteOffset", 48}, {"byteLength", 12}}}},
+            {"accessors",
+             {{{"bufferView", 0},
+               {"componentType", 5126},
+               {"count", 4},
+               {"type", "VEC3"},
+               {"min", {0, 0, 0}},
+               {"max", {1, 1, 0}}},
+              {{"bufferView", 1}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}}}},
+            {"materials",
+             {{{"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1, 0.5}}}},
+               {"alphaMode", "BLEND"}}}}};
+}
+
+std::string u32(std::uint32_t v) {
+    return std::string(reinterpret_cast<const char*>(&v), 4);
+}
+
+// A GLB container of `json` and `bin`, each chunk padded to 4 bytes, its header's length the
+// file's unless `length` says otherwise.
+std::string glb(const ordered_json& json, const std::string& bin,
+                std::optional<std::uint32_t> length = std::nullopt) {
+    std::string j = json.dump();
+    while (j.size() % 4) j += ' ';
+    std::string b = bin;
+    while (b.size() % 4) b += '\0';
+    std::string body = u32(std::uint32_t(j.size())) + "JSON" + j;
+    if (!bin.empty()) body += u32(std::uint32_t(b.size())) + std::string("BIN\0", 4) + b;
+    const std::uint32_t total = std::uint32_t(12 + body.size());
+    return "glTF" + u32(2) + u32(length.value_or(total)) + body;
+}
+
+class GltfHostile : public testing::Test {
+protected:
+    void SetUp() override {
+        root_ = fs::temp_directory_path() /
+                ("oitref-gltf-hostile-" + std::to_string(std::random_device{}()));
+        dir_ = root_ / "models";
+        fs::create_directories(dir_);
+        fs::create_directories(root_ / "outside");
+        write(dir_ / "quad.bin", quadBytes());
+        write(root_ / "outside" / "secret.bin", quadBytes());
+    }
+    void TearDown() override { fs::remove_all(root_); }
+
+    static void write(const fs::path& file, const std::string& bytes) {
+        std::ofstream(file, std::ios::binary) << bytes;
+    }
+    // Loads `bytes` as dir_/NAME and expects a refusal naming the file and mentioning
+    // `mentions`.
+    void refused(const std::string& name, const std::string& bytes,
+                 const std::string& mentions) const {
+        write(dir_ / name, bytes);
+        try {
+            loadScene((dir_ / name).string());
+            ADD_FAILURE() << name << " loaded; expected: " << mentions;
+        } catch (const SceneError& e) {
+            const std::string m = e.what();
+            EXPECT_EQ(m.rfind((dir_ / name).string() + ":", 0), 0u) << m;
+            EXPECT_NE(m.find(mentions), std::string::npos) << m << "\nexpected: " << mentions;
+            EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+        }
+    }
+    void refused(const ordered_json& g, const std::string& mentions) const {
+        refused("q.gltf", g.dump(), mentions);
+    }
+    fs::path root_, dir_;
+};
+
+TEST_F(GltfHostile, TheQuadLoadsAsTextAsDataAndAsBinary) {
+    for (const auto& [name, bytes] : std::vector<std::pair<std::string, std::string>>{
+             {"file.gltf", quad("quad.bin").dump()},
+             {"data.gltf",
+              quad("data:application/octet-stream;base64," + base64(quadBytes())).dump()},
+             {"bin.glb", glb(quad(std::nullopt), quadBytes())}}) {
+        write(dir_ / name, bytes);
+        const Scene s = loadScene((dir_ / name).string());
+        EXPECT_EQ(s.objects.size(), 1u) << name;
+        EXPECT_EQ(s.meshes.at(0).triangleCount(), 2u) << name;
+    }
+}
+
+// glTF 2.0 "Nodes and Hierarchy": disjoint strict trees, found broken from every node.
+TEST_F(GltfHostile, NodeGraphsThatAreNotTreesAreRefused) {
+    ordered_json g = quad("quad.bin");
+    // The reported crash: a cycle no scene reaches, one of its nodes parenting a long chain
+    // whose top is the scene's root (Assimp overflowed its stack at 100,000 nodes; accepted the
+    // cycle at 5,000).
+    g["nodes"] = {{{"children", {1}}}, {{"children", {0, 2}}}};
+    for (int i = 2; i < 50'000; ++i)
+        g["nodes"].push_back(i + 1 < 50'000 ? ordered_json{{"children", {i + 1}}}
+                                            : ordered_json{{"mesh", 0}});
+    g["scenes"][0]["nodes"] = {2};
+    refused(g, "nodes[0]: its ancestors form a cycle");
+    g = quad("quad.bin");
+    g["nodes"] = {{{"children", {0}}, {"mesh", 0}}};
+    refused(g, "nodes[0].children[0]: a node cannot be its own child");
+    // A diamond 25 levels deep: 2^25 paths to the last node.
+    g["nodes"] = ordered_json::array();
+    for (int level = 0; level < 25; ++level) {
+        g["nodes"].push_back({{"children", {2 * level + 1, 2 * level + 2}}});
+        g["nodes"].push_back({{"children", {2 * level + 2}}});
+    }
+    g["nodes"].push_back({{"mesh", 0}});
+    g["scenes"][0]["nodes"] = {0};
+    refused(g, "nodes[2] is a child of nodes[0] already");
+    // A chain one level too deep, and one just deep enough.
+    for (const int depth : {1001, 1000}) {
+        g["nodes"] = ordered_json::array();
+        for (int i = 0; i < depth; ++i)
+            g["nodes"].push_back(i + 1 < depth ? ordered_json{{"children", {i + 1}}}
+                                               : ordered_json{{"mesh", 0}});
+        g["scenes"][0]["nodes"] = {0};
+        if (depth > 1000) {
+            refused(g, "deeper than 1000 levels");
+        } else {
+            write(dir_ / "deep.gltf", g.dump());
+            EXPECT_EQ(loadScene((dir_ / "deep.gltf").string()).objects.size(), 1u);
+        }
+    }
+    g = quad("quad.bin");
+    g["nodes"] = {{{"children", {1}}}, {{"mesh", 0}}};
+    g["scenes"][0]["nodes"] = {0, 1};
+    refused(g, "scenes[0].nodes[1]: nodes[1] is a child of nodes[0]");
+    g["scenes"][0]["nodes"] = {0, 0};
+    refused(g, "scenes[0].nodes[1]: nodes[0] is listed twice");
+    for (const ordered_json& child :
+         {ordered_json(7), ordered_json(-1), ordered_json(0.5), ordered_json("1")}) {
+        g["nodes"] = {{{"children", {child}}}, {{"mesh", 0}}};
+        g["scenes"][0]["nodes"] = {0};
+        refused(g, "nodes[0].children[0]: " + child.dump() + " is not an index below 2");
+    }
+    g = quad("quad.bin");
+    g["nodes"] = ordered_json::array();
+    for (int i = 0; i < 100'001; ++i) g["nodes"].push_back(ordered_json::object());
+    refused(g, "100001 nodes, more than the 100000");
+    g = quad("quad.bin");
+    g["nodes"][0]["mesh"] = 3;
+    refused(g, "nodes[0].mesh: 3 is not an index below 1");
+}
+
+// glTF 2.0 "GLB File Format Specification": every length agrees with the file.
+TEST_F(GltfHostile, GlbContainersWhoseLengthsLieAreRefused) {
+    const ordered_json g = quad(std::nullopt);
+    refused("a.glb", glb(g, quadBytes(), 0xFFFFFFFFu), "the header gives a length of 4294967295");
+    refused("b.glb", glb(g, quadBytes(), 40), "the header gives a length of 40");
+    std::string cut = glb(g, quadBytes());
+    cut.resize(cut.size() - 16);
+    refused("c.glb", cut, "the header gives a length of");
+    std::string lying = glb(g, quadBytes());
+    const std::string bigger = u32(1u << 30);
+    lying.replace(12, 4, bigger);  // the JSON chunk claims a GiB
+    refused("d.glb", lying, "chunk 0 claims 1073741824 bytes");
+    ordered_json big = g;
+    big["buffers"][0]["byteLength"] = 1ull << 31;
+    refused("e.glb", glb(big, quadBytes()),
+            "buffers[0]: byteLength 2147483648 is more than the 60 bytes of the BIN chunk");
+    refused("f.glb", glb(g, ""), "buffers[0]: no uri, and it is not the first buffer of a GLB");
+    std::string version = glb(g, quadBytes());
+    version.replace(4, 4, u32(1));
+    refused("g.glb", version, "version 1, not 2");
+    refused("h.glb", "glTF" + u32(2), "the header is cut short");
+}
+
+TEST_F(GltfHostile, BuffersHoldWhatTheySay) {
+    ordered_json g = quad("quad.bin");
+    g["buffers"][0]["byteLength"] = 61;
+    refused(g, "buffers[0]: byteLength 61 is more than the 60 bytes of its file");
+    g = quad("data:application/octet-stream;base64," + base64(quadBytes().substr(0, 30)));
+    refused(g, "byteLength 60 is more than the 30 bytes of its data URI");
+    g = quad("quad.bin");
+    g["bufferViews"][1]["byteOffset"] = 50;
+    refused(g, "bufferViews[1]: bytes 50 to 62 lie beyond buffers[0]'s 60");
+    g["bufferViews"][1]["byteOffset"] = 1ull << 63;
+    refused(g, "bufferViews[1]: bytes");
+    g = quad("quad.bin");
+    g["buffers"][0].erase("byteLength");
+    refused(g, "buffers[0]: no byteLength");
+    g = quad("missing.bin");
+    refused(g, "no such buffer");
+}
+
+// Every file a URI names lies inside the file's folder, links resolved, whether it exists or
+// not; and it is a regular file.
+TEST_F(GltfHostile, UrisCannotLeaveTheFilesFolder) {
+    fs::create_symlink("../outside/secret.bin", dir_ / "link-out.bin");
+    fs::create_directory_symlink("../outside", dir_ / "dir-out");
+    fs::create_symlink("/dev/zero", dir_ / "zero.bin");
+    ASSERT_EQ(::mkfifo((dir_ / "fifo.bin").c_str(), 0600), 0);
+    for (const std::string& uri : std::vector<std::string>{
+             "../outside/secret.bin", "../../../../../../../../etc/passwd", "/etc/passwd",
+             (root_ / "outside" / "secret.bin").string(), "link-out.bin", "dir-out/secret.bin",
+             "%2e%2e/outside/secret.bin", "..%2Foutside%2Fsecret.bin", "zero.bin", "/dev/zero",
+             "../outside/absent.bin"})
+        refused(quad(uri), "buffers[0].uri: the buffer '");
+    for (const std::string& uri :
+         std::vector<std::string>{"file:///etc/passwd", "http://example.com/quad.bin",
+                                  "//example.com/quad.bin", "FILE:quad.bin"})
+        refused(quad(uri), "only relative file names and data: URIs are read");
+    refused(quad("fifo.bin"), "is a FIFO (named pipe); the buffer must be a regular file");
+    refused(quad("%zz.bin"), "a % not followed by two hex digits");
+    write(dir_ / "a b.bin", quadBytes());
+    write(dir_ / "q.gltf", quad("a%20b.bin").dump());
+    EXPECT_EQ(loadScene((dir_ / "q.gltf").string()).objects.size(), 1u) << "percent-decoded";
+    ordered_json g = quad("quad.bin");
+    g["images"] = {{{"uri", "../outside/secret.png"}}};
+    refused(g, "images[0].uri: the image '../outside/secret.png' lies outside");
+}
+
+// glTF 2.0 "Materials" and KHR_lights_punctual give the ranges; what passes them must still
+// shade finite radiance.
+TEST_F(GltfHostile, NumbersBeyondTheirRangesAreRefused) {
+    ordered_json g = quad("quad.bin");
+    g["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = {1e39, 1, 1, 0.5};
+    refused(g,
+            "materials[0].pbrMetallicRoughness.baseColorFactor[0]: 1e+39 is outside glTF's [0, 1]");
+    g = quad("quad.bin");
+    g["materials"][0]["emissiveFactor"] = {0, 1.5, 0};
+    refused(g, "materials[0].emissiveFactor[1]: 1.5 is outside glTF's [0, 1]");
+    g = quad("quad.bin");
+    g["materials"][0]["pbrMetallicRoughness"]["metallicFactor"] = -0.5;
+    refused(g, "metallicFactor: -0.5 is outside");
+    g = quad("quad.bin");
+    g["nodes"][0]["matrix"] = {1e39, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    refused(g, "nodes[0].matrix[0]: 1e+39 is outside float's range");
+    refused("big.gltf", "{\"asset\": {\"version\": \"2.0\"}, \"nodes\": [{\"matrix\": [1e400]}]}",
+            "nodes[0].matrix[0]: the number 1e400 is beyond the range of a double");
+    g = quad("quad.bin");
+    g["extensionsUsed"] = {"KHR_lights_punctual"};
+    g["extensions"]["KHR_lights_punctual"]["lights"] = {
+        {{"type", "point"}, {"color", {1, 1, 2}}, {"intensity", 1}}};
+    g["nodes"].push_back(
+        {{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}, {"translation", {0, 0, 2}}});
+    g["scenes"][0]["nodes"].push_back(1);
+    refused(g, "lights[0].color[2]: 2 is outside [0, 1]");
+    g["extensions"]["KHR_lights_punctual"]["lights"][0]["color"] = {1, 1, 1};
+    g["extensions"]["KHR_lights_punctual"]["lights"][0]["intensity"] = 1e39;
+    refused(g, "lights[0].intensity: 1e+39 is outside");
+    // Within every range, yet a point light this bright could shade beyond float.
+    g["extensions"]["KHR_lights_punctual"]["lights"][0]["intensity"] = 1e29;
+    refused(g, "under the scene's lights its radiance could reach");
+}
+
+TEST_F(GltfHostile, FilesWithNothingToDrawAreRefused) {
+    ordered_json g = quad("quad.bin");
+    g["meshes"][0]["primitives"][0]["mode"] = 0;  // points
+    g["meshes"][0]["primitives"][0].erase("indices");
+    g["accessors"].erase(1);  // Assimp 5.2 refuses, without a reason, an accessor no one uses
+    refused(g, "nothing to draw: the scene's meshes hold only points and lines");
+    g = quad("quad.bin");
+    g["nodes"][0].erase("mesh");
+    refused(g, "scenes[0]: nothing to draw: no node of the scene has a mesh");
+    g["scenes"] = ordered_json::array();
+    g.erase("scene");
+    refused(g, "scenes: nothing to draw: the file has no scene");
+    g = quad("quad.bin");
+    g["nodes"][0]["scale"] = {0, 0, 0};
+    refused(g, "its transform is singular");
+    g = quad("quad.bin");
+    g["nodes"][0]["matrix"] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1};
+    refused(g, "its transform is singular");
+}
+
+// The files of tests/scenes/regressions/, as they were reported.
+TEST(GltfRegression, ReportedFilesStayRefused) {
+    const fs::path folder = fs::path(OITREF_SOURCE_DIR) / "tests" / "scenes" / "regressions";
+    for (const auto& [file, mentions] : std::vector<std::pair<std::string, std::string>>{
+             {"gltf-buffer-outside/scene/models/leak.gltf",
+              "buffers[0].uri: the buffer '../../outside/secret.txt' lies outside"},
+             {"gltf-cycle-hides-chain.gltf", "nodes[0]: its ancestors form a cycle"}}) {
+        try {
+            loadScene((folder / file).string());
+            ADD_FAILURE() << file << " loaded";
+        } catch (const SceneError& e) {
+            EXPECT_NE(std::string(e.what()).find(mentions), std::string::npos) << e.what();
+        }
+    }
+}
+
+}  // namespace
+}  // namespace oitref
