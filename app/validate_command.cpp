@@ -17,6 +17,7 @@
 #include "oit/renderer.h"
 #include "raster/executor.h"
 #include "reference/reference_renderer.h"
+#include "scenes/input_file.h"
 #include "scenes/scene_loader.h"
 
 #include <algorithm>
@@ -369,18 +370,18 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out, std::ostream
         throw InputError(strprintf("--debug-pixel %d,%d is outside the %dx%d image",
                                    o.debugPixel->first, o.debugPixel->second, scene.camera.width,
                                    scene.camera.height));
-    // The results files are claimed before the work, so that a path that cannot be written
-    // fails at once and not after minutes of rendering.
     // The results files are checked before the work, so that a path that cannot be written fails
     // at once and not after minutes of rendering; they may go into --out, which the run makes.
+    // The scene and the images are read by now: a results file may be none of them.
     for (const auto& results : {std::pair{o.json, "--json"}, std::pair{o.csv, "--csv"}}) {
         // Not a structured binding: clang 14 (the sanitizer build) cannot capture one.
         const std::optional<std::filesystem::path>& file = results.first;
         const char* const flag = results.second;
         if (!file) continue;
         checkWritableFile(*file, flag, o.out);
+        checkNotAnInput(*file, flag);
         const auto same = [&](const std::filesystem::path& p) {
-            return normalPath(*file) == normalPath(p);
+            return normalPath(*file) == normalPath(p) || sameFile(*file, p);
         };
         const bool isJson = flag == std::string("--json");
         const char* other = isJson && o.csv && same(*o.csv)                       ? "--csv"

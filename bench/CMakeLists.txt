@@ -27,6 +27,11 @@ target_include_directories(metrics_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(metrics_bench PRIVATE oitref_app benchmark::benchmark oitref_warnings
                       oitref_opt)
 
+add_executable(json_bench json_bench.cpp)
+target_include_directories(json_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(json_bench PRIVATE oitref_scenes benchmark::benchmark nlohmann_json::nlohmann_json
+                      oitref_warnings oitref_opt)
+
 add_executable(classic_bench classic_bench.cpp)
 target_include_directories(classic_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(classic_bench PRIVATE oitref_oit oitref_scenes benchmark::benchmark

@@ -105,11 +105,13 @@ public:
 
     bool parse_error(std::size_t position, const std::string& token,
                      const nlohmann::detail::exception& e) {
-        const std::string at = where_ + ":" + lineColumn(text_, position) + ": ";
         const std::string path = pathOf(true);
-        if (e.id == 406)  // out_of_range: a number beyond double
-            throw SceneError(at + (path.empty() ? "" : path + ": ") + "the number " + token +
+        if (e.id == 406)  // out_of_range: a number beyond double, `position` at its end
+            throw SceneError(where_ + ":" +
+                             lineColumn(text_, position + 1 - std::min(position, token.size())) +
+                             ": " + (path.empty() ? "" : path + ": ") + "the number " + token +
                              " is beyond the range of a double");
+        const std::string at = where_ + ":" + lineColumn(text_, position) + ": ";
         std::string what = e.what();
         const std::size_t bracket = what.find("] ");
         if (bracket != std::string::npos) what = what.substr(bracket + 2);

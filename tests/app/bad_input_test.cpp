@@ -3,16 +3,20 @@
 // lying mesh files, absurd sizes, duplicate keys, empty scenes): each gives exit 2 and one
 // line naming the problem, writes nothing, and is refused before the first render. Running out
 // of memory is not bad input: exit 1.
+#include "tests/support/gltf_builder.h"
 #include "tests/support/oitref_command.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <sys/stat.h>
 
 namespace oitref {
 namespace {
@@ -25,7 +29,9 @@ struct BadInput {
     std::string args;                                        // {dir} stands for the test folder
     std::string mentions;                                    // what the one line on stderr must say
     int exitCode = 2;
-    std::string shellPrefix;  // e.g. a ulimit
+    std::string shellPrefix;                                 // e.g. a ulimit
+    std::vector<std::pair<std::string, std::string>> links;  // name -> target ({dir} too)
+    std::vector<std::string> fifos;                          // named pipes nobody writes to
 };
 
 std::ostream& operator<<(std::ostream& os, const BadInput& c) {
@@ -54,11 +60,24 @@ std::string withMesh(const std::string& file) {
 }
 BadInput command(std::string name, std::string args, std::string mentions, int exitCode = 2,
                  std::string shellPrefix = "") {
-    return {std::move(name),     {},       std::move(args),
-            std::move(mentions), exitCode, std::move(shellPrefix)};
+    BadInput c;
+    c.name = std::move(name);
+    c.args = std::move(args);
+    c.mentions = std::move(mentions);
+    c.exitCode = exitCode;
+    c.shellPrefix = std::move(shellPrefix);
+    return c;
 }
 BadInput withFile(BadInput c, std::string file, std::string text) {
     c.files.emplace_back(std::move(file), std::move(text));
+    return c;
+}
+BadInput withLink(BadInput c, std::string name, std::string target) {
+    c.links.emplace_back(std::move(name), std::move(target));
+    return c;
+}
+BadInput withFifo(BadInput c, std::string name) {
+    c.fifos.push_back(std::move(name));
     return c;
 }
 BadInput scene(std::string name, std::string text, std::string mentions) {
@@ -168,6 +187,206 @@ const BadInput kCases[] = {
             "out of memory", 1, "ulimit -v 800000; "),
 };
 
+// Issue 31: untrusted input stays contained. One row per class the outside probe found, most
+// severe first; each also writes nothing beside its inputs and changes none of them.
+std::string quadGltf(const std::string& uri) {
+    return test::quadGltf(uri).dump();
+}
+// A glTF of the quad whose document `edit` changes.
+template <class Edit> std::string editedQuad(Edit edit) {
+    nlohmann::ordered_json g = test::quadGltf("q.bin");
+    edit(g);
+    return g.dump();
+}
+// Nodes 0 and 1 in a cycle no scene reaches, node 1 parenting a chain of `chain` nodes whose top
+// is the scene's root (the reported crash at 100,000).
+std::string cycleHidingChain(int chain) {
+    return editedQuad([&](nlohmann::ordered_json& g) {
+        g["nodes"] = {{{"children", {1}}}, {{"children", {0, 2}}}};
+        for (int i = 2; i < chain + 2; ++i)
+            g["nodes"].push_back(i + 1 < chain + 2 ? nlohmann::ordered_json{{"children", {i + 1}}}
+                                                   : nlohmann::ordered_json{{"mesh", 0}});
+        g["scenes"][0]["nodes"] = {2};
+    });
+}
+// `n` empty objects in a note, before a scene of nothing.
+std::string emptyObjects(int n) {
+    std::string text = "{\"note\": [";
+    for (int i = 0; i < n; ++i) text += i ? ",{}" : "{}";
+    return text + "], \"objects\": []}";
+}
+BadInput gltf(std::string name, std::string text, std::string mentions,
+              const std::string& verb = "export") {
+    BadInput c =
+        command(std::move(name), verb + " --scene {dir}/models/q.gltf", std::move(mentions));
+    c.files = {{"models/q.gltf", std::move(text)},
+               {"models/q.bin", test::quadBytes()},
+               {"outside/secret.bin", test::quadBytes()}};
+    return c;
+}
+const std::string kSweep = R"({"sweep": "s", "scenes": ["planes"], "strategies": ["opaque"])";
+
+const BadInput kContainment[] = {
+    // 1. A crash: Assimp's stack; the same graph with a shorter chain was accepted.
+    gltf("GltfCycleHidingAChainOf100000", cycleHidingChain(100'000),
+         "100002 nodes, more than the 100000 oitref reads"),
+    gltf("GltfCycleHidingAChainOf5000", cycleHidingChain(5'000), "its ancestors form a cycle"),
+    // 2. Files read from anywhere.
+    gltf("GltfBufferOutsideItsFolder", quadGltf("../../../../../../../../etc/passwd"),
+         "buffers[0].uri: the buffer '../../../../../../../../etc/passwd' lies outside"),
+    gltf("GltfBufferAbsolute", quadGltf("/etc/passwd"), "lies outside"),
+    gltf("GltfBufferPercentEncodedEscape", quadGltf("%2e%2e/outside/secret.bin"), "lies outside"),
+    withLink(gltf("GltfBufferLinkedOut", quadGltf("link.bin"), "lies outside"), "models/link.bin",
+             "{dir}/outside/secret.bin"),
+    gltf("GltfBufferWithAScheme", quadGltf("file:///etc/passwd"),
+         "only relative file names and data: URIs"),
+    gltf("GltfImageOutsideItsFolder", editedQuad([](auto& g) {
+             g["images"] = {{{"uri", "../outside/secret.png"}}};
+         }),
+         "images[0].uri: the image '../outside/secret.png' lies outside"),
+    withFile(scene("SceneMeshOutsideItsFolder", withMesh("../outside/m.ply"),
+                   "objects[0].mesh.file: the mesh file '../outside/m.ply' lies outside"),
+             "../outside/m.ply", kPlyHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
+    scene("SceneMeshAbsolute", withMesh("/usr/share/assimp/models/PLY/cube.ply"), "lies outside"),
+    withFile(command("SweepSceneOutsideItsFolder", "sweep {dir}/m/s.json",
+                     "scene '../outside.json': the scene file '../outside.json' lies outside"),
+             "m/s.json", R"({"sweep": "s", "scenes": ["../outside.json"]})"),
+    // 3. An output over its own input, however it is named.
+    withFile(command("CompositeOutIsItsInput", "composite {dir}/w.deep.exr --out {dir}/w.deep.exr",
+                     "--out "
+                     "{dir}/w.deep.exr is the deep image composited"),
+             "w.deep.exr", "v/1\x01"),
+    withLink(withFile(command("CompositeOutLinksToItsInput",
+                              "composite {dir}/w.deep.exr --out {dir}/link.exr",
+                              "is the deep image composited"),
+                      "w.deep.exr", "v/1\x01"),
+             "link.exr", "{dir}/w.deep.exr"),
+    withLink(withFile(command("CompareDiffLinksToAnInput",
+                              "compare {dir}/a.png {dir}/a.png --diff {dir}/d.png",
+                              "--diff {dir}/d.png is one of the images compared"),
+                      "a.png", "not read"),
+             "d.png", "{dir}/a.png"),
+    withFile(command("ValidateJsonIsTheScene",
+                     "validate --scene {dir}/s.json --strategy opaque --json {dir}/s.json",
+                     "--json {dir}/s.json is the input"),
+             "s.json", withObject(R"("mesh": {"generator": "quad"})")),
+    withFile(command("ReportOutIsItsInput", "report {dir}/r.json --out {dir}/r.json",
+                     "--out {dir}/r.json is one of the results files"),
+             "r.json", "{}"),
+    // 4. Hangs and memory: a FIFO or a device anywhere a file is read is refused at once.
+    withFifo(command("SceneIsAFifo", "render --scene {dir}/f.json", "is a FIFO (named pipe)"),
+             "f.json"),
+    command("SceneIsDevZero", "render --scene /dev/zero", "/dev/zero: is a device"),
+    withFifo(gltf("GltfBufferIsAFifo", quadGltf("fifo.bin"), "is a FIFO (named pipe)"),
+             "models/fifo.bin"),
+    withFifo(command("ImageIsAFifo", "validate --scene planes --image {dir}/f.png",
+                     "is a FIFO (named pipe)"),
+             "f.png"),
+    command("ImageIsDevZero", "validate --scene planes --image /dev/zero",
+            "/dev/zero: is a device"),
+    withFifo(command("ReportInputIsAFifo", "report {dir}/r.json --out {dir}/r.html",
+                     "is a FIFO (named pipe)"),
+             "r.json"),
+    command("ReportInputIsAFolder", "report {dir} --out {dir}/r.html", "is a folder"),
+    withFifo(command("SweepManifestIsAFifo", "sweep {dir}/m.json", "is a FIFO (named pipe)"),
+             "m.json"),
+    // 5. Parsing in linear time: a million empty objects in seconds, or refused by count.
+    scene("SceneOfAMillionEmptyObjects", emptyObjects(1'000'000),
+          "note: expected a string, got an array"),
+    [] {
+        BadInput c =
+            scene("SceneBeyondTheValueBudget", emptyObjects(2'000'000), "more than 699050 values");
+        c.shellPrefix = "OITREF_MEMORY_MB=64 ";
+        return c;
+    }(),
+    gltf("GltfOfAMillionNodes", editedQuad([](auto& g) {
+             g["nodes"] = nlohmann::ordered_json::array();
+             for (int i = 0; i < 1'000'000; ++i)
+                 g["nodes"].push_back(nlohmann::ordered_json::object());
+         }),
+         "1000000 nodes, more than the 100000"),
+    // 6. Numbers that overflow: refused as the JSON scenes refuse them, naming file and key.
+    gltf("GltfBaseColorBeyondFloat", editedQuad([](auto& g) {
+             g["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = {1e39, 1, 1, 0.5};
+         }),
+         "baseColorFactor[0]: 1e+39 is outside glTF's [0, 1]"),
+    gltf("GltfEmissiveBeyondFloat", editedQuad([](auto& g) {
+             g["materials"][0]["emissiveFactor"] = {1e39, 0, 0};
+         }),
+         "emissiveFactor[0]: 1e+39 is outside"),
+    gltf("GltfLightTooBright", editedQuad([](auto& g) {
+             g["extensions"]["KHR_lights_punctual"]["lights"] = {
+                 {{"type", "point"}, {"intensity", 1e29}}};
+             g["nodes"].push_back({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+             g["scenes"][0]["nodes"].push_back(1);
+         }),
+         "under the scene's lights its radiance could reach"),
+    scene(
+        "SceneLightTooBright",
+        R"({"materials": {"m": {"model": "lambert", "color": [1, 1, 1]}}, )" + kQuad +
+            R"(, "lights": {"point": [{"position": [0, 0, 1], "color": [1e10, 1, 1], "intensity": 1e29}]}})",
+        "material 'm': under the scene's lights its radiance could reach"),
+    scene("SceneNumberBeyondDouble", withObject(R"("mesh": {"generator": "quad", "size": 1e400})"),
+          "objects[0].mesh.size: the number 1e400 is beyond the range of a double"),
+    gltf("GltfMatrixBeyondDouble",
+         R"({"asset": {"version": "2.0"}, "nodes": [{"matrix": [1e400]}]})",
+         "nodes[0].matrix[0]: the number 1e400 is beyond the range of a double"),
+    // 7. Scenes that could only pass.
+    gltf("GltfOfPointsOnly", editedQuad([](auto& g) {
+             g["meshes"][0]["primitives"][0]["mode"] = 0;
+             g["meshes"][0]["primitives"][0].erase("indices");
+             g["accessors"].erase(1);
+         }),
+         "nothing to draw"),
+    gltf("GltfZeroScale", editedQuad([](auto& g) {
+             g["nodes"][0]["scale"] = {0, 0, 0};
+         }),
+         "its transform is singular"),
+    scene("SceneZeroMatrix",
+          withObject(
+              R"("matrix": [0,0,0,0, 0,0,0,0, 0,0,0,0, 0,0,0,1], "mesh": {"generator": "quad"})"),
+          "its transform is singular"),
+    // 8. Exponential import: a diamond of shared children 25 levels deep.
+    gltf("GltfDiamondOfSharedChildren", editedQuad([](auto& g) {
+             g["nodes"] = nlohmann::ordered_json::array();
+             for (int l = 0; l < 25; ++l) {
+                 g["nodes"].push_back({{"children", {2 * l + 1, 2 * l + 2}}});
+                 g["nodes"].push_back({{"children", {2 * l + 2}}});
+             }
+             g["nodes"].push_back({{"mesh", 0}});
+             g["scenes"][0]["nodes"] = {0};
+         }),
+         "nodes[2] is a child of nodes[0] already"),
+    // 9. Damaged GLB containers.
+    withFile(command("GlbHeaderLengthBeyondTheFile", "export --scene {dir}/q.glb",
+                     "the header gives a length of 4294967295 bytes"),
+             "q.glb",
+             test::glbContainer(test::quadGltf(std::nullopt), test::quadBytes(), 0xFFFFFFFFu)),
+    withFile(command("GlbBufferBeyondItsChunk", "export --scene {dir}/q.glb",
+                     "byteLength 2147483648 is more than the 60 bytes of the BIN chunk"),
+             "q.glb",
+             test::glbContainer(
+                 [] {
+                     nlohmann::ordered_json g = test::quadGltf(std::nullopt);
+                     g["buffers"][0]["byteLength"] = 1u << 31;
+                     return g;
+                 }(),
+                 test::quadBytes())),
+    // 11. The smaller ones.
+    withFile(command("SweepWidthBeyondValidate", "sweep {dir}/m.json",
+                     "\"width\" must be a whole number in 1..16384"),
+             "m.json", kSweep + R"(, "width": 32768})"),
+    withFile(command("SweepOptionsAskForHelp", "sweep {dir}/m.json",
+                     "asks for help (--help or -h): not an option a job can take"),
+             "m.json", kSweep + R"(, "options": [["--help"]]})"),
+    withFile(command("SweepOptionsAllowPaths", "sweep {dir}/m.json", "sets --allow-path"), "m.json",
+             kSweep + R"(, "options": [["--allow-path", "/"]]})"),
+    withFile(command("SweepEmptyShard", "sweep {dir}/m.json --shard ''", "--shard"), "m.json",
+             kSweep + "}"),
+    scene("EyeFarBeyondFloat", withCamera(R"("eye": [3e38, 3e38, 3e38])"),
+          "the eye and the target must differ by a finite distance"),
+};
+
 class BadInputTest : public testing::TestWithParam<BadInput> {
 protected:
     void SetUp() override {
@@ -178,12 +397,49 @@ protected:
     fs::path dir_;
 };
 
+// What the test folder holds, to compare before and after a run: each file's bytes (a link's
+// target, a FIFO's kind: a FIFO is never opened), but the run's own output and captures.
+std::map<std::string, std::string> contents(const fs::path& dir) {
+    std::map<std::string, std::string> found;
+    for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir)) {
+        const std::string name = fs::relative(e.path(), dir).string();
+        // The lock beside --out stays, empty, by design (docs/reliability.md "Output").
+        if (name == "out" || name.rfind("out/", 0) == 0 || name == "stdout.txt" ||
+            name == "stderr.txt" || name == ".oitref-lock.out")
+            continue;
+        if (e.is_symlink())
+            found[name] = "link to " + fs::read_symlink(e.path()).string();
+        else if (e.is_fifo())
+            found[name] = "fifo";
+        else if (e.is_regular_file())
+            found[name] = test::readText(e.path());
+        else
+            found[name] = "folder";
+    }
+    return found;
+}
+
 TEST_P(BadInputTest, ExitsWithOneLineNamingTheProblemBeforeRendering) {
     const BadInput& c = GetParam();
-    for (const auto& [name, text] : c.files) std::ofstream(dir_ / name, std::ios::binary) << text;
-    std::string args = c.args;
-    for (std::size_t at; (at = args.find("{dir}")) != std::string::npos;)
-        args.replace(at, 5, dir_.string());
+    const auto expand = [&](std::string text) {
+        for (std::size_t at; (at = text.find("{dir}")) != std::string::npos;)
+            text.replace(at, 5, dir_.string());
+        return text;
+    };
+    for (const auto& [name, text] : c.files) {
+        fs::create_directories((dir_ / name).parent_path());
+        std::ofstream(dir_ / name, std::ios::binary) << text;
+    }
+    for (const auto& [name, target] : c.links) {
+        fs::create_directories((dir_ / name).parent_path());
+        fs::create_symlink(expand(target), dir_ / name);
+    }
+    for (const std::string& name : c.fifos) {
+        fs::create_directories((dir_ / name).parent_path());
+        ASSERT_EQ(::mkfifo((dir_ / name).c_str(), 0600), 0) << name;
+    }
+    const std::map<std::string, std::string> before = contents(dir_);
+    const std::string args = expand(c.args);
     const fs::path out = dir_ / "out";
     // Quoted so that the shell passes 'presort-lf*' as it is.
     std::string quoted;
@@ -194,18 +450,23 @@ TEST_P(BadInputTest, ExitsWithOneLineNamingTheProblemBeforeRendering) {
         quoted += "' ";
         start = end + 1;
     }
-    if (!args.starts_with("compare") && !args.starts_with("composite"))
+    if (!args.starts_with("compare") && !args.starts_with("composite") &&
+        args.find("--out") == std::string::npos)
         quoted += "--out " + out.string();
-    const test::CommandResult r = test::runOitref(quoted, dir_, c.shellPrefix);
+    // A hang (a FIFO opened, a quadratic parse) is a failure, not a wait.
+    const test::CommandResult r = test::runOitref(quoted, dir_, c.shellPrefix + "timeout 60 ");
     EXPECT_EQ(r.exitCode, c.exitCode) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_NE(r.err.find(c.mentions), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(expand(c.mentions)), std::string::npos) << r.err;
     EXPECT_EQ(r.out.find("wrote"), std::string::npos) << "rendered before refusing:\n" << r.out;
     EXPECT_EQ(r.out.find("opaque "), std::string::npos) << "rendered before refusing:\n" << r.out;
     EXPECT_FALSE(fs::exists(out)) << "output written on failure";
+    EXPECT_EQ(contents(dir_), before) << "an input changed, or a file was written beside them";
 }
 
 INSTANTIATE_TEST_SUITE_P(Issue16, BadInputTest, testing::ValuesIn(kCases),
+                         [](const testing::TestParamInfo<BadInput>& i) { return i.param.name; });
+INSTANTIATE_TEST_SUITE_P(Issue31, BadInputTest, testing::ValuesIn(kContainment),
                          [](const testing::TestParamInfo<BadInput>& i) { return i.param.name; });
 
 }  // namespace

@@ -146,6 +146,55 @@ TEST_F(ForeignImageTest, StraightSrgbStepsHoldTheWrittenValues) {
     }
 }
 
+// An OpenEXR data window lies in its display window, which is the frame compared (idiff's
+// reading): its pixels where it lies, transparent black around it. A data window reaching
+// outside the display window is refused, and the sizes a command compares are the frames'.
+TEST_F(ForeignImageTest, DataWindowsLieWhereTheFileSaysInTheirFrame) {
+    const int w = 5, h = 3, fullW = 9, fullH = 7, x0 = 3, y0 = 2;
+    const auto write = [&](const fs::path& file, int x, int y) {
+        OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::FLOAT);
+        spec.x = x + 10;  // both windows offset: only their difference places the data
+        spec.y = y + 20;
+        spec.full_x = 10;
+        spec.full_y = 20;
+        spec.full_width = fullW;
+        spec.full_height = fullH;
+        std::vector<float> v;
+        for (int p = 0; p < w * h; ++p)
+            v.insert(v.end(), {0.25f + 0.01f * float(p), 0.5f, 0.75f, 1.0f});
+        auto out = OIIO::ImageOutput::create(file.string());
+        ASSERT_TRUE(out && out->open(file.string(), spec));
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, v.data()));
+        ASSERT_TRUE(out->close());
+    };
+    write(dir_ / "window.exr", x0, y0);
+    EXPECT_EQ(foreignImageSize(dir_ / "window.exr"), std::make_pair(fullW, fullH));
+    const ForeignImage image = readForeignImage(dir_ / "window.exr");
+    ASSERT_EQ(image.width, fullW);
+    ASSERT_EQ(image.height, fullH);
+    for (int y = 0; y < fullH; ++y)
+        for (int x = 0; x < fullW; ++x) {
+            const glm::vec4 got = image.value[std::size_t(y * fullW + x)];
+            const bool in = x >= x0 && x < x0 + w && y >= y0 && y < y0 + h;
+            const int p = (y - y0) * w + (x - x0);
+            const glm::vec4 want =
+                in ? glm::vec4(0.25f + 0.01f * float(p), 0.5f, 0.75f, 1.0f) : glm::vec4(0.0f);
+            EXPECT_EQ(got, want) << x << "," << y;
+            EXPECT_EQ(image.low[std::size_t(y * fullW + x)], want);
+            EXPECT_EQ(image.high[std::size_t(y * fullW + x)], want);
+        }
+    EXPECT_NE(image.encoding.find("data window 5x3 at (3,2)"), std::string::npos) << image.encoding;
+    write(dir_ / "beyond.exr", fullW - 2, 0);
+    try {
+        readForeignImage(dir_ / "beyond.exr");
+        ADD_FAILURE() << "a data window beyond its frame was read";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("reaches outside its display window"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
 // Premultiplied sRGB data (an associated-alpha TIFF: the premultiplied colour encoded, as an
 // sRGB render target stores it) and linear premultiplied 8-bit data.
 TEST_F(ForeignImageTest, PremultipliedStepsHoldTheWrittenValues) {

@@ -248,6 +248,15 @@ def main():
             good["strategies"][0], frames=[dict(good["strategies"][0]["frames"][0], verdict=dict(
                 good["strategies"][0]["frames"][0]["verdict"], over_bound=-1))])])),
         "an absurd width": json.dumps(dict(good, scene=dict(good["scene"], width=1e12))),
+        # Files named inside a results file lie beside it (docs/security.md), and are PNGs.
+        "an image outside its folder": json.dumps(dict(good, strategies=[dict(
+            good["strategies"][0], frames=[dict(good["strategies"][0]["frames"][0],
+                                                files={"image": "../../../../../../etc/passwd"})])])),
+        "an out folder outside": json.dumps(dict(good, out="/etc")),
+        "an image that is not a PNG": json.dumps(dict(good, strategies=[dict(
+            good["strategies"][0], frames=[dict(good["strategies"][0]["frames"][0],
+                                                files={"image": "results.csv"})])])),
+        "a number beyond double": json.dumps(good).replace('"schema_version": 1', '"schema_version": 1e400'),
     }
     for what, text in breakages.items():
         broken = os.path.join(WORK, "all", "broken.json")

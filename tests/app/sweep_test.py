@@ -34,6 +34,62 @@ def run(args, expect=0):
     return r
 
 
+def untrusted_results(m, w):
+    """A sweep's folder copied back from elsewhere may have been edited: a job's results naming
+    a file outside the sweep, another job's strategies, or a FIFO in a job's place are refused
+    with exit 2, before the merge writes anything (no results/ folder), and nothing of the files
+    outside is read. The merged results name the jobs' images beside them only through the
+    sweep's folder: a report of them alone needs --allow-path."""
+    def edited(name, change):
+        folder = w(name)
+        shutil.copytree(w("single"), folder)
+        shutil.rmtree(os.path.join(folder, "results"))
+        job = sorted(glob.glob(os.path.join(folder, "jobs", "*.json")))[1]
+        change(job)
+        return folder
+
+    def rewrite(job, edit):
+        doc = json.load(open(job))
+        edit(doc)
+        with open(job, "w") as f:
+            json.dump(doc, f)
+
+    def outside_image(doc):
+        doc["strategies"][0]["frames"][0]["files"]["image"] = "../../../../../../../etc/passwd"
+
+    def strategy_twice(doc):
+        doc["strategies"].append(doc["strategies"][0])
+
+    def fifo(job):
+        os.remove(job)
+        os.mkfifo(job)
+
+    for name, change, word in [
+            ("outside-image", lambda job: rewrite(job, outside_image), "lies outside"),
+            ("strategy-twice", lambda job: rewrite(job, strategy_twice), "lists the strategies"),
+            ("fifo-results", fifo, "is a FIFO")]:
+        folder = edited(name, change)
+        start = time.monotonic()
+        r = run(["sweep", "merge", m, "--out", folder], 2)
+        check(word in r.stderr and r.stderr.count("\n") == 1 and
+              not os.path.exists(os.path.join(folder, "results")) and
+              time.monotonic() - start < 30,
+              f"a merge of {name}: {r.stderr}")
+    results = sorted(glob.glob(w("single/results/*.json")))
+    r = run(["report"] + results + ["--out", w("alone.html")], 2)
+    check("lies outside" in r.stderr and "--allow-path" in r.stderr, f"report alone: {r.stderr}")
+    run(["report"] + results + ["--out", w("alone.html"), "--allow-path", w("single")])
+    # A manifest's scene file must lie beside it.
+    os.makedirs(w("nested/inner"))
+    with open(w("nested/scene.json"), "w") as f:
+        f.write(open(w("manifests/scene.json")).read())
+    with open(w("nested/inner/m.json"), "w") as f:
+        json.dump({"sweep": "up", "scenes": ["../scene.json"], "strategies": ["opaque"]}, f)
+    r = run(["sweep", w("nested/inner/m.json"), "--out", w("up")], 2)
+    check("lies outside" in r.stderr and not os.path.exists(w("up")), f"a scene above: {r.stderr}")
+    run(["sweep", w("nested/inner/m.json"), "--out", w("up"), "--allow-path", w("nested")])
+
+
 def main():
     shutil.rmtree(WORK, ignore_errors=True)
     os.makedirs(WORK)
@@ -162,6 +218,8 @@ def main():
     r = subprocess.run([OITREF, "sweep", "merge", os.path.abspath(w("manifests/fails.json")),
                         "--out", "fails"], capture_output=True, text=True, cwd=WORK)
     check(r.returncode == 3, f"the merge of a failing strategy: exit {r.returncode}: {r.stderr}")
+
+    untrusted_results(m, w)
 
     for f in failures:
         print("FAIL:", f)

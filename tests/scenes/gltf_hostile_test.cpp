@@ -5,12 +5,12 @@
 // beyond the specification's ranges, and files with nothing to draw. Each is refused with a
 // SceneError naming the file and the key; a well-formed quad beside them loads.
 #include "scenes/scene_loader.h"
+#include "tests/support/gltf_builder.h"
 
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
-#include <cstring>
 #include <fstream>
 #include <random>
 #include <sys/stat.h>
@@ -21,71 +21,16 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
-// A unit quad: four positions (48 bytes) and six 16-bit indices (12 bytes).
-std::string quadBytes() {
-    const float p[12] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
-    const std::uint16_t i[6] = {0, 1, 2, 0, 2, 3};
-    std::string b(60, '\0');
-    std::memcpy(b.data(), p, 48);
-    std::memcpy(b.data() + 48, i, 12);
-    return b;
-}
-
-std::string base64(const std::string& bytes) {
-    static const char* d = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    for (std::size_t k = 0; k < bytes.size(); k += 3) {
-        const std::size_t n = std::min<std::size_t>(3, bytes.size() - k);
-        std::uint32_t v = 0;
-        for (std::size_t j = 0; j < 3; ++j) v = v << 8 | (j < n ? std::uint8_t(bytes[k + j]) : 0u);
-        for (std::size_t j = 0; j < 4; ++j) out += j <= n ? d[v >> (18 - 6 * j) & 63] : '=';
-    }
-    return out;
-}
-
-// The quad as a glTF document whose one buffer has `uri` (none: a GLB's BIN chunk).
 ordered_json quad(const std::optional<std::string>& uri) {
-    ordered_json buffer = {{"byteLength", 60}};
-    if (uri) buffer["uri"] = *uri;
-    return {{"asset", {{"version", "2.0"}}},
-            {"scene", 0},
-            {"scenes", {{{"nodes", {0}}}}},
-            {"nodes", {{{"mesh", 0}}}},
-            {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}}}, {"indices", 1}}}}}}},
-            {"buffers", {buffer}},
-            {"bufferViews",
-             {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 48}},
-              {{"buffer", 0}, {"byteOffset", 48}, {"byteLength", 12}}}},
-            {"accessors",
-             {{{"bufferView", 0},
-               {"componentType", 5126},
-               {"count", 4},
-               {"type", "VEC3"},
-               {"min", {0, 0, 0}},
-               {"max", {1, 1, 0}}},
-              {{"bufferView", 1}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}}}},
-            {"materials",
-             {{{"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1, 0.5}}}},
-               {"alphaMode", "BLEND"}}}}};
+    return test::quadGltf(uri);
 }
-
-std::string u32(std::uint32_t v) {
-    return std::string(reinterpret_cast<const char*>(&v), 4);
-}
-
-// A GLB container of `json` and `bin`, each chunk padded to 4 bytes, its header's length the
-// file's unless `length` says otherwise.
 std::string glb(const ordered_json& json, const std::string& bin,
                 std::optional<std::uint32_t> length = std::nullopt) {
-    std::string j = json.dump();
-    while (j.size() % 4) j += ' ';
-    std::string b = bin;
-    while (b.size() % 4) b += '\0';
-    std::string body = u32(std::uint32_t(j.size())) + "JSON" + j;
-    if (!bin.empty()) body += u32(std::uint32_t(b.size())) + std::string("BIN\0", 4) + b;
-    const std::uint32_t total = std::uint32_t(12 + body.size());
-    return "glTF" + u32(2) + u32(length.value_or(total)) + body;
+    return test::glbContainer(json, bin, length);
 }
+using test::base64;
+using test::quadBytes;
+using test::u32;
 
 class GltfHostile : public testing::Test {
 protected:

@@ -4,7 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <random>
 
 namespace oitref {
 namespace {
@@ -315,6 +319,98 @@ TEST(Pbr, SpecularLobeFollowsGgxOffTheNormal) {
         // which leaves the float result ~1e-5 off; a wrong term would be off by percents.
         EXPECT_NEAR(f.color.r, expected, 1e-4 * expected) << degrees << " degrees";
     }
+}
+
+// radianceBound (material.h) holds for every fragment: random materials of each model under
+// random lights, at random points (some a hair from a point light, where the inverse square
+// is clamped), facing random ways, seen from random eyes; and it is reached, up to rounding, by
+// a Lambert surface touching a point light it faces, so that it is not vacuous.
+TEST(RadianceBound, HoldsForEveryFragmentAndIsReached) {
+    std::mt19937 rng(0xb0a2d);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    const auto vec = [&](float scale) {
+        return glm::vec3(u(rng) - 0.5f, u(rng) - 0.5f, u(rng) - 0.5f) * scale;
+    };
+    const auto unit = [&] {
+        glm::vec3 v;
+        do v = vec(2.0f);
+        while (glm::length(v) < 0.1f);
+        return glm::normalize(v);
+    };
+    const auto colour = [&] {
+        return glm::vec3(u(rng), u(rng), u(rng)) * (u(rng) < 0.2f ? 40.0f : 1.5f);
+    };
+    std::array<double, std::variant_size_v<Material>> worstRatio{};
+    for (int trial = 0; trial < 4000; ++trial) {
+        LightSet lights;
+        lights.ambient = colour() * 0.1f;
+        const glm::vec3 p = vec(4.0f);
+        for (int k = int(rng() % 4); k > 0; --k) {
+            const glm::vec3 at = u(rng) < 0.3f ? p + unit() * 1e-5f : vec(6.0f);
+            lights.points.push_back({at, colour(), u(rng) * 100.0f, u(rng) < 0.5f ? 0.0f : 5.0f});
+        }
+        for (int k = int(rng() % 3); k > 0; --k)
+            lights.spots.push_back({p + unit() * (u(rng) < 0.3f ? 1e-5f : 2.0f), unit(), colour(),
+                                    u(rng) * 100.0f, 0.0f, 0.9f, 0.5f});
+        for (int k = int(rng() % 3); k > 0; --k)
+            lights.directionals.push_back({unit(), colour(), u(rng) * 10.0f});
+        Surface s;
+        s.baseColor = colour();
+        s.emissive = u(rng) < 0.5f ? colour() : glm::vec3(0.0f);
+        s.normal = unit();
+        s.roughness = u(rng) < 0.2f ? 0.0f : u(rng);
+        s.metallic = u(rng);
+        const glm::vec3 eye = p + unit() * (0.01f + 5.0f * u(rng));
+        const auto check = [&](const auto& m) {
+            const Material material = m;
+            const double bound = radianceBound(material, lights);
+            const glm::vec3 c = evaluateLighting(m, s, p, lights, eye);
+            // How much of the lights' share of the bound the lights' share of the radiance
+            // reaches (the emissive and ambient terms are exact).
+            LightSet unlit;
+            unlit.ambient = lights.ambient;
+            const double fixed = radianceBound(material, unlit);
+            for (int k = 0; k < 3; ++k) {
+                EXPECT_LE(double(c[k]), bound * (1.0 + 1e-5)) << "trial " << trial;
+                const glm::vec3 base = evaluateLighting(m, s, p, unlit, eye);
+                if (bound > fixed) {
+                    double& worst = worstRatio[material.index()];
+                    worst = std::max(worst, (double(c[k]) - base[k]) / (bound - fixed));
+                }
+            }
+        };
+        UnlitMaterial unlit;
+        unlit.color = s.baseColor;
+        unlit.emissive = s.emissive;
+        check(unlit);
+        LambertMaterial lambert;
+        lambert.color = s.baseColor;
+        lambert.emissive = s.emissive;
+        check(lambert);
+        BlinnPhongMaterial phong;
+        phong.color = s.baseColor;
+        phong.emissive = s.emissive;
+        phong.specular = colour();
+        phong.shininess = u(rng) * 200.0f;
+        check(phong);
+        PbrMaterial pbr;
+        pbr.color = s.baseColor;
+        pbr.emissive = s.emissive;
+        pbr.roughness = s.roughness;
+        pbr.metallic = s.metallic;
+        check(pbr);
+    }
+    std::printf("[ measured ] radiance bound: the lights' radiance reaches at most %.3g (Lambert), "
+                "%.3g (Blinn-Phong), %.3g (PBR) of their share of the bound\n",
+                worstRatio[1], worstRatio[2], worstRatio[3]);
+    LambertMaterial m;
+    m.color = glm::vec3(0.5f, 1.0f, 0.25f);
+    Surface s;
+    s.baseColor = m.color;
+    // At 1e-4, where the squared distance meets its clamp and the direction is still unit.
+    const LightSet touching = pointLight(glm::vec3(0.0f, 0.0f, 1e-4f), 3.0f);
+    const glm::vec3 c = evaluateLighting(m, s, glm::vec3(0.0f), touching, glm::vec3(0, 0, 5));
+    EXPECT_NEAR(double(c.g) / radianceBound(m, touching), 1.0, 1e-5);
 }
 
 }  // namespace
