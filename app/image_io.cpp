@@ -3,6 +3,7 @@
 #include "image_io.h"
 
 #include "bitmap_font.h"
+#include "image_input.h"
 #include "printf.h"
 #include "render_command.h"
 
@@ -217,13 +218,12 @@ void checkWritableFile(const fs::path& file, const std::string& what,
 }
 
 Image readExr(const fs::path& file) {
-    auto in = OIIO::ImageInput::open(file.string());
-    if (!in) throw std::runtime_error("cannot open " + file.string() + ": " + OIIO::geterror());
-    const OIIO::ImageSpec& spec = in->spec();
+    ImageFile in(file);
+    const OIIO::ImageSpec& spec = in.spec();
     const int n = spec.nchannels;
     std::vector<float> pixels(std::size_t(spec.width) * spec.height * n);
-    if (!in->read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, pixels.data()))
-        throw std::runtime_error("cannot read " + file.string() + ": " + in->geterror());
+    if (!in.input().read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, pixels.data()))
+        throw std::runtime_error("cannot read " + file.string() + ": " + in.input().geterror());
     Image image(spec.width, spec.height);
     const auto channel = [&](const char* name) {
         for (int c = 0; c < n; ++c)
@@ -245,20 +245,18 @@ Image readExr(const fs::path& file) {
 }
 
 std::vector<std::string> exrChannelNames(const fs::path& file) {
-    auto in = OIIO::ImageInput::open(file.string());
-    if (!in) throw std::runtime_error("cannot open " + file.string() + ": " + OIIO::geterror());
-    return {in->spec().channelnames.begin(), in->spec().channelnames.end()};
+    const ImageFile in(file);
+    return {in.spec().channelnames.begin(), in.spec().channelnames.end()};
 }
 
 std::vector<float> readExrChannel(const fs::path& file, std::string_view name) {
-    auto in = OIIO::ImageInput::open(file.string());
-    if (!in) throw std::runtime_error("cannot open " + file.string() + ": " + OIIO::geterror());
-    const OIIO::ImageSpec& spec = in->spec();
+    ImageFile in(file);
+    const OIIO::ImageSpec& spec = in.spec();
     for (int c = 0; c < spec.nchannels; ++c) {
         if (spec.channelnames[std::size_t(c)] != name) continue;
         std::vector<float> values(std::size_t(spec.width) * std::size_t(spec.height));
-        if (!in->read_image(0, 0, c, c + 1, OIIO::TypeDesc::FLOAT, values.data()))
-            throw std::runtime_error("cannot read " + file.string() + ": " + in->geterror());
+        if (!in.input().read_image(0, 0, c, c + 1, OIIO::TypeDesc::FLOAT, values.data()))
+            throw std::runtime_error("cannot read " + file.string() + ": " + in.input().geterror());
         return values;
     }
     throw std::runtime_error(file.string() + " has no channel " + std::string(name));

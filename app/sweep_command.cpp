@@ -48,7 +48,8 @@ std::optional<json> jobResults(const SweepCommandOptions& o, const SweepJob& j) 
     // validate writes the JSON last, after the images and the CSV; without them it is not done.
     if (!fs::exists(jobsFolder(o) / (j.id + ".csv")) || !fs::is_directory(jobsFolder(o) / j.id))
         return std::nullopt;
-    json doc = readResults(file);
+    // A sweep's folder may come back from elsewhere: its files, links resolved, lie in it.
+    json doc = readResults(containedPath(file, o.out, o.out.string(), "job's results"));
     std::vector<std::string> command;
     try {
         command = doc.at("command").get<std::vector<std::string>>();
@@ -219,7 +220,8 @@ std::string mergedCsv(const SweepCommandOptions& o, const std::vector<SweepJob>&
         const fs::path file = jobsFolder(o) / (j.id + ".csv");
         if (!fs::exists(fs::symlink_status(file)))
             throw InputError("job " + j.id + " has no CSV: run its shard again");
-        std::istringstream in(readInputFile(file, "job's CSV file"));
+        std::istringstream in(
+            readInputFile(containedPath(file, o.out, o.out.string(), "job's CSV"), "job's CSV"));
         std::string line;
         for (bool header = true; std::getline(in, line); header = false) {
             if (header) {
@@ -257,7 +259,8 @@ void claimFolder(const SweepManifest& m, const SweepCommandOptions& o) {
         if (linked != 0 && error != EEXIST)
             throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(error));
     }
-    const std::string text = readInputFile(file, "sweep's manifest record");
+    const std::string text = readInputFile(
+        containedPath(file, o.out, o.out.string(), "manifest record"), "manifest record");
     json recorded;
     try {
         recorded = parsePlainJson(text, file.string());

@@ -335,7 +335,6 @@ const BadInput kContainment[] = {
     gltf("GltfOfPointsOnly", editedQuad([](auto& g) {
              g["meshes"][0]["primitives"][0]["mode"] = 0;
              g["meshes"][0]["primitives"][0].erase("indices");
-             g["accessors"].erase(1);
          }),
          "nothing to draw"),
     gltf("GltfZeroScale", editedQuad([](auto& g) {

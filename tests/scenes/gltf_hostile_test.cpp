@@ -247,7 +247,6 @@ TEST_F(GltfHostile, FilesWithNothingToDrawAreRefused) {
     ordered_json g = quad("quad.bin");
     g["meshes"][0]["primitives"][0]["mode"] = 0;  // points
     g["meshes"][0]["primitives"][0].erase("indices");
-    g["accessors"].erase(1);  // Assimp 5.2 refuses, without a reason, an accessor no one uses
     refused(g, "nothing to draw: the scene's meshes hold only points and lines");
     g = quad("quad.bin");
     g["nodes"][0].erase("mesh");
