@@ -35,6 +35,12 @@ public:
         : g_(d.json), d_(d), file_(file), name_(file.string()) {}
 
     void run() {
+        // glTF 1.0 (Assimp reads it too) has nodes of another shape, unchecked here.
+        const Json* asset = member(g_, "asset");
+        const Json* version = asset ? member(*asset, "version") : nullptr;
+        if (!version || !version->is_string() || version->get<std::string>().rfind("2.", 0) != 0)
+            fail("asset.version", std::string(version ? version->dump() : "none") +
+                                      ": oitref reads glTF 2.0 files only");
         checkNodes();
         checkScenes();
         checkBuffers();
@@ -376,10 +382,19 @@ std::optional<std::string> percentDecoded(std::string_view uri) {
     return out;
 }
 
+bool looksLikeGltf(std::string_view bytes) {
+    if (bytes.starts_with("glTF")) return true;
+    const std::size_t first = bytes.find_first_not_of(" \t\r\n");
+    return first != std::string_view::npos && bytes[first] == '{';
+}
+
 GltfFile readGltfFile(const fs::path& file) {
-    const std::string name = file.string();
+    return parseGltfFile(readInputFile(file, "scene file"), file.string());
+}
+
+GltfFile parseGltfFile(std::string bytes, const std::string& name) {
     GltfFile d;
-    d.bytes = readInputFile(file, "scene file");
+    d.bytes = std::move(bytes);
     const std::string_view b = d.bytes;
     if (b.size() < 4 || b.compare(0, 4, "glTF") != 0) {
         d.json = parseJson(b, name);

@@ -38,8 +38,17 @@ std::optional<std::string> percentDecoded(std::string_view uri);
 // SceneError naming the file for a container whose lengths disagree with the file.
 GltfFile readGltfFile(const std::filesystem::path& file);
 
+// The same for the bytes of a file read already, named `name` in messages.
+GltfFile parseGltfFile(std::string bytes, const std::string& name);
+
+// Whether Assimp may read `bytes` as glTF whatever the file's name: a GLB container, or JSON
+// (Assimp tries any JSON file as glTF when no importer claims its extension). A mesh file that
+// does is held to checkGltfFile too.
+bool looksLikeGltf(std::string_view bytes);
+
 // Throws SceneError "FILE: KEY: problem" for a document oitref cannot read as the specification
-// says: see the file's opening. Reads the sizes (not the contents) of the buffers' files.
+// says: see the file's opening; a version other than 2.x too. Reads the sizes (not the
+// contents) of the buffers' files.
 void checkGltfFile(const GltfFile& document, const std::filesystem::path& file);
 
 }  // namespace oitref

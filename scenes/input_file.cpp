@@ -194,8 +194,8 @@ fs::path resolveReference(const fs::path& referencing, std::string_view name, st
 }
 
 bool sameFile(const fs::path& a, const fs::path& b) {
-    struct stat sa {
-    }, sb{};
+    struct stat sa {};
+    struct stat sb {};
     return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev &&
            sa.st_ino == sb.st_ino;
 }

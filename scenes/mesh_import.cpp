@@ -3,6 +3,8 @@
 
 #include "assimp_file.h"
 #include "assimp_glm.h"
+#include "gltf_file.h"
+#include "gltf_scene.h"
 #include "input_file.h"
 #include "mesh_check.h"
 
@@ -54,12 +56,22 @@ struct Flattener {
 }  // namespace
 
 Mesh importMesh(const std::filesystem::path& file) {
+    std::string bytes = readInputFile(file, "mesh file");
+    // A glTF mesh file gets the checks a glTF scene gets before Assimp recurses through it.
+    FileNames names = FileNames::Paths;
+    if (isGltfPath(file.string()) || looksLikeGltf(bytes)) {
+        GltfFile gltf = parseGltfFile(std::move(bytes), file.string());
+        checkGltfFile(gltf, file);
+        bytes = std::move(gltf.bytes);
+        names = FileNames::Uris;
+    }
     // Triangulated, points and lines dropped so that every face left has three indices, and
     // normals generated only where the file has none.
-    const AssimpFile read(file, readInputFile(file, "mesh file"),
+    const AssimpFile read(file, std::move(bytes),
                           aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                               aiProcess_SortByPType | aiProcess_GenSmoothNormals |
-                              aiProcess_ValidateDataStructure);
+                              aiProcess_ValidateDataStructure,
+                          names);
     Flattener flat{read.scene(), {}};
     flat.node(*read.scene().mRootNode, glm::mat4(1.0f));
     if (!flat.anyUvs) flat.out.uvs.clear();

@@ -356,6 +356,17 @@ const BadInput kContainment[] = {
              g["scenes"][0]["nodes"] = {0};
          }),
          "nodes[2] is a child of nodes[0] already"),
+    // The same graphs in a glTF that a JSON scene names as its mesh, by name or by content.
+    withFile(withFile(scene("SceneMeshIsAGltfWithACycle", withMesh("m.gltf"),
+                            "m.gltf: nodes[0]: its ancestors form a cycle"),
+                      "m.gltf", cycleHidingChain(10)),
+             "q.bin", test::quadBytes()),
+    withFile(withFile(scene("SceneMeshIsAGltfUnderAnotherName", withMesh("m.dat"),
+                            "m.dat: nodes[0]: its ancestors form a cycle"),
+                      "m.dat", cycleHidingChain(10)),
+             "q.bin", test::quadBytes()),
+    gltf("GltfOfVersion1", editedQuad([](auto& g) { g["asset"]["version"] = "1.0"; }),
+         "asset.version: \"1.0\": oitref reads glTF 2.0 files only"),
     // 9. Damaged GLB containers.
     withFile(command("GlbHeaderLengthBeyondTheFile", "export --scene {dir}/q.glb",
                      "the header gives a length of 4294967295 bytes"),
