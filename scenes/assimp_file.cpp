@@ -6,6 +6,7 @@
 #include "mesh_header.h"
 #include "scene.h"
 
+#include <assimp/BaseImporter.h>
 #include <assimp/DefaultIOSystem.h>
 #include <assimp/DefaultLogger.hpp>
 #include <assimp/Importer.hpp>
@@ -14,11 +15,15 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <mutex>
 #include <new>
 #include <optional>
+#include <sstream>
+#include <string_view>
 
 namespace oitref {
 
@@ -135,6 +140,34 @@ std::string reason(const char* message) {
     return text.empty() ? "(Assimp gives no reason)" : text;
 }
 
+// MeshFormats::Checked, by extension: the formats whose structure oitref checks before Assimp
+// does (OFF, PLY and binary STL headers in mesh_header.h, glTF 2.0 in gltf_file.h) or that have
+// none to check (OBJ, ASCII STL).
+constexpr std::string_view kFormats[] = {"obj", "ply", "stl", "off", "gltf", "glb"};
+
+bool readsExtension(std::string_view extension) {
+    return std::find(std::begin(kFormats), std::end(kFormats), extension) != std::end(kFormats);
+}
+
+std::string formatList() {
+    std::string list;
+    for (const std::string_view f : kFormats) list += (list.empty() ? "." : ", .") + std::string(f);
+    return list;
+}
+
+// Leaves `importer` only the importers of kFormats.
+void keepOnlyReadFormats(Assimp::Importer& importer) {
+    for (std::size_t i = importer.GetImporterCount(); i-- > 0;) {
+        std::istringstream extensions(importer.GetImporterInfo(i)->mFileExtensions);
+        bool keep = false;
+        for (std::string e; extensions >> e;) keep = keep || readsExtension(e);
+        if (keep) continue;
+        Assimp::BaseImporter* unused = importer.GetImporter(i);
+        importer.UnregisterLoader(unused);
+        delete unused;  // UnregisterLoader leaves it to the caller
+    }
+}
+
 }  // namespace
 
 struct AssimpFile::Impl {
@@ -144,10 +177,18 @@ struct AssimpFile::Impl {
 };
 
 AssimpFile::AssimpFile(const std::filesystem::path& file, std::string bytes,
-                       unsigned postProcessing, FileNames names)
+                       unsigned postProcessing, FileNames names, MeshFormats formats)
     : name_(file.string()) {
+    std::string extension = file.extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    if (formats == MeshFormats::Checked &&
+        (extension.empty() || !readsExtension(std::string_view(extension).substr(1))))
+        throw SceneError(name_ + ": not a mesh file oitref reads from others (by its extension: " +
+                         formatList() + "; convert it to glTF 2.0)");
     checkMeshHeader(bytes, file, name_);
     impl_ = std::make_unique<Impl>();
+    if (formats == MeshFormats::Checked) keepOnlyReadFormats(impl_->importer);
     // The importer owns its IO system.
     auto* io =
         new ContainedIOSystem(std::filesystem::absolute(file), name_, std::move(bytes), names);

@@ -55,7 +55,7 @@ struct Flattener {
 
 }  // namespace
 
-Mesh importMesh(const std::filesystem::path& file) {
+Mesh importMesh(const std::filesystem::path& file, MeshFormats formats) {
     std::string bytes = readInputFile(file, "mesh file");
     // A glTF mesh file gets the checks a glTF scene gets before Assimp recurses through it.
     FileNames names = FileNames::Paths;
@@ -71,7 +71,7 @@ Mesh importMesh(const std::filesystem::path& file) {
                           aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                               aiProcess_SortByPType | aiProcess_GenSmoothNormals |
                               aiProcess_ValidateDataStructure,
-                          names);
+                          names, formats);
     Flattener flat{read.scene(), {}};
     flat.node(*read.scene().mRootNode, glm::mat4(1.0f));
     if (!flat.anyUvs) flat.out.uvs.clear();

@@ -225,7 +225,8 @@ private:
         if (it != fileMeshes_.end()) return it->second;
         Mesh mesh;
         try {
-            mesh = importMesh(path);
+            mesh = importMesh(path, references_ == MeshReferences::Anywhere ? MeshFormats::Any
+                                                                            : MeshFormats::Checked);
         } catch (const SceneError& e) {
             f.fail(e.what());
         }

@@ -10,10 +10,11 @@
 
 namespace oitref {
 
-// Where the mesh files a scene file names may lie: beside it, under the rule of input_file.h,
-// or anywhere, for the files of the scene directory (oitref's catalogue, or the folder
+// Where the mesh files a scene file names may lie, and of which formats: beside it, under the
+// rule of input_file.h, of the formats oitref checks (assimp_file.h); or anywhere and of any
+// format Assimp reads, for the files of the scene directory (oitref's catalogue, or the folder
 // $OITREF_SCENE_DIR names), which are not other people's: the catalogue's engine names
-// Debian's Assimp samples.
+// Debian's Assimp samples, its three-objects their COLLADA teapot.
 enum class MeshReferences { Contained, Anywhere };
 
 // Throws SceneError naming the file and the key path (or line and column, for malformed JSON).

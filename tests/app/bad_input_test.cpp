@@ -209,6 +209,26 @@ std::string cycleHidingChain(int chain) {
         g["scenes"][0]["nodes"] = {2};
     });
 }
+// A COLLADA file of one triangle under `depth` nested nodes.
+std::string nestedCollada(int depth) {
+    std::string nodes;
+    for (int i = 0; i < depth; ++i) nodes += "<node>";
+    nodes += "<instance_geometry url=\"#g\"/>";
+    for (int i = 0; i < depth; ++i) nodes += "</node>";
+    return R"(<?xml version="1.0"?><COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" )"
+           R"(version="1.4.1"><library_geometries><geometry id="g"><mesh><source id="p">)"
+           R"(<float_array id="pa" count="9">0 0 0 1 0 0 0 1 0</float_array><technique_common>)"
+           R"(<accessor source="#pa" count="3" stride="3"><param name="X" type="float"/>)"
+           R"(<param name="Y" type="float"/><param name="Z" type="float"/></accessor>)"
+           R"(</technique_common></source><vertices id="v"><input semantic="POSITION" )"
+           R"(source="#p"/></vertices><triangles count="1"><input semantic="VERTEX" source="#v" )"
+           R"(offset="0"/><p>0 1 2</p></triangles></mesh></geometry></library_geometries>)"
+           R"(<library_visual_scenes><visual_scene id="s">)" +
+           nodes +
+           R"(</visual_scene></library_visual_scenes><scene><instance_visual_scene url="#s"/>)"
+           R"(</scene></COLLADA>)";
+}
+
 // `n` empty objects in a note, before a scene of nothing.
 std::string emptyObjects(int n) {
     std::string text = "{\"note\": [";
@@ -365,6 +385,16 @@ const BadInput kContainment[] = {
                             "m.dat: nodes[0]: its ancestors form a cycle"),
                       "m.dat", cycleHidingChain(10)),
              "q.bin", test::quadBytes()),
+    // Assimp's other importers recurse through what a file nests: a COLLADA file of 100,000
+    // nested nodes overflowed the stack. Only the formats oitref checks are read, by
+    // extension, and no other importer is left for Assimp to fall back on.
+    withFile(
+        scene("SceneMeshOfAnotherFormat", withMesh("deep.dae"),
+              "deep.dae: not a mesh file oitref reads from others (by its extension: .obj, .ply"),
+        "deep.dae", nestedCollada(100'000)),
+    withFile(scene("SceneMeshOfAnotherFormatDisguised", withMesh("deep.obj"),
+                   "deep.obj: Assimp cannot import the file"),
+             "deep.obj", nestedCollada(100'000)),
     gltf("GltfOfVersion1", editedQuad([](auto& g) { g["asset"]["version"] = "1.0"; }),
          "asset.version: \"1.0\": oitref reads glTF 2.0 files only"),
     // 9. Damaged GLB containers.
