@@ -4,13 +4,16 @@
 
 #include "input_file.h"
 #include "json_parse.h"
+#include "memory_budget.h"
 #include "scene_error.h"
 
 #include <cctype>
 #include <cfloat>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <string_view>
+#include <tuple>
 #include <vector>
 
 namespace oitref {
@@ -44,6 +47,8 @@ public:
         checkNodes();
         checkScenes();
         checkBuffers();
+        checkAccessors();
+        checkPrimitives();
         checkImages();
         checkMaterials();
         checkLights();
@@ -52,6 +57,11 @@ public:
 private:
     [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
         throw SceneError(name_ + ": " + key + ": " + problem);
+    }
+
+    // "an object", "a string".
+    static std::string articled(std::string_view noun) {
+        return (noun.find_first_of("aeiou") == 0 ? "an " : "a ") + std::string(noun);
     }
 
     // The member `key` of `object` when it is there, else nullptr.
@@ -94,8 +104,8 @@ private:
         const auto check = [&](const Json& x, const std::string& at) {
             const double d = x.is_number() ? x.get<double>() : NAN;
             if (!(d >= low && d <= high))
-                fail(at, (x.is_number() ? x.dump() : "a " + std::string(x.type_name())) +
-                             " is outside " + range);
+                fail(at,
+                     (x.is_number() ? x.dump() : articled(x.type_name())) + " is outside " + range);
         };
         if (count == 0) return check(*v, k);
         if (!v->is_array() || v->size() != count)
@@ -263,6 +273,119 @@ private:
                 fail(key, "bytes " + std::to_string(offset) + " to " +
                               std::to_string(offset + size) + " lie beyond buffers[" +
                               std::to_string(b) + "]'s " + std::to_string(sizes[b]));
+        }
+    }
+
+    // glTF 2.0 "Accessors" ("Data Alignment"): every element of an accessor lies within its
+    // view, computed without overflow (an offset near 2^64 wrapped Assimp's own check into a read
+    // before the buffer); an accessor without a view (zeros) within the memory budget. Sparse
+    // accessors, whose indices would have to be read to be checked, are refused.
+    void checkAccessors() {
+        const Json& accessors = list("accessors");
+        const Json& views = list("bufferViews");
+        for (std::size_t a = 0; a < accessors.size(); ++a) {
+            const std::string key = "accessors[" + std::to_string(a) + "]";
+            const Json& accessor = accessors[a];
+            if (!accessor.is_object()) fail(key, "expected an object");
+            if (member(accessor, "sparse"))
+                fail(key + ".sparse",
+                     "sparse accessors are not read (their indices are not checked)");
+            const std::uint64_t count = length(accessor, "count", key, 0, 1);
+            if (!member(accessor, "count")) fail(key, "no count");
+            const Json* component = member(accessor, "componentType");
+            const std::uint64_t bytes = component ? componentBytes(*component) : 0;
+            if (bytes == 0) fail(key + ".componentType", "expected one of glTF's component types");
+            const Json* type = member(accessor, "type");
+            const std::uint64_t element =
+                type && type->is_string() ? elementBytes(*type, bytes) : 0;
+            if (element == 0) fail(key + ".type", "expected SCALAR, VEC2 to VEC4 or MAT2 to MAT4");
+            const Json* view = member(accessor, "bufferView");
+            if (!view) {
+                if (count > std::numeric_limits<std::uint64_t>::max() / element ||
+                    count * element > memoryAvailable())
+                    fail(key, std::to_string(count) +
+                                  " elements of zeros need more than the memory "
+                                  "this run may use");
+                continue;
+            }
+            const std::size_t v = index(*view, views.size(), key + ".bufferView");
+            const std::uint64_t viewBytes = length(views[v], "byteLength", "", 0, 0);
+            const std::uint64_t stride =
+                std::max(length(views[v], "byteStride", "", 0, 0), element);
+            const std::uint64_t offset = length(accessor, "byteOffset", key, 0, 0);
+            // offset + stride * (count - 1) + element <= viewBytes, in steps that cannot wrap.
+            const bool fits = offset <= viewBytes && element <= viewBytes - offset &&
+                              (count - 1) <= (viewBytes - offset - element) / stride;
+            if (!fits)
+                fail(key, std::to_string(count) + " elements of " + std::to_string(element) +
+                              " bytes from byte " + std::to_string(offset) + " (stride " +
+                              std::to_string(stride) + ") reach beyond bufferViews[" +
+                              std::to_string(v) + "]'s " + std::to_string(viewBytes) + " bytes");
+        }
+    }
+
+    // glTF 2.0 "Meshes": a primitive's mode is one of seven, and its indices (or, without them,
+    // its positions) are enough for it: Assimp 5.2 asserts on a line loop of one index and
+    // counts count - 2 faces of a strip or fan in unsigned arithmetic.
+    void checkPrimitives() {
+        const Json& meshes = list("meshes");
+        const Json& accessors = list("accessors");
+        for (std::size_t m = 0; m < meshes.size(); ++m) {
+            const Json* primitives = member(meshes[m], "primitives");
+            const std::string mesh = "meshes[" + std::to_string(m) + "]";
+            if (!primitives || !primitives->is_array() || primitives->empty())
+                fail(mesh + ".primitives", "expected a list of at least one primitive");
+            for (std::size_t p = 0; p < primitives->size(); ++p) {
+                const std::string key = mesh + ".primitives[" + std::to_string(p) + "]";
+                const Json& primitive = (*primitives)[p];
+                const std::uint64_t mode = length(primitive, "mode", key, 4, 0);
+                if (mode > 6) fail(key + ".mode", std::to_string(mode) + " is not a mode (0 to 6)");
+                const Json* attributes = member(primitive, "attributes");
+                const Json* position = attributes ? member(*attributes, "POSITION") : nullptr;
+                const Json* indices = member(primitive, "indices");
+                const Json* counted = indices ? indices : position;
+                if (!counted) continue;  // Assimp refuses a primitive without positions
+                const std::size_t a = index(*counted, accessors.size(),
+                                            key + (indices ? ".indices" : ".attributes.POSITION"));
+                const std::uint64_t n = length(accessors[a], "count", "", 0, 0);
+                // Points 1, lines 2 (in pairs), loops and strips 2, triangles 3 (in threes),
+                // strips and fans 3.
+                static constexpr std::uint64_t kLeast[] = {1, 2, 2, 2, 3, 3, 3};
+                const bool paired = mode == 1 && n % 2 != 0, triples = mode == 4 && n % 3 != 0;
+                if (n < kLeast[mode] || paired || triples)
+                    fail(key, std::to_string(n) + (indices ? " indices" : " vertices") +
+                                  " cannot make primitives of mode " + std::to_string(mode));
+            }
+        }
+    }
+
+    // The bytes of one element of `type` with components of `bytes`: a matrix's columns start
+    // on 4-byte boundaries ("Data Alignment").
+    static std::uint64_t elementBytes(const Json& type, std::uint64_t bytes) {
+        const std::string t = type.get<std::string>();
+        for (const auto& [name, rows, columns] : {std::tuple{"SCALAR", 1, 1},
+                                                  {"VEC2", 2, 1},
+                                                  {"VEC3", 3, 1},
+                                                  {"VEC4", 4, 1},
+                                                  {"MAT2", 2, 2},
+                                                  {"MAT3", 3, 3},
+                                                  {"MAT4", 4, 4}}) {
+            if (t != name) continue;
+            const std::uint64_t column = std::uint64_t(rows) * bytes;
+            return columns == 1 ? column : std::uint64_t(columns) * ((column + 3) / 4 * 4);
+        }
+        return 0;
+    }
+    static std::uint64_t componentBytes(const Json& type) {
+        if (!type.is_number_unsigned()) return 0;
+        switch (type.get<std::uint64_t>()) {
+        case 5120:
+        case 5121: return 1;  // BYTE, UNSIGNED_BYTE
+        case 5122:
+        case 5123: return 2;  // SHORT, UNSIGNED_SHORT
+        case 5125:
+        case 5126: return 4;  // UNSIGNED_INT, FLOAT
+        default: return 0;
         }
     }
 

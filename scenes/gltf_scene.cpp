@@ -298,8 +298,12 @@ Mesh toMesh(const aiMesh& m, std::set<std::string>& ignored) {
         if (m.mTextureCoords[0])
             mesh.uvs.emplace_back(m.mTextureCoords[0][v].x, m.mTextureCoords[0][v].y);
     }
-    for (unsigned f = 0; f < m.mNumFaces; ++f)
+    for (unsigned f = 0; f < m.mNumFaces; ++f) {
+        // Triangulated faces have three indices; a degenerate one from a short strip or fan
+        // (refused before Assimp, by gltf_file.h) would have fewer.
+        if (m.mFaces[f].mNumIndices != 3) continue;
         for (unsigned k = 0; k < 3; ++k) mesh.indices.push_back(m.mFaces[f].mIndices[k]);
+    }
     if (m.HasVertexColors(0)) ignored.insert("vertex colours");
     if (m.mNumBones > 0) ignored.insert("skins (meshes are in their bind pose)");
     if (m.mNumAnimMeshes > 0) ignored.insert("morph targets");

@@ -182,9 +182,9 @@ fs::path containedPath(const fs::path& file, const fs::path& folder, std::string
 fs::path resolveReference(const fs::path& referencing, std::string_view name, std::string_view what,
                           std::string_view place) {
     const std::string where = place.empty() ? referencing.string() : std::string(place);
-    if (name.empty()) throw SceneError(where + ": an empty file name for a " + std::string(what));
+    if (name.empty()) throw SceneError(where + ": the " + std::string(what) + "'s name is empty");
     if (name.find('\0') != std::string_view::npos)
-        throw SceneError(where + ": a " + std::string(what) + " name holding a NUL character");
+        throw SceneError(where + ": the " + std::string(what) + "'s name holds a NUL character");
     const fs::path folder = referencing.has_parent_path() ? referencing.parent_path() : ".";
     const fs::path given(name);
     const fs::path target = resolved(given.is_absolute() ? given : folder / given);

@@ -8,8 +8,9 @@ file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/
 list(APPEND support_sources ${CMAKE_CURRENT_SOURCE_DIR}/reference/oracle.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/reference/oracle_check.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/reference/scene_families.cpp
-     # The fuzz tests' mutator and campaign runner.
-     ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/mutator.cpp ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_campaign.cpp)
+     # The fuzz tests' mutators and campaign runner.
+     ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/mutator.cpp ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/gltf_mutator.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_campaign.cpp)
 add_executable(oitref_tests ${test_sources} ${support_sources})
 target_include_directories(oitref_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(oitref_tests PRIVATE oitref_app oitref_oit oitref_scenes oitref_reference

@@ -3,6 +3,7 @@
 // lying mesh files, absurd sizes, duplicate keys, empty scenes): each gives exit 2 and one
 // line naming the problem, writes nothing, and is refused before the first render. Running out
 // of memory is not bad input: exit 1.
+#include "tests/support/canary_watch.h"
 #include "tests/support/gltf_builder.h"
 #include "tests/support/oitref_command.h"
 
@@ -11,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <random>
 #include <string>
 #include <utility>
@@ -260,17 +262,22 @@ const BadInput kContainment[] = {
              "{dir}/outside/secret.bin"),
     gltf("GltfBufferWithAScheme", quadGltf("file:///etc/passwd"),
          "only relative file names and data: URIs"),
-    gltf("GltfImageOutsideItsFolder", editedQuad([](auto& g) {
-             g["images"] = {{{"uri", "../outside/secret.png"}}};
-         }),
-         "images[0].uri: the image '../outside/secret.png' lies outside"),
-    withFile(scene("SceneMeshOutsideItsFolder", withMesh("../outside/m.ply"),
-                   "objects[0].mesh.file: the mesh file '../outside/m.ply' lies outside"),
-             "../outside/m.ply", kPlyHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
+    withFile(gltf("GltfImageOutsideItsFolder", editedQuad([](auto& g) {
+                      g["images"] = {{{"uri", "../outside/secret.png"}}};
+                  }),
+                  "images[0].uri: the image '../outside/secret.png' lies outside"),
+             "outside/secret.png", "not read"),
+    withFile(
+        withFile(command("SceneMeshOutsideItsFolder", "render --scene {dir}/scene/s.json",
+                         "objects[0].mesh.file: the mesh file '../outside/m.ply' lies outside"),
+                 "scene/s.json", withMesh("../outside/m.ply")),
+        "outside/m.ply", kPlyHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
     scene("SceneMeshAbsolute", withMesh("/usr/share/assimp/models/PLY/cube.ply"), "lies outside"),
-    withFile(command("SweepSceneOutsideItsFolder", "sweep {dir}/m/s.json",
-                     "scene '../outside.json': the scene file '../outside.json' lies outside"),
-             "m/s.json", R"({"sweep": "s", "scenes": ["../outside.json"]})"),
+    withFile(withFile(command("SweepSceneOutsideItsFolder", "sweep {dir}/m/s.json",
+                              "scene '../outside/s.json': the scene file '../outside/s.json' "
+                              "lies outside"),
+                      "m/s.json", R"({"sweep": "s", "scenes": ["../outside/s.json"]})"),
+             "outside/s.json", withObject(R"("mesh": {"generator": "quad"})")),
     // 3. An output over its own input, however it is named.
     withFile(command("CompositeOutIsItsInput", "composite {dir}/w.deep.exr --out {dir}/w.deep.exr",
                      "--out "
@@ -479,6 +486,9 @@ TEST_P(BadInputTest, ExitsWithOneLineNamingTheProblemBeforeRendering) {
         ASSERT_EQ(::mkfifo((dir_ / name).c_str(), 0600), 0) << name;
     }
     const std::map<std::string, std::string> before = contents(dir_);
+    // What the inputs aim at outside their folders: nothing there may be opened.
+    std::optional<test::CanaryWatch> outside;
+    if (fs::is_directory(dir_ / "outside")) outside.emplace(dir_ / "outside");
     const std::string args = expand(c.args);
     const fs::path out = dir_ / "out";
     // Quoted so that the shell passes 'presort-lf*' as it is.
@@ -501,6 +511,9 @@ TEST_P(BadInputTest, ExitsWithOneLineNamingTheProblemBeforeRendering) {
     EXPECT_EQ(r.out.find("wrote"), std::string::npos) << "rendered before refusing:\n" << r.out;
     EXPECT_EQ(r.out.find("opaque "), std::string::npos) << "rendered before refusing:\n" << r.out;
     EXPECT_FALSE(fs::exists(out)) << "output written on failure";
+    if (outside)
+        for (const std::string& breach : outside->breaches()) ADD_FAILURE() << breach;
+    outside.reset();
     EXPECT_EQ(contents(dir_), before) << "an input changed, or a file was written beside them";
 }
 

@@ -1,21 +1,29 @@
 // The fuzz tests of the scene loader and the mesh import (docs/reliability.md "Fuzzing"):
 // mutated catalogue scene files, mutated mesh files of every format the Assimp samples hold
-// small enough (OFF, PLY, STL, OBJ, GLB and the samples' broken files), and mutated built-in
-// scene specs, each validated with one strategy in a child process. Every input must be
-// validated (exit 0) or refused with one line (exit 2); anything else fails the test and is kept
-// with its replay command. The inputs come from fixed seeds, so each CI run tries the same ones
-// ($OITREF_FUZZ_ITERATIONS runs a longer campaign). The inputs that once broke oitref are
-// replayed from tests/fuzz/regressions/.
+// small enough (OFF, PLY, STL, OBJ, GLB and the samples' broken files), mutated built-in scene
+// specs, and mutated glTF scenes (node graphs, URIs, links, FIFOs, GLB lengths), each validated
+// with one strategy in a child process. Every input must be validated (exit 0) or refused with
+// one line (exit 2), and none may touch the canary folder beside its work folder; anything else
+// fails the test and is kept with its replay command. The inputs come from fixed seeds, so each
+// CI run tries the same ones ($OITREF_FUZZ_ITERATIONS runs a longer campaign). The inputs that
+// once broke oitref are replayed from tests/fuzz/regressions/.
 #include "fuzz_campaign.h"
+#include "gltf_mutator.h"
 #include "mutator.h"
+#include "tests/support/gltf_builder.h"
 
 #include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace oitref::test {
 namespace {
@@ -48,11 +56,14 @@ std::vector<fs::path> filesIn(const fs::path& folder, const std::vector<std::str
 
 class Fuzz : public testing::Test {
 protected:
+    // The work folder has a name of its own, so that a URI can name its canary folder
+    // ("../work-outside") the same way on every run.
     void SetUp() override {
-        work_ =
+        root_ =
             fs::temp_directory_path() / ("oitref-fuzz-" + std::to_string(std::random_device{}()));
+        work_ = root_ / "work";
     }
-    void TearDown() override { fs::remove_all(work_); }
+    void TearDown() override { fs::remove_all(root_); }
 
     void report(const std::string& name, const FuzzReport& r) {
         std::printf("[ measured ] fuzz %s: %d inputs, %d validated, %d refused, %zu findings, "
@@ -63,7 +74,7 @@ protected:
         EXPECT_GT(r.validated, r.inputs / 20) << name << ": too few inputs got past the loader";
         EXPECT_GT(r.refused, r.inputs / 20) << name << ": too few inputs were bad";
     }
-    fs::path work_;
+    fs::path root_, work_;
 };
 
 const std::string kMaterial =
@@ -82,7 +93,7 @@ TEST_F(Fuzz, MutatedSceneFilesAreValidatedOrRefused) {
                    const std::string& seed = corpus[m.pick(corpus.size())];
                    return FuzzInput{{{"s.json", m.mutateJson(seed)}}, "{dir}/s.json"};
                },
-               work_));
+               work_, catalogueRoots()));
 }
 
 TEST_F(Fuzz, MutatedMeshFilesAreValidatedOrRefused) {
@@ -111,7 +122,7 @@ TEST_F(Fuzz, MutatedMeshFilesAreValidatedOrRefused) {
                    return FuzzInput{{{mesh, m.mutateBytes(readFile(seed))}, {"s.json", scene}},
                                     "{dir}/s.json"};
                },
-               work_));
+               work_, catalogueRoots()));
 }
 
 TEST_F(Fuzz, MutatedBuiltinScenesAreValidatedOrRefused) {
@@ -138,7 +149,111 @@ TEST_F(Fuzz, MutatedBuiltinScenesAreValidatedOrRefused) {
                [&](int) {
                    return FuzzInput{{}, m.mutateSpec(corpus[m.pick(corpus.size())])};
                },
-               work_));
+               work_, catalogueRoots()));
+}
+
+// The glTF samples up to 24 KB, with the buffer files beside them that they name (as small),
+// and the quad built in code.
+std::vector<GltfSeed> gltfCorpus() {
+    std::vector<GltfSeed> corpus = quadSeeds();
+    for (const fs::path& f :
+         filesIn("/usr/share/assimp/models/glTF2", {".gltf", ".glb"}, 24 << 10)) {
+        GltfSeed seed{f.filename().string(), readFile(f), {}};
+        const nlohmann::json doc = nlohmann::json::parse(seed.bytes, nullptr, false);
+        if (doc.is_object() && doc.contains("buffers") && doc["buffers"].is_array())
+            for (const nlohmann::json& buffer : doc["buffers"]) {
+                if (!buffer.is_object() || !buffer.contains("uri") || !buffer["uri"].is_string())
+                    continue;
+                const std::string uri = buffer["uri"];
+                const fs::path file = f.parent_path() / uri;
+                std::error_code ec;
+                if (uri.find('/') == std::string::npos && fs::is_regular_file(file, ec) &&
+                    fs::file_size(file, ec) <= 24 << 10)
+                    seed.files.emplace_back(uri, readFile(file));
+            }
+        corpus.push_back(std::move(seed));
+    }
+    return corpus;
+}
+
+TEST_F(Fuzz, MutatedGltfFilesAreValidatedOrRefused) {
+    const std::vector<GltfSeed> corpus = gltfCorpus();
+    ASSERT_GE(corpus.size(), 30u) << "tools/install-deps.sh installs assimp-testmodels";
+    GltfMutator m(0x5eed'0019, "../" + canaryFolder(work_).filename().string());
+    // The quads come first in the corpus, and one input in three mutates one: the documents made
+    // to be valid, in each form a buffer takes (a file, a data URI, a GLB's BIN chunk), where
+    // half the samples are broken on purpose.
+    const std::size_t quads = quadSeeds().size();
+    // No allowed roots: nothing outside the document's folder may be read.
+    report("gltf-files",
+           runCampaign("gltf-files", fuzzIterations(1000),
+                       [&](int) {
+                           return m.mutate(
+                               corpus[m.pick(3) == 0 ? m.pick(quads) : m.pick(corpus.size())]);
+                       },
+                       work_, {}));
+}
+
+// Runs `touch` in a child process and waits for it.
+void inChild(const std::function<void()>& touch) {
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        touch();
+        ::_exit(0);
+    }
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+}
+
+// The watch is no oracle unless it sees what another process does there: open, read, write,
+// create, delete, list; and it counts nothing of its own making (it lists the folder to watch
+// each file).
+TEST_F(Fuzz, TheCanaryWatchSeesWhatAChildDoesThere) {
+    const fs::path canary = canaryFolder(work_), file = canary / "quad.bin";
+    fs::create_directories(canary);
+    std::ofstream(file, std::ios::binary) << quadBytes();
+    CanaryWatch watch(canary);
+    EXPECT_TRUE(watch.breaches().empty());
+    const auto sees = [&](const std::function<void()>& touch, const std::string& line) {
+        inChild(touch);
+        const std::vector<std::string> seen = watch.breaches();
+        EXPECT_NE(std::find(seen.begin(), seen.end(), line), seen.end())
+            << "expected: " << line << "\nseen: " << testing::PrintToString(seen);
+    };
+    const std::string where = " outside its folder";
+    sees([&] { readFile(file); }, "opened " + file.string() + where);
+    sees([&] { readFile(file); }, "read " + file.string() + where);
+    sees([&] { std::ofstream(file, std::ios::app) << "x"; }, "wrote " + file.string() + where);
+    sees([&] { std::ofstream(canary / "new.bin") << "x"; },
+         "created " + (canary / "new.bin").string() + where);
+    sees([&] { fs::remove(canary / "new.bin"); },
+         "deleted " + (canary / "new.bin").string() + where);
+    sees([&] { fs::directory_iterator{canary}; }, "opened " + canary.string() + where);
+    inChild([] {});
+    EXPECT_TRUE(watch.breaches().empty()) << "a child that touches nothing";
+}
+
+// The runner's oracle end to end: the quad validates from the work folder, and the same scene
+// named in the canary folder validates too (a file named on the command line may lie anywhere)
+// but is flagged, since reading there is what a breach does.
+TEST_F(Fuzz, TheRunnerFlagsAnInputThatReadsTheCanary) {
+    const GltfSeed quad = quadSeeds().front();
+    FuzzInput inside{{{quad.name, quad.bytes}, {"quad.bin", quadBytes()}}, "{dir}/" + quad.name};
+    inside.outside = {{"quad.bin", quadBytes()}};
+    const FuzzOutcome fine = runIsolated(inside, "blend-unsorted", work_, {});
+    EXPECT_TRUE(fine.acceptable()) << fine.describe();
+    EXPECT_EQ(fine.exitCode, 0) << fine.describe();
+    FuzzInput outside{{}, "{outside}/" + quad.name};
+    outside.outside = {{quad.name, quad.bytes}, {"quad.bin", quadBytes()}};
+    const FuzzOutcome flagged = runIsolated(outside, "blend-unsorted", work_, {});
+    EXPECT_EQ(flagged.exitCode, 0) << flagged.describe();
+    EXPECT_FALSE(flagged.acceptable());
+    const std::string seen = flagged.describe();
+    for (const std::string& file : {quad.name, std::string("quad.bin")})
+        EXPECT_NE(
+            seen.find("opened " + (canaryFolder(work_) / file).string() + " outside its folder"),
+            std::string::npos)
+            << seen;
 }
 
 // The inputs that once crashed oitref or passed silently, kept as files: each is refused.
@@ -151,7 +266,7 @@ TEST_F(Fuzz, FoundInputsStayRefused) {
         for (const fs::directory_entry& e : fs::directory_iterator(folder))
             input.files.emplace_back(e.path().filename().string(), readFile(e.path()));
         input.scene = "{dir}/" + scene.filename().string();
-        const FuzzOutcome o = runIsolated(input, "blend-unsorted", work_);
+        const FuzzOutcome o = runIsolated(input, "blend-unsorted", work_, catalogueRoots());
         EXPECT_EQ(o.exitCode, 2) << scene.filename() << ": " << o.describe();
         EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
     }

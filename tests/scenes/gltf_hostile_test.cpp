@@ -14,6 +14,7 @@
 #include <fstream>
 #include <random>
 #include <sys/stat.h>
+#include <tuple>
 
 namespace oitref {
 namespace {
@@ -180,6 +181,70 @@ TEST_F(GltfHostile, BuffersHoldWhatTheySay) {
     refused(g, "buffers[0]: no byteLength");
     g = quad("missing.bin");
     refused(g, "no such buffer");
+}
+
+// glTF 2.0 "Accessors" and "Meshes": each element within its view, computed without wrapping;
+// enough indices for the primitive's mode. The fuzzer found an offset near 2^64 read before the
+// buffer, a loop of one index asserting in Assimp, and strips of fewer than three counting
+// 2^32 - 1 faces.
+TEST_F(GltfHostile, AccessorsAndPrimitivesHoldWhatTheirModesNeed) {
+    ordered_json g = quad("quad.bin");
+    g["accessors"][0]["byteOffset"] = 18446744073709551604ull;
+    refused(g, "accessors[0]: 4 elements of 12 bytes from byte 18446744073709551604 (stride 12) "
+               "reach beyond bufferViews[0]'s 48 bytes");
+    g = quad("quad.bin");
+    g["accessors"][0]["byteOffset"] = 4;
+    refused(g, "accessors[0]: 4 elements of 12 bytes from byte 4");
+    g = quad("quad.bin");
+    g["bufferViews"][0]["byteStride"] = 16;
+    refused(g, "(stride 16) reach beyond bufferViews[0]'s 48 bytes");
+    g = quad("quad.bin");
+    g["accessors"][0]["count"] = 0;
+    refused(g, "accessors[0].count: 0 is not a whole number >= 1");
+    g = quad("quad.bin");
+    g["accessors"][0]["type"] = "VEC5";
+    refused(g, "accessors[0].type: expected SCALAR");
+    g = quad("quad.bin");
+    g["accessors"][1]["componentType"] = 5124;  // a 32-bit signed int: not glTF's
+    refused(g, "accessors[1].componentType");
+    g = quad("quad.bin");
+    g["accessors"][0]["sparse"] = {{"count", 1}};
+    refused(g, "accessors[0].sparse: sparse accessors are not read");
+    g = quad("quad.bin");
+    g["accessors"].push_back({{"componentType", 5126}, {"count", 1ull << 40}, {"type", "MAT4"}});
+    refused(g, "accessors[2]: 1099511627776 elements of zeros need more than the memory");
+    // A matrix's columns start on 4-byte boundaries: a MAT2 of bytes takes 8, not 4.
+    g = quad("quad.bin");
+    g["accessors"].push_back(
+        {{"bufferView", 1}, {"componentType", 5121}, {"count", 2}, {"type", "MAT2"}});
+    refused(g, "accessors[2]: 2 elements of 8 bytes from byte 0 (stride 8) reach beyond "
+               "bufferViews[1]'s 12 bytes");
+    // Indices for each mode: too few, or not in whole primitives, are refused; enough of them
+    // for lines load and then draw nothing.
+    for (const auto& [mode, count, outcome] : std::vector<std::tuple<int, int, std::string>>{
+             {2, 1, "1 indices cannot make primitives of mode 2"},
+             {5, 1, "1 indices cannot make primitives of mode 5"},
+             {6, 2, "2 indices cannot make primitives of mode 6"},
+             {4, 5, "5 indices cannot make primitives of mode 4"},
+             {1, 3, "3 indices cannot make primitives of mode 1"},
+             {3, 0, "accessors[1].count: 0 is not a whole number >= 1"},
+             {2, 2, "nothing to draw"},
+             {5, 3, ""},
+             {6, 3, ""}}) {
+        g = quad("quad.bin");
+        g["meshes"][0]["primitives"][0]["mode"] = mode;
+        g["accessors"][1]["count"] = count;
+        if (outcome.empty()) {
+            const std::string name = "mode" + std::to_string(mode) + ".gltf";
+            write(dir_ / name, g.dump());
+            EXPECT_EQ(loadScene((dir_ / name).string()).meshes.at(0).triangleCount(), 1u) << name;
+        } else {
+            refused(g, outcome);
+        }
+    }
+    g = quad("quad.bin");
+    g["meshes"][0]["primitives"][0]["mode"] = 9;
+    refused(g, "meshes[0].primitives[0].mode: 9 is not a mode");
 }
 
 // Every file a URI names lies inside the file's folder, links resolved, whether it exists or
