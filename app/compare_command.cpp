@@ -3,10 +3,10 @@
 // the printed report (compare_command.h).
 #include "compare_command.h"
 
+#include "exit_status.h"
 #include "image_io.h"
 #include "printf.h"
 #include "raster/image.h"
-#include "render_command.h"
 
 #include "scenes/input_file.h"
 

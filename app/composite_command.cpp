@@ -2,9 +2,9 @@
 #include "composite_command.h"
 
 #include "deep_image.h"
+#include "exit_status.h"
 #include "image_io.h"
 #include "printf.h"
-#include "render_command.h"
 
 #include "scenes/input_file.h"
 

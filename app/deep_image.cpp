@@ -2,11 +2,11 @@
 // files written and read through OpenImageIO's DeepData, and the exact composite of a deep image.
 #include "deep_image.h"
 
+#include "exit_status.h"
 #include "image_input.h"
 #include "image_io.h"
 #include "printf.h"
 #include "quiet_stderr.h"
-#include "render_command.h"
 
 #include "oit/strategy.h"
 #include "raster/mesh.h"

@@ -1,8 +1,6 @@
 // Maps what a subcommand throws to the exit status and the one line on stderr.
 #include "exit_status.h"
 
-#include "render_command.h"
-
 #include "scenes/scene.h"
 
 #include <new>

@@ -3,10 +3,10 @@
 // this file picks the channels, the conventions and the quantization step.
 #include "foreign_image.h"
 
+#include "exit_status.h"
 #include "image_input.h"
 #include "printf.h"
 #include "quiet_stderr.h"
-#include "render_command.h"
 
 #include "scenes/memory_budget.h"
 

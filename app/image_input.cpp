@@ -1,8 +1,8 @@
 // The checked opening of an image file (image_input.h).
 #include "image_input.h"
 
+#include "exit_status.h"
 #include "printf.h"
-#include "render_command.h"
 
 #include "raster/limits.h"
 #include "scenes/input_file.h"

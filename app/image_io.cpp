@@ -3,9 +3,9 @@
 #include "image_io.h"
 
 #include "bitmap_font.h"
+#include "exit_status.h"
 #include "image_input.h"
 #include "printf.h"
-#include "render_command.h"
 
 #include "scenes/input_file.h"
 

@@ -2,6 +2,7 @@
 // light heat maps, summary.json), --debug-pixel printouts and input checks (render_command.h).
 #include "render_command.h"
 
+#include "command_common.h"
 #include "deep_image.h"
 #include "image_io.h"
 #include "printf.h"
@@ -10,11 +11,8 @@
 #include "stats_json.h"
 
 #include "oit/pixel_probe.h"
-#include "oit/registry.h"
 #include "oit/renderer.h"
-#include "raster/limits.h"
 #include "reference/reference_renderer.h"
-#include "scenes/scene_loader.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -26,13 +24,6 @@ namespace oitref {
 namespace {
 
 namespace fs = std::filesystem;
-
-void applyOverrides(const RenderCommandOptions& o, Scene& scene) {
-    applyResolution(o.width, o.height, scene);
-    if (o.frames && (*o.frames < 1 || *o.frames > scene.frameCount()))
-        throw InputError(strprintf("--frames %d is outside 1..%d (the scene's frames)", *o.frames,
-                                   scene.frameCount()));
-}
 
 // The lights of each pixel's light-grid cell, counted once per cell.
 std::vector<float> lightsPerPixel(const LightGrid& grid, int width, int height) {
@@ -115,70 +106,14 @@ void warnNonFinite(const std::string& id, int frame, std::uint64_t dropped, std:
 
 }  // namespace
 
-// A scene without a camera path gives STRATEGY; one with a path gives STRATEGY.FRAME, the
-// frame number padded to the digits of the scene's frame count (at least 4), so names sort.
-std::string frameFileStem(const std::string& strategy, int frame, int sceneFrames) {
-    const std::string name = strategyFileStem(strategy);
-    if (sceneFrames == 1) return name;
-    const int digits = std::max(4, int(std::to_string(sceneFrames - 1).size()));
-    return strprintf("%s.%0*d", name.c_str(), digits, frame);
-}
-
-void checkStrategies(Renderer& renderer, const std::vector<std::string>& ids, const Scene& scene) {
-    for (const std::string& id : ids) try {
-            renderer.check(id, scene.camera.width, scene.camera.height);
-        } catch (const std::invalid_argument& e) {
-            throw InputError(id + ": " + e.what());
-        }
-}
-
-std::vector<std::string> selectStrategies(const std::string& spec) {
-    std::vector<std::string> ids;
-    if (spec == "all") {
-        for (const StrategyEntry& e : strategyRegistry()) ids.emplace_back(e.id);
-        return ids;
-    }
-    // A comma-separated list, in its order.
-    for (std::size_t start = 0;;) {
-        const std::size_t comma = spec.find(',', start);
-        const std::string id = spec.substr(start, comma - start);
-        if (!findStrategy(id))
-            throw InputError("unknown strategy '" + id + "' (see `oitref list`)");
-        if (std::find(ids.begin(), ids.end(), id) != ids.end())
-            throw InputError("strategy '" + id + "' is given twice");
-        ids.push_back(id);
-        if (comma == std::string::npos) return ids;
-        start = comma + 1;
-    }
-}
-
-void applyResolution(const std::optional<int>& width, const std::optional<int>& height,
-                     Scene& scene) {
-    const auto check = [](const char* what, int v) {
-        if (v < 1 || v > limits::kMaxViewport)
-            throw InputError(strprintf("--%s %d is outside 1..%d", what, v, limits::kMaxViewport));
-    };
-    if (width) check("width", *width);
-    if (height) check("height", *height);
-    scene.setResolution(width.value_or(scene.camera.width), height.value_or(scene.camera.height));
-}
-
 int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& err) {
-    Scene scene = loadScene(o.scene);
-    for (const std::string& w : scene.warnings) err << "oitref: warning: " << w << "\n";
-    applyOverrides(o, scene);
+    const PreparedScene prepared(
+        loadCommandScene(o.scene, err, "oitref: warning: "), o.scene,
+        {.width = o.width, .height = o.height, .count = o.frames, .allFrames = true});
+    const Scene& scene = prepared.scene;
     const std::vector<std::string> strategies =
         o.reference ? std::vector<std::string>{"reference"} : selectStrategies(o.strategy);
-    const int frames = o.frames.value_or(scene.frameCount());
-    const std::vector<Draw> draws = scene.draws();
-    // Validate every frame before anything is written, so that bad input leaves no output.
-    for (int f = 0; f < frames; ++f) {
-        try {
-            validateFrameInput(frameInput(scene, f, draws));
-        } catch (const std::invalid_argument& e) {
-            throw InputError(o.scene + ": " + e.what());
-        }
-    }
+    const int frames = prepared.end;
 
     if (o.debugPixel) {
         const auto [x, y] = *o.debugPixel;
@@ -188,11 +123,7 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
     }
 
     std::optional<StagedOutput> staged;
-    try {
-        staged.emplace(o.out);
-    } catch (const std::invalid_argument& e) {
-        throw InputError(std::string("--out: ") + e.what());
-    }
+    openStagedOutput(staged, o.out);
     StagedOutput& output = *staged;
     nlohmann::json summary = {
         {"scene", o.scene}, {"build", buildJson()}, {"renders", nlohmann::json::array()}};
@@ -214,7 +145,7 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
     if (o.debugPixel)
         for (int f = 0; f < frames; ++f) {
             const auto [x, y] = *o.debugPixel;
-            probes.push_back(probePixel(frameInput(scene, f, draws), scene.background, x, y));
+            probes.push_back(probePixel(prepared.input(f), scene.background, x, y));
             printProbe(probes.back(), x, y, f, out);
         }
     out << strprintf("%-20s %6s %10s %14s %14s\n", "strategy", "frame", "ms", "fragments",
@@ -236,13 +167,13 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
                 if (o.debugPixel) debug = glm::ivec2(o.debugPixel->first, o.debugPixel->second);
                 ReferenceOptions referenceOptions{o.threads, false, debug, o.deep};
                 referenceOptions.progress = bar.tiles();
-                ReferenceResult ref = renderReference(frameInput(scene, f, draws), scene.background,
-                                                      referenceOptions);
+                ReferenceResult ref =
+                    renderReference(prepared.input(f), scene.background, referenceOptions);
                 bar.end();
                 if (debug) printDebugCandidates(ref.debugCandidates, out);
                 if (o.deep)
                     writeDeepExr(output.path(stem + ".deep.exr"),
-                                 referenceDeepImage(ref, draws, scene.background));
+                                 referenceDeepImage(ref, prepared.draws, scene.background));
                 image = std::move(ref.image);
                 stats = referenceStatsJson(label, ref.stats);
                 warnNonFinite(id, f, ref.stats.nonFinite, err);
@@ -255,7 +186,7 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
                 RenderStats r;
                 DeepFrame deep;
                 try {
-                    r = renderer.render(frameInput(scene, f, draws), scene.background, id, image,
+                    r = renderer.render(prepared.input(f), scene.background, id, image,
                                         o.deep ? &deep : nullptr);
                     bar.end();
                 } catch (const std::invalid_argument& e) {

@@ -9,10 +9,8 @@
 #include <filesystem>
 #include <iosfwd>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <utility>
-#include <vector>
 
 namespace oitref {
 
@@ -31,28 +29,6 @@ struct RenderCommandOptions {
     StrategyOptions strategyOptions;  // A-buffer budget, growth, post-sort array, saturation
     LightGridSettings lightGrid;      // the light-culling pass
 };
-
-// Bad input found before any output is written; main() maps it to exit code 2.
-class InputError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
-
-struct Scene;
-class Renderer;
-
-// Shared by the commands: the strategy ids of `spec` ("all" or one id), --width/--height
-// applied to a loaded scene (checked against the limits), and every selected strategy's options
-// checked against the scene's resolution before the first render. All throw InputError.
-std::vector<std::string> selectStrategies(const std::string& spec);
-void applyResolution(const std::optional<int>& width, const std::optional<int>& height,
-                     Scene& scene);
-void checkStrategies(Renderer& renderer, const std::vector<std::string>& ids, const Scene& scene);
-
-// The stem of a frame's files: STRATEGY (the registry's file stem) for a scene without a camera
-// path, else STRATEGY.FRAME, the frame number padded to the digits of the scene's frame count
-// (at least 4), so that names sort.
-std::string frameFileStem(const std::string& strategy, int frame, int sceneFrames);
 
 // Returns the process exit code. Prints where the files went on `out`.
 int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostream& err);

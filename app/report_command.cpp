@@ -2,10 +2,10 @@
 // and embedded as data URIs, the page's tables, plots and viewers written as one HTML file.
 #include "report_command.h"
 
+#include "exit_status.h"
 #include "image_input.h"
 #include "image_io.h"
 #include "printf.h"
-#include "render_command.h"
 #include "report_assets.h"
 #include "sha256.h"
 #include "svg_plot.h"

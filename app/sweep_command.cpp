@@ -2,9 +2,9 @@
 // their results found and checked, and merged per scene and option set.
 #include "sweep_command.h"
 
+#include "exit_status.h"
 #include "image_io.h"
 #include "printf.h"
-#include "render_command.h"
 #include "report_command.h"
 #include "sweep_manifest.h"
 #include "validate_results.h"

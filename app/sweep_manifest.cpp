@@ -1,8 +1,8 @@
 // Reading a sweep manifest and expanding its jobs (sweep_manifest.h).
 #include "sweep_manifest.h"
 
+#include "command_common.h"
 #include "printf.h"
-#include "render_command.h"
 
 #include "raster/limits.h"
 #include "scenes/input_file.h"

@@ -2,11 +2,11 @@
 // figures, and each strategy's verdict by its tolerance class.
 #include "validate_command.h"
 
+#include "command_common.h"
 #include "deep_image.h"
 #include "image_io.h"
 #include "printf.h"
 #include "progress_bar.h"
-#include "render_command.h"
 #include "ssim.h"
 #include "staged_output.h"
 #include "stats_json.h"
@@ -18,7 +18,6 @@
 #include "raster/executor.h"
 #include "reference/reference_renderer.h"
 #include "scenes/input_file.h"
-#include "scenes/scene_loader.h"
 
 #include <algorithm>
 #include <cmath>
@@ -320,8 +319,7 @@ void printTemporalTable(const ValidateResults& results, std::ostream& out) {
 int runValidate(const ValidateCommandOptions& o, std::ostream& out, std::ostream& err) {
     if (o.tolerance && !(std::isfinite(*o.tolerance) && *o.tolerance >= 0))
         throw InputError(strprintf("--tolerance %g: expected a finite number >= 0", *o.tolerance));
-    Scene scene = loadScene(o.scene);
-    for (const std::string& w : scene.warnings) out << "warning: " << w << "\n";
+    Scene loaded = loadCommandScene(o.scene, out, "warning: ");
     // The images are read and checked before anything is rendered; the scene renders at the
     // size of the first unless --width or --height says otherwise.
     std::vector<OutsideImage> images;
@@ -335,11 +333,18 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out, std::ostream
         images.push_back(readOutsideImage(file, o.input));
         anyDeep |= images.back().deep.has_value();
     }
-    if (images.empty())
-        applyResolution(o.width, o.height, scene);
-    else
-        applyResolution(o.width.value_or(images.front().flat.width),
-                        o.height.value_or(images.front().flat.height), scene);
+    FrameRequest request{.width = o.width,
+                         .height = o.height,
+                         .first = o.firstFrame,
+                         .firstFlag = "--first-frame",
+                         .count = o.frames};
+    if (!images.empty()) {
+        request.width = o.width.value_or(images.front().flat.width);
+        request.height = o.height.value_or(images.front().flat.height);
+    }
+    const PreparedScene prepared(std::move(loaded), o.scene, request);
+    const Scene& scene = prepared.scene;
+    const std::vector<Draw>& draws = prepared.draws;
     for (const OutsideImage& outside : images)
         if (const ForeignImage& f = outside.flat;
             f.width != scene.camera.width || f.height != scene.camera.height)
@@ -348,21 +353,7 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out, std::ostream
     checkThresholds(o.imageThresholds);
     const std::vector<std::string> ids =
         o.strategy.empty() ? std::vector<std::string>{} : selectStrategies(o.strategy);
-    const std::vector<Draw> draws = scene.draws();
-    if (o.firstFrame < 0 || o.firstFrame >= scene.frameCount())
-        throw InputError(strprintf("--first-frame %d is outside 0..%d (the scene's frames)",
-                                   o.firstFrame, scene.frameCount() - 1));
-    const int available = scene.frameCount() - o.firstFrame;
-    if (o.frames && (*o.frames < 1 || *o.frames > available))
-        throw InputError(strprintf("--frames %d is outside 1..%d (the scene's frames from %d)",
-                                   *o.frames, available, o.firstFrame));
-    const int frames = o.frames.value_or(1);
-    const int first = o.firstFrame, end = first + frames;
-    for (int f = first; f < end; ++f) try {
-            validateFrameInput(frameInput(scene, f, draws));
-        } catch (const std::invalid_argument& e) {
-            throw InputError(o.scene + ": " + e.what());
-        }
+    const int first = prepared.first, end = prepared.end, frames = end - first;
     if (o.debugPixel && !anyDeep)
         throw InputError("--debug-pixel: only a deep --image has surface lists to print");
     if (o.debugPixel &&
@@ -392,13 +383,7 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out, std::ostream
             throw InputError(strprintf("%s %s: the same path as %s", flag, file->c_str(), other));
     }
     std::optional<StagedOutput> staged;
-    if (o.out) {
-        try {
-            staged.emplace(*o.out);
-        } catch (const std::invalid_argument& e) {
-            throw InputError(std::string("--out: ") + e.what());
-        }
-    }
+    if (o.out) openStagedOutput(staged, *o.out);
     OutputFiles files(staged);
 
     ValidateResults results;
@@ -442,7 +427,7 @@ int runValidate(const ValidateCommandOptions& o, std::ostream& out, std::ostream
     const int nameFrames = frames == 1 ? 1 : scene.frameCount();
     Image image;
     for (int f = first; f < end; ++f) {
-        const FrameInput input = frameInput(scene, f, draws);
+        const FrameInput input = prepared.input(f);
         Truths truths(input, scene.background, o.threads, f == first && anyDeep, bar, f, metrics);
         const ReferenceResult& reference = truths.composited();
         TruthFrame& truth = results.truth.emplace_back();

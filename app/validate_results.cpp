@@ -2,8 +2,8 @@
 // and columns that docs/results-schema.md and app/results.schema.json describe.
 #include "validate_results.h"
 
+#include "exit_status.h"
 #include "printf.h"
-#include "render_command.h"
 #include "stats_json.h"
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 // The compare tool on synthetic images with known figures.
 #include "app/compare_command.h"
+#include "app/exit_status.h"
 #include "app/image_io.h"
-#include "app/render_command.h"
 
 #include <gtest/gtest.h>
 

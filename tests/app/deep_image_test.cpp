@@ -4,9 +4,9 @@
 // comparison counts a dropped, an added and a reordered surface and nothing else; unsorted,
 // overlapping and damaged files are refused.
 #include "app/deep_image.h"
+#include "app/exit_status.h"
 #include "app/foreign_image.h"
 #include "app/image_io.h"
-#include "app/render_command.h"
 #include "oit/registry.h"
 #include "oit/renderer.h"
 #include "reference/reference_renderer.h"

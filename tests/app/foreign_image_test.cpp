@@ -5,9 +5,9 @@
 // that was written, and a value one code off is seen; channels go by name, bottom-up files
 // flip, thresholds and exclusions decide as idiff does, and bad files are refused.
 #include "app/compare_command.h"
+#include "app/exit_status.h"
 #include "app/foreign_image.h"
 #include "app/image_io.h"
-#include "app/render_command.h"
 #include "oit/renderer.h"
 #include "reference/reference_renderer.h"
 #include "scenes/scene_loader.h"
