@@ -70,12 +70,14 @@ std::string imageUri(const Results& r, const json& files, const char* role) {
     if (!r.out || !files.contains(role)) return "";
     const std::string name = files.at(role).get<std::string>();
     const std::string where = r.file.string() + ": the " + role + " image " + name;
+    const std::string key = r.file.string() + ": files." + role;
     std::string bytes;
     try {
         bytes = readInputFile(
-            resolveReference(r.file, (fs::path(*r.out) / name).string(), "image", where), "image");
+            resolveReference(r.file, (fs::path(*r.out) / name).string(), "image", key), "image");
     } catch (const SceneError& e) {
-        throw InputError(r.file.string() + ": " + e.what());
+        const std::string m = e.what();
+        throw InputError(m.rfind(key, 0) == 0 ? m : key + ": " + m);
     }
     const char* format = imageFormatOf(bytes);
     if (!format || std::string_view(format) != "png")
@@ -341,8 +343,12 @@ int runReport(const ReportCommandOptions& o, std::ostream& out) {
     std::vector<Results> all;
     for (const fs::path& file : o.results) {
         Results r{file, readResults(file), std::nullopt};
-        if (const auto at = r.doc.find("out"); at != r.doc.end() && at->is_string())
+        if (const auto at = r.doc.find("out"); at != r.doc.end() && !at->is_null()) {
+            if (!at->is_string())
+                throw InputError(file.string() + ": out: expected a folder's name or null, got " +
+                                 at->dump());
             r.out = at->get<std::string>();
+        }
         all.push_back(std::move(r));
     }
     std::string body;

@@ -127,7 +127,7 @@ StagedOutput::StagedOutput(fs::path destination) {
         lockName += part.string();
     }
     const fs::path lock = home / lockName;
-    lockFd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    lockFd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
     if (lockFd_ < 0)
         throw std::invalid_argument("cannot write in " + home.string() + ": " +
                                     std::strerror(errno));

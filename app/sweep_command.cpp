@@ -102,7 +102,8 @@ int runJob(const SweepCommandOptions& o, const SweepJob& j) {
     if (pid == 0) {
         prctl(PR_SET_PDEATHSIG, SIGKILL);
         if (getppid() != parent) _exit(127);  // the shard died before the line above
-        const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        // Not through a link planted since the folder was checked.
+        const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0644);
         if (fd >= 0) {
             dup2(fd, STDOUT_FILENO);
             dup2(fd, STDERR_FILENO);
@@ -234,6 +235,31 @@ std::string mergedCsv(const SweepCommandOptions& o, const std::vector<SweepJob>&
     return csv;
 }
 
+// A sweep's folder may come from others (copied back from a cluster, unpacked from an archive)
+// and the sweep writes into it: nothing in it may be a symbolic link, which a write would follow
+// out of the folder (a planted jobs/ID.log truncated the file it named, a job's folder linked
+// elsewhere took the job's images there), nor anything but files and folders.
+void checkSweepFolder(const SweepCommandOptions& o) {
+    std::error_code ec;
+    for (fs::recursive_directory_iterator it(o.out, ec), end; !ec && it != end; it.increment(ec)) {
+        const fs::file_status status = it->symlink_status(ec);
+        if (ec) break;
+        if (fs::is_symlink(status))
+            throw InputError(it->path().string() +
+                             ": a symbolic link in the sweep's folder: the sweep writes there "
+                             "and follows no link that a folder may hold; remove it");
+        if (!fs::is_regular_file(status) && !fs::is_directory(status))
+            throw InputError(it->path().string() + ": is " +
+                             (fs::is_fifo(status)     ? "a FIFO (named pipe)"
+                              : fs::is_socket(status) ? "a socket"
+                              : fs::is_block_file(status) || fs::is_character_file(status)
+                                  ? "a device"
+                                  : "neither a file nor a folder") +
+                             ", in the sweep's folder: only files and folders may be there");
+    }
+    if (ec) throw InputError(o.out.string() + ": cannot read the sweep's folder: " + ec.message());
+}
+
 // The manifest a sweep folder belongs to: recorded by its first shard, and every later shard
 // and the merge must have the same, so that the results of two sweeps never mix.
 void claimFolder(const SweepManifest& m, const SweepCommandOptions& o) {
@@ -281,6 +307,7 @@ int runSweep(const SweepCommandOptions& o, const ValidateArgsCheck& check, std::
     std::error_code ec;
     fs::create_directories(o.out, ec);
     if (ec) throw InputError("--out " + o.out.string() + ": " + ec.message());
+    checkSweepFolder(o);
     claimFolder(m, o);
     fs::create_directories(jobsFolder(o), ec);
     if (ec) throw InputError("--out " + o.out.string() + ": " + ec.message());
@@ -332,6 +359,7 @@ int runSweep(const SweepCommandOptions& o, const ValidateArgsCheck& check, std::
 
 int runSweepMerge(const SweepCommandOptions& o, const ValidateArgsCheck& check, std::ostream& out) {
     const SweepManifest m = readSweepManifest(o.manifest, check);
+    if (fs::is_directory(o.out)) checkSweepFolder(o);
     if (fs::exists(o.out / "manifest.json")) claimFolder(m, o);
     const std::vector<SweepJob> jobs = expandJobs(m);
     std::map<int, json> docs;

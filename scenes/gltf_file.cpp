@@ -49,6 +49,8 @@ public:
         checkBuffers();
         checkAccessors();
         checkPrimitives();
+        checkSkins();
+        checkAnimations();
         checkImages();
         checkMaterials();
         checkLights();
@@ -224,6 +226,7 @@ private:
     void checkBuffers() {
         const Json& buffers = list("buffers");
         std::vector<std::uint64_t> sizes;
+        std::uint64_t total = 0;
         for (std::size_t b = 0; b < buffers.size(); ++b) {
             const std::string key = "buffers[" + std::to_string(b) + "]";
             if (!buffers[b].is_object()) fail(key, "expected an object");
@@ -258,6 +261,15 @@ private:
             if (held < size)
                 fail(key, "byteLength " + std::to_string(size) + " is more than the " +
                               std::to_string(held) + " bytes of " + source);
+            // Over the document, each use of a file counted: forty buffers naming one file
+            // each within the budget took five times it. Assimp holds a buffer three times
+            // while it reads it (oitref's read, the stream's copy, its own).
+            total += held;
+            if (total > memoryAvailable() / 3)
+                fail(key, "the buffers up to this one hold " + std::to_string(total >> 20) +
+                              " MiB, more than a third of the " +
+                              std::to_string(memoryAvailable() >> 20) +
+                              " MiB this run may use (Assimp holds each buffer three times)");
         }
         const Json& views = list("bufferViews");
         for (std::size_t v = 0; v < views.size(); ++v) {
@@ -357,6 +369,114 @@ private:
                                   " cannot make primitives of mode " + std::to_string(mode));
             }
         }
+    }
+
+    // The accessor `v` names at `key`: its count, and whether it is of `type` with float
+    // components.
+    std::uint64_t accessorCount(const Json& v, const std::string& key, const char* type) const {
+        const Json& accessors = list("accessors");
+        const Json& a = accessors[index(v, accessors.size(), key)];
+        const Json* t = member(a, "type");
+        const Json* component = member(a, "componentType");
+        if (!t || *t != type || !component || *component != 5126)
+            fail(key, std::string("expected an accessor of ") + type + " floats");
+        return length(a, "count", "", 0, 0);
+    }
+
+    // glTF 2.0 "Skins": oitref leaves skins out, but Assimp reads them: its joints are nodes,
+    // and inverseBindMatrices holds a MAT4 for each ("MUST have at least as many elements as
+    // joints"); Assimp read past a shorter one.
+    void checkSkins() {
+        const Json& skins = list("skins");
+        const Json& nodes = list("nodes");
+        for (std::size_t i = 0; i < skins.size(); ++i) {
+            const std::string key = "skins[" + std::to_string(i) + "]";
+            const Json* joints = member(skins[i], "joints");
+            if (!joints || !joints->is_array() || joints->empty())
+                fail(key + ".joints", "expected a list of at least one node");
+            for (std::size_t j = 0; j < joints->size(); ++j)
+                index((*joints)[j], nodes.size(), key + ".joints[" + std::to_string(j) + "]");
+            if (const Json* skeleton = member(skins[i], "skeleton"))
+                index(*skeleton, nodes.size(), key + ".skeleton");
+            if (const Json* matrices = member(skins[i], "inverseBindMatrices")) {
+                const std::uint64_t n =
+                    accessorCount(*matrices, key + ".inverseBindMatrices", "MAT4");
+                if (n < joints->size())
+                    fail(key + ".inverseBindMatrices", std::to_string(n) + " matrices for " +
+                                                           std::to_string(joints->size()) +
+                                                           " joints");
+            }
+        }
+        for (std::size_t i = 0; i < nodes.size(); ++i)
+            if (const Json* skin = member(nodes[i], "skin"))
+                index(*skin, skins.size(), "nodes[" + std::to_string(i) + "].skin");
+    }
+
+    // glTF 2.0 "Animations": left out too, and read by Assimp: each channel names a sampler and
+    // a node, and a sampler's output holds a value (three for CUBICSPLINE) per input time, one
+    // per morph target for weights.
+    void checkAnimations() {
+        const Json& animations = list("animations");
+        const Json& nodes = list("nodes");
+        for (std::size_t i = 0; i < animations.size(); ++i) {
+            const std::string key = "animations[" + std::to_string(i) + "]";
+            const Json* samplers = member(animations[i], "samplers");
+            const Json* channels = member(animations[i], "channels");
+            if (!samplers || !samplers->is_array() || !channels || !channels->is_array())
+                fail(key, "expected lists of samplers and channels");
+            std::vector<std::uint64_t> keys(samplers->size()), values(samplers->size());
+            const Json& accessors = list("accessors");
+            for (std::size_t k = 0; k < samplers->size(); ++k) {
+                const std::string at = key + ".samplers[" + std::to_string(k) + "]";
+                const Json& sampler = (*samplers)[k];
+                const Json* input = member(sampler, "input");
+                const Json* output = member(sampler, "output");
+                if (!input || !output) fail(at, "expected an input and an output");
+                keys[k] = accessorCount(*input, at + ".input", "SCALAR");
+                const Json& out = accessors[index(*output, accessors.size(), at + ".output")];
+                values[k] = length(out, "count", "", 0, 0);
+                const Json* interpolation = member(sampler, "interpolation");
+                if (interpolation && *interpolation == "CUBICSPLINE") {
+                    if (values[k] % 3 != 0)
+                        fail(at + ".output", "CUBICSPLINE: a count not in threes");
+                    values[k] /= 3;
+                }
+            }
+            for (std::size_t c = 0; c < channels->size(); ++c) {
+                const std::string at = key + ".channels[" + std::to_string(c) + "]";
+                const Json* sampler = member((*channels)[c], "sampler");
+                const Json* target = member((*channels)[c], "target");
+                if (!sampler || !target) fail(at, "expected a sampler and a target");
+                const std::size_t k = index(*sampler, samplers->size(), at + ".sampler");
+                const Json* node = member(*target, "node");
+                std::uint64_t perKey = 1;
+                if (node) {
+                    const Json& n = nodes[index(*node, nodes.size(), at + ".target.node")];
+                    const Json* path = member(*target, "path");
+                    if (path && *path == "weights")
+                        perKey = std::max<std::uint64_t>(1, morphTargets(n));
+                }
+                if (keys[k] > values[k] / perKey)
+                    fail(at, "its sampler's output holds " + std::to_string(values[k]) +
+                                 " values for " + std::to_string(keys[k]) + " times of " +
+                                 std::to_string(perKey) + " each");
+            }
+        }
+    }
+
+    // The morph targets of the mesh of `node`: the most of any of its primitives.
+    std::uint64_t morphTargets(const Json& node) const {
+        const Json* mesh = member(node, "mesh");
+        const Json& meshes = list("meshes");
+        if (!mesh || !mesh->is_number_unsigned() || mesh->get<std::uint64_t>() >= meshes.size())
+            return 0;
+        const Json* primitives = member(meshes[mesh->get<std::size_t>()], "primitives");
+        std::uint64_t most = 0;
+        if (primitives && primitives->is_array())
+            for (const Json& p : *primitives)
+                if (const Json* targets = member(p, "targets"); targets && targets->is_array())
+                    most = std::max<std::uint64_t>(most, targets->size());
+        return most;
     }
 
     // The bytes of one element of `type` with components of `bytes`: a matrix's columns start
@@ -541,6 +661,11 @@ GltfFile parseGltfFile(std::string bytes, const std::string& name) {
         if (length > b.size() - at - 8)
             throw damaged("chunk " + std::to_string(chunk) + " claims " + std::to_string(length) +
                           " bytes; " + std::to_string(b.size() - at - 8) + " follow it");
+        // "The start and the end of each chunk must be aligned to a 4-byte boundary": Assimp
+        // rounds a length up to find the next chunk, and would read another BIN than this.
+        if (length % 4 != 0)
+            throw damaged("chunk " + std::to_string(chunk) + "'s length " + std::to_string(length) +
+                          " is not a multiple of 4");
         if (chunk == 0 && type != kJsonChunk) throw damaged("the first chunk is not JSON");
         if (chunk == 0) json = b.substr(at + 8, length);
         if (chunk == 1 && type == kBinChunk) d.binLength = length;

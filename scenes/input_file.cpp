@@ -11,6 +11,7 @@
 #include <map>
 #include <mutex>
 #include <utility>
+#include <vector>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -44,15 +45,62 @@ bool sameTime(const timespec& a, const timespec& b) {
     return a.tv_sec == b.tv_sec && a.tv_nsec == b.tv_nsec;
 }
 
-// `p` made absolute, its symbolic links resolved as far as it exists, and lexically normal.
-fs::path resolved(const fs::path& p) {
+// `p` resolved as the kernel resolves it when it opens the path (path_resolution(7)): made
+// absolute, then component by component, each symbolic link read and spliced in (at most 40),
+// each ".." taken on the folder reached, not on the spelling. `complete` when every component
+// resolved: the path then holds no link, and opening it opens the file `p` names. Otherwise (a
+// component missing, a file where a folder must be, a loop of links) the path is the resolved
+// part, the component at fault and the rest as given: opening it fails as opening `p` does.
+// (std::filesystem::weakly_canonical stops resolving at the first missing component and tidies
+// the rest by its spelling: "missing/../link/x" came back as ".../link/x" with the link left in,
+// and opening that followed the link out of the folder.)
+struct Resolved {
+    fs::path path;
+    bool complete = false;
+};
+
+Resolved resolvedPath(const fs::path& p) {
     std::error_code ec;
     const fs::path absolute = fs::absolute(p, ec);
-    if (ec) return p.lexically_normal();
-    fs::path r = fs::weakly_canonical(absolute, ec);
-    // A loop of links: the open that follows fails on it, naming the file as given.
-    return ec ? absolute.lexically_normal() : r;
+    if (ec) return {p, false};
+    std::vector<fs::path> pending;  // a stack: the next component last
+    for (const fs::path& c : absolute.relative_path()) pending.push_back(c);
+    std::reverse(pending.begin(), pending.end());
+    fs::path done = absolute.root_path();
+    int links = 0;
+    const auto fault = [&](const fs::path& at) {
+        fs::path rest = at;
+        for (auto it = pending.rbegin(); it != pending.rend(); ++it) rest /= *it;
+        return Resolved{rest, false};
+    };
+    while (!pending.empty()) {
+        const fs::path c = pending.back();
+        pending.pop_back();
+        if (c.empty() || c == ".") continue;  // a folder is ensured below
+        if (c == "..") {
+            done = done.parent_path();
+            continue;
+        }
+        const fs::path next = done / c;
+        struct stat st {};
+        if (::lstat(next.c_str(), &st) != 0) return fault(next);
+        if (S_ISLNK(st.st_mode)) {
+            const fs::path target = fs::read_symlink(next, ec);
+            if (ec || ++links > 40) return fault(next);
+            if (target.is_absolute()) done = target.root_path();
+            const fs::path relative = target.relative_path();
+            const std::vector<fs::path> parts(relative.begin(), relative.end());
+            pending.insert(pending.end(), parts.rbegin(), parts.rend());
+            continue;
+        }
+        // Below a file nothing resolves, not even "." or a trailing separator.
+        if (!S_ISDIR(st.st_mode) && !pending.empty()) return fault(next);
+        done = next;
+    }
+    return {done, true};
 }
+
+fs::path resolved(const fs::path& p) { return resolvedPath(p).path; }
 
 // Whether `file` is `folder` or lies below it; both resolved.
 bool inside(const fs::path& file, const fs::path& folder) {
@@ -153,11 +201,14 @@ std::string readInputFile(const fs::path& file, std::string_view what) {
 
 namespace {
 
-// Whether `target` (resolved) may be read as a file named inside a file of `base` (resolved).
-bool mayRead(const fs::path& target, const fs::path& base) {
-    if (inside(target, base)) return true;
+// Whether `target` may be read as a file named inside a file of `base` (resolved). A target
+// that does not resolve cannot be opened; it is judged by where its spelling leads from the
+// part that resolved, so that the verdict is the same whether a file outside exists or not.
+bool mayRead(const Resolved& target, const fs::path& base) {
+    const fs::path file = target.complete ? target.path : target.path.lexically_normal();
+    if (inside(file, base)) return true;
     for (const fs::path& root : allowedInputRoots())
-        if (inside(target, root)) return true;
+        if (inside(file, root)) return true;
     return false;
 }
 
@@ -174,9 +225,10 @@ bool mayRead(const fs::path& target, const fs::path& base) {
 
 fs::path containedPath(const fs::path& file, const fs::path& folder, std::string_view referencing,
                        std::string_view what) {
-    const fs::path target = resolved(file), base = resolved(folder);
+    const Resolved target = resolvedPath(file);
+    const fs::path base = resolved(folder);
     if (!mayRead(target, base)) refuseOutside(referencing, what, file.string(), base);
-    return target;
+    return target.path;
 }
 
 fs::path resolveReference(const fs::path& referencing, std::string_view name, std::string_view what,
@@ -187,10 +239,10 @@ fs::path resolveReference(const fs::path& referencing, std::string_view name, st
         throw SceneError(where + ": the " + std::string(what) + "'s name holds a NUL character");
     const fs::path folder = referencing.has_parent_path() ? referencing.parent_path() : ".";
     const fs::path given(name);
-    const fs::path target = resolved(given.is_absolute() ? given : folder / given);
+    const Resolved target = resolvedPath(given.is_absolute() ? given : folder / given);
     const fs::path base = resolved(folder);
     if (!mayRead(target, base)) refuseOutside(where, what, std::string(name), base);
-    return target;
+    return target.path;
 }
 
 bool sameFile(const fs::path& a, const fs::path& b) {

@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <limits>
+#include <string_view>
+#include <unordered_set>
 
 namespace oitref {
 
@@ -53,12 +55,22 @@ JsonReader JsonReader::at(std::string_view key) {
     return *r;
 }
 
+std::vector<std::pair<std::string, JsonReader>> JsonReader::members() {
+    expectObject();
+    allKnown_ = true;
+    std::vector<std::pair<std::string, JsonReader>> r;
+    for (const auto& [key, value] : value_->items())
+        r.emplace_back(key, JsonReader(value, path_.empty() ? key : path_ + "." + key, where_));
+    return r;
+}
+
 void JsonReader::finish() const {
     expectObject();
+    if (allKnown_) return;
+    // A set for the lookups: an object of many unknown keys is refused in linear time.
+    const std::unordered_set<std::string_view> known(known_.begin(), known_.end());
     for (const auto& [key, value] : value_->items()) {
-        bool known = false;
-        for (const std::string& k : known_) known = known || k == key;
-        if (known) continue;
+        if (known.count(key)) continue;
         std::string expected;
         for (const std::string& k : known_) expected += (expected.empty() ? "" : ", ") + k;
         JsonReader(value, path_.empty() ? key : path_ + "." + key, where_)

@@ -35,6 +35,10 @@ public:
     bool has(std::string_view key) const;
     // Rejects every member that was not asked for. Call after the last at()/find().
     void finish() const;
+    // Every member of an object whose keys the document chooses (the materials by name), in
+    // order, each known; in time linear in the members, where at() per key is quadratic (the
+    // members of an ordered_json are searched in turn).
+    std::vector<std::pair<std::string, JsonReader>> members();
 
     // Arrays.
     std::size_t size() const;
@@ -74,7 +78,8 @@ private:
     const Json* value_;
     std::string path_;
     std::string where_;
-    std::vector<std::string> known_;
+    std::vector<std::string> known_;  // in the order asked, for the message of finish()
+    bool allKnown_ = false;           // members() took every member
 };
 
 }  // namespace oitref

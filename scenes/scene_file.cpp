@@ -81,11 +81,8 @@ private:
 
     void readMaterials(JsonReader& r) {
         r.expectObject();
-        for (const auto& [name, value] : r.json().items()) {
-            JsonReader m = r.at(name);
+        for (auto& [name, m] : r.members())
             materialIndex_[name] = addMaterial(scene_, readMaterial(m, name, viewport()));
-        }
-        r.finish();
     }
 
     void readObjects(JsonReader r) {

@@ -7,6 +7,8 @@
 
 #include <charconv>
 #include <cmath>
+#include <string_view>
+#include <unordered_map>
 
 namespace oitref {
 
@@ -96,14 +98,19 @@ Json resolveParameters(const Json& defaults, const ParameterOverrides& overrides
 
 namespace {
 
-void substitute(Json& node, const Json& values, const std::string& path, std::string_view where) {
+// The parameters by name: a lookup in an ordered_json searches its members in turn, and a scene
+// of many parameters and references would be quadratic.
+using ParameterIndex = std::unordered_map<std::string_view, const Json*>;
+
+void substitute(Json& node, const ParameterIndex& values, const std::string& path,
+                std::string_view where) {
     if (node.is_string()) {
         const std::string& s = node.get_ref<const std::string&>();
         if (s.size() < 2 || s[0] != '$') return;
-        const std::string key = s.substr(1);
-        if (!values.contains(key))
+        const auto it = values.find(std::string_view(s).substr(1));
+        if (it == values.end())
             throw SceneError(std::string(where) + ": " + path + ": unknown parameter '" + s + "'");
-        node = values[key];
+        node = *it->second;
     } else if (node.is_array()) {
         for (std::size_t i = 0; i < node.size(); ++i)
             substitute(node[i], values, path + "[" + std::to_string(i) + "]", where);
@@ -116,7 +123,10 @@ void substitute(Json& node, const Json& values, const std::string& path, std::st
 }  // namespace
 
 void substituteParameters(Json& document, const Json& values, std::string_view where) {
-    substitute(document, values, "", where);
+    ParameterIndex index;
+    if (values.is_object())
+        for (const auto& [key, value] : values.items()) index.emplace(key, &value);
+    substitute(document, index, "", where);
 }
 
 }  // namespace oitref

@@ -278,6 +278,35 @@ const BadInput kContainment[] = {
                               "lies outside"),
                       "m/s.json", R"({"sweep": "s", "scenes": ["../outside/s.json"]})"),
              "outside/s.json", withObject(R"("mesh": {"generator": "quad"})")),
+    // Found by a review after the fix: a name through a component that does not resolve (a
+    // missing folder, a file, a loop) before ".." and a link out was judged by its spelling,
+    // and the open followed the link. Such a name now opens nothing, as the kernel would.
+    withLink(withFile(withFile(command("SceneMeshThroughAMissingFolder",
+                                       "render --scene {dir}/scene/s.json",
+                                       "nowhere/../dir-out/m.ply: no such mesh file"),
+                               "scene/s.json", withMesh("nowhere/../dir-out/m.ply")),
+                      "outside/m.ply", kPlyHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
+             "scene/dir-out", "{dir}/outside"),
+    withLink(withFile(withFile(command("SceneMeshThroughAFile", "render --scene {dir}/scene/s.json",
+                                       "s.json/../dir-out/m.ply: no such mesh file"),
+                               "scene/s.json", withMesh("s.json/../dir-out/m.ply")),
+                      "outside/m.ply", kPlyHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
+             "scene/dir-out", "{dir}/outside"),
+    withLink(gltf("GltfBufferThroughAMissingFolder", quadGltf("nowhere/%2e%2e/dir-out/secret.bin"),
+                  "no such buffer"),
+             "models/dir-out", "{dir}/outside"),
+    // A sweep's folder from others: a planted link would take the sweep's writes out of it.
+    withLink(withFile(command("SweepFolderWithALinkedLog", "sweep {dir}/m.json --out {dir}/sw",
+                              "0000-planes-o0-f0000-g0.log: a symbolic link in the sweep's folder"),
+                      "m.json", kSweep + "}"),
+             "sw/jobs/0000-planes-o0-f0000-g0.log", "{dir}/outside/victim"),
+    withFile(
+        withLink(withFile(command("SweepFolderWithALinkedJob", "sweep {dir}/m.json --out {dir}/sw",
+                                  "0000-planes-o0-f0000-g0: a symbolic link in the sweep's "
+                                  "folder"),
+                          "m.json", kSweep + "}"),
+                 "sw/jobs/0000-planes-o0-f0000-g0", "{dir}/outside"),
+        "outside/victim", "kept"),
     // 3. An output over its own input, however it is named.
     withFile(command("CompositeOutIsItsInput", "composite {dir}/w.deep.exr --out {dir}/w.deep.exr",
                      "--out "
@@ -404,6 +433,48 @@ const BadInput kContainment[] = {
              "deep.obj", nestedCollada(100'000)),
     gltf("GltfOfVersion1", editedQuad([](auto& g) { g["asset"]["version"] = "1.0"; }),
          "asset.version: \"1.0\": oitref reads glTF 2.0 files only"),
+    // Skins and animations are left out but read by Assimp, which read past a short
+    // inverseBindMatrices (found by the review after the fix).
+    gltf("GltfSkinShortOfMatrices", editedQuad([](auto& g) {
+             g["accessors"].push_back({{"componentType", 5126}, {"count", 1}, {"type", "MAT4"}});
+             g["skins"] = {
+                 {{"joints", {0, 0, 0, 0}}, {"inverseBindMatrices", g["accessors"].size() - 1}}};
+         }),
+         "skins[0].inverseBindMatrices: 1 matrices for 4 joints"),
+    gltf("GltfAnimationShortOfValues", editedQuad([](auto& g) {
+             g["accessors"].push_back({{"componentType", 5126}, {"count", 4}, {"type", "SCALAR"}});
+             g["accessors"].push_back({{"componentType", 5126}, {"count", 2}, {"type", "VEC3"}});
+             const std::size_t n = g["accessors"].size();
+             g["animations"] = {
+                 {{"samplers", {{{"input", n - 2}, {"output", n - 1}}}},
+                  {"channels",
+                   {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}}}}}};
+         }),
+         "its sampler's output holds 2 values for 4 times"),
+    // Buffers within the budget one by one, beyond it together (each use of a file counted).
+    [] {
+        BadInput c =
+            withFile(gltf("GltfBuffersBeyondTheBudgetTogether", editedQuad([](auto& g) {
+                              for (int i = 0; i < 2; ++i)
+                                  g["buffers"].push_back({{"uri", "big.bin"}, {"byteLength", 1}});
+                          }),
+                          "more than a third of the 1 MiB this run may use"),
+                     "models/big.bin", std::string(300'000, 'x'));
+        c.shellPrefix = "OITREF_MEMORY_MB=1 ";
+        return c;
+    }(),
+    // A scene of 200,000 materials: a lookup per name and a check of every key against every
+    // name read took 13 s for 80,000.
+    scene(
+        "SceneOf200000Materials",
+        [] {
+            std::string text = "{\"materials\": {";
+            for (int i = 0; i < 200'000; ++i)
+                text += (i ? ",\"m" : "\"m") + std::to_string(i) +
+                        "\": {\"model\": \"unlit\", \"color\": [1, 1, 1]}";
+            return text + "}, \"objects\": []}";
+        }(),
+        "no objects: the scene has nothing to draw"),
     // 9. Damaged GLB containers.
     withFile(command("GlbHeaderLengthBeyondTheFile", "export --scene {dir}/q.glb",
                      "the header gives a length of 4294967295 bytes"),
@@ -419,6 +490,19 @@ const BadInput kContainment[] = {
                      return g;
                  }(),
                  test::quadBytes())),
+    // "The start and the end of each chunk must be aligned to a 4-byte boundary".
+    withFile(command("GlbChunkNotAligned", "export --scene {dir}/q.glb",
+                     "chunk 0's length 13 is not a multiple of 4"),
+             "q.glb",
+             [] {
+                 const auto u32 = [](std::uint32_t v) {
+                     return std::string(reinterpret_cast<const char*>(&v), 4);
+                 };
+                 const std::string json = R"({"asset":{}})"
+                                          " ";
+                 return "glTF" + u32(2) + u32(std::uint32_t(12 + 8 + json.size())) +
+                        u32(std::uint32_t(json.size())) + "JSON" + json;
+             }()),
     // 11. The smaller ones.
     withFile(command("SweepWidthBeyondValidate", "sweep {dir}/m.json",
                      "\"width\" must be a whole number in 1..16384"),

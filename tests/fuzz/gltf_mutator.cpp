@@ -437,7 +437,7 @@ void GltfMutator::mutateUri(Draft& d) {
                          "urn:" + name}[pick(8)];
         break;
     case 5:  // symbolic links out of the folder
-        switch (pick(5)) {
+        switch (pick(6)) {
         case 0:  // the file itself replaced by a link out: the document unchanged
             if (seedFile) {
                 link(in, was, pick(2) == 0 ? out : "{outside}/" + was);
@@ -456,6 +456,13 @@ void GltfMutator::mutateUri(Draft& d) {
             link(in, "a.bin", "b.bin");
             link(in, "b.bin", out);
             uri = "a.bin";
+            break;
+        case 4:  // a link out behind a component that does not resolve (a missing folder, a
+                 // file, a loop): judged by its spelling, the open followed the link out
+            link(in, "dir-out", pick(2) == 0 ? outside_ : "{outside}");
+            if (pick(3) == 0) link(in, "loop", "loop");
+            uri = std::array{std::string("missing"), name, std::string("loop")}[pick(3)] +
+                  "/../dir-out/" + name;
             break;
         default:  // a link to the folder above
             link(in, "up", "..");

@@ -1,7 +1,6 @@
 // The rule for files other people made (scenes/input_file.h): a file named inside another lies,
-// its links resolved, inside the naming file's folder or an allowed root (checked against an
-// oracle of its own that walks the links component by component, on random names built to
-// escape); nothing but a regular file is opened, and none beyond the memory budget; no output
+// its links resolved, inside the naming file's folder or an allowed root (checked against the
+// kernel's own resolution, open(2) and /proc/self/fd, on random names built to escape); nothing but a regular file is opened, and none beyond the memory budget; no output
 // replaces a file read, whatever path names it.
 #include "scenes/input_file.h"
 #include "scenes/scene_error.h"
@@ -17,6 +16,7 @@
 #include <vector>
 
 #include <climits>
+#include <fcntl.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/un.h>
@@ -66,58 +66,17 @@ protected:
     fs::path root_, base_;
 };
 
-// An oracle that shares nothing with the code under test: the path resolved one component at a
-// time, as the kernel does, each symbolic link read and spliced in (up to 40); from the first
-// component that does not exist on, the rest is taken as written, ".." removing one component.
-// Empty when a loop of links never ends.
-std::optional<std::string> resolveByHand(const std::string& path) {
-    std::vector<std::string> pending, done;
-    const auto split = [](const std::string& p, std::vector<std::string>& out, bool front) {
-        std::vector<std::string> parts;
-        std::size_t at = 0;
-        while (at <= p.size()) {
-            const std::size_t slash = std::min(p.find('/', at), p.size());
-            if (slash > at) parts.push_back(p.substr(at, slash - at));
-            at = slash + 1;
-        }
-        out.insert(front ? out.begin() : out.end(), parts.begin(), parts.end());
-    };
-    split(path, pending, false);
-    std::reverse(pending.begin(), pending.end());  // a stack, next component last
-    int links = 0;
-    bool exists = true;
-    while (!pending.empty()) {
-        const std::string c = pending.back();
-        pending.pop_back();
-        if (c == ".") continue;
-        if (c == "..") {
-            if (!done.empty()) done.pop_back();
-            continue;
-        }
-        done.push_back(c);
-        if (!exists) continue;
-        std::string joined;
-        for (const std::string& d : done) joined += "/" + d;
-        struct stat st {};
-        if (::lstat(joined.c_str(), &st) != 0) {
-            exists = false;
-            continue;
-        }
-        if (!S_ISLNK(st.st_mode)) continue;
-        if (++links > 40) return std::nullopt;
-        char target[PATH_MAX];
-        const ssize_t n = ::readlink(joined.c_str(), target, sizeof target - 1);
-        if (n < 0) return std::nullopt;
-        done.pop_back();
-        const std::string t(target, std::size_t(n));
-        if (!t.empty() && t[0] == '/') done.clear();
-        std::vector<std::string> parts;
-        split(t, parts, false);
-        for (auto it = parts.rbegin(); it != parts.rend(); ++it) pending.push_back(*it);
-    }
-    std::string out;
-    for (const std::string& d : done) out += "/" + d;
-    return out.empty() ? "/" : out;
+// The oracle is the kernel: what open(2) opens for a path, read back from /proc/self/fd, or
+// nothing when the open fails. O_PATH: a FIFO does not block, a folder opens too.
+std::optional<std::string> kernelOpens(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_PATH | O_CLOEXEC);
+    if (fd < 0) return std::nullopt;
+    char target[PATH_MAX];
+    const ssize_t n =
+        ::readlink(("/proc/self/fd/" + std::to_string(fd)).c_str(), target, sizeof target - 1);
+    ::close(fd);
+    if (n < 0) return std::nullopt;
+    return std::string(target, std::size_t(n));
 }
 
 bool insideByHand(const std::string& file, const std::string& folder) {
@@ -169,39 +128,63 @@ TEST_F(InputFileTest, ARefusalSaysNothingOfWhatLiesOutside) {
     EXPECT_EQ(message("/etc/passwd"), message("/etc/no-such-file-here"));
 }
 
-TEST_F(InputFileTest, ContainmentAgreesWithAnOracleOnRandomPaths) {
+// A name that does not resolve (a component missing, a file where a folder must be, a loop of
+// links) before a way out: what the rule lets through must fail to open as the name itself does,
+// not open the file the spelling leads to. weakly_canonical tidied "nowhere/../dir-out/x" to
+// "dir-out/x" and the open followed the link out (a review of issue 31 found it).
+TEST_F(InputFileTest, NamesThatDoNotResolveOpenNothing) {
+    for (const std::string name :
+         {"nowhere/../dir-out/secret.bin", "nowhere/../link-out", "scene.json/../dir-out/secret.bin",
+          "inner/file.bin/../../link-out", "loop-a/../dir-out/secret.bin",
+          "nowhere/%2e%2e/dir-out/secret.bin", "nowhere/../../outside/secret.bin"}) {
+        try {
+            const fs::path got = resolveReference(scene(), name, "mesh file");
+            EXPECT_FALSE(kernelOpens(got.string())) << name << " opens " << got;
+            EXPECT_THROW(readInputFile(got, "mesh file"), SceneError) << name;
+        } catch (const SceneError&) {
+            // refused as outside: as good
+        }
+    }
+}
+
+// Every name, built at random from parts made to escape (links out and back, "..", loops,
+// missing folders, files used as folders), against the kernel: the path the rule gives opens the
+// file the name opens (or both fail), and that file lies inside; a name the kernel opens inside
+// the folder is never refused.
+TEST_F(InputFileTest, ContainmentAgreesWithTheKernelOnRandomPaths) {
     const std::vector<std::string> parts = {
-        "..",         ".",  "inner", "file.bin", "link-in", "dir-in",  "link-out", "dir-out",
-        "secret.bin", "up", "base",  "outside",  "loop-a",  "nowhere", "back"};
+        "..",         ".",  "inner", "file.bin", "link-in", "dir-in",  "link-out",  "dir-out",
+        "secret.bin", "up", "base",  "outside",  "loop-a",  "nowhere", "back",      "scene.json"};
     const std::string base = fs::canonical(base_).string();
     std::mt19937 rng(0x0c0a7a1);
-    int inside = 0, outside = 0, loops = 0;
-    for (int i = 0; i < 4000; ++i) {
+    int inside = 0, outside = 0, unopenable = 0;
+    for (int i = 0; i < 12000; ++i) {
         std::string name = rng() % 5 == 0 ? root_.string() + "/" : "";
         const int n = 1 + int(rng() % 6);
         for (int k = 0; k < n; ++k) name += (k ? "/" : "") + parts[rng() % parts.size()];
+        if (rng() % 8 == 0) name += "/";
         const std::string joined = name[0] == '/' ? name : base + "/" + name;
-        const std::optional<std::string> expected = resolveByHand(joined);
-        if (!expected) {  // a loop: whatever the verdict, opening it fails
-            ++loops;
-            continue;
-        }
-        const bool allowed = insideByHand(*expected, base);
+        const std::optional<std::string> truth = kernelOpens(joined);
+        const bool allowed = truth && insideByHand(*truth, base);
         try {
-            std::string got = resolveReference(scene(), name, "file").string();
-            if (got.size() > 1 && got.back() == '/') got.pop_back();  // "dir/.." is "dir/"
-            EXPECT_TRUE(allowed) << name << " resolved to " << got << ", by hand " << *expected;
-            EXPECT_EQ(got, *expected) << name;
-            ++inside;
+            const std::string got = resolveReference(scene(), name, "file").string();
+            const std::optional<std::string> opened = kernelOpens(got);
+            EXPECT_EQ(opened, truth) << name << " resolved to " << got;
+            if (opened) {
+                EXPECT_TRUE(insideByHand(*opened, base)) << name << " opens " << *opened;
+            }
+            opened ? ++inside : ++unopenable;
         } catch (const SceneError& e) {
-            EXPECT_FALSE(allowed) << name << " refused, by hand " << *expected << ": " << e.what();
+            EXPECT_FALSE(allowed) << name << " refused, but opens " << *truth << ": " << e.what();
             ++outside;
         }
     }
-    std::printf("[ measured ] containment: %d names allowed, %d refused, %d loops\n", inside,
-                outside, loops);
+    std::printf("[ measured ] containment: %d names allowed, %d refused, %d allowed that open "
+                "nothing (as the kernel)\n",
+                inside, outside, unopenable);
     EXPECT_GT(inside, 400);
     EXPECT_GT(outside, 400);
+    EXPECT_GT(unopenable, 400);
 }
 
 TEST_F(InputFileTest, AnAllowedRootWidensTheRule) {
