@@ -91,7 +91,9 @@ std::string jobScene(const std::filesystem::path& manifest, const std::string& s
         const std::filesystem::path resolved =
             resolveReference(manifest, file, "scene file", where);
         std::error_code ec;
-        if (std::filesystem::exists(resolved, ec)) return resolved.string() + spec.substr(at);
+        // A regular file, as the loader takes it: a folder "x:a=1.json" beside a link "x" out
+        // passed here and was loaded as x with parameters.
+        if (std::filesystem::is_regular_file(resolved, ec)) return resolved.string() + spec.substr(at);
     }
     if (anyFile) throw InputError(where + ": no such scene file beside the manifest");
     return spec;

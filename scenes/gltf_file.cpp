@@ -354,6 +354,7 @@ private:
                 if (mode > 6) fail(key + ".mode", std::to_string(mode) + " is not a mode (0 to 6)");
                 const Json* attributes = member(primitive, "attributes");
                 const Json* position = attributes ? member(*attributes, "POSITION") : nullptr;
+                if (position) checkAttributes(primitive, *attributes, *position, key);
                 const Json* indices = member(primitive, "indices");
                 const Json* counted = indices ? indices : position;
                 if (!counted) continue;  // Assimp refuses a primitive without positions
@@ -398,7 +399,12 @@ private:
                 index((*joints)[j], nodes.size(), key + ".joints[" + std::to_string(j) + "]");
             if (const Json* skeleton = member(skins[i], "skeleton"))
                 index(*skeleton, nodes.size(), key + ".skeleton");
-            if (const Json* matrices = member(skins[i], "inverseBindMatrices")) {
+            // Optional in glTF 2.0 (identities), but Assimp 5.2 crashes without them.
+            const Json* matrices = member(skins[i], "inverseBindMatrices");
+            if (!matrices)
+                fail(key, "no inverseBindMatrices: a skin without them is not read (Assimp 5.2 "
+                          "crashes on one)");
+            {
                 const std::uint64_t n =
                     accessorCount(*matrices, key + ".inverseBindMatrices", "MAT4");
                 if (n < joints->size())
@@ -477,6 +483,40 @@ private:
                 if (const Json* targets = member(p, "targets"); targets && targets->is_array())
                     most = std::max<std::uint64_t>(most, targets->size());
         return most;
+    }
+
+    // glTF 2.0 "Meshes": every attribute of a primitive, and of each of its morph targets, has
+    // POSITION's count ("All attribute accessors for a given primitive MUST have the same
+    // count"), and JOINTS_n and WEIGHTS_n come in pairs: Assimp 5.2 read past a shorter
+    // JOINTS_1 and freed a pointer it never had for a WEIGHTS_1 without its JOINTS_1.
+    void checkAttributes(const Json& primitive, const Json& attributes, const Json& position,
+                         const std::string& key) const {
+        const Json& accessors = list("accessors");
+        const auto count = [&](const Json& v, const std::string& at) {
+            return length(accessors[index(v, accessors.size(), at)], "count", "", 0, 0);
+        };
+        const std::uint64_t n = count(position, key + ".attributes.POSITION");
+        const auto same = [&](const Json& set, const std::string& at) {
+            if (!set.is_object()) fail(at, "expected an object of attributes");
+            for (const auto& [name, v] : set.items()) {
+                const std::string here = at + "." + name;
+                if (count(v, here) != n)
+                    fail(here, std::to_string(count(v, here)) + " elements, POSITION has " +
+                                   std::to_string(n));
+                for (const char* pair : {"JOINTS_", "WEIGHTS_"})
+                    if (name.rfind(pair, 0) == 0) {
+                        const std::string other = (pair[0] == 'J' ? "WEIGHTS_" : "JOINTS_") +
+                                                  name.substr(std::strlen(pair));
+                        if (!set.contains(other)) fail(here, "without its " + other);
+                    }
+            }
+        };
+        same(attributes, key + ".attributes");
+        if (const Json* targets = member(primitive, "targets")) {
+            if (!targets->is_array()) fail(key + ".targets", "expected a list");
+            for (std::size_t t = 0; t < targets->size(); ++t)
+                same((*targets)[t], key + ".targets[" + std::to_string(t) + "]");
+        }
     }
 
     // The bytes of one element of `type` with components of `bytes`: a matrix's columns start

@@ -45,33 +45,48 @@ bool sameTime(const timespec& a, const timespec& b) {
     return a.tv_sec == b.tv_sec && a.tv_nsec == b.tv_nsec;
 }
 
+// Whether `file` is `folder` or lies below it; both resolved.
+bool inside(const fs::path& file, const fs::path& folder) {
+    auto f = file.begin();
+    for (auto d = folder.begin(); d != folder.end(); ++d, ++f) {
+        if (d->empty() && std::next(d) == folder.end()) break;  // a trailing separator
+        if (f == file.end() || *f != *d) return false;
+    }
+    return true;
+}
+
 // `p` resolved as the kernel resolves it when it opens the path (path_resolution(7)): made
 // absolute, then component by component, each symbolic link read and spliced in (at most 40),
-// each ".." taken on the folder reached, not on the spelling. `complete` when every component
-// resolved: the path then holds no link, and opening it opens the file `p` names. Otherwise (a
-// component missing, a file where a folder must be, a loop of links) the path is the resolved
-// part, the component at fault and the rest as given: opening it fails as opening `p` does.
-// (std::filesystem::weakly_canonical stops resolving at the first missing component and tidies
-// the rest by its spelling: "missing/../link/x" came back as ".../link/x" with the link left in,
-// and opening that followed the link out of the folder.)
+// each ".." taken on the folder reached, not on the spelling. A File's path holds no link:
+// opening it opens the file `p` names. (std::filesystem::weakly_canonical stops resolving at
+// the first missing component and tidies the rest by its spelling: "missing/../link/x" came
+// back as ".../link/x" with the link left in, and opening that followed the link out.)
+//
+// With `within` given (the folders a name may reach), the walk looks at nothing outside them but
+// the folders on the way down to them: a step elsewhere is Outside at once, unlooked at, so that
+// no verdict depends on what lies outside ("../probe/../base/m.ply" told whether `probe`
+// existed).
 struct Resolved {
-    fs::path path;
-    bool complete = false;
+    enum class Kind { File, Missing, Outside } kind = Kind::Missing;
+    fs::path path;    // File: the resolved path; else where the walk stopped
+    std::string why;  // Missing: what the kernel's open would say, where not "no such file"
 };
 
-Resolved resolvedPath(const fs::path& p) {
+Resolved resolvedPath(const fs::path& p, const std::vector<fs::path>& within = {}) {
+    using Kind = Resolved::Kind;
     std::error_code ec;
     const fs::path absolute = fs::absolute(p, ec);
-    if (ec) return {p, false};
+    if (ec) return {Kind::Missing, p, "not a path"};
     std::vector<fs::path> pending;  // a stack: the next component last
     for (const fs::path& c : absolute.relative_path()) pending.push_back(c);
     std::reverse(pending.begin(), pending.end());
     fs::path done = absolute.root_path();
     int links = 0;
-    const auto fault = [&](const fs::path& at) {
-        fs::path rest = at;
-        for (auto it = pending.rbegin(); it != pending.rend(); ++it) rest /= *it;
-        return Resolved{rest, false};
+    // Inside one of `within`, or a folder on the way down to one.
+    const auto reachable = [&](const fs::path& at) {
+        return within.empty() || std::any_of(within.begin(), within.end(), [&](const fs::path& w) {
+                   return inside(at, w) || inside(w, at);
+               });
     };
     while (!pending.empty()) {
         const fs::path c = pending.back();
@@ -82,11 +97,14 @@ Resolved resolvedPath(const fs::path& p) {
             continue;
         }
         const fs::path next = done / c;
+        if (!reachable(next)) return {Kind::Outside, next, ""};
         struct stat st {};
-        if (::lstat(next.c_str(), &st) != 0) return fault(next);
+        if (::lstat(next.c_str(), &st) != 0)
+            return {Kind::Missing, next, errno == ENOENT ? "" : std::strerror(errno)};
         if (S_ISLNK(st.st_mode)) {
             const fs::path target = fs::read_symlink(next, ec);
-            if (ec || ++links > 40) return fault(next);
+            if (ec) return {Kind::Missing, next, ec.message()};
+            if (++links > 40) return {Kind::Missing, next, "too many levels of symbolic links"};
             if (target.is_absolute()) done = target.root_path();
             const fs::path relative = target.relative_path();
             const std::vector<fs::path> parts(relative.begin(), relative.end());
@@ -94,22 +112,18 @@ Resolved resolvedPath(const fs::path& p) {
             continue;
         }
         // Below a file nothing resolves, not even "." or a trailing separator.
-        if (!S_ISDIR(st.st_mode) && !pending.empty()) return fault(next);
+        if (!S_ISDIR(st.st_mode) && !pending.empty()) return {Kind::Missing, next, "not a folder"};
         done = next;
     }
-    return {done, true};
+    // Ended on a folder above the ones it may reach ("..", or a link to one).
+    if (!within.empty() && std::none_of(within.begin(), within.end(),
+                                        [&](const fs::path& w) { return inside(done, w); }))
+        return {Kind::Outside, done, ""};
+    return {Kind::File, done, ""};
 }
 
-fs::path resolved(const fs::path& p) { return resolvedPath(p).path; }
-
-// Whether `file` is `folder` or lies below it; both resolved.
-bool inside(const fs::path& file, const fs::path& folder) {
-    auto f = file.begin();
-    for (auto d = folder.begin(); d != folder.end(); ++d, ++f) {
-        if (d->empty() && std::next(d) == folder.end()) break;  // a trailing separator
-        if (f == file.end() || *f != *d) return false;
-    }
-    return true;
+fs::path resolved(const fs::path& p) {
+    return resolvedPath(p).path;
 }
 
 // What a path that is not a regular file is, for "FILE: is a FIFO, not a scene file".
@@ -201,17 +215,6 @@ std::string readInputFile(const fs::path& file, std::string_view what) {
 
 namespace {
 
-// Whether `target` may be read as a file named inside a file of `base` (resolved). A target
-// that does not resolve cannot be opened; it is judged by where its spelling leads from the
-// part that resolved, so that the verdict is the same whether a file outside exists or not.
-bool mayRead(const Resolved& target, const fs::path& base) {
-    const fs::path file = target.complete ? target.path : target.path.lexically_normal();
-    if (inside(file, base)) return true;
-    for (const fs::path& root : allowedInputRoots())
-        if (inside(file, root)) return true;
-    return false;
-}
-
 [[noreturn]] void refuseOutside(std::string_view referencing, std::string_view what,
                                 const std::string& shown, const fs::path& base) {
     throw SceneError(std::string(referencing) + ": the " + std::string(what) + " '" + shown +
@@ -221,14 +224,33 @@ bool mayRead(const Resolved& target, const fs::path& base) {
                      "docs/security.md)");
 }
 
+// The file `name` (below `base`, resolved, or absolute) names: inside `base` or an allowed root,
+// or refused. A name that does not resolve is refused too, as its open would fail: the path up
+// to the component at fault is never handed on to be opened (the kernel's open of it could
+// succeed: a chain of 41 links restarts its count of 40 at the 41st).
+fs::path containedFile(const fs::path& name, const fs::path& base, std::string_view referencing,
+                       std::string_view what, const std::string& shown) {
+    std::vector<fs::path> within = allowedInputRoots();
+    within.insert(within.begin(), base);
+    const Resolved r = resolvedPath(name, within);
+    if (r.kind == Resolved::Kind::Outside) refuseOutside(referencing, what, shown, base);
+    if (r.kind == Resolved::Kind::Missing)
+        throw SceneError(std::string(referencing) + ": the " + std::string(what) + " '" + shown +
+                         "': no such " + std::string(what) +
+                         (r.why.empty() ? "" : " (" + r.why + ")"));
+    return r.path;
+}
+
 }  // namespace
 
 fs::path containedPath(const fs::path& file, const fs::path& folder, std::string_view referencing,
                        std::string_view what) {
-    const Resolved target = resolvedPath(file);
     const fs::path base = resolved(folder);
-    if (!mayRead(target, base)) refuseOutside(referencing, what, file.string(), base);
-    return target.path;
+    // Walked from the resolved folder, so that a link in the folder's own spelling (the user's
+    // choice) is not a step outside.
+    const fs::path below = file.lexically_relative(folder);
+    const bool under = !below.empty() && *below.begin() != "..";
+    return containedFile(under ? base / below : file, base, referencing, what, file.string());
 }
 
 fs::path resolveReference(const fs::path& referencing, std::string_view name, std::string_view what,
@@ -239,10 +261,9 @@ fs::path resolveReference(const fs::path& referencing, std::string_view name, st
         throw SceneError(where + ": the " + std::string(what) + "'s name holds a NUL character");
     const fs::path folder = referencing.has_parent_path() ? referencing.parent_path() : ".";
     const fs::path given(name);
-    const Resolved target = resolvedPath(given.is_absolute() ? given : folder / given);
     const fs::path base = resolved(folder);
-    if (!mayRead(target, base)) refuseOutside(where, what, std::string(name), base);
-    return target.path;
+    return containedFile(given.is_absolute() ? given : base / given, base, where, what,
+                         std::string(name));
 }
 
 bool sameFile(const fs::path& a, const fs::path& b) {

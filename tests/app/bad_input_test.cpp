@@ -281,17 +281,22 @@ const BadInput kContainment[] = {
     // Found by a review after the fix: a name through a component that does not resolve (a
     // missing folder, a file, a loop) before ".." and a link out was judged by its spelling,
     // and the open followed the link. Such a name now opens nothing, as the kernel would.
-    withLink(withFile(withFile(command("SceneMeshThroughAMissingFolder",
-                                       "render --scene {dir}/scene/s.json",
-                                       "nowhere/../dir-out/m.ply: no such mesh file"),
-                               "scene/s.json", withMesh("nowhere/../dir-out/m.ply")),
-                      "outside/m.ply", kPlyHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
-             "scene/dir-out", "{dir}/outside"),
-    withLink(withFile(withFile(command("SceneMeshThroughAFile", "render --scene {dir}/scene/s.json",
-                                       "s.json/../dir-out/m.ply: no such mesh file"),
-                               "scene/s.json", withMesh("s.json/../dir-out/m.ply")),
-                      "outside/m.ply", kPlyHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
-             "scene/dir-out", "{dir}/outside"),
+    withLink(
+        withFile(
+            withFile(command("SceneMeshThroughAMissingFolder", "render --scene {dir}/scene/s.json",
+                             "the mesh file 'nowhere/../dir-out/m.ply': no such mesh file"),
+                     "scene/s.json", withMesh("nowhere/../dir-out/m.ply")),
+            "outside/m.ply", kPlyHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
+        "scene/dir-out", "{dir}/outside"),
+    withLink(
+        withFile(
+            withFile(
+                command(
+                    "SceneMeshThroughAFile", "render --scene {dir}/scene/s.json",
+                    "the mesh file 's.json/../dir-out/m.ply': no such mesh file (not a folder)"),
+                "scene/s.json", withMesh("s.json/../dir-out/m.ply")),
+            "outside/m.ply", kPlyHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
+        "scene/dir-out", "{dir}/outside"),
     withLink(gltf("GltfBufferThroughAMissingFolder", quadGltf("nowhere/%2e%2e/dir-out/secret.bin"),
                   "no such buffer"),
              "models/dir-out", "{dir}/outside"),
@@ -307,6 +312,19 @@ const BadInput kContainment[] = {
                           "m.json", kSweep + "}"),
                  "sw/jobs/0000-planes-o0-f0000-g0", "{dir}/outside"),
         "outside/victim", "kept"),
+    // A folder "x:a=1.json" beside a link "x" out: the manifest's check took the folder, the
+    // loader the link with parameters (found by the second review).
+    withLink(
+        withFile(
+            withFile(
+                withFile(command("SweepSceneFolderBesideALinkOut", "sweep {dir}/m/s.json",
+                                 "scene 'x:a=1.json': no such scene file beside "
+                                 "the manifest"),
+                         "m/s.json",
+                         R"({"sweep": "s", "scenes": ["x:a=1.json"], "strategies": ["opaque"]})"),
+                "m/x:a=1.json/keep", "a folder"),
+            "outside/s.json", withObject(R"("mesh": {"generator": "quad"})")),
+        "m/x", "{dir}/outside/s.json"),
     // 3. An output over its own input, however it is named.
     withFile(command("CompositeOutIsItsInput", "composite {dir}/w.deep.exr --out {dir}/w.deep.exr",
                      "--out "
@@ -451,6 +469,22 @@ const BadInput kContainment[] = {
                    {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}}}}}};
          }),
          "its sampler's output holds 2 values for 4 times"),
+    gltf("GltfSkinWithoutMatrices", editedQuad([](auto& g) {
+             g["skins"] = {{{"joints", {0}}}};
+         }),
+         "skins[0]: no inverseBindMatrices"),
+    gltf("GltfWeightsWithoutJoints", editedQuad([](auto& g) {
+             g["accessors"].push_back({{"componentType", 5126}, {"count", 4}, {"type", "VEC4"}});
+             g["meshes"][0]["primitives"][0]["attributes"]["WEIGHTS_1"] = g["accessors"].size() - 1;
+         }),
+         "attributes.WEIGHTS_1: without its JOINTS_1"),
+    gltf("GltfAttributeLongerThanItsPositions", editedQuad([](auto& g) {
+             g["accessors"].push_back(
+                 {{"componentType", 5121}, {"count", 4'194'304}, {"type", "VEC4"}});
+             g["meshes"][0]["primitives"][0]["attributes"]["JOINTS_0"] = g["accessors"].size() - 1;
+             g["meshes"][0]["primitives"][0]["attributes"]["WEIGHTS_0"] = 0;
+         }),
+         "attributes.JOINTS_0: 4194304 elements, POSITION has 4"),
     // Buffers within the budget one by one, beyond it together (each use of a file counted).
     [] {
         BadInput c =

@@ -1,7 +1,8 @@
 // The rule for files other people made (scenes/input_file.h): a file named inside another lies,
 // its links resolved, inside the naming file's folder or an allowed root (checked against the
-// kernel's own resolution, open(2) and /proc/self/fd, on random names built to escape); nothing but a regular file is opened, and none beyond the memory budget; no output
-// replaces a file read, whatever path names it.
+// kernel's own resolution, open(2) and /proc/self/fd, on random names built to escape); nothing but
+// a regular file is opened, and none beyond the memory budget; no output replaces a file read,
+// whatever path names it.
 #include "scenes/input_file.h"
 #include "scenes/scene_error.h"
 
@@ -85,16 +86,18 @@ bool insideByHand(const std::string& file, const std::string& folder) {
 
 TEST_F(InputFileTest, ReferencesStayInsideTheNamingFilesFolder) {
     const fs::path inside = fs::canonical(base_ / "inner" / "file.bin");
-    for (const char* name :
-         {"inner/file.bin", "link-in", "dir-in/file.bin", "./inner/../inner/file.bin",
-          "dir-out/back", "inner/up/base/inner/file.bin"})
+    for (const char* name : {"inner/file.bin", "link-in", "dir-in/file.bin",
+                             "./inner/../inner/file.bin", "inner/up/base/inner/file.bin"})
         EXPECT_EQ(resolveReference(scene(), name, "mesh file"), inside) << name;
     for (const std::string& name :
          {std::string("../outside/secret.bin"), std::string("link-out"),
           std::string("dir-out/secret.bin"), std::string("abs-out"),
           std::string("inner/up/outside/secret.bin"), (root_ / "outside" / "secret.bin").string(),
           std::string("/etc/passwd"), std::string("../../../../../../../../etc/passwd"),
-          std::string("inner/../../outside/secret.bin"), std::string("nowhere/../../outside/x")}) {
+          std::string("inner/../../outside/secret.bin"),
+          // Through a folder outside and back: the walk looks at nothing outside, so that no
+          // verdict tells what lies there.
+          std::string("dir-out/back"), std::string("../outside/../base/inner/file.bin")}) {
         try {
             resolveReference(scene(), name, "mesh file", "s.json: objects[0].mesh.file");
             ADD_FAILURE() << name << " was allowed";
@@ -126,24 +129,46 @@ TEST_F(InputFileTest, ARefusalSaysNothingOfWhatLiesOutside) {
     };
     EXPECT_EQ(message("../outside/secret.bin"), message("../outside/absent.bin"));
     EXPECT_EQ(message("/etc/passwd"), message("/etc/no-such-file-here"));
+    // Out and back in: whether the folder on the way exists, is a file or a link.
+    EXPECT_EQ(message("../outside/../base/inner/file.bin"),
+              message("../absent/../base/inner/file.bin"));
+    EXPECT_EQ(message("../outside/../base/inner/file.bin"),
+              message("../outside/secret.bin/../../base/inner/file.bin"));
+    EXPECT_EQ(message("../outside/../base/inner/file.bin"),
+              message("../outside/back/../../base/inner/file.bin"));
 }
 
 // A name that does not resolve (a component missing, a file where a folder must be, a loop of
-// links) before a way out: what the rule lets through must fail to open as the name itself does,
-// not open the file the spelling leads to. weakly_canonical tidied "nowhere/../dir-out/x" to
-// "dir-out/x" and the open followed the link out (a review of issue 31 found it).
-TEST_F(InputFileTest, NamesThatDoNotResolveOpenNothing) {
+// links, more than 40 links) before a way out is refused: no path it leads to is handed on to be
+// opened. weakly_canonical tidied "nowhere/../dir-out/x" to "dir-out/x" and the open followed the
+// link out; a chain of 41 links stopped the walk at the 41st, whose open restarted the kernel's
+// count and followed the chain out (reviews of issue 31 found both).
+TEST_F(InputFileTest, NamesThatDoNotResolveAreRefused) {
+    fs::create_symlink("link-out", base_ / "chain-41");
+    for (int i = 40; i >= 1; --i)
+        fs::create_symlink("chain-" + std::to_string(i + 1),
+                           base_ / ("chain-" + std::to_string(i)));
     for (const std::string name :
-         {"nowhere/../dir-out/secret.bin", "nowhere/../link-out", "scene.json/../dir-out/secret.bin",
-          "inner/file.bin/../../link-out", "loop-a/../dir-out/secret.bin",
-          "nowhere/%2e%2e/dir-out/secret.bin", "nowhere/../../outside/secret.bin"}) {
+         {"nowhere/../dir-out/secret.bin", "nowhere/../link-out",
+          "scene.json/../dir-out/secret.bin", "inner/file.bin/../../link-out",
+          "loop-a/../dir-out/secret.bin", "nowhere/%2e%2e/dir-out/secret.bin",
+          "nowhere/../../outside/secret.bin", "chain-1", "chain-1/"}) {
         try {
             const fs::path got = resolveReference(scene(), name, "mesh file");
-            EXPECT_FALSE(kernelOpens(got.string())) << name << " opens " << got;
-            EXPECT_THROW(readInputFile(got, "mesh file"), SceneError) << name;
-        } catch (const SceneError&) {
-            // refused as outside: as good
+            ADD_FAILURE() << name << " was allowed as " << got;
+        } catch (const SceneError& e) {
+            const std::string m = e.what();
+            EXPECT_TRUE(m.find("no such mesh file") != std::string::npos ||
+                        m.find("lies outside") != std::string::npos)
+                << m;
         }
+    }
+    // 40 links, the last out of the folder: resolved to the end, and refused as outside.
+    try {
+        resolveReference(scene(), "chain-3", "mesh file");
+        ADD_FAILURE() << "chain-3 was allowed";
+    } catch (const SceneError& e) {
+        EXPECT_NE(std::string(e.what()).find("lies outside"), std::string::npos) << e.what();
     }
 }
 
@@ -151,40 +176,57 @@ TEST_F(InputFileTest, NamesThatDoNotResolveOpenNothing) {
 // missing folders, files used as folders), against the kernel: the path the rule gives opens the
 // file the name opens (or both fail), and that file lies inside; a name the kernel opens inside
 // the folder is never refused.
+// Every name, built at random from parts made to escape (links out and back, "..", loops,
+// missing folders, files used as folders), against the kernel: the path the rule gives opens the
+// file the name opens, and that file lies inside; a name refused as missing opens nothing; a name
+// of parts that cannot leave the folder (no "..", no link out, not absolute) is never refused as
+// outside. (A name that goes out and comes back is refused, though the kernel opens it inside.)
 TEST_F(InputFileTest, ContainmentAgreesWithTheKernelOnRandomPaths) {
     const std::vector<std::string> parts = {
-        "..",         ".",  "inner", "file.bin", "link-in", "dir-in",  "link-out",  "dir-out",
-        "secret.bin", "up", "base",  "outside",  "loop-a",  "nowhere", "back",      "scene.json"};
+        "..",         ".",  "inner", "file.bin", "link-in", "dir-in",  "link-out", "dir-out",
+        "secret.bin", "up", "base",  "outside",  "loop-a",  "nowhere", "back",     "scene.json"};
+    const std::vector<std::string> leaving = {"..", "link-out", "dir-out", "up"};
     const std::string base = fs::canonical(base_).string();
     std::mt19937 rng(0x0c0a7a1);
-    int inside = 0, outside = 0, unopenable = 0;
+    int inside = 0, outside = 0, missing = 0, confined = 0;
     for (int i = 0; i < 12000; ++i) {
-        std::string name = rng() % 5 == 0 ? root_.string() + "/" : "";
+        const bool absolute = rng() % 5 == 0;
+        std::string name = absolute ? root_.string() + "/" : "";
+        bool leaves = absolute;
         const int n = 1 + int(rng() % 6);
-        for (int k = 0; k < n; ++k) name += (k ? "/" : "") + parts[rng() % parts.size()];
+        for (int k = 0; k < n; ++k) {
+            const std::string& part = parts[rng() % parts.size()];
+            leaves |= std::find(leaving.begin(), leaving.end(), part) != leaving.end();
+            name += (k ? "/" : "") + part;
+        }
         if (rng() % 8 == 0) name += "/";
+        confined += !leaves;
         const std::string joined = name[0] == '/' ? name : base + "/" + name;
         const std::optional<std::string> truth = kernelOpens(joined);
-        const bool allowed = truth && insideByHand(*truth, base);
         try {
             const std::string got = resolveReference(scene(), name, "file").string();
-            const std::optional<std::string> opened = kernelOpens(got);
-            EXPECT_EQ(opened, truth) << name << " resolved to " << got;
-            if (opened) {
-                EXPECT_TRUE(insideByHand(*opened, base)) << name << " opens " << *opened;
-            }
-            opened ? ++inside : ++unopenable;
+            EXPECT_EQ(kernelOpens(got), truth) << name << " resolved to " << got;
+            EXPECT_TRUE(truth && insideByHand(*truth, base)) << name << " resolved to " << got;
+            ++inside;
         } catch (const SceneError& e) {
-            EXPECT_FALSE(allowed) << name << " refused, but opens " << *truth << ": " << e.what();
-            ++outside;
+            const std::string m = e.what();
+            if (m.find("lies outside") != std::string::npos) {
+                EXPECT_TRUE(leaves) << name << " cannot leave the folder: " << m;
+                EXPECT_FALSE(truth && insideByHand(*truth, base) && !leaves) << name;
+                ++outside;
+            } else {
+                EXPECT_NE(m.find("no such file"), std::string::npos) << m;
+                EXPECT_FALSE(truth) << name << " refused as missing, but opens " << *truth;
+                ++missing;
+            }
         }
     }
-    std::printf("[ measured ] containment: %d names allowed, %d refused, %d allowed that open "
-                "nothing (as the kernel)\n",
-                inside, outside, unopenable);
+    std::printf("[ measured ] containment: %d names allowed, %d refused as outside, %d as "
+                "missing (%d of them confined by their parts)\n",
+                inside, outside, missing, confined);
     EXPECT_GT(inside, 400);
     EXPECT_GT(outside, 400);
-    EXPECT_GT(unopenable, 400);
+    EXPECT_GT(missing, 400);
 }
 
 TEST_F(InputFileTest, AnAllowedRootWidensTheRule) {
