@@ -6,8 +6,8 @@
 #include "grid_scene.h"
 
 #include "app/image_io.h"
-#include "oit/framebuffer_rows.h"
 #include "oit/renderer.h"
+#include "raster/simd_target.h"
 #include "scenes/scene_loader.h"
 
 #include <CLI/CLI.hpp>

@@ -2,6 +2,8 @@
 // take both ends of each pixel's remaining range (dual_peel.h).
 #include "dual_peel.h"
 
+#include "compositing.h"
+
 namespace oitref {
 
 namespace {

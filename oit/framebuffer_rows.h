@@ -100,14 +100,4 @@ int nearestRow(const WboitRowTargets& targets, const RowFragments& fragments,
 // revealage, colour), the colour's channels in place.
 void wboitResolveRow(const WboitRowTargets& targets, float* r, float* g, float* b, float* a, int n);
 
-// Highway's names of the targets the kernels were compiled for that this CPU runs, best first,
-// and the one in use (the pinned one, else the best).
-std::vector<std::string> simdTargets();
-std::string simdTarget();
-// Pins target `name` (one of simdTargets()) from now on, or lets Highway choose the best again
-// for "". Throws std::invalid_argument for another name, leaving the target as it was. Not to
-// be called while a frame renders: the choice is global. For the tests that compare the
-// targets' bits, and the benchmark that times one.
-void useSimdTarget(const std::string& name);
-
 }  // namespace oitref

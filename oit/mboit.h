@@ -36,8 +36,8 @@
 #pragma once
 
 #include "depth_warp.h"
-#include "framebuffer_blend.h"
 #include "moment_storage.h"
+#include "tile_targets.h"
 
 #include <array>
 #include <vector>

@@ -1,7 +1,7 @@
 // The pass bookkeeping the multi-pass strategies (peel, dual-peel) share.
 #pragma once
 
-#include "framebuffer_blend.h"
+#include "tile_targets.h"
 #include "tolerance.h"
 
 #include <cstdint>

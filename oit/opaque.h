@@ -1,7 +1,7 @@
 // `opaque`: the z-buffer alone, every fragment treated as opaque (seed 002 §4, "None").
 #pragma once
 
-#include "framebuffer_blend.h"
+#include "tile_targets.h"
 
 namespace oitref {
 

@@ -2,6 +2,8 @@
 // per layer with the two depth tests (peel.h).
 #include "peel.h"
 
+#include "compositing.h"
+
 #include "raster/row_plane.h"
 
 #include <algorithm>

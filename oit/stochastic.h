@@ -24,7 +24,7 @@
 // atomics.
 #pragma once
 
-#include "framebuffer_blend.h"
+#include "tile_targets.h"
 
 #include <vector>
 

@@ -6,7 +6,7 @@
 // tile, triangles arrive in draw order (submission order unless drawOrder() sorts).
 //
 // Dispatch costs one virtual call per tile; the per-fragment work is a template instantiated
-// for the strategy's sink (see raster/tile_rasterizer.h).
+// for the strategy's sink (the contract: raster/fragment_sink.h).
 #pragma once
 
 #include "raster/counters.h"

@@ -1,6 +1,6 @@
-// Per-tile colour, opaque depth and transparent-fragment buffers of the framebuffer-blending
-// strategies (seed 002 §2.3-2.4: the GPU framebuffer, with its depth buffer, for one tile).
-#include "framebuffer_blend.h"
+// The tile's colour, opaque depth and transparent-fragment buffers copied out to the image
+// (tile_targets.h; seed 002 §2.3-2.4: the GPU framebuffer, with its depth buffer, for one tile).
+#include "tile_targets.h"
 
 #include <algorithm>
 

@@ -9,6 +9,8 @@
 // smoke given too large a share) is what the pre-pass is for.
 #include "wboit.h"
 
+#include "compositing.h"
+
 #include <limits>
 #include <stdexcept>
 

@@ -6,7 +6,7 @@
 // with the pre-pass), constant memory per pixel, approximate.
 #pragma once
 
-#include "framebuffer_blend.h"
+#include "tile_targets.h"
 #include "wboit_weights.h"
 
 namespace oitref {

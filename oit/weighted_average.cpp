@@ -1,6 +1,8 @@
 // The accumulation pass and resolves of weighted-sum and weighted-average (weighted_average.h).
 #include "weighted_average.h"
 
+#include "compositing.h"
+
 namespace oitref {
 
 namespace {

@@ -7,7 +7,7 @@
 // Memory per pixel: 32 B of TileTargets + 16 B (the sum); the count is TileTargets'.
 #pragma once
 
-#include "framebuffer_blend.h"
+#include "tile_targets.h"
 
 namespace oitref {
 

@@ -1,5 +1,5 @@
 // Light evaluation of a row of fragments at once: the formulas of shading/lighting-inl.h over
-// Highway's vectors (lit_rows.cpp), for the rasterizer's lit rows (tile_rasterizer.h). Each
+// Highway's vectors (lit_rows.cpp), for the rasterizer's lit rows (shaded_batch.h). Each
 // fragment gets the bits evaluateLighting gives it, at every SIMD target (tested). The lights are
 // a LightSet's, all of them, where a fragment is lit as it is rasterized, or one light-grid
 // cell's (one depth slice's) for all the row's fragments, where the A-buffer lights at resolve.

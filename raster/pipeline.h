@@ -65,7 +65,7 @@ struct TileWork {
     RasterCounters counters;
     ScratchSlot* scratchSlot = nullptr;  // the worker's (raster/worker_scratch.h)
 
-    // One raster pass over the tile's triangles into `sink` (see tile_rasterizer.h).
+    // One raster pass over the tile's triangles into `sink` (its contract: fragment_sink.h).
     template <class Sink> void rasterize(Sink& sink) {
         rasterizeTile(*frame, triangles, rect, sink, counters);
     }

@@ -1,57 +1,26 @@
 // The fragment stage of one tile: walks the tile's triangles in draw order (submission order
-// unless the strategy sorts, raster/draw_order.h), evaluates the
-// fixed-point edge functions at each pixel centre, interpolates depth and (perspective-correct)
-// attributes, runs the early depth test the sink asks for, calls the material callback, and
-// hands the shaded fragment to the sink.
+// unless the strategy sorts, raster/draw_order.h), evaluates the fixed-point edge functions at
+// each pixel centre, interpolates depth and (perspective-correct) attributes, runs the early
+// depth test the sink asks for, calls the material callback, and hands the shaded fragment to the
+// sink, through the contract of fragment_sink.h.
 //
 // Dispatch happens once per triangle: std::visit picks the material's type, and the fragment
 // loop below is instantiated for that type, for the sink type, and for whether the material
 // reads interpolated attributes. No fragment pays for a virtual call.
-//
-// A Sink provides
-//   bool accepts(Opacity o);                     // false skips triangles of such materials
-//   bool test(int local, const DepthKey& key);   // early depth: false drops the fragment
-//   template <class F> bool write(int local, const DepthKey& key, const F& fragment);
-//                                                // true when the strategy kept the fragment
-// where `local` indexes the tile's pixels row by row with a stride of limits::kTileSize and
-// `fragment` is a Fragment<M> (below). A sink may also provide
-//   int writeSpan(const UniformSpan& span);      // the number of fragments kept
-// which takes, in one call, a run of neighbouring fragments of one row that passed test() and
-// whose surface is uniform (UniformSpan, below): where its loops over the run are cheaper than
-// a write() per fragment. It must give the bits and counts the write() calls would. test() may
-// depend on nothing that write() changes but pixel `local`'s state: the rasterizer tests a
-// run's fragments before it writes any of them, and a triangle's fragments over several rows
-// before it writes them (ShadedBatch, below). Or, in place of writeSpan,
-//   RowCounts writeRow(const UniformSpan& span); // the fragments that passed, and those kept
-// which takes all the covered fragments of a row of such a triangle, untested: the sink runs
-// the depth tests and the writes of the row together, in SIMD (oit/framebuffer_rows.h), with
-// the bits and counts of test() and write() per fragment, computing the depths from span.plane.
-// And a sink may provide
-//   bool culls(const SetupTriangle& t);          // true: no fragment of t would be kept here
-// the tile's hierarchical depth test, asked of the triangles it accepts, as a GPU's Hi-Z culls a
-// triangle against a tile's depth bounds before it rasterizes: a triangle it culls is skipped
-// whole, which changes no pixel, only the counts (its fragments are not generated, tested or
-// discarded). And a sink may provide
-//   bool shades(const Surface& s);               // true: write() lights a fragment of s
-// which lets the rasterizer light, a vector of fragments at a time (lit_rows.h), the fragments
-// of a lit material that write() would light one by one: it lights those that pass test(),
-// are not discarded and whose surface shades() accepts, and the Fragment's radiance() returns
-// what it computed, the bits evaluateLighting gives.
 #pragma once
 
 #include "binner.h"
 #include "counters.h"
-#include "depth_order.h"
+#include "fragment_sink.h"
 #include "limits.h"
-#include "lit_rows.h"
 #include "row_plane.h"
+#include "shaded_batch.h"
 #include "triangle_setup.h"
 
 #include "shading/material.h"
 
 #include <algorithm>
 #include <array>
-#include <concepts>
 #include <cstdint>
 #include <span>
 #include <type_traits>
@@ -79,125 +48,6 @@ struct RasterCounters {
         return *this;
     }
 };
-
-class LightGrid;
-
-// Everything the tiles of one frame read.
-struct FrameGeometry {
-    std::span<const SetupTriangle> triangles;
-    std::span<const Material> materials;
-    const LightSet* lights = nullptr;
-    glm::vec3 eye{0.0f};
-    // The light-culling pass's grid (seed 000 §4.3), when the frame has one: a strategy that
-    // shades at resolve lights each fragment with its cell's lights.
-    const LightGrid* lightGrid = nullptr;
-};
-
-// One shaded fragment as a sink sees it: inputs and surface, with light evaluation on demand,
-// so that an opaque pass rejects transparent surfaces before lighting them and a deferred
-// strategy can store the surface and light it at resolve. It refers to the rasterizer's
-// per-pixel state and is valid only during write(): a sink that keeps anything copies it.
-template <class M> struct Fragment {
-    const FragmentInput& input;
-    const Surface& surface;
-    const M& material;
-    const FrameGeometry& frame;
-    // Index of the set-up triangle in frame.triangles. Set-up triangles are in submission
-    // order, so (depth, triangle) orders samples as DepthKey does: two set-up triangles of one
-    // clipped primitive never own the same sample.
-    std::uint32_t triangle;
-    // The surface is the same at every fragment of the triangle (the material reads no fragment
-    // input): a sink that stores it may store the triangle instead.
-    bool uniformSurface;
-    // Screen-space barycentrics of vertices 1 and 2 (interpolateAttributes' l1, l2).
-    float l1, l2;
-    // The radiance, where the rasterizer lit the fragment in a row (LightingSink).
-    const glm::vec3* lit = nullptr;
-
-    bool opaque() const { return surface.alpha >= 1.0f; }
-    // The view depth also where the material reads no attributes (input.viewDepth is then not
-    // set): interpolated on demand, with the bits interpolateAttributes gives it.
-    float viewDepth() const {
-        return uniformSurface ? interpolateViewDepth(frame.triangles[triangle], l1, l2)
-                              : input.viewDepth;
-    }
-    glm::vec3 radiance() const {
-        return lit != nullptr ? *lit
-                              : evaluateLighting(material, surface, input.worldPosition,
-                                                 *frame.lights, frame.eye);
-    }
-    ShadedFragment shaded() const { return {radiance(), surface.alpha, false}; }
-};
-
-// A run of fragments of one row of a triangle whose material reads no fragment input: the same
-// surface and shaded colour at each (uniformShading), not discarded. Fragment k (lo <= k <= hi)
-// lies at tile pixel local + k, at window depth depth[k] and screen-space barycentrics l1[k],
-// l2[k], which `plane` gives too. A RowSink's writeRow gets only `plane`: depth, l1 and l2 are
-// not filled for it.
-struct UniformSpan {
-    const SetupTriangle& triangle;
-    std::uint32_t index;     // of the triangle in FrameGeometry::triangles
-    const Surface& surface;  // the material's, before lighting: for a sink that shades later
-    const ShadedFragment& shaded;
-    std::uint32_t drawIndex, primitiveIndex;
-    int local, lo, hi;
-    const float *depth, *l1, *l2;
-    RowPlane plane;
-
-    DepthKey key(int k) const { return {depth[k], drawIndex, primitiveIndex}; }
-    int size() const { return hi - lo + 1; }
-    // Stores the run's keys at their pixels of `keys`.
-    template <class Keys> void storeKeys(Keys& keys) const {
-        keys.assign(std::size_t(local + lo), std::size_t(size()), depth + lo, drawIndex,
-                    primitiveIndex);
-    }
-};
-
-template <class Sink>
-concept SpanSink = requires(Sink& sink, const UniformSpan& span) {
-    { sink.writeSpan(span) } -> std::convertible_to<int>;
-};
-
-struct RowCounts {
-    int passed, stored;
-};
-
-template <class Sink>
-concept RowSink = requires(Sink& sink, const UniformSpan& span) {
-    { sink.writeRow(span) } -> std::same_as<RowCounts>;
-};
-
-template <class Sink>
-concept LightingSink = requires(const Sink& sink, const Surface& s) {
-    { sink.shades(s) } -> std::same_as<bool>;
-};
-
-template <class Sink>
-concept CullingSink = requires(Sink& sink, const SetupTriangle& t) {
-    { sink.culls(t) } -> std::same_as<bool>;
-};
-
-// The fragment input that is the same at each fragment of t.
-inline FragmentInput triangleInput(const SetupTriangle& t, const FrameGeometry& frame) {
-    FragmentInput in;
-    in.frontFacing = t.frontFacing;
-    in.drawIndex = t.drawIndex;
-    in.primitiveIndex = t.primitiveIndex;
-    in.objectId = t.objectId;
-    in.eye = frame.eye;
-    return in;
-}
-
-// The shaded fragment of a triangle whose material reads no fragment input
-// (!readsAttributes): the same at each of its fragments, with the bits the rasterizer gives them.
-template <class M>
-ShadedFragment uniformShading(const M& material, const SetupTriangle& t,
-                              const FrameGeometry& frame) {
-    const FragmentInput in = triangleInput(t, frame);
-    const Surface s = evaluateSurface(material, in);
-    return {evaluateLighting(material, s, in.worldPosition, *frame.lights, frame.eye), s.alpha,
-            discards(material, s)};
-}
 
 namespace detail {
 
@@ -249,131 +99,6 @@ void writeRuns(Sink& sink, UniformSpan& span, int lo, int hi, std::uint64_t& pas
         stored += std::uint64_t(sink.writeSpan(span));
         k = end;  // failed its test, or lies past the row
     }
-}
-
-// What a triangle whose material reads no fragment input has in place of a ShadedBatch.
-struct NoBatch {
-    template <class... A> explicit NoBatch(const A&...) {}
-};
-
-// The fragments of a triangle whose material reads fragment inputs, a batch of up to a tile's
-// row at a time, gathered over its rows so that a thin triangle's short rows fill vectors too:
-// the depth tests as the rows come (add), then for the fragments that passed (flush) their
-// attributes (AttributeRow) and surfaces, then, where the sink lights fragments as it writes them
-// and the model is lit, their light evaluation (lightRow), each a vector of fragments at a time;
-// then the writes, in the order the fragments came. A fragment's write may follow the tests of
-// later rows: test() and write() touch only their own pixel.
-template <class M, class Sink> class ShadedBatch {
-public:
-    ShadedBatch(std::uint32_t index, const M& material, const FrameGeometry& frame, Sink& sink,
-                FragmentInput& in, const DepthKey& key)
-        : index_(index), material_(material), frame_(frame), sink_(sink), in_(in), key_(key) {}
-
-    // Tests the fragments lo ... hi of a row at tile pixels rowLocal + k (window x0 + k, y).
-    void add(int rowLocal, int x0, int y, int lo, int hi, const float* l1, const float* l2,
-             const float* depth) {
-        if (n_ + (hi - lo + 1) > limits::kTileSize) flush();
-        for (int k = lo; k <= hi; ++k) {
-            key_.depth = depth[k];
-            if (!sink_.test(rowLocal + k, key_)) continue;
-            local_[n_] = rowLocal + k;
-            x_[n_] = x0 + k;
-            y_[n_] = y;
-            depth_[n_] = depth[k];
-            l1_[n_] = l1[k];
-            l2_[n_] = l2[k];
-            ++n_;
-        }
-    }
-
-    void flush();
-
-    std::uint64_t passed = 0, discarded = 0, stored = 0;
-
-private:
-    void fill(int j) {
-        in_.pixel = {x_[j], y_[j]};
-        in_.windowDepth = depth_[j];
-        attributes_.input(j, in_);
-    }
-
-    std::uint32_t index_;
-    const M& material_;
-    const FrameGeometry& frame_;
-    Sink& sink_;
-    FragmentInput& in_;
-    DepthKey key_;
-    int n_ = 0;
-    int local_[limits::kTileSize], x_[limits::kTileSize], y_[limits::kTileSize];
-    float depth_[limits::kTileSize], l1_[limits::kTileSize], l2_[limits::kTileSize];
-    AttributeRow attributes_;
-};
-
-template <class M, class Sink> void ShadedBatch<M, Sink>::flush() {
-    const int n = n_;
-    if (n == 0) return;
-    n_ = 0;
-    passed += std::uint64_t(n);
-    attributes_.interpolate(frame_.triangles[index_], l1_, l2_, n);
-    int discardedHere = 0, storedHere = 0;
-    const auto write = [&](int j, const Surface& surface, const glm::vec3* radiance) {
-        key_.depth = depth_[j];
-        if (sink_.write(local_[j], key_,
-                        Fragment<M>{in_, surface, material_, frame_, index_, false, l1_[j], l2_[j],
-                                    radiance}))
-            ++storedHere;
-    };
-    constexpr bool kLitRows = LightingSink<Sink> && !std::is_same_v<M, UnlitMaterial>;
-    if constexpr (!kLitRows) {
-        // Nothing to light in between: each surface goes from the callback to the sink.
-        for (int j = 0; j < n; ++j) {
-            fill(j);
-            const Surface surface = evaluateSurface(material_, in_);
-            if (discards(material_, surface))
-                ++discardedHere;
-            else
-                write(j, surface, nullptr);
-        }
-    } else {
-        Surface surface[limits::kTileSize];
-        LitRow lit;
-        RadianceRow radiance;
-        int litIndex[limits::kTileSize];
-        for (int j = 0; j < n; ++j) {
-            fill(j);
-            // Field by field: a whole-struct copy of the material's result loaded it in 16-byte
-            // pieces while its fields were still in the store buffer, a failed store-to-load
-            // forward each (bench/RESULTS.md "Lit fragments in rows").
-            const Surface f = evaluateSurface(material_, in_);
-            Surface& to = surface[j];
-            to.baseColor = f.baseColor;
-            to.alpha = f.alpha;
-            to.emissive = f.emissive;
-            to.normal = f.normal;
-            to.roughness = f.roughness;
-            to.metallic = f.metallic;
-            litIndex[j] = -1;
-            if (discards(material_, to) || !sink_.shades(to)) continue;
-            litIndex[j] = lit.n;
-            lit.push(to, in_.worldPosition);
-        }
-        if (lit.n > 0) lightRow(material_, lit, *frame_.lights, frame_.eye, radiance);
-        for (int j = 0; j < n; ++j) {
-            if (discards(material_, surface[j])) {
-                ++discardedHere;
-                continue;
-            }
-            fill(j);
-            if (litIndex[j] < 0) {
-                write(j, surface[j], nullptr);
-            } else {
-                const glm::vec3 c = radiance.at(litIndex[j]);
-                write(j, surface[j], &c);
-            }
-        }
-    }
-    discarded += std::uint64_t(discardedHere);
-    stored += std::uint64_t(storedHere);
 }
 
 template <bool kAttributes, class M, class Sink>
@@ -493,7 +218,7 @@ void rasterizeTriangle(std::uint32_t index, const M& material, const FrameGeomet
 }  // namespace detail
 
 // Rasterizes the triangles `indices` of `frame` inside `rect` into `sink`.
-template <class Sink>
+template <FragmentSink Sink>
 void rasterizeTile(const FrameGeometry& frame, std::span<const std::uint32_t> indices,
                    const TileRect& rect, Sink& sink, RasterCounters& counters) {
     for (const std::uint32_t i : indices) {

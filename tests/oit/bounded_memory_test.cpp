@@ -4,10 +4,10 @@
 // the weighted resolves equal their formulas, exact for one layer; moment-based OIT is exact
 // for one layer and keeps the exact coverage.
 #include "oit/compositing.h"
-#include "oit/framebuffer_blend.h"
 #include "oit/mboit.h"
 #include "oit/registry.h"
 #include "oit/renderer.h"
+#include "oit/tile_targets.h"
 #include "tests/support/planes.h"
 
 #include <gtest/gtest.h>

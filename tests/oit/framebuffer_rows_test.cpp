@@ -9,6 +9,7 @@
 #include "oit/wboit_weights.h"
 #include "raster/depth_order.h"
 #include "raster/limits.h"
+#include "raster/simd_target.h"
 #include "raster/triangle_setup.h"
 #include "scenes/scene_loader.h"
 #include "tests/support/uniform_scenes.h"

@@ -6,10 +6,10 @@
 // scenes, where a sink that lets the rasterizer light its fragments in rows (shades()) must see
 // the radiance and inputs that one lighting each fragment on demand sees, with AttributeRow's
 // inputs against interpolateAttributes.
-#include "oit/framebuffer_rows.h"
 #include "raster/executor.h"
 #include "raster/lit_rows.h"
 #include "raster/pipeline.h"
+#include "raster/simd_target.h"
 #include "scenes/scene_loader.h"
 #include "shading/light_grid.h"
 
