@@ -4,6 +4,7 @@
 #include "composite_command.h"
 #include "exit_status.h"
 #include "export_command.h"
+#include "list_command.h"
 #include "printf.h"
 #include "progress_bar.h"
 #include "render_command.h"
@@ -26,26 +27,6 @@
 #include <unistd.h>
 
 namespace {
-
-void listAll() {
-    std::cout << "scenes:\n";
-    for (const oitref::SceneListing& s : oitref::listScenes())
-        std::cout << oitref::strprintf("  %-22s %s\n", s.name.c_str(), s.summary.c_str());
-    std::cout << "strategies:\n";
-    for (const oitref::StrategyEntry& e : oitref::strategyRegistry())
-        std::cout << oitref::strprintf("  %-22s %s [%s]\n", std::string(e.id).c_str(),
-                                       std::string(e.summary).c_str(),
-                                       std::string(e.source).c_str());
-    std::cout << "strategy options:\n";
-    for (const oitref::OptionSpec* spec : oitref::strategyOptionSpecs()) {
-        std::string readers;
-        for (const std::string_view id : oitref::strategiesReading(*spec))
-            readers += (readers.empty() ? "" : ", ") + std::string(id);
-        std::cout << oitref::strprintf("  --%-20s default %s; read by %s\n",
-                                       std::string(spec->name).c_str(),
-                                       std::string(spec->defaultValue).c_str(), readers.c_str());
-    }
-}
 
 // "x,y" with two non-negative integers, or bad input.
 std::pair<int, int> parsePixel(const std::string& text) {
@@ -406,7 +387,12 @@ int main(int argc, char** argv) {
                        "No report.html (it embeds every image of every job)");
     sweepCmd->require_subcommand(0, 1);
 
-    app.add_subcommand("list", "List built-in scenes, catalogue scene files and strategies");
+    CLI::App* listCmd =
+        app.add_subcommand("list", "List built-in scenes, catalogue scene files and strategies");
+    bool listJson = false;
+    listCmd->add_flag("--json", listJson,
+                      "One JSON document: scenes, strategies (class, options, the option that "
+                      "sizes their memory) and options (kind, default, range, readers)");
     std::vector<std::string> allowedRoots;
     for (CLI::App* cmd :
          {renderCmd, referenceCmd, validateCmd, exportCmd, reportCmd, sweepCmd, mergeCmd})
@@ -424,7 +410,7 @@ int main(int argc, char** argv) {
         [&] {
             for (const std::string& root : allowedRoots) oitref::allowInputRoot(root);
             if (app.got_subcommand("list")) {
-                listAll();
+                listJson ? oitref::printListJson(std::cout) : oitref::printList(std::cout);
                 return 0;
             }
             if (app.got_subcommand("compare")) return oitref::runCompare(compare, std::cout);

@@ -29,6 +29,16 @@ SCENES = ["planes", "planes:order=f2b", "cyclic-triangles", "intersecting", "thr
           "many-lights", "hairball"]
 
 
+def options_prose(doc):
+    """Each strategy's options in the run, as its results document records them (the registry's
+    defaults unless the run set them): "`kbuffer` kbuffer-k 8, kbuffer-overflow tail-blend"."""
+    parts = []
+    for s in doc["strategies"]:
+        if s.get("options"):
+            parts.append(f"`{s['id']}` " + ", ".join(f"{k} {v}" for k, v in s["options"].items()))
+    return "; ".join(parts)
+
+
 def cpu():
     """The machine: its processor's model name and its CPU count."""
     model = platform.processor() or "unknown CPU"
@@ -89,11 +99,8 @@ Error against memory and time, with each bounded-memory technique's size swept:
           "time (ms, one frame: compare within a table only), memory per pixel a GPU would need "
           "(Strategy::bytesPerPixel), mean SSIM of the luminance (Wang et al. 2004; 1 = the "
           "truth) and mean FLIP (Andersson et al. 2020, LDR; 0 = the truth), both on the sRGB "
-          "display values. `peel` and `dual-peel` peel every layer; "
-          "`ppll-postsort` keeps 64 fragments; the * variants stop at saturation 0.98; `kbuffer` "
-          "keeps 8 (tail-blend), `mlab` 4 layers, `mlab-bucket` 4 buckets of 2 layers, `hybrid` 4 "
-          "fragments, `adaptive` 8 nodes, `mboit` 4 power moments in float32 (overestimation "
-          "0.25), `stochastic` 16 samples.\n")
+          "display values. The strategies' options, as the results record them: "
+          f"{options_prose(docs[0])}.\n")
     for doc in docs:
         rows = rows_of(doc)
         print(f"### {doc['scene']['spec']}\n")

@@ -15,23 +15,35 @@ within one run on one machine. --from-csv redraws the SVGs from the CSV without 
 import argparse
 import colorsys
 import csv
+import json
 import math
 import os
+import subprocess
 import sys
 
 from validate_table import validate
 
 SCENES = ["deep", "hairball", "engine"]
-SWEEPS = {  # strategy -> (option, values): one validate run per value
-    "kbuffer": ("kbuffer-k", [1, 2, 4, 8, 16, 32]),
-    "mlab": ("mlab-layers", [1, 2, 4, 8, 16]),
-    "hybrid": ("hybrid-k", [1, 2, 4, 8, 16]),
-    "mlab-bucket": ("mlab-buckets", [1, 2, 4, 8]),
-    "adaptive": ("adaptive-nodes", [1, 2, 4, 8, 16]),
-    "mboit": ("mboit-moments", ["power4", "power6", "power8", "trig2", "trig3", "trig4"]),
-    "stochastic": ("stochastic-samples", [8, 16, 32]),
-    "peel": ("peel-layers", [1, 2, 4, 8, 16]),
-}
+
+
+def sweeps(oitref):
+    """strategy -> (option, values), one validate run per value: the option that sizes each
+    strategy's memory (`sized_by` in `oitref list --json`, declared in the registry beside the
+    strategy), over the powers of two in its range up to 32, or over its words."""
+    listing = json.loads(subprocess.run([oitref, "list", "--json"], check=True,
+                                        capture_output=True, text=True).stdout)
+    options = {o["name"]: o for o in listing["options"]}
+    result = {}
+    for s in listing["strategies"]:
+        if not s["sized_by"]:
+            continue
+        o = options[s["sized_by"]]
+        if o["kind"] == "choice":
+            values = o["choices"]
+        else:
+            values = [v for v in (2 ** k for k in range(6)) if max(1, o["min"]) <= v <= o["max"]]
+        result[s["id"]] = (o["name"], values)
+    return result
 
 
 def points(args):
@@ -39,7 +51,7 @@ def points(args):
     for scene in args.scenes:
         for r in validate(args.oitref, scene, args.size, args.threads, "all", []):
             result.append(dict(r, scene=scene, option=""))
-        for strategy, (option, values) in SWEEPS.items():
+        for strategy, (option, values) in sweeps(args.oitref).items():
             for v in values:
                 # `opaque` first: a run's first render pays the first touch of the frame's
                 # buffers, which the strategies of the "all" run do not.
@@ -49,6 +61,15 @@ def points(args):
                         result.append(dict(r, scene=scene, option=f"{option}={v}"))
         print(f"{scene}: {sum(p['scene'] == scene for p in result)} points", file=sys.stderr)
     return result
+
+
+def sweep_key(option):
+    """A point's place in its sweep: the number of "name=value", or 0 for a word (kept in the
+    order it was swept)."""
+    try:
+        return float(option.split("=", 1)[1])
+    except ValueError:
+        return 0.0
 
 
 def colours(n):
@@ -104,10 +125,10 @@ def write_svg(scene, pts, path):
         for i, name in enumerate(names):
             colour = palette[name]
             series = [p for p in pts if p["strategy"] == name]
-            # In the order of the parameter, so that each panel's line follows the sweep.
-            values = [str(v) for v in SWEEPS[name][1]] if name in SWEEPS else []
-            sweep = sorted((p for p in series if p["option"]),
-                           key=lambda p: values.index(p["option"].split("=")[1]))
+            # In the order of the parameter (numbers by value, words as swept), so that each
+            # panel's line follows the sweep.
+            swept = [p for p in series if p["option"]]
+            sweep = sorted(swept, key=lambda p: (sweep_key(p["option"]), swept.index(p)))
             if len(sweep) > 1:
                 line = " ".join(f"{x:.1f},{y:.1f}" for x, y in map(xy, sweep))
                 parts.append(f'<polyline points="{line}" fill="none" stroke="{colour}"/>')

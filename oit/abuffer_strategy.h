@@ -20,6 +20,7 @@
 //                       (seed 000 §6's proposal: O(1) insertion front to back)
 #pragma once
 
+#include "registry.h"
 #include "strategy.h"
 #include "tolerance.h"
 
@@ -100,7 +101,7 @@ template <ABufferVariant V> constexpr std::span<const OptionSpec* const> abuffer
 // Exact; exact within the post-sort array; bounded by (1 - t) C with early termination.
 template <ABufferVariant V> Guarantee abufferGuarantee(const StrategyOptions& options) {
     if constexpr (V.resolve == ListResolve::PostSort)
-        return {ToleranceClass::ExactWithinLayers, int(options.integer(kPostsortArrayOption))};
+        return layersGuarantee<kPostsortArrayOption>(options);
     if constexpr (V.earlyTermination)
         return {ToleranceClass::Bounded, 0, options.number(kSaturationOption)};
     return {ToleranceClass::Exact};

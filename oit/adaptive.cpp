@@ -51,10 +51,6 @@ template <bool kBuild> struct AdaptiveSink : TransparentFragmentSink<AdaptiveSin
 
 }  // namespace
 
-Guarantee adaptiveGuarantee(const StrategyOptions& options) {
-    return {ToleranceClass::ExactWithinLayers, int(options.integer(kAdaptiveNodesOption))};
-}
-
 void AdaptiveStrategy::renderTile(TileWork& work, Image& out) const {
     TileTargets& targets = TileTargets::cleared(work, settings_.background);
     Targets& at = work.scratch<Targets>();

@@ -19,7 +19,7 @@
 // additive blending. Here a tile runs on one thread in draw order: deterministic.
 #pragma once
 
-#include "framebuffer_blend.h"
+#include "tile_targets.h"
 #include "tolerance.h"
 
 #include <vector>
@@ -34,9 +34,6 @@ inline constexpr OptionSpec kAdaptiveNodesOption{
     1,
     32};
 inline constexpr const OptionSpec* kAdaptiveOptions[] = {&kAdaptiveNodesOption};
-
-// Exact within N layers.
-Guarantee adaptiveGuarantee(const StrategyOptions& options);
 
 class AdaptiveStrategy : public TileTargetsStrategy {
 public:

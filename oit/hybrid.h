@@ -26,8 +26,6 @@ inline constexpr OptionSpec kHybridKOption{
     32};
 inline constexpr const OptionSpec* kHybridOptions[] = {&kHybridKOption};
 
-// Exact within K layers.
-Guarantee hybridGuarantee(const StrategyOptions& options);
 std::unique_ptr<Strategy> makeHybrid(const StrategyOptions& options);
 
 }  // namespace oitref

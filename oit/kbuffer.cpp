@@ -2,6 +2,8 @@
 // and its front-to-back resolve (kbuffer.h), which MLAB and hybrid transparency share.
 #include "kbuffer.h"
 
+#include "compositing.h"
+
 #include <algorithm>
 #include <string>
 
@@ -52,10 +54,6 @@ template <KBufferOverflow P> struct KBufferSink : TransparentFragmentSink<KBuffe
 };
 
 }  // namespace
-
-Guarantee kbufferGuarantee(const StrategyOptions& options) {
-    return {ToleranceClass::ExactWithinLayers, int(options.integer(kKBufferKOption))};
-}
 
 std::unique_ptr<Strategy> makeKBuffer(const StrategyOptions& options) {
     const std::string policy = options.choice(kKBufferOverflowOption);

@@ -22,7 +22,7 @@
 // a tile runs on one thread, so fragments arrive in draw order and the result is deterministic.
 #pragma once
 
-#include "framebuffer_blend.h"
+#include "tile_targets.h"
 #include "tolerance.h"
 
 #include "raster/counters.h"
@@ -62,9 +62,6 @@ inline constexpr OptionSpec kKBufferOverflowOption{
     0,
     kKBufferOverflowNames};
 inline constexpr const OptionSpec* kKBufferOptions[] = {&kKBufferKOption, &kKBufferOverflowOption};
-
-// Exact within K layers, whatever the policy.
-Guarantee kbufferGuarantee(const StrategyOptions& options);
 
 // The kbuffer strategy of these options.
 std::unique_ptr<Strategy> makeKBuffer(const StrategyOptions& options);

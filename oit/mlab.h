@@ -29,8 +29,6 @@ inline constexpr OptionSpec kMlabLayersOption{
     32};
 inline constexpr const OptionSpec* kMlabOptions[] = {&kMlabLayersOption};
 
-// Exact within N layers.
-Guarantee mlabGuarantee(const StrategyOptions& options);
 std::unique_ptr<Strategy> makeMlab(const StrategyOptions& options);
 
 }  // namespace oitref

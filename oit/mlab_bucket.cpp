@@ -2,6 +2,8 @@
 // (mlab_bucket.h).
 #include "mlab_bucket.h"
 
+#include "compositing.h"
+
 #include <algorithm>
 
 namespace oitref {
@@ -36,10 +38,6 @@ struct BucketSink : TransparentFragmentSink<BucketSink> {
 };
 
 }  // namespace
-
-Guarantee mlabBucketGuarantee(const StrategyOptions& options) {
-    return {ToleranceClass::ExactWithinLayers, int(options.integer(kMlabBucketLayersOption))};
-}
 
 void MlabBucketStrategy::beginFrame(const FrameSettings& settings) {
     TileTargetsStrategy::beginFrame(settings);

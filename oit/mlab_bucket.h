@@ -45,9 +45,6 @@ inline constexpr OptionSpec kMlabBucketLayersOption{
 inline constexpr const OptionSpec* kMlabBucketOptions[] = {&kMlabBucketsOption,
                                                            &kMlabBucketLayersOption};
 
-// Exact within N layers (a bucket's).
-Guarantee mlabBucketGuarantee(const StrategyOptions& options);
-
 // What a bucketed MLAB frame counts, per tile.
 struct MlabBucketCounters {
     std::uint64_t merged = 0;  // fragments merged on overflow

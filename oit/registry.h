@@ -20,14 +20,23 @@ struct StrategyEntry {
     std::string_view source;   // the seed section or paper it follows
     // What it guarantees with these options (its tolerance rule, declared beside it).
     Guarantee (*guarantee)(const StrategyOptions&);
-    bool ignoresAlpha;  // its exact answer is the all-opaque reference (the `opaque` strategy)
+    bool ignoresAlpha = false;  // its exact answer is the all-opaque reference (`opaque`)
     std::unique_ptr<Strategy> (*create)(const StrategyOptions&);
     std::span<const OptionSpec* const> options = {};  // the options it reads
+    // The option that sizes its per-pixel memory (layers, nodes, samples), one of `options`: what
+    // bench/tradeoff.py sweeps, from `oitref list --json`.
+    const OptionSpec* sizedBy = nullptr;
 };
 
 // The guarantee of a strategy whose class no option changes.
 template <ToleranceClass C> Guarantee fixedGuarantee(const StrategyOptions&) {
     return {C};
+}
+
+// Exact within the K layers that option `kLayers` sets (the k-buffer family, the post-sort
+// array): one rule, where each strategy wrote its own.
+template <const OptionSpec& kLayers> Guarantee layersGuarantee(const StrategyOptions& options) {
+    return {ToleranceClass::ExactWithinLayers, int(options.integer(kLayers))};
 }
 
 std::span<const StrategyEntry> strategyRegistry();

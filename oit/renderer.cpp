@@ -14,6 +14,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 
 namespace oitref {
@@ -73,14 +74,13 @@ RenderStats Renderer::render(const FrameInput& input, const glm::vec4& backgroun
         stats.lightGrid = cullLights(input);
         frame_.geometry.lightGrid = &lightGrid_;
     }
-    const bool contended = options_.mode == ExecutionMode::Contended;
-    const int contendedThreads =
-        options_.contendedThreads > 0 ? options_.contendedThreads : std::max(options_.threads, 1);
-    const auto [nearest, farthest] = viewDistanceRange(frame_.geometry.triangles);
-    strategy.beginFrame({input.view.width, input.view.height, background,
-                         contended ? contendedThreads : options_.threads, options_.mode,
-                         projectionDepth(glm::dmat4(input.view.clipFromView)), nearest, farthest,
-                         deep});
+    FrameSettings settings = frameSettings(input.view.width, input.view.height);
+    settings.background = background;
+    settings.projection = projectionDepth(glm::dmat4(input.view.clipFromView));
+    std::tie(settings.nearestDistance, settings.farthestDistance) =
+        viewDistanceRange(frame_.geometry.triangles);
+    settings.deep = deep;
+    strategy.beginFrame(settings);
     {
         // Reported apart: a new image's first touch costs page faults that no stage owns.
         const auto t0 = std::chrono::steady_clock::now();
@@ -96,9 +96,9 @@ RenderStats Renderer::render(const FrameInput& input, const glm::vec4& backgroun
     TileProgress* const progress = options_.progress;
     for (;;) {
         if (progress) progress->plan(std::uint64_t(frame_.bins.grid.tileCount()));
-        if (contended)
+        if (settings.mode == ExecutionMode::Contended)
             stats.raster = runTilesContended(
-                frame_, contendedThreads, contendedScratch_,
+                frame_, settings.threads, contendedScratch_,
                 [&](TileWork& work) { strategy.insertTile(work); },
                 [&](TileWork& work) {
                     strategy.resolveTile(work, image);
@@ -176,12 +176,18 @@ void Renderer::check(std::string_view strategyId, int width, int height) {
     const Strategy& s = strategy(strategyId);
     if (options_.mode == ExecutionMode::Contended && !s.supportsContended())
         throw std::invalid_argument(kNoContendedMode);
+    s.checkSettings(frameSettings(width, height));
+}
+
+FrameSettings Renderer::frameSettings(int width, int height) const {
     FrameSettings settings;
     settings.width = width;
     settings.height = height;
-    settings.threads = options_.threads;
     settings.mode = options_.mode;
-    s.checkSettings(settings);
+    settings.threads = options_.mode != ExecutionMode::Contended ? options_.threads
+                       : options_.contendedThreads > 0        ? options_.contendedThreads
+                                                              : std::max(options_.threads, 1);
+    return settings;
 }
 
 RenderStats Renderer::render(const FrameInput& input, const glm::vec4& background,

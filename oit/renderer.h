@@ -104,6 +104,9 @@ public:
     const LightGrid& lightGrid() const { return lightGrid_; }
 
 private:
+    // The settings of a width x height frame that check() and render() share: the size, the
+    // mode, and the threads the tiles run with (the contended mode's own count in that mode).
+    FrameSettings frameSettings(int width, int height) const;
     LightGridStats cullLights(const FrameInput& input);
     Strategy& strategy(std::string_view id);  // created on first use, then kept
 

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -50,6 +51,43 @@ TEST_F(Cli, ListShowsScenesAndStrategies) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     for (const char* name : {"planes", "blend-unsorted", "opaque", "additive", "multiplicative"})
         EXPECT_NE(r.out.find(name), std::string::npos) << name;
+}
+
+// The JSON listing is the registry: every strategy in its order with its class under the
+// default options, its options and the one that sizes its memory (one of them); every option
+// with its default and the strategies that read it.
+TEST_F(Cli, ListJsonIsTheRegistry) {
+    const CommandResult r = run("list --json");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const nlohmann::json doc = nlohmann::json::parse(r.out);
+    const std::span<const StrategyEntry> registry = strategyRegistry();
+    ASSERT_EQ(doc.at("strategies").size(), registry.size());
+    for (std::size_t i = 0; i < registry.size(); ++i) {
+        const StrategyEntry& e = registry[i];
+        const nlohmann::json& s = doc["strategies"][i];
+        EXPECT_EQ(s.at("id"), e.id);
+        EXPECT_EQ(s.at("class"), guaranteeName(guaranteeOf(e, StrategyOptions{}))) << e.id;
+        EXPECT_EQ(s.at("ignores_alpha"), e.ignoresAlpha) << e.id;
+        ASSERT_EQ(s.at("options").size(), e.options.size()) << e.id;
+        for (std::size_t k = 0; k < e.options.size(); ++k)
+            EXPECT_EQ(s["options"][k], e.options[k]->name) << e.id;
+        if (e.sizedBy) {
+            EXPECT_EQ(s.at("sized_by"), e.sizedBy->name) << e.id;
+            EXPECT_NE(std::find(e.options.begin(), e.options.end(), e.sizedBy), e.options.end())
+                << e.id << " is sized by an option it does not read";
+        } else {
+            EXPECT_TRUE(s.at("sized_by").is_null()) << e.id;
+        }
+    }
+    const std::span<const OptionSpec* const> specs = strategyOptionSpecs();
+    ASSERT_EQ(doc.at("options").size(), specs.size());
+    for (std::size_t k = 0; k < specs.size(); ++k) {
+        const nlohmann::json& o = doc["options"][k];
+        EXPECT_EQ(o.at("name"), specs[k]->name);
+        EXPECT_EQ(o.at("default"), specs[k]->defaultValue);
+        EXPECT_EQ(o.at("read_by").size(), strategiesReading(*specs[k]).size());
+    }
+    EXPECT_FALSE(doc.at("scenes").empty());
 }
 
 TEST_F(Cli, RenderWritesImagesStatsAndSummary) {
