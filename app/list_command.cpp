@@ -31,7 +31,7 @@ void printList(std::ostream& out) {
 }
 
 void printListJson(std::ostream& out) {
-    using nlohmann::json;
+    using json = nlohmann::ordered_json;  // in the order of this function and the registry
     json scenes = json::array(), strategies = json::array(), options = json::array();
     for (const SceneListing& s : listScenes())
         scenes.push_back({{"name", s.name}, {"summary", s.summary}});
