@@ -26,7 +26,7 @@ Scene loadCommandScene(const std::string& spec, std::ostream& warnings, std::str
 // The resolution and the frames a command asks of a scene, as its options name them.
 struct FrameRequest {
     std::optional<int> width, height;  // --width, --height over the scene's resolution
-    int first = 0;                     // the first frame
+    int first = 0;                     // the first frame, checked when firstFlag names it
     const char* firstFlag = nullptr;   // the option naming it (--frame, --first-frame), if any
     std::optional<int> count;          // --frames
     bool allFrames = false;            // without --frames: every frame from the first, not one

@@ -11,7 +11,8 @@ void printList(std::ostream& out);
 
 // JSON: {"scenes": [{"name", "summary"}], "strategies": [{"id", "summary", "source",
 // "class" (with the default options), "ignores_alpha", "options", "sized_by"}], "options":
-// [{"name", "help", "kind", "default", "min", "max", "choices", "read_by"}]}.
+// [{"name", "help", "kind", "default", "read_by", then "min" and "max" for numbers or
+// "choices" for words}]}.
 void printListJson(std::ostream& out);
 
 }  // namespace oitref

@@ -113,7 +113,7 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
     const Scene& scene = prepared.scene;
     const std::vector<std::string> strategies =
         o.reference ? std::vector<std::string>{"reference"} : selectStrategies(o.strategy);
-    const int frames = prepared.end;
+    const int first = prepared.first, frames = prepared.end;  // render takes frames from 0
 
     if (o.debugPixel) {
         const auto [x, y] = *o.debugPixel;
@@ -143,7 +143,7 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
     Image image;  // reused: every render overwrites all of it
     std::vector<PixelProbe> probes;
     if (o.debugPixel)
-        for (int f = 0; f < frames; ++f) {
+        for (int f = first; f < frames; ++f) {
             const auto [x, y] = *o.debugPixel;
             probes.push_back(probePixel(prepared.input(f), scene.background, x, y));
             printProbe(probes.back(), x, y, f, out);
@@ -152,7 +152,7 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
                      "stored");
     int done = 0;
     for (const std::string& id : strategies) {
-        for (int f = 0; f < frames; ++f) {
+        for (int f = first; f < frames; ++f) {
             bar.begin(strprintf("%s frame %d", id.c_str(), f));
             const RenderLabel label{o.scene, f, scene.frameCount()};
             const std::string stem = frameFileStem(id, f, scene.frameCount());

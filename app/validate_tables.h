@@ -1,5 +1,6 @@
-// What `oitref validate` prints: a strategy's row of the main table and what its tolerance class
-// has to say, SSIM's column, the verdict by class, and the temporal-stability table.
+// What `oitref validate` prints: the scene's line and the table's head, a strategy's row of the
+// main table and what its tolerance class has to say, SSIM's column, the verdict by class, and
+// the temporal-stability table.
 #pragma once
 
 #include "perceptual.h"

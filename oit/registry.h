@@ -23,8 +23,9 @@ struct StrategyEntry {
     bool ignoresAlpha = false;  // its exact answer is the all-opaque reference (`opaque`)
     std::unique_ptr<Strategy> (*create)(const StrategyOptions&);
     std::span<const OptionSpec* const> options = {};  // the options it reads
-    // The option that sizes its per-pixel memory (layers, nodes, samples), one of `options`: what
-    // bench/tradeoff.py sweeps, from `oitref list --json`.
+    // The option that sizes what it keeps per pixel (layers, nodes, moments, samples) or, for
+    // peeling, its passes: one of `options`, what bench/tradeoff.py sweeps (from `oitref list
+    // --json`). None: the strategy is in the sweep only with its defaults.
     const OptionSpec* sizedBy = nullptr;
 };
 

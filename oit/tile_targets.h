@@ -1,9 +1,10 @@
-// The tile's framebuffer that ten strategies render into, as a GPU renders into its colour and
-// depth targets: one tile's colour, opaque depth and transparent-fragment count (TileTargets),
-// the opaque pass with depth test and write that each of them runs first, the transparent pass
-// of those that take each transparent fragment in front of the opaque surface
-// (TransparentFragmentSink), and their frame settings and memory accounting
-// (TileTargetsStrategy). The blending strategies built on them are framebuffer_blend.h.
+// The tile's framebuffer that most strategies (every one but the A-buffer family, the peeling
+// passes' own targets aside) render into, as a GPU renders into its colour and depth targets: one
+// tile's colour, opaque depth and transparent-fragment count (TileTargets), the opaque pass with
+// depth test and write that each of them runs first, the transparent pass of those that take each
+// transparent fragment in front of the opaque surface (TransparentFragmentSink), and their frame
+// settings and memory accounting (TileTargetsStrategy). The blending strategies built on them are
+// framebuffer_blend.h.
 #pragma once
 
 #include "framebuffer_rows.h"
@@ -11,9 +12,9 @@
 
 #include "raster/color_array.h"
 #include "raster/depth_order.h"
+#include "raster/fragment_sink.h"
 #include "raster/limits.h"
 
-#include <algorithm>
 #include <array>
 
 namespace oitref {

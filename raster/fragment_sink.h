@@ -5,9 +5,9 @@
 // part is a virtual call, each is resolved when the traversal is instantiated for the sink.
 //
 // `local` indexes the tile's pixels row by row with a stride of limits::kTileSize. test() may
-// depend on nothing that write() changes but pixel `local`'s state: the rasterizer tests a run's
-// fragments before it writes any of them, and a triangle's fragments over several rows before it
-// writes them (shaded_batch.h).
+// depend on nothing that write() changes but pixel `local`'s state: the rasterizer tests a row's
+// fragments before it writes any run of them, and a triangle's fragments over several rows before
+// it writes them (shaded_batch.h).
 #pragma once
 
 #include "depth_order.h"
@@ -99,7 +99,8 @@ struct UniformSpan {
 //   accepts(o): false skips the triangles of materials of that opacity whole;
 //   test(local, key): the early depth test, false drops the fragment;
 //   write(local, key, fragment): a template over Fragment<M>, true when the strategy kept the
-//   fragment (blended, written or stored); the counters count it as stored.
+//   fragment (blended, written or stored); the counters count it as stored. The concept tries it
+//   with one material's Fragment only: a write() that takes no other fails where it is used.
 template <class Sink>
 concept FragmentSink = requires(Sink& sink, Opacity o, int local, const DepthKey& key,
                                 const Fragment<UnlitMaterial>& fragment) {
@@ -121,7 +122,8 @@ struct RowCounts {
     int passed, stored;
 };
 
-// Optional, in place of writeSpan: all the covered fragments of a row of a uniform triangle,
+// Optional, in place of writeSpan (a sink with both gets writeRow): all the covered fragments of
+// a row of a uniform triangle,
 // untested. The sink runs the depth tests and the writes of the row together, in SIMD
 // (oit/framebuffer_rows.h), with the bits and counts of test() and write() per fragment,
 // computing the depths from span.plane.

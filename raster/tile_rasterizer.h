@@ -2,7 +2,7 @@
 // unless the strategy sorts, raster/draw_order.h), evaluates the fixed-point edge functions at
 // each pixel centre, interpolates depth and (perspective-correct) attributes, runs the early
 // depth test the sink asks for, calls the material callback, and hands the shaded fragment to the
-// sink, through the contract of fragment_sink.h.
+// sink, through the contract of fragment_sink.h; with the counters it keeps (RasterCounters).
 //
 // Dispatch happens once per triangle: std::visit picks the material's type, and the fragment
 // loop below is instantiated for that type, for the sink type, and for whether the material

@@ -79,7 +79,8 @@ float depthOf(const RowFragments& f, int k) {
     return f.plane.depth(f.plane.l1(f.lo + k), f.plane.l2(f.lo + k));
 }
 
-// The scalar path's operations on pixel i (framebuffer_blend.h's per-fragment write()).
+// The scalar path's operations on pixel i (the sinks' per-fragment write(): framebuffer_blend.h,
+// tile_targets.h).
 void oracle(RowOp op, Row& row, int i, const RowFragments& f, int k) {
     const DepthKey key{depthOf(f, k), f.drawIndex, f.primitiveIndex};
     if (!precedesWithoutBranches(key, {row.keyDepth[i], row.keyDraw[i], row.keyPrimitive[i]}))

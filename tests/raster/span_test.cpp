@@ -1,4 +1,4 @@
-// The run interface of the tile rasterizer (SpanSink, tile_rasterizer.h): a sink that takes
+// The run interface of the tile rasterizer (SpanSink, raster/fragment_sink.h): a sink that takes
 // runs of uniform fragments with writeSpan must see exactly the fragments, keys, barycentrics
 // and counts that write() sees fragment by fragment, also where depth tests break rows into
 // several runs and where triangles reach far into the guard band (edge values near 2^49, which
