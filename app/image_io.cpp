@@ -5,6 +5,7 @@
 #include "bitmap_font.h"
 #include "exit_status.h"
 #include "image_input.h"
+#include "output_channels.h"
 #include "printf.h"
 
 #include "scenes/input_file.h"
@@ -225,21 +226,20 @@ Image readExr(const fs::path& file) {
     if (!in.input().read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, pixels.data()))
         throw std::runtime_error("cannot read " + file.string() + ": " + in.input().geterror());
     Image image(spec.width, spec.height);
-    const auto channel = [&](const char* name) {
+    const auto channel = [&](std::string_view name) {
         for (int c = 0; c < n; ++c)
             if (spec.channelnames[c] == name) return c;
         return -1;
     };
-    // The names of output_channels.h's table.
-    const int r = channel("R"), g = channel("G"), b = channel("B"), a = channel("A");
-    const int z = channel("Z"), t = channel("transparentCount");
-    if (r < 0 || g < 0 || b < 0 || a < 0)
+    if (channel("R") < 0 || channel("G") < 0 || channel("B") < 0 || channel("A") < 0)
         throw std::runtime_error(file.string() + " has no RGBA channels");
-    for (std::size_t i = 0; i < image.color.size(); ++i) {
-        const float* p = &pixels[i * n];
-        image.color[i] = {p[r], p[g], p[b], p[a]};
-        if (z >= 0) image.depth[i] = p[z];
-        if (t >= 0) image.transparentCount[i] = static_cast<std::uint32_t>(p[t]);
+    // The image's channels of output_channels.h's table, by name; an AOV the file lacks keeps
+    // the new image's value (depth 1, no transparent fragment).
+    for (const OutputChannel& c : outputChannels()) {
+        const int k = c.store ? channel(c.name) : -1;
+        if (k < 0) continue;
+        for (std::size_t i = 0; i < image.color.size(); ++i)
+            c.store(image, i, pixels[i * std::size_t(n) + std::size_t(k)]);
     }
     return image;
 }

@@ -1,8 +1,8 @@
 // The one table of what a frame's output holds per pixel (its channels, or AOVs): the EXR
-// channel name, what it means, when a frame has it and where its value comes from. writeExr
-// writes the channels of the table a frame has, readExr reads them back by the same names, and
-// `--debug-pixel` prints them at the pixel; adding an AOV is one row in output_channels.cpp
-// (and, if new, its source in FrameChannels).
+// channel name, what it means, when a frame has it, where its value comes from and, for the
+// image's own, where it goes back. writeExr writes the channels of the table a frame has, readExr
+// reads the image's back through `store`, and `--debug-pixel` prints them at the pixel; adding an
+// AOV is one row in output_channels.cpp (and, if new, its source in FrameChannels).
 #pragma once
 
 #include "raster/image.h"
@@ -29,6 +29,9 @@ struct OutputChannel {
     std::string_view meaning;  // one line (docs/reference.md "Output channels")
     bool (*present)(const FrameChannels&);
     float (*value)(const FrameChannels&, std::size_t pixel);
+    // The channels an Image holds: the value read from a file into the image's pixel (readExr).
+    // Null for what the reference or the light grid add beside the image.
+    void (*store)(Image&, std::size_t pixel, float) = nullptr;
 };
 
 // R, G, B, A first (premultiplied linear), then the AOVs.

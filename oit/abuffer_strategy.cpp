@@ -96,9 +96,6 @@ public:
             }
     }
 
-    bool supportsContended() const override { return true; }
-    bool usesLightGrid() const override { return true; }
-    bool capturesDeep() const override { return true; }
     void insertTile(TileWork& work) const override {
         insert<true>(work, work.rect, work.triangles);
     }

@@ -44,7 +44,7 @@ template <bool kBuild> struct AdaptiveSink : TransparentFragmentSink<AdaptiveSin
             float vis = 1.0f;  // the transmittance of the last node in front of the fragment
             for (int k = 0; k < n && precedes(v[k].key, key); ++k) vis = v[k].transmittance;
             at.sum[std::size_t(i)] += c * vis;
-            ++this->targets.transparentCount[i];
+            this->targets.composited(i);
         }
     }
 };

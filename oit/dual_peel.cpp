@@ -28,8 +28,8 @@ struct RangeSink {
 // its far end over the back buffer; those strictly inside give the next range.
 struct DualPassSink {
     DualPeelTargets& dual;
-    decltype(TileTargets::transparentCount)& peeledCount;
-    bool peelBack;  // false on the last pass of an odd layer limit: K layers, not K + 1
+    TileTargets& targets;  // its per-fragment AOVs (TileTargets::composited)
+    bool peelBack;         // false on the last pass of an odd layer limit: K layers, not K + 1
 
     bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
     bool test(int i, const DepthKey& key) const {
@@ -39,11 +39,11 @@ struct DualPassSink {
         if (f.opaque()) return false;
         if (key == dual.lo[i]) {
             dual.front[i] = compositing::under(dual.front[i], f.shaded().premultiplied());
-            ++peeledCount[i];
+            targets.composited(i);
         } else if (key == dual.hi[i]) {
             if (!peelBack) return false;
             dual.back[i] = compositing::over(f.shaded().premultiplied(), dual.back[i]);
-            ++peeledCount[i];
+            targets.composited(i);
         } else {
             if (precedes(key, dual.nextLo[i])) dual.nextLo[i] = key;
             if (precedes(dual.nextHi[i], key)) dual.nextHi[i] = key;
@@ -82,7 +82,7 @@ void DualDepthPeelingStrategy::renderTile(TileWork& work, Image& out) const {
     const int peelPasses = (layers_ + 1) / 2;
     while (advanceRange(dual) && (layers_ == 0 || passes - 1 < peelPasses)) {
         const bool last = layers_ > 0 && passes == peelPasses;
-        DualPassSink sink{dual, targets.transparentCount, !(last && layers_ % 2 == 1)};
+        DualPassSink sink{dual, targets, !(last && layers_ % 2 == 1)};
         work.rasterize(sink);
         ++passes;
     }

@@ -26,7 +26,7 @@ template <class Blend, bool kDepthWrite = false> struct BlendPassSink {
     template <class F> bool write(int i, const DepthKey& key, const F& f) {
         if (f.opaque()) return false;
         targets.color.set(i, Blend::apply(targets.color.get(i), f.shaded()));
-        ++targets.transparentCount[i];
+        targets.composited(i);
         if constexpr (kDepthWrite) targets.opaque[i] = key;
         return true;
     }
@@ -45,13 +45,14 @@ template <class Blend, bool kDepthWrite = false> struct BlendPassSink {
     }
 };
 
-// A strategy made of the opaque pass and one blend pass with operator Blend, the triangles
-// drawn in `kOrder`, transparent ones writing depth when kDepthWrite. The stored depth AOV is
-// then that of the nearest transparent surface drawn, as the GPU's depth buffer would hold.
-template <class Blend, DrawOrder kOrder = DrawOrder::Submission, bool kDepthWrite = false>
+// A strategy made of the opaque pass and one blend pass with operator Blend, transparent
+// fragments writing depth when kDepthWrite. The stored depth AOV is then that of the nearest
+// transparent surface drawn, as the GPU's depth buffer would hold. The order the triangles
+// arrive in is the registry row's (StrategyEntry::drawOrder), as a GPU blends in the order the
+// application submits.
+template <class Blend, bool kDepthWrite = false>
 class FramebufferBlendStrategy : public TileTargetsStrategy {
 public:
-    DrawOrder drawOrder() const override { return kOrder; }
     void renderTile(TileWork& work, Image& out) const override {
         TileTargets& targets = TileTargets::cleared(work, settings_.background);
         OpaquePassSink<false> opaque{targets};

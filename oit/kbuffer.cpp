@@ -22,7 +22,7 @@ template <KBufferOverflow P> struct KBufferSink : TransparentFragmentSink<KBuffe
 
     void add(int i, const DepthKey& key, const glm::vec4& color) {
         TileTargets& tile = this->targets;
-        ++tile.transparentCount[i];
+        tile.composited(i);
         Entry* e = &kb.entries[std::size_t(i) * std::size_t(k + 1)];
         int n = kb.count[i];
         int j = n;

@@ -39,7 +39,7 @@ template <Storage S> struct GenerateSink : TransparentFragmentSink<GenerateSink<
     const moments::Bound& bound;
 
     void add(int i, const DepthKey& key, const glm::vec4& c) {
-        ++this->targets.transparentCount[i];
+        this->targets.composited(i);
         if (c.a < kMinAlpha) return;
         const float absorbance = std::min(-std::log1p(-c.a), kMaxAbsorbance);
         float values[moments::kMaxReals];

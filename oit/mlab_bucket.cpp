@@ -20,7 +20,7 @@ struct BucketSink : TransparentFragmentSink<BucketSink> {
     std::uint64_t merged = 0;
 
     void add(int i, const DepthKey& key, const glm::vec4& color) {
-        ++targets.transparentCount[i];
+        targets.composited(i);
         const std::size_t bucket =
             std::size_t(i) * std::size_t(buckets) + std::size_t(strategy.bucketOf(key.depth));
         Entry* e = &kb.entries[bucket * std::size_t(layers + 1)];

@@ -109,7 +109,7 @@ void DepthPeelingStrategy::renderTile(TileWork& work, Image& out) const {
             peel.front[i] = compositing::under(peel.front[i], layerColor(peel, i));
             peel.peeled[i] = peel.nearest[i];
             peeledMin = std::min(peeledMin, peel.nearest.depths()[i]);
-            ++targets.transparentCount[i];
+            targets.composited(i);
             found = true;
         }
     }

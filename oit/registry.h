@@ -1,9 +1,12 @@
-// The one table of strategies: id -> factory, guarantee and options, with the line `oitref list`
-// prints. Adding a strategy adds its file pair and one row in registry.cpp (oit/README.md
+// The one table of strategies: each row is every fact about one strategy (its id, the line
+// `oitref list` prints, its source, guarantee, factory, options, and what it asks of the
+// renderer). Adding a strategy adds its file pair and one row in registry.cpp (oit/README.md
 // "Adding a strategy").
 #pragma once
 
 #include "strategy.h"
+
+#include "raster/draw_order.h"
 #include "tolerance.h"
 
 #include <memory>
@@ -27,6 +30,18 @@ struct StrategyEntry {
     // peeling, its passes: one of `options`, what bench/tradeoff.py sweeps (from `oitref list
     // --json`). None: the strategy is in the sweep only with its defaults.
     const OptionSpec* sizedBy = nullptr;
+
+    // What it asks of the renderer:
+    // the order the application draws its triangles in (the sorting strategies sort on the
+    // "CPU" before drawing; raster/draw_order.h);
+    DrawOrder drawOrder = DrawOrder::Submission;
+    // whether it runs in ExecutionMode::Contended (Strategy::insertTile and resolveTile);
+    bool contended = false;
+    // whether it lights at resolve from the frame's light grid (FrameGeometry::lightGrid): the
+    // renderer builds the grid only for such strategies;
+    bool lightGrid = false;
+    // whether it records each pixel's surfaces into FrameSettings::deep (`render --deep`).
+    bool deep = false;
 };
 
 // The guarantee of a strategy whose class no option changes.

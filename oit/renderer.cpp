@@ -54,23 +54,25 @@ Renderer::Renderer(const RenderOptions& options)
 Renderer::~Renderer() = default;
 
 RenderStats Renderer::render(const FrameInput& input, const glm::vec4& background,
-                             Strategy& strategy, Image& image, DeepFrame* deep) {
+                             std::string_view strategyId, Image& image, DeepFrame* deep) {
     const auto start = std::chrono::steady_clock::now();
+    const auto [entry, strategy] = lookUp(strategyId);
     RenderStats stats;
+    stats.strategy = std::string(strategyId);
     stats.width = input.view.width;
     stats.height = input.view.height;
     stats.threads = options_.threads;
 
-    if (options_.mode == ExecutionMode::Contended && !strategy.supportsContended())
+    if (options_.mode == ExecutionMode::Contended && !entry.contended)
         throw std::invalid_argument(kNoContendedMode);
-    if (deep && !strategy.capturesDeep()) throw std::invalid_argument(kNoDeep);
+    if (deep && !entry.deep) throw std::invalid_argument(kNoDeep);
     if (deep) {
         deep->pixels.assign(std::size_t(input.view.width) * std::size_t(input.view.height), {});
     }
-    prepareFrame(input, *executor_, stats.timings, frame_, strategy.drawOrder());
+    prepareFrame(input, *executor_, stats.timings, frame_, entry.drawOrder);
     stats.geometry = frame_.counters;
     frame_.geometry.lightGrid = nullptr;
-    if (options_.lightGrid.culling != LightCulling::None && strategy.usesLightGrid()) {
+    if (options_.lightGrid.culling != LightCulling::None && entry.lightGrid) {
         stats.lightGrid = cullLights(input);
         frame_.geometry.lightGrid = &lightGrid_;
     }
@@ -163,20 +165,20 @@ LightGridStats Renderer::cullLights(const FrameInput& input) {
     return s;
 }
 
-Strategy& Renderer::strategy(std::string_view id) {
+std::pair<const StrategyEntry&, Strategy&> Renderer::lookUp(std::string_view id) {
     const StrategyEntry* entry = findStrategy(id);
     if (!entry) throw std::invalid_argument("unknown strategy '" + std::string(id) + "'");
     auto cached = strategies_.find(id);
     if (cached == strategies_.end())
         cached = strategies_.emplace(std::string(id), entry->create(options_.strategy)).first;
-    return *cached->second;
+    return {*entry, *cached->second};
 }
 
 void Renderer::check(std::string_view strategyId, int width, int height) {
-    const Strategy& s = strategy(strategyId);
-    if (options_.mode == ExecutionMode::Contended && !s.supportsContended())
+    const auto [entry, strategy] = lookUp(strategyId);
+    if (options_.mode == ExecutionMode::Contended && !entry.contended)
         throw std::invalid_argument(kNoContendedMode);
-    s.checkSettings(frameSettings(width, height));
+    strategy.checkSettings(frameSettings(width, height));
 }
 
 FrameSettings Renderer::frameSettings(int width, int height) const {
@@ -185,16 +187,9 @@ FrameSettings Renderer::frameSettings(int width, int height) const {
     settings.height = height;
     settings.mode = options_.mode;
     settings.threads = options_.mode != ExecutionMode::Contended ? options_.threads
-                       : options_.contendedThreads > 0        ? options_.contendedThreads
-                                                              : std::max(options_.threads, 1);
+                       : options_.contendedThreads > 0           ? options_.contendedThreads
+                                                                 : std::max(options_.threads, 1);
     return settings;
-}
-
-RenderStats Renderer::render(const FrameInput& input, const glm::vec4& background,
-                             std::string_view strategyId, Image& image, DeepFrame* deep) {
-    RenderStats stats = render(input, background, strategy(strategyId), image, deep);
-    stats.strategy = std::string(strategyId);
-    return stats;
 }
 
 RenderResult render(const FrameInput& input, const glm::vec4& background,

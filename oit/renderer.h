@@ -2,6 +2,7 @@
 // strategy as the tile program. This is the library's entry point for a render.
 #pragma once
 
+#include "registry.h"
 #include "strategy.h"
 
 #include "raster/image.h"
@@ -11,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 
 namespace oitref {
 
@@ -33,7 +35,7 @@ struct RenderOptions {
     int contendedThreads = 0;
     StrategyOptions strategy;  // for the strategies looked up by id
     // The light-culling pass (seed 000 §4.3): built before the tiles when culling is not None
-    // and the strategy shades at resolve (Strategy::usesLightGrid: the A-buffer family).
+    // and the strategy shades at resolve (StrategyEntry::lightGrid: the A-buffer family).
     LightGridSettings lightGrid;
     // Counts the tiles of every pass as they finish, for a progress display; nothing if null.
     TileProgress* progress = nullptr;
@@ -83,12 +85,10 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
-    // With `deep`, the strategy also records every pixel's surfaces there (std::invalid_argument
-    // for a strategy that keeps no per-pixel lists: Strategy::capturesDeep).
-    RenderStats render(const FrameInput& input, const glm::vec4& background, Strategy& strategy,
-                       Image& image, DeepFrame* deep = nullptr);
     // The strategy looked up in the registry by id, created with options.strategy on first
-    // use and kept, with its buffers, for the next render.
+    // use and kept, with its buffers, for the next render. With `deep`, the strategy also
+    // records every pixel's surfaces there (std::invalid_argument for a strategy that keeps no
+    // per-pixel lists: StrategyEntry::deep).
     RenderStats render(const FrameInput& input, const glm::vec4& background,
                        std::string_view strategyId, Image& image, DeepFrame* deep = nullptr);
 
@@ -96,8 +96,6 @@ public:
     // these options (unknown id, no contended mode, a budget too small), before any render:
     // creates and keeps the strategy, allocating none of its buffers.
     void check(std::string_view strategyId, int width, int height);
-    // Whether the strategy can record a deep image (Strategy::capturesDeep).
-    bool capturesDeep(std::string_view strategyId) { return strategy(strategyId).capturesDeep(); }
 
     // The light grid of the last render that built one. It refers to that render's LightSet:
     // valid while the frame's input lives.
@@ -108,7 +106,8 @@ private:
     // mode, and the threads the tiles run with (the contended mode's own count in that mode).
     FrameSettings frameSettings(int width, int height) const;
     LightGridStats cullLights(const FrameInput& input);
-    Strategy& strategy(std::string_view id);  // created on first use, then kept
+    // The registry's row of the id and its strategy, created on first use, then kept.
+    std::pair<const StrategyEntry&, Strategy&> lookUp(std::string_view id);
 
     RenderOptions options_;
     std::unique_ptr<Executor> executor_;

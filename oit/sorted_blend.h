@@ -9,19 +9,18 @@
 //   sorted-triangle        every triangle sorted by its centroid (the painter's algorithm, the
 //                          limit of geometry sorting, seed 000 §2.3); wrong where triangles
 //                          intersect or overlap cyclically
+// The sort is the application's, not the blend's: each registry row declares its DrawOrder and
+// the pipeline sorts before binning (raster/draw_order.h); the blending is blend-unsorted's.
 #pragma once
 
 #include "blend_unsorted.h"
 
 namespace oitref {
 
-using SortedObjectStrategy = FramebufferBlendStrategy<OverBlend, DrawOrder::ObjectsBackToFront>;
-using SortedObjectDepthWriteStrategy =
-    FramebufferBlendStrategy<OverBlend, DrawOrder::ObjectsBackToFront, true>;
-using SortedTriangleStrategy = FramebufferBlendStrategy<OverBlend, DrawOrder::TrianglesBackToFront>;
+using SortedObjectStrategy = BlendUnsortedStrategy;
+using SortedObjectDepthWriteStrategy = FramebufferBlendStrategy<OverBlend, true>;
+using SortedTriangleStrategy = BlendUnsortedStrategy;
 
-extern template class FramebufferBlendStrategy<OverBlend, DrawOrder::ObjectsBackToFront>;
-extern template class FramebufferBlendStrategy<OverBlend, DrawOrder::ObjectsBackToFront, true>;
-extern template class FramebufferBlendStrategy<OverBlend, DrawOrder::TrianglesBackToFront>;
+extern template class FramebufferBlendStrategy<OverBlend, true>;
 
 }  // namespace oitref

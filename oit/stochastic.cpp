@@ -70,7 +70,7 @@ template <bool kDepth> struct StochasticSink : TransparentFragmentSink<Stochasti
             st.accum[std::size_t(i)] += c * vis;
             st.accumAlpha[std::size_t(i)] += c.a * vis;
             st.transmittance[std::size_t(i)] *= 1.0f - c.a;
-            ++this->targets.transparentCount[i];
+            this->targets.composited(i);
         }
     }
 };

@@ -3,14 +3,14 @@
 // K depth-peeling passes, one pass that builds per-pixel lists ...), then resolves the tile's
 // pixels into the output image. The pipeline calls renderTile concurrently for different
 // tiles, so it must only touch the given tile's pixels and its own per-tile scratch; inside a
-// tile, triangles arrive in draw order (submission order unless drawOrder() sorts).
+// tile, triangles arrive in draw order (submission order unless the strategy's registry row
+// declares another: StrategyEntry::drawOrder).
 //
 // Dispatch costs one virtual call per tile; the per-fragment work is a template instantiated
 // for the strategy's sink (the contract: raster/fragment_sink.h).
 #pragma once
 
 #include "raster/counters.h"
-#include "raster/draw_order.h"
 #include "raster/image.h"
 #include "raster/pipeline.h"
 #include "raster/projection.h"
@@ -34,7 +34,7 @@ enum class ExecutionMode {
     TileParallel,
     // The GPU's situation (seed 000 §5): every tile's triangles are split among all threads,
     // which insert into the same pixels at once, then the tiles resolve. Only strategies built
-    // on atomics or locks support it (Strategy::supportsContended).
+    // on atomics or locks support it (StrategyEntry::contended).
     Contended,
 };
 
@@ -60,7 +60,8 @@ struct FrameSettings {
     // engine takes it from the scene's bounds, for the strategies that warp depth (DepthWarp).
     ProjectionDepth projection;
     double nearestDistance = 0.0, farthestDistance = 0.0;
-    // Where a strategy that capturesDeep() records each pixel's surfaces; null: nowhere.
+    // Where a strategy that records deep images (StrategyEntry::deep) puts each pixel's
+    // surfaces; null: nowhere.
     DeepFrame* deep = nullptr;
 };
 
@@ -126,20 +127,10 @@ public:
     virtual FrameEnd endFrame() { return FrameEnd::Done; }
     virtual StrategyReport report() const { return {}; }
 
-    // ExecutionMode::Contended: insertTile runs the geometry pass over `work.triangles` (a share
-    // of the tile's triangles) concurrently with other threads' shares of the same tile; once
-    // all have finished, resolveTile writes the tile's pixels.
-    virtual bool supportsContended() const { return false; }
-
-    // The order the strategy wants the triangles drawn in: the sorting strategies sort on
-    // the "CPU" before drawing, as an application does (raster/draw_order.h).
-    virtual DrawOrder drawOrder() const { return DrawOrder::Submission; }
-
-    // True when the strategy lights at resolve and takes its lights from the frame's light
-    // grid (FrameGeometry::lightGrid): the renderer builds the grid only for such strategies.
-    virtual bool usesLightGrid() const { return false; }
-    // Whether it records each pixel's surfaces into FrameSettings::deep.
-    virtual bool capturesDeep() const { return false; }
+    // ExecutionMode::Contended, for a strategy whose row declares it (StrategyEntry::contended):
+    // insertTile runs the geometry pass over `work.triangles` (a share of the tile's triangles)
+    // concurrently with other threads' shares of the same tile; once all have finished,
+    // resolveTile writes the tile's pixels.
     virtual void insertTile(TileWork& work) const;
     virtual void resolveTile(TileWork& work, Image& out) const;
 };

@@ -42,6 +42,10 @@ struct TileTargets {
         color.fill(background);
         transparentCount.fill(0);
     }
+    // A transparent fragment composited at pixel i: the one place where the AOVs that follow
+    // composited fragments (the count) are updated, so that a strategy's sinks name none of
+    // them. The row kernels' vector path is framebuffer_rows.cpp's (RowOp).
+    void composited(int i) { ++transparentCount[std::size_t(i)]; }
     // Copies the tile into the output image.
     void store(const TileRect& rect, Image& out) const;
     // The targets from pixel i on, for a row kernel.

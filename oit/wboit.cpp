@@ -124,7 +124,7 @@ private:
             glm::vec4 accum = weighted_.accum.get(i);
             compositing::weightedAccumulate(accum, weighted_.revealage[i], color_[k], weight[k]);
             weighted_.accum.set(i, accum);
-            ++targets_.transparentCount[i];
+            targets_.composited(i);
         }
         count_ = 0;
     }

@@ -13,7 +13,7 @@ struct SumSink : TransparentFragmentSink<SumSink> {
 
     void add(int i, const DepthKey&, const glm::vec4& c) {
         sum[std::size_t(i)] += c;
-        ++targets.transparentCount[i];
+        targets.composited(i);
     }
 };
 
