@@ -1,6 +1,7 @@
 // `oitref composite` (composite_command.h): read, composite, write atomically.
 #include "composite_command.h"
 
+#include "atomic_file.h"
 #include "deep_image.h"
 #include "exit_status.h"
 #include "image_io.h"

@@ -1,9 +1,10 @@
 // The --debug-pixel printouts (debug_pixel.h): one table of the pipeline's fragments at the
-// pixel, one of the reference's candidates.
+// pixel, one of the reference's candidates, and the values that end each render's row.
 #include "debug_pixel.h"
 
 #include "printf.h"
 
+#include <algorithm>
 #include <string>
 
 namespace oitref {
@@ -60,6 +61,20 @@ void printDebugCandidates(const std::vector<DebugCandidate>& candidates, std::os
                              : strprintf("%.8f", double(c.depth)).c_str(),
                          kFate[int(c.fate)], why.c_str());
     }
+}
+
+void printPixelValues(const FrameChannels& channels, int x, int y, const PixelProbe& probe,
+                      std::ostream& out) {
+    const Image& image = channels.image;
+    const glm::vec4 c = image.at(x, y);
+    const glm::vec4 d = glm::abs(c - probe.exact);
+    out << strprintf("   pixel (%.6f, %.6f, %.6f, %.6f), max error %.2e", double(c.r), double(c.g),
+                     double(c.b), double(c.a), double(std::max({d.r, d.g, d.b, d.a})));
+    const std::size_t i = image.index(x, y);
+    const std::vector<const OutputChannel*> present = channelsOf(channels);
+    for (std::size_t k = 4; k < present.size(); ++k)  // the AOVs after R, G, B, A
+        out << strprintf(", %s %g", std::string(present[k]->name).c_str(),
+                         double(present[k]->value(channels, i)));
 }
 
 }  // namespace oitref

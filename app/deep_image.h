@@ -1,7 +1,7 @@
 // Deep images: every pixel's list of surfaces, as OpenEXR deep scanline files through
 // OpenImageIO's deep data (docs/interop.md "Deep EXR"). oitref writes the ground truth's lists
 // (`reference --deep`), composites a deep file exactly (`composite`), and compares another
-// renderer's lists with the truth's (`validate --image FILE.exr`).
+// renderer's lists with the truth's (`validate --image FILE.exr`, deep_compare.h).
 #pragma once
 
 #include "raster/image.h"
@@ -73,25 +73,5 @@ bool isDeepImage(const std::filesystem::path& file);
 // Z of the first sample of alpha >= 1 (1 where none is), its transparentCount the samples in
 // front of it.
 Image compositeDeep(const DeepImage& image);
-
-// A deep image's lists against the truth's (referenceDeepImage), pixel by pixel. A list is the
-// samples up to the first opaque one (alpha >= 1), without the background sample. Surfaces are
-// matched by (drawIndex, primitiveId) where the image has those channels, else by (objectId,
-// primitiveId), else only counted. Missing: in the truth's list, not in the image's; extra: the
-// other way round; misordered: matched surfaces that must move for the image's order to be the
-// truth's (those outside a longest common ordering).
-struct DeepListComparison {
-    enum class Matching { DrawAndPrimitive, ObjectAndPrimitive, CountOnly } matching;
-    std::uint64_t pixelsDiffering = 0;  // pixels not excluded whose lists differ
-    std::uint64_t excludedDiffering = 0;
-    std::uint64_t missing = 0, extra = 0, misordered = 0;
-    int firstX = -1, firstY = -1;  // the first differing pixel not excluded, in row order
-};
-
-DeepListComparison compareDeepLists(const DeepImage& image, const DeepImage& truth,
-                                    std::span<const std::uint8_t> exclude);
-
-// One pixel's list of each, for --debug-pixel: a line per sample (Z, colour, alpha, ids).
-std::string describeDeepPixel(const DeepImage& image, std::size_t pixel);
 
 }  // namespace oitref

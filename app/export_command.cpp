@@ -2,8 +2,8 @@
 // and frame description written into staged output.
 #include "export_command.h"
 
+#include "atomic_file.h"
 #include "command_common.h"
-#include "image_io.h"
 #include "printf.h"
 #include "staged_output.h"
 

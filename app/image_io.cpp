@@ -1,47 +1,22 @@
-// EXR, PNG and heat-map (inferno ramp and legend) writing through OpenImageIO, each via a temporary
-// file and a rename, and reading EXRs back (image_io.h).
+// EXR and PNG writing through OpenImageIO (writeOiio, oiio_write.h, which heat maps use too),
+// each via a temporary file and a rename (atomic_file.h), and reading EXRs back (image_io.h).
 #include "image_io.h"
 
-#include "bitmap_font.h"
-#include "exit_status.h"
+#include "atomic_file.h"
 #include "image_input.h"
+#include "oiio_write.h"
 #include "output_channels.h"
-#include "printf.h"
 
-#include "scenes/input_file.h"
-
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-#include <OpenImageIO/imageio.h>
-
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <random>
 #include <stdexcept>
 #include <vector>
 
-#include <unistd.h>
-
 namespace oitref {
 
-namespace {
-
 namespace fs = std::filesystem;
-
-// A temporary name next to the target, so that the final rename stays on one file system.
-fs::path temporaryPath(const fs::path& file) {
-    std::random_device rd;
-    // Hidden, unique, and with the same extension, which OpenImageIO picks the format by.
-    std::string name = ".";
-    name += file.filename().string();
-    name += ".tmp";
-    name += std::to_string(rd() & 0xffffff);
-    name += file.extension().string();
-    return file.parent_path() / name;
-}
 
 void writeOiio(const fs::path& file, const OIIO::ImageSpec& spec, OIIO::TypeDesc type,
                const void* pixels) {
@@ -62,35 +37,6 @@ void writeOiio(const fs::path& file, const OIIO::ImageSpec& spec, OIIO::TypeDesc
         if (err == ENOSPC || err == EDQUOT || err == EFBIG || err == EIO || err == EROFS)
             message += std::string(" (") + std::strerror(err) + ")";
         throw std::runtime_error(message);
-    }
-}
-
-std::string legendText(float maxValue) {
-    char text[160];
-    std::snprintf(
-        text, sizeof text,
-        "oitref heat map (inferno): black = 0, yellow = %.6g; legend strip and its values "
-        "below, ticks at quarters",
-        double(maxValue));
-    return text;
-}
-
-}  // namespace
-
-void writeAtomically(const fs::path& file, const std::function<void(const fs::path&)>& write) {
-    checkNotAnInput(file, "the output");
-    const fs::path tmp = temporaryPath(file);
-    try {
-        write(tmp);
-        fs::rename(tmp, file);
-    } catch (const std::bad_alloc&) {
-        std::error_code ec;
-        fs::remove(tmp, ec);
-        throw;
-    } catch (const std::exception& e) {
-        std::error_code ec;
-        fs::remove(tmp, ec);
-        throw std::runtime_error("cannot write " + file.string() + ": " + e.what());
     }
 }
 
@@ -136,86 +82,6 @@ void writePng(const fs::path& file, const Image& image) {
     writeAtomically(file, [&](const fs::path& tmp) {
         writeOiio(tmp, spec, OIIO::TypeDesc::UINT8, pixels.data());
     });
-}
-
-void writeHeatMapPng(const fs::path& file, int width, int height, std::span<const float> values,
-                     float maxValue) {
-    // The map, then a legend: the colour ramp from 0 (left) to maxValue (right) with white
-    // ticks at quarters, and under it the values at 0, the middle and the right end (only the
-    // ends when the image is too narrow for three). The numbers also go into the description.
-    constexpr int kGap = 4, kBar = 12, kTick = 3, kTextGap = 2;
-    const int barTop = height + kGap, textTop = barTop + kBar + kTextGap;
-    const int total = textTop + kGlyphHeight + 1;
-    std::vector<float> scaled(std::size_t(width) * total, 0.0f);
-    // A non-finite error (a NaN or infinite pixel) shows at the top of a scale set by the
-    // largest finite one, which the legend gives.
-    if (!std::isfinite(maxValue)) {
-        maxValue = 0.0f;
-        for (const float v : values)
-            if (std::isfinite(v)) maxValue = std::max(maxValue, v);
-    }
-    const float scale = maxValue > 0.0f ? 1.0f / maxValue : 0.0f;
-    for (std::size_t i = 0; i < values.size(); ++i)
-        scaled[i] = std::isfinite(values[i]) ? std::min(values[i] * scale, 1.0f) : 1.0f;
-    for (int y = barTop; y < barTop + kBar; ++y)
-        for (int x = 0; x < width; ++x)
-            scaled[std::size_t(y) * width + x] = width > 1 ? float(x) / float(width - 1) : 0.0f;
-    OIIO::ImageBuf src(OIIO::ImageSpec(width, total, 1, OIIO::TypeDesc::FLOAT));
-    src.set_pixels(src.roi(), OIIO::TypeDesc::FLOAT, scaled.data());
-    const OIIO::ImageBuf mapped = OIIO::ImageBufAlgo::color_map(src, 0, "inferno");
-    if (mapped.has_error()) throw std::runtime_error("heat map: " + mapped.geterror());
-    std::vector<unsigned char> pixels(std::size_t(width) * total * 3);
-    mapped.get_pixels(mapped.roi(), OIIO::TypeDesc::UINT8, pixels.data());
-    const auto blackRows = [&](int y0, int y1) {
-        std::fill(pixels.begin() + std::ptrdiff_t(y0) * width * 3,
-                  pixels.begin() + std::ptrdiff_t(y1) * width * 3, 0);
-    };
-    blackRows(height, barTop);
-    blackRows(barTop + kBar, total);
-    for (int q = 0; q <= 4; ++q) {
-        const int x = std::min(width - 1, q * (width - 1) / 4);
-        for (int y = barTop + kBar - kTick; y < barTop + kBar; ++y)
-            std::fill_n(&pixels[(std::size_t(y) * width + x) * 3], 3, 255);
-    }
-    const std::string low = "0", middle = strprintf("%.3g", double(maxValue) / 2),
-                      high = strprintf("%.3g", double(maxValue));
-    const bool withMiddle =
-        textWidth(low) + textWidth(middle) + textWidth(high) + 2 * kGlyphAdvance <= width;
-    drawText(pixels, width, total, 0, textTop, low, 255);
-    if (withMiddle)
-        drawText(pixels, width, total, (width - textWidth(middle)) / 2, textTop, middle, 255);
-    drawText(pixels, width, total, width - textWidth(high), textTop, high, 255);
-    OIIO::ImageSpec spec(width, total, 3, OIIO::TypeDesc::UINT8);
-    spec.attribute("ImageDescription", legendText(maxValue));
-    writeAtomically(file, [&](const fs::path& tmp) {
-        writeOiio(tmp, spec, OIIO::TypeDesc::UINT8, pixels.data());
-    });
-}
-
-void writeTextFile(const fs::path& file, const std::string& text) {
-    writeAtomically(file, [&](const fs::path& tmp) {
-        std::ofstream out(tmp, std::ios::binary);
-        out << text;
-        out.close();
-        if (!out) throw std::runtime_error(std::strerror(errno));
-    });
-}
-
-fs::path normalPath(const fs::path& path) {
-    const fs::path n = fs::absolute(path).lexically_normal();
-    return n.has_filename() ? n : n.parent_path();
-}
-
-void checkWritableFile(const fs::path& file, const std::string& what,
-                       const std::optional<fs::path>& madeLater) {
-    std::error_code ec;
-    if (file.empty() || !file.has_filename() || fs::is_directory(file, ec))
-        throw InputError(what + " " + file.string() + ": expected a file name, not a folder");
-    const fs::path folder = file.has_parent_path() ? file.parent_path() : fs::path(".");
-    if (madeLater && normalPath(folder) == normalPath(*madeLater)) return;
-    if (!fs::is_directory(folder, ec) || access(folder.c_str(), W_OK | X_OK) != 0)
-        throw InputError(what + " " + file.string() + ": the folder " + folder.string() +
-                         " does not exist or cannot be written");
 }
 
 Image readExr(const fs::path& file) {

@@ -1,5 +1,6 @@
 // The `oitref` command line: its subcommands (render, reference, compare, validate, export,
-// composite, list) and their options; exit_status.h decides the exit status.
+// composite, report, sweep and sweep merge, list), each declared with its options by one
+// add...Command function, and the run of the one given; exit_status.h decides the exit status.
 #include "compare_command.h"
 #include "composite_command.h"
 #include "exit_status.h"
@@ -260,20 +261,21 @@ void addAllowPath(CLI::App* cmd, std::vector<std::string>& roots) {
                     "(docs/security.md)");
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-    // First, while this is the only thread: Ctrl-C and kill remove the run's staging folder.
-    oitref::installInterruptCleanup();
-    CLI::App app{"oitref: a CPU reference implementation of order-independent transparency"};
-    app.require_subcommand(1);
-
-    // render and reference take the same options (reference has no --strategy); one set of
-    // option values, filled by whichever subcommand runs.
-    oitref::RenderCommandOptions render;
-    render.threads = oitref::Executor::hardwareThreads();
+// `render` and `reference`: they take the same options (reference has no --strategy); one set
+// of option values, filled by whichever subcommand runs.
+struct RenderCli {
+    oitref::RenderCommandOptions options;
     std::string debugPixel;
     bool quiet = false;
+    CLI::App* render = nullptr;
+    CLI::App* reference = nullptr;
+};
+
+void addRenderCommands(CLI::App& app, RenderCli& r) {
+    oitref::RenderCommandOptions& render = r.options;
+    std::string& debugPixel = r.debugPixel;
+    bool& quiet = r.quiet;
+    render.threads = oitref::Executor::hardwareThreads();
     const auto addCommon = [&](CLI::App* cmd, const char* debugHelp) {
         cmd->add_option("--scene", render.scene,
                         "Scene file, or NAME[:key=value,...] of a built-in or catalogue scene")
@@ -311,8 +313,11 @@ int main(int argc, char** argv) {
     renderCmd->add_flag("--deep", render.deep,
                         "A-buffer strategies: also write STRATEGY.deep.exr, the surfaces each "
                         "pixel composited, nearest first (channels as reference --deep)");
+    r.render = renderCmd;
+    r.reference = referenceCmd;
+}
 
-    oitref::CompareCommandOptions compare;
+void addCompareCommand(CLI::App& app, oitref::CompareCommandOptions& compare) {
     CLI::App* compareCmd = app.add_subcommand(
         "compare", "Error figures between an image and a reference (RGBA, or RGB when one has no "
                    "alpha): max, mean, RMSE, PSNR, pixels over the threshold, the worst pixel; "
@@ -332,13 +337,9 @@ int main(int argc, char** argv) {
         ->check(percentage());
     addForeignImageOptions(compareCmd, compare.input, "A");
     compareCmd->add_option("--diff", compare.diff, "Write an error heat map (PNG) here");
+}
 
-    ValidateCli validateCli;
-    addValidateCommand(app, validateCli);
-    oitref::ValidateCommandOptions& validate = validateCli.options;
-    CLI::App* validateCmd = validateCli.cmd;
-
-    oitref::ExportCommandOptions exportOptions;
+CLI::App* addExportCommand(CLI::App& app, oitref::ExportCommandOptions& exportOptions) {
     CLI::App* exportCmd = app.add_subcommand(
         "export", "Write one frame of a scene for a GPU program: scene.gltf + scene.bin (glTF 2.0) "
                   "and frame.json (the exact matrices, draw order, materials, lights)");
@@ -350,14 +351,17 @@ int main(int argc, char** argv) {
                           "Override the scene's height in pixels");
     exportCmd->add_option("--frame", exportOptions.frame, "Frame of the scene's camera path")
         ->capture_default_str();
+    return exportCmd;
+}
 
-    oitref::CompositeCommandOptions composite;
+void addCompositeCommand(CLI::App& app, oitref::CompositeCommandOptions& composite) {
     CLI::App* compositeCmd = app.add_subcommand(
         "composite", "Composite a deep EXR exactly (front to back, in double) into a flat EXR");
     compositeCmd->add_option("DEEP", composite.in, "The deep image")->required();
     compositeCmd->add_option("--out", composite.out, "The flat EXR to write")->required();
+}
 
-    oitref::ReportCommandOptions report;
+CLI::App* addReportCommand(CLI::App& app, oitref::ReportCommandOptions& report) {
     CLI::App* reportCmd = app.add_subcommand(
         "report", "One self-contained HTML page from results files (validate --json): per scene "
                   "the error table, plots of error against time and memory, the images side by "
@@ -366,36 +370,82 @@ int main(int argc, char** argv) {
         ->required();
     reportCmd->add_option("--out", report.out, "The HTML file to write")->capture_default_str();
     reportCmd->add_option("--title", report.title, "The page's title")->capture_default_str();
+    return reportCmd;
+}
 
-    oitref::SweepCommandOptions sweep;
+// `sweep` and its `sweep merge`: one set of option values for both; --shard is parsed once the
+// command is known to run.
+struct SweepCli {
+    oitref::SweepCommandOptions options;
     std::string shard;
+    bool noReport = false;
+    CLI::App* cmd = nullptr;
+    CLI::App* merge = nullptr;
+};
+
+void addSweepCommand(CLI::App& app, SweepCli& s) {
+    oitref::SweepCommandOptions& sweep = s.options;
     CLI::App* sweepCmd = app.add_subcommand(
         "sweep", "Run a sweep's jobs (scenes x option sets x frames x strategies, each a validate "
                  "run), all of them and merge, or one shard of them (docs/sweeps.md)");
     sweepCmd->add_option("MANIFEST", sweep.manifest, "The sweep's manifest (JSON)");
-    sweepCmd->add_option("--shard", shard, "i/n: run the jobs i, i + n, i + 2n, ... (1-based)");
+    sweepCmd->add_option("--shard", s.shard, "i/n: run the jobs i, i + n, i + 2n, ... (1-based)");
     sweepCmd->add_option("--out", sweep.out, "The sweep's folder")->capture_default_str();
-    bool noReport = false;
-    sweepCmd->add_flag("--no-report", noReport,
+    sweepCmd->add_flag("--no-report", s.noReport,
                        "No report.html (it embeds every image of every job)");
     CLI::App* mergeCmd = sweepCmd->add_subcommand(
         "merge", "Merge the shards' results into one results file per scene and option set, a "
                  "CSV, sweep.json and report.html; exit 2 naming the jobs without results");
     mergeCmd->add_option("MANIFEST", sweep.manifest, "The sweep's manifest (JSON)")->required();
     mergeCmd->add_option("--out", sweep.out, "The sweep's folder")->capture_default_str();
-    mergeCmd->add_flag("--no-report", noReport,
+    mergeCmd->add_flag("--no-report", s.noReport,
                        "No report.html (it embeds every image of every job)");
     sweepCmd->require_subcommand(0, 1);
+    s.cmd = sweepCmd;
+    s.merge = mergeCmd;
+}
 
+void addListCommand(CLI::App& app, bool& listJson) {
     CLI::App* listCmd =
         app.add_subcommand("list", "List built-in scenes, catalogue scene files and strategies");
-    bool listJson = false;
     listCmd->add_flag("--json", listJson,
                       "One JSON document: scenes, strategies (class, options, the option that "
                       "sizes their memory) and options (kind, default, range, readers)");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    // First, while this is the only thread: Ctrl-C and kill remove the run's staging folder.
+    oitref::installInterruptCleanup();
+    CLI::App app{"oitref: a CPU reference implementation of order-independent transparency"};
+    app.require_subcommand(1);
+
+    // In the order --help lists them.
+    RenderCli renderCli;
+    addRenderCommands(app, renderCli);
+    oitref::RenderCommandOptions& render = renderCli.options;
+    oitref::CompareCommandOptions compare;
+    addCompareCommand(app, compare);
+    ValidateCli validateCli;
+    addValidateCommand(app, validateCli);
+    oitref::ValidateCommandOptions& validate = validateCli.options;
+    CLI::App* validateCmd = validateCli.cmd;
+    oitref::ExportCommandOptions exportOptions;
+    CLI::App* exportCmd = addExportCommand(app, exportOptions);
+    oitref::CompositeCommandOptions composite;
+    addCompositeCommand(app, composite);
+    oitref::ReportCommandOptions report;
+    CLI::App* reportCmd = addReportCommand(app, report);
+    SweepCli sweepCli;
+    addSweepCommand(app, sweepCli);
+    oitref::SweepCommandOptions& sweep = sweepCli.options;
+    bool listJson = false;
+    addListCommand(app, listJson);
+    // Last, so that it ends each command's options.
     std::vector<std::string> allowedRoots;
-    for (CLI::App* cmd :
-         {renderCmd, referenceCmd, validateCmd, exportCmd, reportCmd, sweepCmd, mergeCmd})
+    for (CLI::App* cmd : {renderCli.render, renderCli.reference, validateCmd, exportCmd, reportCmd,
+                          sweepCli.cmd, sweepCli.merge})
         addAllowPath(cmd, allowedRoots);
 
     try {
@@ -419,10 +469,11 @@ int main(int argc, char** argv) {
                 if (sweep.manifest.empty()) throw oitref::InputError("sweep: no MANIFEST given");
                 // This very binary, even if a rebuild replaces its file during the sweep.
                 sweep.self = "/proc/self/exe";
-                sweep.report = !noReport;
-                if (mergeCmd->parsed())
+                sweep.report = !sweepCli.noReport;
+                if (sweepCli.merge->parsed())
                     return oitref::runSweepMerge(sweep, checkValidateArgs, std::cout);
-                if (sweepCmd->count("--shard") > 0) sweep.shard = oitref::parseShard(shard);
+                if (sweepCli.cmd->count("--shard") > 0)
+                    sweep.shard = oitref::parseShard(sweepCli.shard);
                 return oitref::runSweep(sweep, checkValidateArgs, std::cout);
             }
             if (app.got_subcommand("composite")) return oitref::runComposite(composite, std::cout);
@@ -438,9 +489,10 @@ int main(int argc, char** argv) {
                 return oitref::runValidate(validate, std::cout, std::cerr);
             }
             render.reference = app.got_subcommand("reference");
-            CLI::App* cmd = render.reference ? referenceCmd : renderCmd;
-            render.progress = oitref::showProgress(STDERR_FILENO, quiet);
-            if (cmd->count("--debug-pixel") > 0) render.debugPixel = parsePixel(debugPixel);
+            CLI::App* cmd = render.reference ? renderCli.reference : renderCli.render;
+            render.progress = oitref::showProgress(STDERR_FILENO, renderCli.quiet);
+            if (cmd->count("--debug-pixel") > 0)
+                render.debugPixel = parsePixel(renderCli.debugPixel);
             return oitref::runRender(render, std::cout, std::cerr);
         },
         std::cerr);

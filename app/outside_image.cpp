@@ -2,6 +2,7 @@
 // the truth's image and, for a deep one, its surface lists.
 #include "outside_image.h"
 
+#include "deep_compare.h"
 #include "exit_status.h"
 #include "printf.h"
 #include "validate_tables.h"

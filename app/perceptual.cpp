@@ -3,6 +3,7 @@
 #include "perceptual.h"
 
 #include "flip.h"
+#include "heat_map.h"
 #include "image_io.h"
 #include "ssim.h"
 

@@ -1,11 +1,15 @@
-// The render/reference loop over strategies and frames into staged output (EXR, PNG, stats JSON,
-// light heat maps, summary.json) and its input checks (render_command.h); --debug-pixel's
-// printouts are debug_pixel.cpp's.
+// `oitref render` and `oitref reference` (render_command.h): the input checks, the loop over
+// strategies and frames, each frame rendered by a strategy or by the reference into one
+// FrameResult and written into staged output (EXR, PNG, stats JSON, deep EXR, light heat map),
+// and summary.json over the run; every --debug-pixel printout is debug_pixel.cpp's.
 #include "render_command.h"
 
+#include "atomic_file.h"
+#include "build_info.h"
 #include "command_common.h"
 #include "debug_pixel.h"
 #include "deep_image.h"
+#include "heat_map.h"
 #include "image_io.h"
 #include "printf.h"
 #include "progress_bar.h"
@@ -51,6 +55,133 @@ void warnNonFinite(const std::string& id, int frame, std::uint64_t dropped, std:
                "vertices or transforms)\n";
 }
 
+// --debug-pixel names a pixel of the image.
+void checkDebugPixel(const std::pair<int, int>& pixel, const Scene& scene) {
+    const auto [x, y] = pixel;
+    if (x < 0 || y < 0 || x >= scene.camera.width || y >= scene.camera.height)
+        throw InputError(strprintf("--debug-pixel %d,%d is outside the %dx%d image", x, y,
+                                   scene.camera.width, scene.camera.height));
+}
+
+// --deep writes the per-pixel lists that only the A-buffer strategies keep.
+void checkDeepStrategies(const std::vector<std::string>& strategies) {
+    for (const std::string& id : strategies)
+        if (!findStrategy(id)->deep)
+            throw InputError("--deep: " + id +
+                             " keeps no per-pixel lists to write (the A-buffer strategies "
+                             "do: ppll-*, presort-*)");
+}
+
+// Under --debug-pixel, each frame's probe of the pixel (the pipeline's fragments there and their
+// exact composite), printed before the renders; each render's row shows its error against it.
+std::vector<PixelProbe> probeDebugPixel(const RenderCommandOptions& o,
+                                        const PreparedScene& prepared, int first, int frames,
+                                        std::ostream& out) {
+    const Scene& scene = prepared.scene;
+    std::vector<PixelProbe> probes;
+    if (o.debugPixel)
+        for (int f = first; f < frames; ++f) {
+            const auto [x, y] = *o.debugPixel;
+            probes.push_back(probePixel(prepared.input(f), scene.background, x, y));
+            printProbe(probes.back(), x, y, f, out);
+        }
+    return probes;
+}
+
+// What one frame's render gave, a strategy's or the reference's: one shape for both, so that
+// the loop writes and prints every frame alike. The image itself stays in the caller's Image,
+// which every render overwrites whole.
+struct FrameResult {
+    nlohmann::json stats;
+    // The frame's channels beyond the image's own (output_channels.h).
+    std::vector<std::uint8_t> edgeAmbiguous;
+    std::vector<float> magnitude, lightCount;
+    double ms = 0;
+    std::uint64_t fragments = 0, stored = 0;
+};
+
+// What every frame of a run is rendered with and written to.
+struct RenderRun {
+    const RenderCommandOptions& o;
+    const PreparedScene& prepared;
+    Renderer& renderer;
+    ProgressBar& bar;
+    StagedOutput& output;
+    std::ostream& out;
+    std::ostream& err;
+};
+
+// Frame f by the Embree ground truth, with its deep EXR under --deep and its candidates at the
+// debug pixel printed.
+FrameResult renderReferenceFrame(const RenderRun& run, const std::string& id, int f,
+                                 const RenderLabel& label, const std::string& stem, Image& image) {
+    const RenderCommandOptions& o = run.o;
+    const Scene& scene = run.prepared.scene;
+    FrameResult result;
+    std::optional<glm::ivec2> debug;
+    if (o.debugPixel) debug = glm::ivec2(o.debugPixel->first, o.debugPixel->second);
+    ReferenceOptions referenceOptions{o.threads, false, debug, o.deep};
+    referenceOptions.progress = run.bar.tiles();
+    ReferenceResult ref =
+        renderReference(run.prepared.input(f), scene.background, referenceOptions);
+    run.bar.end();
+    if (debug) printDebugCandidates(ref.debugCandidates, run.out);
+    if (o.deep)
+        writeDeepExr(run.output.path(stem + ".deep.exr"),
+                     referenceDeepImage(ref, run.prepared.draws, scene.background));
+    image = std::move(ref.image);
+    result.stats = referenceStatsJson(label, ref.stats);
+    warnNonFinite(id, f, ref.stats.nonFinite, run.err);
+    result.edgeAmbiguous = std::move(ref.edgeAmbiguous);
+    result.magnitude = std::move(ref.magnitude);
+    result.ms = ref.stats.totalMs;
+    result.fragments = ref.stats.candidates;
+    result.stored = ref.stats.surfaces;
+    return result;
+}
+
+// Frame f by strategy `id`, with its deep EXR under --deep, its warnings, and the light heat map
+// when the light-culling pass ran.
+FrameResult renderStrategyFrame(const RenderRun& run, const std::string& id, int f,
+                                const RenderLabel& label, const std::string& stem, Image& image) {
+    const RenderCommandOptions& o = run.o;
+    const Scene& scene = run.prepared.scene;
+    FrameResult result;
+    RenderStats r;
+    DeepFrame deep;
+    try {
+        r = run.renderer.render(run.prepared.input(f), scene.background, id, image,
+                                o.deep ? &deep : nullptr);
+        run.bar.end();
+    } catch (const std::invalid_argument& e) {
+        throw InputError(id + ": " + e.what());
+    }
+    if (o.deep)
+        writeDeepExr(run.output.path(stem + ".deep.exr"),
+                     deepImageOf(deep, image.width, image.height, scene.background));
+    result.stats = statsJson(label, r);
+    for (const std::string& w : r.report.warnings)
+        run.err << id << " frame " << f << ": warning: " << w << "\n";
+    warnNonFinite(id, f, r.geometry.nonFinite, run.err);
+    if (r.lightGrid.culling != LightCulling::None) {
+        result.lightCount = lightsPerPixel(run.renderer.lightGrid(), image.width, image.height);
+        writeHeatMapPng(run.output.path(stem + ".lights.png"), image.width, image.height,
+                        result.lightCount, std::max(float(r.lightGrid.maxLightsPerCell), 1.0f));
+    }
+    result.ms = r.totalMs;
+    result.fragments = r.raster.generated;
+    result.stored = r.raster.stored;
+    return result;
+}
+
+// The files of every frame: the EXR of its channels, the PNG of its image, its stats JSON.
+void writeFrameFiles(StagedOutput& output, const std::string& stem, const FrameChannels& channels,
+                     const nlohmann::json& stats) {
+    writeExr(output.path(stem + ".exr"), channels);
+    writePng(output.path(stem + ".png"), channels.image);
+    writeTextFile(output.path(stem + ".json"), stats.dump(2) + "\n");
+}
+
 }  // namespace
 
 int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& err) {
@@ -62,12 +193,7 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
         o.reference ? std::vector<std::string>{"reference"} : selectStrategies(o.strategy);
     const int first = prepared.first, frames = prepared.end;  // render takes frames from 0
 
-    if (o.debugPixel) {
-        const auto [x, y] = *o.debugPixel;
-        if (x < 0 || y < 0 || x >= scene.camera.width || y >= scene.camera.height)
-            throw InputError(strprintf("--debug-pixel %d,%d is outside the %dx%d image", x, y,
-                                       scene.camera.width, scene.camera.height));
-    }
+    if (o.debugPixel) checkDebugPixel(*o.debugPixel, scene);
 
     std::optional<StagedOutput> staged;
     openStagedOutput(staged, o.out);
@@ -81,104 +207,34 @@ int runRender(const RenderCommandOptions& o, std::ostream& out, std::ostream& er
     renderOptions.progress = bar.tiles();
     Renderer renderer(renderOptions);
     if (!o.reference) checkStrategies(renderer, strategies, scene);
-    if (o.deep && !o.reference)
-        for (const std::string& id : strategies)
-            if (!findStrategy(id)->deep)
-                throw InputError("--deep: " + id +
-                                 " keeps no per-pixel lists to write (the A-buffer strategies "
-                                 "do: ppll-*, presort-*)");
+    if (o.deep && !o.reference) checkDeepStrategies(strategies);
     Image image;  // reused: every render overwrites all of it
-    std::vector<PixelProbe> probes;
-    if (o.debugPixel)
-        for (int f = first; f < frames; ++f) {
-            const auto [x, y] = *o.debugPixel;
-            probes.push_back(probePixel(prepared.input(f), scene.background, x, y));
-            printProbe(probes.back(), x, y, f, out);
-        }
+    const std::vector<PixelProbe> probes = probeDebugPixel(o, prepared, first, frames, out);
     out << strprintf("%-20s %6s %10s %14s %14s\n", "strategy", "frame", "ms", "fragments",
                      "stored");
+
+    const RenderRun run{o, prepared, renderer, bar, output, out, err};
     int done = 0;
     for (const std::string& id : strategies) {
         for (int f = first; f < frames; ++f) {
             bar.begin(strprintf("%s frame %d", id.c_str(), f));
             const RenderLabel label{o.scene, f, scene.frameCount()};
             const std::string stem = frameFileStem(id, f, scene.frameCount());
-            nlohmann::json stats;
-            // The frame's channels beyond the image's own (output_channels.h).
-            std::vector<std::uint8_t> edgeAmbiguous;
-            std::vector<float> magnitude, lightCount;
-            double ms = 0;
-            std::uint64_t fragments = 0, stored = 0;
-            if (o.reference) {
-                std::optional<glm::ivec2> debug;
-                if (o.debugPixel) debug = glm::ivec2(o.debugPixel->first, o.debugPixel->second);
-                ReferenceOptions referenceOptions{o.threads, false, debug, o.deep};
-                referenceOptions.progress = bar.tiles();
-                ReferenceResult ref =
-                    renderReference(prepared.input(f), scene.background, referenceOptions);
-                bar.end();
-                if (debug) printDebugCandidates(ref.debugCandidates, out);
-                if (o.deep)
-                    writeDeepExr(output.path(stem + ".deep.exr"),
-                                 referenceDeepImage(ref, prepared.draws, scene.background));
-                image = std::move(ref.image);
-                stats = referenceStatsJson(label, ref.stats);
-                warnNonFinite(id, f, ref.stats.nonFinite, err);
-                edgeAmbiguous = std::move(ref.edgeAmbiguous);
-                magnitude = std::move(ref.magnitude);
-                ms = ref.stats.totalMs;
-                fragments = ref.stats.candidates;
-                stored = ref.stats.surfaces;
-            } else {
-                RenderStats r;
-                DeepFrame deep;
-                try {
-                    r = renderer.render(prepared.input(f), scene.background, id, image,
-                                        o.deep ? &deep : nullptr);
-                    bar.end();
-                } catch (const std::invalid_argument& e) {
-                    throw InputError(id + ": " + e.what());
-                }
-                if (o.deep)
-                    writeDeepExr(output.path(stem + ".deep.exr"),
-                                 deepImageOf(deep, image.width, image.height, scene.background));
-                stats = statsJson(label, r);
-                for (const std::string& w : r.report.warnings)
-                    err << id << " frame " << f << ": warning: " << w << "\n";
-                warnNonFinite(id, f, r.geometry.nonFinite, err);
-                if (r.lightGrid.culling != LightCulling::None) {
-                    lightCount = lightsPerPixel(renderer.lightGrid(), image.width, image.height);
-                    writeHeatMapPng(output.path(stem + ".lights.png"), image.width, image.height,
-                                    lightCount,
-                                    std::max(float(r.lightGrid.maxLightsPerCell), 1.0f));
-                }
-                ms = r.totalMs;
-                fragments = r.raster.generated;
-                stored = r.raster.stored;
-            }
-            const FrameChannels channels{image, edgeAmbiguous, magnitude, lightCount};
-            writeExr(output.path(stem + ".exr"), channels);
-            writePng(output.path(stem + ".png"), image);
-            writeTextFile(output.path(stem + ".json"), stats.dump(2) + "\n");
-            summary["renders"].push_back(stats);
-            out << strprintf("%-20s %6d %10.2f %14llu %14llu", id.c_str(), f, ms,
-                             (unsigned long long)fragments, (unsigned long long)stored);
-            if (o.debugPixel) {
-                const glm::vec4 c = image.at(o.debugPixel->first, o.debugPixel->second);
-                const glm::vec4 d = glm::abs(c - probes[std::size_t(f)].exact);
-                out << strprintf("   pixel (%.6f, %.6f, %.6f, %.6f), max error %.2e", double(c.r),
-                                 double(c.g), double(c.b), double(c.a),
-                                 double(std::max({d.r, d.g, d.b, d.a})));
-                const std::size_t i = image.index(o.debugPixel->first, o.debugPixel->second);
-                const std::vector<const OutputChannel*> present = channelsOf(channels);
-                for (std::size_t k = 4; k < present.size(); ++k)  // the AOVs after R, G, B, A
-                    out << strprintf(", %s %g", std::string(present[k]->name).c_str(),
-                                     double(present[k]->value(channels, i)));
-            }
+            const FrameResult r = o.reference ? renderReferenceFrame(run, id, f, label, stem, image)
+                                              : renderStrategyFrame(run, id, f, label, stem, image);
+            const FrameChannels channels{image, r.edgeAmbiguous, r.magnitude, r.lightCount};
+            writeFrameFiles(output, stem, channels, r.stats);
+            summary["renders"].push_back(r.stats);
+            out << strprintf("%-20s %6d %10.2f %14llu %14llu", id.c_str(), f, r.ms,
+                             (unsigned long long)r.fragments, (unsigned long long)r.stored);
+            if (o.debugPixel)
+                printPixelValues(channels, o.debugPixel->first, o.debugPixel->second,
+                                 probes[std::size_t(f)], out);
             out << "\n";
             ++done;
         }
     }
+
     writeTextFile(output.path("summary.json"), summary.dump(2) + "\n");
     output.commit();
     out << strprintf("wrote %d render(s) of %s to %s\n", done, o.scene.c_str(),

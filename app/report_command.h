@@ -20,10 +20,6 @@ struct ReportCommandOptions {
     std::string title = "oitref report";
 };
 
-// Reads a results document; throws InputError naming the file when it is not JSON or not a
-// results document of the schema version this build writes.
-nlohmann::json readResults(const std::filesystem::path& file);
-
 // Writes the page atomically. Throws InputError naming the file for one that is not a
 // well-formed results document or names an image that is missing, and for an --out that
 // cannot be written, before reading any image. Returns the exit code (0).

@@ -1,4 +1,4 @@
-// The JSON stats file written beside each image, and the build facts it records.
+// The JSON stats file written beside each image (the build facts it records are build_info.h's).
 #pragma once
 
 #include "oit/renderer.h"
@@ -18,8 +18,5 @@ struct RenderLabel {
 
 nlohmann::json statsJson(const RenderLabel& label, const RenderStats& stats);
 nlohmann::json referenceStatsJson(const RenderLabel& label, const ReferenceStats& stats);
-
-// Version, build type and compiler of this binary.
-nlohmann::json buildJson();
 
 }  // namespace oitref

@@ -3,8 +3,10 @@
 // the ending (the tables, the staged images, the results files).
 #include "validate_command.h"
 
+#include "atomic_file.h"
 #include "command_common.h"
 #include "deep_image.h"
+#include "heat_map.h"
 #include "image_io.h"
 #include "outside_image.h"
 #include "printf.h"

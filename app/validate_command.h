@@ -3,8 +3,8 @@
 // the guarantee of its tolerance class (app/verdict.h) on some pixel.
 #pragma once
 
-#include "compare_command.h"
 #include "foreign_image.h"
+#include "image_comparison.h"
 
 #include "oit/strategy.h"
 #include "shading/light_grid.h"

@@ -2,9 +2,9 @@
 // and columns that docs/results-schema.md and app/results.schema.json describe.
 #include "validate_results.h"
 
+#include "build_info.h"
 #include "exit_status.h"
 #include "printf.h"
-#include "stats_json.h"
 
 #include <algorithm>
 #include <cmath>

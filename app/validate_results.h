@@ -1,11 +1,11 @@
 // What one `oitref validate` run found: per strategy and frame, and per image made elsewhere,
 // every figure its table prints, the verdicts, timings, memory and counters. It is the one model
 // that the printed table, `--json` (docs/results-schema.md, a versioned schema) and `--csv` are
-// written from, and what `oitref report` and `oitref sweep merge` read back.
+// written from, and what `oitref report` and `oitref sweep merge` read back (results_document.h).
 #pragma once
 
-#include "compare_command.h"
-#include "deep_image.h"
+#include "deep_compare.h"
+#include "image_comparison.h"
 #include "perceptual.h"
 #include "verdict.h"
 

@@ -1,64 +1,24 @@
 // The A-buffer's geometry pass (abuffer_strategy.cpp's ABufferStrategy runs it): each
 // fragment routed by its alpha to the G-buffer (depth test and write) or, past manual
 // conservative Z-cull, into its pixel's list by the variant's insertion (seed 000 Fig. 6
-// submit_fragment); the per-tile counters it keeps; the blocks the tile-parallel mode runs a
-// tile in. Internal to the A-buffer strategy: included by abuffer_strategy.cpp only.
+// submit_fragment), and the blocks the tile-parallel mode runs a tile in. Internal to the
+// A-buffer strategy: included by abuffer_strategy.cpp only.
 #pragma once
 
+#include "abuffer_common.h"
 #include "abuffer_insert.h"
 #include "abuffer_storage.h"
 #include "abuffer_strategy.h"
 
-#include "raster/counters.h"
 #include "raster/limits.h"
 #include "raster/tile_rasterizer.h"
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cstdint>
 #include <vector>
 
 namespace oitref::abuffer {
-
-// Counters of one tile (summed over the threads that worked on it in the contended mode); the
-// named ones go into the strategy's report as they are.
-struct TileCounters {
-    std::uint64_t generated = 0, zCulled = 0, opaqueWritten = 0, stored = 0, saturated = 0;
-    std::uint64_t overflow = 0, steps = 0, retries = 0, abandoned = 0, arrayDropped = 0;
-    std::uint64_t pixelsBeyondArray = 0;  // post-sort lists longer than the array
-    std::uint64_t surfacesStored = 0;     // stored fragments whose record holds their surface
-    std::uint64_t composited = 0, maxList = 0, pagesWanted = 0, maxBlockPages = 0;
-    std::uint64_t insertNs = 0, resolveNs = 0;
-
-    static constexpr auto fields() {
-        using F = CounterField<TileCounters>;
-        return std::array{F{"fragments_generated", &TileCounters::generated},
-                          F{"rejected_zcull", &TileCounters::zCulled},
-                          F{"rejected_saturation", &TileCounters::saturated},
-                          F{"stored", &TileCounters::stored},
-                          F{"dropped_overflow", &TileCounters::overflow},
-                          F{"opaque_written", &TileCounters::opaqueWritten},
-                          F{"max_list_length", &TileCounters::maxList, true},
-                          F{"insert_steps", &TileCounters::steps},
-                          F{"cas_retries", &TileCounters::retries},
-                          F{"abandoned_records", &TileCounters::abandoned},
-                          F{"composited", &TileCounters::composited},
-                          F{"postsort_array_dropped", &TileCounters::arrayDropped},
-                          F{"postsort_pixels_beyond_array", &TileCounters::pixelsBeyondArray},
-                          F{"surfaces_stored", &TileCounters::surfacesStored},
-                          F{nullptr, &TileCounters::pagesWanted},
-                          F{nullptr, &TileCounters::maxBlockPages, true},
-                          F{nullptr, &TileCounters::insertNs},
-                          F{nullptr, &TileCounters::resolveNs}};
-    }
-};
-
-std::uint64_t nsSince(std::chrono::steady_clock::time_point t0) {
-    return std::uint64_t(
-        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0)
-            .count());
-}
 
 // Which of the two merge2 lists a fragment joins: a multiplicative hash of its triangle, so
 // that neighbouring triangles (the two halves of a quad) land in different lists.
@@ -309,13 +269,5 @@ public:
 private:
     std::array<std::vector<std::uint32_t>, kBlocksPerSide * kBlocksPerSide> lists_;
 };
-
-// False when no material of the frame can give a transparent fragment: the A-buffer path is
-// then left out (no list heads to clear or walk), seed 000's "path removed" case.
-bool mayBeTransparent(const FrameGeometry& frame) {
-    return std::any_of(frame.materials.begin(), frame.materials.end(), [](const Material& m) {
-        return opacityOf(base(m)) != Opacity::AlwaysOpaque;
-    });
-}
 
 }  // namespace oitref::abuffer

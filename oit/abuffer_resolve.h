@@ -1,9 +1,10 @@
-// The A-buffer's shade-compositing helpers (abuffer_strategy.cpp's ABufferStrategy runs the
-// pass): the radiance of a G-buffer surface, each record's premultiplied colour from its stored
-// surface or, for a uniform one, from its material again, and the post-sort array's entries.
-// Internal to the A-buffer strategy: included by abuffer_strategy.cpp only.
+// The A-buffer's shading at resolve (abuffer_resolve_pass.h runs the pass): the radiance of a
+// G-buffer surface, each record's premultiplied colour from its stored surface or, for a uniform
+// one, from its material again, the lit fragments of several pixels shaded a vector at a time,
+// and the worker's resolve scratch. Internal to the A-buffer strategy.
 #pragma once
 
+#include "abuffer_list_order.h"
 #include "abuffer_storage.h"
 
 #include "raster/lit_rows.h"
@@ -75,9 +76,6 @@ private:
     std::uint32_t cachedTriangle_ = ~std::uint32_t{0};  // no frame has 2^32 triangles
     glm::vec4 cached_{0.0f};
 };
-
-// Pixels of a row resolved side by side (ABufferStrategy's walkInLockstep).
-inline constexpr int kResolveLanes = 8;
 
 // A fragment the resolve composites, its premultiplied colour once shaded.
 struct Composited {
@@ -170,33 +168,16 @@ void shadeCollected(const FrameGeometry& frame, const ABufferView& view, RecordS
     flush();
 }
 
-// A fragment of a pixel's list, in the order the resolve composites.
-struct Entry {
-    FragmentKey key;
-    std::uint32_t record;
-    bool operator<(const Entry& o) const { return key < o.key; }
-};
-
-// A worker's resolve scratch, kept from tile to tile: a list's entries, the heads of its
-// sorted chunks (PostMerge16), and the fragments each pixel of a lit frame composites.
+// A worker's resolve scratch, kept from tile to tile: the list order's, and the fragments each
+// pixel of a lit frame composites.
 struct ResolveScratch {
-    std::vector<Entry> entries;
-    std::vector<std::pair<Entry, std::size_t>> heads;  // (head, its index in entries)
+    ListOrderScratch order;
     std::array<std::vector<Composited>, kResolveLanes> composited;
     std::size_t heapBytes() const {
-        std::size_t bytes = vectorBytes(entries, heads);
+        std::size_t bytes = order.heapBytes();
         for (const std::vector<Composited>& v : composited) bytes += vectorBytes(v);
         return bytes;
     }
 };
-
-void insertionSort(Entry* first, Entry* last) {
-    for (Entry* i = first + 1; i < last; ++i) {
-        const Entry e = *i;
-        Entry* j = i;
-        for (; j > first && e < *(j - 1); --j) *j = *(j - 1);
-        *j = e;
-    }
-}
 
 }  // namespace oitref::abuffer

@@ -1,30 +1,24 @@
 // The A-buffer strategy template: the frame lifecycle (pool sizing, overflow and growth), the
-// drivers of the geometry pass (abuffer_geometry_pass.h) and of each variant's resolve
-// (abuffer_resolve.h), and the report of the counters; one instantiation per variant
-// (abuffer_strategy.h).
+// tile's schedule of its two passes (the geometry pass, abuffer_geometry_pass.h, and the
+// shade-compositing pass, abuffer_resolve_pass.h), and the report of the counters; one
+// instantiation per variant (abuffer_strategy.h).
 #include "abuffer_strategy.h"
 
 #include "abuffer_geometry_pass.h"
 #include "abuffer_insert.h"
-#include "abuffer_resolve.h"
+#include "abuffer_resolve_pass.h"
 #include "abuffer_storage.h"
-#include "compositing.h"
 
 #include "raster/limits.h"
 #include "raster/tile_rasterizer.h"
-#include "shading/light_grid.h"
 
 #include <algorithm>
-#include <array>
 #include <atomic>
-#include <bit>
 #include <chrono>
 #include <cmath>
 #include <span>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
-#include <vector>
 
 namespace oitref {
 
@@ -273,21 +267,6 @@ private:
         addCounters(tiles_[std::size_t(work.tileIndex)], c, kContended);
     }
 
-    // A pixel of the shade-compositing pass: what its fragments have accumulated so far, and
-    // with kGrid its light-grid cell (a template parameter, so that a frame without a grid
-    // carries no cell and tests no pointer per fragment).
-    struct NoCell {};
-    template <bool kGrid> struct PixelResolve {
-        std::size_t slot = 0;
-        std::size_t pixel = 0;  // in the image
-        FragmentKey opaque = kFarthestKey;
-        compositing::Rgba acc{0.0f};
-        std::uint64_t composited = 0;
-        [[no_unique_address]] std::conditional_t<kGrid, LightCell, NoCell> cell{};
-    };
-    // Pixels of a row resolved side by side (see walkInLockstep).
-    static constexpr int kLanes = kResolveLanes;
-
     // The shade-compositing pass over `rect`, a block of the work's tile or the whole tile.
     void resolve(TileWork& work, const TileRect& r, Image& out) const {
         if (work.frame->lightGrid)
@@ -296,239 +275,23 @@ private:
             resolveWith<false>(work, r, out);
     }
 
-    // kGrid: lights from the pixel's light-grid cell, else all of the frame's.
     template <bool kGrid> void resolveWith(TileWork& work, const TileRect& r, Image& out) const {
         const auto start = std::chrono::steady_clock::now();
         const FrameGeometry& frame = *work.frame;
         const ABufferView view = storage_->view();
-        const glm::vec4 background = settings_.background;
-        const bool early = V.earlyTermination;
-        const float saturation = options_.saturation;
-        ResolveScratch& scratch = work.scratch<ResolveScratch>();
-        const bool lists = mayBeTransparent(frame);
-        TileCounters c;
-        // Blends one fragment into its pixel; false once compositing should stop.
-        RecordShader shader(frame, view);
-        // The lights of a fragment at `key` in pixel p: its cell's (and depth slice's) or all.
-        const auto lightsOf = [&frame](const PixelResolve<kGrid>& p,
-                                       FragmentKey key) -> decltype(auto) {
-            if constexpr (kGrid)
-                return p.cell.inSlice(frame.lightGrid->sliceOf(keyDepth(key)));
-            else
-                return *frame.lights;
-        };
-        // render --deep: each composited surface of the pixel, recorded as it is blended.
-        DeepFrame* const deep = settings_.deep;
-        const auto capture = [&](std::size_t pixel, FragmentKey key, const glm::vec4& color) {
-            const SetupTriangle& t = frame.triangles[std::uint32_t(key)];
-            deep->pixels[pixel].push_back(
-                {color, keyDepth(key), t.drawIndex, t.primitiveIndex, t.objectId});
-        };
-        const auto blend = [&](PixelResolve<kGrid>& p, FragmentKey key, std::uint32_t record) {
-            if (key >= p.opaque) return false;
-            const glm::vec4 shaded = shader.premultiplied(record, lightsOf(p, key));
-            p.acc = compositing::under(p.acc, shaded);
-            if (deep) capture(p.pixel, key, shaded);
-            ++p.composited;
-            return !(early && p.acc.a >= saturation);
-        };
-        std::array<PixelResolve<kGrid>, kLanes> pixels;
-        // A frame with lit materials composites in two steps, so that their fragments are lit a
-        // vector at a time (shadeCollected): collect walks the lists, accumulating only the
-        // alpha, which is all that decides where compositing stops (under()'s alpha channel, the
-        // same operations), and keeps the fragments; then they are shaded, and composited in
-        // the order they came. The same bits as blend.
         const bool batched =
             litResolveInVectors.load(std::memory_order_relaxed) &&
             std::any_of(frame.materials.begin(), frame.materials.end(), [](const Material& m) {
                 return litModel(m) && opacityOf(base(m)) != Opacity::AlwaysOpaque;
             });
-        const auto collect = [&](PixelResolve<kGrid>& p, FragmentKey key, std::uint32_t record) {
-            if (key >= p.opaque) return false;
-            const float a =
-                ShadedFragment{glm::vec3(0.0f), view.record(record).alpha, false}.premultiplied().a;
-            p.acc.a = p.acc.a + (1.0f - p.acc.a) * a;
-            scratch.composited[std::size_t(&p - pixels.data())].push_back({key, record, {}});
-            ++p.composited;
-            return !(early && p.acc.a >= saturation);
-        };
-        const auto visitLists = [&](int n, const auto& step) {
-            if constexpr (V.resolve == ListResolve::Walk && V.lists == 1) {
-                walkInLockstep(view, pixels, n, step);
-            } else {
-                for (int i = 0; i < n; ++i) {
-                    PixelResolve<kGrid>& p = pixels[std::size_t(i)];
-                    gatherAndBlend(p.slot, scratch, c, [&](FragmentKey key, std::uint32_t record) {
-                        return step(p, key, record);
-                    });
-                }
-            }
-        };
-        const auto shadeAndComposite = [&](int n) {
-            shadeCollected(frame, view, shader, scratch.composited, n,
-                           [&](int i, FragmentKey key) -> decltype(auto) {
-                               return lightsOf(pixels[std::size_t(i)], key);
-                           });
-            for (int i = 0; i < n; ++i) {
-                PixelResolve<kGrid>& p = pixels[std::size_t(i)];
-                std::vector<Composited>& fragments = scratch.composited[std::size_t(i)];
-                p.acc = compositing::Rgba(0.0f);
-                for (const Composited& f : fragments) {
-                    p.acc = compositing::under(p.acc, f.color);
-                    if (deep) capture(p.pixel, f.key, f.color);
-                }
-                fragments.clear();
-            }
-        };
-        for (int y = r.y0; y < r.y1; ++y)
-            for (int x0 = r.x0; x0 < r.x1; x0 += kLanes) {
-                const int n = std::min(kLanes, r.x1 - x0);
-                for (int i = 0; i < n; ++i) {
-                    PixelResolve<kGrid>& p = pixels[std::size_t(i)];
-                    const int local =
-                        (y - work.rect.y0) * limits::kTileSize + (x0 + i - work.rect.x0);
-                    p = {ABufferStorage::slot(work.tileIndex, local),
-                         out.index(x0 + i, y),
-                         kFarthestKey,
-                         {},
-                         0,
-                         {}};
-                    if (deep) deep->pixels[p.pixel].clear();  // a pass again: its last one counts
-                    if constexpr (kGrid) p.cell = frame.lightGrid->cellOfPixel(x0 + i, y);
-                    p.opaque = view.opaqueKey(p.slot);
-                    if (lists)
-                        c.maxList = std::max<std::uint64_t>(c.maxList, view.listLength(p.slot));
-                }
-                if (lists) {
-                    if (batched) {
-                        visitLists(n, collect);
-                        shadeAndComposite(n);
-                    } else {
-                        visitLists(n, blend);
-                    }
-                }
-                for (int i = 0; i < n; ++i) {
-                    PixelResolve<kGrid>& p = pixels[std::size_t(i)];
-                    if (p.opaque != kFarthestKey) {
-                        const glm::vec3 lit =
-                            radiance(frame, view.opaqueSurface(p.slot), lightsOf(p, p.opaque));
-                        p.acc = compositing::under(p.acc, glm::vec4(lit, 1.0f));
-                        if (deep) capture(p.pixel, p.opaque, glm::vec4(lit, 1.0f));
-                    }
-                    p.acc = compositing::under(p.acc, background);
-                    const std::size_t o = out.index(x0 + i, y);
-                    out.color[o] = p.acc;
-                    out.depth[o] = p.opaque != kFarthestKey ? keyDepth(p.opaque) : 1.0f;
-                    out.transparentCount[o] = std::uint32_t(p.composited);
-                    c.composited += p.composited;
-                }
-            }
+        TileCounters c;
+        ResolvePass<V, kGrid>(frame, view, work.scratch<ResolveScratch>(),
+                              {settings_.background, options_.saturation, options_.postsortArray,
+                               settings_.deep, batched})
+            .run(work, r, out, c);
         c.resolveNs = nsSince(start);
         addCounters(tiles_[std::size_t(work.tileIndex)], c,
                     settings_.mode == ExecutionMode::Contended);
-    }
-
-    // The sorted lists of n pixels, nearest first, one step of every pixel's walk after the
-    // other: the records of one step are independent loads that overlap, where a single
-    // pixel's walk waits on each record for its link to the next. Each pixel sees the same
-    // blend calls in the same order as a walk of its own.
-    template <class Pixel, class Blend>
-    static void walkInLockstep(const ABufferView& view, std::array<Pixel, kLanes>& pixels, int n,
-                               const Blend& blend) {
-        std::array<Link, kLanes> links;
-        unsigned active = 0;
-        for (int i = 0; i < n; ++i) {
-            links[std::size_t(i)] = view.head(pixels[std::size_t(i)].slot, 0);
-            if (links[std::size_t(i)] != kEndLink) active |= 1u << i;
-        }
-        while (active != 0)
-            for (unsigned lanes = active; lanes != 0; lanes &= lanes - 1) {
-                const int i = std::countr_zero(lanes);
-                const Link l = links[std::size_t(i)];
-                const RecordHead& record = view.record(linkRecord(l));
-                links[std::size_t(i)] = record.next;
-                const FragmentKey key = FragmentKey{linkDepthBits(l)} << 32 | record.triangle;
-                if (!blend(pixels[std::size_t(i)], key, linkRecord(l)) ||
-                    links[std::size_t(i)] == kEndLink)
-                    active &= ~(1u << i);
-            }
-    }
-
-    // Visits the pixel's fragments nearest first, calling blend(key, record) until it returns
-    // false: merge2's two lists, or a list sorted at resolve.
-    template <class Blend>
-    void gatherAndBlend(std::size_t slot, ResolveScratch& scratch, TileCounters& c,
-                        const Blend& blend) const {
-        std::vector<Entry>& entries = scratch.entries;
-        const ABufferView st = storage_->view();
-        const auto keyOf = [&](Link l) {
-            return FragmentKey{linkDepthBits(l)} << 32 | st.record(linkRecord(l)).triangle;
-        };
-        if constexpr (V.resolve == ListResolve::Walk) {
-            static_assert(V.lists == 2, "single lists are walked in lockstep");
-            Link a = st.head(slot, 0), b = st.head(slot, 1);
-            while (a != kEndLink || b != kEndLink) {
-                const bool takeA = b == kEndLink || (a != kEndLink && keyOf(a) < keyOf(b));
-                Link& l = takeA ? a : b;
-                const Link taken = l;
-                l = st.record(linkRecord(l)).next;
-                if (!blend(keyOf(taken), linkRecord(taken))) return;
-            }
-        } else if constexpr (V.resolve == ListResolve::PostSort) {
-            // Yang et al. 2010: copy into a fixed local array, insertion sort, composite. A
-            // longer list keeps its `capacity` nearest fragments (the insertion drops the
-            // farthest once the array is full), so which fragments survive does not depend on
-            // the list's order, the order of arrival, which the threads decide in the contended
-            // mode; and a pixel is exact whenever its transparent surfaces in front of the
-            // nearest opaque one fit the array.
-            std::array<Entry, 64> local;
-            const int capacity = options_.postsortArray;
-            int n = 0;
-            bool beyond = false;
-            for (Link l = st.head(slot, 0); l != kEndLink; l = st.record(linkRecord(l)).next) {
-                const Entry e{keyOf(l), linkRecord(l)};
-                if (n == capacity) {
-                    ++c.arrayDropped;
-                    beyond = true;
-                    if (!(e < local[std::size_t(n - 1)])) continue;
-                    --n;  // the farthest kept so far makes room
-                }
-                int j = n++;
-                for (; j > 0 && e < local[std::size_t(j - 1)]; --j)
-                    local[std::size_t(j)] = local[std::size_t(j - 1)];
-                local[std::size_t(j)] = e;
-            }
-            c.pixelsBeyondArray += beyond ? 1 : 0;
-            for (int i = 0; i < n; ++i)
-                if (!blend(local[std::size_t(i)].key, local[std::size_t(i)].record)) return;
-        } else {
-            // Knowles et al.: sort chunks of 16 in place, then merge the chunks through a heap
-            // of their heads; no limit on the list length.
-            entries.clear();
-            for (Link l = st.head(slot, 0); l != kEndLink; l = st.record(linkRecord(l)).next)
-                entries.push_back({keyOf(l), linkRecord(l)});
-            constexpr std::size_t kChunk = 16;
-            const std::size_t n = entries.size();
-            std::vector<std::pair<Entry, std::size_t>>& heads = scratch.heads;
-            heads.clear();
-            for (std::size_t k = 0; k < n; k += kChunk) {
-                insertionSort(entries.data() + k, entries.data() + std::min(n, k + kChunk));
-                heads.push_back({entries[k], k});
-            }
-            const auto later = [](const auto& a, const auto& b) { return b.first < a.first; };
-            std::make_heap(heads.begin(), heads.end(), later);
-            while (!heads.empty()) {
-                std::pop_heap(heads.begin(), heads.end(), later);
-                auto& [e, index] = heads.back();
-                if (!blend(e.key, e.record)) return;
-                if (++index % kChunk != 0 && index < n) {
-                    e = entries[index];
-                    std::push_heap(heads.begin(), heads.end(), later);
-                } else {
-                    heads.pop_back();
-                }
-            }
-        }
     }
 
     ABufferOptions options_;

@@ -1,10 +1,13 @@
-// The SIMD row kernels of the framebuffer strategies: the depth test and the blend of a run of
-// fragments of one row of a uniform triangle (one colour for all of them) into a tile's
-// targets, several pixels per instruction. Written with Google Highway and compiled for every
-// x86 target it has (scalar emulation, SSSE3, SSE4, AVX2, AVX-512), the best one this CPU runs
-// chosen at the first call (docs/pipeline.md "SIMD"). Each lane does the scalar code's operations
-// in the same order (no fused multiply-add), so every target gives the scalar path's bits (a
-// NaN's sign and payload excepted: which NaN operand a sum passes on is the compiler's choice).
+// The SIMD row kernels of the strategies that render into a tile's framebuffer targets: the
+// depth test and the blend (over, add, multiply, opaque write, count) of a run of fragments of
+// one row of a uniform triangle (one colour for all of them), peeling's nearest-layer test, and
+// WBOIT's accumulation, nearest-depth and resolve rows, several pixels per instruction. They
+// share one file because each is compiled once per SIMD target by the same self-inclusion. Written
+// with Google Highway and compiled for every x86 target it has (scalar emulation, SSSE3, SSE4,
+// AVX2, AVX-512), the best one this CPU runs chosen at the first call (docs/pipeline.md "SIMD").
+// Each lane does the scalar code's operations in the same order (no fused multiply-add), so every
+// target gives the scalar path's bits (a NaN's sign and payload excepted: which NaN operand a sum
+// passes on is the compiler's choice).
 #pragma once
 
 #include "oit/wboit_weights.h"

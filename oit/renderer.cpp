@@ -1,4 +1,5 @@
-// The frame driver: the raster pipeline's geometry stages, then the strategy on every tile.
+// The frame driver: the raster pipeline's geometry stages, the light-culling pass for the
+// strategies that light from a grid, then the strategy on every tile.
 #include "renderer.h"
 
 #include "raster/tile_progress.h"

@@ -1,6 +1,6 @@
 // The legend font: glyph pixels, clipping at the image border, and the heat map's legend labels.
 #include "app/bitmap_font.h"
-#include "app/image_io.h"
+#include "app/heat_map.h"
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>

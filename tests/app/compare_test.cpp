@@ -1,6 +1,6 @@
 // The compare tool on synthetic images with known figures.
-#include "app/compare_command.h"
 #include "app/exit_status.h"
+#include "app/image_comparison.h"
 #include "app/image_io.h"
 
 #include <gtest/gtest.h>

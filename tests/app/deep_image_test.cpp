@@ -3,6 +3,7 @@
 // composites back with oitref's own; the A-buffer strategies record the truth's lists; the list
 // comparison counts a dropped, an added and a reordered surface and nothing else; unsorted,
 // overlapping and damaged files are refused.
+#include "app/deep_compare.h"
 #include "app/deep_image.h"
 #include "app/exit_status.h"
 #include "app/foreign_image.h"

@@ -1,12 +1,12 @@
-// Images made elsewhere (app/foreign_image.h, compare_command.h): oitref's own 8-bit PNGs
+// Images made elsewhere (app/foreign_image.h, image_comparison.h): oitref's own 8-bit PNGs
 // compare clean against the EXRs they were made from and reach the same verdict against the
 // ground truth; for random values in every encoding (8- and 16-bit sRGB with straight or
 // premultiplied alpha, half floats), the interval a stored value stands for holds the value
 // that was written, and a value one code off is seen; channels go by name, bottom-up files
 // flip, thresholds and exclusions decide as idiff does, and bad files are refused.
-#include "app/compare_command.h"
 #include "app/exit_status.h"
 #include "app/foreign_image.h"
+#include "app/image_comparison.h"
 #include "app/image_io.h"
 #include "oit/renderer.h"
 #include "reference/reference_renderer.h"

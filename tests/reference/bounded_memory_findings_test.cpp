@@ -6,7 +6,7 @@
 // sum of Meshkin; stochastic transparency's noise falls as 1 / sqrt(S); moment-based OIT beats
 // weighted blending and comes closer with more moments; MLAB's depth buckets help as they
 // multiply.
-#include "app/compare_command.h"
+#include "app/image_comparison.h"
 #include "oit/renderer.h"
 #include "reference/reference_renderer.h"
 

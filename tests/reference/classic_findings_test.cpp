@@ -4,7 +4,7 @@
 // blending depends on depth separation and on its weight function (seed 001 Fig. 4.3, 4.5),
 // and that additive and multiplicative blending ignore alpha and depend on the background
 // (seed 002 §4.1-4.2).
-#include "app/compare_command.h"
+#include "app/image_comparison.h"
 #include "oit/registry.h"
 #include "oit/renderer.h"
 #include "raster/draw_order.h"

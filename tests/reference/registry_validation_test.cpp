@@ -7,7 +7,7 @@
 // their strategy with those options.
 #include "recorded_errors.h"
 
-#include "app/compare_command.h"
+#include "app/image_comparison.h"
 #include "app/verdict.h"
 #include "oit/registry.h"
 #include "oit/renderer.h"
