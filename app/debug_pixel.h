@@ -1,6 +1,6 @@
-// `render --debug-pixel X,Y`'s printouts: the pipeline's fragments at the pixel and their exact
-// composite (oit/pixel_probe.h), the reference's candidate triangles there, and each render's
-// value, error and AOVs there on its row.
+// `render --debug-pixel X,Y`'s printouts (validate's is deep_compare.h's describeDeepPixel): the
+// pipeline's fragments at the pixel and their exact composite (oit/pixel_probe.h), the reference's
+// candidate triangles there, and each render's value, error and AOVs there on its row.
 #pragma once
 
 #include "output_channels.h"

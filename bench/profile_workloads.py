@@ -73,7 +73,7 @@ PARTS = [
      lambda dso, name, k: re.search(r"::N_[A-Z0-9_]+::", name) is not None
      or name.endswith("Row")),
     ("A-buffer resolve",
-     lambda dso, name, k: name.endswith(("::resolveWith", "::gatherAndBlend", "::walkInLockstep"))),
+     lambda dso, name, k: name.endswith("::resolveWith")),
     ("rasterizer (rows, per fragment)",
      lambda dso, name, k: name.endswith(("::rasterizeTriangle", "::writeRuns", "::place",
                                          "::writeRow", "::rasterizeTile"))),

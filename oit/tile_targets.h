@@ -42,9 +42,9 @@ struct TileTargets {
         color.fill(background);
         transparentCount.fill(0);
     }
-    // A transparent fragment composited at pixel i: the one place where the AOVs that follow
-    // composited fragments (the count) are updated, so that a strategy's sinks name none of
-    // them. The row kernels' vector path is framebuffer_rows.cpp's (RowOp).
+    // A transparent fragment composited at pixel i: the one place where a scalar sink updates
+    // the AOVs that follow composited fragments (the count), so that it names none of them. The
+    // vector paths update them in framebuffer_rows.cpp (the RowOp kernels and WBOIT's rows).
     void composited(int i) { ++transparentCount[std::size_t(i)]; }
     // Copies the tile into the output image.
     void store(const TileRect& rect, Image& out) const;

@@ -1,6 +1,11 @@
 // What each registry row declares its strategy asks of the renderer (oit/registry.h: drawOrder,
-// contended, lightGrid, deep) is what the strategy does: a row that claims a mode its class does
-// not implement, or leaves out one it does, fails here, for every row without a line per row.
+// contended, lightGrid, deep) is what the strategy does, for every row without a line per row: a
+// row that claims a contended mode or a deep capture its class lacks fails here, and so does one
+// that leaves out its family's (the rows that declare each are counted), or a sorting row's
+// order. The light grid only saves work: lighting from it gives the bits lighting with every
+// light gives (ABufferResolve.LitVectorsGiveTheWalksBitsCountersAndDeepCaptures), so a wrong
+// declaration costs time, not pixels; what is checked is that the renderer builds it exactly for
+// the rows that declare it.
 #include "oit/registry.h"
 #include "oit/renderer.h"
 #include "scenes/scene_loader.h"
@@ -51,6 +56,7 @@ TEST(RegistryDeclarations, ContendedModeIsWhatTheRowSays) {
 // pixel: four surfaces each), and is refused for the others.
 TEST(RegistryDeclarations, DeepCaptureIsWhatTheRowSays) {
     const LoadedFrame f("planes:n=4,width=16,height=16");
+    int declared = 0;
     for (const StrategyEntry& e : strategyRegistry()) {
         Renderer renderer(RenderOptions{0});
         Image image;
@@ -61,11 +67,13 @@ TEST(RegistryDeclarations, DeepCaptureIsWhatTheRowSays) {
                 << e.id;
             continue;
         }
+        ++declared;
         renderer.render(f.input(), f.scene.background, e.id, image, &deep);
         ASSERT_EQ(deep.pixels.size(), 16u * 16u) << e.id;
         for (const std::vector<DeepFragment>& pixel : deep.pixels)
             EXPECT_EQ(pixel.size(), 4u) << e.id;
     }
+    EXPECT_EQ(declared, 9);  // the A-buffer family: the strategies that keep per-pixel lists
 }
 
 // The light grid is built for the rows that declare they light from it, and only for them.
@@ -76,10 +84,13 @@ TEST(RegistryDeclarations, TheLightGridIsBuiltForTheRowsThatUseIt) {
     ASSERT_GT(scene.lights.localCount(), 0u);
     RenderOptions options{0};
     options.lightGrid.culling = LightCulling::Raster;
+    int declared = 0;
     for (const StrategyEntry& e : strategyRegistry()) {
         const RenderResult r = render(frameInput(scene, 0, draws), scene.background, e.id, options);
         EXPECT_EQ(r.stats.lightGrid.culling != LightCulling::None, e.lightGrid) << e.id;
+        declared += e.lightGrid ? 1 : 0;
     }
+    EXPECT_EQ(declared, 9);  // the A-buffer family, which lights at resolve
 }
 
 // The draw order a row declares is the one the pipeline sorts into: planes submitted front to
