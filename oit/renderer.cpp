@@ -57,7 +57,10 @@ Renderer::~Renderer() = default;
 RenderStats Renderer::render(const FrameInput& input, const glm::vec4& background,
                              std::string_view strategyId, Image& image, DeepFrame* deep) {
     const auto start = std::chrono::steady_clock::now();
-    const auto [entry, strategy] = lookUp(strategyId);
+    // Not a structured binding: Clang 14 (the sanitizer builds') captures none in a lambda.
+    const std::pair<const StrategyEntry&, Strategy&> looked = lookUp(strategyId);
+    const StrategyEntry& entry = looked.first;
+    Strategy& strategy = looked.second;
     RenderStats stats;
     stats.strategy = std::string(strategyId);
     stats.width = input.view.width;
@@ -176,10 +179,10 @@ std::pair<const StrategyEntry&, Strategy&> Renderer::lookUp(std::string_view id)
 }
 
 void Renderer::check(std::string_view strategyId, int width, int height) {
-    const auto [entry, strategy] = lookUp(strategyId);
-    if (options_.mode == ExecutionMode::Contended && !entry.contended)
+    const std::pair<const StrategyEntry&, Strategy&> looked = lookUp(strategyId);
+    if (options_.mode == ExecutionMode::Contended && !looked.first.contended)
         throw std::invalid_argument(kNoContendedMode);
-    strategy.checkSettings(frameSettings(width, height));
+    looked.second.checkSettings(frameSettings(width, height));
 }
 
 FrameSettings Renderer::frameSettings(int width, int height) const {
