@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <iostream>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -260,6 +261,8 @@ TEST(Texture, SamplingEqualsTheSpecificationsOracle) {
                     << ", " << st.y << ") lambda " << lambda << " channel " << c;
         }
     }
+    std::cout << "[ measured ] sampler against the oracle: " << compared << " samples compared, "
+              << skipped << " left out at a level decision float and double may round apart\n";
     EXPECT_GT(compared, 19500);
     EXPECT_LT(skipped, 100);
 }
