@@ -3,9 +3,9 @@
 // float32), a sampler is the filter, mipmap, wrap and level-of-detail state of VkSamplerCreateInfo,
 // and sample() is OpImageSampleImplicitLod: the scale factor and LOD from the coordinates'
 // derivatives, the level selection, the wrap, the texel conversion and the filter, each step
-// beside the section it follows. The rasterizer and the reference both call it, with the same
-// derivatives (docs/pipeline.md "Texture sampling"), so that they read the same texels.
-// Isotropic only: anisotropic filtering is out of scope.
+// beside the section it follows. It is for the rasterizer and the reference alike, called with
+// the same derivatives so that both read the same texels; no material uses it yet
+// (docs/pipeline.md "Texture sampling"). Isotropic only: anisotropic filtering is out of scope.
 #pragma once
 
 #include <glm/glm.hpp>
