@@ -1,6 +1,6 @@
 # The `oitref` command line. Its commands live in a library so that the tests can run them.
 add_library(oitref_app STATIC atomic_file.cpp bitmap_font.cpp build_info.cpp compare_command.cpp composite_command.cpp
-    command_common.cpp debug_pixel.cpp deep_compare.cpp deep_image.cpp exit_status.cpp export_command.cpp flip.cpp foreign_image.cpp heat_map.cpp image_comparison.cpp image_filter.cpp image_input.cpp
+    command_common.cpp debug_pixel.cpp deep_compare.cpp deep_image.cpp exit_status.cpp export_command.cpp flip.cpp foreign_image.cpp heat_map.cpp image_comparison.cpp image_filter.cpp
     image_io.cpp list_command.cpp output_channels.cpp perceptual.cpp progress_bar.cpp render_command.cpp report_assets.cpp
     report_command.cpp results_document.cpp sha256.cpp ssim.cpp staged_output.cpp stats_json.cpp svg_plot.cpp sweep_command.cpp sweep_folder.cpp sweep_manifest.cpp outside_image.cpp validate_command.cpp validate_tables.cpp
     validate_results.cpp verdict.cpp)

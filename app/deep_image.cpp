@@ -4,9 +4,9 @@
 
 #include "atomic_file.h"
 #include "exit_status.h"
-#include "image_input.h"
 #include "printf.h"
-#include "quiet_stderr.h"
+#include "scenes/image_file.h"
+#include "scenes/quiet_stderr.h"
 
 #include "oit/strategy.h"
 #include "raster/mesh.h"

@@ -59,12 +59,13 @@ DeepImage deepImageOf(const DeepFrame& frame, int width, int height, const glm::
 void writeDeepExr(const std::filesystem::path& file, const DeepImage& image);
 
 // Reads a deep EXR: R, G, B, A by name (A required), Z (required) and ZBack (Z if absent), the
-// id channels where present. Throws InputError for a file that is missing, not deep, damaged or
-// without those channels.
+// id channels where present. Throws SceneError (scenes/image_file.h) for a file that is missing,
+// not an image oitref reads or damaged, InputError for one that is not deep or lacks those
+// channels.
 DeepImage readDeepExr(const std::filesystem::path& file);
 
-// Whether `file` is a deep image; throws InputError, as ImageFile does (image_input.h), for a
-// file that is missing or not an image oitref reads.
+// Whether `file` is a deep image; throws SceneError, as ImageFile does (scenes/image_file.h),
+// for a file that is missing or not an image oitref reads.
 bool isDeepImage(const std::filesystem::path& file);
 
 // Composites every pixel's samples front to back in double precision, as `over`: samples must

@@ -4,9 +4,9 @@
 #include "foreign_image.h"
 
 #include "exit_status.h"
-#include "image_input.h"
 #include "printf.h"
-#include "quiet_stderr.h"
+#include "scenes/image_file.h"
+#include "scenes/quiet_stderr.h"
 
 #include "scenes/memory_budget.h"
 

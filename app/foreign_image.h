@@ -46,13 +46,14 @@ struct ForeignImage {
 // reports for it (PNG and JPEG sRGB, EXR linear; integer data without one is taken as sRGB,
 // float data as linear), and straight alpha where the file stores unassociated alpha (PNG),
 // premultiplied otherwise (EXR); premultiplied data encodes the premultiplied colour (an sRGB
-// render target under premultiplied blending). Throws InputError for a missing, unreadable or
-// truncated file, channels that are not there by name (R, G, B; A optional), a size beyond the
-// viewport limit, or pixels that would need more memory than the run may use.
+// render target under premultiplied blending). Throws SceneError (scenes/image_file.h) for a
+// missing or unreadable file or a size beyond the viewport limit, InputError for a truncated
+// one, channels that are not there by name (R, G, B; A optional), or pixels that would need
+// more memory than the run may use.
 ForeignImage readForeignImage(const std::filesystem::path& file,
                               const ForeignImageOptions& options = {});
 
-// The width and height in the file's header, read without its pixels; throws InputError as
+// The width and height in the file's header, read without its pixels; throws SceneError as
 // readForeignImage does for a file that is missing or not an image.
 std::pair<int, int> foreignImageSize(const std::filesystem::path& file);
 

@@ -75,7 +75,8 @@ ImageComparison compareImages(const ForeignImage& a, const Image& b,
                               const std::optional<std::filesystem::path>& heatMap = {});
 
 // Two files; the edge-ambiguous channel of either (the reference's) is excluded. Throws
-// InputError when a file cannot be read or the sizes differ.
+// SceneError or InputError when a file cannot be read (readForeignImage), InputError when the
+// sizes differ.
 ImageComparison compareImageFiles(const std::filesystem::path& a, const std::filesystem::path& b,
                                   const CompareThresholds& thresholds,
                                   const ForeignImageOptions& aOptions = {},

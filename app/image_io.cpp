@@ -3,9 +3,9 @@
 #include "image_io.h"
 
 #include "atomic_file.h"
-#include "image_input.h"
 #include "oiio_write.h"
 #include "output_channels.h"
+#include "scenes/image_file.h"
 
 #include <algorithm>
 #include <cerrno>

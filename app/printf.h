@@ -1,5 +1,4 @@
-// printf-style formatting into a std::string (GCC 12 has no <format>), and a library's message
-// folded onto one line.
+// printf-style formatting into a std::string (GCC 12 has no <format>).
 #pragma once
 
 #include <cstdarg>
@@ -19,14 +18,6 @@ __attribute__((format(printf, 1, 2))) inline std::string strprintf(const char* f
     if (n > 0) std::vsnprintf(s.data(), s.size() + 1, fmt, args);
     va_end(args);
     return s;
-}
-
-// Messages of OpenImageIO may span lines ("PNG read error: ...\nPNG library error"); a
-// command's error is one line: the line breaks become "; ".
-inline std::string oneLine(std::string text) {
-    while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-    for (std::size_t at; (at = text.find('\n')) != std::string::npos;) text.replace(at, 1, "; ");
-    return text;
 }
 
 }  // namespace oitref

@@ -4,10 +4,10 @@
 
 #include "atomic_file.h"
 #include "exit_status.h"
-#include "image_input.h"
 #include "printf.h"
 #include "report_assets.h"
 #include "results_document.h"
+#include "scenes/image_file.h"
 #include "sha256.h"
 #include "svg_plot.h"
 #include "validate_results.h"

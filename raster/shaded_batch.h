@@ -57,6 +57,7 @@ private:
         in_.pixel = {x_[j], y_[j]};
         in_.windowDepth = depth_[j];
         attributes_.input(j, in_);
+        if (readsDerivatives(material_)) in_.uvQuad = quadUv(frame_.triangles[index_], in_.pixel);
     }
 
     std::uint32_t index_;

@@ -92,6 +92,28 @@ inline void interpolateAttributes(const SetupTriangle& t, float l1, float l2, Fr
     in.viewDepth = m0 * t.viewDepth[0] + m1 * t.viewDepth[1] + m2 * t.viewDepth[2];
 }
 
+// The texture coordinates of `t` at the centre of pixel (x, y), covered or not: what a helper
+// invocation of a 2x2 quad interpolates, the triangle's planes extrapolated. The operations of
+// the row loop (RowPlane: the exact edge value rounded once to float, times 1 / area) and of
+// interpolateAttributes, so that a covered pixel's value has the bits of its fragment's uv.
+inline glm::vec2 uvAtPixel(const SetupTriangle& t, int x, int y) {
+    const std::int64_t px = std::int64_t{x} * limits::kSubPixelScale + limits::kHalfPixel;
+    const std::int64_t py = std::int64_t{y} * limits::kSubPixelScale + limits::kHalfPixel;
+    const float invArea = 1.0f / static_cast<float>(t.area2);
+    const float l1 = static_cast<float>(t.edge[1].at(px, py)) * invArea;
+    const float l2 = static_cast<float>(t.edge[2].at(px, py)) * invArea;
+    const glm::vec3 m = perspectiveWeights(t, l1, l2);
+    return m[0] * t.uv[0] + m[1] * t.uv[1] + m[2] * t.uv[2];
+}
+
+// uv at the four pixel centres of the quad of `pixel` (shading/quad.h): what the rasterizer and
+// the reference both give a material that takes derivatives.
+inline QuadValues<glm::vec2> quadUv(const SetupTriangle& t, glm::ivec2 pixel) {
+    const int x = pixel.x & ~1, y = pixel.y & ~1;
+    return {{uvAtPixel(t, x, y), uvAtPixel(t, x + 1, y), uvAtPixel(t, x, y + 1),
+             uvAtPixel(t, x + 1, y + 1)}};
+}
+
 // The attributes of fragments j < n of a row at screen-space barycentrics l1[j], l2[j], one
 // array per value, in loops the compiler vectorizes: interpolateAttributes' operations in its
 // order, so its bits.

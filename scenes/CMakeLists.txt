@@ -3,12 +3,12 @@
 add_library(oitref_scenes STATIC
     builtin_scenes.cpp camera_reader.cpp generator_reader.cpp generators.cpp input_file.cpp
     json_parse.cpp json_reader.cpp light_reader.cpp material_reader.cpp memory_budget.cpp mesh_check.cpp
-    mesh_header.cpp mesh_import.cpp assimp_file.cpp scene.cpp frame_description.cpp gltf_file.cpp gltf_scene.cpp gltf_writer.cpp scene_assembly.cpp scene_file.cpp scene_loader.cpp
+    mesh_header.cpp mesh_import.cpp assimp_file.cpp scene.cpp frame_description.cpp gltf_file.cpp image_file.cpp texture_file.cpp texture_generators.cpp gltf_scene.cpp gltf_writer.cpp scene_assembly.cpp scene_file.cpp scene_loader.cpp
     scene_parameters.cpp)
 add_library(oitref::scenes ALIAS oitref_scenes)
 target_link_libraries(oitref_scenes
     PUBLIC oitref_raster
-    PRIVATE assimp::assimp nlohmann_json::nlohmann_json oitref_warnings oitref_opt)
+    PRIVATE PkgConfig::OpenImageIO assimp::assimp nlohmann_json::nlohmann_json oitref_warnings oitref_opt)
 # Where sceneDirectory() looks after $OITREF_SCENE_DIR: this folder while it exists (a build
 # never reads an older installed copy), else the installed copy.
 target_compile_definitions(oitref_scenes PRIVATE

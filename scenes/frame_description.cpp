@@ -91,6 +91,7 @@ Json describeMaterial(const Material& material) {
     Json j = {{"name", b.name},
               {"model", modelName(material)},
               {"cull", cull},
+              {"alpha_mode", std::string(alphaModeName(b.alphaMode))},
               {"alpha_cutoff", double(b.alphaCutoff)},
               {"alpha", describeAlpha(b.alpha)}};
     std::visit(
@@ -118,7 +119,16 @@ Material readMaterial(JsonReader r) {
     for (const auto& [c, name] : kCullModes)
         if (cull == name) common.cull = c, known = true;
     if (!known) r.at("cull").fail("unknown cull mode \"" + cull + "\"");
+    if (std::optional<JsonReader> mode = r.find("alpha_mode")) {
+        const std::string name = mode->string();
+        bool knownMode = false;
+        for (const AlphaMode m : {AlphaMode::Blend, AlphaMode::Mask, AlphaMode::Opaque})
+            if (name == alphaModeName(m)) common.alphaMode = m, knownMode = true;
+        if (!knownMode) mode->fail("unknown alpha mode \"" + name + "\"");
+    }
     common.alphaCutoff = r.at("alpha_cutoff").number();
+    if (r.has("base_color_texture"))
+        r.at("base_color_texture").fail("textures are not read back from a frame description yet");
     common.alpha = readAlpha(r.at("alpha"));
     const std::string model = r.at("model").string();
     const glm::vec3 color = r.at("color").vec<3>(), emissive = r.at("emissive").vec<3>();

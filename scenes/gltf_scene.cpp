@@ -259,14 +259,15 @@ Material gltfMaterial(const aiMaterial& m, std::size_t index, std::set<std::stri
                       ? materialName.C_Str()
                       : "material " + std::to_string(index);
     common.cull = twoSided ? CullMode::None : CullMode::Back;
-    // OPAQUE ignores alpha; MASK is opaque at or above the cutoff and absent below it (the
-    // factor is one value for the whole material, textures being left out); BLEND blends.
+    // OPAQUE ignores alpha; MASK is opaque at or above the cutoff and absent below it, per
+    // fragment; BLEND blends.
     const float a = std::clamp(base.a, 0.0f, 1.0f);
     if (mode == "BLEND") {
         common.alpha.value = a;
     } else if (mode == "MASK") {
-        common.alpha.value = a >= cutoff ? 1.0f : 0.0f;
-        common.alphaCutoff = a >= cutoff ? 0.0f : 1.0f;
+        common.alphaMode = AlphaMode::Mask;
+        common.alpha.value = a;
+        common.alphaCutoff = std::clamp(cutoff, 0.0f, 1.0f);
     }
     const glm::vec3 color(std::max(base.r, 0.0f), std::max(base.g, 0.0f), std::max(base.b, 0.0f));
     const glm::vec3 glow(std::max(emissive.r, 0.0f), std::max(emissive.g, 0.0f),

@@ -2,6 +2,7 @@
 #include "gltf_writer.h"
 
 #include "frame_description.h"
+#include "scene_error.h"
 
 #include "raster/projection.h"
 
@@ -72,6 +73,10 @@ private:
 
 Json gltfMaterial(const Material& material, bool& anyUnlit) {
     const MaterialBase& b = base(material);
+    if (b.baseColorTexture)
+        throw SceneError("material '" + b.name + "' has a base-colour texture (" +
+                         b.baseColorTexture.source +
+                         "): export does not write textures yet (docs/interop.md)");
     Json m = {{"name", b.name}};
     glm::vec3 color(1.0f), emissive(0.0f);
     float metallic = 0.0f, roughness = 1.0f;
@@ -93,8 +98,11 @@ Json gltfMaterial(const Material& material, bool& anyUnlit) {
                                  {"roughnessFactor", double(roughness)}};
     const glm::vec3 e = glm::clamp(emissive, 0.0f, 1.0f);  // glTF's range
     if (e != glm::vec3(0.0f)) m["emissiveFactor"] = floats({e.r, e.g, e.b});
-    const bool opaque = b.alpha.isConstant() && alpha >= 1.0f && b.alphaCutoff <= 0.0f;
-    m["alphaMode"] = opaque ? "OPAQUE" : "BLEND";
+    const bool opaque = b.alphaMode == AlphaMode::Opaque ||
+                        (b.alphaMode == AlphaMode::Blend && b.alpha.isConstant() && alpha >= 1.0f &&
+                         b.alphaCutoff <= 0.0f);
+    m["alphaMode"] = opaque ? "OPAQUE" : b.alphaMode == AlphaMode::Mask ? "MASK" : "BLEND";
+    if (b.alphaMode == AlphaMode::Mask) m["alphaCutoff"] = double(b.alphaCutoff);
     if (b.cull == CullMode::None) m["doubleSided"] = true;
     if (std::holds_alternative<UnlitMaterial>(material)) {
         m["extensions"] = {{"KHR_materials_unlit", Json::object()}};

@@ -1,9 +1,94 @@
 // Reading a material and its alpha program from JSON (material_reader.h).
 #include "material_reader.h"
 
+#include "memory_budget.h"
+#include "scene_error.h"
+#include "texture_file.h"
+#include "texture_generators.h"
+
+#include <array>
+
 namespace oitref {
 
 namespace {
+
+// One of `values` by the name `nameOf` gives it, or a message listing the names.
+template <class T, std::size_t N, class NameOf>
+T named(JsonReader r, const std::array<T, N>& values, NameOf nameOf) {
+    const std::string given = r.string();
+    std::string known;
+    for (const T value : values) {
+        if (given == nameOf(value)) return value;
+        known += (known.empty() ? "\"" : ", \"") + std::string(nameOf(value)) + "\"";
+    }
+    r.fail("expected " + known + ", got \"" + given + "\"");
+}
+
+constexpr std::array kFilters{TexelFilter::Nearest, TexelFilter::Linear};
+constexpr std::array kMipmapModes{MipmapMode::Nearest, MipmapMode::Linear};
+constexpr std::array kWrapModes{WrapMode::Repeat, WrapMode::MirroredRepeat, WrapMode::ClampToEdge};
+constexpr std::array kAlphaModes{AlphaMode::Blend, AlphaMode::Mask, AlphaMode::Opaque};
+constexpr std::array kEncodings{TextureEncoding::Srgb, TextureEncoding::Linear};
+
+// The texture a `file` key names, read once per file, encoding and mip setting; a file that
+// cannot be read fails with the key named.
+std::shared_ptr<const Texture> textureFile(const JsonReader& file, TextureEncoding encoding,
+                                           bool mipmaps, TextureFiles& files) {
+    const std::filesystem::path path = files.resolve(file);
+    const std::string key =
+        path.string() + "|" + std::string(encodingName(encoding)) + (mipmaps ? "|mip" : "|one");
+    auto it = files.loaded.find(key);
+    if (it != files.loaded.end()) return it->second;
+    try {
+        return files.loaded.emplace(key, readTextureFile(path, encoding, mipmaps)).first->second;
+    } catch (const SceneError& e) {
+        file.fail(e.what());
+    }
+}
+
+// A texture: a file name (a string, or {"file": ...}) or a generated pattern
+// ({"generate": "smoke", "size": 256, "seed": 1}), with its encoding, mip chain and sampler.
+TextureSlot readTexture(JsonReader r, TextureFiles& files) {
+    TextureSlot slot;
+    if (r.isString()) {
+        slot.texture = textureFile(r, TextureEncoding::Srgb, true, files);
+        slot.source = r.string();
+        return slot;
+    }
+    r.expectObject();
+    const std::optional<JsonReader> file = r.find("file");
+    const std::optional<JsonReader> generate = r.find("generate");
+    if (bool(file) == bool(generate)) r.fail("give \"file\" or \"generate\", one of them");
+    if (const std::optional<JsonReader> s = r.find("sampler")) slot.sampler = readSampler(*s);
+    if (file) {
+        const std::optional<JsonReader> e = r.find("encoding");
+        const TextureEncoding encoding =
+            e ? named(*e, kEncodings, encodingName) : TextureEncoding::Srgb;
+        slot.texture = textureFile(*file, encoding, r.boolean("mipmaps", true), files);
+        slot.source = file->string();
+    } else {
+        TexturePattern pattern{};
+        const std::string name = generate->string();
+        if (!patternFromName(name, pattern))
+            generate->fail("expected \"checker\", \"smoke\" or \"leaf\", got \"" + name + "\"");
+        const int size = r.integer("size", 256, 1, kMaxGeneratedTexture);
+        const int seed = r.integer("seed", 1, 0, 1 << 30);
+        const int cells = r.integer("cells", 8, 1, kMaxGeneratedTexture);
+        // Its codes and chain, under the rule texture files follow (texture_file.h).
+        const std::uint64_t bytes = std::uint64_t(size) * std::uint64_t(size) * 4 * 4 / 3;
+        if (bytes > memoryAvailable() / 2)
+            r.at("size").fail(
+                std::to_string(size) + "x" + std::to_string(size) + " texels need " +
+                std::to_string(bytes >> 20) + " MiB, more than half the memory budget (" +
+                std::to_string(memoryAvailable() >> 20) + " MiB, docs/reliability.md \"Limits\")");
+        slot.texture = generateTexture(pattern, size, std::uint32_t(seed), cells);
+        slot.source = "generated " + name + " " + std::to_string(size) + "x" +
+                      std::to_string(size) + " seed " + std::to_string(seed) +
+                      (pattern == TexturePattern::Checker ? " cells " + std::to_string(cells) : "");
+    }
+    r.finish();
+    return slot;
+}
 
 // The alpha program: a number (constant), or an object whose `kind` names the program
 // (shading/material.h AlphaProgram).
@@ -64,7 +149,36 @@ AlphaProgram readAlpha(JsonReader& r, glm::vec2 viewport) {
 
 }  // namespace
 
-Material readMaterial(JsonReader& r, const std::string& name, glm::vec2 viewport) {
+Sampler readSampler(JsonReader r) {
+    r.expectObject();
+    Sampler s;
+    if (std::optional<JsonReader> v = r.find("mag_filter"))
+        s.magFilter = named(*v, kFilters, filterName);
+    if (std::optional<JsonReader> v = r.find("min_filter"))
+        s.minFilter = named(*v, kFilters, filterName);
+    if (std::optional<JsonReader> v = r.find("mipmap_mode"))
+        s.mipmapMode = named(*v, kMipmapModes, mipmapModeName);
+    if (std::optional<JsonReader> v = r.find("wrap"))
+        s.wrapU = s.wrapV = named(*v, kWrapModes, wrapModeName);
+    if (std::optional<JsonReader> v = r.find("wrap_u"))
+        s.wrapU = named(*v, kWrapModes, wrapModeName);
+    if (std::optional<JsonReader> v = r.find("wrap_v"))
+        s.wrapV = named(*v, kWrapModes, wrapModeName);
+    if (std::optional<JsonReader> v = r.find("lod_bias")) {
+        s.lodBias = v->number();
+        if (std::abs(s.lodBias) > kMaxSamplerLodBias)
+            v->fail("expected a bias within +-2 (maxSamplerLodBias)");
+    }
+    s.minLod = r.number("min_lod", s.minLod);
+    s.maxLod = r.number("max_lod", s.maxLod);
+    if (s.minLod < 0.0f) r.at("min_lod").fail("expected a level of detail >= 0");
+    if (s.maxLod < s.minLod) r.at("max_lod").fail("expected max_lod >= min_lod");
+    r.finish();
+    return s;
+}
+
+Material readMaterial(JsonReader& r, const std::string& name, glm::vec2 viewport,
+                      TextureFiles& textures) {
     const std::string model = r.string("model", "lambert");
     MaterialBase common;
     common.name = name;
@@ -84,8 +198,14 @@ Material readMaterial(JsonReader& r, const std::string& name, glm::vec2 viewport
             cull->fail("expected \"back\", \"front\" or \"none\", got \"" + c + "\"");
     }
     if (twoSided && twoSided->boolean()) common.cull = CullMode::None;
+    if (const std::optional<JsonReader> mode = r.find("alpha_mode"))
+        common.alphaMode = named(*mode, kAlphaModes, alphaModeName);
     if (const std::optional<JsonReader> cutoff = r.find("alpha_cutoff"))
         common.alphaCutoff = cutoff->unitInterval();
+    else if (common.alphaMode == AlphaMode::Mask)
+        common.alphaCutoff = 0.5f;  // glTF's default
+    if (std::optional<JsonReader> t = r.find("base_color_texture"))
+        common.baseColorTexture = readTexture(*t, textures);
     const glm::vec3 color = r.color("color", glm::vec3(1.0f));
     const glm::vec3 emissive = r.color("emissive", glm::vec3(0.0f));
     Material out;

@@ -1,5 +1,6 @@
 // A scene file's material (docs/scene-format.md "Materials"): its model, colours, culling,
-// alpha program and model parameters, read from JSON with the key at fault named.
+// alpha program and mode, textures and their samplers, and model parameters, read from JSON
+// with the key at fault named.
 #pragma once
 
 #include "json_reader.h"
@@ -8,11 +9,27 @@
 
 #include <glm/glm.hpp>
 
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
 #include <string>
 
 namespace oitref {
 
+// Where a scene's texture files are: `resolve` turns a texture's `file` key into the file to
+// read (the scene file's rule, scenes/input_file.h resolveReference); a file that several
+// materials name, with the same encoding and mip setting, is read once.
+struct TextureFiles {
+    std::function<std::filesystem::path(const JsonReader& file)> resolve;
+    std::map<std::string, std::shared_ptr<const Texture>> loaded;
+};
+
 // `viewport` (width, height in pixels) places a lens alpha's default centre.
-Material readMaterial(JsonReader& r, const std::string& name, glm::vec2 viewport);
+Material readMaterial(JsonReader& r, const std::string& name, glm::vec2 viewport,
+                      TextureFiles& textures);
+
+// A sampler object (docs/scene-format.md "Textures"): every key optional, Sampler's defaults.
+Sampler readSampler(JsonReader r);
 
 }  // namespace oitref

@@ -44,6 +44,9 @@ public:
         : file_(file), where_(file.string()), references_(references) {
         scene_.name = file.stem().string();
         scene_.source = file.string();
+        textures_.resolve = [this](const JsonReader& f) {
+            return referencedFile(f, "texture file");
+        };
     }
 
     Scene read(JsonReader& top) {
@@ -82,7 +85,8 @@ private:
     void readMaterials(JsonReader& r) {
         r.expectObject();
         for (auto& [name, m] : r.members())
-            materialIndex_[name] = addMaterial(scene_, readMaterial(m, name, viewport()));
+            materialIndex_[name] =
+                addMaterial(scene_, readMaterial(m, name, viewport(), textures_));
     }
 
     void readObjects(JsonReader r) {
@@ -102,7 +106,8 @@ private:
     }
 
     std::uint32_t objectMaterial(JsonReader r, const std::string& objectName) {
-        if (r.isObject()) return addMaterial(scene_, readMaterial(r, objectName, viewport()));
+        if (r.isObject())
+            return addMaterial(scene_, readMaterial(r, objectName, viewport(), textures_));
         const std::string name = r.string();
         const auto it = materialIndex_.find(name);
         if (it == materialIndex_.end()) {
@@ -211,12 +216,17 @@ private:
         return parts;
     }
 
-    std::size_t fileMesh(const JsonReader& f) {
+    // The file a mesh's or texture's `file` key names, relative to the scene file, under the
+    // rule of `references_`.
+    fs::path referencedFile(const JsonReader& f, std::string_view what) const {
         const fs::path given = f.string();
-        const fs::path path =
-            references_ == MeshReferences::Anywhere
-                ? (given.is_absolute() ? given : file_.parent_path() / given).lexically_normal()
-                : resolveReference(file_, f.string(), "mesh file", where_ + ": " + f.path());
+        return references_ == MeshReferences::Anywhere
+                   ? (given.is_absolute() ? given : file_.parent_path() / given).lexically_normal()
+                   : resolveReference(file_, f.string(), what, where_ + ": " + f.path());
+    }
+
+    std::size_t fileMesh(const JsonReader& f) {
+        const fs::path path = referencedFile(f, "mesh file");
         // Objects that share a file share its mesh.
         const auto it = fileMeshes_.find(path.string());
         if (it != fileMeshes_.end()) return it->second;
@@ -261,6 +271,7 @@ private:
     MeshReferences references_;
     std::map<std::string, std::uint32_t> materialIndex_;
     std::map<std::string, std::size_t> fileMeshes_;
+    TextureFiles textures_;
     bool viewGiven_ = false;
 };
 

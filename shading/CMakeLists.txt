@@ -4,5 +4,5 @@ add_library(oitref::shading ALIAS oitref_shading)
 target_include_directories(oitref_shading PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/oitref>)
 target_link_libraries(oitref_shading PUBLIC glm::glm PRIVATE oitref_warnings oitref_opt)
-install(FILES alpha_program.h fragment.h light_grid.h lighting-inl.h lighting.h lights.h material.h texture.h
+install(FILES alpha_program.h fragment.h light_grid.h lighting-inl.h lighting.h lights.h material.h quad.h texture.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/oitref/shading)

@@ -3,6 +3,8 @@
 // way (docs/pipeline.md "Conventions"), so one material callback serves both.
 #pragma once
 
+#include "quad.h"
+
 #include <glm/glm.hpp>
 
 #include <cstdint>
@@ -16,6 +18,9 @@ struct FragmentInput {
     glm::vec3 worldPosition{0.0f};
     glm::vec3 normal{0.0f, 0.0f, 1.0f};  // interpolated world-space normal, not normalised
     glm::vec2 uv{0.0f};
+    // uv at the centres of the fragment's 2x2 quad, uvQuad.lane[quadLane(pixel)] == uv: filled
+    // only for a material that takes derivatives (readsDerivatives), zero otherwise.
+    QuadValues<glm::vec2> uvQuad;
     bool frontFacing = true;
     std::uint32_t drawIndex = 0;       // position of the draw in submission order
     std::uint32_t primitiveIndex = 0;  // triangle index inside the draw's mesh

@@ -7,16 +7,48 @@
 #include "alpha_program.h"
 #include "fragment.h"
 #include "lights.h"
+#include "texture.h"
 
 #include <glm/glm.hpp>
 
+#include <memory>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <variant>
 
 namespace oitref {
 
 enum class CullMode { Back, Front, None };
+
+// What a material does with its alpha (glTF 2.0's alphaMode). Blend: the alpha is the opacity,
+// fragments below alphaCutoff are discarded. Mask: alpha testing, per fragment: discarded below
+// alphaCutoff, fully opaque at or above it. Opaque: every fragment is opaque, whatever the
+// alpha program and the texture say.
+enum class AlphaMode { Blend, Mask, Opaque };
+
+// Its name in scene files and frame.json: "blend", "mask", "opaque".
+inline std::string_view alphaModeName(AlphaMode m) {
+    return m == AlphaMode::Blend ? "blend" : m == AlphaMode::Mask ? "mask" : "opaque";
+}
+
+// A texture a material reads (glTF's textureInfo with its sampler): the image, shared by the
+// materials that name it, the sampler, and where it came from (a file, or the generator of a
+// built-in scene), for messages and frame.json. Empty when the material has none.
+struct TextureSlot {
+    std::shared_ptr<const Texture> texture;
+    Sampler sampler;
+    std::string source;
+
+    explicit operator bool() const { return texture != nullptr; }
+    // The filtered texel at the fragment's texture coordinates, with the quad's implicit
+    // derivatives (OpImageSampleImplicitLod).
+    glm::vec4 sample(const FragmentInput& in) const {
+        const int self = quadLane(in.pixel);
+        return oitref::sample(*texture, sampler, in.uv, in.uvQuad.dFdx(self, kTextureDerivatives),
+                              in.uvQuad.dFdy(self, kTextureDerivatives));
+    }
+};
 
 // Fields every material has. A model whose surface can be the same at every fragment of a
 // triangle declares `static constexpr bool kMayBeUniform = true` (see readsAttributes): its
@@ -29,7 +61,10 @@ struct MaterialBase {
     std::string name;
     AlphaProgram alpha;
     CullMode cull = CullMode::Back;  // None = two-sided
-    float alphaCutoff = 0.0f;        // fragments with alpha below this are discarded
+    AlphaMode alphaMode = AlphaMode::Blend;
+    float alphaCutoff = 0.0f;  // fragments with alpha below this are discarded
+    // Multiplies the colour and the alpha (glTF's baseColorTexture times baseColorFactor).
+    TextureSlot baseColorTexture;
 };
 
 // Colour + alpha, no lighting: for tests and analytic scenes.
@@ -93,9 +128,14 @@ inline const MaterialBase& base(const Material& m) {
 template <class M> bool readsAttributes(const M& m) {
     static_assert(std::is_base_of_v<MaterialBase, M>);
     if constexpr (M::kMayBeUniform)
-        return !m.alpha.isConstant();
+        return !m.alpha.isConstant() || bool(m.baseColorTexture);
     else
         return true;
+}
+
+// Whether shading takes derivatives: the fragment's FragmentInput::uvQuad must then be filled.
+inline bool readsDerivatives(const MaterialBase& m) {
+    return bool(m.baseColorTexture);
 }
 
 // What a material's fragments can be, known before shading: strategies skip whole triangles in
@@ -103,8 +143,22 @@ template <class M> bool readsAttributes(const M& m) {
 enum class Opacity { AlwaysOpaque, NeverOpaque, Varies };
 
 inline Opacity opacityOf(const MaterialBase& m) {
-    if (!m.alpha.isConstant()) return Opacity::Varies;
-    return m.alpha.value >= 1.0f ? Opacity::AlwaysOpaque : Opacity::NeverOpaque;
+    if (m.alphaMode == AlphaMode::Opaque) return Opacity::AlwaysOpaque;
+    if (!m.alpha.isConstant() || m.baseColorTexture) return Opacity::Varies;
+    const bool opaque =
+        m.alphaMode == AlphaMode::Mask ? m.alpha.value >= m.alphaCutoff : m.alpha.value >= 1.0f;
+    return opaque ? Opacity::AlwaysOpaque : Opacity::NeverOpaque;
+}
+
+// The opacity of a fragment whose alpha program and texture give `alpha`, under the material's
+// alpha mode.
+inline float applyAlphaMode(const MaterialBase& m, float alpha) {
+    switch (m.alphaMode) {
+    case AlphaMode::Blend: return alpha;
+    case AlphaMode::Mask: return alpha >= m.alphaCutoff ? 1.0f : 0.0f;
+    case AlphaMode::Opaque: return 1.0f;
+    }
+    return alpha;
 }
 
 inline constexpr float kInvPi = 0.31830988618379067f;
@@ -133,14 +187,22 @@ template <class M>
         roughness = m.roughness;
         metallic = m.metallic;
     }
-    return {m.color,    m.alpha.evaluate(in),
+    glm::vec3 color = m.color;
+    float alpha = m.alpha.evaluate(in);
+    if (m.baseColorTexture) {
+        const glm::vec4 texel = m.baseColorTexture.sample(in);
+        color *= glm::vec3(texel);
+        alpha *= texel.a;
+    }
+    return {color,      applyAlphaMode(m, alpha),
             m.emissive, readsAttributes(m) ? shadingNormal(in) : glm::vec3(0.0f, 0.0f, 1.0f),
             roughness,  metallic};
 }
 
-// Whether the material discards the fragment whose surface is `s` (alpha below its cutoff).
+// Whether the material discards the fragment whose surface is `s` (alpha below its cutoff; in
+// Mask mode alpha is 0 or 1 by then, 0 where it was below).
 inline bool discards(const MaterialBase& m, const Surface& s) {
-    return s.alpha < m.alphaCutoff;
+    return m.alphaMode != AlphaMode::Opaque && s.alpha < m.alphaCutoff;
 }
 
 // Step 2, light evaluation: the radiance leaving `s` at `position` towards `eye`, under

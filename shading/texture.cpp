@@ -66,9 +66,13 @@ glm::vec4 filterLevel(const Texture& t, const Sampler& s, int level, glm::vec2 s
     const float b = std::isfinite(v0) ? v0 - std::floor(v0) : 0.0f;
     const int ia = wrap(i0, w, s.wrapU), ib = wrap(i0 + 1, w, s.wrapU);
     const int ja = wrap(j0, h, s.wrapV), jb = wrap(j0 + 1, h, s.wrapV);
-    return (1.0f - a) * (1.0f - b) * t.texel(level, ia, ja) +
-           a * (1.0f - b) * t.texel(level, ib, ja) + (1.0f - a) * b * t.texel(level, ia, jb) +
-           a * b * t.texel(level, ib, jb);
+    // The specification's weighted sum in its nested-lerp form, which equals it in exact
+    // arithmetic and gives equal texels back exactly in float: an opaque texture (alpha 1
+    // everywhere) filters to alpha 1, not 1 - 2^-24, and stays opaque.
+    const glm::vec4 t00 = t.texel(level, ia, ja), t10 = t.texel(level, ib, ja);
+    const glm::vec4 t01 = t.texel(level, ia, jb), t11 = t.texel(level, ib, jb);
+    const glm::vec4 top = t00 + a * (t10 - t00), bottom = t01 + a * (t11 - t01);
+    return top + b * (bottom - top);
 }
 
 }  // namespace
@@ -262,8 +266,9 @@ glm::vec4 sampleAtLod(const Texture& texture, const Sampler& sampler, glm::vec2 
     const int hi = int(std::floor(d));
     const int lo = std::min(hi + 1, int(q));
     const float delta = d - float(hi);
-    return (1.0f - delta) * filterLevel(texture, sampler, hi, st, sampler.minFilter) +
-           delta * filterLevel(texture, sampler, lo, st, sampler.minFilter);
+    // As a lerp, for the reason filterLevel gives.
+    const glm::vec4 near = filterLevel(texture, sampler, hi, st, sampler.minFilter);
+    return near + delta * (filterLevel(texture, sampler, lo, st, sampler.minFilter) - near);
 }
 
 }  // namespace oitref

@@ -4,8 +4,8 @@
 // and sample() is OpImageSampleImplicitLod: the scale factor and LOD from the coordinates'
 // derivatives, the level selection, the wrap, the texel conversion and the filter, each step
 // beside the section it follows. It is for the rasterizer and the reference alike, called with
-// the same derivatives so that both read the same texels; no material uses it yet
-// (docs/pipeline.md "Texture sampling"). Isotropic only: anisotropic filtering is out of scope.
+// the same derivatives so that both read the same texels (docs/pipeline.md "Texture sampling").
+// Isotropic only: anisotropic filtering is out of scope.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -54,6 +54,11 @@ public:
     // The texel (i, j) of `level` converted to RGBA float (Vulkan "Format Conversion"): i, j
     // within the level.
     glm::vec4 texel(int level, int i, int j) const;
+    // The RGBA codes of `level`, row by row, for an 8-bit format (empty for Float32): what a
+    // writer of the texture's file needs.
+    std::span<const std::uint8_t> codes(int level) const {
+        return levels_[std::size_t(level)].codes;
+    }
     // Bytes its levels hold.
     std::size_t bytes() const;
 

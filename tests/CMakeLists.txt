@@ -14,6 +14,7 @@ list(APPEND support_sources ${CMAKE_CURRENT_SOURCE_DIR}/reference/oracle.cpp
 add_executable(oitref_tests ${test_sources} ${support_sources})
 target_include_directories(oitref_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(oitref_tests PRIVATE oitref_app oitref_oit oitref_scenes oitref_reference
+                      PkgConfig::OpenImageIO
                       GTest::gtest_main
                       oitref_warnings)
 # Debian's python3 (the one its python3-skimage and python3-jsonschema install into), for the

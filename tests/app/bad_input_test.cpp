@@ -562,6 +562,64 @@ protected:
     fs::path dir_;
 };
 
+// Issue 33: textures, their files and samplers.
+std::string withTexture(const std::string& texture, const std::string& mode = "") {
+    return R"({"materials": {"m": {"model": "unlit", "two_sided": true, )" + mode +
+           R"("base_color_texture": )" + texture + "}}, " + kQuad + "}";
+}
+BadInput withPrefix(BadInput c, std::string shellPrefix) {
+    c.shellPrefix = std::move(shellPrefix);
+    return c;
+}
+BadInput textureFile(std::string name, std::string file, std::string bytes, std::string mentions) {
+    BadInput c = scene(std::move(name), withTexture("\"" + file + "\""), std::move(mentions));
+    c.files.emplace_back(std::move(file), std::move(bytes));
+    return c;
+}
+const std::string kPngSignature = "\x89PNG\r\n\x1a\n";
+
+const BadInput kTextures[] = {
+    scene("TextureFileMissing", withTexture(R"("gone.png")"),
+          "materials.m.base_color_texture: the texture file 'gone.png': no such texture file"),
+    textureFile("TextureNotAnImage", "t.png", "hello", "t.png: not an image oitref reads"),
+    textureFile("TexturePngTruncated", "t.png",
+                kPngSignature + std::string("\0\0\0\rIHDR\0\0\0\x10\0\0\0\x10\x08\x06", 18),
+                "materials.m.base_color_texture: {dir}/t.png: cannot read"),
+    textureFile("TextureEmptyFile", "t.png", "", "t.png"),
+    scene("TextureOutsideTheSceneFolder", withTexture(R"("../secret.png")"),
+          "the texture file '../secret.png' lies outside"),
+    scene("TextureNeitherFileNorGenerated", withTexture(R"({"sampler": {}})"),
+          "give \"file\" or \"generate\", one of them"),
+    scene("TextureUnknownPattern", withTexture(R"({"generate": "marble"})"),
+          "expected \"checker\", \"smoke\" or \"leaf\", got \"marble\""),
+    scene("TextureGeneratedBeyondItsLimit", withTexture(R"({"generate": "smoke", "size": 4097})"),
+          "base_color_texture.size"),
+    withPrefix(scene("TextureGeneratedBeyondTheMemoryBudget",
+                     withTexture(R"({"generate": "smoke", "size": 4096})"),
+                     "base_color_texture.size: 4096x4096 texels need 85 MiB, more than half the "
+                     "memory budget (64 MiB"),
+               "OITREF_MEMORY_MB=64 "),
+    scene(
+        "SamplerWrapUnknown", withTexture(R"({"generate": "leaf", "sampler": {"wrap": "clamp"}})"),
+        "sampler.wrap: expected \"repeat\", \"mirrored-repeat\", \"clamp-to-edge\", got \"clamp\""),
+    scene("SamplerFilterUnknown",
+          withTexture(R"({"generate": "leaf", "sampler": {"mag_filter": "cubic"}})"),
+          "sampler.mag_filter: expected \"nearest\", \"linear\", got \"cubic\""),
+    scene("SamplerLodBiasBeyondTheLimit",
+          withTexture(R"({"generate": "leaf", "sampler": {"lod_bias": 2.5}})"),
+          "sampler.lod_bias: expected a bias within +-2"),
+    scene("SamplerMaxLodBelowMinLod",
+          withTexture(R"({"generate": "leaf", "sampler": {"min_lod": 2, "max_lod": 1}})"),
+          "sampler.max_lod: expected max_lod >= min_lod"),
+    scene("SamplerMinLodNegative",
+          withTexture(R"({"generate": "leaf", "sampler": {"min_lod": -1}})"),
+          "sampler.min_lod: expected a level of detail >= 0"),
+    scene("SamplerKeyUnknown",
+          withTexture(R"({"generate": "leaf", "sampler": {"anisotropy": 16}})"), "anisotropy"),
+    scene("AlphaModeUnknown", withTexture(R"({"generate": "leaf"})", R"("alpha_mode": "MASK", )"),
+          "alpha_mode: expected \"blend\", \"mask\", \"opaque\", got \"MASK\""),
+};
+
 // What the test folder holds, to compare before and after a run: each file's bytes (a link's
 // target, a FIFO's kind: a FIFO is never opened), but the run's own output and captures.
 std::map<std::string, std::string> contents(const fs::path& dir) {
@@ -638,6 +696,8 @@ TEST_P(BadInputTest, ExitsWithOneLineNamingTheProblemBeforeRendering) {
 INSTANTIATE_TEST_SUITE_P(Issue16, BadInputTest, testing::ValuesIn(kCases),
                          [](const testing::TestParamInfo<BadInput>& i) { return i.param.name; });
 INSTANTIATE_TEST_SUITE_P(Issue31, BadInputTest, testing::ValuesIn(kContainment),
+                         [](const testing::TestParamInfo<BadInput>& i) { return i.param.name; });
+INSTANTIATE_TEST_SUITE_P(Issue33, BadInputTest, testing::ValuesIn(kTextures),
                          [](const testing::TestParamInfo<BadInput>& i) { return i.param.name; });
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include "app/exit_status.h"
 #include "app/image_comparison.h"
 #include "app/image_io.h"
+#include "tests/support/input_refusal.h"
 
 #include <gtest/gtest.h>
 
@@ -89,9 +90,11 @@ TEST_F(CompareTest, BadInputIsAnInputError) {
     writeExr(dir_ / "a.exr", {Image(4, 2)});
     writeExr(dir_ / "b.exr", {Image(2, 4)});
     EXPECT_THROW(compareImageFiles(dir_ / "a.exr", dir_ / "b.exr", {}), InputError);
-    EXPECT_THROW(compareImageFiles(dir_ / "a.exr", dir_ / "missing.exr", {}), InputError);
+    EXPECT_TRUE(
+        test::refusesInput([&] { compareImageFiles(dir_ / "a.exr", dir_ / "missing.exr", {}); }));
     std::ofstream(dir_ / "junk.exr") << "not an image";
-    EXPECT_THROW(compareImageFiles(dir_ / "junk.exr", dir_ / "a.exr", {}), InputError);
+    EXPECT_TRUE(
+        test::refusesInput([&] { compareImageFiles(dir_ / "junk.exr", dir_ / "a.exr", {}); }));
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "oit/renderer.h"
 #include "reference/reference_renderer.h"
 #include "scenes/scene_loader.h"
+#include "tests/support/input_refusal.h"
 #include "tests/support/oitref_command.h"
 
 #include <gtest/gtest.h>
@@ -303,8 +304,8 @@ TEST_F(DeepImageTest, UnsortedOverlappingAndDamagedFilesAreRefused) {
     EXPECT_TRUE(isDeepImage(dir_ / "overlap.exr"));
     const std::string bytes = test::readText(dir_ / "overlap.exr");
     std::ofstream(dir_ / "cut.exr", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
-    EXPECT_THROW(readDeepExr(dir_ / "cut.exr"), InputError);
-    EXPECT_THROW(readDeepExr(dir_ / "missing.exr"), InputError);
+    EXPECT_TRUE(test::refusesInput([&] { readDeepExr(dir_ / "cut.exr"); }));
+    EXPECT_TRUE(test::refusesInput([&] { readDeepExr(dir_ / "missing.exr"); }));
 }
 
 // The commands: reference --deep writes the file; validate --image judges a deep image by its

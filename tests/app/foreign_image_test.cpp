@@ -11,6 +11,7 @@
 #include "oit/renderer.h"
 #include "reference/reference_renderer.h"
 #include "scenes/scene_loader.h"
+#include "tests/support/input_refusal.h"
 
 #include <gtest/gtest.h>
 
@@ -394,8 +395,8 @@ TEST_F(ForeignImageTest, BadFilesAreRefused) {
     }
     std::ofstream(dir_ / "junk.exr") << "not an image";
     EXPECT_THROW(readForeignImage(dir_ / "cut.png"), InputError);
-    EXPECT_THROW(readForeignImage(dir_ / "junk.exr"), InputError);
-    EXPECT_THROW(readForeignImage(dir_ / "missing.png"), InputError);
+    EXPECT_TRUE(test::refusesInput([&] { readForeignImage(dir_ / "junk.exr"); }));
+    EXPECT_TRUE(test::refusesInput([&] { readForeignImage(dir_ / "missing.png"); }));
     EXPECT_THROW(compareImages(readForeignImage(dir_ / "a.png"), Image(63, 64), {}), InputError);
     CompareThresholds nan;
     nan.fail = std::nan("");

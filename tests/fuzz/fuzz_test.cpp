@@ -1,6 +1,7 @@
 // The fuzz tests of the scene loader and the mesh import (docs/reliability.md "Fuzzing"):
-// mutated catalogue scene files, mutated mesh files of every format the Assimp samples hold
-// small enough (OFF, PLY, STL, OBJ, GLB and the samples' broken files), mutated built-in scene
+// mutated catalogue scene files, mutated texture files (PNG, JPEG, TIFF, OpenEXR), mutated mesh
+// files of every format the Assimp samples hold small enough (OFF, PLY, STL, OBJ, GLB and the
+// samples' broken files), mutated built-in scene
 // specs, and mutated glTF scenes (node graphs, URIs, links, FIFOs, GLB lengths), each validated
 // with one strategy in a child process. Every input must be validated (exit 0) or refused with
 // one line (exit 2), and none may touch the canary folder beside its work folder; anything else
@@ -12,6 +13,7 @@
 #include "mutator.h"
 #include "tests/support/gltf_builder.h"
 
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -123,6 +125,63 @@ TEST_F(Fuzz, MutatedMeshFilesAreValidatedOrRefused) {
                                     "{dir}/s.json"};
                },
                work_, catalogueRoots()));
+}
+
+// Texture files (issue 33): small images in every format and depth oitref reads, written here
+// through OpenImageIO, mutated byte by byte and named by a textured material.
+TEST_F(Fuzz, MutatedTextureFilesAreValidatedOrRefused) {
+    const fs::path seeds = root_ / "seeds";
+    fs::create_directories(seeds);
+    // Written by a child process: the campaign forks its children from this one, and
+    // OpenImageIO's and OpenEXR's thread pools, once started here, would not exist in them
+    // (a child decoding an EXR then waits forever for the pool's threads).
+    const auto write = [&](const std::string& name, int channels, OIIO::TypeDesc type) {
+        OIIO::ImageSpec spec(8, 6, channels, type);
+        spec.attribute("oiio:UnassociatedAlpha", 1);
+        std::vector<float> pixels(std::size_t(8 * 6 * channels));
+        for (std::size_t i = 0; i < pixels.size(); ++i) pixels[i] = float(i % 7) / 6.0f;
+        const fs::path file = seeds / name;
+        const auto out = OIIO::ImageOutput::create(file.string());
+        return out && out->open(file.string(), spec) &&
+               out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) && out->close();
+    };
+    const pid_t writer = ::fork();
+    ASSERT_GE(writer, 0);
+    if (writer == 0)
+        ::_exit(write("rgba8.png", 4, OIIO::TypeDesc::UINT8) &&
+                        write("grey8.png", 1, OIIO::TypeDesc::UINT8) &&
+                        write("rgba16.png", 4, OIIO::TypeDesc::UINT16) &&
+                        write("rgb.jpg", 3, OIIO::TypeDesc::UINT8) &&
+                        write("ga.tif", 2, OIIO::TypeDesc::UINT8) &&
+                        write("rgba.exr", 4, OIIO::TypeDesc::HALF)
+                    ? 0
+                    : 1);
+    int status = 0;
+    ASSERT_EQ(::waitpid(writer, &status, 0), writer);
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "writing the seed images";
+    std::vector<std::pair<std::string, std::string>> corpus;  // extension, bytes
+    for (const char* name :
+         {"rgba8.png", "grey8.png", "rgba16.png", "rgb.jpg", "ga.tif", "rgba.exr"})
+        corpus.emplace_back(fs::path(name).extension().string(), readFile(seeds / name));
+    Mutator m(0x5eed'0033);
+    report(
+        "texture-files",
+        runCampaign(
+            "texture-files", fuzzIterations(300),
+            [&](int) {
+                const auto& [ext, bytes] = corpus[m.pick(corpus.size())];
+                const std::string texture = "t" + ext;
+                const std::string scene =
+                    R"({"materials": {"m": {"model": "unlit", "two_sided": true, )"
+                    R"("base_color_texture": ")" +
+                    texture +
+                    R"("}}, )"
+                    R"("camera": {"eye": [0, 0, 3], "target": [0, 0, 0], "width": 32, )"
+                    R"("height": 32}, "objects": [{"material": "m", "mesh": {"generator": "quad"}}]})";
+                return FuzzInput{{{texture, m.mutateBytes(bytes)}, {"s.json", scene}},
+                                 "{dir}/s.json"};
+            },
+            work_, catalogueRoots()));
 }
 
 TEST_F(Fuzz, MutatedBuiltinScenesAreValidatedOrRefused) {

@@ -5,6 +5,8 @@
 // its definition, each boundary edge against each pixel's square.
 #include "oracle.h"
 
+#include "tests/support/texture_oracle.h"
+
 #include "raster/limits.h"
 #include "shading/material.h"
 
@@ -104,7 +106,11 @@ struct FanTriangle {
     std::uint32_t draw = 0, primitive = 0, objectId = 0;
     int fan = 0;
     const Material* material = nullptr;
+    const std::vector<OracleLevel>* levels = nullptr;  // its base-colour texture's, if any
 };
+
+// The oracle's levels of each texture of a frame, built once.
+using LevelCache = std::map<const Texture*, std::vector<OracleLevel>>;
 
 std::int64_t cross(std::int64_t ax, std::int64_t ay, std::int64_t bx, std::int64_t by) {
     return ax * by - ay * bx;
@@ -162,7 +168,7 @@ PixelRange centresOf(const FanTriangle& t, int width, int height) {
 // Every triangle the rasterizer sets up, in its own terms: transformed, clipped, fanned from
 // the polygon's first vertex, snapped, oriented, culled; those whose bounding box holds no
 // pixel centre of the viewport are left out, as the documentation says.
-std::vector<FanTriangle> setUp(const FrameInput& input) {
+std::vector<FanTriangle> setUp(const FrameInput& input, LevelCache& levels) {
     const View& view = input.view;
     const double gx = 1.0 + 2.0 * limits::kGuardBandMargin / view.width;
     const double gy = 1.0 + 2.0 * limits::kGuardBandMargin / view.height;
@@ -218,6 +224,12 @@ std::vector<FanTriangle> setUp(const FrameInput& input) {
                 t.objectId = draw.objectId;
                 t.fan = int(i - 1);
                 t.material = &material;
+                if (const TextureSlot& slot = base(material).baseColorTexture) {
+                    auto it = levels.find(slot.texture.get());
+                    if (it == levels.end())
+                        it = levels.emplace(slot.texture.get(), oracleLevels(*slot.texture)).first;
+                    t.levels = &it->second;
+                }
                 const PixelRange r = centresOf(t, view.width, view.height);
                 if (r.x0 > r.x1 || r.y0 > r.y1) continue;
                 out.push_back(t);
@@ -227,11 +239,60 @@ std::vector<FanTriangle> setUp(const FrameInput& input) {
     return out;
 }
 
+// Texture coordinates of `t` at the centre of pixel (x, y), covered or not (a helper lane's),
+// perspective-correct in double.
+glm::dvec2 uvAt(const FanTriangle& t, std::int64_t x, std::int64_t y) {
+    const std::int64_t px = x * limits::kSubPixelScale + limits::kHalfPixel;
+    const std::int64_t py = y * limits::kSubPixelScale + limits::kHalfPixel;
+    glm::dvec3 m(0.0);
+    for (std::size_t k = 0; k < 3; ++k)
+        m[int(k)] = double(edgeAt(t.v[(k + 1) % 3], t.v[(k + 2) % 3], px, py)) / double(t.area2) *
+                    t.v[k].invW;
+    m /= m[0] + m[1] + m[2];
+    return m[0] * t.v[0].v.uv + m[1] * t.v[1].v.uv + m[2] * t.v[2].v.uv;
+}
+
+// The base-colour texel of a textured material at pixel (x, y), from the documented contract
+// (docs/pipeline.md "Quads and derivatives"): uv at the centres of the pixel's 2x2 quad, the
+// coarse derivatives TR - TL and BL - TL, the sampler of the texture oracle. `ambiguous` is set
+// where float and double may decide a discontinuity apart: a level choice, a nearest texel
+// whose coordinate lies within 1e-3 texel of a texel edge.
+glm::dvec4 oracleTexel(const FanTriangle& t, const TextureSlot& slot, int x, int y,
+                       bool& ambiguous) {
+    const std::int64_t qx = x & ~1, qy = y & ~1;
+    const glm::dvec2 tl = uvAt(t, qx, qy), tr = uvAt(t, qx + 1, qy), bl = uvAt(t, qx, qy + 1);
+    const glm::vec2 st(uvAt(t, x, y));
+    const glm::vec2 dx(tr - tl), dy(bl - tl);
+    const std::vector<OracleLevel>& levels = *t.levels;
+    const double lambda = oracleLod(levels[0], slot.sampler, dx, dy);
+    bool skip = false;
+    const glm::dvec4 texel = oracleSample(levels, slot.sampler, st, lambda, skip);
+    ambiguous |= skip;
+    // The levels the sample reads (texture_oracle.h's selection), for a nearest filter's edges.
+    const Sampler& s = slot.sampler;
+    const bool magnified = lambda <= 0.0;
+    const double d = std::clamp(lambda, 0.0, double(levels.size() - 1));
+    std::size_t first = 0, last = 0;
+    if (!magnified && s.mipmapMode == MipmapMode::Nearest)
+        first = last = std::size_t(std::ceil(d + 0.5) - 1.0);
+    else if (!magnified)
+        first = std::size_t(std::floor(d)), last = std::min(first + 1, levels.size() - 1);
+    if ((magnified ? s.magFilter : s.minFilter) == TexelFilter::Nearest)
+        for (std::size_t l = first; l <= last; ++l) {
+            const double u = double(st.x) * levels[l].w, v = double(st.y) * levels[l].h;
+            ambiguous |= std::abs(u - std::round(u)) < 1e-3 || std::abs(v - std::round(v)) < 1e-3;
+        }
+    return texel;
+}
+
 // The surface of `t` at pixel (x, y), whose centre it covers, with edge values e (e[i] is the
 // value of the edge opposite vertex i, so that e[i] / area2 is vertex i's barycentric).
-// Returns false when the material discards it.
+// Returns false when the material discards it. A textured material is shaded by its untextured
+// copy with the oracle's texel folded into the colour, and its alpha, alpha mode and cutoff
+// applied here; `ambiguous` is set where the texture or the alpha test decide within rounding.
 bool shadeAt(const FanTriangle& t, int x, int y, const std::array<std::int64_t, 3>& e,
-             const FrameInput& input, const glm::vec3& eye, bool allOpaque, OracleSurface& s) {
+             const FrameInput& input, const glm::vec3& eye, bool allOpaque, OracleSurface& s,
+             bool& ambiguous) {
     const double area = double(t.area2);
     const glm::dvec3 b = glm::dvec3(static_cast<double>(e[0]), static_cast<double>(e[1]),
                                     static_cast<double>(e[2])) /
@@ -254,7 +315,32 @@ bool shadeAt(const FanTriangle& t, int x, int y, const std::array<std::int64_t, 
     in.primitiveIndex = t.primitive;
     in.objectId = t.objectId;
     in.eye = eye;
-    const ShadedFragment f = shade(*t.material, in, *input.lights, eye);
+    ShadedFragment f;
+    const MaterialBase& mb = base(*t.material);
+    if (!mb.baseColorTexture) {
+        f = shade(*t.material, in, *input.lights, eye);
+    } else {
+        const glm::dvec4 texel = oracleTexel(t, mb.baseColorTexture, x, y, ambiguous);
+        Material plain = *t.material;
+        std::visit(
+            [&](auto& p) {
+                p.baseColorTexture = {};
+                p.alphaMode = AlphaMode::Blend;
+                p.alphaCutoff = 0.0f;
+                p.color = glm::vec3(glm::dvec3(p.color) * glm::dvec3(texel));
+            },
+            plain);
+        f = shade(plain, in, *input.lights, eye);
+        double a = double(mb.alpha.evaluate(in)) * texel.a;
+        // The alpha test and the opacity threshold are discontinuities: near them the float
+        // pipeline and this double one may decide apart.
+        ambiguous |= (mb.alphaCutoff > 0.0f && std::abs(a - double(mb.alphaCutoff)) < 1e-5) ||
+                     (a != 1.0 && std::abs(a - 1.0) < 1e-5);
+        if (mb.alphaMode == AlphaMode::Mask) a = a >= mb.alphaCutoff ? 1.0 : 0.0;
+        if (mb.alphaMode == AlphaMode::Opaque) a = 1.0;
+        f.alpha = float(a);
+        f.discarded = mb.alphaMode != AlphaMode::Opaque && a < mb.alphaCutoff;
+    }
     if (f.discarded) return false;
     s.draw = t.draw;
     s.primitive = t.primitive;
@@ -340,7 +426,9 @@ OracleResult renderOracle(const FrameInput& input, const glm::vec4& background, 
     r.width = width;
     r.height = height;
     r.surfaces.resize(std::size_t(width) * std::size_t(height));
-    const std::vector<FanTriangle> triangles = setUp(input);
+    r.textureAmbiguous.assign(r.surfaces.size(), 0);
+    LevelCache levels;
+    const std::vector<FanTriangle> triangles = setUp(input, levels);
     const glm::vec3 eye(glm::inverse(glm::dmat4(input.view.viewFromWorld))[3]);
     for (const FanTriangle& t : triangles) {
         const PixelRange range = centresOf(t, width, height);
@@ -356,8 +444,11 @@ OracleResult renderOracle(const FrameInput& input, const glm::vec4& background, 
                     e[k] = edgeAt(a, b, px, py);
                 }
                 OracleSurface s;
-                if (inside && shadeAt(t, int(x), int(y), e, input, eye, allOpaque, s))
-                    r.surfaces[std::size_t(y) * std::size_t(width) + std::size_t(x)].push_back(s);
+                bool ambiguous = false;
+                const std::size_t i = std::size_t(y) * std::size_t(width) + std::size_t(x);
+                if (inside && shadeAt(t, int(x), int(y), e, input, eye, allOpaque, s, ambiguous))
+                    r.surfaces[i].push_back(s);
+                if (ambiguous) r.textureAmbiguous[i] = 1;
             }
     }
     const std::size_t pixels = r.surfaces.size();

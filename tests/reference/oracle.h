@@ -37,6 +37,10 @@ struct OracleResult {
     std::vector<double> opaqueDepth, magnitude, brightest;
     // The edge-ambiguous mask by its definition (docs/reference.md), pixel by pixel.
     std::vector<std::uint8_t> edgeAmbiguous;
+    // Pixels where a surface's texture sample or alpha test lies within the rounding of a
+    // discontinuity (a level choice, a nearest texel's edge, the cutoff, alpha 1), which the
+    // float pipeline and the oracle may decide apart: left out of the comparison and counted.
+    std::vector<std::uint8_t> textureAmbiguous;
 };
 
 // allOpaque: every surface opaque, alpha ignored (ReferenceOptions::allOpaque).

@@ -19,6 +19,12 @@ constexpr double kDepthBound = 16.0 * tolerance::kUnitRoundoff;
 // (perspective-correct attributes, normalised normals, light distances): their colours differ
 // by that rounding carried through the lighting, measured below 1e-6 relative on these scenes.
 constexpr double kLitRelative = 1e-5;
+// Textured materials sample at coordinates the reference interpolates in float and the oracle
+// in double: up to ~2^-21 relative of |uv| <= 4 (the families' range), 2e-6, which on the
+// families' textures of at most 32 texels a side is 6e-5 texel; times a texel contrast <= 1,
+// plus the LOD's rounding in a trilinear weight (under 1e-5), the colour and alpha differ by
+// less than 1e-4.
+constexpr double kTexturedRelative = 1e-4;
 
 std::string describe(const ReferenceSurface& s) {
     std::ostringstream o;
@@ -30,8 +36,10 @@ std::string describe(const ReferenceSurface& s) {
 }  // namespace
 
 std::optional<std::string> comparePixel(const ReferenceResult& ref, const OracleResult& o,
-                                        std::size_t i, const glm::dvec4& background, bool lit,
-                                        double& worstRelative) {
+                                        std::size_t i, const glm::dvec4& background,
+                                        Shading shading, double& worstRelative) {
+    const bool lit = shading != Shading::Constant;
+    const double relative = shading == Shading::Textured ? kTexturedRelative : kLitRelative;
     const std::vector<ReferenceSurface>& rs = ref.surfaces[i];
     const std::vector<OracleSurface>& os = o.surfaces[i];
     std::ostringstream why;
@@ -64,7 +72,7 @@ std::optional<std::string> comparePixel(const ReferenceResult& ref, const Oracle
             return why.str();
         }
         if (m.opaque != s.opaque) return describe(s) + " differs in opacity";
-        const double colourBound = lit ? kLitRelative : 1e-6;
+        const double colourBound = lit ? relative : 1e-6;
         for (int c = 0; c < 4; ++c)
             if (std::abs(double(s.premultiplied[c]) - m.premultiplied[c]) >
                 colourBound * std::max(1.0, std::abs(m.premultiplied[c]))) {
@@ -108,7 +116,7 @@ std::optional<std::string> comparePixel(const ReferenceResult& ref, const Oracle
     const double magnitude = std::max({sums.r, sums.g, sums.b, sums.a});
     // n: the transparent surfaces and the opaque one or the background (verdict.cpp's count).
     const double bound =
-        tolerance::exact(transparent + 1, magnitude) + (lit ? kLitRelative * magnitude : 0.0);
+        tolerance::exact(transparent + 1, magnitude) + (lit ? relative * magnitude : 0.0);
     for (int c = 0; c < 4; ++c) {
         const double got = ref.image.color[i][c];
         const double err = std::max(std::abs(got - inReferenceOrder[c]),
@@ -125,7 +133,7 @@ std::optional<std::string> comparePixel(const ReferenceResult& ref, const Oracle
                (ref.edgeAmbiguous[i] ? "marks" : "does not mark") + " it, the definition " +
                (o.edgeAmbiguous[i] ? "does" : "does not");
     // The AOVs validate's bounds are built from, against their definitions.
-    const double aovBound = lit ? kLitRelative : 1e-6;
+    const double aovBound = lit ? relative : 1e-6;
     const auto close = [&](double got, double want) {
         return std::abs(got - want) <= aovBound * std::max(1.0, std::abs(want));
     };
@@ -145,10 +153,13 @@ std::optional<std::string> comparePixel(const ReferenceResult& ref, const Oracle
     return why.str();
 }
 
-bool hasLitMaterials(const Scene& scene) {
-    for (const Material& m : scene.materials)
-        if (!std::holds_alternative<UnlitMaterial>(m)) return true;
-    return false;
+Shading shadingOf(const Scene& scene) {
+    Shading s = Shading::Constant;
+    for (const Material& m : scene.materials) {
+        if (base(m).baseColorTexture) return Shading::Textured;
+        if (!std::holds_alternative<UnlitMaterial>(m)) s = Shading::Lit;
+    }
+    return s;
 }
 
 }  // namespace oitref::test

@@ -15,15 +15,18 @@
 
 namespace oitref::test {
 
-// What differs at pixel i, if anything. The reference must have been rendered with
-// ReferenceOptions::recordSurfaces. `lit`: the scene has materials that read interpolated
-// attributes, whose colours the two compute with different rounding. `worstRelative` collects
-// the largest composite error relative to the magnitude that enters the composite.
-std::optional<std::string> comparePixel(const ReferenceResult& ref, const OracleResult& oracle,
-                                        std::size_t i, const glm::dvec4& background, bool lit,
-                                        double& worstRelative);
+// What the colours of a scene's surfaces depend on, which sets how far the reference's float
+// and the oracle's double may round apart: nothing but the material (Constant), interpolated
+// attributes through the lighting (Lit), or texture samples at interpolated coordinates too
+// (Textured).
+enum class Shading { Constant, Lit, Textured };
+Shading shadingOf(const Scene& scene);
 
-// Whether any material is lit (reads interpolated attributes).
-bool hasLitMaterials(const Scene& scene);
+// What differs at pixel i, if anything. The reference must have been rendered with
+// ReferenceOptions::recordSurfaces. `worstRelative` collects the largest composite error
+// relative to the magnitude that enters the composite.
+std::optional<std::string> comparePixel(const ReferenceResult& ref, const OracleResult& oracle,
+                                        std::size_t i, const glm::dvec4& background,
+                                        Shading shading, double& worstRelative);
 
 }  // namespace oitref::test

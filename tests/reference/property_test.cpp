@@ -40,7 +40,8 @@ TEST_P(PropertyFamilies, ReferenceEqualsTheOracle) {
     std::uint64_t first = 0, count = std::uint64_t(family.scenes);
     if (const char* s = std::getenv("OITREF_PROPERTY_SEED")) first = std::stoull(s), count = 1;
     if (const char* s = std::getenv("OITREF_PROPERTY_SCALE")) count *= std::stoull(s);
-    std::uint64_t pixels = 0, surfaces = 0, ambiguous = 0, deepest = 0, opaqueScenes = 0;
+    std::uint64_t pixels = 0, surfaces = 0, ambiguous = 0, deepest = 0, opaqueScenes = 0,
+                  textureAmbiguous = 0;
     double worstRelative = 0;
     int failures = 0;
     for (std::uint64_t seed = first; seed < first + count && failures < 3; ++seed) {
@@ -54,7 +55,7 @@ TEST_P(PropertyFamilies, ReferenceEqualsTheOracle) {
         options.allOpaque = allOpaque;
         const ReferenceResult ref = renderReference(input, scene.background, options);
         const test::OracleResult oracle = test::renderOracle(input, scene.background, allOpaque);
-        const bool lit = test::hasLitMaterials(scene);
+        const test::Shading shading = test::shadingOf(scene);
         pixels += ref.stats.pixels;
         surfaces += ref.stats.surfaces;
         ambiguous += ref.stats.edgeAmbiguousPixels;
@@ -62,8 +63,12 @@ TEST_P(PropertyFamilies, ReferenceEqualsTheOracle) {
         for (const std::uint32_t c : ref.image.transparentCount)
             deepest = std::max<std::uint64_t>(deepest, c);
         for (std::size_t i = 0; i < ref.surfaces.size(); ++i) {
+            if (oracle.textureAmbiguous[i]) {
+                ++textureAmbiguous;
+                continue;
+            }
             const std::optional<std::string> what = test::comparePixel(
-                ref, oracle, i, glm::dvec4(scene.background), lit, worstRelative);
+                ref, oracle, i, glm::dvec4(scene.background), shading, worstRelative);
             if (!what) continue;
             const int x = int(i % std::size_t(scene.camera.width)),
                       y = int(i / std::size_t(scene.camera.width));
@@ -89,8 +94,10 @@ TEST_P(PropertyFamilies, ReferenceEqualsTheOracle) {
     std::cout << "[ measured ] family " << family.name << " (" << family.stresses << "): " << count
               << " scenes from seed " << first << " (" << opaqueScenes << " of them all opaque), "
               << pixels << " pixels, " << surfaces << " surfaces, up to " << deepest << " layers, "
-              << ambiguous << " edge-ambiguous pixels; largest composite error " << worstRelative
-              << " of the magnitude\n";
+              << ambiguous << " edge-ambiguous pixels, " << textureAmbiguous
+              << " left out where a texture or alpha test decides within rounding; largest "
+                 "composite error "
+              << worstRelative << " of the magnitude\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(Families, PropertyFamilies, testing::ValuesIn(test::sceneFamilies()),

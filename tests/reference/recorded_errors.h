@@ -1,11 +1,11 @@
 // The errors recorded for the approximate strategies (and for the exact-within-K ones where a
 // pixel is deeper than K) against the ground truth at 128x128, as registry_validation_test.cpp
 // measures them: mean absolute RGBA error, RMSE and the share of pixels with a channel off by
-// more than 1/255. Measured on 2026-12-19 (mboit and mlab-bucket on 2026-12-20). A change of
-// more than 5 % either way (a zero stays zero) means the strategy, the reference or the scene
-// changed; update a row only when that change is intended. Sorted by scene (the test's
-// order), then strategy (the registry's), the defaults first; one row a line.
-// docs/error-tables.md has the same measures at 256x256.
+// more than 1/255. Measured on 2026-12-19 (mboit and mlab-bucket on 2026-12-20; particles-textured
+// and foliage on 2026-12-25). A change of more than 5 % either way (a zero stays zero) means the
+// strategy, the reference or the scene changed; update a row only when that change is intended.
+// Sorted by scene (the test's order), then strategy (the registry's), the defaults first; one row a
+// line. docs/error-tables.md has the same measures at 256x256.
 #pragma once
 
 namespace oitref {
@@ -319,6 +319,36 @@ inline const RecordedError kRecordedErrors[] = {
     {"particles-approach", "hybrid", "", 3.287e-04, 2.030e-03, 3.613},
     {"particles-approach", "mboit", "", 4.834e-04, 2.825e-03, 4.639},
     {"particles-approach", "stochastic", "", 2.793e-04, 1.885e-03, 3.516},
+    {"particles-textured", "blend-unsorted", "", 8.198e-04, 5.819e-03, 4.108},
+    {"particles-textured", "additive", "", 8.910e-02, 2.627e-01, 16.2},
+    {"particles-textured", "multiplicative", "", 2.418e-02, 9.337e-02, 16.2},
+    {"particles-textured", "sorted-object", "", 1.054e-09, 6.384e-09, 0},
+    {"particles-textured", "sorted-object-zwrite", "", 1.054e-09, 6.384e-09, 0},
+    {"particles-textured", "sorted-triangle", "", 1.054e-09, 6.384e-09, 0},
+    {"particles-textured", "wboit", "", 1.262e-03, 8.485e-03, 4.962},
+    {"particles-textured", "wboit-prepass", "", 1.611e-03, 1.048e-02, 4.956},
+    {"particles-textured", "weighted-sum", "", 1.024e-02, 6.303e-02, 7.654},
+    {"particles-textured", "weighted-average", "", 2.211e-03, 1.215e-02, 7.117},
+    {"particles-textured", "kbuffer", "", 2.537e-07, 5.025e-06, 0},
+    {"particles-textured", "mlab", "", 1.695e-03, 1.341e-02, 4.431},
+    {"particles-textured", "mlab-bucket", "", 9.796e-10, 6.595e-09, 0},
+    {"particles-textured", "hybrid", "", 9.287e-04, 6.272e-03, 5.017},
+    {"particles-textured", "adaptive", "", 5.078e-05, 5.506e-04, 0.7507},
+    {"particles-textured", "mboit", "", 2.521e-04, 1.636e-03, 4.37},
+    {"particles-textured", "stochastic", "", 2.636e-04, 2.051e-03, 3.229},
+    {"foliage", "blend-unsorted", "", 3.209e-03, 1.490e-02, 11.08},
+    {"foliage", "additive", "", 2.234e-01, 3.454e-01, 56.75},
+    {"foliage", "multiplicative", "", 1.236e-01, 2.003e-01, 56.75},
+    {"foliage", "sorted-object", "", 3.660e-04, 6.102e-03, 0.6897},
+    {"foliage", "sorted-object-zwrite", "", 3.429e-04, 5.407e-03, 0.6348},
+    {"foliage", "sorted-triangle", "", 3.660e-04, 6.102e-03, 0.6897},
+    {"foliage", "wboit", "", 2.265e-03, 7.512e-03, 21.02},
+    {"foliage", "wboit-prepass", "", 5.117e-03, 1.351e-02, 24.09},
+    {"foliage", "weighted-sum", "", 5.468e-03, 1.964e-02, 24.19},
+    {"foliage", "weighted-average", "", 3.386e-03, 1.058e-02, 24.19},
+    {"foliage", "mlab-bucket", "", 4.521e-09, 1.345e-08, 0},
+    {"foliage", "mboit", "", 1.882e-03, 1.358e-02, 5.219},
+    {"foliage", "stochastic", "", 2.967e-04, 1.069e-03, 3.217},
     {"engine", "blend-unsorted", "", 1.049e-02, 4.019e-02, 18.7},
     {"engine", "additive", "", 9.067e-02, 2.318e-01, 21.77},
     {"engine", "multiplicative", "", 6.985e-02, 1.807e-01, 21.77},

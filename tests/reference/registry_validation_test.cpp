@@ -30,7 +30,8 @@ namespace {
 constexpr int kSide = 128;
 
 // The scenes: the catalogue, variants that stress one stage (material, lights, two-sided
-// surfaces, a camera inside the atrium), and the planes in both orders.
+// surfaces, textures and alpha testing, a camera inside the atrium), and the planes in both
+// orders.
 const char* const kScenes[] = {"planes",
                                "planes:order=f2b",
                                "planes:order=f2b,alpha=0.3",
@@ -47,6 +48,8 @@ const char* const kScenes[] = {"planes",
                                "particles",
                                "particles:smoke_z=-1",
                                "particles-approach",
+                               "particles-textured",
+                               "foliage",
                                "engine",
                                "engine:material=lens",
                                "engine:material=pbr-lens",

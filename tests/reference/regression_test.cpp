@@ -38,8 +38,8 @@ TEST_P(ReferenceRegression, MatchesTheOracleAndAnExactStrategy) {
     double worst = 0;
     int wrong = 0;
     for (std::size_t i = 0; i < ref.surfaces.size(); ++i)
-        if (const auto what =
-                test::comparePixel(ref, oracle, i, glm::dvec4(l.scene.background), false, worst);
+        if (const auto what = test::comparePixel(ref, oracle, i, glm::dvec4(l.scene.background),
+                                                 test::Shading::Constant, worst);
             what && ++wrong <= 3)
             ADD_FAILURE() << c.name << ": pixel " << i % std::size_t(l.scene.camera.width) << ","
                           << i / std::size_t(l.scene.camera.width) << ": " << *what;

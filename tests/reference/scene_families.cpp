@@ -6,6 +6,7 @@
 #include "scene_families.h"
 
 #include "raster/limits.h"
+#include "scenes/texture_generators.h"
 
 #include <algorithm>
 #include <array>
@@ -580,6 +581,115 @@ Scene widest(std::uint64_t seed) {
     return s;
 }
 
+// A texture of the textured families: a generated pattern, or random codes of any size up to
+// 32 x 32 (non-powers of two, one texel), with or without its chain.
+std::shared_ptr<const Texture> randomTexture(Rng& r) {
+    if (r.chance(0.5)) {
+        const TexturePattern p = r.pick(std::array<TexturePattern, 3>{
+            TexturePattern::Checker, TexturePattern::Smoke, TexturePattern::Leaf});
+        return generateTexture(p, r.integer(1, 32), std::uint32_t(r.integer(0, 1000)),
+                               r.integer(1, 8));
+    }
+    const int w = r.integer(1, 32), h = r.integer(1, 32);
+    std::vector<std::uint8_t> codes(std::size_t(w) * std::size_t(h) * 4);
+    const bool opaque = r.chance(0.3);
+    for (std::size_t i = 0; i < codes.size(); ++i)
+        codes[i] = opaque && i % 4 == 3 ? 255 : std::uint8_t(r.integer(0, 255));
+    const TexelFormat format = r.chance(0.5) ? TexelFormat::Srgb8 : TexelFormat::Unorm8;
+    return std::make_shared<const Texture>(
+        Texture::fromCodes(w, h, format, std::move(codes), r.chance(0.8)));
+}
+
+Sampler randomSampler(Rng& r) {
+    Sampler s;
+    s.magFilter = r.chance(0.7) ? TexelFilter::Linear : TexelFilter::Nearest;
+    s.minFilter = r.chance(0.7) ? TexelFilter::Linear : TexelFilter::Nearest;
+    s.mipmapMode = r.chance(0.7) ? MipmapMode::Linear : MipmapMode::Nearest;
+    const std::array<WrapMode, 3> wraps{WrapMode::Repeat, WrapMode::MirroredRepeat,
+                                        WrapMode::ClampToEdge};
+    s.wrapU = r.pick(wraps);
+    s.wrapV = r.pick(wraps);
+    if (r.chance(0.2)) s.lodBias = float(r.range(-2, 2));
+    if (r.chance(0.1)) s.maxLod = float(r.range(0, 3));
+    return s;
+}
+
+// Textured triangles and quads, unlit or lit, blended, alpha-tested or opaque, from a pixel to
+// larger than the viewport, under perspective (helper lanes extrapolate a non-linear uv) and
+// orthographic cameras, some across the near plane, with texture coordinates up to +-4 (every
+// wrap mode) and minified to past the last level.
+Scene textured(std::uint64_t seed) {
+    Rng r = seeded(seed, 12);
+    Scene s;
+    s.camera.explicitMatrices = true;
+    s.camera.width = r.integer(1, 40);
+    s.camera.height = r.integer(1, 40);
+    const bool perspectiveCamera = r.chance(0.7);
+    const float nearPlane = float(r.range(0.1, 1.0)), farPlane = float(r.range(4.0, 40.0));
+    const float f = float(1.0 / std::tan(r.range(0.3, 1.2)));
+    if (perspectiveCamera)
+        s.camera.clipFromView =
+            perspective(f * float(s.camera.height) / float(s.camera.width), f, nearPlane, farPlane);
+    const bool lit = r.chance(0.3);
+    if (lit) {
+        s.lights.ambient = glm::vec3(0.2f);
+        s.lights.points.push_back({glm::vec3(0.5f, 1.0f, 1.0f), glm::vec3(1.0f), 3.0f, 0.0f});
+    }
+    background(s, r);
+    std::vector<std::shared_ptr<const Texture>> textures(std::size_t(r.integer(1, 3)));
+    for (auto& t : textures) t = randomTexture(r);
+    const int count = r.integer(1, 12);
+    for (int i = 0; i < count; ++i) {
+        glm::dvec3 c{r.range(-1, 1), r.range(-1, 1), r.range(-0.9, 0.9)};
+        double size = std::exp(r.range(std::log(0.02), std::log(2.0)));
+        if (perspectiveCamera) {
+            const double z = r.chance(0.1)
+                                 ? -r.range(0.0, nearPlane * 1.5)
+                                 : -std::exp(r.range(std::log(nearPlane), std::log(farPlane)));
+            c = glm::dvec3(c.x * -z / f, c.y * -z / f, z);
+            size *= std::max(-z, double(nearPlane)) / f;
+        }
+        // A quad (two triangles sharing the diagonal) or one triangle, tilted in depth.
+        const glm::dvec3 ex{size * r.range(0.3, 1), size * r.range(-0.3, 0.3),
+                            size * r.range(-1, 1)};
+        const glm::dvec3 ey{size * r.range(-0.3, 0.3), size * r.range(0.3, 1),
+                            size * r.range(-1, 1)};
+        const double uvScale = std::exp(r.range(std::log(0.05), std::log(4.0)));
+        const glm::dvec2 uv0{r.range(-2, 2), r.range(-2, 2)};
+        Mesh m;
+        for (int k = 0; k < 4; ++k) {
+            const double a = k == 1 || k == 2 ? 1 : 0, b = k >= 2 ? 1 : 0;
+            m.positions.push_back(glm::vec3(c + (a - 0.5) * ex + (b - 0.5) * ey));
+            m.uvs.push_back(glm::vec2(uv0 + uvScale * glm::dvec2(a, b)));
+        }
+        m.indices = r.chance(0.7) ? std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3}
+                                  : std::vector<std::uint32_t>{0, 1, 2};
+        const float alpha = r.chance(0.5) ? 1.0f : float(r.range(0.2, 1.0));
+        const CullMode cull = mostlyTwoSided(r);
+        const std::uint32_t material =
+            lit ? addLambert(s, r, alpha, cull) : addUnlit(s, r, alpha, cull);
+        std::visit(
+            [&](auto& mat) {
+                mat.baseColorTexture.texture =
+                    textures[std::size_t(r.integer(0, int(textures.size()) - 1))];
+                mat.baseColorTexture.sampler = randomSampler(r);
+                mat.baseColorTexture.source = "family textured";
+                const int mode = r.integer(0, 3);
+                if (mode == 1) {
+                    mat.alphaMode = AlphaMode::Mask;
+                    mat.alphaCutoff = float(r.range(0.1, 0.9));
+                } else if (mode == 2) {
+                    mat.alphaMode = AlphaMode::Opaque;
+                } else if (mode == 3 && r.chance(0.5)) {
+                    mat.alphaCutoff = float(r.range(0.0, 0.5));
+                }
+            },
+            s.materials[material]);
+        addObject(s, std::move(m), material);
+    }
+    return s;
+}
+
 constexpr SceneFamily kFamilies[] = {
     {"soup",
      "random triangles of every size and alpha, perspective and orthographic, some lit, "
@@ -605,6 +715,10 @@ constexpr SceneFamily kFamilies[] = {
     {"far", "edges through centres from vertices thousands of pixels away", 600, far},
     {"widest", "a 16384 px wide viewport, edges through its centres from the guard band", 300,
      widest},
+    {"textured",
+     "textured triangles and quads: every filter, wrap and mip mode, uv up to +-4, helper lanes "
+     "under perspective, alpha testing and opaque textures, across the near plane",
+     600, textured},
 };
 
 }  // namespace

@@ -213,10 +213,14 @@ TEST_F(GltfTest, GltfMaterialsMapByAlphaMode) {
     ASSERT_EQ(s.objects.size(), scene.objects.size());
     const auto of = [&](int d) -> const Material& { return s.materials.at(s.objects[d].material); };
     EXPECT_EQ(base(of(0)).alpha.value, 0.4f);
-    EXPECT_EQ(base(of(1)).alpha.value, 1.0f) << "MASK at or above the cutoff: opaque";
+    EXPECT_EQ(base(of(1)).alphaMode, AlphaMode::Mask);
+    EXPECT_EQ(base(of(1)).alphaCutoff, 0.3f);
+    EXPECT_EQ(opacityOf(base(of(1))), Opacity::AlwaysOpaque) << "MASK at or above the cutoff";
     EXPECT_EQ(base(of(1)).cull, CullMode::None);
     EXPECT_EQ(base(of(0)).cull, CullMode::Back);
-    EXPECT_EQ(base(of(2)).alphaCutoff, 1.0f) << "below the default 0.5: cut away";
+    EXPECT_EQ(base(of(2)).alphaCutoff, 0.5f) << "glTF's default cutoff";
+    EXPECT_TRUE(shade(of(2), FragmentInput{}, s.lights, glm::vec3(0.0f)).discarded)
+        << "0.4 below the cutoff: cut away";
     EXPECT_EQ(base(of(3)).alpha.value, 1.0f) << "OPAQUE by default";
     EXPECT_TRUE(std::holds_alternative<UnlitMaterial>(of(3)));
     EXPECT_TRUE(std::holds_alternative<PbrMaterial>(of(0)));

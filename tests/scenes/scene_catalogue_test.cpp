@@ -12,8 +12,7 @@ namespace oitref {
 namespace {
 
 bool isTransparent(const Material& m) {
-    const AlphaProgram& a = base(m).alpha;
-    return !a.isConstant() || a.value < 1.0f;
+    return opacityOf(base(m)) != Opacity::AlwaysOpaque;
 }
 
 std::size_t countTransparent(const Scene& s) {
@@ -56,7 +55,8 @@ INSTANTIATE_TEST_SUITE_P(
         CatalogueEntry{"engine:material=pbr-glass", 1, 1},
         CatalogueEntry{"engine:material=pbr-lens", 1, 1},
         CatalogueEntry{"engine:material=pbr-parts", 1, 1},
-        CatalogueEntry{"engine:material=pbr-opaque", 1, 0}, CatalogueEntry{"atrium", 33, 16}),
+        CatalogueEntry{"engine:material=pbr-opaque", 1, 0}, CatalogueEntry{"atrium", 33, 16},
+        CatalogueEntry{"particles-textured", 13, 13}, CatalogueEntry{"foliage", 21, 20}),
     [](const ::testing::TestParamInfo<CatalogueEntry>& p) {
         std::string name = p.param.spec;
         for (char& c : name)

@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <random>
 
 namespace oitref {
@@ -117,6 +118,91 @@ TEST(Material, OpacityClassComesFromTheAlphaProgram) {
     m.alpha.kind = AlphaProgram::Kind::ViewDepthFade;
     EXPECT_EQ(opacityOf(m), Opacity::Varies);
     EXPECT_TRUE(readsAttributes(m));
+}
+
+// A 2x1 texture whose left texel is (1, 0.5, 0.25) at alpha 0.5 and right texel opaque white,
+// sampled nearest at level 0 (magnified): a fragment reads exactly one texel.
+TextureSlot twoTexels() {
+    TextureSlot slot;
+    slot.texture = std::make_shared<const Texture>(
+        Texture::fromFloats(2, 1, {1.0f, 0.5f, 0.25f, 0.5f, 1.0f, 1.0f, 1.0f, 1.0f}, false));
+    slot.sampler.magFilter = slot.sampler.minFilter = TexelFilter::Nearest;
+    return slot;
+}
+FragmentInput at(float u) {
+    FragmentInput in = facingUp();
+    in.uv = {u, 0.5f};
+    in.uvQuad = {{in.uv, in.uv, in.uv, in.uv}};  // zero derivatives: magnified
+    return in;
+}
+
+// glTF's base colour: factor times texel, colour and alpha; the alpha program's value times
+// the texel's alpha.
+TEST(Material, TextureMultipliesTheColourAndTheAlpha) {
+    UnlitMaterial m;
+    m.color = {0.5f, 1.0f, 2.0f};
+    m.alpha.value = 0.8f;
+    m.baseColorTexture = twoTexels();
+    const Surface left = evaluateSurface(m, at(0.25f)), right = evaluateSurface(m, at(0.75f));
+    EXPECT_EQ(left.baseColor, glm::vec3(0.5f, 0.5f, 0.5f));
+    EXPECT_EQ(left.alpha, 0.8f * 0.5f);
+    EXPECT_EQ(right.baseColor, m.color);
+    EXPECT_EQ(right.alpha, 0.8f);
+    // A textured material reads its inputs and their derivatives, and its opacity varies.
+    EXPECT_TRUE(readsAttributes(m));
+    EXPECT_TRUE(readsDerivatives(m));
+    EXPECT_EQ(opacityOf(m), Opacity::Varies);
+    m.baseColorTexture = {};
+    EXPECT_FALSE(readsDerivatives(m));
+}
+
+// Alpha testing per fragment (glTF MASK): below the cutoff discarded, at or above it opaque;
+// Opaque ignores every alpha (glTF OPAQUE), and never discards.
+TEST(Material, AlphaModesDecidePerFragment) {
+    LambertMaterial m;
+    m.baseColorTexture = twoTexels();
+    m.alphaMode = AlphaMode::Mask;
+    m.alphaCutoff = 0.6f;
+    const LightSet none;
+    EXPECT_TRUE(shade(m, at(0.25f), none, glm::vec3(0, 0, 1)).discarded);  // 0.5 < 0.6
+    const ShadedFragment passes = shade(m, at(0.75f), none, glm::vec3(0, 0, 1));
+    EXPECT_FALSE(passes.discarded);
+    EXPECT_EQ(passes.alpha, 1.0f);
+    m.alphaCutoff = 0.5f;  // at the cutoff: kept, and opaque
+    EXPECT_EQ(shade(m, at(0.25f), none, glm::vec3(0, 0, 1)).alpha, 1.0f);
+    EXPECT_EQ(opacityOf(m), Opacity::Varies);
+    m.alphaMode = AlphaMode::Opaque;
+    m.alphaCutoff = 0.9f;
+    m.alpha.value = 0.1f;
+    const ShadedFragment opaque = shade(m, at(0.25f), none, glm::vec3(0, 0, 1));
+    EXPECT_FALSE(opaque.discarded);
+    EXPECT_EQ(opaque.alpha, 1.0f);
+    EXPECT_EQ(opacityOf(m), Opacity::AlwaysOpaque);
+    // Untextured, the class follows the constant: Mask at or above the cutoff always opaque.
+    UnlitMaterial u;
+    u.alphaMode = AlphaMode::Mask;
+    u.alphaCutoff = 0.5f;
+    u.alpha.value = 0.5f;
+    EXPECT_EQ(opacityOf(u), Opacity::AlwaysOpaque);
+    u.alpha.value = 0.4f;
+    EXPECT_EQ(opacityOf(u), Opacity::NeverOpaque);
+    EXPECT_TRUE(shade(u, facingUp(), none, glm::vec3(0, 0, 1)).discarded);
+}
+
+// The sample takes the quad's coarse derivatives: a quad whose top row spans the texture
+// minifies to the last level (its mean), whichever lane the fragment is.
+TEST(Material, TexturesSampleWithTheQuadsCoarseDerivatives) {
+    UnlitMaterial m;
+    m.baseColorTexture.texture = std::make_shared<const Texture>(
+        Texture::fromFloats(2, 2, {0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 1}, true));
+    FragmentInput in = facingUp();
+    in.uvQuad.lane = {glm::vec2(0.25f, 0.25f), glm::vec2(1.25f, 0.25f), glm::vec2(0.25f, 1.25f),
+                      glm::vec2(1.25f, 1.25f)};
+    for (const glm::ivec2 pixel : {glm::ivec2(0, 0), glm::ivec2(1, 0), glm::ivec2(0, 1)}) {
+        in.pixel = pixel;
+        in.uv = in.uvQuad.lane[std::size_t(quadLane(pixel))];
+        EXPECT_EQ(evaluateSurface(m, in).baseColor, glm::vec3(0.5f)) << pixel.x << "," << pixel.y;
+    }
 }
 
 // The promise kMayBeUniform makes, for every model of the Material variant: a model that does

@@ -1,9 +1,11 @@
 // The scene-file writer of the property tests (scene_writer.h).
 #include "scene_writer.h"
 
+#include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <map>
 #include <stdexcept>
 
 namespace oitref::test {
@@ -23,11 +25,58 @@ Json vec3(const glm::vec3& v) {
     return Json::array({double(v.x), double(v.y), double(v.z)});
 }
 
-Json material(const Material& m) {
+// The texture files a scene names, by texture: written beside the scene file as they come.
+class TextureFiles {
+public:
+    explicit TextureFiles(const std::filesystem::path& scene) : scene_(scene) {}
+
+    std::string nameOf(const Texture& t) {
+        const auto it = names_.find(&t);
+        if (it != names_.end()) return it->second;
+        if (t.format() == TexelFormat::Float32)
+            throw std::invalid_argument("scene writer: 8-bit textures only");
+        const std::string name =
+            scene_.stem().string() + ".texture" + std::to_string(names_.size()) + ".png";
+        OIIO::ImageSpec spec(t.width(0), t.height(0), 4, OIIO::TypeDesc::UINT8);
+        spec.attribute("oiio:UnassociatedAlpha", 1);  // the codes as they are, not divided by alpha
+        const std::unique_ptr<OIIO::ImageOutput> out =
+            OIIO::ImageOutput::create((scene_.parent_path() / name).string());
+        if (!out || !out->open((scene_.parent_path() / name).string(), spec) ||
+            !out->write_image(OIIO::TypeDesc::UINT8, t.codes(0).data()) || !out->close())
+            throw std::invalid_argument("scene writer: cannot write " + name);
+        return names_[&t] = name;
+    }
+
+private:
+    std::filesystem::path scene_;
+    std::map<const Texture*, std::string> names_;
+};
+
+Json texture(const TextureSlot& slot, TextureFiles& files) {
+    const Texture& t = *slot.texture;
+    if (t.levels() != 1 && t.levels() != fullMipLevels(t.width(0), t.height(0)))
+        throw std::invalid_argument("scene writer: one level or the full chain only");
+    const Sampler& s = slot.sampler;
+    const auto name = [](std::string_view v) { return std::string(v); };
+    return {{"file", files.nameOf(t)},
+            {"encoding", t.format() == TexelFormat::Srgb8 ? "srgb" : "linear"},
+            {"mipmaps", t.levels() > 1},
+            {"sampler",
+             {{"mag_filter", name(filterName(s.magFilter))},
+              {"min_filter", name(filterName(s.minFilter))},
+              {"mipmap_mode", name(mipmapModeName(s.mipmapMode))},
+              {"wrap_u", name(wrapModeName(s.wrapU))},
+              {"wrap_v", name(wrapModeName(s.wrapV))},
+              {"lod_bias", double(s.lodBias)},
+              {"min_lod", double(s.minLod)},
+              {"max_lod", double(s.maxLod)}}}};
+}
+
+Json material(const Material& m, TextureFiles& files) {
     return std::visit(
-        [](const auto& v) -> Json {
+        [&](const auto& v) -> Json {
             using M = std::decay_t<decltype(v)>;
-            if (!v.alpha.isConstant() || v.alphaCutoff != 0.0f)
+            if (!v.alpha.isConstant())
                 throw std::invalid_argument("scene writer: only constant alpha");
             Json j;
             if constexpr (std::is_same_v<M, UnlitMaterial>)
@@ -38,6 +87,9 @@ Json material(const Material& m) {
                 throw std::invalid_argument("scene writer: only unlit and lambert materials");
             j["color"] = vec3(v.color);
             j["alpha"] = double(v.alpha.value);
+            j["alpha_cutoff"] = double(v.alphaCutoff);
+            j["alpha_mode"] = std::string(alphaModeName(v.alphaMode));
+            if (v.baseColorTexture) j["base_color_texture"] = texture(v.baseColorTexture, files);
             j["cull"] = v.cull == CullMode::Back    ? "back"
                         : v.cull == CullMode::Front ? "front"
                                                     : "none";
@@ -48,7 +100,9 @@ Json material(const Material& m) {
 
 }  // namespace
 
-std::string sceneFileText(const Scene& scene, const std::string& summary) {
+void writeSceneFile(const Scene& scene, const std::string& summary,
+                    const std::filesystem::path& file) {
+    TextureFiles files(file);
     if (!scene.camera.explicitMatrices || !scene.cameraPath.empty())
         throw std::invalid_argument("scene writer: explicit camera matrices only");
     Json j;
@@ -69,11 +123,17 @@ std::string sceneFileText(const Scene& scene, const std::string& summary) {
             for (int k = 0; k < 3; ++k) positions.push_back(double(p[k]));
         for (const std::uint32_t i : mesh.indices) indices.push_back(i);
         Json object = {{"name", o.name},
-                       {"material", material(scene.materials[o.material])},
+                       {"material", material(scene.materials[o.material], files)},
                        {"matrix", matrix(o.worldFromObject)},
                        {"mesh", {{"positions", positions}, {"indices", indices}}}};
-        if (!mesh.normals.empty() || !mesh.uvs.empty())
-            throw std::invalid_argument("scene writer: meshes without normals and uvs only");
+        if (!mesh.uvs.empty()) {
+            Json uvs = Json::array();
+            for (const glm::vec2& uv : mesh.uvs)
+                uvs.push_back(double(uv.x)), uvs.push_back(double(uv.y));
+            object["mesh"]["uvs"] = uvs;
+        }
+        if (!mesh.normals.empty())
+            throw std::invalid_argument("scene writer: meshes without normals only");
         objects.push_back(object);
     }
     j["objects"] = objects;
@@ -89,12 +149,7 @@ std::string sceneFileText(const Scene& scene, const std::string& summary) {
     }
     if (!l.spots.empty() || !l.directionals.empty())
         throw std::invalid_argument("scene writer: ambient and point lights only");
-    return j.dump(1);
-}
-
-void writeSceneFile(const Scene& scene, const std::string& summary,
-                    const std::filesystem::path& file) {
-    std::ofstream(file, std::ios::binary) << sceneFileText(scene, summary) << "\n";
+    std::ofstream(file, std::ios::binary) << j.dump(1) << "\n";
 }
 
 }  // namespace oitref::test

@@ -1,7 +1,9 @@
 // Writes a generated test scene as a scene file (docs/scene-format.md), so that a failing
 // property-test case can be reproduced with the command line: explicit camera matrices, inline
-// meshes, inline unlit or Lambert materials with constant alpha, ambient and point lights.
-// Floats are written with enough digits to read back the same bits.
+// meshes with their texture coordinates, inline unlit or Lambert materials with a constant
+// alpha program, alpha modes and 8-bit base-colour textures (written as PNG files beside the
+// scene), ambient and point lights. Floats are written with enough digits to read back the same
+// bits.
 #pragma once
 
 #include "scenes/scene.h"
@@ -11,9 +13,8 @@
 
 namespace oitref::test {
 
-// The scene file's text. Throws std::invalid_argument for what the writer does not cover.
-std::string sceneFileText(const Scene& scene, const std::string& summary);
-
+// Writes the scene file and its textures (FILE-STEM.textureN.png). Throws std::invalid_argument
+// for what the writer does not cover.
 void writeSceneFile(const Scene& scene, const std::string& summary,
                     const std::filesystem::path& file);
 

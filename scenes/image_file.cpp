@@ -1,12 +1,10 @@
-// The checked opening of an image file (image_input.h).
-#include "image_input.h"
+// The checked opening of an image file (image_file.h).
+#include "image_file.h"
 
-#include "exit_status.h"
-#include "printf.h"
+#include "input_file.h"
+#include "scene_error.h"
 
 #include "raster/limits.h"
-#include "scenes/input_file.h"
-#include "scenes/scene_error.h"
 
 namespace oitref {
 
@@ -23,23 +21,17 @@ const char* imageFormatOf(std::string_view b) {
     return nullptr;
 }
 
-namespace {
-
-std::string readImageBytes(const std::filesystem::path& file) {
-    try {
-        return readInputFile(file, "image file");
-    } catch (const SceneError& e) {
-        throw InputError(e.what());
-    }
+std::string oneLine(std::string text) {
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+    for (std::size_t at; (at = text.find('\n')) != std::string::npos;) text.replace(at, 1, "; ");
+    return text;
 }
 
-}  // namespace
-
 ImageFile::ImageFile(const std::filesystem::path& file, const OIIO::ImageSpec* hint)
-    : bytes_(readImageBytes(file)) {
+    : bytes_(readInputFile(file, "image file")) {
     const char* format = imageFormatOf(bytes_);
     if (!format)
-        throw InputError(file.string() +
+        throw SceneError(file.string() +
                          ": not an image oitref reads (OpenEXR, PNG, JPEG or TIFF, told by its "
                          "first bytes)");
     proxy_ = std::make_unique<OIIO::Filesystem::IOMemReader>(bytes_.data(), bytes_.size());
@@ -47,14 +39,15 @@ ImageFile::ImageFile(const std::filesystem::path& file, const OIIO::ImageSpec* h
     OIIO::ImageSpec spec;
     if (!input_ || !input_->set_ioproxy(proxy_.get()) ||
         !(hint ? input_->open(file.string(), spec, *hint) : input_->open(file.string(), spec)))
-        throw InputError(file.string() + ": cannot read it as an image: " +
+        throw SceneError(file.string() + ": cannot read it as an image: " +
                          oneLine(input_ ? input_->geterror() : OIIO::geterror()));
     const int width = std::max(spec.width, spec.full_width);
     const int height = std::max(spec.height, spec.full_height);
     if (spec.width < 1 || spec.height < 1 || width > limits::kMaxViewport ||
         height > limits::kMaxViewport || spec.depth > 1)
-        throw InputError(strprintf("%s: %dx%d is outside the 1..%d of oitref's images",
-                                   file.c_str(), width, height, limits::kMaxViewport));
+        throw SceneError(file.string() + ": " + std::to_string(width) + "x" +
+                         std::to_string(height) + " is outside the 1.." +
+                         std::to_string(limits::kMaxViewport) + " of oitref's images");
 }
 
 ImageFile::~ImageFile() {

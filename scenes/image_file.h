@@ -16,13 +16,17 @@
 
 namespace oitref {
 
+// Messages of OpenImageIO may span lines ("PNG read error: ...\nPNG library error"); a
+// command's error is one line: the line breaks become "; ".
+std::string oneLine(std::string text);
+
 // The OpenImageIO format name ("openexr", "png", "jpeg", "tiff") of an image whose file starts
 // with `head`, or nullptr for anything else.
 const char* imageFormatOf(std::string_view head);
 
 class ImageFile {
 public:
-    // Throws InputError naming the file: missing, not a regular file, too large for the memory
+    // Throws SceneError naming the file: missing, not a regular file, too large for the memory
     // budget, not of an accepted format, unreadable, or outside 1..kMaxViewport a side.
     explicit ImageFile(const std::filesystem::path& file, const OIIO::ImageSpec* hint = nullptr);
     ~ImageFile();

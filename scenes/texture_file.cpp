@@ -1,0 +1,91 @@
+// Reading a texture's image file into a Texture (texture_file.h).
+#include "texture_file.h"
+
+#include "image_file.h"
+#include "memory_budget.h"
+#include "quiet_stderr.h"
+#include "scene_error.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace oitref {
+
+namespace {
+
+// The sRGB EOTF of one float channel (Khronos Data Format Specification, "sRGB transfer
+// functions"), in double and rounded once, as decodeSrgb8 does for codes.
+float srgbToLinear(float c) {
+    const double v = c;
+    return float(v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4));
+}
+
+// Channels 0 ... n - 1 of each texel as RGBA: grey, grey and alpha, RGB, RGBA.
+template <class T>
+std::vector<T> toRgba(const std::vector<T>& in, int n, std::size_t texels, T one) {
+    std::vector<T> out(texels * 4);
+    for (std::size_t i = 0; i < texels; ++i) {
+        const T* c = &in[i * std::size_t(n)];
+        T* o = &out[i * 4];
+        o[0] = c[0];
+        o[1] = n >= 3 ? c[1] : c[0];
+        o[2] = n >= 3 ? c[2] : c[0];
+        o[3] = n == 2 ? c[1] : (n == 4 ? c[3] : one);
+    }
+    return out;
+}
+
+}  // namespace
+
+std::shared_ptr<const Texture> readTextureFile(const std::filesystem::path& file,
+                                               TextureEncoding encoding, bool mipmaps) {
+    const QuietStderr quiet;
+    OIIO::ImageSpec hint;
+    hint.attribute("oiio:UnassociatedAlpha", 1);
+    ImageFile in(file, &hint);
+    const OIIO::ImageSpec& spec = in.spec();
+    const int n = spec.nchannels;
+    if (n < 1 || n > 4)
+        throw SceneError(file.string() + ": " + std::to_string(n) +
+                         " channels; a texture has 1 (grey), 2 (grey, alpha), 3 (RGB) or 4 (RGBA)");
+    const bool codes = spec.format == OIIO::TypeDesc::UINT8;
+    const std::size_t texels = std::size_t(spec.width) * std::size_t(spec.height);
+    // The decoded level 0 and the chain (at most a third more), in the texel's storage.
+    const std::uint64_t bytes = std::uint64_t(texels) * 4 * (codes ? 1 : 4) * (mipmaps ? 4 : 3) / 3;
+    if (bytes > memoryAvailable() / 2)
+        throw SceneError(file.string() + ": its " + std::to_string(spec.width) + "x" +
+                         std::to_string(spec.height) + " texels need " +
+                         std::to_string(bytes >> 20) + " MiB, more than half the memory budget (" +
+                         std::to_string(memoryAvailable() >> 20) +
+                         " MiB, docs/reliability.md \"Limits\")");
+    const auto readPixels = [&](OIIO::TypeDesc type, void* data) {
+        if (!in.input().read_image(0, 0, 0, n, type, data))
+            throw SceneError(file.string() + ": cannot read its pixels (truncated or damaged?): " +
+                             oneLine(in.input().geterror()));
+    };
+    if (codes) {
+        std::vector<std::uint8_t> pixels(texels * std::size_t(n));
+        readPixels(OIIO::TypeDesc::UINT8, pixels.data());
+        return std::make_shared<const Texture>(Texture::fromCodes(
+            spec.width, spec.height,
+            encoding == TextureEncoding::Srgb ? TexelFormat::Srgb8 : TexelFormat::Unorm8,
+            toRgba<std::uint8_t>(pixels, n, texels, 255), mipmaps));
+    }
+    std::vector<float> pixels(texels * std::size_t(n));
+    readPixels(OIIO::TypeDesc::FLOAT, pixels.data());
+    for (std::size_t i = 0; i < pixels.size(); ++i)
+        if (!std::isfinite(pixels[i])) {
+            const std::size_t t = i / std::size_t(n);
+            throw SceneError(file.string() + ": texel (" + std::to_string(t % spec.width) + ", " +
+                             std::to_string(t / spec.width) + ") is not a finite number");
+        }
+    std::vector<float> rgba = toRgba<float>(pixels, n, texels, 1.0f);
+    if (encoding == TextureEncoding::Srgb)
+        for (std::size_t i = 0; i < rgba.size(); ++i)
+            if (i % 4 != 3) rgba[i] = srgbToLinear(rgba[i]);
+    return std::make_shared<const Texture>(
+        Texture::fromFloats(spec.width, spec.height, std::move(rgba), mipmaps));
+}
+
+}  // namespace oitref

@@ -1,0 +1,34 @@
+// Reading a texture's image file (PNG, JPEG, TIFF, OpenEXR, through OpenImageIO) into a Texture,
+// with the checks of every file oitref reads (scenes/image_file.h) and the memory budget
+// (docs/scene-format.md "Textures").
+#pragma once
+
+#include "shading/texture.h"
+
+#include <filesystem>
+#include <memory>
+#include <string_view>
+
+namespace oitref {
+
+// How a file's colour channels are encoded: sRGB (glTF's base colour and emissive textures) or
+// linear (glTF's metallic-roughness, and data).
+enum class TextureEncoding { Srgb, Linear };
+
+// Its name in scene files: "srgb", "linear".
+inline std::string_view encodingName(TextureEncoding e) {
+    return e == TextureEncoding::Srgb ? "srgb" : "linear";
+}
+
+// The texture of `file`. An 8-bit image keeps its codes (TexelFormat Srgb8 or Unorm8, decoded
+// per texel when sampled, before filtering, as the Vulkan specification converts them); any
+// other depth is read as float, and its sRGB colour decoded per texel at load. Alpha is read as
+// stored, not premultiplied (glTF's and PNG's convention; OpenImageIO would premultiply it).
+// One channel is grey, two grey and alpha, three RGB; a missing alpha is 1. With `mipmaps`, the
+// full chain by texture.h's box filter. Throws SceneError naming the file: missing, not an
+// image oitref reads, damaged or truncated, more than four channels, a texel that is not a
+// finite number, or a chain larger than the memory budget.
+std::shared_ptr<const Texture> readTextureFile(const std::filesystem::path& file,
+                                               TextureEncoding encoding, bool mipmaps);
+
+}  // namespace oitref
