@@ -128,7 +128,8 @@ Material readMaterial(JsonReader r) {
     }
     common.alphaCutoff = r.at("alpha_cutoff").number();
     if (r.has("base_color_texture"))
-        r.at("base_color_texture").fail("textures are not read back from a frame description yet");
+        r.at("base_color_texture")
+            .fail("frame descriptions carry no textures (export refuses textured materials)");
     common.alpha = readAlpha(r.at("alpha"));
     const std::string model = r.at("model").string();
     const glm::vec3 color = r.at("color").vec<3>(), emissive = r.at("emissive").vec<3>();

@@ -267,7 +267,7 @@ Material gltfMaterial(const aiMaterial& m, std::size_t index, std::set<std::stri
     } else if (mode == "MASK") {
         common.alphaMode = AlphaMode::Mask;
         common.alpha.value = a;
-        common.alphaCutoff = std::clamp(cutoff, 0.0f, 1.0f);
+        common.alphaCutoff = std::max(cutoff, 0.0f);  // above 1 discards every fragment
     }
     const glm::vec3 color(std::max(base.r, 0.0f), std::max(base.g, 0.0f), std::max(base.b, 0.0f));
     const glm::vec3 glow(std::max(emissive.r, 0.0f), std::max(emissive.g, 0.0f),

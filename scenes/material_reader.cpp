@@ -32,11 +32,13 @@ constexpr std::array kEncodings{TextureEncoding::Srgb, TextureEncoding::Linear};
 
 // The texture a `file` key names, read once per file, encoding and mip setting; a file that
 // cannot be read fails with the key named.
-std::shared_ptr<const Texture> textureFile(const JsonReader& file, TextureEncoding encoding,
-                                           bool mipmaps, TextureFiles& files) {
+std::shared_ptr<const Texture> textureFile(const JsonReader& file,
+                                           std::optional<TextureEncoding> encoding, bool mipmaps,
+                                           TextureFiles& files) {
     const std::filesystem::path path = files.resolve(file);
-    const std::string key =
-        path.string() + "|" + std::string(encodingName(encoding)) + (mipmaps ? "|mip" : "|one");
+    const std::string key = path.string() + "|" +
+                            (encoding ? std::string(encodingName(*encoding)) : "default") +
+                            (mipmaps ? "|mip" : "|one");
     auto it = files.loaded.find(key);
     if (it != files.loaded.end()) return it->second;
     try {
@@ -51,7 +53,7 @@ std::shared_ptr<const Texture> textureFile(const JsonReader& file, TextureEncodi
 TextureSlot readTexture(JsonReader r, TextureFiles& files) {
     TextureSlot slot;
     if (r.isString()) {
-        slot.texture = textureFile(r, TextureEncoding::Srgb, true, files);
+        slot.texture = textureFile(r, std::nullopt, true, files);
         slot.source = r.string();
         return slot;
     }
@@ -62,8 +64,8 @@ TextureSlot readTexture(JsonReader r, TextureFiles& files) {
     if (const std::optional<JsonReader> s = r.find("sampler")) slot.sampler = readSampler(*s);
     if (file) {
         const std::optional<JsonReader> e = r.find("encoding");
-        const TextureEncoding encoding =
-            e ? named(*e, kEncodings, encodingName) : TextureEncoding::Srgb;
+        const std::optional<TextureEncoding> encoding =
+            e ? std::optional(named(*e, kEncodings, encodingName)) : std::nullopt;
         slot.texture = textureFile(*file, encoding, r.boolean("mipmaps", true), files);
         slot.source = file->string();
     } else {
@@ -77,10 +79,11 @@ TextureSlot readTexture(JsonReader r, TextureFiles& files) {
         // Its codes and chain, under the rule texture files follow (texture_file.h).
         const std::uint64_t bytes = std::uint64_t(size) * std::uint64_t(size) * 4 * 4 / 3;
         if (bytes > memoryAvailable() / 2)
-            r.at("size").fail(
-                std::to_string(size) + "x" + std::to_string(size) + " texels need " +
-                std::to_string(bytes >> 20) + " MiB, more than half the memory budget (" +
-                std::to_string(memoryAvailable() >> 20) + " MiB, docs/reliability.md \"Limits\")");
+            r.at("size").fail(std::to_string(size) + "x" + std::to_string(size) + " texels need " +
+                              std::to_string(bytes >> 20) +
+                              " MiB, more than half the memory budget (" +
+                              std::to_string(memoryAvailable() >> 20) +
+                              " MiB, docs/security.md \"Within the memory budget\")");
         slot.texture = generateTexture(pattern, size, std::uint32_t(seed), cells);
         slot.source = "generated " + name + " " + std::to_string(size) + "x" +
                       std::to_string(size) + " seed " + std::to_string(seed) +

@@ -1,6 +1,6 @@
-// The memory a run may use, which bounds the sizes a scene may ask for (docs/reliability.md
-// "Limits"): the least of physical memory, the process limits (ulimit -v, -d), the memory
-// cgroup's limit (a container, a cluster job) and $OITREF_MEMORY_MB.
+// The memory a run may use, which bounds the sizes a scene may ask for (docs/security.md
+// "Within the memory budget"): the least of physical memory, the process limits (ulimit -v, -d),
+// the memory cgroup's limit (a container, a cluster job) and $OITREF_MEMORY_MB.
 #pragma once
 
 #include <cstdint>

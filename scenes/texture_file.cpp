@@ -39,7 +39,7 @@ std::vector<T> toRgba(const std::vector<T>& in, int n, std::size_t texels, T one
 }  // namespace
 
 std::shared_ptr<const Texture> readTextureFile(const std::filesystem::path& file,
-                                               TextureEncoding encoding, bool mipmaps) {
+                                               std::optional<TextureEncoding> given, bool mipmaps) {
     const QuietStderr quiet;
     OIIO::ImageSpec hint;
     hint.attribute("oiio:UnassociatedAlpha", 1);
@@ -50,6 +50,14 @@ std::shared_ptr<const Texture> readTextureFile(const std::filesystem::path& file
         throw SceneError(file.string() + ": " + std::to_string(n) +
                          " channels; a texture has 1 (grey), 2 (grey, alpha), 3 (RGB) or 4 (RGBA)");
     const bool codes = spec.format == OIIO::TypeDesc::UINT8;
+    const bool floating = spec.format.is_floating_point();
+    const TextureEncoding encoding = given      ? *given
+                                     : floating ? TextureEncoding::Linear
+                                                : TextureEncoding::Srgb;
+    // OpenImageIO honours the hint for formats that store straight alpha (PNG, most TIFFs) and
+    // says so in the spec; the others (OpenEXR) hold premultiplied colour.
+    const bool premultiplied =
+        (n == 2 || n == 4) && spec.get_int_attribute("oiio:UnassociatedAlpha", 0) == 0;
     const std::size_t texels = std::size_t(spec.width) * std::size_t(spec.height);
     // The decoded level 0 and the chain (at most a third more), in the texel's storage.
     const std::uint64_t bytes = std::uint64_t(texels) * 4 * (codes ? 1 : 4) * (mipmaps ? 4 : 3) / 3;
@@ -58,7 +66,7 @@ std::shared_ptr<const Texture> readTextureFile(const std::filesystem::path& file
                          std::to_string(spec.height) + " texels need " +
                          std::to_string(bytes >> 20) + " MiB, more than half the memory budget (" +
                          std::to_string(memoryAvailable() >> 20) +
-                         " MiB, docs/reliability.md \"Limits\")");
+                         " MiB, docs/security.md \"Within the memory budget\")");
     const auto readPixels = [&](OIIO::TypeDesc type, void* data) {
         if (!in.input().read_image(0, 0, 0, n, type, data))
             throw SceneError(file.string() + ": cannot read its pixels (truncated or damaged?): " +
@@ -74,16 +82,21 @@ std::shared_ptr<const Texture> readTextureFile(const std::filesystem::path& file
     }
     std::vector<float> pixels(texels * std::size_t(n));
     readPixels(OIIO::TypeDesc::FLOAT, pixels.data());
-    for (std::size_t i = 0; i < pixels.size(); ++i)
-        if (!std::isfinite(pixels[i])) {
-            const std::size_t t = i / std::size_t(n);
-            throw SceneError(file.string() + ": texel (" + std::to_string(t % spec.width) + ", " +
-                             std::to_string(t / spec.width) + ") is not a finite number");
-        }
     std::vector<float> rgba = toRgba<float>(pixels, n, texels, 1.0f);
-    if (encoding == TextureEncoding::Srgb)
-        for (std::size_t i = 0; i < rgba.size(); ++i)
-            if (i % 4 != 3) rgba[i] = srgbToLinear(rgba[i]);
+    for (std::size_t t = 0; t < texels; ++t) {
+        float* c = &rgba[t * 4];
+        const bool colour = std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2]) &&
+                            c[0] >= 0.0f && c[1] >= 0.0f && c[2] >= 0.0f;
+        if (!colour || !(c[3] >= 0.0f && c[3] <= 1.0f))
+            throw SceneError(file.string() + ": texel (" + std::to_string(t % spec.width) + ", " +
+                             std::to_string(t / spec.width) + ") has " +
+                             (colour ? "an alpha outside [0, 1]"
+                                     : "a colour that is negative or not a finite number"));
+        if (premultiplied && c[3] > 0.0f)
+            for (int k = 0; k < 3; ++k) c[k] /= c[3];
+        if (encoding == TextureEncoding::Srgb)
+            for (int k = 0; k < 3; ++k) c[k] = srgbToLinear(c[k]);
+    }
     return std::make_shared<const Texture>(
         Texture::fromFloats(spec.width, spec.height, std::move(rgba), mipmaps));
 }

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string_view>
 
 namespace oitref {
@@ -22,13 +23,16 @@ inline std::string_view encodingName(TextureEncoding e) {
 
 // The texture of `file`. An 8-bit image keeps its codes (TexelFormat Srgb8 or Unorm8, decoded
 // per texel when sampled, before filtering, as the Vulkan specification converts them); any
-// other depth is read as float, and its sRGB colour decoded per texel at load. Alpha is read as
-// stored, not premultiplied (glTF's and PNG's convention; OpenImageIO would premultiply it).
-// One channel is grey, two grey and alpha, three RGB; a missing alpha is 1. With `mipmaps`, the
-// full chain by texture.h's box filter. Throws SceneError naming the file: missing, not an
-// image oitref reads, damaged or truncated, more than four channels, a texel that is not a
-// finite number, or a chain larger than the memory budget.
+// other depth is read as float, and its sRGB colour decoded per texel at load. `encoding`
+// left out is sRGB for an integer image and linear for a float one (OpenEXR, float TIFF). Alpha
+// is straight (glTF's and PNG's convention): a file that stores premultiplied colour (OpenEXR)
+// is divided by its alpha where alpha > 0. One channel is grey, two grey and alpha, three RGB;
+// a missing alpha is 1. With `mipmaps`, the full chain by texture.h's box filter. Throws
+// SceneError naming the file: missing, not an image oitref reads, damaged or truncated, more
+// than four channels, a texel whose colour is negative or not finite or whose alpha lies
+// outside [0, 1], or a chain larger than half the memory budget.
 std::shared_ptr<const Texture> readTextureFile(const std::filesystem::path& file,
-                                               TextureEncoding encoding, bool mipmaps);
+                                               std::optional<TextureEncoding> encoding,
+                                               bool mipmaps);
 
 }  // namespace oitref

@@ -22,7 +22,8 @@ std::string_view patternName(TexturePattern p);
 bool patternFromName(std::string_view name, TexturePattern& p);
 
 // A size x size texture of the pattern (size in 1 ... kMaxGeneratedTexture), with the full mip
-// chain; `seed` varies the noise (Smoke) and the veins (Leaf); `cells` is the checker's count.
+// chain; `seed` varies the value noise (Smoke's alpha and shade, Leaf's shade); `cells` is the
+// checker's count.
 inline constexpr int kMaxGeneratedTexture = 4096;
 std::shared_ptr<const Texture> generateTexture(TexturePattern pattern, int size, std::uint32_t seed,
                                                int cells = 8);

@@ -34,7 +34,7 @@ inline std::string_view alphaModeName(AlphaMode m) {
 
 // A texture a material reads (glTF's textureInfo with its sampler): the image, shared by the
 // materials that name it, the sampler, and where it came from (a file, or the generator of a
-// built-in scene), for messages and frame.json. Empty when the material has none.
+// built-in scene), for messages. Empty when the material has none.
 struct TextureSlot {
     std::shared_ptr<const Texture> texture;
     Sampler sampler;

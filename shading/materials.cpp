@@ -93,7 +93,10 @@ double radianceBound(const Material& material, const LightSet& lights) {
     for (const DirectionalLight& l : lights.directionals)
         incident += largest(l.color) * l.intensity;
     return std::visit(
-        [&](const auto& m) {
+        [&](const auto& textured) {
+            // A base-colour texture scales the colour by at most its largest texel.
+            auto m = textured;
+            if (m.baseColorTexture) m.color *= m.baseColorTexture.texture->largestColor();
             const double base = largest(m.color), glow = largest(m.emissive);
             if constexpr (std::is_same_v<std::decay_t<decltype(m)>, UnlitMaterial>)
                 return base + glow;

@@ -124,6 +124,16 @@ Texture Texture::fromFloats(int width, int height, std::vector<float> values, bo
     return t;
 }
 
+float Texture::largestColor() const {
+    float largest = 0.0f;
+    for (int j = 0; j < height(0); ++j)
+        for (int i = 0; i < width(0); ++i) {
+            const glm::vec4 c = texel(0, i, j);
+            largest = std::max({largest, c.r, c.g, c.b});
+        }
+    return largest;
+}
+
 // The box filter: texel (i, j) of level l + 1 is the mean of texels (2i + di, 2j + dj), di, dj
 // in {0, 1}, of level l, clamped to its size (a 1-texel dimension averages its one texel
 // twice; an odd one leaves its last texel out, as a 2x2 box does), in linear values (sRGB

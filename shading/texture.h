@@ -61,6 +61,10 @@ public:
     }
     // Bytes its levels hold.
     std::size_t bytes() const;
+    // The largest colour channel of level 0, converted: no sample exceeds it (every level is a
+    // mean of level 0's texels, every filter a convex combination), which bounds what a
+    // textured material can shade (radianceBound).
+    float largestColor() const;
 
 private:
     struct Level {

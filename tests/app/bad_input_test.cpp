@@ -571,6 +571,10 @@ BadInput withPrefix(BadInput c, std::string shellPrefix) {
     c.shellPrefix = std::move(shellPrefix);
     return c;
 }
+BadInput exported(BadInput c) {
+    c.args = "export --scene {dir}/s.json";
+    return c;
+}
 BadInput textureFile(std::string name, std::string file, std::string bytes, std::string mentions) {
     BadInput c = scene(std::move(name), withTexture("\"" + file + "\""), std::move(mentions));
     c.files.emplace_back(std::move(file), std::move(bytes));
@@ -616,6 +620,9 @@ const BadInput kTextures[] = {
           "sampler.min_lod: expected a level of detail >= 0"),
     scene("SamplerKeyUnknown",
           withTexture(R"({"generate": "leaf", "sampler": {"anisotropy": 16}})"), "anisotropy"),
+    exported(scene("ExportRefusesATexturedMaterial", withTexture(R"({"generate": "leaf"})"),
+                   "material 'm' has a base-colour texture (generated leaf 256x256 seed 1): "
+                   "export does not write textures yet")),
     scene("AlphaModeUnknown", withTexture(R"({"generate": "leaf"})", R"("alpha_mode": "MASK", )"),
           "alpha_mode: expected \"blend\", \"mask\", \"opaque\", got \"MASK\""),
 };

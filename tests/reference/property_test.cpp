@@ -1,9 +1,10 @@
 // The ground truth against the brute-force oracle (oracle.h) on every scene of every adversarial
 // family (scene_families.h), from fixed seeds, every pixel compared, edge-ambiguous ones
-// included: the same surfaces (draw, primitive) at every pixel, each at the oracle's exact depth
-// within the float rounding of the depth plane, in an order the exact depths allow, composited
-// to the oracle's value within the float rounding of a composite, and the same mask. A failing
-// scene is written as a scene file and printed as a one-line reproducer.
+// included (those where a texture or an alpha test decides within rounding are counted and left
+// out, oracle.h): the same surfaces (draw, primitive) at every pixel, each at the oracle's exact
+// depth within the float rounding of the depth plane, in an order the exact depths allow,
+// composited to the oracle's value within the float rounding of a composite, and the same mask. A
+// failing scene is written as a scene file and printed as a one-line reproducer.
 #include "tests/reference/oracle_check.h"
 #include "tests/reference/scene_families.h"
 #include "tests/support/scene_writer.h"
@@ -91,6 +92,9 @@ TEST_P(PropertyFamilies, ReferenceEqualsTheOracle) {
             break;
         }
     }
+    // Left-out pixels must stay rare, or the family would test little.
+    EXPECT_LE(textureAmbiguous * 100, std::max<std::uint64_t>(surfaces, 100))
+        << "more than 1 % of the surfaces' pixels left out";
     std::cout << "[ measured ] family " << family.name << " (" << family.stresses << "): " << count
               << " scenes from seed " << first << " (" << opaqueScenes << " of them all opaque), "
               << pixels << " pixels, " << surfaces << " surfaces, up to " << deepest << " layers, "

@@ -654,8 +654,9 @@ Scene textured(std::uint64_t seed) {
                             size * r.range(-1, 1)};
         const glm::dvec3 ey{size * r.range(-0.3, 0.3), size * r.range(0.3, 1),
                             size * r.range(-1, 1)};
-        const double uvScale = std::exp(r.range(std::log(0.05), std::log(4.0)));
-        const glm::dvec2 uv0{r.range(-2, 2), r.range(-2, 2)};
+        // |uv| <= 4, the range oracle_check.cpp's bound for textured scenes assumes.
+        const double uvScale = std::exp(r.range(std::log(0.05), std::log(3.0)));
+        const glm::dvec2 uv0{r.range(-1, 1), r.range(-1, 1)};
         Mesh m;
         for (int k = 0; k < 4; ++k) {
             const double a = k == 1 || k == 2 ? 1 : 0, b = k >= 2 ? 1 : 0;

@@ -19,6 +19,7 @@
 #include <cstring>
 #include <fstream>
 #include <random>
+#include <set>
 
 namespace oitref {
 namespace {
@@ -92,6 +93,41 @@ TEST_F(GltfTest, ExportThenImportGivesTheSameImageBitForBit) {
         for (const char* id : {"presort-lf", "wboit", "blend-unsorted"})
             EXPECT_TRUE(sameBits(renderFrame(scene, c.frame, id), renderFrame(back, 0, id)))
                 << c.spec << " " << id;
+    }
+}
+
+// Alpha modes survive an export: the glTF says MASK with its cutoff and OPAQUE, extras.oitref
+// gives the modes back exactly, and the image is the same bits; a textured material is refused
+// by name rather than exported without its texture.
+TEST_F(GltfTest, ExportKeepsAlphaModesAndRefusesTextures) {
+    Scene scene = loadScene("planes:n=4");
+    scene.setResolution(32, 32);
+    std::visit([](auto& m) { m.alphaMode = AlphaMode::Mask, m.alphaCutoff = 0.3f; },
+               scene.materials.at(scene.objects.at(0).material));
+    std::visit([](auto& m) { m.alphaMode = AlphaMode::Opaque; },
+               scene.materials.at(scene.objects.at(1).material));
+    GltfDocument doc;
+    const Scene back = loadScene(write(scene, 0, "modes", &doc).string());
+    std::set<std::string> modes;
+    for (const Json& m : doc.gltf["materials"]) {
+        modes.insert(m["alphaMode"].get<std::string>());
+        if (m["alphaMode"] == "MASK") {
+            EXPECT_EQ(m["alphaCutoff"].get<double>(), double(0.3f));
+        }
+    }
+    EXPECT_EQ(modes, (std::set<std::string>{"MASK", "OPAQUE", "BLEND"}));
+    EXPECT_EQ(base(back.materials.at(back.objects.at(0).material)).alphaMode, AlphaMode::Mask);
+    EXPECT_EQ(base(back.materials.at(back.objects.at(0).material)).alphaCutoff, 0.3f);
+    EXPECT_EQ(base(back.materials.at(back.objects.at(1).material)).alphaMode, AlphaMode::Opaque);
+    EXPECT_TRUE(sameBits(renderFrame(scene, 0, "presort-lf"), renderFrame(back, 0, "presort-lf")));
+    const Scene textured = loadScene("foliage");
+    try {
+        exportGltf(textured, 0, "f.bin");
+        ADD_FAILURE() << "a textured material was exported";
+    } catch (const SceneError& e) {
+        EXPECT_NE(std::string(e.what()).find("material 'wall' has a base-colour texture"),
+                  std::string::npos)
+            << e.what();
     }
 }
 

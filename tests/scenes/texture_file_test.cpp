@@ -66,8 +66,9 @@ TEST(TextureFile, FewerChannelsExpandToRgba) {
     EXPECT_EQ(codesOf("rgb.png"), (std::vector<std::uint8_t>{10, 20, 30, 255}));
 }
 
-// 16-bit PNG and float EXR: read as float, sRGB colour decoded per texel at load (alpha not);
-// a NaN texel is refused naming it.
+// 16-bit PNG and float EXR: read as float, sRGB colour decoded per texel at load (alpha not),
+// EXR's premultiplied colour divided by its alpha; a texel that is not a finite colour >= 0
+// with alpha in [0, 1] is refused naming it.
 TEST(TextureFile, DeeperImagesReadAsFloat) {
     const test::TempSceneDir dir;
     writeImage(dir.path() / "d.png", 1, 1, 4, OIIO::TypeDesc::UINT16,
@@ -80,16 +81,30 @@ TEST(TextureFile, DeeperImagesReadAsFloat) {
     EXPECT_NEAR(c.g, std::pow((v + 0.055) / 1.055, 2.4), 1e-6);
     EXPECT_EQ(c.b, 0.0f);
     EXPECT_NEAR(c.a, 16384.0 / 65535.0, 1e-6);
-    writeImage(dir.path() / "f.exr", 2, 1, 4, OIIO::TypeDesc::FLOAT,
-               std::vector<float>{0.5f, 2.0f, 0.25f, 1.0f, 1.0f, NAN, 0.0f, 1.0f});
-    try {
-        readTextureFile(dir.path() / "f.exr", TextureEncoding::Linear, true);
-        ADD_FAILURE() << "a NaN texel was read";
-    } catch (const SceneError& e) {
-        EXPECT_NE(std::string(e.what()).find("f.exr: texel (1, 0) is not a finite number"),
-                  std::string::npos)
-            << e.what();
-    }
+    // OpenEXR holds premultiplied colour: read back straight, linear by default.
+    writeImage(dir.path() / "p.exr", 1, 1, 4, OIIO::TypeDesc::FLOAT,
+               std::vector<float>{0.25f, 0.125f, 0.0625f, 0.5f});
+    const auto p = readTextureFile(dir.path() / "p.exr", std::nullopt, false);
+    EXPECT_EQ(p->texel(0, 0, 0), glm::vec4(0.5f, 0.25f, 0.125f, 0.5f));
+    const auto refusal = [&](const char* name, std::vector<float> texels) {
+        writeImage(dir.path() / name, 2, 1, 4, OIIO::TypeDesc::FLOAT, texels);
+        try {
+            readTextureFile(dir.path() / name, TextureEncoding::Linear, true);
+        } catch (const SceneError& e) {
+            return std::string(e.what());
+        }
+        return std::string("read");
+    };
+    EXPECT_NE(
+        refusal("nan.exr", {0.5f, 2.0f, 0.25f, 1.0f, 1.0f, NAN, 0.0f, 1.0f})
+            .find("nan.exr: texel (1, 0) has a colour that is negative or not a finite number"),
+        std::string::npos);
+    EXPECT_NE(refusal("neg.exr", {-0.5f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 1.0f})
+                  .find("neg.exr: texel (0, 0) has a colour that is negative"),
+              std::string::npos);
+    EXPECT_NE(refusal("alpha.exr", {0.5f, 0.5f, 0.5f, 1.0f, 0.5f, 0.5f, 0.5f, 1.5f})
+                  .find("alpha.exr: texel (1, 0) has an alpha outside [0, 1]"),
+              std::string::npos);
 }
 
 // A scene's texture by a path relative to the scene file; two materials that name one file

@@ -189,20 +189,40 @@ TEST(Material, AlphaModesDecidePerFragment) {
     EXPECT_TRUE(shade(u, facingUp(), none, glm::vec3(0, 0, 1)).discarded);
 }
 
-// The sample takes the quad's coarse derivatives: a quad whose top row spans the texture
-// minifies to the last level (its mean), whichever lane the fragment is.
+// The sample takes the quad's coarse derivatives, the same for its four lanes: here the top
+// row spans one texel of a 4x4 texture's level 0 (dFdx), the left column a quarter texel
+// (dFdy), and the bottom row spans four texels, so that fine derivatives would minify the
+// bottom lanes two levels further, to the 1x1 level's mean.
 TEST(Material, TexturesSampleWithTheQuadsCoarseDerivatives) {
     UnlitMaterial m;
-    m.baseColorTexture.texture = std::make_shared<const Texture>(
-        Texture::fromFloats(2, 2, {0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 1}, true));
+    std::vector<float> texels;
+    for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i) {
+            const float v = (i + j) % 2 ? 1.0f : 0.0f;
+            texels.insert(texels.end(), {v, v, v, 1.0f});
+        }
+    m.baseColorTexture.texture =
+        std::make_shared<const Texture>(Texture::fromFloats(4, 4, texels, true));
+    m.baseColorTexture.sampler.magFilter = TexelFilter::Nearest;
+    m.baseColorTexture.sampler.minFilter = TexelFilter::Nearest;
+    m.baseColorTexture.sampler.mipmapMode = MipmapMode::Nearest;
     FragmentInput in = facingUp();
-    in.uvQuad.lane = {glm::vec2(0.25f, 0.25f), glm::vec2(1.25f, 0.25f), glm::vec2(0.25f, 1.25f),
-                      glm::vec2(1.25f, 1.25f)};
-    for (const glm::ivec2 pixel : {glm::ivec2(0, 0), glm::ivec2(1, 0), glm::ivec2(0, 1)}) {
+    in.uvQuad.lane = {glm::vec2(0.125f, 0.125f), glm::vec2(0.375f, 0.125f),
+                      glm::vec2(0.125f, 0.1875f), glm::vec2(1.125f, 0.1875f)};
+    // Level 0 (lambda = log2(1) = 0: magnified, nearest) at each lane's own coordinates.
+    const TextureSlot& t = m.baseColorTexture;
+    for (const glm::ivec2 pixel :
+         {glm::ivec2(0, 0), glm::ivec2(1, 0), glm::ivec2(0, 1), glm::ivec2(1, 1)}) {
         in.pixel = pixel;
         in.uv = in.uvQuad.lane[std::size_t(quadLane(pixel))];
-        EXPECT_EQ(evaluateSurface(m, in).baseColor, glm::vec3(0.5f)) << pixel.x << "," << pixel.y;
+        const glm::vec4 level0 = t.texture->texel(0, int(in.uv.x * 4) % 4, int(in.uv.y * 4) % 4);
+        EXPECT_EQ(evaluateSurface(m, in).baseColor, glm::vec3(level0)) << pixel.x << "," << pixel.y;
     }
+    // The fine derivative of the bottom row would read the last level (mean 0.5).
+    EXPECT_EQ(sampleLod(*t.texture, t.sampler,
+                        in.uvQuad.dFdx(kBottomRight, DerivativePrecision::Fine),
+                        in.uvQuad.dFdy(kBottomRight, DerivativePrecision::Fine)),
+              2.0f);
 }
 
 // The promise kMayBeUniform makes, for every model of the Material variant: a model that does

@@ -1,8 +1,10 @@
 // A texture sampler written from the Vulkan specification's "Image Operations" chapter for the
-// tests, sharing no code with shading/texture.h: texel conversion in double, wrapping by
-// periodic reflection, the LOD in double, filtering with double weights. The texture unit test
-// checks the sampler against it, and the scene oracle (tests/reference/oracle.h) samples
-// textured materials with it.
+// tests, sharing no sampling code with shading/texture.h: wrapping by periodic reflection, the
+// LOD in double, level selection and filtering with double weights. It reads the texels of each
+// level through Texture::texel (the texture's own conversion and mip chain), which
+// texture_test.cpp checks on their own against the specification's conversions and box filter. The
+// texture unit test checks the sampler against it, and the scene oracle (tests/reference/oracle.h)
+// samples textured materials with it.
 #pragma once
 
 #include "shading/texture.h"
