@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """What quads and texture sampling cost each strategy: every strategy renders a textured
 catalogue scene and the same scene with its textures taken out (the materials keep their
-factors and alpha modes; the alpha-tested leaves become opaque cards), alternately, REPEAT
-times each, in one run on one machine; prints the median tile-stage time (`ms.tiles` of the
+factors; the alpha-tested leaves become opaque cards; a constant alpha becomes the same value
+per fragment, so that both interpolate every fragment's inputs), alternately, REPEAT times each, in one run on one machine; prints the median tile-stage time (`ms.tiles` of the
 stats JSON: the fragment stage and the resolve, where shading runs) of each and the ratio.
 
     python3 bench/texture_cost.py BUILD/app/oitref [--scene particles-textured] [--repeat 5]
@@ -27,10 +27,17 @@ def untextured(scene, folder):
     with open(os.path.join(SCENES, scene + ".json")) as f:
         doc = json.load(f)
     for m in doc.get("materials", {}).values():
-        m.pop("base_color_texture", None)
+        if m.pop("base_color_texture", None) is None:
+            continue
         if m.get("alpha_mode") == "mask":
             m.pop("alpha_mode")
             m.pop("alpha_cutoff", None)
+        # A per-fragment alpha of the same value (a box around everything), so that the copy
+        # still interpolates its fragments' inputs as a textured material does: the ratio is
+        # the quads' coordinates and the sampling, not the uniform-triangle fast path.
+        if not isinstance(m.get("alpha"), dict):
+            m["alpha"] = {"kind": "box", "min": [-1e30] * 3, "max": [1e30] * 3,
+                          "inside_alpha": m.get("alpha", 1)}
     path = os.path.join(folder, scene + "-untextured.json")
     with open(path, "w") as f:
         json.dump(doc, f)

@@ -40,9 +40,11 @@ void expectSameCounters(const RenderStats& a, const RenderStats& b) {
 class Determinism : public testing::TestWithParam<std::string_view> {};
 
 // An unlit random soup; lit two-sided meshes with an opaque one behind; a hairball whose
-// camera sits inside it, so that the near plane clips.
+// camera sits inside it, so that the near plane clips; textured and alpha-tested cards, whose
+// quads and samples must not depend on the tiling either.
 const char* const kScenes[] = {"soup:count=3000,seed=3,width=256,height=192",
-                               "three-objects:two_sided=true", "hairball:count=300,eye=[0,0,0.3]"};
+                               "three-objects:two_sided=true", "hairball:count=300,eye=[0,0,0.3]",
+                               "foliage"};
 
 TEST_P(Determinism, ThreadCountsAndRepeatsGiveIdenticalBits) {
     std::uint64_t clipped = 0;
