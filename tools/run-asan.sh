@@ -21,8 +21,10 @@ cmake --build build-asan -j"$(nproc)" --target oitref oitref_tests
 # Leak checking stays on; the fuzzer's children exit through _exit and are not leak-checked.
 export ASAN_OPTIONS="abort_on_error=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-# A leak inside OpenImageIO on a truncated PNG, the only one suppressed (see the file).
-export LSAN_OPTIONS="suppressions=$PWD/tools/lsan.supp"
+# A leak inside OpenImageIO on a truncated PNG, the only one suppressed (see the file); the
+# statistics of a suppression used are not printed, so that a command refusing such a PNG
+# (a texture, an --image) still writes its one line to stderr.
+export LSAN_OPTIONS="suppressions=$PWD/tools/lsan.supp:print_suppressions=0"
 # The fuzz campaign is smaller here: a sanitized execution costs several times a Release one.
 export OITREF_FUZZ_ITERATIONS="${OITREF_ASAN_FUZZ_ITERATIONS:-100}"
 # One more job than cores: the command-line and fault tests wait on child processes and sleeps.
