@@ -3,8 +3,10 @@
 add_library(oitref_scenes STATIC
     builtin_scenes.cpp camera_reader.cpp generator_reader.cpp generators.cpp input_file.cpp
     json_parse.cpp json_reader.cpp light_reader.cpp material_reader.cpp memory_budget.cpp mesh_check.cpp
-    mesh_header.cpp mesh_import.cpp assimp_file.cpp scene.cpp frame_description.cpp gltf_file.cpp image_file.cpp texture_file.cpp texture_generators.cpp gltf_scene.cpp gltf_writer.cpp scene_assembly.cpp scene_file.cpp scene_loader.cpp
-    scene_parameters.cpp)
+    mesh_header.cpp mesh_import.cpp assimp_file.cpp scene.cpp frame_description.cpp
+    gltf_file.cpp gltf_data.cpp gltf_assimp_match.cpp gltf_textures.cpp gltf_scene.cpp
+    gltf_writer.cpp image_file.cpp texture_file.cpp texture_generators.cpp scene_assembly.cpp
+    scene_file.cpp scene_loader.cpp scene_parameters.cpp)
 add_library(oitref::scenes ALIAS oitref_scenes)
 target_link_libraries(oitref_scenes
     PUBLIC oitref_raster

@@ -549,18 +549,82 @@ private:
         }
     }
 
-    // Images are not read yet (their textures are left out), but a file they name is held to
-    // the rule all the same.
+    // glTF 2.0 "Images", "Textures", "Samplers": an image is a URI (a file held to the rule, or
+    // a data URI) or a buffer view with its MIME type; a texture names an image and a sampler
+    // that exist; a sampler's values are the ones glTF defines.
     void checkImages() {
         const Json& images = list("images");
         for (std::size_t i = 0; i < images.size(); ++i) {
+            const std::string key = "images[" + std::to_string(i) + "]";
+            if (!images[i].is_object()) fail(key, "expected an object");
             const Json* uri = member(images[i], "uri");
-            const std::string key = "images[" + std::to_string(i) + "].uri";
-            if (!uri) continue;
-            if (!uri->is_string()) fail(key, "expected a string");
-            if (uri->get<std::string>().rfind("data:", 0) != 0)
-                referenced(uri->get<std::string>(), key, "image");
+            const Json* view = member(images[i], "bufferView");
+            if (bool(uri) == bool(view)) fail(key, "expected a uri or a bufferView, one of them");
+            if (view) {
+                index(*view, list("bufferViews").size(), key + ".bufferView");
+                const Json* mime = member(images[i], "mimeType");
+                if (!mime || !mime->is_string())
+                    fail(key, "an image in a buffer view needs its mimeType");
+                continue;
+            }
+            if (!uri->is_string()) fail(key + ".uri", "expected a string");
+            const std::string text = uri->get<std::string>();
+            if (text.rfind("data:", 0) == 0)
+                dataUriBytes(text, key + ".uri");
+            else
+                referenced(text, key + ".uri", "image");
         }
+        const Json& textures = list("textures");
+        for (std::size_t t = 0; t < textures.size(); ++t) {
+            const std::string key = "textures[" + std::to_string(t) + "]";
+            if (!textures[t].is_object()) fail(key, "expected an object");
+            if (const Json* source = member(textures[t], "source"))
+                index(*source, images.size(), key + ".source");
+            if (const Json* sampler = member(textures[t], "sampler"))
+                index(*sampler, list("samplers").size(), key + ".sampler");
+        }
+        const Json& samplers = list("samplers");
+        for (std::size_t i = 0; i < samplers.size(); ++i) {
+            const std::string key = "samplers[" + std::to_string(i) + "]";
+            if (!samplers[i].is_object()) fail(key, "expected an object");
+            const auto defined = [&](const char* name, std::initializer_list<std::uint64_t> values,
+                                     const char* which) {
+                const Json* v = member(samplers[i], name);
+                if (!v) return;
+                for (const std::uint64_t value : values)
+                    if (v->is_number_unsigned() && v->get<std::uint64_t>() == value) return;
+                fail(key + "." + name, v->dump() + " is not one of glTF's " + which);
+            };
+            defined("magFilter", {9728, 9729}, "9728 NEAREST, 9729 LINEAR");
+            defined("minFilter", {9728, 9729, 9984, 9985, 9986, 9987},
+                    "9728 NEAREST, 9729 LINEAR, 9984 to 9987 (the mipmap filters)");
+            defined("wrapS", {33071, 33648, 10497},
+                    "33071 CLAMP_TO_EDGE, 33648 MIRRORED_REPEAT, 10497 REPEAT");
+            defined("wrapT", {33071, 33648, 10497},
+                    "33071 CLAMP_TO_EDGE, 33648 MIRRORED_REPEAT, 10497 REPEAT");
+        }
+    }
+
+    // A material's textureInfo (glTF 2.0 "Texture Data"): a texture that exists, a texture
+    // coordinate set number, and KHR_texture_transform's numbers finite.
+    void checkTextureInfo(const Json& material, const char* name, const std::string& where) {
+        const Json* info = member(material, name);
+        if (!info) return;
+        const std::string key = where + "." + name;
+        if (!info->is_object()) fail(key, "expected an object");
+        const Json* texture = member(*info, "index");
+        if (!texture) fail(key, "no index");
+        index(*texture, list("textures").size(), key + ".index");
+        length(*info, "texCoord", key, 0, 0);
+        const Json* ext = member(*info, "extensions");
+        const Json* transform = ext ? member(*ext, "KHR_texture_transform") : nullptr;
+        if (!transform) return;
+        const std::string k = key + ".extensions.KHR_texture_transform";
+        if (!transform->is_object()) fail(k, "expected an object");
+        numbers(*transform, "offset", k, 2, -FLT_MAX, FLT_MAX, "float's finite range");
+        numbers(*transform, "rotation", k, 0, -FLT_MAX, FLT_MAX, "float's finite range");
+        numbers(*transform, "scale", k, 2, -FLT_MAX, FLT_MAX, "float's finite range");
+        length(*transform, "texCoord", k, 0, 0);
     }
 
     // glTF 2.0 "Materials" (and KHR_materials_emissive_strength): factors in their ranges.
@@ -577,6 +641,12 @@ private:
                 numbers(*pbr, "roughnessFactor", k, 0, 0.0, 1.0, "glTF's [0, 1]");
             }
             numbers(material, "emissiveFactor", key, 3, 0.0, 1.0, "glTF's [0, 1]");
+            if (const Json* pbr = member(material, "pbrMetallicRoughness")) {
+                checkTextureInfo(*pbr, "baseColorTexture", key + ".pbrMetallicRoughness");
+                checkTextureInfo(*pbr, "metallicRoughnessTexture", key + ".pbrMetallicRoughness");
+            }
+            for (const char* t : {"normalTexture", "occlusionTexture", "emissiveTexture"})
+                checkTextureInfo(material, t, key);
             numbers(material, "alphaCutoff", key, 0, 0.0, FLT_MAX, "[0, float's largest]");
             if (const Json* ext = member(material, "extensions"))
                 if (const Json* s = member(*ext, "KHR_materials_emissive_strength"))
@@ -708,7 +778,10 @@ GltfFile parseGltfFile(std::string bytes, const std::string& name) {
                           " is not a multiple of 4");
         if (chunk == 0 && type != kJsonChunk) throw damaged("the first chunk is not JSON");
         if (chunk == 0) json = b.substr(at + 8, length);
-        if (chunk == 1 && type == kBinChunk) d.binLength = length;
+        if (chunk == 1 && type == kBinChunk) {
+            d.binOffset = at + 8;
+            d.binLength = length;
+        }
         if (chunk > 0 && type == kJsonChunk) throw damaged("a second JSON chunk");
         if (chunk > 1 && type == kBinChunk) throw damaged("a BIN chunk that is not the second");
         at += 8 + length;

@@ -1,11 +1,11 @@
 // A glTF 2.0 file read and checked before Assimp sees it (glTF 2.0 specification, sections
 // "GLB File Format Specification", "Nodes and Hierarchy", "Buffers and Buffer Views", "URIs",
-// "Materials", and KHR_lights_punctual): the binary container's lengths against the file, the
-// node hierarchy a set of disjoint trees within the stated limits, every buffer within its
-// data, every file a URI names inside the file's folder (input_file.h), and the numbers within
-// the ranges the specification gives. Assimp 5.2 checks little of this: a cycle or a shared
-// node overflows its stack or grows exponentially, a buffer is read from wherever its URI
-// points, and a colour of 1e39 becomes an infinity.
+// "Materials", "Textures", "Images", "Samplers", KHR_lights_punctual and KHR_texture_transform):
+// the binary container's lengths against the file, the node hierarchy a set of disjoint trees
+// within the stated limits, every buffer within its data, every file a URI names inside the file's
+// folder (input_file.h), and the numbers within the ranges the specification gives. Assimp 5.2
+// checks little of this: a cycle or a shared node overflows its stack or grows exponentially, a
+// buffer is read from wherever its URI points, and a colour of 1e39 becomes an infinity.
 #pragma once
 
 #include "json_reader.h"
@@ -28,6 +28,7 @@ struct GltfFile {
     Json json;
     std::string bytes;                       // the whole file, for Assimp
     std::optional<std::uint64_t> binLength;  // a GLB's BIN chunk, when it has one
+    std::uint64_t binOffset = 0;             // where its data starts in `bytes`
 };
 
 // A URI's percent-encoding decoded (RFC 3986 section 2.1, as glTF 2.0 "URIs" asks); nothing

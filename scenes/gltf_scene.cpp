@@ -7,7 +7,10 @@
 #include "assimp_file.h"
 #include "assimp_glm.h"
 #include "frame_description.h"
+#include "gltf_assimp_match.h"
+#include "gltf_data.h"
 #include "gltf_file.h"
+#include "gltf_textures.h"
 #include "mesh_check.h"
 
 #include "raster/limits.h"
@@ -31,8 +34,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The extensions a file may require: those oitref reads, and those whose absence changes only
-// what oitref leaves out anyway (texture transforms).
+// The extensions a file may require: those oitref reads.
 const std::set<std::string> kSupportedRequired = {"KHR_materials_unlit", "KHR_lights_punctual",
                                                   "KHR_texture_transform"};
 
@@ -235,7 +237,11 @@ void readLights(const Json& g, const std::vector<std::pair<std::size_t, glm::dma
     }
 }
 
-Material gltfMaterial(const aiMaterial& m, std::size_t index, std::set<std::string>& ignored) {
+// Assimp's material `m`, with the textures of the document's material `index` (its JSON
+// `json`; none for Assimp's default material), and the texture coordinate set they read.
+Material gltfMaterial(const aiMaterial& m, unsigned assimpIndex, std::optional<std::size_t> index,
+                      const Json& json, GltfTextures& textures, std::set<std::string>& ignored,
+                      std::size_t& texCoord) {
     aiColor4D base(1.0f, 1.0f, 1.0f, 1.0f);
     if (m.Get(AI_MATKEY_BASE_COLOR, base) != AI_SUCCESS) m.Get(AI_MATKEY_COLOR_DIFFUSE, base);
     aiColor3D emissive(0.0f, 0.0f, 0.0f);
@@ -250,14 +256,32 @@ Material gltfMaterial(const aiMaterial& m, std::size_t index, std::set<std::stri
     aiString modeName;
     const std::string mode =
         m.Get(AI_MATKEY_GLTF_ALPHAMODE, modeName) == AI_SUCCESS ? modeName.C_Str() : "OPAQUE";
-    for (int t = aiTextureType_NONE; t <= aiTextureType_TRANSMISSION; ++t)
-        if (m.GetTextureCount(aiTextureType(t)) > 0) ignored.insert("textures");
-
     MaterialBase common;
+    texCoord = 0;
+    const std::string key = "materials[" + std::to_string(index.value_or(0)) + "]";
+    const Json none = Json::object();
+    const Json& pbr = json.is_object() ? json.value("pbrMetallicRoughness", none) : none;
+    if (pbr.contains("baseColorTexture")) {
+        const std::optional<GltfTextures::Bound> b =
+            textures.read(pbr["baseColorTexture"], TextureEncoding::Srgb,
+                          key + ".pbrMetallicRoughness.baseColorTexture");
+        if (b) {
+            common.baseColorTexture = b->slot;
+            texCoord = b->texCoord;
+        } else {
+            ignored.insert("textures whose image an extension provides");
+        }
+    }
+    if (pbr.contains("metallicRoughnessTexture")) ignored.insert("metallic-roughness textures");
+    if (json.is_object())
+        for (const auto& [texture, what] : {std::pair{"emissiveTexture", "emissive textures"},
+                                            {"normalTexture", "normal textures"},
+                                            {"occlusionTexture", "occlusion textures"}})
+            if (json.contains(texture)) ignored.insert(what);
     aiString materialName;
     common.name = m.Get(AI_MATKEY_NAME, materialName) == AI_SUCCESS && materialName.length > 0
                       ? materialName.C_Str()
-                      : "material " + std::to_string(index);
+                      : "material " + std::to_string(index ? *index : assimpIndex);
     common.cull = twoSided ? CullMode::None : CullMode::Back;
     // OPAQUE ignores alpha; MASK is opaque at or above the cutoff and absent below it, per
     // fragment; BLEND blends.
@@ -288,7 +312,7 @@ Material gltfMaterial(const aiMaterial& m, std::size_t index, std::set<std::stri
     return p;
 }
 
-Mesh toMesh(const aiMesh& m, std::set<std::string>& ignored) {
+Mesh toMesh(const aiMesh& m, std::vector<glm::vec2> uvs, std::set<std::string>& ignored) {
     Mesh mesh;
     mesh.positions.reserve(m.mNumVertices);
     for (unsigned v = 0; v < m.mNumVertices; ++v) {
@@ -296,9 +320,8 @@ Mesh toMesh(const aiMesh& m, std::set<std::string>& ignored) {
         mesh.positions.emplace_back(p.x, p.y, p.z);
         if (m.mNormals)
             mesh.normals.emplace_back(m.mNormals[v].x, m.mNormals[v].y, m.mNormals[v].z);
-        if (m.mTextureCoords[0])
-            mesh.uvs.emplace_back(m.mTextureCoords[0][v].x, m.mTextureCoords[0][v].y);
     }
+    mesh.uvs = std::move(uvs);
     for (unsigned f = 0; f < m.mNumFaces; ++f) {
         // Triangulated faces have three indices; a degenerate one from a short strip or fan
         // (refused before Assimp, by gltf_file.h) would have fewer.
@@ -344,6 +367,7 @@ Scene loadGltf(const fs::path& file, GltfFile d, std::size_t cameraIndex, bool c
                              ", which oitref does not implement");
     checkGltfFile(d, file);
 
+    GltfData data(d, file);
     // Triangles as the file orders them: no vertex joining, no generated normals (glTF's
     // meshes without normals are flat, as oitref's are).
     const AssimpFile read(file, std::move(d.bytes),
@@ -356,9 +380,29 @@ Scene loadGltf(const fs::path& file, GltfFile d, std::size_t cameraIndex, bool c
     scene.source = name;
     scene.summary = "glTF scene " + file.filename().string();
     std::set<std::string> ignored;
-    for (unsigned i = 0; i < ai.mNumMaterials; ++i)
-        scene.materials.push_back(gltfMaterial(*ai.mMaterials[i], i, ignored));
-    if (scene.materials.empty()) scene.materials.push_back(PbrMaterial{});
+    // Textures need to know which of the document's materials and primitives Assimp's are.
+    std::optional<GltfMatch> match;
+    if (!g.value("textures", Json::array()).empty()) {
+        std::string why;
+        match = matchAssimp(ai, g, data, why);
+        if (!match) ignored.insert("textures (" + why + ")");
+    }
+    GltfTextures textures(data, g);
+    const Json materials = g.value("materials", Json::array());
+    std::vector<std::size_t> texCoordOf;
+    for (unsigned i = 0; i < ai.mNumMaterials; ++i) {
+        const std::optional<std::size_t> document =
+            match ? match->materials[i] : std::optional<std::size_t>();
+        std::size_t set = 0;
+        scene.materials.push_back(gltfMaterial(*ai.mMaterials[i], i, document,
+                                               document ? materials.at(*document) : Json(),
+                                               textures, ignored, set));
+        texCoordOf.push_back(set);
+    }
+    if (scene.materials.empty()) {
+        scene.materials.push_back(PbrMaterial{});
+        texCoordOf.push_back(0);
+    }
     std::map<unsigned, std::size_t> meshOf;
     const auto visit = [&](auto& self, const aiNode& node, const glm::mat4& parent) -> void {
         const glm::mat4 world = parent * toGlm(node.mTransformation);
@@ -370,7 +414,22 @@ Scene loadGltf(const fs::path& file, GltfFile d, std::size_t cameraIndex, bool c
                 continue;
             }
             if (!meshOf.count(index)) {
-                scene.meshes.push_back(toMesh(m, ignored));
+                const std::uint32_t material = std::min<std::uint32_t>(
+                    m.mMaterialIndex, std::uint32_t(scene.materials.size() - 1));
+                // Only a textured material reads them, from the document's accessor: Assimp
+                // 5.2 stores 1 - v, which loses v's low bits below 0.5, and a GPU samples at
+                // the file's own.
+                std::vector<glm::vec2> uvs;
+                if (base(scene.materials[material]).baseColorTexture) {
+                    const GltfMatch::Primitive& at = match->meshes[index];
+                    const Json& attributes =
+                        g["meshes"][at.mesh]["primitives"][at.primitive]["attributes"];
+                    const std::string set = "TEXCOORD_" + std::to_string(texCoordOf[material]);
+                    if (attributes.contains(set))
+                        uvs = data.texcoords(attributes[set].get<std::size_t>(),
+                                             at.key + ".attributes." + set);
+                }
+                scene.meshes.push_back(toMesh(m, std::move(uvs), ignored));
                 checkMesh(scene.meshes.back(), name + ": mesh " + std::to_string(index));
                 meshOf[index] = scene.meshes.size() - 1;
             }

@@ -28,26 +28,29 @@ std::string oneLine(std::string text) {
 }
 
 ImageFile::ImageFile(const std::filesystem::path& file, const OIIO::ImageSpec* hint)
-    : bytes_(readInputFile(file, "image file")) {
+    : ImageFile(readInputFile(file, "image file"), file.string(), hint) {}
+
+ImageFile::ImageFile(std::string bytes, const std::string& name, const OIIO::ImageSpec* hint)
+    : bytes_(std::move(bytes)) {
     const char* format = imageFormatOf(bytes_);
     if (!format)
-        throw SceneError(file.string() +
+        throw SceneError(name +
                          ": not an image oitref reads (OpenEXR, PNG, JPEG or TIFF, told by its "
                          "first bytes)");
     proxy_ = std::make_unique<OIIO::Filesystem::IOMemReader>(bytes_.data(), bytes_.size());
     input_ = OIIO::ImageInput::create(format);
     OIIO::ImageSpec spec;
     if (!input_ || !input_->set_ioproxy(proxy_.get()) ||
-        !(hint ? input_->open(file.string(), spec, *hint) : input_->open(file.string(), spec)))
-        throw SceneError(file.string() + ": cannot read it as an image: " +
+        !(hint ? input_->open(name, spec, *hint) : input_->open(name, spec)))
+        throw SceneError(name + ": cannot read it as an image: " +
                          oneLine(input_ ? input_->geterror() : OIIO::geterror()));
     const int width = std::max(spec.width, spec.full_width);
     const int height = std::max(spec.height, spec.full_height);
     if (spec.width < 1 || spec.height < 1 || width > limits::kMaxViewport ||
         height > limits::kMaxViewport || spec.depth > 1)
-        throw SceneError(file.string() + ": " + std::to_string(width) + "x" +
-                         std::to_string(height) + " is outside the 1.." +
-                         std::to_string(limits::kMaxViewport) + " of oitref's images");
+        throw SceneError(name + ": " + std::to_string(width) + "x" + std::to_string(height) +
+                         " is outside the 1.." + std::to_string(limits::kMaxViewport) +
+                         " of oitref's images");
 }
 
 ImageFile::~ImageFile() {

@@ -29,6 +29,9 @@ public:
     // Throws SceneError naming the file: missing, not a regular file, too large for the memory
     // budget, not of an accepted format, unreadable, or outside 1..kMaxViewport a side.
     explicit ImageFile(const std::filesystem::path& file, const OIIO::ImageSpec* hint = nullptr);
+    // The same checks for an image's bytes held already (one inside a glTF document), called
+    // `name` in messages.
+    ImageFile(std::string bytes, const std::string& name, const OIIO::ImageSpec* hint = nullptr);
     ~ImageFile();
     ImageFile(const ImageFile&) = delete;
     ImageFile& operator=(const ImageFile&) = delete;

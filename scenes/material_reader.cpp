@@ -62,6 +62,13 @@ TextureSlot readTexture(JsonReader r, TextureFiles& files) {
     const std::optional<JsonReader> generate = r.find("generate");
     if (bool(file) == bool(generate)) r.fail("give \"file\" or \"generate\", one of them");
     if (const std::optional<JsonReader> s = r.find("sampler")) slot.sampler = readSampler(*s);
+    if (std::optional<JsonReader> t = r.find("transform")) {
+        t->expectObject();
+        slot.transform =
+            UvTransform(t->vec<2>("offset", glm::vec2(0.0f)), t->number("rotation", 0.0f),
+                        t->vec<2>("scale", glm::vec2(1.0f)));
+        t->finish();
+    }
     if (file) {
         const std::optional<JsonReader> e = r.find("encoding");
         const std::optional<TextureEncoding> encoding =

@@ -2,6 +2,7 @@
 #include "texture_file.h"
 
 #include "image_file.h"
+#include "input_file.h"
 #include "memory_budget.h"
 #include "quiet_stderr.h"
 #include "scene_error.h"
@@ -40,14 +41,20 @@ std::vector<T> toRgba(const std::vector<T>& in, int n, std::size_t texels, T one
 
 std::shared_ptr<const Texture> readTextureFile(const std::filesystem::path& file,
                                                std::optional<TextureEncoding> given, bool mipmaps) {
+    return readTextureImage(readInputFile(file, "image file"), file.string(), given, mipmaps);
+}
+
+std::shared_ptr<const Texture> readTextureImage(std::string image, const std::string& name,
+                                                std::optional<TextureEncoding> given,
+                                                bool mipmaps) {
     const QuietStderr quiet;
     OIIO::ImageSpec hint;
     hint.attribute("oiio:UnassociatedAlpha", 1);
-    ImageFile in(file, &hint);
+    ImageFile in(std::move(image), name, &hint);
     const OIIO::ImageSpec& spec = in.spec();
     const int n = spec.nchannels;
     if (n < 1 || n > 4)
-        throw SceneError(file.string() + ": " + std::to_string(n) +
+        throw SceneError(name + ": " + std::to_string(n) +
                          " channels; a texture has 1 (grey), 2 (grey, alpha), 3 (RGB) or 4 (RGBA)");
     const bool codes = spec.format == OIIO::TypeDesc::UINT8;
     const bool floating = spec.format.is_floating_point();
@@ -62,14 +69,14 @@ std::shared_ptr<const Texture> readTextureFile(const std::filesystem::path& file
     // The decoded level 0 and the chain (at most a third more), in the texel's storage.
     const std::uint64_t bytes = std::uint64_t(texels) * 4 * (codes ? 1 : 4) * (mipmaps ? 4 : 3) / 3;
     if (bytes > memoryAvailable() / 2)
-        throw SceneError(file.string() + ": its " + std::to_string(spec.width) + "x" +
+        throw SceneError(name + ": its " + std::to_string(spec.width) + "x" +
                          std::to_string(spec.height) + " texels need " +
                          std::to_string(bytes >> 20) + " MiB, more than half the memory budget (" +
                          std::to_string(memoryAvailable() >> 20) +
                          " MiB, docs/security.md \"Within the memory budget\")");
     const auto readPixels = [&](OIIO::TypeDesc type, void* data) {
         if (!in.input().read_image(0, 0, 0, n, type, data))
-            throw SceneError(file.string() + ": cannot read its pixels (truncated or damaged?): " +
+            throw SceneError(name + ": cannot read its pixels (truncated or damaged?): " +
                              oneLine(in.input().geterror()));
     };
     if (codes) {
@@ -88,7 +95,7 @@ std::shared_ptr<const Texture> readTextureFile(const std::filesystem::path& file
         const bool colour = std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2]) &&
                             c[0] >= 0.0f && c[1] >= 0.0f && c[2] >= 0.0f;
         if (!colour || !(c[3] >= 0.0f && c[3] <= 1.0f))
-            throw SceneError(file.string() + ": texel (" + std::to_string(t % spec.width) + ", " +
+            throw SceneError(name + ": texel (" + std::to_string(t % spec.width) + ", " +
                              std::to_string(t / spec.width) + ") has " +
                              (colour ? "an alpha outside [0, 1]"
                                      : "a colour that is negative or not a finite number"));

@@ -35,4 +35,10 @@ std::shared_ptr<const Texture> readTextureFile(const std::filesystem::path& file
                                                std::optional<TextureEncoding> encoding,
                                                bool mipmaps);
 
+// The same for an image file's bytes held already (an image inside a glTF document), called
+// `name` in messages.
+std::shared_ptr<const Texture> readTextureImage(std::string bytes, const std::string& name,
+                                                std::optional<TextureEncoding> encoding,
+                                                bool mipmaps);
+
 }  // namespace oitref

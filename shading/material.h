@@ -32,21 +32,58 @@ inline std::string_view alphaModeName(AlphaMode m) {
     return m == AlphaMode::Blend ? "blend" : m == AlphaMode::Mask ? "mask" : "opaque";
 }
 
+// KHR_texture_transform's affine map of the texture coordinates: translation(offset) *
+// rotation * scale, the rotation "counter-clockwise around the origin" in glTF's UV space,
+// whose v axis points down: u' = cos sx u + sin sy v + offset.x, v' = -sin sx u + cos sy v +
+// offset.y. That is the matrix of KhronosGroup/glTF issue #1563, which the implementations
+// (Babylon.js, three.js, Blender) and the TextureTransformTest sample agree on; the GLSL
+// listing of the extension's README has the other sign, a counter-clockwise rotation in a
+// v-up space, and renders that sample's rotation arrow onto its "Error" marker. The columns
+// are computed once, in double and rounded to float; a fragment then takes two products and
+// two sums per coordinate, in that order. The identity leaves the coordinates' bits alone.
+struct UvTransform {
+    glm::vec2 offset{0.0f};
+    float rotation = 0.0f;  // radians
+    glm::vec2 scale{1.0f};
+
+    UvTransform() = default;
+    UvTransform(glm::vec2 offset, float rotation, glm::vec2 scale);
+    bool isIdentity() const { return identity_; }
+    glm::vec2 apply(glm::vec2 uv) const {
+        return identity_ ? uv
+                         : glm::vec2(column0_.x * uv.x + column1_.x * uv.y + offset.x,
+                                     column0_.y * uv.x + column1_.y * uv.y + offset.y);
+    }
+
+private:
+    glm::vec2 column0_{1.0f, 0.0f}, column1_{0.0f, 1.0f};
+    bool identity_ = true;
+};
+
 // A texture a material reads (glTF's textureInfo with its sampler): the image, shared by the
-// materials that name it, the sampler, and where it came from (a file, or the generator of a
-// built-in scene), for messages. Empty when the material has none.
+// materials that name it, the sampler, the coordinates' transform, and where it came from (a
+// file, or the generator of a built-in scene), for messages. Empty when the material has none.
 struct TextureSlot {
     std::shared_ptr<const Texture> texture;
     Sampler sampler;
+    UvTransform transform;
     std::string source;
 
     explicit operator bool() const { return texture != nullptr; }
-    // The filtered texel at the fragment's texture coordinates, with the quad's implicit
-    // derivatives (OpImageSampleImplicitLod).
+    // The filtered texel at the fragment's transformed texture coordinates, with the implicit
+    // derivatives of the transformed coordinates across the quad (OpImageSampleImplicitLod in a
+    // fragment shader that transforms its input first, as the extension's GLSL does).
     glm::vec4 sample(const FragmentInput& in) const {
         const int self = quadLane(in.pixel);
-        return oitref::sample(*texture, sampler, in.uv, in.uvQuad.dFdx(self, kTextureDerivatives),
-                              in.uvQuad.dFdy(self, kTextureDerivatives));
+        if (transform.isIdentity())
+            return oitref::sample(*texture, sampler, in.uv,
+                                  in.uvQuad.dFdx(self, kTextureDerivatives),
+                                  in.uvQuad.dFdy(self, kTextureDerivatives));
+        QuadValues<glm::vec2> st;
+        for (std::size_t k = 0; k < 4; ++k) st.lane[k] = transform.apply(in.uvQuad.lane[k]);
+        return oitref::sample(*texture, sampler, transform.apply(in.uv),
+                              st.dFdx(self, kTextureDerivatives),
+                              st.dFdy(self, kTextureDerivatives));
     }
 };
 

@@ -1,14 +1,22 @@
 // Light evaluation of the Lambert, Blinn-Phong and physically based models for one fragment, for
 // all the lights of a LightSet or the lights of a light-grid cell: lighting-inl.h's formulas in
-// float; and the bound of what they can return.
+// float; the bound of what they can return; and the texture coordinates' transform.
 #include "material.h"
 
 #include "light_grid.h"
 #include "lighting.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace oitref {
+
+UvTransform::UvTransform(glm::vec2 o, float r, glm::vec2 s) : offset(o), rotation(r), scale(s) {
+    const double cosine = std::cos(double(r)), sine = std::sin(double(r));
+    column0_ = {float(cosine * s.x), float(-sine * s.x)};
+    column1_ = {float(sine * s.y), float(cosine * s.y)};
+    identity_ = offset == glm::vec2(0.0f) && rotation == 0.0f && scale == glm::vec2(1.0f);
+}
 
 namespace {
 

@@ -575,6 +575,20 @@ BadInput exported(BadInput c) {
     c.args = "export --scene {dir}/s.json";
     return c;
 }
+// The quad of quadGltf with a base-colour texture of `image` (an images[] entry).
+std::string texturedQuad(const nlohmann::ordered_json& image) {
+    nlohmann::ordered_json g = test::quadGltf("q.bin");
+    test::makeTextured(g, image);
+    return g.dump();
+}
+// The same with a PNG of one texel as its image, changed by `edit`.
+template <class Edit> std::string editedTexturedQuad(Edit edit) {
+    nlohmann::ordered_json g = test::quadGltf("q.bin");
+    test::makeTextured(g,
+                       {{"uri", std::string("data:image/png;base64,") + test::kOneTexelPngBase64}});
+    edit(g);
+    return g.dump();
+}
 BadInput textureFile(std::string name, std::string file, std::string bytes, std::string mentions) {
     BadInput c = scene(std::move(name), withTexture("\"" + file + "\""), std::move(mentions));
     c.files.emplace_back(std::move(file), std::move(bytes));
@@ -625,6 +639,51 @@ const BadInput kTextures[] = {
                    "export does not write textures yet")),
     scene("AlphaModeUnknown", withTexture(R"({"generate": "leaf"})", R"("alpha_mode": "MASK", )"),
           "alpha_mode: expected \"blend\", \"mask\", \"opaque\", got \"MASK\""),
+    scene("TextureTransformNotFinite",
+          withTexture(R"({"generate": "leaf", "transform": {"scale": [1e39, 1]}})"),
+          "base_color_texture.transform.scale"),
+    // glTF documents' textures.
+    gltf("GltfTextureImageMissing", texturedQuad({{"uri", "gone.png"}}),
+         "q.gltf: images[0].uri: the image 'gone.png': no such image", "reference"),
+    gltf("GltfTextureImageNotAnImage",
+         texturedQuad({{"uri", "data:image/png;base64," + test::base64("hello")}}),
+         "q.gltf: images[0]: not an image oitref reads", "reference"),
+    gltf("GltfTextureImageTruncated",
+         texturedQuad(
+             {{"uri",
+               "data:image/png;base64," +
+                   test::base64(kPngSignature +
+                                std::string("\0\0\0\rIHDR\0\0\0\x10\0\0\0\x10\x08\x06", 18))}}),
+         "q.gltf: images[0]: cannot read", "reference"),
+    gltf("GltfTextureImageDataUriNotBase64", texturedQuad({{"uri", "data:image/png,rawbytes"}}),
+         "images[0].uri: a data URI that is not base64", "reference"),
+    gltf("GltfImageInABufferViewWithoutMimeType", texturedQuad({{"bufferView", 0}}),
+         "images[0]: an image in a buffer view needs its mimeType", "reference"),
+    gltf("GltfImageNeitherUriNorBufferView", texturedQuad(nlohmann::ordered_json::object()),
+         "images[0]: expected a uri or a bufferView, one of them", "reference"),
+    gltf("GltfTextureSourceOutOfRange",
+         editedTexturedQuad([](auto& g) { g["textures"][0]["source"] = 7; }),
+         "textures[0].source: 7 is not an index below 1", "reference"),
+    gltf("GltfTextureIndexOutOfRange", editedTexturedQuad([](auto& g) {
+             g["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["index"] = 3;
+         }),
+         "materials[0].pbrMetallicRoughness.baseColorTexture.index: 3 is not an index below 1",
+         "reference"),
+    gltf("GltfSamplerValueGltfDoesNotDefine", editedTexturedQuad([](auto& g) {
+             g["samplers"] = {{{"wrapS", 10496}}};
+             g["textures"][0]["sampler"] = 0;
+         }),
+         "samplers[0].wrapS: 10496 is not one of glTF's 33071 CLAMP_TO_EDGE", "reference"),
+    gltf("GltfTextureTransformBeyondFloat", editedTexturedQuad([](auto& g) {
+             g["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"] = {
+                 {"KHR_texture_transform", {{"offset", {1e39, 0}}}}};
+         }),
+         "baseColorTexture.extensions.KHR_texture_transform.offset", "reference"),
+    gltf("GltfTexcoordOfTheWrongType", editedTexturedQuad([](auto& g) {
+             g["accessors"][2]["componentType"] = 5121;  // bytes, not normalized
+             g["accessors"][2]["type"] = "VEC2";
+         }),
+         "attributes.TEXCOORD_0: texture coordinates must be VEC2 of FLOAT", "reference"),
 };
 
 // What the test folder holds, to compare before and after a run: each file's bytes (a link's

@@ -1,6 +1,7 @@
 // Mutates glTF 2.0 files (.gltf text and .glb containers) for the fuzz tests.
 #include "gltf_mutator.h"
 
+#include "scenes/gltf_data.h"
 #include "scenes/gltf_file.h"
 #include "tests/support/gltf_builder.h"
 
@@ -130,9 +131,22 @@ void device(FuzzInput& in, const std::string& name) {
 }  // namespace
 
 std::vector<GltfSeed> quadSeeds() {
-    return {{"quad.gltf", quadGltf("quad.bin").dump(), {{"quad.bin", quadBytes()}}},
-            {"quad-data.gltf", quadGltf(kDataUri + base64(quadBytes())).dump(), {}},
-            {"quad.glb", container(quadGltf(std::nullopt).dump(), quadBytes()), {}}};
+    // Textured: a data-URI image with a sampler and a transform, and an image file beside it.
+    Json dataImage = quadGltf("quad.bin"), fileImage = quadGltf("quad.bin");
+    makeTextured(dataImage, {{"uri", std::string("data:image/png;base64,") + kOneTexelPngBase64}},
+                 {{"magFilter", 9728}, {"minFilter", 9987}, {"wrapS", 33648}});
+    dataImage["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"] = {
+        {"KHR_texture_transform", {{"offset", {0.5, 0}}, {"rotation", 0.3}, {"scale", {2, 2}}}}};
+    makeTextured(fileImage, {{"uri", "t.png"}});
+    return {
+        {"quad.gltf", quadGltf("quad.bin").dump(), {{"quad.bin", quadBytes()}}},
+        {"quad-data.gltf", quadGltf(kDataUri + base64(quadBytes())).dump(), {}},
+        {"quad.glb", container(quadGltf(std::nullopt).dump(), quadBytes()), {}},
+        {"quad-texture-data.gltf", dataImage.dump(), {{"quad.bin", quadBytes()}}},
+        {"quad-texture-file.gltf",
+         fileImage.dump(),
+         {{"quad.bin", quadBytes()},
+          {"t.png", decodeDataUri(std::string("data:;base64,") + kOneTexelPngBase64, "seed")}}}};
 }
 
 // A document being mutated: its JSON, a GLB's BIN chunk, and the rest of the input.

@@ -253,15 +253,25 @@ glm::dvec2 uvAt(const FanTriangle& t, std::int64_t x, std::int64_t y) {
 }
 
 // The base-colour texel of a textured material at pixel (x, y), from the documented contract
-// (docs/pipeline.md "Quads and derivatives"): uv at the centres of the pixel's 2x2 quad, the
-// coarse derivatives TR - TL and BL - TL, the sampler of the texture oracle. `ambiguous` is set
-// where float and double may decide a discontinuity apart: a level choice, a nearest texel
-// whose coordinate lies within 1e-3 texel of a texel edge.
+// (docs/pipeline.md "Quads and derivatives"): uv at the centres of the pixel's 2x2 quad, mapped
+// by the texture's transform, the coarse derivatives TR - TL and BL - TL, the sampler of the
+// texture oracle. `ambiguous` is set where float and double may decide a discontinuity apart: a
+// level choice, a nearest texel whose coordinate lies within 1e-3 texel of a texel edge.
 glm::dvec4 oracleTexel(const FanTriangle& t, const TextureSlot& slot, int x, int y,
                        bool& ambiguous) {
+    // KHR_texture_transform's translation * rotation * scale, in double: a rotation by
+    // `rotation` counter-clockwise in UV space, whose v axis points down (KhronosGroup/glTF
+    // issue #1563: what a clockwise rotation is in a v-up space).
+    const UvTransform& m = slot.transform;
+    const double c = std::cos(double(m.rotation)), sn = std::sin(double(m.rotation));
+    const auto uvAtTransformed = [&](std::int64_t px, std::int64_t py) {
+        const glm::dvec2 uv = uvAt(t, px, py) * glm::dvec2(m.scale);
+        return glm::dvec2(m.offset) + glm::dvec2(c * uv.x + sn * uv.y, -sn * uv.x + c * uv.y);
+    };
     const std::int64_t qx = x & ~1, qy = y & ~1;
-    const glm::dvec2 tl = uvAt(t, qx, qy), tr = uvAt(t, qx + 1, qy), bl = uvAt(t, qx, qy + 1);
-    const glm::vec2 st(uvAt(t, x, y));
+    const glm::dvec2 tl = uvAtTransformed(qx, qy), tr = uvAtTransformed(qx + 1, qy),
+                     bl = uvAtTransformed(qx, qy + 1);
+    const glm::vec2 st(uvAtTransformed(x, y));
     const glm::vec2 dx(tr - tl), dy(bl - tl);
     const std::vector<OracleLevel>& levels = *t.levels;
     const double lambda = oracleLod(levels[0], slot.sampler, dx, dy);

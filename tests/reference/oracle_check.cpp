@@ -114,9 +114,28 @@ std::optional<std::string> comparePixel(const ReferenceResult& ref, const Oracle
         ++transparent;
     }
     const double magnitude = std::max({sums.r, sums.g, sums.b, sums.a});
+    // A textured surface's channels differ from the oracle's by an absolute e_k <= relative *
+    // max(1, m_k) (m_k its largest premultiplied channel: checked above), however small the
+    // value: a texel contrast times a coordinate's rounding. Through the composite, sum_k T_k
+    // v_k with T_k the product of (1 - alpha) in front, they move it by at most sum_k e_k (1 +
+    // what lies behind k: the later surfaces' m_j and the background).
+    double texturedSlack = 0.0;
+    if (shading == Shading::Textured) {
+        const double backdrop = std::max({std::abs(background.r), std::abs(background.g),
+                                          std::abs(background.b), std::abs(background.a)});
+        const auto largest = [](const glm::dvec4& v) {
+            return std::max({std::abs(v.r), std::abs(v.g), std::abs(v.b), std::abs(v.a)});
+        };
+        double behind = backdrop;
+        for (std::size_t k = matched.size(); k-- > 0;) {
+            const double m = largest(matched[k]->premultiplied);
+            texturedSlack += relative * std::max(1.0, m) * (1.0 + behind);
+            behind = matched[k]->opaque ? m : behind + m;
+        }
+    }
     // n: the transparent surfaces and the opaque one or the background (verdict.cpp's count).
-    const double bound =
-        tolerance::exact(transparent + 1, magnitude) + (lit ? relative * magnitude : 0.0);
+    const double bound = tolerance::exact(transparent + 1, magnitude) +
+                         (lit ? relative * magnitude : 0.0) + texturedSlack;
     for (int c = 0; c < 4; ++c) {
         const double got = ref.image.color[i][c];
         const double err = std::max(std::abs(got - inReferenceOrder[c]),

@@ -654,8 +654,11 @@ Scene textured(std::uint64_t seed) {
                             size * r.range(-1, 1)};
         const glm::dvec3 ey{size * r.range(-0.3, 0.3), size * r.range(0.3, 1),
                             size * r.range(-1, 1)};
-        // |uv| <= 4, the range oracle_check.cpp's bound for textured scenes assumes.
-        const double uvScale = std::exp(r.range(std::log(0.05), std::log(3.0)));
+        // |uv| <= 4, the range oracle_check.cpp's bound for textured scenes assumes, after the
+        // texture's transform (KHR_texture_transform) where it has one: |offset| <= 0.5 plus
+        // |scale| <= 1.2 times |uv| <= 2 each way, rotated.
+        const bool transformed = r.chance(0.3);
+        const double uvScale = std::exp(r.range(std::log(0.05), std::log(transformed ? 1.0 : 3.0)));
         const glm::dvec2 uv0{r.range(-1, 1), r.range(-1, 1)};
         Mesh m;
         for (int k = 0; k < 4; ++k) {
@@ -675,6 +678,14 @@ Scene textured(std::uint64_t seed) {
                     textures[std::size_t(r.integer(0, int(textures.size()) - 1))];
                 mat.baseColorTexture.sampler = randomSampler(r);
                 mat.baseColorTexture.source = "family textured";
+                if (transformed) {
+                    const auto scale = [&] {
+                        return float((r.chance(0.5) ? -1 : 1) * r.range(0.5, 1.2));
+                    };
+                    mat.baseColorTexture.transform =
+                        UvTransform({float(r.range(-0.5, 0.5)), float(r.range(-0.5, 0.5))},
+                                    float(r.range(-M_PI, M_PI)), {scale(), scale()});
+                }
                 const int mode = r.integer(0, 3);
                 if (mode == 1) {
                     mat.alphaMode = AlphaMode::Mask;
@@ -717,7 +728,8 @@ constexpr SceneFamily kFamilies[] = {
     {"widest", "a 16384 px wide viewport, edges through its centres from the guard band", 300,
      widest},
     {"textured",
-     "textured triangles and quads: every filter, wrap and mip mode, uv up to +-4, helper lanes "
+     "textured triangles and quads: every filter, wrap and mip mode, KHR_texture_transform, uv up "
+     "to +-4, helper lanes "
      "under perspective, alpha testing and opaque textures, across the near plane",
      600, textured},
 };

@@ -277,9 +277,10 @@ TEST_F(GltfTest, GltfMaterialsMapByAlphaMode) {
 
 // Unsupported features: left out with one warning, or refused when the frame would be wrong.
 TEST_F(GltfTest, UnsupportedFeaturesWarnOrAreRefused) {
-    const Scene textured = loadScene((kModels / "BoxTextured-glTF/BoxTextured.gltf").string());
+    const Scene textured = loadScene((kModels / "BoxTexcoords-glTF/boxTexcoords.gltf").string());
     ASSERT_EQ(textured.warnings.size(), 1u);
-    EXPECT_NE(textured.warnings[0].find("left out: textures"), std::string::npos);
+    EXPECT_NE(textured.warnings[0].find("left out: metallic-roughness textures"),
+              std::string::npos);
     const Scene skinned = loadScene((kModels / "simple_skin/simple_skin.gltf").string());
     ASSERT_EQ(skinned.warnings.size(), 1u);
     EXPECT_NE(skinned.warnings[0].find("skins"), std::string::npos);

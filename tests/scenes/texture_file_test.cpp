@@ -1,17 +1,25 @@
 // Texture files (scenes/texture_file.h) and the scene format's textures: files written here
 // through OpenImageIO in every channel count and depth read back as the codes or values written
 // (straight alpha, not premultiplied), sRGB decoded per texel, mip chains; a scene's textures
-// by path relative to the scene file, one read per file; generated textures deterministic.
+// by path relative to the scene file, one read per file; generated textures deterministic;
+// texture transforms; and glTF documents' textures (external, data URI and buffer-view images,
+// samplers, KHR_texture_transform, texture coordinates as the file holds them, Assimp's
+// reordered meshes and materials matched back to the document's).
+#include "reference/reference_renderer.h"
 #include "scenes/scene_error.h"
 #include "scenes/scene_loader.h"
 #include "scenes/texture_file.h"
 #include "scenes/texture_generators.h"
 #include "temp_scene_dir.h"
+#include "tests/support/gltf_builder.h"
+#include "tests/support/oitref_command.h"
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <map>
 #include <vector>
 
 namespace oitref {
@@ -143,6 +151,136 @@ TEST(TextureFile, SceneTexturesResolveBesideTheSceneAndAreReadOnce) {
         const std::span<const std::uint8_t> x = c.texture->codes(l), y = again->codes(l);
         EXPECT_TRUE(std::equal(x.begin(), x.end(), y.begin(), y.end())) << "level " << l;
     }
+}
+
+// The transform's rotation is counter-clockwise in UV space, whose v axis points down: u turns
+// towards -v (KhronosGroup/glTF issue #1563, the sample TextureTransformTest's arrow).
+TEST(TextureFile, TransformsRotateCounterClockwiseInUvSpace) {
+    const UvTransform quarter({0.0f, 0.0f}, float(M_PI / 2), {1.0f, 1.0f});
+    EXPECT_NEAR(quarter.apply({1.0f, 0.0f}).x, 0.0f, 1e-7f);
+    EXPECT_FLOAT_EQ(quarter.apply({1.0f, 0.0f}).y, -1.0f);
+    EXPECT_FLOAT_EQ(quarter.apply({0.0f, 1.0f}).x, 1.0f);
+    const UvTransform all({0.5f, -0.25f}, 0.0f, {2.0f, -3.0f});
+    EXPECT_EQ(all.apply({1.0f, 1.0f}), glm::vec2(2.5f, -3.25f));
+    const UvTransform identity;
+    EXPECT_TRUE(identity.isIdentity());
+    EXPECT_EQ(identity.apply({0.1f, -0.0f}), glm::vec2(0.1f, -0.0f));
+
+    const test::TempSceneDir dir;
+    writeImage(dir.path() / "t.png", 2, 2, 4, OIIO::TypeDesc::UINT8,
+               std::vector<std::uint8_t>(16, 128));
+    const Scene s = loadScene(dir.write("s.json", R"({
+        "materials": {"a": {"model": "unlit", "base_color_texture": {"file": "t.png",
+            "transform": {"offset": [0.5, 0.25], "rotation": 0.3, "scale": [2, 1.5]}}}},
+        "objects": [{"material": "a", "mesh": {"generator": "quad"}}]})")
+                                  .string());
+    const UvTransform& t = base(s.materials.at(0)).baseColorTexture.transform;
+    EXPECT_EQ(t.offset, glm::vec2(0.5f, 0.25f));
+    EXPECT_EQ(t.rotation, 0.3f);
+    EXPECT_EQ(t.scale, glm::vec2(2.0f, 1.5f));
+    for (const char* bad : {R"({"offset": [1e39, 0]})", R"({"rotation": "x"})", R"({"skew": 1})"})
+        EXPECT_THROW(loadScene(dir.write("b.json", std::string(R"({
+        "materials": {"a": {"model": "unlit", "base_color_texture": {"file": "t.png",
+            "transform": )") + bad + R"(}}},
+        "objects": [{"material": "a", "mesh": {"generator": "quad"}}]})")
+                                   .string()),
+                     SceneError)
+            << bad;
+}
+
+// A glTF document's image, as an external file, a data URI and a GLB buffer view: the same
+// texels; the document's sampler; the texture coordinates as the accessor holds them (not
+// Assimp's 1 - v, which loses 0.1f's low bits).
+TEST(TextureFile, GltfImagesReadFromFilesDataUrisAndBufferViews) {
+    const test::TempSceneDir dir;
+    std::vector<std::uint8_t> codes(4 * 4 * 4);
+    for (std::size_t i = 0; i < codes.size(); ++i) codes[i] = std::uint8_t(i * 37 % 251);
+    writeImage(dir.path() / "t.png", 4, 4, 4, OIIO::TypeDesc::UINT8, codes);
+    const std::string png = test::readText(dir.path() / "t.png");
+    std::ofstream(dir.path() / "q.bin", std::ios::binary) << test::quadBytes();
+    const nlohmann::ordered_json sampler = {
+        {"magFilter", 9728}, {"minFilter", 9984}, {"wrapS", 33648}, {"wrapT", 33071}};
+    const auto load = [&](const std::string& name, const nlohmann::ordered_json& image) {
+        nlohmann::ordered_json g = test::quadGltf("q.bin");
+        test::makeTextured(g, image, sampler);
+        std::ofstream(dir.path() / name) << g.dump();
+        return loadScene((dir.path() / name).string());
+    };
+    // The GLB holds the quad and the image in its BIN chunk: the image's view after the quad's.
+    nlohmann::ordered_json glb = test::quadGltf(std::nullopt);
+    test::makeTextured(glb, {{"bufferView", 3}, {"mimeType", "image/png"}}, sampler);
+    const std::string bin = test::quadBytes() + png;
+    glb["buffers"][0]["byteLength"] = bin.size();
+    glb["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 60}, {"byteLength", png.size()}});
+    std::ofstream(dir.path() / "b.glb", std::ios::binary) << test::glbContainer(glb, bin);
+
+    const std::vector<Scene> scenes = {
+        load("f.gltf", {{"uri", "t.png"}}),
+        load("d.gltf", {{"uri", "data:image/png;base64," + test::base64(png)}}),
+        loadScene((dir.path() / "b.glb").string())};
+    for (const Scene& s : scenes) {
+        EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
+        const TextureSlot& t = base(s.materials.at(0)).baseColorTexture;
+        ASSERT_TRUE(t) << s.source;
+        EXPECT_EQ(t.texture->format(), TexelFormat::Srgb8);
+        ASSERT_EQ(t.texture->codes(0).size(), codes.size());
+        EXPECT_TRUE(std::equal(codes.begin(), codes.end(), t.texture->codes(0).begin()));
+        EXPECT_EQ(t.sampler.magFilter, TexelFilter::Nearest);
+        EXPECT_EQ(t.sampler.mipmapMode, MipmapMode::Nearest);
+        EXPECT_EQ(t.sampler.wrapU, WrapMode::MirroredRepeat);
+        EXPECT_EQ(t.sampler.wrapV, WrapMode::ClampToEdge);
+        const Mesh& m = s.meshes.at(s.objects.at(0).mesh);
+        ASSERT_EQ(m.uvs.size(), 4u);
+        for (std::size_t v = 0; v < 4; ++v)
+            EXPECT_EQ(m.uvs[v], glm::vec2(test::kQuadUvs[2 * v], test::kQuadUvs[2 * v + 1]))
+                << s.source << " vertex " << v;
+    }
+    EXPECT_NE(1.0f - (1.0f - 0.05f), 0.05f);  // what the accessor read avoids
+}
+
+// Assimp numbers meshes and materials in the order its reader reaches them: every object of
+// TextureTransformTest still gets the material the document gives its node's mesh, with that
+// material's texture and transform.
+TEST(TextureFile, GltfMaterialsFollowTheDocumentWhereverAssimpPutsThem) {
+    const std::filesystem::path file =
+        "/usr/share/assimp/models/glTF2/textureTransform/TextureTransformTest.gltf";
+    const Scene s = loadScene(file.string());
+    EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
+    std::ifstream in(file);
+    const nlohmann::json g = nlohmann::json::parse(in);
+    std::map<std::string, std::string> materialOfNode;
+    for (const auto& node : g["nodes"])
+        materialOfNode[node["name"]] =
+            g["materials"][g["meshes"][int(node["mesh"])]["primitives"][0]["material"].get<int>()]
+             ["name"];
+    ASSERT_EQ(s.objects.size(), materialOfNode.size());
+    for (const SceneObject& o : s.objects)
+        EXPECT_EQ(base(s.materials.at(o.material)).name, materialOfNode.at(o.name)) << o.name;
+    for (const Material& m : s.materials) {
+        const MaterialBase& b = base(m);
+        if (b.name == "Rotation") {
+            EXPECT_EQ(b.baseColorTexture.transform.rotation, 0.39269908169872414f);
+            EXPECT_EQ(b.baseColorTexture.source, "Arrow.png");
+        }
+        if (b.name == "All") {
+            EXPECT_EQ(b.baseColorTexture.transform.offset, glm::vec2(-0.2f, -0.1f));
+            EXPECT_EQ(b.baseColorTexture.transform.scale, glm::vec2(1.5f));
+        }
+    }
+}
+
+// ClearCoatTest's BLEND material takes its alpha from PartialCoating_Alpha.png: it rendered
+// opaque while textures were left out.
+TEST(TextureFile, GltfTextureAlphaMakesClearCoatTestTransparent) {
+    Scene s = loadScene("/usr/share/assimp/models/glTF2/ClearCoat-glTF/ClearCoatTest.gltf");
+    ASSERT_EQ(s.warnings.size(), 1u);
+    EXPECT_NE(s.warnings[0].find("normal textures"), std::string::npos) << s.warnings[0];
+    s.setResolution(96, 96);
+    const std::vector<Draw> draws = s.draws();
+    const ReferenceResult r = renderReference(frameInput(s, 0, draws), s.background, {});
+    std::uint32_t deepest = 0;
+    for (const std::uint32_t c : r.image.transparentCount) deepest = std::max(deepest, c);
+    EXPECT_GE(deepest, 1u);
 }
 
 }  // namespace

@@ -52,6 +52,27 @@ nlohmann::ordered_json quadGltf(const std::optional<std::string>& uri) {
                {"alphaMode", "BLEND"}}}}};
 }
 
+void makeTextured(nlohmann::ordered_json& quad, const nlohmann::ordered_json& image,
+                  const nlohmann::ordered_json& sampler) {
+    std::string uvs(sizeof kQuadUvs, '\0');
+    std::memcpy(uvs.data(), kQuadUvs, sizeof kQuadUvs);
+    quad["buffers"].push_back({{"byteLength", uvs.size()},
+                               {"uri", "data:application/octet-stream;base64," + base64(uvs)}});
+    quad["bufferViews"].push_back({{"buffer", 1}, {"byteLength", uvs.size()}});
+    quad["accessors"].push_back(
+        {{"bufferView", 2}, {"componentType", 5126}, {"count", 4}, {"type", "VEC2"}});
+    auto& primitive = quad["meshes"][0]["primitives"][0];
+    primitive["attributes"]["TEXCOORD_0"] = quad["accessors"].size() - 1;
+    primitive["material"] = 0;
+    quad["images"] = {image};
+    quad["textures"] = {{{"source", 0}}};
+    if (!sampler.is_null()) {
+        quad["samplers"] = {sampler};
+        quad["textures"][0]["sampler"] = 0;
+    }
+    quad["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
+}
+
 std::string u32(std::uint32_t v) {
     return std::string(reinterpret_cast<const char*>(&v), 4);
 }

@@ -69,7 +69,11 @@ Json texture(const TextureSlot& slot, TextureFiles& files) {
               {"wrap_v", name(wrapModeName(s.wrapV))},
               {"lod_bias", double(s.lodBias)},
               {"min_lod", double(s.minLod)},
-              {"max_lod", double(s.maxLod)}}}};
+              {"max_lod", double(s.maxLod)}}},
+            {"transform",
+             {{"offset", {double(slot.transform.offset.x), double(slot.transform.offset.y)}},
+              {"rotation", double(slot.transform.rotation)},
+              {"scale", {double(slot.transform.scale.x), double(slot.transform.scale.y)}}}}};
 }
 
 Json material(const Material& m, TextureFiles& files) {

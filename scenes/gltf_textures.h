@@ -1,0 +1,40 @@
+// The textures of a glTF 2.0 document's materials (glTF 2.0 specification, "Texture Data",
+// "Samplers", and KHR_texture_transform), as oitref's texture slots: each image decoded once
+// per encoding (sRGB for base colour, as the specification says of baseColorTexture), its
+// sampler mapped by Sampler::fromGltf, its transform by UvTransform. For a document that passed
+// checkGltfFile.
+#pragma once
+
+#include "gltf_data.h"
+#include "shading/material.h"
+#include "texture_file.h"
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+
+namespace oitref {
+
+class GltfTextures {
+public:
+    explicit GltfTextures(GltfData& data, const Json& json) : data_(data), json_(json) {}
+
+    // A textureInfo and the texture coordinate set it reads (its texCoord, or the one
+    // KHR_texture_transform gives instead).
+    struct Bound {
+        TextureSlot slot;
+        std::size_t texCoord = 0;
+    };
+    // The textureInfo `info` found at `key`; nothing for a texture whose image comes from an
+    // extension (no `source`). Throws SceneError naming the image for one that cannot be read.
+    std::optional<Bound> read(const Json& info, TextureEncoding encoding, const std::string& key);
+
+private:
+    GltfData& data_;
+    const Json& json_;
+    std::map<std::pair<std::size_t, TextureEncoding>, std::shared_ptr<const Texture>> loaded_;
+};
+
+}  // namespace oitref
