@@ -24,10 +24,10 @@ import sys
 from validate_table import rows_of, validate_doc
 
 SCENES = ["planes", "planes:order=f2b", "cyclic-triangles", "intersecting", "three-objects",
-          "three-objects:two_sided=true", "half-moon", "three-meshes-pan", "wide", "deep",
-          "deep-occluded", "particles", "particles:smoke_z=-1", "particles-approach",
-          "particles-textured", "foliage", "engine", "atrium",
-          "many-lights", "hairball"]
+          "three-objects:two_sided=true", "three-objects:teapot_material=checker", "half-moon",
+          "three-meshes-pan", "wide", "deep", "deep-occluded", "particles", "particles:smoke_z=-1",
+          "particles-approach", "particles-textured", "foliage", "engine", "atrium", "many-lights",
+          "hairball"]
 
 
 def options_prose(doc):

@@ -34,7 +34,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The extensions a file may require: those oitref reads.
+// The extensions oitref reads: a file may require them, and uses any other only with a line
+// saying it is left out (KHR_materials_clearcoat, KHR_materials_emissive_strength, ...).
 const std::set<std::string> kSupportedRequired = {"KHR_materials_unlit", "KHR_lights_punctual",
                                                   "KHR_texture_transform"};
 
@@ -422,8 +423,11 @@ Scene loadGltf(const fs::path& file, GltfFile d, std::size_t cameraIndex, bool c
                 std::vector<glm::vec2> uvs;
                 if (base(scene.materials[material]).baseColorTexture) {
                     const GltfMatch::Primitive& at = match->meshes[index];
-                    const Json& attributes =
-                        g["meshes"][at.mesh]["primitives"][at.primitive]["attributes"];
+                    const Json& attributes = g.at("meshes")
+                                                 .at(at.mesh)
+                                                 .at("primitives")
+                                                 .at(at.primitive)
+                                                 .at("attributes");
                     const std::string set = "TEXCOORD_" + std::to_string(texCoordOf[material]);
                     if (attributes.contains(set))
                         uvs = data.texcoords(attributes[set].get<std::size_t>(),
@@ -452,6 +456,10 @@ Scene loadGltf(const fs::path& file, GltfFile d, std::size_t cameraIndex, bool c
                               ? std::string("the scene's meshes hold only points and lines")
                               : std::string("no node of the scene has a mesh")));
     if (ai.mNumAnimations > 0) ignored.insert("animations (the scene is in its rest pose)");
+    if (const Json used = g.value("extensionsUsed", Json::array()); used.is_array())
+        for (const Json& e : used)
+            if (e.is_string() && !kSupportedRequired.count(e.get<std::string>()))
+                ignored.insert("the extension " + e.get<std::string>());
 
     if (g.contains("extras") && g["extras"].contains("oitref")) {
         if (cameraGiven)

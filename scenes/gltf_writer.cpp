@@ -71,9 +71,11 @@ private:
     std::vector<std::uint8_t> bin_;
 };
 
-Json gltfMaterial(const Material& material, bool& anyUnlit) {
+// `used`: some object draws with it. A textured material no object uses draws nothing: it is
+// written with its factors alone.
+Json gltfMaterial(const Material& material, bool used, bool& anyUnlit) {
     const MaterialBase& b = base(material);
-    if (b.baseColorTexture)
+    if (b.baseColorTexture && used)
         throw SceneError("material '" + b.name + "' has a base-colour texture (" +
                          b.baseColorTexture.source +
                          "): export does not write textures yet (docs/interop.md)");
@@ -163,7 +165,10 @@ GltfDocument exportGltf(const Scene& scene, int frame, const std::string& binNam
         g[key] = Json::array();
     Builder build(g);
     bool anyUnlit = false;
-    for (const Material& m : scene.materials) g["materials"].push_back(gltfMaterial(m, anyUnlit));
+    std::vector<bool> drawn(scene.materials.size(), false);
+    for (const SceneObject& o : scene.objects) drawn.at(o.material) = true;
+    for (std::size_t i = 0; i < scene.materials.size(); ++i)
+        g["materials"].push_back(gltfMaterial(scene.materials[i], drawn[i], anyUnlit));
 
     // Each scene mesh's accessors once; a glTF mesh per (mesh, material) pair, since glTF puts
     // the material on the primitive.

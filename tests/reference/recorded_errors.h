@@ -1,8 +1,8 @@
 // The errors recorded for the approximate strategies (and for the exact-within-K ones where a
 // pixel is deeper than K) against the ground truth at 128x128, as registry_validation_test.cpp
 // measures them: mean absolute RGBA error, RMSE and the share of pixels with a channel off by
-// more than 1/255. Measured on 2026-12-19 (mboit and mlab-bucket on 2026-12-20; particles-textured
-// and foliage on 2026-12-25). A change of more than 5 % either way (a zero stays zero) means the
+// more than 1/255. Measured on 2026-12-19 (mboit and mlab-bucket on 2026-12-20; particles-textured,
+// foliage and three-objects:teapot_material=checker on 2026-12-25). A change of more than 5 % either way (a zero stays zero) means the
 // strategy, the reference or the scene changed; update a row only when that change is intended.
 // Sorted by scene (the test's order), then strategy (the registry's), the defaults first; one row a
 // line. docs/error-tables.md has the same measures at 256x256.
@@ -157,6 +157,21 @@ inline const RecordedError kRecordedErrors[] = {
     {"three-objects:two_sided=true", "adaptive", "", 1.099e-06, 7.244e-05, 0.01221},
     {"three-objects:two_sided=true", "mboit", "", 1.627e-03, 8.776e-03, 9.839},
     {"three-objects:two_sided=true", "stochastic", "", 1.247e-03, 6.311e-03, 9.314},
+    {"three-objects:teapot_material=checker", "blend-unsorted", "", 1.240e-02, 5.303e-02, 10.6},
+    {"three-objects:teapot_material=checker", "additive", "", 6.108e-02, 1.696e-01, 22.11},
+    {"three-objects:teapot_material=checker", "multiplicative", "", 6.405e-02, 1.762e-01, 22.11},
+    {"three-objects:teapot_material=checker", "sorted-object", "", 4.896e-04, 8.071e-03, 1.208},
+    {"three-objects:teapot_material=checker", "sorted-object-zwrite", "", 9.575e-04, 1.105e-02, 1.465},
+    {"three-objects:teapot_material=checker", "sorted-triangle", "", 2.208e-05, 1.203e-03, 0.1343},
+    {"three-objects:teapot_material=checker", "wboit", "", 3.383e-03, 1.557e-02, 10.58},
+    {"three-objects:teapot_material=checker", "wboit-prepass", "", 5.865e-03, 2.536e-02, 10.86},
+    {"three-objects:teapot_material=checker", "weighted-sum", "", 1.496e-02, 7.144e-02, 11.31},
+    {"three-objects:teapot_material=checker", "weighted-average", "", 6.521e-03, 2.717e-02, 11.15},
+    {"three-objects:teapot_material=checker", "mlab", "", 7.867e-10, 6.526e-09, 0},
+    {"three-objects:teapot_material=checker", "mlab-bucket", "", 7.888e-10, 6.545e-09, 0},
+    {"three-objects:teapot_material=checker", "hybrid", "", 9.608e-08, 1.495e-05, 0},
+    {"three-objects:teapot_material=checker", "mboit", "", 2.543e-04, 5.362e-03, 2.612},
+    {"three-objects:teapot_material=checker", "stochastic", "", 1.731e-04, 1.848e-03, 2.075},
     {"half-moon", "blend-unsorted", "", 5.139e-11, 1.566e-09, 0},
     {"half-moon", "additive", "", 3.141e-02, 1.077e-01, 13.26},
     {"half-moon", "multiplicative", "", 3.103e-02, 1.060e-01, 13.26},

@@ -275,6 +275,8 @@ TEST(TextureFile, GltfTextureAlphaMakesClearCoatTestTransparent) {
     Scene s = loadScene("/usr/share/assimp/models/glTF2/ClearCoat-glTF/ClearCoatTest.gltf");
     ASSERT_EQ(s.warnings.size(), 1u);
     EXPECT_NE(s.warnings[0].find("normal textures"), std::string::npos) << s.warnings[0];
+    EXPECT_NE(s.warnings[0].find("the extension KHR_materials_clearcoat"), std::string::npos)
+        << s.warnings[0];
     s.setResolution(96, 96);
     const std::vector<Draw> draws = s.draws();
     const ReferenceResult r = renderReference(frameInput(s, 0, draws), s.background, {});
