@@ -2,6 +2,8 @@
 // out as a JSON double and comes back as the same float, so nothing is rounded on the way.
 #include "frame_description.h"
 
+#include "material_reader.h"
+
 #include "raster/limits.h"
 #include "raster/projection.h"
 
@@ -83,7 +85,7 @@ const char* modelName(const Material& m) {
     }
 }
 
-Json describeMaterial(const Material& material) {
+Json describeMaterial(const Material& material, const TextureFileNames& textures) {
     const MaterialBase& b = base(material);
     const char* cull = "back";
     for (const auto& [c, name] : kCullModes)
@@ -94,6 +96,14 @@ Json describeMaterial(const Material& material) {
               {"alpha_mode", std::string(alphaModeName(b.alphaMode))},
               {"alpha_cutoff", double(b.alphaCutoff)},
               {"alpha", describeAlpha(b.alpha)}};
+    if (const TextureSlot& t = b.baseColorTexture) {
+        const auto names = textures.find(t.texture.get());
+        if (names != textures.end())
+            j["base_color_texture"] = {{"levels", names->second},
+                                       {"encoding", "srgb"},
+                                       {"sampler", samplerJson(t.sampler)},
+                                       {"transform", transformJson(t.transform)}};
+    }
     std::visit(
         [&]<class M>(const M& m) {
             j["color"] = vectorJson(m.color);
@@ -111,7 +121,29 @@ Json describeMaterial(const Material& material) {
     return j;
 }
 
-Material readMaterial(JsonReader r) {
+// A described texture: its level files (level 0 read, the chain built again and held to the
+// count described), sRGB, the sampler and the transform.
+TextureSlot readTexture(JsonReader r, const DescribedTextureReader& read) {
+    TextureSlot slot;
+    JsonReader levels = r.at("levels");
+    if (levels.size() == 0) levels.fail("expected the file of level 0 at least");
+    slot.texture = read(levels.element(0), levels.size() > 1);
+    slot.source = levels.element(0).string();
+    const Texture& t = *slot.texture;
+    if (levels.size() != std::size_t(t.levels()))
+        levels.fail(std::to_string(levels.size()) + " levels; the full chain of " + slot.source +
+                    " has " + std::to_string(fullMipLevels(t.width(0), t.height(0))) +
+                    " (or give level 0 alone)");
+    for (std::size_t l = 1; l < levels.size(); ++l) levels.element(l).string();
+    if (r.at("encoding").string() != "srgb")
+        r.at("encoding").fail("expected \"srgb\" (glTF's base colour)");
+    slot.sampler = readSampler(r.at("sampler"));
+    slot.transform = readTransform(r.at("transform"));
+    r.finish();
+    return slot;
+}
+
+Material readMaterial(JsonReader r, const DescribedTextureReader& textures) {
     MaterialBase common;
     common.name = r.at("name").string();
     const std::string cull = r.at("cull").string();
@@ -127,9 +159,8 @@ Material readMaterial(JsonReader r) {
         if (!knownMode) mode->fail("unknown alpha mode \"" + name + "\"");
     }
     common.alphaCutoff = r.at("alpha_cutoff").number();
-    if (r.has("base_color_texture"))
-        r.at("base_color_texture")
-            .fail("frame descriptions carry no textures (export refuses textured materials)");
+    if (std::optional<JsonReader> t = r.find("base_color_texture"))
+        common.baseColorTexture = readTexture(*t, textures);
     common.alpha = readAlpha(r.at("alpha"));
     const std::string model = r.at("model").string();
     const glm::vec3 color = r.at("color").vec<3>(), emissive = r.at("emissive").vec<3>();
@@ -223,7 +254,8 @@ Json matrixJson(const glm::mat4& m) {
     return a;
 }
 
-Json describeFrame(const Scene& scene, int frame, const std::vector<std::size_t>& meshOfDraw) {
+Json describeFrame(const Scene& scene, int frame, const std::vector<std::size_t>& meshOfDraw,
+                   const TextureFileNames& textures) {
     const View view = scene.view(frame);
     const glm::mat4 clipFromWorld = view.clipFromWorld();
     Json draws = Json::array();
@@ -242,7 +274,7 @@ Json describeFrame(const Scene& scene, int frame, const std::vector<std::size_t>
                          {"clip_from_object", matrixJson(clipFromObject)}});
     }
     Json materials = Json::array();
-    for (const Material& m : scene.materials) materials.push_back(describeMaterial(m));
+    for (const Material& m : scene.materials) materials.push_back(describeMaterial(m, textures));
     const ProjectionDepth::Kind projection = projectionDepth(glm::dmat4(view.clipFromView)).kind;
     return {
         {"format", "oitref-frame"},
@@ -277,7 +309,7 @@ Json describeFrame(const Scene& scene, int frame, const std::vector<std::size_t>
     };
 }
 
-void applyFrameDescription(JsonReader r, Scene& scene) {
+void applyFrameDescription(JsonReader r, Scene& scene, const DescribedTextureReader& textures) {
     if (r.at("format").string() != "oitref-frame") r.at("format").fail("expected \"oitref-frame\"");
     if (r.at("version").integer(kVersion, kVersion) != kVersion) r.at("version").fail("unknown");
     // Informational members: what the file says of itself.
@@ -298,7 +330,7 @@ void applyFrameDescription(JsonReader r, Scene& scene) {
     JsonReader materials = r.at("materials");
     scene.materials.clear();
     for (std::size_t i = 0; i < materials.size(); ++i)
-        scene.materials.push_back(readMaterial(materials.element(i)));
+        scene.materials.push_back(readMaterial(materials.element(i), textures));
     JsonReader draws = r.at("draws");
     if (draws.size() != scene.objects.size())
         draws.fail("describes " + std::to_string(draws.size()) + " draws, but the file has " +

@@ -8,6 +8,12 @@
 #include "json_reader.h"
 #include "scene.h"
 
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
 namespace oitref {
 
 // A float vector or matrix (column-major, 16 numbers) as JSON doubles: read back as floats,
@@ -19,14 +25,28 @@ template <int N> Json vectorJson(const glm::vec<N, float>& v) {
 }
 Json matrixJson(const glm::mat4& m);
 
+// The files an export writes a texture's levels into: level 0 first, then every level of its
+// chain (the box filter's, docs/pipeline.md "Texture sampling"), so that a GPU program can
+// upload the exact chain.
+using TextureFileNames = std::map<const Texture*, std::vector<std::string>>;
+
 // The description of frame `frame` of `scene`. `meshOfDraw[i]` is the index the exported glTF
-// gives draw i's mesh (equal meshes share one).
-Json describeFrame(const Scene& scene, int frame, const std::vector<std::size_t>& meshOfDraw);
+// gives draw i's mesh (equal meshes share one); a material whose texture has names in
+// `textures` describes it (`base_color_texture`: `levels`, `encoding`, `sampler`, `transform`),
+// one without (a material no draw uses) its factors alone.
+Json describeFrame(const Scene& scene, int frame, const std::vector<std::size_t>& meshOfDraw,
+                   const TextureFileNames& textures);
+
+// Reads a described texture's level 0 (`image`, a file name as the description gives it):
+// with `mipmaps`, its full chain built again. Throws SceneError.
+using DescribedTextureReader =
+    std::function<std::shared_ptr<const Texture>(const JsonReader& image, bool mipmaps)>;
 
 // Applies a description read back (an exported glTF's extras.oitref) to `scene`, whose meshes
 // and objects are those of the glTF in draw order: the camera becomes the exact matrices, the
-// materials, lights, background, object names and ids those described. Throws SceneError
-// naming the key when the description is malformed or does not match the scene's draws.
-void applyFrameDescription(JsonReader r, Scene& scene);
+// materials, lights, background, object names and ids those described, the textures read with
+// `textures`. Throws SceneError naming the key when the description is malformed or does not
+// match the scene's draws.
+void applyFrameDescription(JsonReader r, Scene& scene, const DescribedTextureReader& textures);
 
 }  // namespace oitref

@@ -11,6 +11,7 @@
 #include "gltf_data.h"
 #include "gltf_file.h"
 #include "gltf_textures.h"
+#include "input_file.h"
 #include "mesh_check.h"
 
 #include "raster/limits.h"
@@ -465,7 +466,20 @@ Scene loadGltf(const fs::path& file, GltfFile d, std::size_t cameraIndex, bool c
         if (cameraGiven)
             throw SceneError(name + ": camera=N: an exported frame has its own camera");
         const Json& frame = g["extras"]["oitref"];
-        applyFrameDescription(JsonReader(frame, "extras.oitref", name), scene);
+        // The described textures are files beside the document, under its folder's rule.
+        std::map<std::pair<std::string, bool>, std::shared_ptr<const Texture>> read;
+        const auto texture = [&](const JsonReader& image, bool mipmaps) {
+            const std::string uri = image.string();
+            auto it = read.find({uri, mipmaps});
+            if (it != read.end()) return it->second;
+            try {
+                const fs::path path = resolveReference(file, uri, "image", name);
+                return read[{uri, mipmaps}] = readTextureFile(path, TextureEncoding::Srgb, mipmaps);
+            } catch (const SceneError& e) {
+                image.fail(e.what());
+            }
+        };
+        applyFrameDescription(JsonReader(frame, "extras.oitref", name), scene, texture);
     } else {
         const auto placed = placedNodes(g, name);
         if (!readCamera(g, placed, cameraIndex, scene.camera, name)) {

@@ -2,6 +2,7 @@
 #include "gltf_writer.h"
 
 #include "frame_description.h"
+#include "material_reader.h"
 #include "scene_error.h"
 
 #include "raster/projection.h"
@@ -71,15 +72,79 @@ private:
     std::vector<std::uint8_t> bin_;
 };
 
+// glTF's sampler for `s` (glTF 2.0 "Samplers"): Sampler::fromGltf's mapping backwards. The
+// non-mipmap minification filters are the sampler of maxLod 0.25 that fromGltf makes of them;
+// a bias or other LOD clamps have no glTF term (frame.json has them).
+Json gltfSampler(const Sampler& s) {
+    const auto wrap = [](WrapMode w) {
+        return w == WrapMode::Repeat ? 10497 : w == WrapMode::MirroredRepeat ? 33648 : 33071;
+    };
+    const bool linear = s.minFilter == TexelFilter::Linear;
+    const int min = s.minLod == 0.0f && s.maxLod == 0.25f
+                        ? (linear ? 9729 : 9728)
+                        : 9984 + (linear ? 1 : 0) + (s.mipmapMode == MipmapMode::Linear ? 2 : 0);
+    return {{"magFilter", s.magFilter == TexelFilter::Linear ? 9729 : 9728},
+            {"minFilter", min},
+            {"wrapS", wrap(s.wrapU)},
+            {"wrapT", wrap(s.wrapV)}};
+}
+
+// The base-colour textures of the materials that objects draw with, each image once: texture T
+// is texture-T.png, its levels L >= 1 texture-T-levelL.png. glTF's baseColorTexture is sRGB:
+// a texture of another encoding is refused.
+struct ExportedTextures {
+    TextureFileNames names;
+    std::vector<ExportedImage> images;
+
+    // The image index of `slot`'s texture, the files added on its first use.
+    std::size_t add(const TextureSlot& slot, const std::string& material) {
+        if (slot.texture->format() != TexelFormat::Srgb8)
+            throw SceneError("material '" + material + "': its base-colour texture (" +
+                             slot.source +
+                             ") is not 8-bit sRGB, and glTF's baseColorTexture is: it cannot "
+                             "be exported");
+        const auto [it, added] = index.emplace(slot.texture.get(), index.size());
+        if (added) {
+            std::vector<std::string>& files = names[slot.texture.get()];
+            for (int l = 0; l < slot.texture->levels(); ++l) {
+                const std::string t = "texture-" + std::to_string(it->second);
+                files.push_back(l == 0 ? t + ".png" : t + "-level" + std::to_string(l) + ".png");
+                images.push_back({files.back(), slot.texture, l});
+            }
+        }
+        return it->second;
+    }
+
+private:
+    std::map<const Texture*, std::size_t> index;
+};
+
 // `used`: some object draws with it. A textured material no object uses draws nothing: it is
 // written with its factors alone.
-Json gltfMaterial(const Material& material, bool used, bool& anyUnlit) {
+Json gltfMaterial(const Material& material, bool used, Json& g, ExportedTextures& textures,
+                  bool& anyUnlit, bool& anyTransform) {
     const MaterialBase& b = base(material);
-    if (b.baseColorTexture && used)
-        throw SceneError("material '" + b.name + "' has a base-colour texture (" +
-                         b.baseColorTexture.source +
-                         "): export does not write textures yet (docs/interop.md)");
     Json m = {{"name", b.name}};
+    if (b.baseColorTexture && used) {
+        const std::size_t image = textures.add(b.baseColorTexture, b.name);
+        // A glTF texture per (image, sampler) pair, a sampler per distinct one.
+        const Json sampler = gltfSampler(b.baseColorTexture.sampler);
+        Json& samplers = g["samplers"];
+        const auto s = std::find(samplers.begin(), samplers.end(), sampler);
+        const std::size_t si = std::size_t(s - samplers.begin());
+        if (s == samplers.end()) samplers.push_back(sampler);
+        const Json texture = {{"source", image}, {"sampler", si}};
+        Json& list = g["textures"];
+        const auto t = std::find(list.begin(), list.end(), texture);
+        const std::size_t ti = std::size_t(t - list.begin());
+        if (t == list.end()) list.push_back(texture);
+        Json info = {{"index", ti}};
+        if (const UvTransform& t = b.baseColorTexture.transform; !t.isIdentity()) {
+            info["extensions"] = {{"KHR_texture_transform", transformJson(t)}};
+            anyTransform = true;
+        }
+        m["pbrMetallicRoughness"]["baseColorTexture"] = info;
+    }
     glm::vec3 color(1.0f), emissive(0.0f);
     float metallic = 0.0f, roughness = 1.0f;
     std::visit(
@@ -95,14 +160,14 @@ Json gltfMaterial(const Material& material, bool used, bool& anyUnlit) {
     // A programmable alpha has no glTF equivalent; its constant value stands in for it here,
     // and extras.oitref has the program.
     const float alpha = b.alpha.value;
-    m["pbrMetallicRoughness"] = {{"baseColorFactor", floats({color.r, color.g, color.b, alpha})},
-                                 {"metallicFactor", double(metallic)},
-                                 {"roughnessFactor", double(roughness)}};
+    m["pbrMetallicRoughness"]["baseColorFactor"] = floats({color.r, color.g, color.b, alpha});
+    m["pbrMetallicRoughness"]["metallicFactor"] = double(metallic);
+    m["pbrMetallicRoughness"]["roughnessFactor"] = double(roughness);
     const glm::vec3 e = glm::clamp(emissive, 0.0f, 1.0f);  // glTF's range
     if (e != glm::vec3(0.0f)) m["emissiveFactor"] = floats({e.r, e.g, e.b});
     const bool opaque = b.alphaMode == AlphaMode::Opaque ||
                         (b.alphaMode == AlphaMode::Blend && b.alpha.isConstant() && alpha >= 1.0f &&
-                         b.alphaCutoff <= 0.0f);
+                         b.alphaCutoff <= 0.0f && !(b.baseColorTexture && used));
     m["alphaMode"] = opaque ? "OPAQUE" : b.alphaMode == AlphaMode::Mask ? "MASK" : "BLEND";
     if (b.alphaMode == AlphaMode::Mask) m["alphaCutoff"] = double(b.alphaCutoff);
     if (b.cull == CullMode::None) m["doubleSided"] = true;
@@ -164,11 +229,17 @@ GltfDocument exportGltf(const Scene& scene, int frame, const std::string& binNam
     for (const char* key : {"nodes", "meshes", "materials", "accessors", "bufferViews"})
         g[key] = Json::array();
     Builder build(g);
-    bool anyUnlit = false;
+    bool anyUnlit = false, anyTransform = false;
     std::vector<bool> drawn(scene.materials.size(), false);
     for (const SceneObject& o : scene.objects) drawn.at(o.material) = true;
-    for (std::size_t i = 0; i < scene.materials.size(); ++i)
-        g["materials"].push_back(gltfMaterial(scene.materials[i], drawn[i], anyUnlit));
+    ExportedTextures textures;
+    for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+        // Made first: it adds samplers and textures to g, which may move g's members.
+        Json m = gltfMaterial(scene.materials[i], drawn[i], g, textures, anyUnlit, anyTransform);
+        g["materials"].push_back(std::move(m));
+    }
+    for (const ExportedImage& image : textures.images)
+        if (image.level == 0) g["images"].push_back({{"uri", image.name}});
 
     // Each scene mesh's accessors once; a glTF mesh per (mesh, material) pair, since glTF puts
     // the material on the primitive.
@@ -254,12 +325,14 @@ GltfDocument exportGltf(const Scene& scene, int frame, const std::string& binNam
         used.push_back("KHR_lights_punctual");
     }
     if (anyUnlit) used.push_back("KHR_materials_unlit");
+    if (anyTransform) used.push_back("KHR_texture_transform");
     if (!used.empty()) g["extensionsUsed"] = used;
     g["scenes"] = Json::array({{{"nodes", sceneNodes}}});
 
     doc.bin = std::move(build.bin());
     g["buffers"] = Json::array({{{"uri", binName}, {"byteLength", doc.bin.size()}}});
-    doc.frame = describeFrame(scene, frame, meshOfDraw);
+    doc.frame = describeFrame(scene, frame, meshOfDraw, textures.names);
+    doc.images = std::move(textures.images);
     g["extras"] = {{"oitref", doc.frame}};
     return doc;
 }

@@ -62,13 +62,7 @@ TextureSlot readTexture(JsonReader r, TextureFiles& files) {
     const std::optional<JsonReader> generate = r.find("generate");
     if (bool(file) == bool(generate)) r.fail("give \"file\" or \"generate\", one of them");
     if (const std::optional<JsonReader> s = r.find("sampler")) slot.sampler = readSampler(*s);
-    if (std::optional<JsonReader> t = r.find("transform")) {
-        t->expectObject();
-        slot.transform =
-            UvTransform(t->vec<2>("offset", glm::vec2(0.0f)), t->number("rotation", 0.0f),
-                        t->vec<2>("scale", glm::vec2(1.0f)));
-        t->finish();
-    }
+    if (std::optional<JsonReader> t = r.find("transform")) slot.transform = readTransform(*t);
     if (file) {
         const std::optional<JsonReader> e = r.find("encoding");
         const std::optional<TextureEncoding> encoding =
@@ -158,6 +152,32 @@ AlphaProgram readAlpha(JsonReader& r, glm::vec2 viewport) {
 }
 
 }  // namespace
+
+UvTransform readTransform(JsonReader r) {
+    r.expectObject();
+    const UvTransform t(r.vec<2>("offset", glm::vec2(0.0f)), r.number("rotation", 0.0f),
+                        r.vec<2>("scale", glm::vec2(1.0f)));
+    r.finish();
+    return t;
+}
+
+Json samplerJson(const Sampler& s) {
+    const auto name = [](std::string_view v) { return std::string(v); };
+    return {{"mag_filter", name(filterName(s.magFilter))},
+            {"min_filter", name(filterName(s.minFilter))},
+            {"mipmap_mode", name(mipmapModeName(s.mipmapMode))},
+            {"wrap_u", name(wrapModeName(s.wrapU))},
+            {"wrap_v", name(wrapModeName(s.wrapV))},
+            {"lod_bias", double(s.lodBias)},
+            {"min_lod", double(s.minLod)},
+            {"max_lod", double(s.maxLod)}};
+}
+
+Json transformJson(const UvTransform& t) {
+    return {{"offset", {double(t.offset.x), double(t.offset.y)}},
+            {"rotation", double(t.rotation)},
+            {"scale", {double(t.scale.x), double(t.scale.y)}}};
+}
 
 Sampler readSampler(JsonReader r) {
     r.expectObject();

@@ -31,5 +31,15 @@ Material readMaterial(JsonReader& r, const std::string& name, glm::vec2 viewport
 
 // A sampler object (docs/scene-format.md "Textures"): every key optional, Sampler's defaults.
 Sampler readSampler(JsonReader r);
+// A texture's `transform` object: `offset`, `rotation`, `scale`, each optional.
+UvTransform readTransform(JsonReader r);
+// The same objects with every key, which read back as the same values (frame.json's textures).
+Json samplerJson(const Sampler& s);
+Json transformJson(const UvTransform& t);
+// A texture's `transform` object: `offset`, `rotation`, `scale`, each optional.
+UvTransform readTransform(JsonReader r);
+// The same objects with every key, which read back as the same values (frame.json's textures).
+Json samplerJson(const Sampler& s);
+Json transformJson(const UvTransform& t);
 
 }  // namespace oitref

@@ -3,6 +3,7 @@
 // lying mesh files, absurd sizes, duplicate keys, empty scenes): each gives exit 2 and one
 // line naming the problem, writes nothing, and is refused before the first render. Running out
 // of memory is not bad input: exit 1.
+#include "scenes/gltf_data.h"
 #include "tests/support/canary_watch.h"
 #include "tests/support/gltf_builder.h"
 #include "tests/support/oitref_command.h"
@@ -634,9 +635,11 @@ const BadInput kTextures[] = {
           "sampler.min_lod: expected a level of detail >= 0"),
     scene("SamplerKeyUnknown",
           withTexture(R"({"generate": "leaf", "sampler": {"anisotropy": 16}})"), "anisotropy"),
-    exported(scene("ExportRefusesATexturedMaterial", withTexture(R"({"generate": "leaf"})"),
-                   "material 'm' has a base-colour texture (generated leaf 256x256 seed 1): "
-                   "export does not write textures yet")),
+    withFile(exported(scene("ExportRefusesALinearTexture",
+                            withTexture(R"({"file": "t.png", "encoding": "linear"})"),
+                            "material 'm': its base-colour texture (t.png) is not 8-bit sRGB")),
+             "t.png",
+             decodeDataUri(std::string("data:;base64,") + test::kOneTexelPngBase64, "row")),
     scene("AlphaModeUnknown", withTexture(R"({"generate": "leaf"})", R"("alpha_mode": "MASK", )"),
           "alpha_mode: expected \"blend\", \"mask\", \"opaque\", got \"MASK\""),
     scene("TextureTransformNotFinite",

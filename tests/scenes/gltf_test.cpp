@@ -12,12 +12,14 @@
 #include "scenes/json_parse.h"
 #include "scenes/scene_loader.h"
 
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <random>
 #include <set>
 
@@ -44,6 +46,18 @@ protected:
         std::ofstream(dir_ / (name + ".gltf")) << doc.gltf.dump(1);
         std::ofstream(dir_ / (name + ".bin"), std::ios::binary)
             .write(reinterpret_cast<const char*>(doc.bin.data()), std::streamsize(doc.bin.size()));
+        for (const ExportedImage& image : doc.images) {
+            const Texture& t = *image.texture;
+            const std::string file = (dir_ / image.name).string();
+            OIIO::ImageSpec spec(t.width(image.level), t.height(image.level), 4,
+                                 OIIO::TypeDesc::UINT8);
+            spec.attribute("oiio:UnassociatedAlpha", 1);
+            const auto png = OIIO::ImageOutput::create(file);
+            EXPECT_TRUE(png && png->open(file, spec) &&
+                        png->write_image(OIIO::TypeDesc::UINT8, t.codes(image.level).data()) &&
+                        png->close())
+                << file;
+        }
         if (out) *out = std::move(doc);
         return dir_ / (name + ".gltf");
     }
@@ -97,9 +111,9 @@ TEST_F(GltfTest, ExportThenImportGivesTheSameImageBitForBit) {
 }
 
 // Alpha modes survive an export: the glTF says MASK with its cutoff and OPAQUE, extras.oitref
-// gives the modes back exactly, and the image is the same bits; a textured material is refused
-// by name rather than exported without its texture.
-TEST_F(GltfTest, ExportKeepsAlphaModesAndRefusesTextures) {
+// gives the modes back exactly, and the image is the same bits; a texture that is not 8-bit
+// sRGB (glTF's base colour) is refused by its material's name.
+TEST_F(GltfTest, ExportKeepsAlphaModesAndRefusesLinearTextures) {
     Scene scene = loadScene("planes:n=4");
     scene.setResolution(32, 32);
     std::visit([](auto& m) { m.alphaMode = AlphaMode::Mask, m.alphaCutoff = 0.3f; },
@@ -120,14 +134,115 @@ TEST_F(GltfTest, ExportKeepsAlphaModesAndRefusesTextures) {
     EXPECT_EQ(base(back.materials.at(back.objects.at(0).material)).alphaCutoff, 0.3f);
     EXPECT_EQ(base(back.materials.at(back.objects.at(1).material)).alphaMode, AlphaMode::Opaque);
     EXPECT_TRUE(sameBits(renderFrame(scene, 0, "presort-lf"), renderFrame(back, 0, "presort-lf")));
-    const Scene textured = loadScene("foliage");
+    Scene linear = loadScene("foliage");
+    std::visit(
+        [](auto& m) {
+            const Texture& t = *m.baseColorTexture.texture;
+            m.baseColorTexture.texture = std::make_shared<const Texture>(Texture::fromCodes(
+                t.width(0), t.height(0), TexelFormat::Unorm8,
+                std::vector<std::uint8_t>(t.codes(0).begin(), t.codes(0).end()), true));
+        },
+        linear.materials.at(0));
     try {
-        exportGltf(textured, 0, "f.bin");
-        ADD_FAILURE() << "a textured material was exported";
+        exportGltf(linear, 0, "f.bin");
+        ADD_FAILURE() << "a linear texture was exported as glTF's sRGB base colour";
     } catch (const SceneError& e) {
-        EXPECT_NE(std::string(e.what()).find("material 'wall' has a base-colour texture"),
+        EXPECT_NE(std::string(e.what()).find("material 'wall': its base-colour texture"),
                   std::string::npos)
             << e.what();
+    }
+}
+
+// Textured frames (texture alpha, alpha testing, every sampler of the built-in scenes, a
+// transform) export with their images, every mip level as a PNG, glTF's samplers and
+// KHR_texture_transform, and read back to the same textures and the same image, bit for bit.
+TEST_F(GltfTest, TexturedFramesExportAndReadBackBitForBit) {
+    Scene transformed = loadScene("foliage");
+    std::visit(
+        [](auto& m) {
+            m.baseColorTexture.transform = UvTransform({0.25f, -0.5f}, 0.7f, {2.0f, -1.5f});
+        },
+        transformed.materials.at(1));
+    std::vector<std::pair<std::string, Scene>> scenes;
+    for (const char* spec : {"particles-textured", "three-objects:teapot_material=checker"})
+        scenes.emplace_back(spec, loadScene(spec));
+    scenes.emplace_back("foliage, leaf transformed", std::move(transformed));
+    for (auto& [spec, scene] : scenes) {
+        scene.setResolution(64, 48);
+        GltfDocument doc;
+        const fs::path file = write(scene, 0, "t", &doc);
+        ASSERT_FALSE(doc.images.empty()) << spec;
+        const Scene back = loadScene(file.string());
+        EXPECT_TRUE(
+            sameBits(renderFrame(scene, 0, "presort-lf"), renderFrame(back, 0, "presort-lf")))
+            << spec;
+        const std::vector<Draw> a = scene.draws(), b = back.draws();
+        EXPECT_EQ(renderReference(frameInput(scene, 0, a), scene.background, {}).image.color,
+                  renderReference(frameInput(back, 0, b), back.background, {}).image.color)
+            << spec;
+        ASSERT_EQ(back.materials.size(), scene.materials.size()) << spec;
+        for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+            const TextureSlot &was = base(scene.materials[i]).baseColorTexture,
+                              &is = base(back.materials[i]).baseColorTexture;
+            if (!was) continue;
+            ASSERT_TRUE(is) << spec << " material " << i;
+            ASSERT_EQ(is.texture->levels(), was.texture->levels());
+            for (int l = 0; l < was.texture->levels(); ++l)
+                EXPECT_TRUE(std::ranges::equal(is.texture->codes(l), was.texture->codes(l)))
+                    << spec << " material " << i << " level " << l;
+            EXPECT_EQ(is.sampler.magFilter, was.sampler.magFilter);
+            EXPECT_EQ(is.sampler.wrapU, was.sampler.wrapU);
+            EXPECT_EQ(is.sampler.maxLod, was.sampler.maxLod);
+            EXPECT_EQ(is.transform.rotation, was.transform.rotation);
+            EXPECT_EQ(is.transform.scale, was.transform.scale);
+        }
+        // A description whose textures are damaged is refused naming the key.
+        for (std::size_t i = 0; i < doc.frame["materials"].size(); ++i) {
+            if (!doc.frame["materials"][i].contains("base_color_texture")) continue;
+            const std::string key =
+                "extras.oitref.materials[" + std::to_string(i) + "].base_color_texture";
+            Json damaged = doc.gltf;
+            Json& t = damaged["extras"]["oitref"]["materials"][i]["base_color_texture"];
+            t["levels"] = {t["levels"][0], t["levels"][0]};
+            std::ofstream(dir_ / "d.gltf") << damaged.dump();
+            expectRefused((dir_ / "d.gltf").string(), key + ".levels: 2 levels");
+            t["levels"] = {"../outside.png"};
+            std::ofstream(dir_ / "d.gltf") << damaged.dump();
+            expectRefused((dir_ / "d.gltf").string(), "lies outside");
+            t["levels"] = {"missing.png"};
+            std::ofstream(dir_ / "d.gltf") << damaged.dump();
+            expectRefused((dir_ / "d.gltf").string(), key + ".levels[0]");
+            damaged["extras"]["oitref"]["materials"][i]["base_color_texture"] =
+                doc.frame["materials"][i]["base_color_texture"];
+            damaged["extras"]["oitref"]["materials"][i]["base_color_texture"]["sampler"]["wrap_u"] =
+                "clamp";
+            std::ofstream(dir_ / "d.gltf") << damaged.dump();
+            expectRefused((dir_ / "d.gltf").string(), key + ".sampler.wrap_u");
+            break;
+        }
+        // Without extras.oitref the glTF's own textures, samplers and transforms are read.
+        Json plain = doc.gltf;
+        plain.erase("extras");
+        std::ofstream(dir_ / "plain.gltf") << plain.dump();
+        const Scene fromGltf = loadScene((dir_ / "plain.gltf").string());
+        EXPECT_TRUE(fromGltf.warnings.empty()) << fromGltf.warnings.front();
+        // Assimp orders the materials its own way (gltf_assimp_match.h): by name here.
+        std::map<std::string, const MaterialBase*> byName;
+        for (const Material& m : fromGltf.materials) byName[base(m).name] = &base(m);
+        std::set<std::uint32_t> drawn;
+        for (const SceneObject& o : scene.objects) drawn.insert(o.material);
+        for (const std::uint32_t i : drawn) {
+            const TextureSlot& was = base(scene.materials[i]).baseColorTexture;
+            if (!was) continue;
+            ASSERT_TRUE(byName.count(base(scene.materials[i]).name)) << spec << " material " << i;
+            const TextureSlot& is = byName[base(scene.materials[i]).name]->baseColorTexture;
+            ASSERT_TRUE(is) << spec << " material " << i;
+            EXPECT_TRUE(std::ranges::equal(is.texture->codes(0), was.texture->codes(0)));
+            EXPECT_EQ(is.sampler.minFilter, was.sampler.minFilter);
+            EXPECT_EQ(is.sampler.mipmapMode, was.sampler.mipmapMode);
+            EXPECT_EQ(is.sampler.wrapV, was.sampler.wrapV);
+            EXPECT_EQ(is.transform.offset, was.transform.offset);
+        }
     }
 }
 

@@ -1,6 +1,8 @@
 // The scene-file writer of the property tests (scene_writer.h).
 #include "scene_writer.h"
 
+#include "scenes/material_reader.h"
+
 #include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
 
@@ -56,24 +58,11 @@ Json texture(const TextureSlot& slot, TextureFiles& files) {
     const Texture& t = *slot.texture;
     if (t.levels() != 1 && t.levels() != fullMipLevels(t.width(0), t.height(0)))
         throw std::invalid_argument("scene writer: one level or the full chain only");
-    const Sampler& s = slot.sampler;
-    const auto name = [](std::string_view v) { return std::string(v); };
     return {{"file", files.nameOf(t)},
             {"encoding", t.format() == TexelFormat::Srgb8 ? "srgb" : "linear"},
             {"mipmaps", t.levels() > 1},
-            {"sampler",
-             {{"mag_filter", name(filterName(s.magFilter))},
-              {"min_filter", name(filterName(s.minFilter))},
-              {"mipmap_mode", name(mipmapModeName(s.mipmapMode))},
-              {"wrap_u", name(wrapModeName(s.wrapU))},
-              {"wrap_v", name(wrapModeName(s.wrapV))},
-              {"lod_bias", double(s.lodBias)},
-              {"min_lod", double(s.minLod)},
-              {"max_lod", double(s.maxLod)}}},
-            {"transform",
-             {{"offset", {double(slot.transform.offset.x), double(slot.transform.offset.y)}},
-              {"rotation", double(slot.transform.rotation)},
-              {"scale", {double(slot.transform.scale.x), double(slot.transform.scale.y)}}}}};
+            {"sampler", samplerJson(slot.sampler)},
+            {"transform", transformJson(slot.transform)}};
 }
 
 Json material(const Material& m, TextureFiles& files) {
