@@ -73,7 +73,13 @@ std::optional<GltfMatch> matchAssimp(const aiScene& ai, const Json& g, GltfData&
         for (std::size_t v = 0; same && v < positions.size(); ++v)
             same = positions[v] ==
                    glm::vec3(mesh.mVertices[v].x, mesh.mVertices[v].y, mesh.mVertices[v].z);
-        if (same && attributes.contains("TEXCOORD_0") && mesh.mTextureCoords[0]) {
+        // Float coordinates only: Assimp 5.2 does not normalize integer ones (its copy of a
+        // normalized UNSIGNED_SHORT set holds neither c / 65535 nor 1 minus it).
+        const bool floatUvs = attributes.contains("TEXCOORD_0") &&
+                              g["accessors"]
+                                      .at(attributes["TEXCOORD_0"].get<std::size_t>())
+                                      .value("componentType", 0) == 5126;
+        if (same && floatUvs && mesh.mTextureCoords[0]) {
             const std::vector<glm::vec2> uvs = data.texcoords(
                 attributes["TEXCOORD_0"].get<std::size_t>(), at.key + ".attributes.TEXCOORD_0");
             for (std::size_t v = 0; same && v < uvs.size(); ++v)

@@ -3,7 +3,8 @@
 // default scene's nodes depth first, a node's children before its own mesh, then the skins'
 // joints and the animations' targets), not the document's: the match predicts that order and
 // then checks every mesh against its primitive, bit for bit (positions, first texture
-// coordinates as Assimp flips them, one document material per Assimp material). A document
+// coordinates as Assimp flips them where they are floats, one document material per Assimp
+// material). A document
 // whose meshes do not check out is read without its textures, with the reason.
 #pragma once
 

@@ -5,6 +5,7 @@
 #include "scene_error.h"
 
 #include <array>
+#include <cmath>
 #include <cstring>
 
 namespace oitref {
@@ -53,8 +54,13 @@ std::string decodeDataUri(std::string_view uri, const std::string& where) {
 
 GltfData::GltfData(const GltfFile& document, const fs::path& file)
     : json_(document.json), file_(file), name_(file.string()) {
-    // Only a textured material reads the buffers here: without textures, no copy.
-    if (document.binLength && !document.json.value("textures", Json::array()).empty())
+    // Only a base-colour texture reads the buffers here: without one, no copy.
+    bool textured = false;
+    for (const Json& m : document.json.value("materials", Json::array()))
+        textured = textured || (m.is_object() && m.contains("pbrMetallicRoughness") &&
+                                m["pbrMetallicRoughness"].is_object() &&
+                                m["pbrMetallicRoughness"].contains("baseColorTexture"));
+    if (document.binLength && textured)
         bin_ = std::string_view(document.bytes).substr(document.binOffset, *document.binLength);
 }
 
@@ -138,6 +144,9 @@ std::vector<glm::vec2> GltfData::texcoords(std::size_t a, const std::string& key
                 out[i][c] = float(u) / 65535.0f;
             }
         }
+        if (!std::isfinite(out[i].x) || !std::isfinite(out[i].y))
+            throw SceneError(name_ + ": " + key + "[" + std::to_string(i) +
+                             "] is not finite (NaN or infinity)");
     }
     return out;
 }

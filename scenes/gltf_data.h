@@ -23,14 +23,16 @@ std::string decodeDataUri(std::string_view uri, const std::string& where);
 
 class GltfData {
 public:
-    // Keeps a copy of the BIN chunk of a document with textures (Assimp takes its bytes).
+    // Keeps a copy of the BIN chunk of a document with a base-colour texture (Assimp takes its
+    // bytes).
     GltfData(const GltfFile& document, const std::filesystem::path& file);
 
     // The bytes of bufferViews[view], within its buffer.
     std::string_view view(std::size_t view);
     // accessors[accessor] as texture coordinates (glTF 2.0 "Meshes": TEXCOORD_n is VEC2 of
     // FLOAT, or of normalized UNSIGNED_BYTE or UNSIGNED_SHORT, converted as "Accessors" says:
-    // c / 255, c / 65535, in float). Throws SceneError naming `key` for another type.
+    // c / 255, c / 65535, in float). Throws SceneError naming `key` for another type or a
+    // coordinate that is not finite.
     std::vector<glm::vec2> texcoords(std::size_t accessor, const std::string& key);
     // accessors[accessor] as positions (VEC3 of FLOAT), every element.
     std::vector<glm::vec3> positions(std::size_t accessor, const std::string& key);

@@ -430,9 +430,12 @@ Scene loadGltf(const fs::path& file, GltfFile d, std::size_t cameraIndex, bool c
                                                  .at(at.primitive)
                                                  .at("attributes");
                     const std::string set = "TEXCOORD_" + std::to_string(texCoordOf[material]);
-                    if (attributes.contains(set))
-                        uvs = data.texcoords(attributes[set].get<std::size_t>(),
-                                             at.key + ".attributes." + set);
+                    if (!attributes.contains(set))
+                        throw SceneError(name + ": " + at.key + ": its material's base-colour " +
+                                         "texture reads " + set +
+                                         ", which the primitive does not have");
+                    uvs = data.texcoords(attributes[set].get<std::size_t>(),
+                                         at.key + ".attributes." + set);
                 }
                 scene.meshes.push_back(toMesh(m, std::move(uvs), ignored));
                 checkMesh(scene.meshes.back(), name + ": mesh " + std::to_string(index));

@@ -14,15 +14,16 @@ std::optional<GltfTextures::Bound> GltfTextures::read(const Json& info, TextureE
     if (!texture.contains("source")) return std::nullopt;
     const std::size_t image = texture["source"].get<std::size_t>();
     Bound b;
-    auto it = loaded_.find({image, encoding});
+    std::string name;
+    std::string bytes = data_.image(image, name);
+    auto it = loaded_.find({name, encoding});
     if (it == loaded_.end()) {
-        std::string name;
-        std::string bytes = data_.image(image, name);
         // Every level: a sampler without mipmaps reads level 0 only (its maxLod is 0.25).
         it = loaded_
-                 .emplace(std::pair(image, encoding),
+                 .emplace(std::pair(name, encoding),
                           readTextureImage(std::move(bytes), name, encoding, true))
                  .first;
+        chargeTextureMemory(bytes_, *it->second, name);
     }
     b.slot.texture = it->second;
     b.slot.source = "images[" + std::to_string(image) + "]";

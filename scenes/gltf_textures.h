@@ -34,7 +34,10 @@ public:
 private:
     GltfData& data_;
     const Json& json_;
-    std::map<std::pair<std::size_t, TextureEncoding>, std::shared_ptr<const Texture>> loaded_;
+    // By the image's file (or its place in the document) and encoding: a file that several
+    // images name is decoded once.
+    std::map<std::pair<std::string, TextureEncoding>, std::shared_ptr<const Texture>> loaded_;
+    std::uint64_t bytes_ = 0;  // what the decoded textures hold (chargeTextureMemory)
 };
 
 }  // namespace oitref

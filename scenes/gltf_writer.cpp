@@ -80,7 +80,7 @@ Json gltfSampler(const Sampler& s) {
         return w == WrapMode::Repeat ? 10497 : w == WrapMode::MirroredRepeat ? 33648 : 33071;
     };
     const bool linear = s.minFilter == TexelFilter::Linear;
-    const int min = s.minLod == 0.0f && s.maxLod == 0.25f
+    const int min = s.minLod == 0.0f && s.maxLod == 0.25f && s.mipmapMode == MipmapMode::Nearest
                         ? (linear ? 9729 : 9728)
                         : 9984 + (linear ? 1 : 0) + (s.mipmapMode == MipmapMode::Linear ? 2 : 0);
     return {{"magFilter", s.magFilter == TexelFilter::Linear ? 9729 : 9728},
@@ -249,6 +249,11 @@ GltfDocument exportGltf(const Scene& scene, int frame, const std::string& binNam
     Json sceneNodes = Json::array();
     for (const SceneObject& o : scene.objects) {
         const Mesh& mesh = scene.meshes.at(o.mesh);
+        // glTF requires the coordinates a texture reads; oitref samples such a mesh at (0, 0).
+        if (base(scene.materials.at(o.material)).baseColorTexture && mesh.uvs.empty())
+            throw SceneError("draw '" + o.name +
+                             "': a textured material on a mesh without texture coordinates "
+                             "cannot be exported (glTF requires its TEXCOORD_0)");
         if (!attributesOf.count(o.mesh)) {
             Json attributes = {{"POSITION", build.accessor(mesh.positions, 3, kFloat, kArrayBuffer,
                                                            "VEC3", true)}};

@@ -42,7 +42,10 @@ std::shared_ptr<const Texture> textureFile(const JsonReader& file,
     auto it = files.loaded.find(key);
     if (it != files.loaded.end()) return it->second;
     try {
-        return files.loaded.emplace(key, readTextureFile(path, encoding, mipmaps)).first->second;
+        const auto& t =
+            files.loaded.emplace(key, readTextureFile(path, encoding, mipmaps)).first->second;
+        chargeTextureMemory(files.bytes, *t, path.string());
+        return t;
     } catch (const SceneError& e) {
         file.fail(e.what());
     }
@@ -86,6 +89,11 @@ TextureSlot readTexture(JsonReader r, TextureFiles& files) {
                               std::to_string(memoryAvailable() >> 20) +
                               " MiB, docs/security.md \"Within the memory budget\")");
         slot.texture = generateTexture(pattern, size, std::uint32_t(seed), cells);
+        try {
+            chargeTextureMemory(files.bytes, *slot.texture, "generated " + name);
+        } catch (const SceneError& e) {
+            generate->fail(e.what());
+        }
         slot.source = "generated " + name + " " + std::to_string(size) + "x" +
                       std::to_string(size) + " seed " + std::to_string(seed) +
                       (pattern == TexturePattern::Checker ? " cells " + std::to_string(cells) : "");
@@ -174,9 +182,9 @@ Json samplerJson(const Sampler& s) {
 }
 
 Json transformJson(const UvTransform& t) {
-    return {{"offset", {double(t.offset.x), double(t.offset.y)}},
-            {"rotation", double(t.rotation)},
-            {"scale", {double(t.scale.x), double(t.scale.y)}}};
+    return {{"offset", {double(t.offset().x), double(t.offset().y)}},
+            {"rotation", double(t.rotation())},
+            {"scale", {double(t.scale().x), double(t.scale().y)}}};
 }
 
 Sampler readSampler(JsonReader r) {

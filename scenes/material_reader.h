@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -23,6 +24,7 @@ namespace oitref {
 struct TextureFiles {
     std::function<std::filesystem::path(const JsonReader& file)> resolve;
     std::map<std::string, std::shared_ptr<const Texture>> loaded;
+    std::uint64_t bytes = 0;  // what the scene's textures hold (chargeTextureMemory)
 };
 
 // `viewport` (width, height in pixels) places a lens alpha's default centre.
@@ -31,11 +33,6 @@ Material readMaterial(JsonReader& r, const std::string& name, glm::vec2 viewport
 
 // A sampler object (docs/scene-format.md "Textures"): every key optional, Sampler's defaults.
 Sampler readSampler(JsonReader r);
-// A texture's `transform` object: `offset`, `rotation`, `scale`, each optional.
-UvTransform readTransform(JsonReader r);
-// The same objects with every key, which read back as the same values (frame.json's textures).
-Json samplerJson(const Sampler& s);
-Json transformJson(const UvTransform& t);
 // A texture's `transform` object: `offset`, `rotation`, `scale`, each optional.
 UvTransform readTransform(JsonReader r);
 // The same objects with every key, which read back as the same values (frame.json's textures).

@@ -39,6 +39,15 @@ std::vector<T> toRgba(const std::vector<T>& in, int n, std::size_t texels, T one
 
 }  // namespace
 
+void chargeTextureMemory(std::uint64_t& total, const Texture& t, const std::string& name) {
+    total += t.bytes();
+    if (total > memoryAvailable() / 2)
+        throw SceneError(name + ": the scene's textures up to this one hold " +
+                         std::to_string(total >> 20) + " MiB, more than half the memory budget (" +
+                         std::to_string(memoryAvailable() >> 20) +
+                         " MiB, docs/security.md \"Within the memory budget\")");
+}
+
 std::shared_ptr<const Texture> readTextureFile(const std::filesystem::path& file,
                                                std::optional<TextureEncoding> given, bool mipmaps) {
     return readTextureImage(readInputFile(file, "image file"), file.string(), given, mipmaps);

@@ -5,9 +5,11 @@
 
 #include "shading/texture.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace oitref {
@@ -34,6 +36,11 @@ inline std::string_view encodingName(TextureEncoding e) {
 std::shared_ptr<const Texture> readTextureFile(const std::filesystem::path& file,
                                                std::optional<TextureEncoding> encoding,
                                                bool mipmaps);
+
+// Adds `t`'s bytes to `total`, what one scene's textures hold so far. Throws SceneError
+// naming `name` when together they come to more than half the memory budget: each texture is
+// held to that alone, and a scene of many (or a glTF naming one file many times) to it too.
+void chargeTextureMemory(std::uint64_t& total, const Texture& t, const std::string& name);
 
 // The same for an image file's bytes held already (an image inside a glTF document), called
 // `name` in messages.

@@ -41,21 +41,25 @@ inline std::string_view alphaModeName(AlphaMode m) {
 // v-up space, and renders that sample's rotation arrow onto its "Error" marker. The columns
 // are computed once, in double and rounded to float; a fragment then takes two products and
 // two sums per coordinate, in that order. The identity leaves the coordinates' bits alone.
-struct UvTransform {
-    glm::vec2 offset{0.0f};
-    float rotation = 0.0f;  // radians
-    glm::vec2 scale{1.0f};
-
+// Immutable, so that the columns always follow the parameters (the oracle reads those).
+class UvTransform {
+public:
     UvTransform() = default;
     UvTransform(glm::vec2 offset, float rotation, glm::vec2 scale);
+    glm::vec2 offset() const { return offset_; }
+    float rotation() const { return rotation_; }  // radians
+    glm::vec2 scale() const { return scale_; }
     bool isIdentity() const { return identity_; }
     glm::vec2 apply(glm::vec2 uv) const {
         return identity_ ? uv
-                         : glm::vec2(column0_.x * uv.x + column1_.x * uv.y + offset.x,
-                                     column0_.y * uv.x + column1_.y * uv.y + offset.y);
+                         : glm::vec2(column0_.x * uv.x + column1_.x * uv.y + offset_.x,
+                                     column0_.y * uv.x + column1_.y * uv.y + offset_.y);
     }
 
 private:
+    glm::vec2 offset_{0.0f};
+    float rotation_ = 0.0f;
+    glm::vec2 scale_{1.0f};
     glm::vec2 column0_{1.0f, 0.0f}, column1_{0.0f, 1.0f};
     bool identity_ = true;
 };

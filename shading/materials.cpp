@@ -11,11 +11,11 @@
 
 namespace oitref {
 
-UvTransform::UvTransform(glm::vec2 o, float r, glm::vec2 s) : offset(o), rotation(r), scale(s) {
+UvTransform::UvTransform(glm::vec2 o, float r, glm::vec2 s) : offset_(o), rotation_(r), scale_(s) {
     const double cosine = std::cos(double(r)), sine = std::sin(double(r));
     column0_ = {float(cosine * s.x), float(-sine * s.x)};
     column1_ = {float(sine * s.y), float(cosine * s.y)};
-    identity_ = offset == glm::vec2(0.0f) && rotation == 0.0f && scale == glm::vec2(1.0f);
+    identity_ = o == glm::vec2(0.0f) && r == 0.0f && s == glm::vec2(1.0f);
 }
 
 namespace {

@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <optional>
 #include <random>
@@ -682,6 +683,30 @@ const BadInput kTextures[] = {
                  {"KHR_texture_transform", {{"offset", {1e39, 0}}}}};
          }),
          "baseColorTexture.extensions.KHR_texture_transform.offset", "reference"),
+    gltf("GltfTextureCoordinateSetMissing", editedTexturedQuad([](auto& g) {
+             g["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = 1;
+         }),
+         "meshes[0].primitives[0]: its material's base-colour texture reads TEXCOORD_1, which "
+         "the primitive does not have",
+         "reference"),
+    gltf("GltfTexcoordNotFinite", editedTexturedQuad([](auto& g) {
+             float uvs[8] = {0, 0, 1, 0, 1, 1, 0, 1};
+             uvs[5] = std::numeric_limits<float>::quiet_NaN();
+             g["buffers"][1]["uri"] =
+                 "data:application/octet-stream;base64," +
+                 test::base64(std::string(reinterpret_cast<const char*>(uvs), sizeof uvs));
+         }),
+         "attributes.TEXCOORD_0[2] is not finite", "reference"),
+    withPrefix(
+        scene(
+            "TexturesTogetherBeyondTheMemoryBudget",
+            R"({"materials": {)"
+            R"("m": {"model": "unlit", "base_color_texture": {"generate": "smoke", "size": 2048}},)"
+            R"("n": {"model": "unlit", "base_color_texture": {"generate": "leaf", "size": 2048}}}, )" +
+                kQuad + "}",
+            "the scene's textures up to this one hold 42 MiB, more than half the memory "
+            "budget (64 MiB"),
+        "OITREF_MEMORY_MB=64 "),
     gltf("GltfTexcoordOfTheWrongType", editedTexturedQuad([](auto& g) {
              g["accessors"][2]["componentType"] = 5121;  // bytes, not normalized
              g["accessors"][2]["type"] = "VEC2";

@@ -263,10 +263,10 @@ glm::dvec4 oracleTexel(const FanTriangle& t, const TextureSlot& slot, int x, int
     // `rotation` counter-clockwise in UV space, whose v axis points down (KhronosGroup/glTF
     // issue #1563: what a clockwise rotation is in a v-up space).
     const UvTransform& m = slot.transform;
-    const double c = std::cos(double(m.rotation)), sn = std::sin(double(m.rotation));
+    const double c = std::cos(double(m.rotation())), sn = std::sin(double(m.rotation()));
     const auto uvAtTransformed = [&](std::int64_t px, std::int64_t py) {
-        const glm::dvec2 uv = uvAt(t, px, py) * glm::dvec2(m.scale);
-        return glm::dvec2(m.offset) + glm::dvec2(c * uv.x + sn * uv.y, -sn * uv.x + c * uv.y);
+        const glm::dvec2 uv = uvAt(t, px, py) * glm::dvec2(m.scale());
+        return glm::dvec2(m.offset()) + glm::dvec2(c * uv.x + sn * uv.y, -sn * uv.x + c * uv.y);
     };
     const std::int64_t qx = x & ~1, qy = y & ~1;
     const glm::dvec2 tl = uvAtTransformed(qx, qy), tr = uvAtTransformed(qx + 1, qy),

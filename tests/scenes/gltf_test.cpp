@@ -193,8 +193,8 @@ TEST_F(GltfTest, TexturedFramesExportAndReadBackBitForBit) {
             EXPECT_EQ(is.sampler.magFilter, was.sampler.magFilter);
             EXPECT_EQ(is.sampler.wrapU, was.sampler.wrapU);
             EXPECT_EQ(is.sampler.maxLod, was.sampler.maxLod);
-            EXPECT_EQ(is.transform.rotation, was.transform.rotation);
-            EXPECT_EQ(is.transform.scale, was.transform.scale);
+            EXPECT_EQ(is.transform.rotation(), was.transform.rotation());
+            EXPECT_EQ(is.transform.scale(), was.transform.scale());
         }
         // A description whose textures are damaged is refused naming the key.
         for (std::size_t i = 0; i < doc.frame["materials"].size(); ++i) {
@@ -241,7 +241,7 @@ TEST_F(GltfTest, TexturedFramesExportAndReadBackBitForBit) {
             EXPECT_EQ(is.sampler.minFilter, was.sampler.minFilter);
             EXPECT_EQ(is.sampler.mipmapMode, was.sampler.mipmapMode);
             EXPECT_EQ(is.sampler.wrapV, was.sampler.wrapV);
-            EXPECT_EQ(is.transform.offset, was.transform.offset);
+            EXPECT_EQ(is.transform.offset(), was.transform.offset());
         }
     }
 }

@@ -175,9 +175,9 @@ TEST(TextureFile, TransformsRotateCounterClockwiseInUvSpace) {
         "objects": [{"material": "a", "mesh": {"generator": "quad"}}]})")
                                   .string());
     const UvTransform& t = base(s.materials.at(0)).baseColorTexture.transform;
-    EXPECT_EQ(t.offset, glm::vec2(0.5f, 0.25f));
-    EXPECT_EQ(t.rotation, 0.3f);
-    EXPECT_EQ(t.scale, glm::vec2(2.0f, 1.5f));
+    EXPECT_EQ(t.offset(), glm::vec2(0.5f, 0.25f));
+    EXPECT_EQ(t.rotation(), 0.3f);
+    EXPECT_EQ(t.scale(), glm::vec2(2.0f, 1.5f));
     for (const char* bad : {R"({"offset": [1e39, 0]})", R"({"rotation": "x"})", R"({"skew": 1})"})
         EXPECT_THROW(loadScene(dir.write("b.json", std::string(R"({
         "materials": {"a": {"model": "unlit", "base_color_texture": {"file": "t.png",
@@ -238,6 +238,37 @@ TEST(TextureFile, GltfImagesReadFromFilesDataUrisAndBufferViews) {
     EXPECT_NE(1.0f - (1.0f - 0.05f), 0.05f);  // what the accessor read avoids
 }
 
+// Normalized integer coordinates convert as glTF 2.0 "Accessors" says (c / 65535, c / 255):
+// Assimp's copy of them is not used.
+TEST(TextureFile, GltfNormalizedTexcoordsConvertAsTheSpecificationSays) {
+    const test::TempSceneDir dir;
+    std::ofstream(dir.path() / "q.bin", std::ios::binary) << test::quadBytes();
+    const std::uint16_t shorts[8] = {6553, 19660, 45874, 19660, 45874, 3276, 65535, 0};
+    const std::uint8_t bytes[8] = {25, 76, 178, 76, 178, 12, 255, 0};
+    for (const bool wide : {true, false}) {
+        nlohmann::ordered_json g = test::quadGltf("q.bin");
+        test::makeTextured(
+            g, {{"uri", std::string("data:image/png;base64,") + test::kOneTexelPngBase64}});
+        const std::string data = wide ? std::string(reinterpret_cast<const char*>(shorts), 16)
+                                      : std::string(reinterpret_cast<const char*>(bytes), 8);
+        g["buffers"][1] = {{"byteLength", data.size()},
+                           {"uri", "data:application/octet-stream;base64," + test::base64(data)}};
+        g["bufferViews"][2]["byteLength"] = data.size();
+        g["accessors"][2]["componentType"] = wide ? 5123 : 5121;
+        g["accessors"][2]["normalized"] = true;
+        std::ofstream(dir.path() / "n.gltf") << g.dump();
+        const Scene s = loadScene((dir.path() / "n.gltf").string());
+        EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
+        const Mesh& m = s.meshes.at(s.objects.at(0).mesh);
+        ASSERT_EQ(m.uvs.size(), 4u);
+        for (std::size_t v = 0; v < 4; ++v)
+            for (int c = 0; c < 2; ++c)
+                EXPECT_EQ(m.uvs[v][c], wide ? float(shorts[2 * v + c]) / 65535.0f
+                                            : float(bytes[2 * v + c]) / 255.0f)
+                    << (wide ? "UNSIGNED_SHORT" : "UNSIGNED_BYTE") << " vertex " << v;
+    }
+}
+
 // Assimp numbers meshes and materials in the order its reader reaches them: every object of
 // TextureTransformTest still gets the material the document gives its node's mesh, with that
 // material's texture and transform.
@@ -259,12 +290,12 @@ TEST(TextureFile, GltfMaterialsFollowTheDocumentWhereverAssimpPutsThem) {
     for (const Material& m : s.materials) {
         const MaterialBase& b = base(m);
         if (b.name == "Rotation") {
-            EXPECT_EQ(b.baseColorTexture.transform.rotation, 0.39269908169872414f);
+            EXPECT_EQ(b.baseColorTexture.transform.rotation(), 0.39269908169872414f);
             EXPECT_EQ(b.baseColorTexture.source, "Arrow.png");
         }
         if (b.name == "All") {
-            EXPECT_EQ(b.baseColorTexture.transform.offset, glm::vec2(-0.2f, -0.1f));
-            EXPECT_EQ(b.baseColorTexture.transform.scale, glm::vec2(1.5f));
+            EXPECT_EQ(b.baseColorTexture.transform.offset(), glm::vec2(-0.2f, -0.1f));
+            EXPECT_EQ(b.baseColorTexture.transform.scale(), glm::vec2(1.5f));
         }
     }
 }
