@@ -287,8 +287,32 @@ TEST(TextureFile, GltfMaterialsFollowTheDocumentWhereverAssimpPutsThem) {
     ASSERT_EQ(s.objects.size(), materialOfNode.size());
     for (const SceneObject& o : s.objects)
         EXPECT_EQ(base(s.materials.at(o.material)).name, materialOfNode.at(o.name)) << o.name;
+    // The sample's markers say where the transformed arrow must point: a quad spans
+    // [-0.5, 0.5]^2 with uv (0, 0) at its top left, the untransformed arrow's tip is at the
+    // "Not Supported" marker, and a correct transform maps the "Correct" marker's uv onto that
+    // tip (and the "Error" marker's, the opposite rotation, elsewhere).
+    const auto uvOfMarker = [&](const std::string& node) {
+        for (const auto& n : g["nodes"])
+            if (n["name"] == node)
+                return glm::vec2(0.5f + n["translation"][0].get<float>(),
+                                 0.5f - n["translation"][1].get<float>());
+        ADD_FAILURE() << "no node " << node;
+        return glm::vec2(0.0f);
+    };
+    const glm::vec2 tip = uvOfMarker("Rotation - Not Supported");
     for (const Material& m : s.materials) {
         const MaterialBase& b = base(m);
+        if (b.name == "Rotation") {
+            const UvTransform& t = b.baseColorTexture.transform;
+            EXPECT_LT(glm::distance(t.apply(uvOfMarker("Rotation - Correct")), tip), 1e-3f);
+            EXPECT_GT(glm::distance(t.apply(uvOfMarker("Rotation - Error")), tip), 0.1f);
+        }
+        if (b.name == "Scale") {
+            EXPECT_LT(
+                glm::distance(b.baseColorTexture.transform.apply(uvOfMarker("Scale - Correct")),
+                              uvOfMarker("Scale - Not Supported")),
+                1e-3f);
+        }
         if (b.name == "Rotation") {
             EXPECT_EQ(b.baseColorTexture.transform.rotation(), 0.39269908169872414f);
             EXPECT_EQ(b.baseColorTexture.source, "Arrow.png");
