@@ -64,10 +64,10 @@ void makeTextured(nlohmann::ordered_json& quad, const nlohmann::ordered_json& im
     auto& primitive = quad["meshes"][0]["primitives"][0];
     primitive["attributes"]["TEXCOORD_0"] = quad["accessors"].size() - 1;
     primitive["material"] = 0;
-    quad["images"] = {image};
-    quad["textures"] = {{{"source", 0}}};
+    quad["images"] = nlohmann::ordered_json::array({image});
+    quad["textures"] = nlohmann::ordered_json::array({{{"source", 0}}});
     if (!sampler.is_null()) {
-        quad["samplers"] = {sampler};
+        quad["samplers"] = nlohmann::ordered_json::array({sampler});
         quad["textures"][0]["sampler"] = 0;
     }
     quad["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
