@@ -29,6 +29,7 @@ ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, double td) {
     r.world = a.world + t * (b.world - a.world);
     r.normal = a.normal + t * (b.normal - a.normal);
     r.uv = a.uv + t * (b.uv - a.uv);
+    r.uv1 = a.uv1 + t * (b.uv1 - a.uv1);
     r.viewDepth = a.viewDepth + t * (b.viewDepth - a.viewDepth);
     return r;
 }

@@ -21,6 +21,7 @@ struct Mesh {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;      // one per position; empty = flat face normals
     std::vector<glm::vec2> uvs;          // one per position, or empty
+    std::vector<glm::vec2> uvs1;         // a second set (glTF's TEXCOORD_1), the same way
     std::vector<std::uint32_t> indices;  // three per triangle, counter-clockwise = front
 
     std::size_t triangleCount() const { return indices.size() / 3; }

@@ -50,6 +50,8 @@ void validateFrameInput(const FrameInput& input) {
             fail(where + ": normal count differs from position count");
         if (!m.uvs.empty() && m.uvs.size() != m.positions.size())
             fail(where + ": uv count differs from position count");
+        if (!m.uvs1.empty() && m.uvs1.size() != m.positions.size())
+            fail(where + ": uvs1 count differs from position count");
         for (const std::uint32_t i : m.indices)
             if (i >= m.positions.size())
                 fail(where + ": vertex index " + std::to_string(i) + " out of range");

@@ -29,7 +29,8 @@ template <class M, class Sink> class ShadedBatch {
 public:
     ShadedBatch(std::uint32_t index, const M& material, const FrameGeometry& frame, Sink& sink,
                 FragmentInput& in, const DepthKey& key)
-        : index_(index), material_(material), frame_(frame), sink_(sink), in_(in), key_(key) {}
+        : index_(index), material_(material), frame_(frame), sink_(sink), in_(in), key_(key),
+          readsUv0_(readsUvSet(material, 0)), readsUv1_(readsUvSet(material, 1)) {}
 
     // Tests the fragments lo ... hi of a row at tile pixels rowLocal + k (window x0 + k, y).
     void add(int rowLocal, int x0, int y, int lo, int hi, const float* l1, const float* l2,
@@ -57,7 +58,12 @@ private:
         in_.pixel = {x_[j], y_[j]};
         in_.windowDepth = depth_[j];
         attributes_.input(j, in_);
-        if (readsDerivatives(material_)) in_.uvQuad = quadUv(frame_.triangles[index_], in_.pixel);
+        const SetupTriangle& t = frame_.triangles[index_];
+        if (readsUv0_) in_.uvQuad = quadUv(t, 0, in_.pixel);
+        if (readsUv1_) {
+            in_.uv1 = attributes_.uv1(t, j);
+            in_.uv1Quad = quadUv(t, 1, in_.pixel);
+        }
     }
 
     std::uint32_t index_;
@@ -66,6 +72,7 @@ private:
     Sink& sink_;
     FragmentInput& in_;
     DepthKey key_;
+    bool readsUv0_, readsUv1_;  // the texture coordinate sets the material's textures read
     int n_ = 0;
     int local_[limits::kTileSize], x_[limits::kTileSize], y_[limits::kTileSize];
     float depth_[limits::kTileSize], l1_[limits::kTileSize], l2_[limits::kTileSize];

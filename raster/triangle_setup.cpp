@@ -83,6 +83,7 @@ SetupOutcome setupTriangle(const ClipVertex& v0, const ClipVertex& v1, const Cli
         out.world[k] = v[i]->world;
         out.normal[k] = v[i]->normal;
         out.uv[k] = v[i]->uv;
+        out.uv1[k] = v[i]->uv1;
         out.viewDepth[k] = v[i]->viewDepth;
     }
     for (int k = 0; k < 3; ++k) {

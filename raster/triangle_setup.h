@@ -47,7 +47,7 @@ struct SetupTriangle {
     std::array<float, 3> windowDepth{};
     std::array<float, 3> invW{};
     std::array<glm::vec3, 3> world{}, normal{};
-    std::array<glm::vec2, 3> uv{};
+    std::array<glm::vec2, 3> uv{}, uv1{};  // the two texture coordinate sets
     std::array<float, 3> viewDepth{};
     std::uint32_t drawIndex = 0, primitiveIndex = 0, materialIndex = 0, objectId = 0;
 };
@@ -89,29 +89,43 @@ inline void interpolateAttributes(const SetupTriangle& t, float l1, float l2, Fr
     in.worldPosition = m0 * t.world[0] + m1 * t.world[1] + m2 * t.world[2];
     in.normal = m0 * t.normal[0] + m1 * t.normal[1] + m2 * t.normal[2];
     in.uv = m0 * t.uv[0] + m1 * t.uv[1] + m2 * t.uv[2];
+    in.uv1 = m0 * t.uv1[0] + m1 * t.uv1[1] + m2 * t.uv1[2];
     in.viewDepth = m0 * t.viewDepth[0] + m1 * t.viewDepth[1] + m2 * t.viewDepth[2];
 }
 
-// The texture coordinates of `t` at the centre of pixel (x, y), covered or not: what a helper
-// invocation of a 2x2 quad interpolates, the triangle's planes extrapolated. The operations of
-// the row loop (RowPlane: the exact edge value rounded once to float, times 1 / area) and of
-// interpolateAttributes, so that a covered pixel's value has the bits of its fragment's uv.
-inline glm::vec2 uvAtPixel(const SetupTriangle& t, int x, int y) {
+// Texture coordinate set `set` (0 or 1) of `t`'s vertices.
+inline const std::array<glm::vec2, 3>& uvSet(const SetupTriangle& t, int set) {
+    return set == 0 ? t.uv : t.uv1;
+}
+
+// Texture coordinate set `set` of `t` at the centre of pixel (x, y), covered or not: what a
+// helper invocation of a 2x2 quad interpolates, the triangle's planes extrapolated. The
+// operations of the row loop (RowPlane: the exact edge value rounded once to float, times 1 /
+// area) and of interpolateAttributes, so that a covered pixel's value has the bits of its
+// fragment's uv (uv1).
+inline glm::vec2 uvAtPixel(const SetupTriangle& t, int set, int x, int y) {
     const std::int64_t px = std::int64_t{x} * limits::kSubPixelScale + limits::kHalfPixel;
     const std::int64_t py = std::int64_t{y} * limits::kSubPixelScale + limits::kHalfPixel;
     const float invArea = 1.0f / static_cast<float>(t.area2);
     const float l1 = static_cast<float>(t.edge[1].at(px, py)) * invArea;
     const float l2 = static_cast<float>(t.edge[2].at(px, py)) * invArea;
     const glm::vec3 m = perspectiveWeights(t, l1, l2);
-    return m[0] * t.uv[0] + m[1] * t.uv[1] + m[2] * t.uv[2];
+    const std::array<glm::vec2, 3>& uv = uvSet(t, set);
+    return m[0] * uv[0] + m[1] * uv[1] + m[2] * uv[2];
 }
 
-// uv at the four pixel centres of the quad of `pixel` (shading/quad.h): what the rasterizer and
-// the reference both give a material that takes derivatives.
-inline QuadValues<glm::vec2> quadUv(const SetupTriangle& t, glm::ivec2 pixel) {
+// Set `set` at the four pixel centres of the quad of `pixel` (shading/quad.h): what the
+// rasterizer and the reference both give a material that takes derivatives.
+inline QuadValues<glm::vec2> quadUv(const SetupTriangle& t, int set, glm::ivec2 pixel) {
     const int x = pixel.x & ~1, y = pixel.y & ~1;
-    return {{uvAtPixel(t, x, y), uvAtPixel(t, x + 1, y), uvAtPixel(t, x, y + 1),
-             uvAtPixel(t, x + 1, y + 1)}};
+    return {{uvAtPixel(t, set, x, y), uvAtPixel(t, set, x + 1, y), uvAtPixel(t, set, x, y + 1),
+             uvAtPixel(t, set, x + 1, y + 1)}};
+}
+
+// The quads of the sets `material`'s textures read, into `in` (readsUvSet).
+template <class M> void fillQuads(const M& material, const SetupTriangle& t, FragmentInput& in) {
+    if (readsUvSet(material, 0)) in.uvQuad = quadUv(t, 0, in.pixel);
+    if (readsUvSet(material, 1)) in.uv1Quad = quadUv(t, 1, in.pixel);
 }
 
 // The attributes of fragments j < n of a row at screen-space barycentrics l1[j], l2[j], one
@@ -150,6 +164,11 @@ struct AttributeRow {
         in.normal = {value[3][j], value[4][j], value[5][j]};
         in.uv = {value[6][j], value[7][j]};
         in.viewDepth = value[8][j];
+    }
+    // Fragment j's second texture coordinate set, with interpolateAttributes' bits: only a
+    // material that reads it pays for it.
+    glm::vec2 uv1(const SetupTriangle& t, int j) const {
+        return m0[j] * t.uv1[0] + m1[j] * t.uv1[1] + m2[j] * t.uv1[2];
     }
 };
 

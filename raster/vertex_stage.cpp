@@ -19,7 +19,7 @@ void shadeVertices(const Draw& draw, const View& view, std::size_t first,
     // Normals transform by the inverse transpose so that non-uniform scale keeps them normal.
     const glm::mat3 normalFromObject = glm::inverseTranspose(glm::mat3(draw.worldFromObject));
     const bool hasNormals = !mesh.normals.empty();
-    const bool hasUvs = !mesh.uvs.empty();
+    const bool hasUvs = !mesh.uvs.empty(), hasUvs1 = !mesh.uvs1.empty();
     for (std::size_t k = 0; k < out.size(); ++k) {
         const std::size_t i = first + k;
         const glm::vec4 p(mesh.positions[i], 1.0f);
@@ -29,6 +29,7 @@ void shadeVertices(const Draw& draw, const View& view, std::size_t first,
         v.viewDepth = -(viewFromObject * p).z;
         v.normal = hasNormals ? normalFromObject * mesh.normals[i] : glm::vec3(0.0f);
         v.uv = hasUvs ? mesh.uvs[i] : glm::vec2(0.0f);
+        v.uv1 = hasUvs1 ? mesh.uvs1[i] : glm::vec2(0.0f);
     }
 }
 

@@ -20,7 +20,7 @@ struct ClipVertex {
     glm::dvec4 clip{0.0};  // (clip_from_view (view_from_world world_from_object)) p, in double
     glm::vec3 world{0.0f};
     glm::vec3 normal{0.0f};  // world space, not normalised (interpolation follows it)
-    glm::vec2 uv{0.0f};
+    glm::vec2 uv{0.0f}, uv1{0.0f};
     float viewDepth = 0.0f;  // -z_view
 };
 

@@ -159,7 +159,7 @@ struct PixelTracer {
         const ShadedFragment f = std::visit(
             [&](const auto& m) {
                 if (readsAttributes(m)) interpolateAttributes(t, l1, l2, in);
-                if (readsDerivatives(m)) in.uvQuad = quadUv(t, in.pixel);
+                fillQuads(m, t, in);
                 return oitref::shade(m, in, *input.lights, eye);
             },
             input.materials[t.materialIndex]);

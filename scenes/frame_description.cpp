@@ -3,6 +3,7 @@
 #include "frame_description.h"
 
 #include "material_reader.h"
+#include "texture_file.h"
 
 #include "raster/limits.h"
 #include "raster/projection.h"
@@ -96,14 +97,16 @@ Json describeMaterial(const Material& material, const TextureFileNames& textures
               {"alpha_mode", std::string(alphaModeName(b.alphaMode))},
               {"alpha_cutoff", double(b.alphaCutoff)},
               {"alpha", describeAlpha(b.alpha)}};
-    if (const TextureSlot& t = b.baseColorTexture) {
+    forEachTexture(material, [&](TextureRole role, const TextureSlot& t) {
         const auto names = textures.find(t.texture.get());
         if (names != textures.end())
-            j["base_color_texture"] = {{"levels", names->second},
-                                       {"encoding", "srgb"},
-                                       {"sampler", samplerJson(t.sampler)},
-                                       {"transform", transformJson(t.transform)}};
-    }
+            j[std::string(textureKey(role))] = {
+                {"levels", names->second},
+                {"encoding", std::string(encodingName(roleEncoding(role)))},
+                {"tex_coord", t.texCoord},
+                {"sampler", samplerJson(t.sampler)},
+                {"transform", transformJson(t.transform)}};
+    });
     std::visit(
         [&]<class M>(const M& m) {
             j["color"] = vectorJson(m.color);
@@ -121,13 +124,19 @@ Json describeMaterial(const Material& material, const TextureFileNames& textures
     return j;
 }
 
-// A described texture: its level files (level 0 read, the chain built again and held to the
-// count described), sRGB, the sampler and the transform.
-TextureSlot readTexture(JsonReader r, const DescribedTextureReader& read) {
+// A described texture in `role`: its level files (level 0 read, the chain built again and held
+// to the count described), the role's encoding, the coordinate set, the sampler and the
+// transform.
+TextureSlot readTexture(JsonReader r, TextureRole role, const DescribedTextureReader& read) {
     TextureSlot slot;
+    const TextureEncoding encoding = roleEncoding(role);
+    if (r.at("encoding").string() != encodingName(encoding))
+        r.at("encoding")
+            .fail("expected \"" + std::string(encodingName(encoding)) + "\" (glTF's " +
+                  std::string(textureKey(role)) + ")");
     JsonReader levels = r.at("levels");
     if (levels.size() == 0) levels.fail("expected the file of level 0 at least");
-    slot.texture = read(levels.element(0), levels.size() > 1);
+    slot.texture = read(levels.element(0), levels.size() > 1, encoding);
     slot.source = levels.element(0).string();
     const Texture& t = *slot.texture;
     if (levels.size() != std::size_t(t.levels()))
@@ -135,8 +144,9 @@ TextureSlot readTexture(JsonReader r, const DescribedTextureReader& read) {
                     " has " + std::to_string(fullMipLevels(t.width(0), t.height(0))) +
                     " (or give level 0 alone)");
     for (std::size_t l = 1; l < levels.size(); ++l) levels.element(l).string();
-    if (r.at("encoding").string() != "srgb")
-        r.at("encoding").fail("expected \"srgb\" (glTF's base colour)");
+    slot.texCoord = r.integer("tex_coord", 0, 0, kUvSets - 1);
+    if (role == TextureRole::MetallicRoughness && !fitsMetallicRoughness(t))
+        levels.element(0).fail("a metallic-roughness texture's channels must lie in [0, 1]");
     slot.sampler = readSampler(r.at("sampler"));
     slot.transform = readTransform(r.at("transform"));
     r.finish();
@@ -159,8 +169,10 @@ Material readMaterial(JsonReader r, const DescribedTextureReader& textures) {
         if (!knownMode) mode->fail("unknown alpha mode \"" + name + "\"");
     }
     common.alphaCutoff = r.at("alpha_cutoff").number();
-    if (std::optional<JsonReader> t = r.find("base_color_texture"))
-        common.baseColorTexture = readTexture(*t, textures);
+    if (std::optional<JsonReader> t = r.find(textureKey(TextureRole::BaseColor)))
+        common.baseColorTexture = readTexture(*t, TextureRole::BaseColor, textures);
+    if (std::optional<JsonReader> t = r.find(textureKey(TextureRole::Emissive)))
+        common.emissiveTexture = readTexture(*t, TextureRole::Emissive, textures);
     common.alpha = readAlpha(r.at("alpha"));
     const std::string model = r.at("model").string();
     const glm::vec3 color = r.at("color").vec<3>(), emissive = r.at("emissive").vec<3>();
@@ -184,6 +196,8 @@ Material readMaterial(JsonReader r, const DescribedTextureReader& textures) {
         PbrMaterial m = make(PbrMaterial{});
         m.roughness = r.at("roughness").number();
         m.metallic = r.at("metallic").number();
+        if (std::optional<JsonReader> t = r.find(textureKey(TextureRole::MetallicRoughness)))
+            m.metallicRoughnessTexture = readTexture(*t, TextureRole::MetallicRoughness, textures);
         out = m;
     } else {
         r.at("model").fail("unknown material model \"" + model + "\"");

@@ -7,6 +7,7 @@
 
 #include "json_reader.h"
 #include "scene.h"
+#include "texture_file.h"
 
 #include <functional>
 #include <map>
@@ -31,16 +32,17 @@ Json matrixJson(const glm::mat4& m);
 using TextureFileNames = std::map<const Texture*, std::vector<std::string>>;
 
 // The description of frame `frame` of `scene`. `meshOfDraw[i]` is the index the exported glTF
-// gives draw i's mesh (equal meshes share one); a material whose texture has names in
-// `textures` describes it (`base_color_texture`: `levels`, `encoding`, `sampler`, `transform`),
+// gives draw i's mesh (equal meshes share one); a material whose textures have names in
+// `textures` describes them (`base_color_texture`, `emissive_texture`,
+// `metallic_roughness_texture`: `levels`, `encoding`, `tex_coord`, `sampler`, `transform`),
 // one without (a material no draw uses) its factors alone.
 Json describeFrame(const Scene& scene, int frame, const std::vector<std::size_t>& meshOfDraw,
                    const TextureFileNames& textures);
 
-// Reads a described texture's level 0 (`image`, a file name as the description gives it):
-// with `mipmaps`, its full chain built again. Throws SceneError.
-using DescribedTextureReader =
-    std::function<std::shared_ptr<const Texture>(const JsonReader& image, bool mipmaps)>;
+// Reads a described texture's level 0 (`image`, a file name as the description gives it) in
+// `encoding`: with `mipmaps`, its full chain built again. Throws SceneError.
+using DescribedTextureReader = std::function<std::shared_ptr<const Texture>(
+    const JsonReader& image, bool mipmaps, TextureEncoding encoding)>;
 
 // Applies a description read back (an exported glTF's extras.oitref) to `scene`, whose meshes
 // and objects are those of the glTF in draw order: the camera becomes the exact matrices, the

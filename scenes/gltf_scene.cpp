@@ -24,10 +24,12 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <optional>
 #include <set>
+#include <tuple>
 
 namespace oitref {
 
@@ -239,11 +241,47 @@ void readLights(const Json& g, const std::vector<std::pair<std::size_t, glm::dma
     }
 }
 
+// The textures of the document's material `json` (at `key`) in each role, into `common` and,
+// for the metallic-roughness one, `metallicRoughness`; a texture whose image an extension
+// provides, or that reads a set past TEXCOORD_1, is left out and named in `ignored`.
+void gltfTextures(const Json& json, const std::string& key, GltfTextures& textures,
+                  std::set<std::string>& ignored, MaterialBase& common,
+                  TextureSlot& metallicRoughness) {
+    if (!json.is_object()) return;
+    const Json none = Json::object();
+    const Json& pbr = json.value("pbrMetallicRoughness", none);
+    const std::tuple<TextureRole, const Json&, const char*, TextureSlot&> roles[] = {
+        {TextureRole::BaseColor, pbr, ".pbrMetallicRoughness.baseColorTexture",
+         common.baseColorTexture},
+        {TextureRole::Emissive, json, ".emissiveTexture", common.emissiveTexture},
+        {TextureRole::MetallicRoughness, pbr, ".pbrMetallicRoughness.metallicRoughnessTexture",
+         metallicRoughness}};
+    for (const auto& [role, parent, path, slot] : roles) {
+        const std::string name = std::string(path).substr(std::string(path).rfind('.') + 1);
+        if (!parent.contains(name)) continue;
+        const std::optional<GltfTextures::Bound> b =
+            textures.read(parent[name], roleEncoding(role), key + path);
+        if (!b) {
+            ignored.insert("textures whose image an extension provides");
+        } else if (b->texCoord >= std::size_t(kUvSets)) {
+            ignored.insert("textures reading TEXCOORD_2 or above");
+        } else {
+            if (role == TextureRole::MetallicRoughness && !fitsMetallicRoughness(*b->slot.texture))
+                throw SceneError(key + path + ": " + b->slot.source +
+                                 ": a metallic-roughness texture's channels must lie in [0, 1]");
+            slot = b->slot;
+            slot.texCoord = int(b->texCoord);
+        }
+    }
+    for (const auto& [texture, what] : {std::pair{"normalTexture", "normal textures"},
+                                        {"occlusionTexture", "occlusion textures"}})
+        if (json.contains(texture)) ignored.insert(what);
+}
+
 // Assimp's material `m`, with the textures of the document's material `index` (its JSON
-// `json`; none for Assimp's default material), and the texture coordinate set they read.
+// `json`; none for Assimp's default material).
 Material gltfMaterial(const aiMaterial& m, unsigned assimpIndex, std::optional<std::size_t> index,
-                      const Json& json, GltfTextures& textures, std::set<std::string>& ignored,
-                      std::size_t& texCoord) {
+                      const Json& json, GltfTextures& textures, std::set<std::string>& ignored) {
     aiColor4D base(1.0f, 1.0f, 1.0f, 1.0f);
     if (m.Get(AI_MATKEY_BASE_COLOR, base) != AI_SUCCESS) m.Get(AI_MATKEY_COLOR_DIFFUSE, base);
     aiColor3D emissive(0.0f, 0.0f, 0.0f);
@@ -259,27 +297,9 @@ Material gltfMaterial(const aiMaterial& m, unsigned assimpIndex, std::optional<s
     const std::string mode =
         m.Get(AI_MATKEY_GLTF_ALPHAMODE, modeName) == AI_SUCCESS ? modeName.C_Str() : "OPAQUE";
     MaterialBase common;
-    texCoord = 0;
-    const std::string key = "materials[" + std::to_string(index.value_or(0)) + "]";
-    const Json none = Json::object();
-    const Json& pbr = json.is_object() ? json.value("pbrMetallicRoughness", none) : none;
-    if (pbr.contains("baseColorTexture")) {
-        const std::optional<GltfTextures::Bound> b =
-            textures.read(pbr["baseColorTexture"], TextureEncoding::Srgb,
-                          key + ".pbrMetallicRoughness.baseColorTexture");
-        if (b) {
-            common.baseColorTexture = b->slot;
-            texCoord = b->texCoord;
-        } else {
-            ignored.insert("textures whose image an extension provides");
-        }
-    }
-    if (pbr.contains("metallicRoughnessTexture")) ignored.insert("metallic-roughness textures");
-    if (json.is_object())
-        for (const auto& [texture, what] : {std::pair{"emissiveTexture", "emissive textures"},
-                                            {"normalTexture", "normal textures"},
-                                            {"occlusionTexture", "occlusion textures"}})
-            if (json.contains(texture)) ignored.insert(what);
+    TextureSlot metallicRoughness;
+    gltfTextures(json, "materials[" + std::to_string(index.value_or(0)) + "]", textures, ignored,
+                 common, metallicRoughness);
     aiString materialName;
     common.name = m.Get(AI_MATKEY_NAME, materialName) == AI_SUCCESS && materialName.length > 0
                       ? materialName.C_Str()
@@ -311,10 +331,12 @@ Material gltfMaterial(const aiMaterial& m, unsigned assimpIndex, std::optional<s
     p.emissive = glow;
     p.metallic = std::clamp(metallic, 0.0f, 1.0f);
     p.roughness = std::clamp(roughness, 0.0f, 1.0f);
+    p.metallicRoughnessTexture = metallicRoughness;
     return p;
 }
 
-Mesh toMesh(const aiMesh& m, std::vector<glm::vec2> uvs, std::set<std::string>& ignored) {
+Mesh toMesh(const aiMesh& m, std::array<std::vector<glm::vec2>, kUvSets> uvs,
+            std::set<std::string>& ignored) {
     Mesh mesh;
     mesh.positions.reserve(m.mNumVertices);
     for (unsigned v = 0; v < m.mNumVertices; ++v) {
@@ -323,7 +345,8 @@ Mesh toMesh(const aiMesh& m, std::vector<glm::vec2> uvs, std::set<std::string>& 
         if (m.mNormals)
             mesh.normals.emplace_back(m.mNormals[v].x, m.mNormals[v].y, m.mNormals[v].z);
     }
-    mesh.uvs = std::move(uvs);
+    mesh.uvs = std::move(uvs[0]);
+    mesh.uvs1 = std::move(uvs[1]);
     for (unsigned f = 0; f < m.mNumFaces; ++f) {
         // Triangulated faces have three indices; a degenerate one from a short strip or fan
         // (refused before Assimp, by gltf_file.h) would have fewer.
@@ -391,20 +414,14 @@ Scene loadGltf(const fs::path& file, GltfFile d, std::size_t cameraIndex, bool c
     }
     GltfTextures textures(data, g);
     const Json materials = g.value("materials", Json::array());
-    std::vector<std::size_t> texCoordOf;
     for (unsigned i = 0; i < ai.mNumMaterials; ++i) {
         const std::optional<std::size_t> document =
             match ? match->materials[i] : std::optional<std::size_t>();
-        std::size_t set = 0;
         scene.materials.push_back(gltfMaterial(*ai.mMaterials[i], i, document,
                                                document ? materials.at(*document) : Json(),
-                                               textures, ignored, set));
-        texCoordOf.push_back(set);
+                                               textures, ignored));
     }
-    if (scene.materials.empty()) {
-        scene.materials.push_back(PbrMaterial{});
-        texCoordOf.push_back(0);
-    }
+    if (scene.materials.empty()) scene.materials.push_back(PbrMaterial{});
     std::map<unsigned, std::size_t> meshOf;
     const auto visit = [&](auto& self, const aiNode& node, const glm::mat4& parent) -> void {
         const glm::mat4 world = parent * toGlm(node.mTransformation);
@@ -418,24 +435,26 @@ Scene loadGltf(const fs::path& file, GltfFile d, std::size_t cameraIndex, bool c
             if (!meshOf.count(index)) {
                 const std::uint32_t material = std::min<std::uint32_t>(
                     m.mMaterialIndex, std::uint32_t(scene.materials.size() - 1));
-                // Only a textured material reads them, from the document's accessor: Assimp
-                // 5.2 stores 1 - v, which loses v's low bits below 0.5, and a GPU samples at
-                // the file's own.
-                std::vector<glm::vec2> uvs;
-                if (base(scene.materials[material]).baseColorTexture) {
+                // Only the sets a textured material reads, from the document's accessors:
+                // Assimp 5.2 stores 1 - v, which loses v's low bits below 0.5, and a GPU
+                // samples at the file's own.
+                std::array<std::vector<glm::vec2>, kUvSets> uvs;
+                for (int k = 0; k < kUvSets; ++k) {
+                    const bool reads = std::visit([&](const auto& v) { return readsUvSet(v, k); },
+                                                  scene.materials[material]);
+                    if (!reads) continue;
                     const GltfMatch::Primitive& at = match->meshes[index];
                     const Json& attributes = g.at("meshes")
                                                  .at(at.mesh)
                                                  .at("primitives")
                                                  .at(at.primitive)
                                                  .at("attributes");
-                    const std::string set = "TEXCOORD_" + std::to_string(texCoordOf[material]);
+                    const std::string set = "TEXCOORD_" + std::to_string(k);
                     if (!attributes.contains(set))
-                        throw SceneError(name + ": " + at.key + ": its material's base-colour " +
-                                         "texture reads " + set +
-                                         ", which the primitive does not have");
-                    uvs = data.texcoords(attributes[set].get<std::size_t>(),
-                                         at.key + ".attributes." + set);
+                        throw SceneError(name + ": " + at.key + ": its material's textures read " +
+                                         set + ", which the primitive does not have");
+                    uvs[std::size_t(k)] = data.texcoords(attributes[set].get<std::size_t>(),
+                                                         at.key + ".attributes." + set);
                 }
                 scene.meshes.push_back(toMesh(m, std::move(uvs), ignored));
                 checkMesh(scene.meshes.back(), name + ": mesh " + std::to_string(index));
@@ -470,14 +489,16 @@ Scene loadGltf(const fs::path& file, GltfFile d, std::size_t cameraIndex, bool c
             throw SceneError(name + ": camera=N: an exported frame has its own camera");
         const Json& frame = g["extras"]["oitref"];
         // The described textures are files beside the document, under its folder's rule.
-        std::map<std::pair<std::string, bool>, std::shared_ptr<const Texture>> read;
-        const auto texture = [&](const JsonReader& image, bool mipmaps) {
+        std::map<std::tuple<std::string, bool, TextureEncoding>, std::shared_ptr<const Texture>>
+            read;
+        const auto texture = [&](const JsonReader& image, bool mipmaps, TextureEncoding encoding) {
             const std::string uri = image.string();
-            auto it = read.find({uri, mipmaps});
+            const auto key = std::tuple(uri, mipmaps, encoding);
+            auto it = read.find(key);
             if (it != read.end()) return it->second;
             try {
                 const fs::path path = resolveReference(file, uri, "image", name);
-                return read[{uri, mipmaps}] = readTextureFile(path, TextureEncoding::Srgb, mipmaps);
+                return read[key] = readTextureFile(path, encoding, mipmaps);
             } catch (const SceneError& e) {
                 image.fail(e.what());
             }

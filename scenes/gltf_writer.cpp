@@ -4,6 +4,7 @@
 #include "frame_description.h"
 #include "material_reader.h"
 #include "scene_error.h"
+#include "texture_file.h"
 
 #include "raster/projection.h"
 
@@ -89,20 +90,21 @@ Json gltfSampler(const Sampler& s) {
             {"wrapT", wrap(s.wrapV)}};
 }
 
-// The base-colour textures of the materials that objects draw with, each image once: texture T
-// is texture-T.png, its levels L >= 1 texture-T-levelL.png. glTF's baseColorTexture is sRGB:
-// a texture of another encoding is refused.
+// The textures of the materials that objects draw with, each image once: texture T is
+// texture-T.png, its levels L >= 1 texture-T-levelL.png. A texture must be 8-bit in the
+// encoding glTF gives its role (roleEncoding): another is refused.
 struct ExportedTextures {
     TextureFileNames names;
     std::vector<ExportedImage> images;
 
-    // The image index of `slot`'s texture, the files added on its first use.
-    std::size_t add(const TextureSlot& slot, const std::string& material) {
-        if (slot.texture->format() != TexelFormat::Srgb8)
-            throw SceneError("material '" + material + "': its base-colour texture (" +
-                             slot.source +
-                             ") is not 8-bit sRGB, and glTF's baseColorTexture is: it cannot "
-                             "be exported");
+    // The image index of `slot`'s texture in `role`, the files added on its first use.
+    std::size_t add(TextureRole role, const TextureSlot& slot, const std::string& material) {
+        const TextureEncoding encoding = roleEncoding(role);
+        if (slot.texture->format() != encodedFormat(encoding))
+            throw SceneError("material '" + material + "': its " + std::string(textureKey(role)) +
+                             " (" + slot.source + ") is not 8-bit " +
+                             (encoding == TextureEncoding::Srgb ? "sRGB" : "linear") +
+                             ", which glTF requires of it: it cannot be exported");
         const auto [it, added] = index.emplace(slot.texture.get(), index.size());
         if (added) {
             std::vector<std::string>& files = names[slot.texture.get()];
@@ -125,10 +127,11 @@ Json gltfMaterial(const Material& material, bool used, Json& g, ExportedTextures
                   bool& anyUnlit, bool& anyTransform) {
     const MaterialBase& b = base(material);
     Json m = {{"name", b.name}};
-    if (b.baseColorTexture && used) {
-        const std::size_t image = textures.add(b.baseColorTexture, b.name);
+    forEachTexture(material, [&](TextureRole role, const TextureSlot& slot) {
+        if (!used) return;
+        const std::size_t image = textures.add(role, slot, b.name);
         // A glTF texture per (image, sampler) pair, a sampler per distinct one.
-        const Json sampler = gltfSampler(b.baseColorTexture.sampler);
+        const Json sampler = gltfSampler(slot.sampler);
         Json& samplers = g["samplers"];
         const auto s = std::find(samplers.begin(), samplers.end(), sampler);
         const std::size_t si = std::size_t(s - samplers.begin());
@@ -139,12 +142,19 @@ Json gltfMaterial(const Material& material, bool used, Json& g, ExportedTextures
         const std::size_t ti = std::size_t(t - list.begin());
         if (t == list.end()) list.push_back(texture);
         Json info = {{"index", ti}};
-        if (const UvTransform& t = b.baseColorTexture.transform; !t.isIdentity()) {
+        if (slot.texCoord != 0) info["texCoord"] = slot.texCoord;
+        if (const UvTransform& t = slot.transform; !t.isIdentity()) {
             info["extensions"] = {{"KHR_texture_transform", transformJson(t)}};
             anyTransform = true;
         }
-        m["pbrMetallicRoughness"]["baseColorTexture"] = info;
-    }
+        switch (role) {
+        case TextureRole::BaseColor: m["pbrMetallicRoughness"]["baseColorTexture"] = info; break;
+        case TextureRole::Emissive: m["emissiveTexture"] = info; break;
+        case TextureRole::MetallicRoughness:
+            m["pbrMetallicRoughness"]["metallicRoughnessTexture"] = info;
+            break;
+        }
+    });
     glm::vec3 color(1.0f), emissive(0.0f);
     float metallic = 0.0f, roughness = 1.0f;
     std::visit(
@@ -250,10 +260,16 @@ GltfDocument exportGltf(const Scene& scene, int frame, const std::string& binNam
     for (const SceneObject& o : scene.objects) {
         const Mesh& mesh = scene.meshes.at(o.mesh);
         // glTF requires the coordinates a texture reads; oitref samples such a mesh at (0, 0).
-        if (base(scene.materials.at(o.material)).baseColorTexture && mesh.uvs.empty())
-            throw SceneError("draw '" + o.name +
-                             "': a textured material on a mesh without texture coordinates "
-                             "cannot be exported (glTF requires its TEXCOORD_0)");
+        for (int k = 0; k < kUvSets; ++k) {
+            const bool reads = std::visit([&](const auto& v) { return readsUvSet(v, k); },
+                                          scene.materials.at(o.material));
+            if (reads && (k == 0 ? mesh.uvs : mesh.uvs1).empty())
+                throw SceneError("draw '" + o.name + "': its material's textures read set " +
+                                 std::to_string(k) +
+                                 ", which its mesh does not have: it cannot be exported (glTF "
+                                 "requires its TEXCOORD_" +
+                                 std::to_string(k) + ")");
+        }
         if (!attributesOf.count(o.mesh)) {
             Json attributes = {{"POSITION", build.accessor(mesh.positions, 3, kFloat, kArrayBuffer,
                                                            "VEC3", true)}};
@@ -261,9 +277,15 @@ GltfDocument exportGltf(const Scene& scene, int frame, const std::string& binNam
             if (!mesh.normals.empty())
                 attributes["NORMAL"] =
                     build.accessor(mesh.normals, 3, kFloat, kArrayBuffer, "VEC3", false);
-            if (!mesh.uvs.empty())
-                attributes["TEXCOORD_0"] =
-                    build.accessor(mesh.uvs, 2, kFloat, kArrayBuffer, "VEC2", false);
+            // glTF numbers the sets from 0 without gaps: a mesh with a second set alone gets
+            // the first as (0, 0), what oitref interpolates without one.
+            if (!mesh.uvs.empty() || !mesh.uvs1.empty())
+                attributes["TEXCOORD_0"] = build.accessor(
+                    mesh.uvs.empty() ? std::vector<glm::vec2>(mesh.uvs1.size()) : mesh.uvs, 2,
+                    kFloat, kArrayBuffer, "VEC2", false);
+            if (!mesh.uvs1.empty())
+                attributes["TEXCOORD_1"] =
+                    build.accessor(mesh.uvs1, 2, kFloat, kArrayBuffer, "VEC2", false);
             const int indices =
                 build.accessor(mesh.indices, 1, kUnsignedInt, kElementArrayBuffer, "SCALAR", false);
             attributesOf[o.mesh] = {{"attributes", attributes}, {"indices", indices}, {"mode", 4}};

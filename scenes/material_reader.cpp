@@ -52,11 +52,13 @@ std::shared_ptr<const Texture> textureFile(const JsonReader& file,
 }
 
 // A texture: a file name (a string, or {"file": ...}) or a generated pattern
-// ({"generate": "smoke", "size": 256, "seed": 1}), with its encoding, mip chain and sampler.
-TextureSlot readTexture(JsonReader r, TextureFiles& files) {
+// ({"generate": "smoke", "size": 256, "seed": 1}), with its encoding (`fallback` where the
+// file's is not given), mip chain and sampler.
+TextureSlot readTextureSlot(JsonReader& r, std::optional<TextureEncoding> fallback,
+                            TextureFiles& files) {
     TextureSlot slot;
     if (r.isString()) {
-        slot.texture = textureFile(r, std::nullopt, true, files);
+        slot.texture = textureFile(r, fallback, true, files);
         slot.source = r.string();
         return slot;
     }
@@ -66,10 +68,11 @@ TextureSlot readTexture(JsonReader r, TextureFiles& files) {
     if (bool(file) == bool(generate)) r.fail("give \"file\" or \"generate\", one of them");
     if (const std::optional<JsonReader> s = r.find("sampler")) slot.sampler = readSampler(*s);
     if (std::optional<JsonReader> t = r.find("transform")) slot.transform = readTransform(*t);
+    slot.texCoord = r.integer("tex_coord", 0, 0, kUvSets - 1);
     if (file) {
         const std::optional<JsonReader> e = r.find("encoding");
         const std::optional<TextureEncoding> encoding =
-            e ? std::optional(named(*e, kEncodings, encodingName)) : std::nullopt;
+            e ? std::optional(named(*e, kEncodings, encodingName)) : fallback;
         slot.texture = textureFile(*file, encoding, r.boolean("mipmaps", true), files);
         slot.source = file->string();
     } else {
@@ -99,6 +102,18 @@ TextureSlot readTexture(JsonReader r, TextureFiles& files) {
                       (pattern == TexturePattern::Checker ? " cells " + std::to_string(cells) : "");
     }
     r.finish();
+    return slot;
+}
+
+// A texture in `role`: by default sRGB for an 8-bit file in a colour role, linear for a
+// metallic-roughness texture, whose channels must lie in [0, 1].
+TextureSlot readTexture(JsonReader r, TextureRole role, TextureFiles& files) {
+    const std::optional<TextureEncoding> fallback = role == TextureRole::MetallicRoughness
+                                                        ? std::optional(TextureEncoding::Linear)
+                                                        : std::nullopt;
+    TextureSlot slot = readTextureSlot(r, fallback, files);
+    if (role == TextureRole::MetallicRoughness && !fitsMetallicRoughness(*slot.texture))
+        r.fail(slot.source + ": a metallic-roughness texture's channels must lie in [0, 1]");
     return slot;
 }
 
@@ -242,8 +257,10 @@ Material readMaterial(JsonReader& r, const std::string& name, glm::vec2 viewport
         common.alphaCutoff = cutoff->unitInterval();
     else if (common.alphaMode == AlphaMode::Mask)
         common.alphaCutoff = 0.5f;  // glTF's default
-    if (std::optional<JsonReader> t = r.find("base_color_texture"))
-        common.baseColorTexture = readTexture(*t, textures);
+    if (std::optional<JsonReader> t = r.find(textureKey(TextureRole::BaseColor)))
+        common.baseColorTexture = readTexture(*t, TextureRole::BaseColor, textures);
+    if (std::optional<JsonReader> t = r.find(textureKey(TextureRole::Emissive)))
+        common.emissiveTexture = readTexture(*t, TextureRole::Emissive, textures);
     const glm::vec3 color = r.color("color", glm::vec3(1.0f));
     const glm::vec3 emissive = r.color("emissive", glm::vec3(0.0f));
     Material out;
@@ -270,6 +287,8 @@ Material readMaterial(JsonReader& r, const std::string& name, glm::vec2 viewport
             m.roughness = rough->unitInterval();
         if (std::optional<JsonReader> metal = r.find("metallic"))
             m.metallic = metal->unitInterval();
+        if (std::optional<JsonReader> t = r.find(textureKey(TextureRole::MetallicRoughness)))
+            m.metallicRoughnessTexture = readTexture(*t, TextureRole::MetallicRoughness, textures);
         out = m;
     } else {
         r.at("model").fail("expected \"unlit\", \"lambert\", \"blinn-phong\" or \"pbr\", got \"" +

@@ -34,6 +34,7 @@ void checkMesh(const Mesh& mesh, std::string_view where) {
     checkAttribute(mesh.positions, mesh.positions.size(), "positions", where);
     checkAttribute(mesh.normals, mesh.positions.size(), "normals", where);
     checkAttribute(mesh.uvs, mesh.positions.size(), "uvs", where);
+    checkAttribute(mesh.uvs1, mesh.positions.size(), "uvs1", where);
     for (std::size_t i = 0; i < mesh.indices.size(); ++i)
         if (mesh.indices[i] >= mesh.positions.size())
             throw SceneError(at + ": index " + std::to_string(mesh.indices[i]) + " at indices[" +

@@ -19,7 +19,7 @@ namespace {
 struct Flattener {
     const aiScene& scene;
     Mesh out;
-    bool anyUvs = false;
+    bool anyUvs = false, anyUvs1 = false;
 
     void node(const aiNode& n, const glm::mat4& parentFromNode) {
         const glm::mat4 fileFromNode = parentFromNode * toGlm(n.mTransformation);
@@ -42,8 +42,11 @@ struct Flattener {
             const float len = glm::length(nf);
             out.normals.push_back(len > 0.0f ? nf / len : nf);
             const aiVector3D t = m.mTextureCoords[0] ? m.mTextureCoords[0][v] : aiVector3D();
+            const aiVector3D t1 = m.mTextureCoords[1] ? m.mTextureCoords[1][v] : aiVector3D();
             out.uvs.push_back({t.x, t.y});
+            out.uvs1.push_back({t1.x, t1.y});
             anyUvs = anyUvs || m.mTextureCoords[0] != nullptr;
+            anyUvs1 = anyUvs1 || m.mTextureCoords[1] != nullptr;
         }
         for (unsigned f = 0; f < m.mNumFaces; ++f) {
             const aiFace& face = m.mFaces[f];
@@ -75,6 +78,7 @@ Mesh importMesh(const std::filesystem::path& file, MeshFormats formats) {
     Flattener flat{read.scene(), {}};
     flat.node(*read.scene().mRootNode, glm::mat4(1.0f));
     if (!flat.anyUvs) flat.out.uvs.clear();
+    if (!flat.anyUvs1) flat.out.uvs1.clear();
     checkMesh(flat.out, read.name());
     return std::move(flat.out);
 }

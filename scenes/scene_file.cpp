@@ -261,6 +261,7 @@ private:
         vectors("positions", m.positions);
         vectors("normals", m.normals);
         vectors("uvs", m.uvs);
+        vectors("uvs1", m.uvs1);
         m.indices = r.at("indices").indices();
         return addMesh(scene_, std::move(m), where_ + ": " + r.path());
     }

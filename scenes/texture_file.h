@@ -3,6 +3,7 @@
 // (docs/scene-format.md "Textures").
 #pragma once
 
+#include "shading/material.h"
 #include "shading/texture.h"
 
 #include <cstdint>
@@ -21,6 +22,17 @@ enum class TextureEncoding { Srgb, Linear };
 // Its name in scene files: "srgb", "linear".
 inline std::string_view encodingName(TextureEncoding e) {
     return e == TextureEncoding::Srgb ? "srgb" : "linear";
+}
+
+// The encoding glTF 2.0 gives a material's texture ("Materials"): sRGB for the base colour and
+// the emissive colour, linear for metallic-roughness.
+inline TextureEncoding roleEncoding(TextureRole r) {
+    return r == TextureRole::MetallicRoughness ? TextureEncoding::Linear : TextureEncoding::Srgb;
+}
+
+// The texel format an 8-bit texture of that encoding has (TexelFormat Srgb8, Unorm8).
+inline TexelFormat encodedFormat(TextureEncoding e) {
+    return e == TextureEncoding::Srgb ? TexelFormat::Srgb8 : TexelFormat::Unorm8;
 }
 
 // The texture of `file`. An 8-bit image keeps its codes (TexelFormat Srgb8 or Unorm8, decoded

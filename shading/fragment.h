@@ -18,9 +18,10 @@ struct FragmentInput {
     glm::vec3 worldPosition{0.0f};
     glm::vec3 normal{0.0f, 0.0f, 1.0f};  // interpolated world-space normal, not normalised
     glm::vec2 uv{0.0f};
-    // uv at the centres of the fragment's 2x2 quad, uvQuad.lane[quadLane(pixel)] == uv: filled
-    // only for a material that takes derivatives (readsDerivatives), zero otherwise.
-    QuadValues<glm::vec2> uvQuad;
+    glm::vec2 uv1{0.0f};  // the second texture coordinate set (TEXCOORD_1)
+    // uv and uv1 at the centres of the fragment's 2x2 quad, uvQuad.lane[quadLane(pixel)] == uv:
+    // filled only for a material whose textures read that set (readsUvSet), zero otherwise.
+    QuadValues<glm::vec2> uvQuad, uv1Quad;
     bool frontFacing = true;
     std::uint32_t drawIndex = 0;       // position of the draw in submission order
     std::uint32_t primitiveIndex = 0;  // triangle index inside the draw's mesh

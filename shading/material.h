@@ -65,11 +65,13 @@ private:
 };
 
 // A texture a material reads (glTF's textureInfo with its sampler): the image, shared by the
-// materials that name it, the sampler, the coordinates' transform, and where it came from (a
-// file, or the generator of a built-in scene), for messages. Empty when the material has none.
+// materials that name it, the sampler, the texture coordinate set it reads (0: the mesh's uvs,
+// 1: its uvs1; glTF's texCoord), the coordinates' transform, and where it came from (a file, or
+// the generator of a built-in scene), for messages. Empty when the material has none.
 struct TextureSlot {
     std::shared_ptr<const Texture> texture;
     Sampler sampler;
+    int texCoord = 0;  // 0 or 1 (kUvSets)
     UvTransform transform;
     std::string source;
 
@@ -79,13 +81,14 @@ struct TextureSlot {
     // fragment shader that transforms its input first, as the extension's GLSL does).
     glm::vec4 sample(const FragmentInput& in) const {
         const int self = quadLane(in.pixel);
+        const glm::vec2 uv = texCoord == 0 ? in.uv : in.uv1;
+        const QuadValues<glm::vec2>& quad = texCoord == 0 ? in.uvQuad : in.uv1Quad;
         if (transform.isIdentity())
-            return oitref::sample(*texture, sampler, in.uv,
-                                  in.uvQuad.dFdx(self, kTextureDerivatives),
-                                  in.uvQuad.dFdy(self, kTextureDerivatives));
+            return oitref::sample(*texture, sampler, uv, quad.dFdx(self, kTextureDerivatives),
+                                  quad.dFdy(self, kTextureDerivatives));
         QuadValues<glm::vec2> st;
-        for (std::size_t k = 0; k < 4; ++k) st.lane[k] = transform.apply(in.uvQuad.lane[k]);
-        return oitref::sample(*texture, sampler, transform.apply(in.uv),
+        for (std::size_t k = 0; k < 4; ++k) st.lane[k] = transform.apply(quad.lane[k]);
+        return oitref::sample(*texture, sampler, transform.apply(uv),
                               st.dFdx(self, kTextureDerivatives),
                               st.dFdy(self, kTextureDerivatives));
     }
@@ -106,6 +109,8 @@ struct MaterialBase {
     float alphaCutoff = 0.0f;  // fragments with alpha below this are discarded
     // Multiplies the colour and the alpha (glTF's baseColorTexture times baseColorFactor).
     TextureSlot baseColorTexture;
+    // Multiplies the emissive colour (glTF's emissiveTexture times emissiveFactor).
+    TextureSlot emissiveTexture;
 };
 
 // Colour + alpha, no lighting: for tests and analytic scenes.
@@ -138,7 +143,16 @@ struct PbrMaterial : MaterialBase {
     glm::vec3 emissive{0.0f};
     float roughness = 0.5f;  // perceptual: the GGX alpha is roughness^2
     float metallic = 0.0f;
+    // glTF's metallicRoughnessTexture: roughness times its green channel, metallic times its
+    // blue, values in [0, 1] (the readers refuse a float texture beyond).
+    TextureSlot metallicRoughnessTexture;
 };
+
+// Whether `t` can be a metallic-roughness texture: no colour channel above 1 (an 8-bit texture
+// never has one; a float one may, and would take metallic past 1).
+inline bool fitsMetallicRoughness(const Texture& t) {
+    return t.largestColor() <= 1.0f;
+}
 
 using Material = std::variant<UnlitMaterial, LambertMaterial, BlinnPhongMaterial, PbrMaterial>;
 
@@ -160,6 +174,38 @@ inline const MaterialBase& base(const Material& m) {
     return std::visit([](const auto& v) -> const MaterialBase& { return v; }, m);
 }
 
+// The textures a material can read, as glTF 2.0's material names them ("Materials"; their
+// encodings: scenes/texture_file.h roleEncoding).
+enum class TextureRole { BaseColor, Emissive, MetallicRoughness };
+
+// Its key in scene files and frame.json: "base_color_texture", "emissive_texture",
+// "metallic_roughness_texture".
+inline std::string_view textureKey(TextureRole r) {
+    return r == TextureRole::BaseColor  ? "base_color_texture"
+           : r == TextureRole::Emissive ? "emissive_texture"
+                                        : "metallic_roughness_texture";
+}
+
+// Calls f(role, slot) for each texture `m` has, in TextureRole order.
+template <class M, class F> void forEachTexture(const M& m, F&& f) {
+    static_assert(std::is_base_of_v<MaterialBase, M>);
+    if (m.baseColorTexture) f(TextureRole::BaseColor, m.baseColorTexture);
+    if (m.emissiveTexture) f(TextureRole::Emissive, m.emissiveTexture);
+    if constexpr (std::is_same_v<M, PbrMaterial>)
+        if (m.metallicRoughnessTexture)
+            f(TextureRole::MetallicRoughness, m.metallicRoughnessTexture);
+}
+template <class F> void forEachTexture(const Material& m, F&& f) {
+    std::visit([&](const auto& v) { forEachTexture(v, f); }, m);
+}
+
+// Whether the material reads a texture.
+template <class M> bool textured(const M& m) {
+    bool any = false;
+    forEachTexture(m, [&](TextureRole, const TextureSlot&) { any = true; });
+    return any;
+}
+
 // Whether shading reads any fragment input (interpolated world position, normal, uv, view
 // depth, or the pixel). When it does not, the surface is the same at every fragment of a
 // triangle: the rasterizer evaluates it once per triangle and skips perspective-correct
@@ -169,14 +215,20 @@ inline const MaterialBase& base(const Material& m) {
 template <class M> bool readsAttributes(const M& m) {
     static_assert(std::is_base_of_v<MaterialBase, M>);
     if constexpr (M::kMayBeUniform)
-        return !m.alpha.isConstant() || bool(m.baseColorTexture);
+        return !m.alpha.isConstant() || textured(m);
     else
         return true;
 }
 
-// Whether shading takes derivatives: the fragment's FragmentInput::uvQuad must then be filled.
-inline bool readsDerivatives(const MaterialBase& m) {
-    return bool(m.baseColorTexture);
+// The texture coordinate sets a mesh can have (glTF's TEXCOORD_0 and TEXCOORD_1).
+inline constexpr int kUvSets = 2;
+
+// Whether a texture of `m` reads set `set`: the fragment's uv1 (set 1) and the quad of the set
+// (FragmentInput::uvQuad, uv1Quad) must then be filled.
+template <class M> bool readsUvSet(const M& m, int set) {
+    bool reads = false;
+    forEachTexture(m, [&](TextureRole, const TextureSlot& t) { reads |= t.texCoord == set; });
+    return reads;
 }
 
 // What a material's fragments can be, known before shading: strategies skip whole triangles in
@@ -228,16 +280,24 @@ template <class M>
         roughness = m.roughness;
         metallic = m.metallic;
     }
-    glm::vec3 color = m.color;
+    glm::vec3 color = m.color, emissive = m.emissive;
     float alpha = m.alpha.evaluate(in);
     if (m.baseColorTexture) {
         const glm::vec4 texel = m.baseColorTexture.sample(in);
         color *= glm::vec3(texel);
         alpha *= texel.a;
     }
-    return {color,      applyAlphaMode(m, alpha),
-            m.emissive, readsAttributes(m) ? shadingNormal(in) : glm::vec3(0.0f, 0.0f, 1.0f),
-            roughness,  metallic};
+    if (m.emissiveTexture) emissive *= glm::vec3(m.emissiveTexture.sample(in));
+    if constexpr (std::is_same_v<M, PbrMaterial>) {
+        if (m.metallicRoughnessTexture) {
+            const glm::vec4 texel = m.metallicRoughnessTexture.sample(in);
+            roughness *= texel.g;
+            metallic *= texel.b;
+        }
+    }
+    return {color,     applyAlphaMode(m, alpha),
+            emissive,  readsAttributes(m) ? shadingNormal(in) : glm::vec3(0.0f, 0.0f, 1.0f),
+            roughness, metallic};
 }
 
 // Whether the material discards the fragment whose surface is `s` (alpha below its cutoff; in

@@ -102,9 +102,14 @@ double radianceBound(const Material& material, const LightSet& lights) {
         incident += largest(l.color) * l.intensity;
     return std::visit(
         [&](const auto& textured) {
-            // A base-colour texture scales the colour by at most its largest texel.
+            // A colour texture scales its colour by at most its largest texel; a
+            // metallic-roughness texture can take the roughness down to 0 (the bound's GGX
+            // alpha is clamped as the lighting clamps it) and keeps metallic within [0, 1].
             auto m = textured;
             if (m.baseColorTexture) m.color *= m.baseColorTexture.texture->largestColor();
+            if (m.emissiveTexture) m.emissive *= m.emissiveTexture.texture->largestColor();
+            if constexpr (std::is_same_v<std::decay_t<decltype(m)>, PbrMaterial>)
+                if (m.metallicRoughnessTexture) m.roughness = 0.0f;
             const double base = largest(m.color), glow = largest(m.emissive);
             if constexpr (std::is_same_v<std::decay_t<decltype(m)>, UnlitMaterial>)
                 return base + glow;

@@ -638,11 +638,21 @@ const BadInput kTextures[] = {
           withTexture(R"({"generate": "leaf", "sampler": {"anisotropy": 16}})"), "anisotropy"),
     withFile(exported(scene("ExportRefusesALinearTexture",
                             withTexture(R"({"file": "t.png", "encoding": "linear"})"),
-                            "material 'm': its base-colour texture (t.png) is not 8-bit sRGB")),
+                            "material 'm': its base_color_texture (t.png) is not 8-bit sRGB")),
              "t.png",
              decodeDataUri(std::string("data:;base64,") + test::kOneTexelPngBase64, "row")),
     scene("AlphaModeUnknown", withTexture(R"({"generate": "leaf"})", R"("alpha_mode": "MASK", )"),
           "alpha_mode: expected \"blend\", \"mask\", \"opaque\", got \"MASK\""),
+    scene("TextureCoordinateSetOutOfRange", withTexture(R"({"generate": "leaf", "tex_coord": 2})"),
+          "base_color_texture.tex_coord: 2 is outside [0, 1]"),
+    scene("MetallicRoughnessTextureOnAnUnlitMaterial",
+          R"({"materials": {"m": {"model": "unlit", "metallic_roughness_texture": "t.png"}}, )" +
+              kQuad + "}",
+          "metallic_roughness_texture: unknown key"),
+    scene("EmissiveTextureMissing",
+          R"({"materials": {"m": {"model": "unlit", "emissive_texture": "gone.png"}}, )" + kQuad +
+              "}",
+          "emissive_texture"),
     scene("TextureTransformNotFinite",
           withTexture(R"({"generate": "leaf", "transform": {"scale": [1e39, 1]}})"),
           "base_color_texture.transform.scale"),
@@ -686,8 +696,8 @@ const BadInput kTextures[] = {
     gltf("GltfTextureCoordinateSetMissing", editedTexturedQuad([](auto& g) {
              g["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = 1;
          }),
-         "meshes[0].primitives[0]: its material's base-colour texture reads TEXCOORD_1, which "
-         "the primitive does not have",
+         "meshes[0].primitives[0]: its material's textures read TEXCOORD_1, which the "
+         "primitive does not have",
          "reference"),
     gltf("GltfTexcoordNotFinite", editedTexturedQuad([](auto& g) {
              float uvs[8] = {0, 0, 1, 0, 1, 1, 0, 1};

@@ -138,15 +138,21 @@ std::vector<GltfSeed> quadSeeds() {
     dataImage["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"] = {
         {"KHR_texture_transform", {{"offset", {0.5, 0}}, {"rotation", 0.3}, {"scale", {2, 2}}}}};
     makeTextured(fileImage, {{"uri", "t.png"}});
+    // Every texture role on one image: emissive (sRGB) and metallic-roughness (linear) too.
+    Json roles = fileImage;
+    roles["materials"][0]["emissiveTexture"] = {{"index", 0}};
+    roles["materials"][0]["emissiveFactor"] = {1, 0.5, 0.25};
+    roles["materials"][0]["pbrMetallicRoughness"]["metallicRoughnessTexture"] = {{"index", 0},
+                                                                                 {"texCoord", 0}};
+    const std::string png =
+        decodeDataUri(std::string("data:;base64,") + kOneTexelPngBase64, "seed");
     return {
         {"quad.gltf", quadGltf("quad.bin").dump(), {{"quad.bin", quadBytes()}}},
         {"quad-data.gltf", quadGltf(kDataUri + base64(quadBytes())).dump(), {}},
         {"quad.glb", container(quadGltf(std::nullopt).dump(), quadBytes()), {}},
         {"quad-texture-data.gltf", dataImage.dump(), {{"quad.bin", quadBytes()}}},
-        {"quad-texture-file.gltf",
-         fileImage.dump(),
-         {{"quad.bin", quadBytes()},
-          {"t.png", decodeDataUri(std::string("data:;base64,") + kOneTexelPngBase64, "seed")}}}};
+        {"quad-texture-file.gltf", fileImage.dump(), {{"quad.bin", quadBytes()}, {"t.png", png}}},
+        {"quad-texture-roles.gltf", roles.dump(), {{"quad.bin", quadBytes()}, {"t.png", png}}}};
 }
 
 // A document being mutated: its JSON, a GLB's BIN chunk, and the rest of the input.

@@ -89,7 +89,7 @@ TEST(Quad, CoveredLanesHaveTheFragmentsBitsAndHelpersExtrapolateThePlane) {
             for (int x = t.minX; x <= t.maxX; ++x) {
                 std::int64_t e[3];
                 const bool inside = ownsSample(t, x * 256 + 128, y * 256 + 128, e);
-                const QuadValues<glm::vec2> q = quadUv(t, {x, y});
+                const QuadValues<glm::vec2> q = quadUv(t, 0, {x, y});
                 const glm::vec2 own = q.lane[std::size_t(quadLane({x, y}))];
                 if (inside) {
                     // The row loop's barycentrics (RowPlane) and the batch's interpolation
@@ -141,7 +141,7 @@ TEST(Quad, AffineTrianglesHaveTheirGradientAsDerivatives) {
     const glm::dvec2 ddx = closedFormUv(t, 31, 30) - at, ddy = closedFormUv(t, 30, 31) - at;
     for (int y = 0; y < 64; ++y)
         for (int x = 0; x < 64; ++x) {
-            const QuadValues<glm::vec2> q = quadUv(t, {x, y});
+            const QuadValues<glm::vec2> q = quadUv(t, 0, {x, y});
             for (const DerivativePrecision p :
                  {DerivativePrecision::Coarse, DerivativePrecision::Fine}) {
                 const glm::vec2 dx = q.dFdx(quadLane({x, y}), p), dy = q.dFdy(quadLane({x, y}), p);

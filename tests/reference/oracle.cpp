@@ -23,13 +23,15 @@ namespace {
 struct Vertex {
     glm::dvec4 clip{0.0};
     glm::dvec3 world{0.0}, normal{0.0};
-    glm::dvec2 uv{0.0};
+    std::array<glm::dvec2, kUvSets> uv{};  // the two texture coordinate sets
     double viewDepth = 0;
 };
 
 Vertex mix(const Vertex& a, const Vertex& b, double t) {
-    return {a.clip + t * (b.clip - a.clip), a.world + t * (b.world - a.world),
-            a.normal + t * (b.normal - a.normal), a.uv + t * (b.uv - a.uv),
+    return {a.clip + t * (b.clip - a.clip),
+            a.world + t * (b.world - a.world),
+            a.normal + t * (b.normal - a.normal),
+            {a.uv[0] + t * (b.uv[0] - a.uv[0]), a.uv[1] + t * (b.uv[1] - a.uv[1])},
             a.viewDepth + t * (b.viewDepth - a.viewDepth)};
 }
 
@@ -106,7 +108,8 @@ struct FanTriangle {
     std::uint32_t draw = 0, primitive = 0, objectId = 0;
     int fan = 0;
     const Material* material = nullptr;
-    const std::vector<OracleLevel>* levels = nullptr;  // its base-colour texture's, if any
+    // The oracle's levels of its material's texture in each role (TextureRole order), if any.
+    std::array<const std::vector<OracleLevel>*, 3> levels{};
 };
 
 // The oracle's levels of each texture of a frame, built once.
@@ -192,7 +195,8 @@ std::vector<FanTriangle> setUp(const FrameInput& input, LevelCache& levels) {
                 v.world = glm::dvec3(world * position);
                 v.viewDepth = -(viewFromWorld * world * position).z;
                 if (!mesh.normals.empty()) v.normal = normalMatrix * glm::dvec3(mesh.normals[i]);
-                if (!mesh.uvs.empty()) v.uv = glm::dvec2(mesh.uvs[i]);
+                if (!mesh.uvs.empty()) v.uv[0] = glm::dvec2(mesh.uvs[i]);
+                if (!mesh.uvs1.empty()) v.uv[1] = glm::dvec2(mesh.uvs1[i]);
                 for (int c = 0; c < 4; ++c) finite &= std::isfinite(v.clip[c]);
             }
             if (!finite) continue;
@@ -224,12 +228,12 @@ std::vector<FanTriangle> setUp(const FrameInput& input, LevelCache& levels) {
                 t.objectId = draw.objectId;
                 t.fan = int(i - 1);
                 t.material = &material;
-                if (const TextureSlot& slot = base(material).baseColorTexture) {
+                forEachTexture(material, [&](TextureRole role, const TextureSlot& slot) {
                     auto it = levels.find(slot.texture.get());
                     if (it == levels.end())
                         it = levels.emplace(slot.texture.get(), oracleLevels(*slot.texture)).first;
-                    t.levels = &it->second;
-                }
+                    t.levels[std::size_t(role)] = &it->second;
+                });
                 const PixelRange r = centresOf(t, view.width, view.height);
                 if (r.x0 > r.x1 || r.y0 > r.y1) continue;
                 out.push_back(t);
@@ -239,9 +243,9 @@ std::vector<FanTriangle> setUp(const FrameInput& input, LevelCache& levels) {
     return out;
 }
 
-// Texture coordinates of `t` at the centre of pixel (x, y), covered or not (a helper lane's),
-// perspective-correct in double.
-glm::dvec2 uvAt(const FanTriangle& t, std::int64_t x, std::int64_t y) {
+// Texture coordinate set `set` of `t` at the centre of pixel (x, y), covered or not (a helper
+// lane's), perspective-correct in double.
+glm::dvec2 uvAt(const FanTriangle& t, int set, std::int64_t x, std::int64_t y) {
     const std::int64_t px = x * limits::kSubPixelScale + limits::kHalfPixel;
     const std::int64_t py = y * limits::kSubPixelScale + limits::kHalfPixel;
     glm::dvec3 m(0.0);
@@ -249,23 +253,25 @@ glm::dvec2 uvAt(const FanTriangle& t, std::int64_t x, std::int64_t y) {
         m[int(k)] = double(edgeAt(t.v[(k + 1) % 3], t.v[(k + 2) % 3], px, py)) / double(t.area2) *
                     t.v[k].invW;
     m /= m[0] + m[1] + m[2];
-    return m[0] * t.v[0].v.uv + m[1] * t.v[1].v.uv + m[2] * t.v[2].v.uv;
+    const std::size_t k = std::size_t(set);
+    return m[0] * t.v[0].v.uv[k] + m[1] * t.v[1].v.uv[k] + m[2] * t.v[2].v.uv[k];
 }
 
-// The base-colour texel of a textured material at pixel (x, y), from the documented contract
-// (docs/pipeline.md "Quads and derivatives"): uv at the centres of the pixel's 2x2 quad, mapped
-// by the texture's transform, the coarse derivatives TR - TL and BL - TL, the sampler of the
-// texture oracle. `ambiguous` is set where float and double may decide a discontinuity apart: a
-// level choice, a nearest texel whose coordinate lies within 1e-3 texel of a texel edge.
-glm::dvec4 oracleTexel(const FanTriangle& t, const TextureSlot& slot, int x, int y,
-                       bool& ambiguous) {
+// The texel of texture `slot` (its oracle levels `levels`) at pixel (x, y), from the documented
+// contract (docs/pipeline.md "Quads and derivatives"): the slot's coordinate set at the centres
+// of the pixel's 2x2 quad, mapped by the texture's transform, the coarse derivatives TR - TL and
+// BL - TL, the sampler of the texture oracle. `ambiguous` is set where float and double may
+// decide a discontinuity apart: a level choice, a nearest texel whose coordinate lies within
+// 1e-3 texel of a texel edge.
+glm::dvec4 oracleTexel(const FanTriangle& t, const TextureSlot& slot,
+                       const std::vector<OracleLevel>& levels, int x, int y, bool& ambiguous) {
     // KHR_texture_transform's translation * rotation * scale, in double: a rotation by
     // `rotation` counter-clockwise in UV space, whose v axis points down (KhronosGroup/glTF
     // issue #1563: what a clockwise rotation is in a v-up space).
     const UvTransform& m = slot.transform;
     const double c = std::cos(double(m.rotation())), sn = std::sin(double(m.rotation()));
     const auto uvAtTransformed = [&](std::int64_t px, std::int64_t py) {
-        const glm::dvec2 uv = uvAt(t, px, py) * glm::dvec2(m.scale());
+        const glm::dvec2 uv = uvAt(t, slot.texCoord, px, py) * glm::dvec2(m.scale());
         return glm::dvec2(m.offset()) + glm::dvec2(c * uv.x + sn * uv.y, -sn * uv.x + c * uv.y);
     };
     const std::int64_t qx = x & ~1, qy = y & ~1;
@@ -273,7 +279,6 @@ glm::dvec4 oracleTexel(const FanTriangle& t, const TextureSlot& slot, int x, int
                      bl = uvAtTransformed(qx, qy + 1);
     const glm::vec2 st(uvAtTransformed(x, y));
     const glm::vec2 dx(tr - tl), dy(bl - tl);
-    const std::vector<OracleLevel>& levels = *t.levels;
     const double lambda = oracleLod(levels[0], slot.sampler, dx, dy);
     bool skip = false;
     const glm::dvec4 texel = oracleSample(levels, slot.sampler, st, lambda, skip);
@@ -319,7 +324,8 @@ bool shadeAt(const FanTriangle& t, int x, int y, const std::array<std::int64_t, 
     in.viewDepth = float(attribute([](const Vertex& v) { return v.viewDepth; }));
     in.worldPosition = glm::vec3(attribute([](const Vertex& v) { return v.world; }));
     in.normal = glm::vec3(attribute([](const Vertex& v) { return v.normal; }));
-    in.uv = glm::vec2(attribute([](const Vertex& v) { return v.uv; }));
+    in.uv = glm::vec2(attribute([](const Vertex& v) { return v.uv[0]; }));
+    in.uv1 = glm::vec2(attribute([](const Vertex& v) { return v.uv[1]; }));
     in.frontFacing = t.front;
     in.drawIndex = t.draw;
     in.primitiveIndex = t.primitive;
@@ -327,21 +333,36 @@ bool shadeAt(const FanTriangle& t, int x, int y, const std::array<std::int64_t, 
     in.eye = eye;
     ShadedFragment f;
     const MaterialBase& mb = base(*t.material);
-    if (!mb.baseColorTexture) {
+    if (!textured(*t.material)) {
         f = shade(*t.material, in, *input.lights, eye);
     } else {
-        const glm::dvec4 texel = oracleTexel(t, mb.baseColorTexture, x, y, ambiguous);
+        // Each texture's texel folded into the factors it multiplies (glTF 2.0 "Materials").
+        glm::dvec4 texel[3] = {glm::dvec4(1.0), glm::dvec4(1.0), glm::dvec4(1.0)};
+        forEachTexture(*t.material, [&](TextureRole role, const TextureSlot& slot) {
+            const std::size_t k = std::size_t(role);
+            texel[k] = oracleTexel(t, slot, *t.levels[k], x, y, ambiguous);
+        });
+        const glm::dvec4 &baseTexel = texel[std::size_t(TextureRole::BaseColor)],
+                         &glow = texel[std::size_t(TextureRole::Emissive)],
+                         &mr = texel[std::size_t(TextureRole::MetallicRoughness)];
         Material plain = *t.material;
         std::visit(
-            [&](auto& p) {
+            [&]<class M>(M& p) {
                 p.baseColorTexture = {};
+                p.emissiveTexture = {};
                 p.alphaMode = AlphaMode::Blend;
                 p.alphaCutoff = 0.0f;
-                p.color = glm::vec3(glm::dvec3(p.color) * glm::dvec3(texel));
+                p.color = glm::vec3(glm::dvec3(p.color) * glm::dvec3(baseTexel));
+                p.emissive = glm::vec3(glm::dvec3(p.emissive) * glm::dvec3(glow));
+                if constexpr (std::is_same_v<M, PbrMaterial>) {
+                    p.metallicRoughnessTexture = {};
+                    p.roughness = float(double(p.roughness) * mr.g);
+                    p.metallic = float(double(p.metallic) * mr.b);
+                }
             },
             plain);
         f = shade(plain, in, *input.lights, eye);
-        double a = double(mb.alpha.evaluate(in)) * texel.a;
+        double a = double(mb.alpha.evaluate(in)) * baseTexel.a;
         // The alpha test and the opacity threshold are discontinuities: near them the float
         // pipeline and this double one may decide apart.
         ambiguous |= (mb.alphaCutoff > 0.0f && std::abs(a - double(mb.alphaCutoff)) < 1e-5) ||
@@ -356,6 +377,12 @@ bool shadeAt(const FanTriangle& t, int x, int y, const std::array<std::int64_t, 
     s.primitive = t.primitive;
     s.fan = t.fan;
     s.depth = depth;
+    // A metallic-roughness texture's error goes through the lighting, which the families keep
+    // exact: they sample it nearest, so that it reads the texel the pipeline reads (or the
+    // pixel is ambiguous).
+    forEachTexture(*t.material, [&](TextureRole role, const TextureSlot&) {
+        s.textures += role != TextureRole::MetallicRoughness;
+    });
     s.opaque = allOpaque || f.alpha >= 1.0f;
     const double a = s.opaque ? 1.0 : std::clamp(double(f.alpha), 0.0, 1.0);
     s.premultiplied = glm::dvec4(glm::dvec3(f.color) * a, a);

@@ -21,6 +21,7 @@ struct OracleSurface {
     glm::dvec4 premultiplied{0.0};
     double brightest = 0;  // the largest colour channel before premultiplication
     bool opaque = false;
+    int textures = 0;  // how many colour textures its material samples (oracle_check's slack)
 };
 
 struct OracleResult {

@@ -115,10 +115,11 @@ std::optional<std::string> comparePixel(const ReferenceResult& ref, const Oracle
     }
     const double magnitude = std::max({sums.r, sums.g, sums.b, sums.a});
     // A textured surface's channels differ from the oracle's by an absolute e_k <= relative *
-    // max(1, m_k) (m_k its largest premultiplied channel: checked above), however small the
-    // value: a texel contrast times a coordinate's rounding. Through the composite, sum_k T_k
-    // v_k with T_k the product of (1 - alpha) in front, they move it by at most sum_k e_k (1 +
-    // what lies behind k: the later surfaces' m_j and the background).
+    // max(1, m_k) per texture its material samples (m_k its largest premultiplied channel:
+    // checked above), however small the value: a texel contrast times a coordinate's rounding,
+    // for each texture whose factor (at most 1 in the families) it multiplies. Through the
+    // composite, sum_k T_k v_k with T_k the product of (1 - alpha) in front, they move it by at
+    // most sum_k e_k (1 + what lies behind k: the later surfaces' m_j and the background).
     double texturedSlack = 0.0;
     if (shading == Shading::Textured) {
         const double backdrop = std::max({std::abs(background.r), std::abs(background.g),
@@ -129,7 +130,7 @@ std::optional<std::string> comparePixel(const ReferenceResult& ref, const Oracle
         double behind = backdrop;
         for (std::size_t k = matched.size(); k-- > 0;) {
             const double m = largest(matched[k]->premultiplied);
-            texturedSlack += relative * std::max(1.0, m) * (1.0 + behind);
+            texturedSlack += relative * matched[k]->textures * std::max(1.0, m) * (1.0 + behind);
             behind = matched[k]->opaque ? m : behind + m;
         }
     }
@@ -175,7 +176,7 @@ std::optional<std::string> comparePixel(const ReferenceResult& ref, const Oracle
 Shading shadingOf(const Scene& scene) {
     Shading s = Shading::Constant;
     for (const Material& m : scene.materials) {
-        if (base(m).baseColorTexture) return Shading::Textured;
+        if (textured(m)) return Shading::Textured;
         if (!std::holds_alternative<UnlitMaterial>(m)) s = Shading::Lit;
     }
     return s;

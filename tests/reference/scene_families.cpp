@@ -614,10 +614,42 @@ Sampler randomSampler(Rng& r) {
     return s;
 }
 
-// Textured triangles and quads, unlit or lit, blended, alpha-tested or opaque, from a pixel to
-// larger than the viewport, under perspective (helper lanes extrapolate a non-linear uv) and
-// orthographic cameras, some across the near plane, with texture coordinates up to +-4 (every
-// wrap mode) and minified to past the last level.
+// A metallic-roughness texture of random linear codes, its roughness (green) within [0.7, 1]:
+// the lit oracle's bound holds for a GGX lobe no sharper than roughness 0.49 (its factor is at
+// least 0.7), where a normal's rounding moves the lobe by a few 1e-6.
+std::shared_ptr<const Texture> randomMetallicRoughness(Rng& r) {
+    const int w = r.integer(1, 16), h = r.integer(1, 16);
+    std::vector<std::uint8_t> codes(std::size_t(w) * std::size_t(h) * 4);
+    for (std::size_t i = 0; i < codes.size(); i += 4) {
+        codes[i] = std::uint8_t(r.integer(0, 255));
+        codes[i + 1] = std::uint8_t(r.integer(179, 255));
+        codes[i + 2] = std::uint8_t(r.integer(0, 255));
+        codes[i + 3] = 255;
+    }
+    return std::make_shared<const Texture>(
+        Texture::fromCodes(w, h, TexelFormat::Unorm8, std::move(codes), r.chance(0.8)));
+}
+
+// Texture coordinates for a quad's four corners (a, b in {0, 1}): an origin and a scale, |uv|
+// <= 4 after a transform where `transformed` (oracle_check.cpp's bound assumes that range).
+std::array<glm::vec2, 4> randomUvs(Rng& r, bool transformed) {
+    // |offset| <= 0.5 plus |scale| <= 1.2 times |uv| <= 2 each way, rotated.
+    const double uvScale = std::exp(r.range(std::log(0.05), std::log(transformed ? 1.0 : 3.0)));
+    const glm::dvec2 uv0{r.range(-1, 1), r.range(-1, 1)};
+    std::array<glm::vec2, 4> uv;
+    for (int k = 0; k < 4; ++k) {
+        const double a = k == 1 || k == 2 ? 1 : 0, b = k >= 2 ? 1 : 0;
+        uv[std::size_t(k)] = glm::vec2(uv0 + uvScale * glm::dvec2(a, b));
+    }
+    return uv;
+}
+
+// Textured triangles and quads, unlit or lit (Lambert, or physically based with a
+// metallic-roughness texture), blended, alpha-tested or opaque, some with an emissive texture,
+// some reading a second coordinate set, from a pixel to larger than the viewport, under
+// perspective (helper lanes extrapolate a non-linear uv) and orthographic cameras, some across
+// the near plane, with texture coordinates up to +-4 (every wrap mode) and minified to past the
+// last level.
 Scene textured(std::uint64_t seed) {
     Rng r = seeded(seed, 12);
     Scene s;
@@ -654,37 +686,74 @@ Scene textured(std::uint64_t seed) {
                             size * r.range(-1, 1)};
         const glm::dvec3 ey{size * r.range(-0.3, 0.3), size * r.range(0.3, 1),
                             size * r.range(-1, 1)};
-        // |uv| <= 4, the range oracle_check.cpp's bound for textured scenes assumes, after the
-        // texture's transform (KHR_texture_transform) where it has one: |offset| <= 0.5 plus
-        // |scale| <= 1.2 times |uv| <= 2 each way, rotated.
+        // Transforms (KHR_texture_transform) keep |uv| <= 4 on either set (randomUvs).
         const bool transformed = r.chance(0.3);
-        const double uvScale = std::exp(r.range(std::log(0.05), std::log(transformed ? 1.0 : 3.0)));
-        const glm::dvec2 uv0{r.range(-1, 1), r.range(-1, 1)};
+        const std::array<glm::vec2, 4> uv = randomUvs(r, transformed);
+        const bool secondSet = r.chance(0.3);
+        const std::array<glm::vec2, 4> uv1 = randomUvs(r, transformed);
         Mesh m;
         for (int k = 0; k < 4; ++k) {
             const double a = k == 1 || k == 2 ? 1 : 0, b = k >= 2 ? 1 : 0;
             m.positions.push_back(glm::vec3(c + (a - 0.5) * ex + (b - 0.5) * ey));
-            m.uvs.push_back(glm::vec2(uv0 + uvScale * glm::dvec2(a, b)));
+            m.uvs.push_back(uv[std::size_t(k)]);
+            if (secondSet) m.uvs1.push_back(uv1[std::size_t(k)]);
         }
         m.indices = r.chance(0.7) ? std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3}
                                   : std::vector<std::uint32_t>{0, 1, 2};
         const float alpha = r.chance(0.5) ? 1.0f : float(r.range(0.2, 1.0));
         const CullMode cull = mostlyTwoSided(r);
-        const std::uint32_t material =
-            lit ? addLambert(s, r, alpha, cull) : addUnlit(s, r, alpha, cull);
+        const bool pbr = lit && r.chance(0.4);
+        std::uint32_t material = 0;
+        if (pbr) {
+            PbrMaterial p;
+            p.name = std::to_string(s.materials.size());
+            p.color = glm::vec3{float(r.uniform()), float(r.uniform()), float(r.uniform())};
+            p.alpha.value = alpha;
+            p.cull = cull;
+            p.roughness = float(r.range(0.7, 1.0));
+            p.metallic = float(r.uniform());
+            // Nearest, so that the oracle reads the pipeline's texel (oracle.cpp shadeAt).
+            p.metallicRoughnessTexture.texture = randomMetallicRoughness(r);
+            p.metallicRoughnessTexture.sampler = randomSampler(r);
+            p.metallicRoughnessTexture.sampler.magFilter = TexelFilter::Nearest;
+            p.metallicRoughnessTexture.sampler.minFilter = TexelFilter::Nearest;
+            p.metallicRoughnessTexture.sampler.mipmapMode = MipmapMode::Nearest;
+            p.metallicRoughnessTexture.source = "family textured";
+            s.materials.push_back(p);
+            material = std::uint32_t(s.materials.size() - 1);
+        } else {
+            material = lit ? addLambert(s, r, alpha, cull) : addUnlit(s, r, alpha, cull);
+        }
+        const auto set = [&] { return secondSet && r.chance(0.5) ? 1 : 0; };
+        const auto randomTransform = [&] {
+            const auto scale = [&] { return float((r.chance(0.5) ? -1 : 1) * r.range(0.5, 1.2)); };
+            return UvTransform({float(r.range(-0.5, 0.5)), float(r.range(-0.5, 0.5))},
+                               float(r.range(-M_PI, M_PI)), {scale(), scale()});
+        };
         std::visit(
-            [&](auto& mat) {
+            [&]<class M>(M& mat) {
                 mat.baseColorTexture.texture =
                     textures[std::size_t(r.integer(0, int(textures.size()) - 1))];
                 mat.baseColorTexture.sampler = randomSampler(r);
                 mat.baseColorTexture.source = "family textured";
-                if (transformed) {
-                    const auto scale = [&] {
-                        return float((r.chance(0.5) ? -1 : 1) * r.range(0.5, 1.2));
-                    };
-                    mat.baseColorTexture.transform =
-                        UvTransform({float(r.range(-0.5, 0.5)), float(r.range(-0.5, 0.5))},
-                                    float(r.range(-M_PI, M_PI)), {scale(), scale()});
+                mat.baseColorTexture.texCoord = set();
+                if (transformed) mat.baseColorTexture.transform = randomTransform();
+                // An emissive texture times a factor of at most 1 (oracle_check.cpp's slack).
+                if (r.chance(0.3)) {
+                    mat.emissive =
+                        glm::vec3{float(r.uniform()), float(r.uniform()), float(r.uniform())};
+                    mat.emissiveTexture.texture =
+                        textures[std::size_t(r.integer(0, int(textures.size()) - 1))];
+                    mat.emissiveTexture.sampler = randomSampler(r);
+                    mat.emissiveTexture.source = "family textured";
+                    mat.emissiveTexture.texCoord = set();
+                    if (transformed && r.chance(0.5))
+                        mat.emissiveTexture.transform = randomTransform();
+                }
+                if constexpr (std::is_same_v<M, PbrMaterial>) {
+                    mat.metallicRoughnessTexture.texCoord = set();
+                    if (transformed && r.chance(0.5))
+                        mat.metallicRoughnessTexture.transform = randomTransform();
                 }
                 const int mode = r.integer(0, 3);
                 if (mode == 1) {
@@ -729,8 +798,8 @@ constexpr SceneFamily kFamilies[] = {
      widest},
     {"textured",
      "textured triangles and quads: every filter, wrap and mip mode, KHR_texture_transform, uv up "
-     "to +-4, helper lanes "
-     "under perspective, alpha testing and opaque textures, across the near plane",
+     "to +-4, helper lanes under perspective, alpha testing and opaque textures, emissive and "
+     "metallic-roughness textures, two coordinate sets, across the near plane",
      600, textured},
 };
 

@@ -147,15 +147,71 @@ TEST_F(GltfTest, ExportKeepsAlphaModesAndRefusesLinearTextures) {
         exportGltf(linear, 0, "f.bin");
         ADD_FAILURE() << "a linear texture was exported as glTF's sRGB base colour";
     } catch (const SceneError& e) {
-        EXPECT_NE(std::string(e.what()).find("material 'wall': its base-colour texture"),
+        EXPECT_NE(std::string(e.what()).find("material 'wall': its base_color_texture"),
                   std::string::npos)
             << e.what();
     }
 }
 
+// The slot of `m` in `role`, nullptr where its model has none.
+const TextureSlot* slotOf(const Material& m, TextureRole role) {
+    if (role == TextureRole::BaseColor) return &base(m).baseColorTexture;
+    if (role == TextureRole::Emissive) return &base(m).emissiveTexture;
+    const PbrMaterial* p = std::get_if<PbrMaterial>(&m);
+    return p ? &p->metallicRoughnessTexture : nullptr;
+}
+
+// For each texture `was` has: its role, it, and the slot of `is` in that role.
+std::vector<std::tuple<TextureRole, const TextureSlot*, const TextureSlot*>>
+slotPairs(const Material& was, const Material& is) {
+    std::vector<std::tuple<TextureRole, const TextureSlot*, const TextureSlot*>> pairs;
+    forEachTexture(was, [&](TextureRole role, const TextureSlot& slot) {
+        pairs.emplace_back(role, &slot, slotOf(is, role));
+    });
+    return pairs;
+}
+
+// foliage with a texture in every role: the wall (Lambert) glows through an emissive texture
+// read from a second coordinate set, the glass (physically based) takes its roughness and
+// metallic from a linear metallic-roughness texture on that set too.
+Scene everyTextureRole() {
+    Scene scene = loadScene("foliage");
+    const auto linear = [](const Texture& t) {
+        return std::make_shared<const Texture>(Texture::fromCodes(
+            t.width(0), t.height(0), TexelFormat::Unorm8,
+            std::vector<std::uint8_t>(t.codes(0).begin(), t.codes(0).end()), true));
+    };
+    std::uint32_t wall = 0, glass = 0;
+    for (std::uint32_t i = 0; i < scene.materials.size(); ++i) {
+        if (base(scene.materials[i]).name == "wall") wall = i;
+        if (base(scene.materials[i]).name == "glass") glass = i;
+    }
+    std::visit(
+        [](auto& m) {
+            m.emissive = {0.4f, 0.3f, 0.1f};
+            m.emissiveTexture = m.baseColorTexture;
+            m.emissiveTexture.texCoord = 1;
+            m.emissiveTexture.transform = UvTransform({0.1f, 0.2f}, 0.3f, {1.5f, 1.5f});
+        },
+        scene.materials.at(wall));
+    PbrMaterial& g = std::get<PbrMaterial>(scene.materials.at(glass));
+    g.metallic = 0.8f;
+    g.metallicRoughnessTexture = base(scene.materials.at(wall)).baseColorTexture;
+    g.metallicRoughnessTexture.texture = linear(*g.metallicRoughnessTexture.texture);
+    g.metallicRoughnessTexture.texCoord = 1;
+    for (const SceneObject& o : scene.objects)
+        if (o.material == wall || o.material == glass) {
+            Mesh& m = scene.meshes.at(o.mesh);
+            m.uvs1.clear();
+            for (const glm::vec2& uv : m.uvs) m.uvs1.push_back(uv * 2.0f + 0.25f);
+        }
+    return scene;
+}
+
 // Textured frames (texture alpha, alpha testing, every sampler of the built-in scenes, a
-// transform) export with their images, every mip level as a PNG, glTF's samplers and
-// KHR_texture_transform, and read back to the same textures and the same image, bit for bit.
+// transform, a texture in every role, two coordinate sets) export with their images, every mip
+// level as a PNG, glTF's samplers, texCoord and KHR_texture_transform, and read back to the
+// same textures and the same image, bit for bit.
 TEST_F(GltfTest, TexturedFramesExportAndReadBackBitForBit) {
     Scene transformed = loadScene("foliage");
     std::visit(
@@ -167,6 +223,7 @@ TEST_F(GltfTest, TexturedFramesExportAndReadBackBitForBit) {
     for (const char* spec : {"particles-textured", "three-objects:teapot_material=checker"})
         scenes.emplace_back(spec, loadScene(spec));
     scenes.emplace_back("foliage, leaf transformed", std::move(transformed));
+    scenes.emplace_back("foliage, every texture role", everyTextureRole());
     for (auto& [spec, scene] : scenes) {
         scene.setResolution(64, 48);
         GltfDocument doc;
@@ -182,19 +239,23 @@ TEST_F(GltfTest, TexturedFramesExportAndReadBackBitForBit) {
             << spec;
         ASSERT_EQ(back.materials.size(), scene.materials.size()) << spec;
         for (std::size_t i = 0; i < scene.materials.size(); ++i) {
-            const TextureSlot &was = base(scene.materials[i]).baseColorTexture,
-                              &is = base(back.materials[i]).baseColorTexture;
-            if (!was) continue;
-            ASSERT_TRUE(is) << spec << " material " << i;
-            ASSERT_EQ(is.texture->levels(), was.texture->levels());
-            for (int l = 0; l < was.texture->levels(); ++l)
-                EXPECT_TRUE(std::ranges::equal(is.texture->codes(l), was.texture->codes(l)))
-                    << spec << " material " << i << " level " << l;
-            EXPECT_EQ(is.sampler.magFilter, was.sampler.magFilter);
-            EXPECT_EQ(is.sampler.wrapU, was.sampler.wrapU);
-            EXPECT_EQ(is.sampler.maxLod, was.sampler.maxLod);
-            EXPECT_EQ(is.transform.rotation(), was.transform.rotation());
-            EXPECT_EQ(is.transform.scale(), was.transform.scale());
+            ASSERT_EQ(back.materials[i].index(), scene.materials[i].index()) << spec;
+            for (const auto& [role, was, is] : slotPairs(scene.materials[i], back.materials[i])) {
+                const std::string where =
+                    spec + " material " + std::to_string(i) + " " + std::string(textureKey(role));
+                ASSERT_TRUE(is && *is) << where;
+                ASSERT_EQ(is->texture->format(), was->texture->format()) << where;
+                ASSERT_EQ(is->texture->levels(), was->texture->levels()) << where;
+                for (int l = 0; l < was->texture->levels(); ++l)
+                    EXPECT_TRUE(std::ranges::equal(is->texture->codes(l), was->texture->codes(l)))
+                        << where << " level " << l;
+                EXPECT_EQ(is->texCoord, was->texCoord) << where;
+                EXPECT_EQ(is->sampler.magFilter, was->sampler.magFilter) << where;
+                EXPECT_EQ(is->sampler.wrapU, was->sampler.wrapU) << where;
+                EXPECT_EQ(is->sampler.maxLod, was->sampler.maxLod) << where;
+                EXPECT_EQ(is->transform.rotation(), was->transform.rotation()) << where;
+                EXPECT_EQ(is->transform.scale(), was->transform.scale()) << where;
+            }
         }
         // A description whose textures are damaged is refused naming the key.
         for (std::size_t i = 0; i < doc.frame["materials"].size(); ++i) {
@@ -227,21 +288,26 @@ TEST_F(GltfTest, TexturedFramesExportAndReadBackBitForBit) {
         const Scene fromGltf = loadScene((dir_ / "plain.gltf").string());
         EXPECT_TRUE(fromGltf.warnings.empty()) << fromGltf.warnings.front();
         // Assimp orders the materials its own way (gltf_assimp_match.h): by name here.
-        std::map<std::string, const MaterialBase*> byName;
-        for (const Material& m : fromGltf.materials) byName[base(m).name] = &base(m);
+        std::map<std::string, const Material*> byName;
+        for (const Material& m : fromGltf.materials) byName[base(m).name] = &m;
         std::set<std::uint32_t> drawn;
         for (const SceneObject& o : scene.objects) drawn.insert(o.material);
         for (const std::uint32_t i : drawn) {
-            const TextureSlot& was = base(scene.materials[i]).baseColorTexture;
-            if (!was) continue;
+            if (!textured(scene.materials[i])) continue;
             ASSERT_TRUE(byName.count(base(scene.materials[i]).name)) << spec << " material " << i;
-            const TextureSlot& is = byName[base(scene.materials[i]).name]->baseColorTexture;
-            ASSERT_TRUE(is) << spec << " material " << i;
-            EXPECT_TRUE(std::ranges::equal(is.texture->codes(0), was.texture->codes(0)));
-            EXPECT_EQ(is.sampler.minFilter, was.sampler.minFilter);
-            EXPECT_EQ(is.sampler.mipmapMode, was.sampler.mipmapMode);
-            EXPECT_EQ(is.sampler.wrapV, was.sampler.wrapV);
-            EXPECT_EQ(is.transform.offset(), was.transform.offset());
+            for (const auto& [role, was, is] :
+                 slotPairs(scene.materials[i], *byName[base(scene.materials[i]).name])) {
+                const std::string where =
+                    spec + " material " + std::to_string(i) + " " + std::string(textureKey(role));
+                ASSERT_TRUE(is && *is) << where;
+                EXPECT_TRUE(std::ranges::equal(is->texture->codes(0), was->texture->codes(0)))
+                    << where;
+                EXPECT_EQ(is->texCoord, was->texCoord) << where;
+                EXPECT_EQ(is->sampler.minFilter, was->sampler.minFilter) << where;
+                EXPECT_EQ(is->sampler.mipmapMode, was->sampler.mipmapMode) << where;
+                EXPECT_EQ(is->sampler.wrapV, was->sampler.wrapV) << where;
+                EXPECT_EQ(is->transform.offset(), was->transform.offset()) << where;
+            }
         }
     }
 }
@@ -390,12 +456,38 @@ TEST_F(GltfTest, GltfMaterialsMapByAlphaMode) {
     EXPECT_GT(truth.image.transparentCount[truth.image.index(16, 16)], 0u);
 }
 
+// BoxTexcoords samples one image twice: as the base colour (sRGB) through TEXCOORD_0 and as
+// the metallic-roughness texture (linear) through TEXCOORD_1; both sets are read from the
+// document's accessors, and nothing is left out.
+TEST_F(GltfTest, TwoCoordinateSetsAndAMetallicRoughnessTextureAreRead) {
+    const Scene box = loadScene((kModels / "BoxTexcoords-glTF/boxTexcoords.gltf").string());
+    EXPECT_TRUE(box.warnings.empty()) << box.warnings.front();
+    ASSERT_EQ(box.objects.size(), 1u);
+    const PbrMaterial& m = std::get<PbrMaterial>(box.materials.at(box.objects[0].material));
+    ASSERT_TRUE(m.baseColorTexture);
+    ASSERT_TRUE(m.metallicRoughnessTexture);
+    EXPECT_EQ(m.baseColorTexture.texCoord, 0);
+    EXPECT_EQ(m.metallicRoughnessTexture.texCoord, 1);
+    EXPECT_EQ(m.baseColorTexture.texture->format(), TexelFormat::Srgb8);
+    EXPECT_EQ(m.metallicRoughnessTexture.texture->format(), TexelFormat::Unorm8);
+    EXPECT_TRUE(std::ranges::equal(m.baseColorTexture.texture->codes(0),
+                                   m.metallicRoughnessTexture.texture->codes(0)));
+    for (const Mesh& mesh : box.meshes) {
+        EXPECT_EQ(mesh.uvs.size(), mesh.positions.size());
+        EXPECT_EQ(mesh.uvs1.size(), mesh.positions.size());
+        EXPECT_NE(mesh.uvs, mesh.uvs1);
+    }
+    // Shading reads the second set: without it (every uv1 at (0, 0)) the image changes.
+    Scene framed = box, firstSetOnly = box;
+    framed.setResolution(48, 48);
+    firstSetOnly.setResolution(48, 48);
+    for (Mesh& mesh : firstSetOnly.meshes) mesh.uvs1.assign(mesh.uvs1.size(), glm::vec2(0.0f));
+    EXPECT_FALSE(sameBits(renderFrame(framed, 0, "presort-lf"),
+                          renderFrame(firstSetOnly, 0, "presort-lf")));
+}
+
 // Unsupported features: left out with one warning, or refused when the frame would be wrong.
 TEST_F(GltfTest, UnsupportedFeaturesWarnOrAreRefused) {
-    const Scene textured = loadScene((kModels / "BoxTexcoords-glTF/boxTexcoords.gltf").string());
-    ASSERT_EQ(textured.warnings.size(), 1u);
-    EXPECT_NE(textured.warnings[0].find("left out: metallic-roughness textures"),
-              std::string::npos);
     const Scene skinned = loadScene((kModels / "simple_skin/simple_skin.gltf").string());
     ASSERT_EQ(skinned.warnings.size(), 1u);
     EXPECT_NE(skinned.warnings[0].find("skins"), std::string::npos);

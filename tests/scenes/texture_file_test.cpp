@@ -153,6 +153,51 @@ TEST(TextureFile, SceneTexturesResolveBesideTheSceneAndAreReadOnce) {
     }
 }
 
+// A scene's textures in every role: the emissive texture sRGB and the metallic-roughness one
+// linear by default (glTF's encodings), each with its own coordinate set, from one file decoded
+// once per encoding; a second set on an inline mesh; a float metallic-roughness texture whose
+// channel exceeds 1 refused naming the file and the key.
+TEST(TextureFile, SceneTexturesInEveryRoleAndTwoSets) {
+    const test::TempSceneDir dir;
+    writeImage(dir.path() / "t.png", 2, 2, 4, OIIO::TypeDesc::UINT8,
+               std::vector<std::uint8_t>(16, 128));
+    const std::filesystem::path file = dir.write("s.json", R"({
+        "materials": {
+            "p": {"model": "pbr", "base_color_texture": "t.png",
+                  "emissive": [1, 1, 1], "emissive_texture": {"file": "t.png", "tex_coord": 1},
+                  "metallic_roughness_texture": {"file": "t.png", "tex_coord": 1}}
+        },
+        "objects": [{"material": "p", "mesh": {"positions": [0,0,0, 1,0,0, 0,1,0],
+                     "indices": [0, 1, 2], "uvs": [0,0, 1,0, 0,1], "uvs1": [0,0, 2,0, 0,2]}}]})");
+    const Scene s = loadScene(file.string());
+    const PbrMaterial& p = std::get<PbrMaterial>(s.materials.at(0));
+    ASSERT_TRUE(p.baseColorTexture && p.emissiveTexture && p.metallicRoughnessTexture);
+    EXPECT_EQ(p.baseColorTexture.texture, p.emissiveTexture.texture);
+    EXPECT_EQ(p.emissiveTexture.texture->format(), TexelFormat::Srgb8);
+    EXPECT_EQ(p.metallicRoughnessTexture.texture->format(), TexelFormat::Unorm8);
+    EXPECT_EQ(p.baseColorTexture.texCoord, 0);
+    EXPECT_EQ(p.emissiveTexture.texCoord, 1);
+    EXPECT_EQ(p.metallicRoughnessTexture.texCoord, 1);
+    EXPECT_EQ(s.meshes.at(0).uvs1, (std::vector<glm::vec2>{{0, 0}, {2, 0}, {0, 2}}));
+
+    writeImage(dir.path() / "bright.exr", 1, 1, 4, OIIO::TypeDesc::FLOAT,
+               std::vector<float>{0.5f, 1.5f, 0.5f, 1.0f});
+    const std::filesystem::path bright = dir.write("b.json", R"({
+        "materials": {"p": {"model": "pbr", "metallic_roughness_texture": "bright.exr"}},
+        "objects": [{"material": "p", "mesh": {"generator": "quad"}}]})");
+    try {
+        loadScene(bright.string());
+        ADD_FAILURE() << "a metallic-roughness texture with a channel above 1 was read";
+    } catch (const SceneError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("metallic_roughness_texture"), std::string::npos) << what;
+        EXPECT_NE(what.find("bright.exr: a metallic-roughness texture's channels must lie in "
+                            "[0, 1]"),
+                  std::string::npos)
+            << what;
+    }
+}
+
 // The transform's rotation is counter-clockwise in UV space, whose v axis points down: u turns
 // towards -v (KhronosGroup/glTF issue #1563, the sample TextureTransformTest's arrow).
 TEST(TextureFile, TransformsRotateCounterClockwiseInUvSpace) {

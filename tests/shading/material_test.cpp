@@ -150,10 +150,55 @@ TEST(Material, TextureMultipliesTheColourAndTheAlpha) {
     EXPECT_EQ(right.alpha, 0.8f);
     // A textured material reads its inputs and their derivatives, and its opacity varies.
     EXPECT_TRUE(readsAttributes(m));
-    EXPECT_TRUE(readsDerivatives(m));
+    EXPECT_TRUE(readsUvSet(m, 0));
+    EXPECT_FALSE(readsUvSet(m, 1));
     EXPECT_EQ(opacityOf(m), Opacity::Varies);
     m.baseColorTexture = {};
-    EXPECT_FALSE(readsDerivatives(m));
+    EXPECT_FALSE(readsUvSet(m, 0));
+}
+
+// glTF's emissive texture multiplies the emissive factor and nothing else; the
+// metallic-roughness texture multiplies roughness by its green channel and metallic by its blue
+// (glTF 2.0 "Materials", "Metallic-Roughness Material"), and leaves the colour and alpha alone.
+TEST(Material, EmissiveAndMetallicRoughnessTexturesMultiplyTheirFactors) {
+    PbrMaterial m;
+    m.color = glm::vec3(0.5f);
+    m.emissive = {2.0f, 1.0f, 0.5f};
+    m.roughness = 0.8f;
+    m.metallic = 0.6f;
+    m.emissiveTexture = twoTexels();
+    m.metallicRoughnessTexture = twoTexels();
+    EXPECT_TRUE(readsUvSet(m, 0));
+    EXPECT_EQ(opacityOf(m), Opacity::AlwaysOpaque);  // only the base colour's alpha is alpha
+    const Surface left = evaluateSurface(m, at(0.25f)), right = evaluateSurface(m, at(0.75f));
+    EXPECT_EQ(left.emissive, glm::vec3(2.0f, 0.5f, 0.125f));
+    EXPECT_EQ(left.roughness, 0.8f * 0.5f);
+    EXPECT_EQ(left.metallic, 0.6f * 0.25f);
+    EXPECT_EQ(left.baseColor, m.color);
+    EXPECT_EQ(left.alpha, 1.0f);
+    EXPECT_EQ(right.emissive, m.emissive);
+    EXPECT_EQ(right.roughness, m.roughness);
+    EXPECT_EQ(right.metallic, m.metallic);
+    // The bound of what it shades covers a roughness taken to 0 by the texture.
+    LightSet lights;
+    lights.directionals.push_back({glm::vec3(0, 0, -1), glm::vec3(1.0f), 1.0f});
+    PbrMaterial smooth = m;
+    smooth.metallicRoughnessTexture = {};
+    smooth.roughness = 0.0f;
+    EXPECT_GE(radianceBound(m, lights), radianceBound(smooth, lights));
+}
+
+// A texture whose texCoord is 1 reads the mesh's second set (uv1 and its quad), not the first.
+TEST(Material, TextureReadsTheSetItsTexCoordNames) {
+    UnlitMaterial m;
+    m.baseColorTexture = twoTexels();
+    m.baseColorTexture.texCoord = 1;
+    EXPECT_FALSE(readsUvSet(m, 0));
+    EXPECT_TRUE(readsUvSet(m, 1));
+    FragmentInput in = at(0.75f);  // set 0 on the right texel
+    in.uv1 = {0.25f, 0.5f};        // set 1 on the left one
+    in.uv1Quad = {{in.uv1, in.uv1, in.uv1, in.uv1}};
+    EXPECT_EQ(evaluateSurface(m, in).alpha, 0.5f);
 }
 
 // Alpha testing per fragment (glTF MASK): below the cutoff discarded, at or above it opaque;

@@ -61,6 +61,7 @@ Json texture(const TextureSlot& slot, TextureFiles& files) {
     return {{"file", files.nameOf(t)},
             {"encoding", t.format() == TexelFormat::Srgb8 ? "srgb" : "linear"},
             {"mipmaps", t.levels() > 1},
+            {"tex_coord", slot.texCoord},
             {"sampler", samplerJson(slot.sampler)},
             {"transform", transformJson(slot.transform)}};
 }
@@ -72,17 +73,25 @@ Json material(const Material& m, TextureFiles& files) {
             if (!v.alpha.isConstant())
                 throw std::invalid_argument("scene writer: only constant alpha");
             Json j;
-            if constexpr (std::is_same_v<M, UnlitMaterial>)
+            if constexpr (std::is_same_v<M, UnlitMaterial>) {
                 j["model"] = "unlit";
-            else if constexpr (std::is_same_v<M, LambertMaterial>)
+            } else if constexpr (std::is_same_v<M, LambertMaterial>) {
                 j["model"] = "lambert";
-            else
-                throw std::invalid_argument("scene writer: only unlit and lambert materials");
+            } else if constexpr (std::is_same_v<M, PbrMaterial>) {
+                j["model"] = "pbr";
+                j["roughness"] = double(v.roughness);
+                j["metallic"] = double(v.metallic);
+            } else {
+                throw std::invalid_argument("scene writer: only unlit, lambert and pbr materials");
+            }
             j["color"] = vec3(v.color);
+            j["emissive"] = vec3(v.emissive);
             j["alpha"] = double(v.alpha.value);
             j["alpha_cutoff"] = double(v.alphaCutoff);
             j["alpha_mode"] = std::string(alphaModeName(v.alphaMode));
-            if (v.baseColorTexture) j["base_color_texture"] = texture(v.baseColorTexture, files);
+            forEachTexture(v, [&](TextureRole role, const TextureSlot& slot) {
+                j[std::string(textureKey(role))] = texture(slot, files);
+            });
             j["cull"] = v.cull == CullMode::Back    ? "back"
                         : v.cull == CullMode::Front ? "front"
                                                     : "none";
@@ -119,11 +128,12 @@ void writeSceneFile(const Scene& scene, const std::string& summary,
                        {"material", material(scene.materials[o.material], files)},
                        {"matrix", matrix(o.worldFromObject)},
                        {"mesh", {{"positions", positions}, {"indices", indices}}}};
-        if (!mesh.uvs.empty()) {
+        for (const auto& [key, set] : {std::pair{"uvs", &mesh.uvs}, {"uvs1", &mesh.uvs1}}) {
+            if (set->empty()) continue;
             Json uvs = Json::array();
-            for (const glm::vec2& uv : mesh.uvs)
+            for (const glm::vec2& uv : *set)
                 uvs.push_back(double(uv.x)), uvs.push_back(double(uv.y));
-            object["mesh"]["uvs"] = uvs;
+            object["mesh"][key] = uvs;
         }
         if (!mesh.normals.empty())
             throw std::invalid_argument("scene writer: meshes without normals only");

@@ -1,0 +1,57 @@
+// Every strategy that guarantees an exact result against the ground truth on the textured
+// family's scenes (scene_families.h): the rasterizer's side of what the property test checks of
+// the reference. Its fragments take the texels of every texture role from both coordinate sets
+// in 2x2 quads, through every sink, and the reference takes the same ones, so each exact
+// strategy passes `oitref validate`'s verdict on every scene.
+#include "tests/reference/scene_families.h"
+
+#include "app/verdict.h"
+#include "oit/registry.h"
+#include "oit/renderer.h"
+#include "reference/reference_renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace oitref {
+namespace {
+
+const test::SceneFamily& texturedFamily() {
+    for (const test::SceneFamily& f : test::sceneFamilies())
+        if (std::string_view(f.name) == "textured") return f;
+    throw std::logic_error("no textured family");
+}
+
+TEST(TexturedFamily, ExactStrategiesPassTheVerdict) {
+    int scenes = 0, runs = 0;
+    for (std::uint64_t seed = 0; seed < std::uint64_t(texturedFamily().scenes); ++seed) {
+        const Scene scene = texturedFamily().make(seed);
+        const std::vector<Draw> draws = scene.draws();
+        const FrameInput input = frameInput(scene, 0, draws);
+        const ReferenceResult truth = renderReference(input, scene.background, {1, false, {}});
+        const ReferenceResult opaqueTruth = renderReference(input, scene.background, {1, true, {}});
+        ++scenes;
+        for (const StrategyEntry& e : strategyRegistry()) {
+            const StrategyOptions options;
+            const Guarantee g = guaranteeOf(e, options);
+            if (g.kind != ToleranceClass::Exact) continue;
+            const RenderResult r = render(input, scene.background, std::string(e.id),
+                                          {2, ExecutionMode::TileParallel, options});
+            const Verdict v = judge(r.image, e.ignoresAlpha ? opaqueTruth : truth, g, {});
+            ++runs;
+            EXPECT_TRUE(v.pass) << "seed " << seed << " " << e.id << ": " << v.overBound
+                                << " pixels over their bound, worst " << v.worstX << "," << v.worstY
+                                << " at " << v.worstRatio << " times it";
+        }
+    }
+    std::cout << "[ measured ] textured family: " << scenes << " scenes, " << runs
+              << " exact strategy runs judged\n";
+}
+
+}  // namespace
+}  // namespace oitref
