@@ -28,6 +28,13 @@ SCENES = ["planes", "planes:order=f2b", "cyclic-triangles", "intersecting", "thr
           "three-meshes-pan", "wide", "deep", "deep-occluded", "particles", "particles:smoke_z=-1",
           "particles-approach", "particles-textured", "foliage", "engine", "atrium", "many-lights",
           "hairball"]
+# Debian's glTF samples with textures (assimp-testmodels): ClearCoatTest's BLEND material takes
+# its alpha from a texture; the others are opaque, textured through transforms and two sets.
+GLTF = "/usr/share/assimp/models/glTF2/"
+SCENES += [GLTF + "ClearCoat-glTF/ClearCoatTest.gltf",
+           GLTF + "textureTransform/TextureTransformTest.gltf",
+           GLTF + "BoxTextured-glTF/BoxTextured.gltf",
+           GLTF + "BoxTexcoords-glTF/boxTexcoords.gltf"]
 
 
 def options_prose(doc):

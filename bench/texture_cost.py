@@ -27,7 +27,9 @@ def untextured(scene, folder):
     with open(os.path.join(SCENES, scene + ".json")) as f:
         doc = json.load(f)
     for m in doc.get("materials", {}).values():
-        if m.pop("base_color_texture", None) is None:
+        removed = [m.pop(k, None) for k in
+                   ("base_color_texture", "emissive_texture", "metallic_roughness_texture")]
+        if not any(removed):
             continue
         if m.get("alpha_mode") == "mask":
             m.pop("alpha_mode")
