@@ -132,8 +132,8 @@ TextureSlot readTexture(JsonReader r, TextureRole role, const DescribedTextureRe
     const TextureEncoding encoding = roleEncoding(role);
     if (r.at("encoding").string() != encodingName(encoding))
         r.at("encoding")
-            .fail("expected \"" + std::string(encodingName(encoding)) + "\" (glTF's " +
-                  std::string(textureKey(role)) + ")");
+            .fail("expected \"" + std::string(encodingName(encoding)) +
+                  "\", the encoding glTF gives this texture");
     JsonReader levels = r.at("levels");
     if (levels.size() == 0) levels.fail("expected the file of level 0 at least");
     slot.texture = read(levels.element(0), levels.size() > 1, encoding);

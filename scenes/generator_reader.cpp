@@ -15,7 +15,7 @@ namespace {
 
 constexpr int kMaxSegments = 4096;
 
-// What rendering keeps per triangle, about: the set-up triangle (~250 B), its share of clip
+// What rendering keeps per triangle, about: the set-up triangle (~280 B), its share of clip
 // vertices and of the mesh, tile lists, and for the ground truth its cover and BVH node share.
 constexpr std::uint64_t kBytesPerTriangle = 512;
 

@@ -54,12 +54,19 @@ std::string decodeDataUri(std::string_view uri, const std::string& where) {
 
 GltfData::GltfData(const GltfFile& document, const fs::path& file)
     : json_(document.json), file_(file), name_(file.string()) {
-    // Only a base-colour texture reads the buffers here: without one, no copy.
+    // Only a material's texture reads the buffers here (its image, its coordinates): without
+    // one, no copy.
     bool textured = false;
-    for (const Json& m : document.json.value("materials", Json::array()))
-        textured = textured || (m.is_object() && m.contains("pbrMetallicRoughness") &&
-                                m["pbrMetallicRoughness"].is_object() &&
-                                m["pbrMetallicRoughness"].contains("baseColorTexture"));
+    for (const Json& m : document.json.value("materials", Json::array())) {
+        if (!m.is_object()) continue;
+        const Json* pbr =
+            m.contains("pbrMetallicRoughness") && m["pbrMetallicRoughness"].is_object()
+                ? &m["pbrMetallicRoughness"]
+                : nullptr;
+        textured = textured || m.contains("emissiveTexture") ||
+                   (pbr && (pbr->contains("baseColorTexture") ||
+                            pbr->contains("metallicRoughnessTexture")));
+    }
     if (document.binLength && textured)
         bin_ = std::string_view(document.bytes).substr(document.binOffset, *document.binLength);
 }

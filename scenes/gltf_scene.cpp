@@ -244,7 +244,7 @@ void readLights(const Json& g, const std::vector<std::pair<std::size_t, glm::dma
 // The textures of the document's material `json` (at `key`) in each role, into `common` and,
 // for the metallic-roughness one, `metallicRoughness`; a texture whose image an extension
 // provides, or that reads a set past TEXCOORD_1, is left out and named in `ignored`.
-void gltfTextures(const Json& json, const std::string& key, GltfTextures& textures,
+void gltfTextures(const Json& json, const std::string& key, bool unlit, GltfTextures& textures,
                   std::set<std::string>& ignored, MaterialBase& common,
                   TextureSlot& metallicRoughness) {
     if (!json.is_object()) return;
@@ -259,6 +259,11 @@ void gltfTextures(const Json& json, const std::string& key, GltfTextures& textur
     for (const auto& [role, parent, path, slot] : roles) {
         const std::string name = std::string(path).substr(std::string(path).rfind('.') + 1);
         if (!parent.contains(name)) continue;
+        // KHR_materials_unlit has no metallic or roughness: not even decoded.
+        if (unlit && role == TextureRole::MetallicRoughness) {
+            ignored.insert("metallic-roughness textures of unlit materials");
+            continue;
+        }
         const std::optional<GltfTextures::Bound> b =
             textures.read(parent[name], roleEncoding(role), key + path);
         if (!b) {
@@ -298,8 +303,8 @@ Material gltfMaterial(const aiMaterial& m, unsigned assimpIndex, std::optional<s
         m.Get(AI_MATKEY_GLTF_ALPHAMODE, modeName) == AI_SUCCESS ? modeName.C_Str() : "OPAQUE";
     MaterialBase common;
     TextureSlot metallicRoughness;
-    gltfTextures(json, "materials[" + std::to_string(index.value_or(0)) + "]", textures, ignored,
-                 common, metallicRoughness);
+    gltfTextures(json, "materials[" + std::to_string(index.value_or(0)) + "]",
+                 shading == aiShadingMode_Unlit, textures, ignored, common, metallicRoughness);
     aiString materialName;
     common.name = m.Get(AI_MATKEY_NAME, materialName) == AI_SUCCESS && materialName.length > 0
                       ? materialName.C_Str()
@@ -451,8 +456,10 @@ Scene loadGltf(const fs::path& file, GltfFile d, std::size_t cameraIndex, bool c
                                                  .at("attributes");
                     const std::string set = "TEXCOORD_" + std::to_string(k);
                     if (!attributes.contains(set))
-                        throw SceneError(name + ": " + at.key + ": its material's textures read " +
-                                         set + ", which the primitive does not have");
+                        throw SceneError(name + ": " + at.key + ": its material '" +
+                                         base(scene.materials[material]).name +
+                                         "' has a texture that reads " + set +
+                                         ", which the primitive does not have");
                     uvs[std::size_t(k)] = data.texcoords(attributes[set].get<std::size_t>(),
                                                          at.key + ".attributes." + set);
                 }

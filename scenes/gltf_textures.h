@@ -1,6 +1,7 @@
 // The textures of a glTF 2.0 document's materials (glTF 2.0 specification, "Texture Data",
 // "Samplers", and KHR_texture_transform), as oitref's texture slots: each image decoded once
-// per encoding (sRGB for base colour, as the specification says of baseColorTexture), its
+// per encoding (sRGB for base colour and emissive, linear for metallic-roughness, as the
+// specification says of each), its
 // sampler mapped by Sampler::fromGltf, its transform by UvTransform. For a document that passed
 // checkGltfFile.
 #pragma once

@@ -92,6 +92,14 @@ TextureSlot readTextureSlot(JsonReader& r, std::optional<TextureEncoding> fallba
                               std::to_string(memoryAvailable() >> 20) +
                               " MiB, docs/security.md \"Within the memory budget\")");
         slot.texture = generateTexture(pattern, size, std::uint32_t(seed), cells);
+        // Where the slot's encoding is linear (a metallic-roughness texture), the pattern's
+        // codes are read as linear values, with their chain built again as such.
+        if (fallback == TextureEncoding::Linear) {
+            const Texture& t = *slot.texture;
+            slot.texture = std::make_shared<const Texture>(Texture::fromCodes(
+                t.width(0), t.height(0), TexelFormat::Unorm8,
+                std::vector<std::uint8_t>(t.codes(0).begin(), t.codes(0).end()), true));
+        }
         try {
             chargeTextureMemory(files.bytes, *slot.texture, "generated " + name);
         } catch (const SceneError& e) {
@@ -294,6 +302,9 @@ Material readMaterial(JsonReader& r, const std::string& name, glm::vec2 viewport
         r.at("model").fail("expected \"unlit\", \"lambert\", \"blinn-phong\" or \"pbr\", got \"" +
                            model + "\"");
     }
+    if (model != "pbr")
+        if (std::optional<JsonReader> t = r.find(textureKey(TextureRole::MetallicRoughness)))
+            t->fail("the pbr model's only: a " + model + " material has no metallic or roughness");
     r.finish();
     return out;
 }

@@ -1,6 +1,8 @@
 // The values that flow between the rasterizer (or the ray tracer) and a material: what the
 // material sees of a covered sample, and what it returns. Both paths fill FragmentInput the same
-// way (docs/pipeline.md "Conventions"), so one material callback serves both.
+// way, the values a material reads with the same bits (docs/pipeline.md "Conventions"; the
+// rasterizer leaves uv1 and the quads at zero where no texture reads them), so one material
+// callback serves both.
 #pragma once
 
 #include "quad.h"
@@ -19,8 +21,9 @@ struct FragmentInput {
     glm::vec3 normal{0.0f, 0.0f, 1.0f};  // interpolated world-space normal, not normalised
     glm::vec2 uv{0.0f};
     glm::vec2 uv1{0.0f};  // the second texture coordinate set (TEXCOORD_1)
-    // uv and uv1 at the centres of the fragment's 2x2 quad, uvQuad.lane[quadLane(pixel)] == uv:
-    // filled only for a material whose textures read that set (readsUvSet), zero otherwise.
+    // uv and uv1 at the centres of the fragment's 2x2 quad, uvQuad.lane[quadLane(pixel)] == uv
+    // and uv1Quad.lane[quadLane(pixel)] == uv1: filled only for a material whose textures read
+    // that set (readsUvSet), zero otherwise.
     QuadValues<glm::vec2> uvQuad, uv1Quad;
     bool frontFacing = true;
     std::uint32_t drawIndex = 0;       // position of the draw in submission order

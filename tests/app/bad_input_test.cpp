@@ -648,7 +648,7 @@ const BadInput kTextures[] = {
     scene("MetallicRoughnessTextureOnAnUnlitMaterial",
           R"({"materials": {"m": {"model": "unlit", "metallic_roughness_texture": "t.png"}}, )" +
               kQuad + "}",
-          "metallic_roughness_texture: unknown key"),
+          "metallic_roughness_texture: the pbr model's only"),
     scene("EmissiveTextureMissing",
           R"({"materials": {"m": {"model": "unlit", "emissive_texture": "gone.png"}}, )" + kQuad +
               "}",
@@ -696,9 +696,13 @@ const BadInput kTextures[] = {
     gltf("GltfTextureCoordinateSetMissing", editedTexturedQuad([](auto& g) {
              g["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = 1;
          }),
-         "meshes[0].primitives[0]: its material's textures read TEXCOORD_1, which the "
-         "primitive does not have",
-         "reference"),
+         "meshes[0].primitives[0]: its material '", "reference"),
+    // A metallic-roughness texture alone reads the second set: the same refusal.
+    gltf("GltfMetallicRoughnessCoordinateSetMissing", editedTexturedQuad([](auto& g) {
+             auto& pbr = g["materials"][0]["pbrMetallicRoughness"];
+             pbr["metallicRoughnessTexture"] = {{"index", 0}, {"texCoord", 1}};
+         }),
+         "has a texture that reads TEXCOORD_1, which the primitive does not have", "reference"),
     gltf("GltfTexcoordNotFinite", editedTexturedQuad([](auto& g) {
              float uvs[8] = {0, 0, 1, 0, 1, 1, 0, 1};
              uvs[5] = std::numeric_limits<float>::quiet_NaN();

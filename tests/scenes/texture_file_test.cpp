@@ -180,6 +180,19 @@ TEST(TextureFile, SceneTexturesInEveryRoleAndTwoSets) {
     EXPECT_EQ(p.metallicRoughnessTexture.texCoord, 1);
     EXPECT_EQ(s.meshes.at(0).uvs1, (std::vector<glm::vec2>{{0, 0}, {2, 0}, {0, 2}}));
 
+    // A generated pattern in the metallic-roughness role: its codes read as linear.
+    const std::filesystem::path generated = dir.write("g.json", R"({
+        "materials": {"p": {"model": "pbr",
+                            "metallic_roughness_texture": {"generate": "smoke", "size": 8}}},
+        "objects": [{"material": "p", "mesh": {"generator": "quad"}}]})");
+    const Scene g = loadScene(generated.string());
+    const TextureSlot& mr = std::get<PbrMaterial>(g.materials.at(0)).metallicRoughnessTexture;
+    ASSERT_TRUE(mr);
+    EXPECT_EQ(mr.texture->format(), TexelFormat::Unorm8);
+    const auto smoke = generateTexture(TexturePattern::Smoke, 8, 1);
+    EXPECT_TRUE(std::ranges::equal(mr.texture->codes(0), smoke->codes(0)));
+    EXPECT_EQ(mr.texture->levels(), smoke->levels());
+
     writeImage(dir.path() / "bright.exr", 1, 1, 4, OIIO::TypeDesc::FLOAT,
                std::vector<float>{0.5f, 1.5f, 0.5f, 1.0f});
     const std::filesystem::path bright = dir.write("b.json", R"({
@@ -281,6 +294,25 @@ TEST(TextureFile, GltfImagesReadFromFilesDataUrisAndBufferViews) {
                 << s.source << " vertex " << v;
     }
     EXPECT_NE(1.0f - (1.0f - 0.05f), 0.05f);  // what the accessor read avoids
+
+    // The GLB's image as an emissive and a metallic-roughness texture, without a base colour:
+    // its BIN chunk is kept for them too.
+    nlohmann::ordered_json roles = glb;
+    nlohmann::ordered_json& m = roles["materials"][0];
+    m["emissiveTexture"] = m["pbrMetallicRoughness"]["baseColorTexture"];
+    m["pbrMetallicRoughness"]["metallicRoughnessTexture"] =
+        m["pbrMetallicRoughness"]["baseColorTexture"];
+    m["pbrMetallicRoughness"].erase("baseColorTexture");
+    std::ofstream(dir.path() / "r.glb", std::ios::binary) << test::glbContainer(roles, bin);
+    const Scene r = loadScene((dir.path() / "r.glb").string());
+    EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
+    const PbrMaterial& p = std::get<PbrMaterial>(r.materials.at(r.objects.at(0).material));
+    ASSERT_TRUE(p.emissiveTexture && p.metallicRoughnessTexture);
+    EXPECT_FALSE(p.baseColorTexture);
+    EXPECT_EQ(p.emissiveTexture.texture->format(), TexelFormat::Srgb8);
+    EXPECT_EQ(p.metallicRoughnessTexture.texture->format(), TexelFormat::Unorm8);
+    EXPECT_TRUE(std::equal(codes.begin(), codes.end(),
+                           p.metallicRoughnessTexture.texture->codes(0).begin()));
 }
 
 // Normalized integer coordinates convert as glTF 2.0 "Accessors" says (c / 65535, c / 255):
