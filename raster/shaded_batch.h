@@ -7,6 +7,7 @@
 #include "fragment_sink.h"
 #include "limits.h"
 #include "lit_rows.h"
+#include "texture_rows.h"
 
 #include <cstdint>
 #include <type_traits>
@@ -21,16 +22,16 @@ struct NoBatch {
 // The fragments of a triangle whose material reads fragment inputs, a batch of up to a tile's
 // row at a time, gathered over its rows so that a thin triangle's short rows fill vectors too:
 // the depth tests as the rows come (add), then for the fragments that passed (flush) their
-// attributes (AttributeRow) and surfaces, then, where the sink lights fragments as it writes them
-// and the model is lit, their light evaluation (lightRow), each a vector of fragments at a time;
-// then the writes, in the order the fragments came. A fragment's write may follow the tests of
-// later rows: test() and write() touch only their own pixel.
+// attributes (AttributeRow), their textures (sampleRow), surfaces, then, where the sink lights
+// fragments as it writes them and the model is lit, their light evaluation (lightRow), each a
+// vector of fragments at a time; then the writes, in the order the fragments came. A fragment's
+// write may follow the tests of later rows: test() and write() touch only their own pixel.
 template <class M, class Sink> class ShadedBatch {
 public:
     ShadedBatch(std::uint32_t index, const M& material, const FrameGeometry& frame, Sink& sink,
                 FragmentInput& in, const DepthKey& key)
         : index_(index), material_(material), frame_(frame), sink_(sink), in_(in), key_(key),
-          readsUv0_(readsUvSet(material, 0)), readsUv1_(readsUvSet(material, 1)) {}
+          readsUv1_(readsUvSet(material, 1)), textured_(textured(material)) {}
 
     // Tests the fragments lo ... hi of a row at tile pixels rowLocal + k (window x0 + k, y).
     void add(int rowLocal, int x0, int y, int lo, int hi, const float* l1, const float* l2,
@@ -58,13 +59,28 @@ private:
         in_.pixel = {x_[j], y_[j]};
         in_.windowDepth = depth_[j];
         attributes_.input(j, in_);
-        const SetupTriangle& t = frame_.triangles[index_];
-        if (readsUv0_) in_.uvQuad = quadUv(t, 0, in_.pixel);
-        if (readsUv1_) {
-            in_.uv1 = attributes_.uv1(t, j);
-            in_.uv1Quad = quadUv(t, 1, in_.pixel);
-        }
+        if (readsUv1_) in_.uv1 = attributes_.uv1(frame_.triangles[index_], j);
     }
+    // Each texture's texels for fragments j < n, into texels_: their quads' coordinates, then
+    // sampleRow a vector of fragments at a time (the bits of TextureSlot::sample).
+    void sampleTextures(int n) {
+        TexelRequestRow request[3];
+        for (int j = 0; j < n; ++j) {
+            fill(j);
+            fillQuads(material_, frame_.triangles[index_], in_);
+            forEachTexture(material_, [&](TextureRole r, const TextureSlot& slot) {
+                request[std::size_t(r)].set(j, slot.coordinates(in_));
+            });
+        }
+        TexelRow texels;
+        forEachTexture(material_, [&](TextureRole r, const TextureSlot& slot) {
+            TexelRequestRow& row = request[std::size_t(r)];
+            row.n = n;
+            sampleRow(*slot.texture, slot.sampler, row, texels);
+            for (int j = 0; j < n; ++j) texels_[j].role[std::size_t(r)] = texels.at(j);
+        });
+    }
+    const SampledTexels* sampled(int j) const { return textured_ ? &texels_[j] : nullptr; }
 
     std::uint32_t index_;
     const M& material_;
@@ -72,11 +88,13 @@ private:
     Sink& sink_;
     FragmentInput& in_;
     DepthKey key_;
-    bool readsUv0_, readsUv1_;  // the texture coordinate sets the material's textures read
+    bool readsUv1_;  // a texture of the material reads the second coordinate set
+    bool textured_;  // the material has textures: flush samples them first (sampleTextures)
     int n_ = 0;
     int local_[limits::kTileSize], x_[limits::kTileSize], y_[limits::kTileSize];
     float depth_[limits::kTileSize], l1_[limits::kTileSize], l2_[limits::kTileSize];
     AttributeRow attributes_;
+    SampledTexels texels_[limits::kTileSize];
 };
 
 template <class M, class Sink> void ShadedBatch<M, Sink>::flush() {
@@ -85,6 +103,7 @@ template <class M, class Sink> void ShadedBatch<M, Sink>::flush() {
     n_ = 0;
     passed += std::uint64_t(n);
     attributes_.interpolate(frame_.triangles[index_], l1_, l2_, n);
+    if (textured_) sampleTextures(n);
     int discardedHere = 0, storedHere = 0;
     const auto write = [&](int j, const Surface& surface, const glm::vec3* radiance) {
         key_.depth = depth_[j];
@@ -98,7 +117,7 @@ template <class M, class Sink> void ShadedBatch<M, Sink>::flush() {
         // Nothing to light in between: each surface goes from the callback to the sink.
         for (int j = 0; j < n; ++j) {
             fill(j);
-            const Surface surface = evaluateSurface(material_, in_);
+            const Surface surface = evaluateSurface(material_, in_, sampled(j));
             if (discards(material_, surface))
                 ++discardedHere;
             else
@@ -114,7 +133,7 @@ template <class M, class Sink> void ShadedBatch<M, Sink>::flush() {
             // Field by field: a whole-struct copy of the material's result loaded it in 16-byte
             // pieces while its fields were still in the store buffer, a failed store-to-load
             // forward each (bench/RESULTS.md "Lit fragments in rows").
-            const Surface f = evaluateSurface(material_, in_);
+            const Surface f = evaluateSurface(material_, in_, sampled(j));
             Surface& to = surface[j];
             to.baseColor = f.baseColor;
             to.alpha = f.alpha;

@@ -497,15 +497,15 @@ Scene loadGltf(const fs::path& file, GltfFile d, std::size_t cameraIndex, bool c
         const Json& frame = g["extras"]["oitref"];
         // The described textures are files beside the document, under its folder's rule.
         std::map<std::tuple<std::string, bool, TextureEncoding>, std::shared_ptr<const Texture>>
-            read;
+            described;
         const auto texture = [&](const JsonReader& image, bool mipmaps, TextureEncoding encoding) {
             const std::string uri = image.string();
             const auto key = std::tuple(uri, mipmaps, encoding);
-            auto it = read.find(key);
-            if (it != read.end()) return it->second;
+            auto it = described.find(key);
+            if (it != described.end()) return it->second;
             try {
                 const fs::path path = resolveReference(file, uri, "image", name);
-                return read[key] = readTextureFile(path, encoding, mipmaps);
+                return described[key] = readTextureFile(path, encoding, mipmaps);
             } catch (const SceneError& e) {
                 image.fail(e.what());
             }

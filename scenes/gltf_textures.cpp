@@ -43,9 +43,10 @@ std::optional<GltfTextures::Bound> GltfTextures::read(const Json& info, TextureE
     b.texCoord = info.value("texCoord", std::size_t(0));
     if (info.contains("extensions") && info["extensions"].contains("KHR_texture_transform")) {
         const Json& t = info["extensions"]["KHR_texture_transform"];
-        const auto pair = [&](const char* name, float fallback) {
-            return t.contains(name) ? glm::vec2(t[name][0].get<float>(), t[name][1].get<float>())
-                                    : glm::vec2(fallback);
+        const auto pair = [&](const char* member, float fallback) {
+            return t.contains(member)
+                       ? glm::vec2(t[member][0].get<float>(), t[member][1].get<float>())
+                       : glm::vec2(fallback);
         };
         b.slot.transform =
             UvTransform(pair("offset", 0.0f), t.value("rotation", 0.0f), pair("scale", 1.0f));

@@ -143,8 +143,8 @@ Json gltfMaterial(const Material& material, bool used, Json& g, ExportedTextures
         if (t == list.end()) list.push_back(texture);
         Json info = {{"index", ti}};
         if (slot.texCoord != 0) info["texCoord"] = slot.texCoord;
-        if (const UvTransform& t = slot.transform; !t.isIdentity()) {
-            info["extensions"] = {{"KHR_texture_transform", transformJson(t)}};
+        if (const UvTransform& transform = slot.transform; !transform.isIdentity()) {
+            info["extensions"] = {{"KHR_texture_transform", transformJson(transform)}};
             anyTransform = true;
         }
         switch (role) {

@@ -64,6 +64,12 @@ private:
     bool identity_ = true;
 };
 
+// Where a fragment samples a texture: its transformed coordinates and their implicit
+// derivatives across the quad (kTextureDerivatives).
+struct TextureCoordinates {
+    glm::vec2 st, dSTdx, dSTdy;
+};
+
 // A texture a material reads (glTF's textureInfo with its sampler): the image, shared by the
 // materials that name it, the sampler, the texture coordinate set it reads (0: the mesh's uvs,
 // 1: its uvs1; glTF's texCoord), the coordinates' transform, and where it came from (a file, or
@@ -76,21 +82,24 @@ struct TextureSlot {
     std::string source;
 
     explicit operator bool() const { return texture != nullptr; }
-    // The filtered texel at the fragment's transformed texture coordinates, with the implicit
-    // derivatives of the transformed coordinates across the quad (OpImageSampleImplicitLod in a
-    // fragment shader that transforms its input first, as the extension's GLSL does).
-    glm::vec4 sample(const FragmentInput& in) const {
+    // The fragment's transformed texture coordinates, with the implicit derivatives of the
+    // transformed coordinates across the quad (a fragment shader that transforms its input
+    // first, as the extension's GLSL does, then calls texture()).
+    TextureCoordinates coordinates(const FragmentInput& in) const {
         const int self = quadLane(in.pixel);
         const glm::vec2 uv = texCoord == 0 ? in.uv : in.uv1;
         const QuadValues<glm::vec2>& quad = texCoord == 0 ? in.uvQuad : in.uv1Quad;
         if (transform.isIdentity())
-            return oitref::sample(*texture, sampler, uv, quad.dFdx(self, kTextureDerivatives),
-                                  quad.dFdy(self, kTextureDerivatives));
+            return {uv, quad.dFdx(self, kTextureDerivatives), quad.dFdy(self, kTextureDerivatives)};
         QuadValues<glm::vec2> st;
         for (std::size_t k = 0; k < 4; ++k) st.lane[k] = transform.apply(quad.lane[k]);
-        return oitref::sample(*texture, sampler, transform.apply(uv),
-                              st.dFdx(self, kTextureDerivatives),
-                              st.dFdy(self, kTextureDerivatives));
+        return {transform.apply(uv), st.dFdx(self, kTextureDerivatives),
+                st.dFdy(self, kTextureDerivatives)};
+    }
+    // The filtered texel there (OpImageSampleImplicitLod).
+    glm::vec4 sample(const FragmentInput& in) const {
+        const TextureCoordinates c = coordinates(in);
+        return oitref::sample(*texture, sampler, c.st, c.dSTdx, c.dSTdy);
     }
 };
 
@@ -267,14 +276,28 @@ inline glm::vec3 shadingNormal(const FragmentInput& in) {
     return in.frontFacing ? n : -n;
 }
 
+// The texels of a fragment's textures sampled before its callback, by role (the rasterizer
+// samples a row of fragments a vector at a time, raster/texture_rows.h): what
+// TextureSlot::sample gives, bit for bit.
+struct SampledTexels {
+    glm::vec4 role[3];
+    glm::vec4 of(TextureRole r) const { return role[std::size_t(r)]; }
+};
+
 // Step 1, the material callback: the surface at a fragment (roughness and metallic from the
 // physically based model, defaults for the others). Built in one expression and returned by
 // value, so that it can stay in registers on its way into a sink: a Surface assembled field by
 // field in memory (or inside a std::optional) and then copied whole makes the copy's wide loads
 // wait for the narrow stores (a failed store-to-load forward), 4-6x the cost of the record
 // writes in a micro-benchmark of the A-buffer's insertion.
+// `sampled` gives the texels of its textures where they were sampled before; without it the
+// callback samples them.
 template <class M>
-[[gnu::always_inline]] inline Surface evaluateSurface(const M& m, const FragmentInput& in) {
+[[gnu::always_inline]] inline Surface evaluateSurface(const M& m, const FragmentInput& in,
+                                                      const SampledTexels* sampled = nullptr) {
+    const auto sample = [&](TextureRole r, const TextureSlot& slot) {
+        return sampled ? sampled->of(r) : slot.sample(in);
+    };
     float roughness = 0.5f, metallic = 0.0f;
     if constexpr (std::is_same_v<M, PbrMaterial>) {
         roughness = m.roughness;
@@ -283,14 +306,15 @@ template <class M>
     glm::vec3 color = m.color, emissive = m.emissive;
     float alpha = m.alpha.evaluate(in);
     if (m.baseColorTexture) {
-        const glm::vec4 texel = m.baseColorTexture.sample(in);
+        const glm::vec4 texel = sample(TextureRole::BaseColor, m.baseColorTexture);
         color *= glm::vec3(texel);
         alpha *= texel.a;
     }
-    if (m.emissiveTexture) emissive *= glm::vec3(m.emissiveTexture.sample(in));
+    if (m.emissiveTexture) emissive *= glm::vec3(sample(TextureRole::Emissive, m.emissiveTexture));
     if constexpr (std::is_same_v<M, PbrMaterial>) {
         if (m.metallicRoughnessTexture) {
-            const glm::vec4 texel = m.metallicRoughnessTexture.sample(in);
+            const glm::vec4 texel =
+                sample(TextureRole::MetallicRoughness, m.metallicRoughnessTexture);
             roughness *= texel.g;
             metallic *= texel.b;
         }

@@ -4,12 +4,17 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
 namespace oitref {
+
+// The words hold the codes' bytes in memory order, and texel() takes code c as bits 8c.
+static_assert(std::endian::native == std::endian::little, "texel words are little-endian");
 
 namespace {
 
@@ -85,6 +90,14 @@ float decodeSrgb8(std::uint8_t code) {
     return tables().srgb[code];
 }
 
+const float* unorm8Table() {
+    return tables().unorm.data();
+}
+
+const float* srgb8Table() {
+    return tables().srgb.data();
+}
+
 std::uint8_t encodeUnorm8(double value) {
     if (!(value > 0.0)) return 0;
     return std::uint8_t(std::lround(std::min(value, 1.0) * 255.0));
@@ -109,7 +122,9 @@ Texture Texture::fromCodes(int width, int height, TexelFormat format,
         throw std::invalid_argument("Texture::fromCodes: not an 8-bit RGBA image of that size");
     Texture t;
     t.format_ = format;
-    t.levels_.push_back({width, height, std::move(codes), {}});
+    t.levels_.push_back({width, height, 0});
+    t.words_.resize(codes.size() / 4);
+    std::memcpy(t.words_.data(), codes.data(), codes.size());
     if (mipmaps) t.buildMipChain();
     return t;
 }
@@ -119,7 +134,8 @@ Texture Texture::fromFloats(int width, int height, std::vector<float> values, bo
         throw std::invalid_argument("Texture::fromFloats: not an RGBA image of that size");
     Texture t;
     t.format_ = TexelFormat::Float32;
-    t.levels_.push_back({width, height, {}, std::move(values)});
+    t.levels_.push_back({width, height, 0});
+    t.values_ = std::move(values);
     if (mipmaps) t.buildMipChain();
     return t;
 }
@@ -145,9 +161,11 @@ void Texture::buildMipChain() {
     while (levels() < count) {
         const int l = levels() - 1;
         const int w = std::max(1, width(l) / 2), h = std::max(1, height(l) / 2);
-        Level next{w, h, {}, {}};
-        (format_ == TexelFormat::Float32 ? next.values.resize(std::size_t(w) * h * 4)
-                                         : next.codes.resize(std::size_t(w) * h * 4));
+        const Level next{w, h, texels()};
+        std::vector<std::uint8_t> codes;
+        std::vector<float> values;
+        (format_ == TexelFormat::Float32 ? values.resize(std::size_t(w) * h * 4)
+                                         : codes.resize(std::size_t(w) * h * 4));
         for (int j = 0; j < h; ++j)
             for (int i = 0; i < w; ++i) {
                 glm::dvec4 sum(0.0);
@@ -159,36 +177,49 @@ void Texture::buildMipChain() {
                 const std::size_t o = (std::size_t(j) * std::size_t(w) + std::size_t(i)) * 4;
                 for (int c = 0; c < 4; ++c) {
                     if (format_ == TexelFormat::Float32)
-                        next.values[o + std::size_t(c)] = float(mean[c]);
+                        values[o + std::size_t(c)] = float(mean[c]);
                     else
-                        next.codes[o + std::size_t(c)] = format_ == TexelFormat::Srgb8 && c < 3
-                                                             ? encodeSrgb8(mean[c])
-                                                             : encodeUnorm8(mean[c]);
+                        codes[o + std::size_t(c)] = format_ == TexelFormat::Srgb8 && c < 3
+                                                        ? encodeSrgb8(mean[c])
+                                                        : encodeUnorm8(mean[c]);
                 }
             }
-        levels_.push_back(std::move(next));
+        levels_.push_back(next);
+        values_.insert(values_.end(), values.begin(), values.end());
+        const std::size_t at = words_.size();
+        words_.resize(at + codes.size() / 4);
+        if (!codes.empty()) std::memcpy(words_.data() + at, codes.data(), codes.size());
     }
 }
 
 glm::vec4 Texture::texel(int level, int i, int j) const {
     const Level& l = levels_[std::size_t(level)];
-    const std::size_t o = (std::size_t(j) * std::size_t(l.width) + std::size_t(i)) * 4;
-    switch (format_) {
-    case TexelFormat::Float32:
-        return {l.values[o], l.values[o + 1], l.values[o + 2], l.values[o + 3]};
-    case TexelFormat::Srgb8:
-        return {decodeSrgb8(l.codes[o]), decodeSrgb8(l.codes[o + 1]), decodeSrgb8(l.codes[o + 2]),
-                decodeUnorm8(l.codes[o + 3])};
-    case TexelFormat::Unorm8: break;
-    }
-    return {decodeUnorm8(l.codes[o]), decodeUnorm8(l.codes[o + 1]), decodeUnorm8(l.codes[o + 2]),
-            decodeUnorm8(l.codes[o + 3])};
+    const std::size_t k = l.start + std::size_t(j) * std::size_t(l.width) + std::size_t(i);
+    if (format_ == TexelFormat::Float32)
+        return {values_[4 * k], values_[4 * k + 1], values_[4 * k + 2], values_[4 * k + 3]};
+    const std::uint32_t w = words_[k];
+    const auto code = [&](int c) { return std::uint8_t(w >> (8 * c)); };
+    if (format_ == TexelFormat::Srgb8)
+        return {decodeSrgb8(code(0)), decodeSrgb8(code(1)), decodeSrgb8(code(2)),
+                decodeUnorm8(code(3))};
+    return {decodeUnorm8(code(0)), decodeUnorm8(code(1)), decodeUnorm8(code(2)),
+            decodeUnorm8(code(3))};
+}
+
+std::span<const std::uint8_t> Texture::codes(int level) const {
+    if (format_ == TexelFormat::Float32) return {};
+    const Level& l = levels_[std::size_t(level)];
+    return {reinterpret_cast<const std::uint8_t*>(words_.data() + l.start),
+            std::size_t(l.width) * std::size_t(l.height) * 4};
+}
+
+std::size_t Texture::texels() const {
+    const Level& l = levels_.back();
+    return l.start + std::size_t(l.width) * std::size_t(l.height);
 }
 
 std::size_t Texture::bytes() const {
-    std::size_t total = 0;
-    for (const Level& l : levels_) total += l.codes.size() + l.values.size() * sizeof(float);
-    return total;
+    return words_.size() * sizeof(std::uint32_t) + values_.size() * sizeof(float);
 }
 
 std::string_view filterName(TexelFilter f) {

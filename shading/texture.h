@@ -34,6 +34,9 @@ float decodeSrgb8(std::uint8_t code);
 // into an 8-bit target, used for the box-filtered mip levels.
 std::uint8_t encodeUnorm8(double value);
 std::uint8_t encodeSrgb8(double value);
+// The 256 values decodeUnorm8 and decodeSrgb8 give, for a vector sampler's table lookups.
+const float* unorm8Table();
+const float* srgb8Table();
 
 // A 2D texture: level 0 the image, then levels of max(1, floor(size / 2^l)) texels each way
 // down to 1 x 1 (Vulkan "Image Mip Level Sizing"), RGBA per texel, row 0 at t = 0.
@@ -51,14 +54,21 @@ public:
     int levels() const { return int(levels_.size()); }
     int width(int level) const { return levels_[std::size_t(level)].width; }
     int height(int level) const { return levels_[std::size_t(level)].height; }
+    // Where level `level` starts among the texels of all levels, which lie one after another,
+    // row by row: texel (i, j) of the level is texel levelStart(level) + j * width + i.
+    std::size_t levelStart(int level) const { return levels_[std::size_t(level)].start; }
+    // Every level's texels: for an 8-bit format one word per texel, its RGBA codes in memory
+    // order (R the low byte: the words are the codes' bytes); for Float32 four floats per
+    // texel. The vector sampler (texture_rows.h) gathers from them.
+    const std::uint32_t* words() const { return words_.data(); }
+    const float* values() const { return values_.data(); }
+    std::size_t texels() const;
     // The texel (i, j) of `level` converted to RGBA float (Vulkan "Format Conversion"): i, j
     // within the level.
     glm::vec4 texel(int level, int i, int j) const;
     // The RGBA codes of `level`, row by row, for an 8-bit format (empty for Float32): what a
     // writer of the texture's file needs.
-    std::span<const std::uint8_t> codes(int level) const {
-        return levels_[std::size_t(level)].codes;
-    }
+    std::span<const std::uint8_t> codes(int level) const;
     // Bytes its levels hold.
     std::size_t bytes() const;
     // The largest colour channel of level 0, converted: no sample exceeds it (every level is a
@@ -69,13 +79,14 @@ public:
 private:
     struct Level {
         int width = 0, height = 0;
-        std::vector<std::uint8_t> codes;  // Unorm8, Srgb8
-        std::vector<float> values;        // Float32
+        std::size_t start = 0;  // its first texel among all levels'
     };
     void buildMipChain();
 
     TexelFormat format_ = TexelFormat::Unorm8;
     std::vector<Level> levels_;
+    std::vector<std::uint32_t> words_;  // Unorm8, Srgb8
+    std::vector<float> values_;         // Float32
 };
 
 // The number of levels of a full chain for a width x height image: floor(log2(max)) + 1.
