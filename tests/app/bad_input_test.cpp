@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <optional>
@@ -27,11 +28,28 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A test file's text, made when its test runs. gtest builds every case of the table in every
+// process it starts, whichever test that process runs: texts of a million objects or 100,000
+// nodes made there cost each of the suite's 600 processes 0.6 s (2 s under AddressSanitizer).
+class Content {
+public:
+    Content(std::string text) : make_([t = std::move(text)] { return t; }) {}
+    Content(const char* text) : Content(std::string(text)) {}
+    explicit Content(std::function<std::string()> make) : make_(std::move(make)) {}
+    std::string operator()() const { return make_(); }
+
+private:
+    std::function<std::string()> make_;
+};
+template <class Make> Content lazily(Make make) {
+    return Content(std::function<std::string()>(std::move(make)));
+}
+
 struct BadInput {
     std::string name;
-    std::vector<std::pair<std::string, std::string>> files;  // written into the test folder
-    std::string args;                                        // {dir} stands for the test folder
-    std::string mentions;                                    // what the one line on stderr must say
+    std::vector<std::pair<std::string, Content>> files;  // written into the test folder
+    std::string args;                                    // {dir} stands for the test folder
+    std::string mentions;                                // what the one line on stderr must say
     int exitCode = 2;
     std::string shellPrefix;                                 // e.g. a ulimit
     std::vector<std::pair<std::string, std::string>> links;  // name -> target ({dir} too)
@@ -46,9 +64,11 @@ const std::string kMaterial =
     R"("materials": {"m": {"model": "unlit", "color": [1, 0, 0], "alpha": 0.5, "two_sided": true}})";
 const std::string kQuad = R"("objects": [{"material": "m", "mesh": {"generator": "quad"}}])";
 
-std::string nested(int depth) {
-    return "{\"note\":" + std::string(std::size_t(depth), '[') +
-           std::string(std::size_t(depth), ']') + ",\"objects\":[]}";
+Content nested(int depth) {
+    return lazily([depth] {
+        return "{\"note\":" + std::string(std::size_t(depth), '[') +
+               std::string(std::size_t(depth), ']') + ",\"objects\":[]}";
+    });
 }
 std::string withCamera(const std::string& camera) {
     return "{\"camera\": {" + camera + "}, " + kMaterial + ", " + kQuad + "}";
@@ -72,7 +92,7 @@ BadInput command(std::string name, std::string args, std::string mentions, int e
     c.shellPrefix = std::move(shellPrefix);
     return c;
 }
-BadInput withFile(BadInput c, std::string file, std::string text) {
+BadInput withFile(BadInput c, std::string file, Content text) {
     c.files.emplace_back(std::move(file), std::move(text));
     return c;
 }
@@ -84,12 +104,12 @@ BadInput withFifo(BadInput c, std::string name) {
     c.fifos.push_back(std::move(name));
     return c;
 }
-BadInput scene(std::string name, std::string text, std::string mentions) {
+BadInput scene(std::string name, Content text, std::string mentions) {
     BadInput c = command(std::move(name), "render --scene {dir}/s.json", std::move(mentions));
     c.files = {{"s.json", std::move(text)}};
     return c;
 }
-BadInput meshFile(std::string name, std::string file, std::string text, std::string mentions) {
+BadInput meshFile(std::string name, std::string file, Content text, std::string mentions) {
     BadInput c = scene(std::move(name), withMesh(file), std::move(mentions));
     c.files.emplace_back(std::move(file), std::move(text));
     return c;
@@ -197,15 +217,17 @@ std::string quadGltf(const std::string& uri) {
     return test::quadGltf(uri).dump();
 }
 // A glTF of the quad whose document `edit` changes.
-template <class Edit> std::string editedQuad(Edit edit) {
-    nlohmann::ordered_json g = test::quadGltf("q.bin");
-    edit(g);
-    return g.dump();
+template <class Edit> Content editedQuad(Edit edit) {
+    return lazily([edit] {
+        nlohmann::ordered_json g = test::quadGltf("q.bin");
+        edit(g);
+        return g.dump();
+    });
 }
 // Nodes 0 and 1 in a cycle no scene reaches, node 1 parenting a chain of `chain` nodes whose top
 // is the scene's root (the reported crash at 100,000).
-std::string cycleHidingChain(int chain) {
-    return editedQuad([&](nlohmann::ordered_json& g) {
+Content cycleHidingChain(int chain) {
+    return editedQuad([chain](nlohmann::ordered_json& g) {
         g["nodes"] = {{{"children", {1}}}, {{"children", {0, 2}}}};
         for (int i = 2; i < chain + 2; ++i)
             g["nodes"].push_back(i + 1 < chain + 2 ? nlohmann::ordered_json{{"children", {i + 1}}}
@@ -214,7 +236,7 @@ std::string cycleHidingChain(int chain) {
     });
 }
 // A COLLADA file of one triangle under `depth` nested nodes.
-std::string nestedCollada(int depth) {
+std::string nestedColladaText(int depth) {
     std::string nodes;
     for (int i = 0; i < depth; ++i) nodes += "<node>";
     nodes += "<instance_geometry url=\"#g\"/>";
@@ -232,14 +254,19 @@ std::string nestedCollada(int depth) {
            R"(</visual_scene></library_visual_scenes><scene><instance_visual_scene url="#s"/>)"
            R"(</scene></COLLADA>)";
 }
+Content nestedCollada(int depth) {
+    return lazily([depth] { return nestedColladaText(depth); });
+}
 
 // `n` empty objects in a note, before a scene of nothing.
-std::string emptyObjects(int n) {
-    std::string text = "{\"note\": [";
-    for (int i = 0; i < n; ++i) text += i ? ",{}" : "{}";
-    return text + "], \"objects\": []}";
+Content emptyObjects(int n) {
+    return lazily([n] {
+        std::string text = "{\"note\": [";
+        for (int i = 0; i < n; ++i) text += i ? ",{}" : "{}";
+        return text + "], \"objects\": []}";
+    });
 }
-BadInput gltf(std::string name, std::string text, std::string mentions,
+BadInput gltf(std::string name, Content text, std::string mentions,
               const std::string& verb = "export") {
     BadInput c =
         command(std::move(name), verb + " --scene {dir}/models/q.gltf", std::move(mentions));
@@ -501,16 +528,14 @@ const BadInput kContainment[] = {
     }(),
     // A scene of 200,000 materials: a lookup per name and a check of every key against every
     // name read took 13 s for 80,000.
-    scene(
-        "SceneOf200000Materials",
-        [] {
-            std::string text = "{\"materials\": {";
-            for (int i = 0; i < 200'000; ++i)
-                text += (i ? ",\"m" : "\"m") + std::to_string(i) +
-                        "\": {\"model\": \"unlit\", \"color\": [1, 1, 1]}";
-            return text + "}, \"objects\": []}";
-        }(),
-        "no objects: the scene has nothing to draw"),
+    scene("SceneOf200000Materials", lazily([] {
+              std::string text = "{\"materials\": {";
+              for (int i = 0; i < 200'000; ++i)
+                  text += (i ? ",\"m" : "\"m") + std::to_string(i) +
+                          "\": {\"model\": \"unlit\", \"color\": [1, 1, 1]}";
+              return text + "}, \"objects\": []}";
+          }),
+          "no objects: the scene has nothing to draw"),
     // 9. Damaged GLB containers.
     withFile(command("GlbHeaderLengthBeyondTheFile", "export --scene {dir}/q.glb",
                      "the header gives a length of 4294967295 bytes"),
@@ -584,14 +609,16 @@ std::string texturedQuad(const nlohmann::ordered_json& image) {
     return g.dump();
 }
 // The same with a PNG of one texel as its image, changed by `edit`.
-template <class Edit> std::string editedTexturedQuad(Edit edit) {
-    nlohmann::ordered_json g = test::quadGltf("q.bin");
-    test::makeTextured(g,
-                       {{"uri", std::string("data:image/png;base64,") + test::kOneTexelPngBase64}});
-    edit(g);
-    return g.dump();
+template <class Edit> Content editedTexturedQuad(Edit edit) {
+    return lazily([edit] {
+        nlohmann::ordered_json g = test::quadGltf("q.bin");
+        test::makeTextured(
+            g, {{"uri", std::string("data:image/png;base64,") + test::kOneTexelPngBase64}});
+        edit(g);
+        return g.dump();
+    });
 }
-BadInput textureFile(std::string name, std::string file, std::string bytes, std::string mentions) {
+BadInput textureFile(std::string name, std::string file, Content bytes, std::string mentions) {
     BadInput c = scene(std::move(name), withTexture("\"" + file + "\""), std::move(mentions));
     c.files.emplace_back(std::move(file), std::move(bytes));
     return c;
@@ -759,7 +786,7 @@ TEST_P(BadInputTest, ExitsWithOneLineNamingTheProblemBeforeRendering) {
     };
     for (const auto& [name, text] : c.files) {
         fs::create_directories((dir_ / name).parent_path());
-        std::ofstream(dir_ / name, std::ios::binary) << text;
+        std::ofstream(dir_ / name, std::ios::binary) << text();
     }
     for (const auto& [name, target] : c.links) {
         fs::create_directories((dir_ / name).parent_path());

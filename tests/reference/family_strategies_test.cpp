@@ -6,12 +6,14 @@
 #include "tests/reference/scene_families.h"
 
 #include "app/verdict.h"
+#include "oit/abuffer_strategy.h"
 #include "oit/registry.h"
 #include "oit/renderer.h"
 #include "reference/reference_renderer.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iostream>
 #include <stdexcept>
 #include <string>
@@ -27,6 +29,16 @@ const test::SceneFamily& texturedFamily() {
     throw std::logic_error("no textured family");
 }
 
+// The A-buffer strategies' pool sized for the family's viewports of a few pixels: 4 MiB, not
+// the default's 4 tiles of 256 layers. Pages cost nothing until touched in a Release build, but
+// AddressSanitizer poisons the whole allocation on every render, which took this test from 4 s
+// to 18 minutes there. An overflow would still fail the verdict, not pass unseen.
+StrategyOptions optionsFor(const StrategyEntry& e) {
+    if (std::find(e.options.begin(), e.options.end(), &kABufferMbOption) == e.options.end())
+        return {};
+    return StrategyOptions{{kABufferMbOption.name, "4"}};
+}
+
 TEST(TexturedFamily, ExactStrategiesPassTheVerdict) {
     int scenes = 0, runs = 0;
     for (std::uint64_t seed = 0; seed < std::uint64_t(texturedFamily().scenes); ++seed) {
@@ -37,7 +49,7 @@ TEST(TexturedFamily, ExactStrategiesPassTheVerdict) {
         const ReferenceResult opaqueTruth = renderReference(input, scene.background, {1, true, {}});
         ++scenes;
         for (const StrategyEntry& e : strategyRegistry()) {
-            const StrategyOptions options;
+            const StrategyOptions options = optionsFor(e);
             const Guarantee g = guaranteeOf(e, options);
             if (g.kind != ToleranceClass::Exact) continue;
             const RenderResult r = render(input, scene.background, std::string(e.id),
