@@ -6,11 +6,5 @@
 # --scaling, --n, --only, --json).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash tools/install-deps.sh libegl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0 mesa-common-dev \
-  libopenexr-dev cmake g++ make
-bash tools/install-deps.sh
-cmake -S bench/peers/llvmpipe -B build/peer-llvmpipe -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build/peer-llvmpipe -j"$(nproc)"
-if [[ ! -f build/CMakeCache.txt ]]; then cmake -S . -B build -DCMAKE_BUILD_TYPE=Release; fi
-cmake --build build -j"$(nproc)" --target oitref peer_workloads
+bash bench/peers/llvmpipe/setup.sh oitref peer_workloads
 exec python3 bench/compare_llvmpipe.py "$@"

@@ -6,6 +6,12 @@
 
 namespace oitref::peer {
 
+const char* const kFullScreenVertex = R"(#version 450 core
+void main() {
+    vec2 p = vec2((gl_VertexID & 1) * 4 - 1, (gl_VertexID & 2) * 2 - 1);
+    gl_Position = vec4(p, 0.0, 1.0);
+})";
+
 namespace {
 
 std::string infoLog(GLuint object, bool program) {

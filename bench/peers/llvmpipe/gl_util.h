@@ -9,6 +9,10 @@
 
 namespace oitref::peer {
 
+// The vertex shader of a full-screen pass: one triangle that covers the viewport, drawn as 3
+// vertices without attributes.
+extern const char* const kFullScreenVertex;
+
 // A vertex and a fragment shader linked into a program; throws std::runtime_error with the log.
 GLuint linkProgram(const std::string& vertexSource, const std::string& fragmentSource);
 

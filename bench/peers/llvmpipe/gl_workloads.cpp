@@ -71,13 +71,6 @@ void main() {
     vViewDepth = -position.z;
 })";
 
-// One triangle that covers the viewport: the full-screen passes.
-const char* const kFullScreenVertex = R"(#version 450 core
-void main() {
-    vec2 p = vec2((gl_VertexID & 1) * 4 - 1, (gl_VertexID & 2) * 2 - 1);
-    gl_Position = vec4(p, 0.0, 1.0);
-})";
-
 std::string fragment(const std::string& body) {
     return "#version 450 core\nin vec4 vColor;\nin float vViewDepth;\n" + body;
 }
@@ -489,7 +482,9 @@ std::vector<std::string> workloadNames() {
             "wboit",  "wboit-prepass", "peel",     "ppll"};
 }
 
-Workload makeWorkload(const WorkloadOptions& options) {
+namespace {
+
+Workload workload(const WorkloadOptions& options) {
     Geometry g;
     if (options.scene == "planes")
         g = planes(options.n, options.backToFront);
@@ -510,6 +505,15 @@ Workload makeWorkload(const WorkloadOptions& options) {
                                   std::uint64_t(options.height)));
     }
     throw std::runtime_error("unknown workload '" + name + "'");
+}
+
+}  // namespace
+
+Workload makeWorkload(const WorkloadOptions& options) {
+    Workload w = workload(options);
+    w.width = options.width;
+    w.height = options.height;
+    return w;
 }
 
 }  // namespace oitref::peer

@@ -26,6 +26,7 @@ struct Workload {
     std::function<void()> frame;
     unsigned resultFramebuffer = 0;  // holds the frame's premultiplied RGBA
     std::string note;                // how it differs from oitref's strategy, if at all
+    int width = 0, height = 0;       // the result's size
     // The largest per-channel difference from oitref's image that the storage formats explain:
     // float rounding in float targets, a step of a normalized target per blend or node.
     double tolerance = 1e-5;
