@@ -49,7 +49,8 @@ for v in "${variants[@]}"; do
     verdict=FAIL
     status=3
   fi
-  row=$(grep -E "^$name\.exr " "$log")
+  # A validate that failed before its table (bad input) has no row: FAIL, and its log says why.
+  row=$(grep -E "^$name\.exr " "$log" || echo "$name - - -")
   max=$(awk '{print $3}' <<<"$row")
   mean=$(awk '{print $4}' <<<"$row")
   counts=""

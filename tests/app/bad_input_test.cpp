@@ -216,7 +216,8 @@ const BadInput kCases[] = {
 std::string quadGltf(const std::string& uri) {
     return test::quadGltf(uri).dump();
 }
-// A glTF of the quad whose document `edit` changes.
+// A glTF of the quad whose document `edit` changes; `edit` runs when the test does, so it
+// captures by value.
 template <class Edit> Content editedQuad(Edit edit) {
     return lazily([edit] {
         nlohmann::ordered_json g = test::quadGltf("q.bin");
@@ -608,7 +609,7 @@ std::string texturedQuad(const nlohmann::ordered_json& image) {
     test::makeTextured(g, image);
     return g.dump();
 }
-// The same with a PNG of one texel as its image, changed by `edit`.
+// The same with a PNG of one texel as its image, changed by `edit` (run later, as above).
 template <class Edit> Content editedTexturedQuad(Edit edit) {
     return lazily([edit] {
         nlohmann::ordered_json g = test::quadGltf("q.bin");

@@ -32,7 +32,7 @@ const test::SceneFamily& texturedFamily() {
 // The A-buffer strategies' pool sized for the family's viewports of a few pixels: 4 MiB, not
 // the default's 4 tiles of 256 layers. Pages cost nothing until touched in a Release build, but
 // AddressSanitizer poisons the whole allocation on every render, which took this test from 4 s
-// to 18 minutes there. An overflow would still fail the verdict, not pass unseen.
+// to 18 minutes there. An overflow would be a warning, which the test refuses.
 StrategyOptions optionsFor(const StrategyEntry& e) {
     if (std::find(e.options.begin(), e.options.end(), &kABufferMbOption) == e.options.end())
         return {};
@@ -56,6 +56,8 @@ TEST(TexturedFamily, ExactStrategiesPassTheVerdict) {
                                           {2, ExecutionMode::TileParallel, options});
             const Verdict v = judge(r.image, e.ignoresAlpha ? opaqueTruth : truth, g, {});
             ++runs;
+            EXPECT_TRUE(r.stats.report.warnings.empty())
+                << "seed " << seed << " " << e.id << ": " << r.stats.report.warnings.front();
             EXPECT_TRUE(v.pass) << "seed " << seed << " " << e.id << ": " << v.overBound
                                 << " pixels over their bound, worst " << v.worstX << "," << v.worstY
                                 << " at " << v.worstRatio << " times it";

@@ -17,6 +17,7 @@
 #include <iterator>
 #include <memory>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace oitref::peer {
@@ -62,41 +63,50 @@ struct MeshData {
     std::vector<std::uint32_t> indices;
 };
 
-// The floats of a FLOAT accessor of `components` per element, bounds-checked against its view
-// and the buffer.
-std::vector<float> floats(const json& gltf, const std::vector<unsigned char>& bin, int index,
-                          int components) {
+// The bytes of accessor `index`, which must be of `componentType` and `type` (elements of
+// `elementBytes`), tightly packed, within its view and the buffer: the first byte and the count.
+std::pair<const unsigned char*, std::size_t>
+accessor(const json& gltf, const std::vector<unsigned char>& bin, int index, int componentType,
+         const std::string& type, std::size_t elementBytes) {
     const std::string where = "scene.gltf accessor " + std::to_string(index);
     const json& accessors = gltf.at("accessors");
     if (index < 0 || std::size_t(index) >= accessors.size()) fail(where + ": out of range");
     const json& a = accessors[std::size_t(index)];
-    if (get<int>(a, "componentType", where) != 5126) fail(where + ": not FLOAT");
+    if (get<int>(a, "componentType", where) != componentType)
+        fail(where + ": not of component type " + std::to_string(componentType));
+    if (get<std::string>(a, "type", where) != type) fail(where + ": not " + type);
     const auto count = get<std::size_t>(a, "count", where);
-    const json& view = gltf.at("bufferViews").at(get<std::size_t>(a, "bufferView", where));
-    const std::size_t offset =
-        view.value("byteOffset", std::size_t(0)) + a.value("byteOffset", std::size_t(0));
-    const std::size_t bytes = count * std::size_t(components) * 4;
+    const json& views = gltf.at("bufferViews");
+    const auto v = get<std::size_t>(a, "bufferView", where);
+    if (v >= views.size()) fail(where + ": its view is out of range");
+    const json& view = views[v];
     if (view.contains("byteStride")) fail(where + ": interleaved views are not read");
-    if (offset > bin.size() || bytes > bin.size() - offset ||
-        bytes > get<std::size_t>(view, "byteLength", where))
-        fail(where + ": beyond its buffer");
+    const auto inView = a.value("byteOffset", std::size_t(0));
+    const auto viewLength = get<std::size_t>(view, "byteLength", where);
+    const auto viewOffset = view.value("byteOffset", std::size_t(0));
+    if (inView > viewLength || count > (viewLength - inView) / elementBytes ||
+        viewOffset > bin.size() || inView > bin.size() - viewOffset ||
+        count > (bin.size() - viewOffset - inView) / elementBytes)
+        fail(where + ": beyond its view or its buffer");
+    return {bin.data() + viewOffset + inView, count};
+}
+
+// A FLOAT accessor of VEC2 or VEC3.
+std::vector<float> floats(const json& gltf, const std::vector<unsigned char>& bin, int index,
+                          int components) {
+    const auto [bytes, count] = accessor(gltf, bin, index, 5126, components == 2 ? "VEC2" : "VEC3",
+                                         std::size_t(components) * 4);
     std::vector<float> out(count * std::size_t(components));
-    std::memcpy(out.data(), bin.data() + offset, bytes);
+    std::memcpy(out.data(), bytes, out.size() * 4);
     return out;
 }
 
+// An UNSIGNED_INT SCALAR accessor: indices.
 std::vector<std::uint32_t> indices(const json& gltf, const std::vector<unsigned char>& bin,
                                    int index) {
-    const std::string where = "scene.gltf accessor " + std::to_string(index);
-    const json& a = gltf.at("accessors").at(std::size_t(index));
-    if (get<int>(a, "componentType", where) != 5125) fail(where + ": not UNSIGNED_INT");
-    const auto count = get<std::size_t>(a, "count", where);
-    const json& view = gltf.at("bufferViews").at(get<std::size_t>(a, "bufferView", where));
-    const std::size_t offset =
-        view.value("byteOffset", std::size_t(0)) + a.value("byteOffset", std::size_t(0));
-    if (offset > bin.size() || count * 4 > bin.size() - offset) fail(where + ": beyond its buffer");
+    const auto [bytes, count] = accessor(gltf, bin, index, 5125, "SCALAR", 4);
     std::vector<std::uint32_t> out(count);
-    std::memcpy(out.data(), bin.data() + offset, count * 4);
+    std::memcpy(out.data(), bytes, count * 4);
     return out;
 }
 
@@ -173,7 +183,8 @@ TextureBinding texture(const json& t, const fs::path& folder, const std::string&
     TextureBinding b;
     const auto levels = get<std::vector<std::string>>(t, "levels", where);
     const auto encoding = get<std::string>(t, "encoding", where);
-    if (levels.empty()) fail(where + ": no levels");
+    if (levels.empty() || levels.size() > 15)
+        fail(where + ": 1 ... 15 levels (a chain of a texture up to 16384 texels a side)");
     if (encoding != "srgb" && encoding != "linear") fail(where + ": unknown encoding");
     int width0 = 0, height0 = 0;
     for (std::size_t level = 0; level < levels.size(); ++level) {
@@ -190,6 +201,14 @@ TextureBinding texture(const json& t, const fs::path& folder, const std::string&
         if (level == 0) {
             width0 = spec.width;
             height0 = spec.height;
+            GLint largest = 0;
+            glGetIntegerv(GL_MAX_TEXTURE_SIZE, &largest);
+            if (width0 < 1 || height0 < 1 || width0 > largest || height0 > largest)
+                fail(file.string() + ": more than GL_MAX_TEXTURE_SIZE (" + std::to_string(largest) +
+                     ") texels a side");
+            if ((std::max(width0, height0) >> (levels.size() - 1)) < 1)
+                fail(where + ": more levels than a full chain of " + std::to_string(width0) + "x" +
+                     std::to_string(height0) + " has");
             glCreateTextures(GL_TEXTURE_2D, 1, &b.texture);
             glTextureStorage2D(b.texture, GLsizei(levels.size()),
                                floatTexels          ? GL_RGBA32F
@@ -214,12 +233,17 @@ TextureBinding texture(const json& t, const fs::path& folder, const std::string&
             glTextureSubImage2D(b.texture, GLint(level), 0, 0, spec.width, spec.height, GL_RGBA,
                                 GL_UNSIGNED_BYTE, texels.data());
         }
+        if (const GLenum e = glGetError(); e != GL_NO_ERROR)
+            fail(file.string() + ": GL error 0x" + std::to_string(e) + " uploading it");
     }
     const json& s = t.at("sampler");
     const std::string sw = where + " sampler";
     const GLenum mag = filter(get<std::string>(s, "mag_filter", sw), sw);
     const GLenum min = filter(get<std::string>(s, "min_filter", sw), sw);
-    const bool mipLinear = get<std::string>(s, "mipmap_mode", sw) == "linear";
+    const auto mipmapMode = get<std::string>(s, "mipmap_mode", sw);
+    if (mipmapMode != "linear" && mipmapMode != "nearest")
+        fail(sw + ": unknown mipmap_mode '" + mipmapMode + "'");
+    const bool mipLinear = mipmapMode == "linear";
     const GLenum minMip = min == GL_NEAREST
                               ? (mipLinear ? GL_NEAREST_MIPMAP_LINEAR : GL_NEAREST_MIPMAP_NEAREST)
                               : (mipLinear ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR_MIPMAP_NEAREST);
@@ -275,6 +299,8 @@ MaterialBinding material(const json& m, const fs::path& folder, std::size_t inde
     b.alphaMode = mode == "blend" ? 0 : mode == "mask" ? 1 : mode == "opaque" ? 2 : -1;
     if (b.alphaMode < 0) fail(where + ": unknown alpha_mode '" + mode + "'");
     const auto cull = get<std::string>(m, "cull", where);
+    if (cull != "back" && cull != "front" && cull != "none")
+        fail(where + ": unknown cull '" + cull + "'");
     b.cull = cull == "back" ? GL_BACK : cull == "front" ? GL_FRONT : 0;
     const auto color = get<std::array<float, 3>>(m, "color", where);
     const auto emissive = get<std::array<float, 3>>(m, "emissive", where);
@@ -353,8 +379,10 @@ vec4 sampled(sampler2D s, vec2 st) {
     vec2 size = vec2(textureSize(s, 0));
     vec2 dx = dFdxCoarse(st) * size, dy = dFdyCoarse(st) * size;
     if (lodMode == 1) return textureLod(s, st, log2(max(length(dx), length(dy))));
+    float rho2 = max(dot(dx, dx), dot(dy, dy));
+    if (!(rho2 > 0.0)) return textureLod(s, st, -1000.0);  // log2(0): the sampler's min_lod
     int e;
-    float m = frexp(max(dot(dx, dx), dot(dy, dy)), e);
+    float m = frexp(rho2, e);
     return textureLod(s, st, 0.5 * (float(e) - 2.0 + 2.0 * m));
 }
 

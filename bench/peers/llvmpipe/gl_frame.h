@@ -3,8 +3,9 @@
 // clip_from_object matrix, each texture uploaded level by level from its PNGs with the
 // frame's sampler, shaded by GLSL texture() in the fragment shader, and composited exactly by
 // per-pixel linked lists sorted on oitref's surface order. It renders with an upper-left
-// origin (glClipControl), as Vulkan and oitref do: row 0 is the top row, read back as it is,
-// and the 2x2 quads whose top row gives the coarse derivatives are oitref's. Unlit materials with a
+// origin (glClipControl), so that window y grows downwards as oitref's y_w = (1/2 - y_ndc/2) H
+// does: row 0 is the top row, read back as it is, and the 2x2 quads whose top row gives the
+// coarse derivatives are oitref's. Unlit materials with a
 // constant alpha only (the GLSL of the lit models is another task): anything else is refused,
 // named.
 #pragma once
