@@ -1,9 +1,8 @@
-// Half and unorm16 conversion, the paper's 16-bit power-moment transforms, its bias table, and
-// each storage's accumulation and normalization (moment_storage.h).
+// The paper's 16-bit power-moment transforms, its bias table, and each storage's accumulation
+// and normalization (moment_storage.h); half and unorm16 codes by shading/formats.h's rules.
 #include "moment_storage.h"
 
-#include <bit>
-#include <cmath>
+#include "shading/formats.h"
 
 namespace oitref::moments {
 
@@ -100,43 +99,6 @@ constexpr float kBiasVector16[3][kMaxReals] = {{0.0f, 0.628f, 0.0f, 0.628f},
 
 }  // namespace
 
-std::uint16_t toHalf(float x) {
-    const std::uint32_t bits = std::bit_cast<std::uint32_t>(x);
-    const std::uint16_t sign = std::uint16_t((bits >> 16) & 0x8000u);
-    const float a = std::abs(x);
-    if (std::isnan(a)) return std::uint16_t(sign | 0x7e00u);
-    // 65520 is halfway between the largest half, 65504, and 2^16: it and above round to inf.
-    if (a >= 65520.0f) return std::uint16_t(sign | 0x7c00u);
-    if (a < 0x1p-14f) {
-        // Subnormal: a multiple of 2^-24, rounded to nearest even by nearbyint.
-        return std::uint16_t(sign | std::uint16_t(std::nearbyint(a * 0x1p24f)));
-    }
-    int e;
-    const float m = std::frexp(a, &e);  // a = m 2^e, m in [0.5, 1)
-    // 11 significant bits: m 2^11 in [1024, 2048], rounded; 2048 carries into the exponent.
-    const std::uint32_t significand = std::uint32_t(std::nearbyint(std::ldexp(m, 11)));
-    const std::uint32_t biased = std::uint32_t(e - 1 + 15);
-    return std::uint16_t(sign | ((biased << 10) + (significand - 1024u)));
-}
-
-float fromHalf(std::uint16_t h) {
-    const float sign = (h & 0x8000u) ? -1.0f : 1.0f;
-    const int exponent = (h >> 10) & 0x1f;
-    const int fraction = h & 0x3ff;
-    if (exponent == 0) return sign * std::ldexp(float(fraction), -24);
-    if (exponent == 31) return fraction ? std::nanf("") : sign * INFINITY;
-    return sign * std::ldexp(float(fraction + 1024), exponent - 25);
-}
-
-std::uint16_t toUnorm16(float x) {
-    const float c = x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f;  // NaN to 0
-    return std::uint16_t(std::nearbyint(c * 65535.0f));
-}
-
-float fromUnorm16(std::uint16_t u) {
-    return float(u) / 65535.0f;
-}
-
 void quantizePower(int n, const float* b, float* q) {
     quantizeLinear(n, b, q);
     for (int k = 0; k < 2 * n; ++k) q[k] += offset(n, k);
@@ -165,7 +127,7 @@ void accumulate(Basis basis, int n, float& b0, Stored<S>* m, float a, const floa
         for (int k = 0; k < reals; ++k) m[k] += a * values[k];
         b0 += a;
     } else if constexpr (S == Storage::Half) {
-        for (int k = 0; k < reals; ++k) m[k] = toHalf(fromHalf(m[k]) + a * values[k]);
+        for (int k = 0; k < reals; ++k) m[k] = floatToHalf(halfToFloat(m[k]) + a * values[k]);
         b0 += a;
     } else {
         // Read, un-normalize with the old b_0, add, normalize with the new one, write.
@@ -173,14 +135,15 @@ void accumulate(Basis basis, int n, float& b0, Stored<S>* m, float a, const floa
         const bool power = basis == Basis::Power;
         if (power) quantizeLinear(n, values, added);
         for (int k = 0; k < reals; ++k) {
-            const float stored = fromUnorm16(m[k]);
+            const float stored = unormToFloat(m[k], 16);
             sum[k] = (power ? stored - offset(n, k) : stored * 2.0f - 1.0f) * b0 +
                      a * (power ? added[k] : values[k]);
         }
         b0 += a;
         for (int k = 0; k < reals; ++k) {
             const float normalized = sum[k] / b0;
-            m[k] = toUnorm16(power ? normalized + offset(n, k) : normalized * 0.5f + 0.5f);
+            m[k] = std::uint16_t(
+                floatToUnorm(power ? normalized + offset(n, k) : normalized * 0.5f + 0.5f, 16));
         }
     }
 }
@@ -190,13 +153,13 @@ template <Storage S> void normalize(Basis basis, int n, float b0, const Stored<S
     if constexpr (S == Storage::Float32) {
         for (int k = 0; k < reals; ++k) out[k] = m[k] / b0;
     } else if constexpr (S == Storage::Half) {
-        for (int k = 0; k < reals; ++k) out[k] = fromHalf(m[k]) / b0;
+        for (int k = 0; k < reals; ++k) out[k] = halfToFloat(m[k]) / b0;
     } else if (basis == Basis::Power) {
         float q[kMaxReals];
-        for (int k = 0; k < reals; ++k) q[k] = fromUnorm16(m[k]);
+        for (int k = 0; k < reals; ++k) q[k] = unormToFloat(m[k], 16);
         dequantizePower(n, q, out);
     } else {
-        for (int k = 0; k < reals; ++k) out[k] = fromUnorm16(m[k]) * 2.0f - 1.0f;
+        for (int k = 0; k < reals; ++k) out[k] = unormToFloat(m[k], 16) * 2.0f - 1.0f;
     }
 }
 

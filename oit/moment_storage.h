@@ -30,13 +30,6 @@ namespace oitref::moments {
 
 enum class Storage { Float32, Half, Unorm16 };
 
-// IEEE binary16, round to nearest even, overflow to infinity.
-std::uint16_t toHalf(float x);
-float fromHalf(std::uint16_t h);
-// 16-bit UNORM: x clamped to [0, 1], times 65535, rounded to nearest.
-std::uint16_t toUnorm16(float x);
-float fromUnorm16(std::uint16_t u);
-
 // The paper's 16-bit transform of n's 2n power moments (basisAt's layout: b_1 ... b_2n):
 // q = Q b + offset, and its inverse. Linear in b but for the offset.
 void quantizePower(int n, const float* b, float* q);

@@ -17,5 +17,6 @@ target_compile_definitions(oitref_raster PUBLIC OITREF_TILE_SIZE=${OITREF_TILE_S
 # one fails there.
 set(raster_headers binner.h clipper.h counters.h depth_order.h draw_order.h fragment_sink.h
     geometry_stage.h image.h limits.h lit_rows.h mesh.h pipeline.h projection.h row_plane.h
+    sample_pattern.h
     shaded_batch.h texture_rows.h tile_rasterizer.h triangle_setup.h vertex_stage.h worker_scratch.h)
 install(FILES ${raster_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/oitref/raster)

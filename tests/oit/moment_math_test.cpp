@@ -1,6 +1,7 @@
-// Moment-based OIT's mathematics against oracles that share none of its code: half rounding
-// against the IEEE definition, the paper's 16-bit transforms against their inverse and range,
-// and the transmittance bound against the exact transmittance of random fragment sets.
+// Moment-based OIT's mathematics against oracles that share none of its code: the paper's 16-bit
+// transforms against their inverse and range, and the transmittance bound against the exact
+// transmittance of random fragment sets (the half and unorm16 codes: tests/shading/
+// formats_test.cpp).
 #include "oit/moment_math.h"
 #include "oit/moment_storage.h"
 
@@ -8,62 +9,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <cstdint>
 #include <iostream>
+#include <numbers>
 #include <random>
 #include <stdexcept>
 #include <vector>
 
 namespace oitref::moments {
 namespace {
-
-TEST(Half, EveryFiniteHalfSurvivesTheRoundTrip) {
-    for (std::uint32_t h = 0; h < 0x10000u; ++h) {
-        if ((h & 0x7c00u) == 0x7c00u && (h & 0x3ffu) != 0) continue;  // NaN
-        ASSERT_EQ(toHalf(fromHalf(std::uint16_t(h))), h) << std::hex << h;
-    }
-    EXPECT_EQ(fromHalf(0x3c00u), 1.0f);
-    EXPECT_EQ(fromHalf(0x7bffu), 65504.0f);
-    EXPECT_EQ(fromHalf(0x0001u), std::ldexp(1.0f, -24));
-    EXPECT_TRUE(std::isnan(fromHalf(toHalf(NAN))));
-}
-
-// The nearest half, ties to the even one, overflow to infinity: checked against the two
-// neighbouring halves in double.
-TEST(Half, RoundsToTheNearestHalfTiesToEven) {
-    std::mt19937 rng(7);
-    std::uniform_real_distribution<float> exponent(-26.0f, 16.5f);
-    for (int n = 0; n < 200000; ++n) {
-        const float x = std::exp2(exponent(rng)) * (n % 2 ? -1.0f : 1.0f);
-        const std::uint16_t h = toHalf(x);
-        const double a = std::abs(double(x));
-        if (a >= 65520.0) {
-            ASSERT_EQ(h & 0x7fffu, 0x7c00u) << x;
-            continue;
-        }
-        const std::uint16_t magnitude = h & 0x7fffu;
-        const double got = std::abs(double(fromHalf(h)));
-        const double below = magnitude > 0 ? std::abs(double(fromHalf(magnitude - 1))) : -1.0;
-        const double above = std::abs(double(fromHalf(std::uint16_t(magnitude + 1))));
-        const double error = std::abs(a - got);
-        ASSERT_LE(error, std::abs(a - above)) << x;
-        if (below >= 0.0) {
-            ASSERT_LE(error, std::abs(a - below)) << x;
-        }
-        if (error == std::abs(a - above) || (below >= 0.0 && error == std::abs(a - below))) {
-            ASSERT_EQ(magnitude % 2, 0) << x;
-        }
-    }
-}
-
-TEST(Unorm16, ClampsAndRounds) {
-    EXPECT_EQ(toUnorm16(-1.0f), 0);
-    EXPECT_EQ(toUnorm16(2.0f), 65535);
-    EXPECT_EQ(toUnorm16(NAN), 0);
-    EXPECT_EQ(toUnorm16(0.5f), 32768);  // 32767.5 rounds to even
-    EXPECT_EQ(fromUnorm16(65535), 1.0f);
-}
 
 // The moments of a distribution of absorbances at depths z_j, normalized, in double.
 std::vector<double> normalizedMoments(Basis basis, int n, const std::vector<double>& z,
