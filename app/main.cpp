@@ -111,7 +111,13 @@ void addStrategyOptions(CLI::App* cmd, oitref::StrategyOptions& s, oitref::Execu
         cmd->add_option_function<std::string>(
                flag, [&s, spec](const std::string& text) { s.set(*spec, text); }, help)
             ->check(CLI::Validator(
-                [spec](const std::string& text) { return oitref::checkOptionValue(*spec, text); },
+                [spec](const std::string& text) {
+                    // CLI11 puts the option's name before the message: once is enough.
+                    std::string error = oitref::checkOptionValue(*spec, text);
+                    const std::string named = "--" + std::string(spec->name) + ": ";
+                    if (error.starts_with(named)) error.erase(0, named.size());
+                    return error;
+                },
                 ""))
             ->type_name(typeName(*spec))
             ->default_str(std::string(spec->defaultValue));

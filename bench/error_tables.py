@@ -99,8 +99,9 @@ with `python3 bench/error_tables.py > docs/error-tables.md`, which prints this w
 the results JSON of `oitref validate --json` (docs/results-schema.md). The regression figures the
 tests hold every strategy to, at 128x128, are in `tests/reference/recorded_errors.h`. {verdict}
 Error against memory and time, with each bounded-memory technique's size swept:
-`bench/results/tradeoff.csv` and `tradeoff-*.svg` (`bench/tradeoff.py`). The first row of a table
-(`opaque`) also pays the first touch of the frame's buffers.
+`bench/results/tradeoff.csv` and `tradeoff-*.svg` (`bench/tradeoff.py`). What narrower storage
+formats add to a strategy's error: `docs/format-errors.md` (`bench/format_errors.py`). The first
+row of a table (`opaque`) also pays the first touch of the frame's buffers.
 """)
     print(f"Measured with `oitref validate` at {size}x{size}, {threads} threads. Columns: max abs "
           "error, mean abs error, RMSE, PSNR (dB), share of pixels with a channel off by more than 1/255, frame "

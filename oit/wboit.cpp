@@ -55,10 +55,14 @@ struct NearestTransparentSink {
 // division each) are computed in loops over the batch that the compiler vectorizes; they are
 // then added to their pixels in the order they arrived, which gives the bits of adding each
 // one as it comes (nothing reads the sums before finish()).
-template <bool kRelative, WboitWeight kWeight> class AccumulateSink {
+// kStored: the targets are of formats narrower than float32 (accum_, reveal_): every blend's
+// result is stored converted, fragment by fragment; the row kernels, which keep float32 sums,
+// are not offered.
+template <bool kRelative, WboitWeight kWeight, bool kStored = false> class AccumulateSink {
 public:
-    AccumulateSink(TileTargets& targets, WeightedTargets& weighted)
-        : targets_(targets), weighted_(weighted) {}
+    AccumulateSink(TileTargets& targets, WeightedTargets& weighted,
+                   ColorFormat accum = ColorFormat::RGBA32F, ColorFormat reveal = ColorFormat::R32F)
+        : targets_(targets), weighted_(weighted), accum_(accum), reveal_(reveal) {}
 
     bool accepts(Opacity o) const { return o != Opacity::AlwaysOpaque; }
     bool test(int i, const DepthKey& key) const {
@@ -92,7 +96,7 @@ public:
     }
     // A row of a uniform triangle: tested, weighted and added in the row kernel (wboitRow),
     // after the fragments waiting in the batch, which came first.
-    RowCounts writeRow(const UniformSpan& span) {
+    RowCounts writeRow(const UniformSpan& span) requires(!kStored) {
         flush();
         if (span.shaded.opaque()) {
             return {blendRow(RowOp::Count, targets_.row(span.local + span.lo),
@@ -122,7 +126,12 @@ private:
         for (int k = 0; k < count_; ++k) {
             const int i = pixel_[k];
             glm::vec4 accum = weighted_.accum.get(i);
-            compositing::weightedAccumulate(accum, weighted_.revealage[i], color_[k], weight[k]);
+            float& revealage = weighted_.revealage[i];
+            compositing::weightedAccumulate(accum, revealage, color_[k], weight[k]);
+            if constexpr (kStored) {
+                accum = roundTrip(accum_, accum);
+                revealage = roundTrip(reveal_, glm::vec4(revealage, 0.0f, 0.0f, 1.0f)).r;
+            }
             weighted_.accum.set(i, accum);
             targets_.composited(i);
         }
@@ -131,6 +140,7 @@ private:
 
     TileTargets& targets_;
     WeightedTargets& weighted_;
+    ColorFormat accum_, reveal_;
     int count_ = 0;
     int pixel_[kBatch];
     glm::vec4 color_[kBatch];
@@ -153,16 +163,22 @@ void WeightedBlendStrategy::renderTile(TileWork& work, Image& out) const {
         NearestTransparentSink nearest{targets, weighted};
         work.rasterize(nearest);
     }
+    const bool stored = accumFormat_ != ColorFormat::RGBA32F || revealFormat_ != ColorFormat::R32F;
+    const auto accumulate = [&](auto sink) {
+        work.rasterize(sink);
+        sink.finish();
+    };
     wboit::withWeight(weight_, [&](auto w) {
-        if (prepass_) {
-            AccumulateSink<true, w.value> accumulate(targets, weighted);
-            work.rasterize(accumulate);
-            accumulate.finish();
-        } else {
-            AccumulateSink<false, w.value> accumulate(targets, weighted);
-            work.rasterize(accumulate);
-            accumulate.finish();
-        }
+        if (stored && prepass_)
+            accumulate(AccumulateSink<true, w.value, true>(targets, weighted, accumFormat_,
+                                                           revealFormat_));
+        else if (stored)
+            accumulate(AccumulateSink<false, w.value, true>(targets, weighted, accumFormat_,
+                                                            revealFormat_));
+        else if (prepass_)
+            accumulate(AccumulateSink<true, w.value>(targets, weighted));
+        else
+            accumulate(AccumulateSink<false, w.value>(targets, weighted));
     });
     // The resolve (compositing::weightedResolve), in the row kernel over the whole tile.
     wboitResolveRow(weighted.row(targets, 0), targets.color.channel(0), targets.color.channel(1),

@@ -9,6 +9,8 @@
 #include "tile_targets.h"
 #include "wboit_weights.h"
 
+#include "shading/formats.h"
+
 namespace oitref {
 
 // A tile's weighted-blending buffers beside its TileTargets.
@@ -49,14 +51,48 @@ inline constexpr OptionSpec kWboitWeightOption{
     0,
     0,
     wboit::kWeightNames};
-inline constexpr const OptionSpec* kWboitOptions[] = {&kWboitWeightOption};
+// --wboit-accum-format and --wboit-reveal-format: the targets' storage (shading/formats.h). Each
+// blend reads the stored value, blends in float32 and stores the result converted, as blending
+// hardware does. float32 by default; McGuire & Bavoil 2013 draw into RGBA16F and R8. A format of
+// less than float32 takes the per-fragment path (the row kernels keep float32 sums).
+inline constexpr std::string_view kWboitAccumFormats[] = {"rgba32f", "rgba16f", "rgba8",
+                                                          "rgba8-srgb", "rgb10a2"};
+inline constexpr std::string_view kWboitRevealFormats[] = {"r32f", "r16f", "r8"};
+inline constexpr OptionSpec kWboitAccumFormatOption{
+    "wboit-accum-format",
+    "Storage of the weighted colour sums of wboit and wboit-prepass: rgba32f, rgba16f (McGuire & "
+    "Bavoil 2013), rgba8, rgba8-srgb or rgb10a2",
+    OptionSpec::Kind::Choice,
+    "rgba32f",
+    0,
+    0,
+    kWboitAccumFormats};
+inline constexpr OptionSpec kWboitRevealFormatOption{
+    "wboit-reveal-format",
+    "Storage of the revealage of wboit and wboit-prepass: r32f, r16f or r8 (McGuire & Bavoil 2013)",
+    OptionSpec::Kind::Choice,
+    "r32f",
+    0,
+    0,
+    kWboitRevealFormats};
+inline constexpr const OptionSpec* kWboitOptions[] = {&kWboitWeightOption, &kWboitAccumFormatOption,
+                                                      &kWboitRevealFormatOption};
 
 class WeightedBlendStrategy : public TileTargetsStrategy {
 public:
     WeightedBlendStrategy(const StrategyOptions& options, bool depthPrepass)
-        : weight_(*wboit::parseWeight(options.choice(kWboitWeightOption))), prepass_(depthPrepass) {
-    }
+        : weight_(*wboit::parseWeight(options.choice(kWboitWeightOption))),
+          accumFormat_(*colorFormatNamed(options.choice(kWboitAccumFormatOption))),
+          revealFormat_(*colorFormatNamed(options.choice(kWboitRevealFormatOption))),
+          prepass_(depthPrepass) {}
     void renderTile(TileWork& work, Image& out) const override;
+    // The scratch's float32 accumulation and revealage counted at their formats' sizes: what a
+    // GPU's targets of those formats take.
+    double bytesPerPixel(std::size_t tileScratch) const override {
+        return TileTargetsStrategy::bytesPerPixel(tileScratch) -
+               double(bytesPerTexel(ColorFormat::RGBA32F) + bytesPerTexel(ColorFormat::R32F)) +
+               double(bytesPerTexel(accumFormat_) + bytesPerTexel(revealFormat_));
+    }
 
 protected:
     std::size_t scratchPadding() const override {
@@ -65,6 +101,7 @@ protected:
 
 private:
     WboitWeight weight_;
+    ColorFormat accumFormat_, revealFormat_;
     bool prepass_;
 };
 

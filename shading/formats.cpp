@@ -11,46 +11,32 @@ namespace oitref {
 
 namespace {
 
+// Channels and bytes per texel, in ColorFormat's order.
 struct ColorFormatInfo {
-    ColorFormat format;
-    std::string_view name;
     int channels;
     std::size_t bytes;
 };
-constexpr ColorFormatInfo kColorInfo[] = {
-    {ColorFormat::R8, "r8", 1, 1},
-    {ColorFormat::RG8, "rg8", 2, 2},
-    {ColorFormat::RGBA8, "rgba8", 4, 4},
-    {ColorFormat::RGBA8Srgb, "rgba8-srgb", 4, 4},
-    {ColorFormat::R16F, "r16f", 1, 2},
-    {ColorFormat::RG16F, "rg16f", 2, 4},
-    {ColorFormat::RGBA16F, "rgba16f", 4, 8},
-    {ColorFormat::R11G11B10F, "r11g11b10f", 3, 4},
-    {ColorFormat::RGB10A2, "rgb10a2", 4, 4},
-    {ColorFormat::R32F, "r32f", 1, 4},
-    {ColorFormat::RGBA32F, "rgba32f", 4, 16},
-};
+constexpr ColorFormatInfo kColorInfo[] = {{1, 1}, {2, 2}, {4, 4}, {4, 4}, {1, 2}, {2, 4},
+                                          {4, 8}, {3, 4}, {4, 4}, {1, 4}, {4, 16}};
 static_assert(std::size(kColorInfo) == kColorFormats.size());
 
 const ColorFormatInfo& info(ColorFormat f) {
     return kColorInfo[std::size_t(f)];
 }
 
-constexpr std::string_view kDepthNames[] = {"d16", "d24", "d32f"};
-
 }  // namespace
 
 std::string_view formatName(ColorFormat f) {
-    return info(f).name;
+    return kColorFormatNames[std::size_t(f)];
 }
 
 std::string_view formatName(DepthFormat f) {
-    return kDepthNames[std::size_t(f)];
+    return kDepthFormatNames[std::size_t(f)];
 }
 
 std::optional<ColorFormat> colorFormatNamed(std::string_view name) {
-    for (const ColorFormatInfo& i : kColorInfo)
-        if (i.name == name) return i.format;
+    for (const ColorFormat f : kColorFormats)
+        if (formatName(f) == name) return f;
     return std::nullopt;
 }
 

@@ -43,8 +43,12 @@ enum class DepthFormat { D16, D24, D32F };
 inline constexpr std::array<DepthFormat, 3> kDepthFormats = {DepthFormat::D16, DepthFormat::D24,
                                                              DepthFormat::D32F};
 
-// The names options and frame.json use: "r8", "rg8", "rgba8", "rgba8-srgb", "r16f", "rg16f",
-// "rgba16f", "r11g11b10f", "rgb10a2", "r32f", "rgba32f"; "d16", "d24", "d32f".
+// The names options and frame.json use, in the enumerations' order.
+inline constexpr std::string_view kColorFormatNames[] = {
+    "r8",      "rg8",        "rgba8",   "rgba8-srgb", "r16f",   "rg16f",
+    "rgba16f", "r11g11b10f", "rgb10a2", "r32f",       "rgba32f"};
+inline constexpr std::string_view kDepthFormatNames[] = {"d16", "d24", "d32f"};
+static_assert(std::size(kColorFormatNames) == kColorFormats.size());
 std::string_view formatName(ColorFormat f);
 std::string_view formatName(DepthFormat f);
 std::optional<ColorFormat> colorFormatNamed(std::string_view name);

@@ -277,6 +277,8 @@ TEST_F(Cli, EveryRegisteredStrategyOptionIsCheckedOnTheCommandLine) {
         const CommandResult bad = run(base + "'" + reader + "' " + flag + " nan");
         EXPECT_EQ(bad.exitCode, 2) << flag;
         EXPECT_NE(bad.err.find(flag), std::string::npos) << bad.err;
+        // Named once: CLI11's prefix and the check's own were both printed before.
+        EXPECT_EQ(bad.err.find(flag + ":", bad.err.find(flag) + 1), std::string::npos) << bad.err;
         EXPECT_FALSE(fs::exists(dir_ / "o")) << flag << ": nothing written";
     }
     const CommandResult fine = run(base + "all" + defaults);

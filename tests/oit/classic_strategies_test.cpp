@@ -5,6 +5,7 @@
 #include "oit/compositing.h"
 #include "oit/wboit_weights.h"
 #include "raster/draw_order.h"
+#include "shading/formats.h"
 #include "tests/support/planes.h"
 #include "tests/support/uniform_scenes.h"
 
@@ -181,6 +182,47 @@ TEST(Wboit, PlanesWithEquation7ReadEachQuadsViewDepth) {
         renderPlanes("n=8,alpha=0.5,width=16,height=16", "wboit", glm::vec4(0.0f), o);
     expectWithin(r.image, weightedPlanes(n, 0.5, eq7), 1e-5);
     EXPECT_GT(test::maxErrorTo(r.image, weightedPlanes(n, 0.5, [](int) { return 1.0; })), 1e-3);
+}
+
+// McGuire & Bavoil's targets: the accumulation in RGBA16F and the revealage in R8, every blend
+// read, computed in float32 and stored converted. The model takes the quads in draw order with
+// the conversions of shading/formats.h (tested against their definitions apart) after each; the
+// float32 closed form is off by the storage's error, which the test requires to show.
+TEST(Wboit, HalfAndUnorm8TargetsStoreEveryBlendConverted) {
+    const int n = 6;
+    const float alpha = 0.5f;
+    const StrategyOptions o{{"wboit-accum-format", "rgba16f"}, {"wboit-reveal-format", "r8"}};
+    for (const char* order : {"b2f", "f2b"}) {
+        glm::vec4 accum(0.0f);
+        float revealage = 1.0f;
+        for (int k = 0; k < n; ++k) {
+            const int i = std::string(order) == "b2f" ? n - 1 - k : k;
+            const glm::vec4 c(glm::vec3(planeColor(i, alpha)) * alpha, alpha);
+            const float z = float(planeNdcDepth(i, n));
+            const float w = wboit::weight(WboitWeight::A, -z, 0.5f * z + 0.5f, alpha);
+            accum = roundTrip(ColorFormat::RGBA16F, accum + c * w);
+            revealage =
+                roundTrip(ColorFormat::R8, glm::vec4(revealage * (1.0f - alpha), 0, 0, 1)).r;
+        }
+        const glm::dvec4 expected(glm::dvec3(accum) / double(accum.a) * (1.0 - revealage),
+                                  1.0 - revealage);
+        const RenderResult r =
+            renderPlanes(std::string("n=6,alpha=0.5,width=16,height=16,order=") + order, "wboit",
+                         glm::vec4(0.0f), o);
+        expectWithin(r.image, expected, 1e-6, order);
+        // R8 keeps 128 / 255 after the first halving (127.5 rounds to even), then halves exactly
+        // down to 4 / 255: float32 reaches 1 / 64.
+        EXPECT_NEAR(r.image.color[0].a, 1.0 - 4.0 / 255.0, 1e-6) << order;
+        const glm::dvec4 float32 =
+            weightedPlanes(n, alpha, [&](int i) { return weightA(-planeNdcDepth(i, n), alpha); });
+        EXPECT_GT(test::maxErrorTo(r.image, float32), 5e-5) << order;
+    }
+    // The defaults are float32: naming them gives the default run's bits.
+    const RenderResult plain = renderPlanes("n=6,alpha=0.5,width=16,height=16", "wboit");
+    const RenderResult named = renderPlanes(
+        "n=6,alpha=0.5,width=16,height=16", "wboit", glm::vec4(0.0f),
+        StrategyOptions{{"wboit-accum-format", "rgba32f"}, {"wboit-reveal-format", "r32f"}});
+    EXPECT_EQ(plain.image.color, named.image.color);
 }
 
 TEST(Peel, UnlimitedIsExactAndRunsOneEmptyPass) {
