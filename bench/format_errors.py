@@ -16,10 +16,13 @@ import sys
 from error_tables import SCENES, cpu
 from validate_table import rows_of, validate_doc
 
-# (name, strategies, options of the narrower run): McGuire & Bavoil 2013's WBOIT targets.
+# (name, strategies, options of the narrower run): McGuire & Bavoil 2013's WBOIT targets, and
+# depth peeling's depth buffers in the fixed-point formats GPUs offer.
 VARIANTS = [
     ("WBOIT in RGBA16F and R8", "wboit,wboit-prepass",
      ["--wboit-accum-format", "rgba16f", "--wboit-reveal-format", "r8"]),
+    ("Depth peeling in D24", "peel", ["--depth-format", "d24"]),
+    ("Depth peeling in D16", "peel", ["--depth-format", "d16"]),
 ]
 
 

@@ -8,8 +8,9 @@
 namespace oitref {
 
 Guarantee peelingGuarantee(const StrategyOptions& options) {
-    return {options.integer(kPeelLayersOption) > 0 ? ToleranceClass::Approximate
-                                                   : ToleranceClass::Exact};
+    const bool stored = options.choice(kPeelDepthFormatOption) != formatName(DepthFormat::D32F);
+    return {options.integer(kPeelLayersOption) > 0 || stored ? ToleranceClass::Approximate
+                                                             : ToleranceClass::Exact};
 }
 
 void MultiPassStrategy::beginFrame(const FrameSettings& settings) {

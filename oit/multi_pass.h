@@ -4,6 +4,8 @@
 #include "tile_targets.h"
 #include "tolerance.h"
 
+#include "shading/formats.h"
+
 #include <cstdint>
 #include <vector>
 
@@ -21,7 +23,25 @@ inline constexpr OptionSpec kPeelLayersOption{
     1 << 20};
 inline constexpr const OptionSpec* kPeelOptions[] = {&kPeelLayersOption};
 
-// Exact when every layer is peeled, approximate with a layer limit.
+// --depth-format, of peel: the format of the peeling passes' depth buffers (shading/formats.h).
+// d32f by default, which keeps the pipeline's total order (window depth, draw, primitive): equal
+// depths peel one after another. In d24 or d16 the passes compare the stored depths as a GPU's
+// depth test and peel test do, LESS and GREATER and nothing else: surfaces whose depths store
+// alike are one layer, the first drawn kept and the others lost (z-fighting).
+inline constexpr OptionSpec kPeelDepthFormatOption{
+    "depth-format",
+    "Depth buffer format of peel's passes: d32f (the total depth order), d24 or d16 (depths "
+    "compared as stored, the first drawn of equal ones kept)",
+    OptionSpec::Kind::Choice,
+    "d32f",
+    0,
+    0,
+    kDepthFormatNames};
+inline constexpr const OptionSpec* kDepthPeelOptions[] = {&kPeelLayersOption,
+                                                          &kPeelDepthFormatOption};
+
+// Exact when every layer is peeled in d32f, approximate with a layer limit or a narrower depth
+// format.
 Guarantee peelingGuarantee(const StrategyOptions& options);
 
 // The frame-wide bookkeeping of the multi-pass strategies: each tile runs its own passes (a

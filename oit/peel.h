@@ -37,7 +37,9 @@ struct PeelTargets {
 
 class DepthPeelingStrategy : public MultiPassStrategy {
 public:
-    using MultiPassStrategy::MultiPassStrategy;
+    explicit DepthPeelingStrategy(const StrategyOptions& options)
+        : MultiPassStrategy(options),
+          depthFormat_(*depthFormatNamed(options.choice(kPeelDepthFormatOption))) {}
     void renderTile(TileWork& work, Image& out) const override;
     // The passes' counters and triangles_tile_culled: the triangles a pass skipped whole in a
     // tile (its hierarchical depth test), summed over the passes and tiles.
@@ -47,6 +49,9 @@ protected:
     std::size_t scratchPadding() const override {
         return TileTargets::kPaddingBytes + PeelTargets::kPaddingBytes;
     }
+
+private:
+    DepthFormat depthFormat_;
 };
 
 }  // namespace oitref

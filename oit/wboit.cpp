@@ -148,6 +148,11 @@ private:
     float w0_[kBatch], w1_[kBatch], w2_[kBatch], vd0_[kBatch], vd1_[kBatch], vd2_[kBatch];
 };
 
+// Narrower formats take the per-fragment path: the row kernels keep float32 sums.
+static_assert(RowSink<AccumulateSink<false, WboitWeight::A>>);
+static_assert(!RowSink<AccumulateSink<false, WboitWeight::A, true>>);
+static_assert(!RowSink<AccumulateSink<true, WboitWeight::A, true>>);
+
 }  // namespace
 
 void WeightedBlendStrategy::renderTile(TileWork& work, Image& out) const {

@@ -61,7 +61,9 @@ inline constexpr std::string_view kWboitRevealFormats[] = {"r32f", "r16f", "r8"}
 inline constexpr OptionSpec kWboitAccumFormatOption{
     "wboit-accum-format",
     "Storage of the weighted colour sums of wboit and wboit-prepass: rgba32f, rgba16f (McGuire & "
-    "Bavoil 2013), rgba8, rgba8-srgb or rgb10a2",
+    "Bavoil 2013; sums past 65504 overflow to infinity), or rgba8, rgba8-srgb, rgb10a2 (clamp at "
+    "1, "
+    "which weights up to 3000 reach at once)",
     OptionSpec::Kind::Choice,
     "rgba32f",
     0,

@@ -68,14 +68,16 @@ float roundTrip(DepthFormat f, float z);
 // UNORM of `bits` (1 ... 24) bits. To the code: NaN gives 0 (Direct3D 11.3's rule; Vulkan leaves
 // it open), then clamped to [0, 1], then f (2^bits - 1) computed in float32 (the specification's
 // product is a floating-point value, and Direct3D computes it so) and rounded to the nearest
-// integer, ties to even (Vulkan: "should round to nearest"). From the code: c / (2^bits - 1), a
-// float division.
+// integer, ties to even (Vulkan: "should round to nearest"; at 24 bits the float product is
+// already a whole number, which may be the farther of the two nearest codes, as Vulkan allows).
+// From the code: c / (2^bits - 1), a float division.
 std::uint32_t floatToUnorm(float f, int bits);
 float unormToFloat(std::uint32_t code, int bits);
 
 // IEEE 754 binary16: round to nearest, ties to even; a magnitude of 65520 or more (halfway to
 // 2^16 and beyond) becomes an infinity of its sign (Vulkan allows the largest finite value or
-// infinity; IEEE's rounding gives infinity); subnormals kept, not flushed; NaN stays NaN.
+// infinity; IEEE's rounding gives infinity); subnormals kept, not flushed; NaN stays NaN (a
+// quiet NaN of its sign, without its payload; read back, a canonical quiet NaN).
 std::uint16_t floatToHalf(float f);
 float halfToFloat(std::uint16_t code);
 

@@ -3,6 +3,7 @@
 // quads, weighted blending gives its weighted average (McGuire & Bavoil 2013, eq. 6) computed
 // here in double precision from the seed's weight formula.
 #include "oit/compositing.h"
+#include "oit/registry.h"
 #include "oit/wboit_weights.h"
 #include "raster/draw_order.h"
 #include "shading/formats.h"
@@ -217,12 +218,60 @@ TEST(Wboit, HalfAndUnorm8TargetsStoreEveryBlendConverted) {
             weightedPlanes(n, alpha, [&](int i) { return weightA(-planeNdcDepth(i, n), alpha); });
         EXPECT_GT(test::maxErrorTo(r.image, float32), 5e-5) << order;
     }
+    // The pre-pass variant stores alike: its revealage takes the same steps, and its image
+    // moves off its float32 one.
+    const RenderResult prepass =
+        renderPlanes("n=6,alpha=0.5,width=16,height=16", "wboit-prepass", glm::vec4(0.0f), o);
+    const RenderResult prepass32 =
+        renderPlanes("n=6,alpha=0.5,width=16,height=16", "wboit-prepass");
+    EXPECT_NEAR(prepass.image.color[0].a, 1.0 - 4.0 / 255.0, 1e-6);
+    EXPECT_GT(std::abs(prepass.image.color[0].a - prepass32.image.color[0].a), 5e-5);
     // The defaults are float32: naming them gives the default run's bits.
     const RenderResult plain = renderPlanes("n=6,alpha=0.5,width=16,height=16", "wboit");
     const RenderResult named = renderPlanes(
         "n=6,alpha=0.5,width=16,height=16", "wboit", glm::vec4(0.0f),
         StrategyOptions{{"wboit-accum-format", "rgba32f"}, {"wboit-reveal-format", "r32f"}});
     EXPECT_EQ(plain.image.color, named.image.color);
+}
+
+// Two quads 5e-7 apart in window depth: one step of D24 is 6e-8, of D16 1.5e-5. In d16 both
+// store the same depth, so the peeling passes see one layer: the first drawn (here the farther)
+// is peeled, the other fails the depth test and then the peel test, and is lost, as on a GPU.
+// In d24 and d32f both are peeled, in depth order.
+TEST(Peel, NarrowDepthFormatsMergeLayersTheirDepthsCannotTellApart) {
+    Scene scene = loadScene("planes:n=2,alpha=0.5,width=16,height=16");
+    scene.background = glm::vec4(0.0f);
+    std::vector<Draw> draws = scene.draws();
+    ASSERT_EQ(draws.size(), 2u);
+    ASSERT_NE(draws[0].mesh, draws[1].mesh);
+    const float depth[2] = {0.300001f, 0.3f};  // the first drawn behind the second
+    for (std::size_t k = 0; k < 2; ++k)
+        for (Mesh& m : scene.meshes)
+            if (&m == draws[k].mesh)
+                for (glm::vec3& p : m.positions) p.z = depth[k];
+    draws = scene.draws();
+    const FrameInput input = frameInput(scene, 0, draws);
+    const auto premultiplied = [&](std::size_t k) {
+        const auto& m = std::get<UnlitMaterial>(scene.materials[draws[k].materialIndex]);
+        return glm::dvec4(glm::dvec3(m.color) * double(m.alpha.value), m.alpha.value);
+    };
+    const auto peel = [&](const char* format) {
+        return render(input, scene.background, "peel",
+                      RenderOptions{2, ExecutionMode::TileParallel,
+                                    StrategyOptions{{"depth-format", format}}});
+    };
+    const glm::dvec4 both = premultiplied(1) + (1.0 - premultiplied(1).a) * premultiplied(0);
+    for (const char* format : {"d32f", "d24"}) {
+        const RenderResult r = peel(format);
+        expectWithin(r.image, both, 1e-6, format);
+        EXPECT_EQ(r.stats.report.counter("transparent_passes_frame"), 3.0) << format;
+    }
+    const RenderResult d16 = peel("d16");
+    expectWithin(d16.image, premultiplied(0), 1e-6, "d16");
+    EXPECT_EQ(d16.stats.report.counter("transparent_passes_frame"), 2.0);
+    EXPECT_EQ(guaranteeOf(*findStrategy("peel"), StrategyOptions{{"depth-format", "d16"}}).kind,
+              ToleranceClass::Approximate);
+    EXPECT_EQ(guaranteeOf(*findStrategy("peel"), StrategyOptions{}).kind, ToleranceClass::Exact);
 }
 
 TEST(Peel, UnlimitedIsExactAndRunsOneEmptyPass) {

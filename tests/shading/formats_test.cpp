@@ -1,8 +1,9 @@
 // The storage formats' conversions against oracles that share none of their code: every code
-// of every UNORM width up to 16 bits, every binary16 code, every 11- and 10-bit unsigned float
-// code and every sRGB code decoded from the formats' definitions; values to codes checked at
-// every rounding boundary (the midpoints between neighbouring codes and the floats beside them)
-// and at random values against a search for the nearest code; the named formats' round trips.
+// of every UNORM width up to 16 bits (24 sampled), every binary16 code, every 11- and 10-bit
+// unsigned float code and every sRGB code decoded from the formats' definitions; values to codes
+// checked at every rounding boundary (the midpoints between neighbouring codes and the floats
+// beside them) and at random values against a search for the nearest code; the named formats' round
+// trips.
 #include "shading/formats.h"
 
 #include <gtest/gtest.h>
@@ -49,9 +50,9 @@ std::vector<double> unormValues(int bits) {
 }
 
 TEST(Unorm, EveryCodeDecodesToItsQuotient) {
-    for (const int bits : {1, 2, 8, 10, 16}) {
+    for (const int bits : {1, 2, 8, 10, 16, 24}) {
         const std::uint32_t top = (1u << bits) - 1u;
-        for (std::uint32_t c = 0; c <= top; ++c) {
+        for (std::uint32_t c = 0; c <= top; c += bits <= 16 ? 1u : 251u) {
             // c / (2^b - 1) in double, rounded once to float: the correctly rounded quotient.
             const float expected = float(double(c) / double(top));
             ASSERT_EQ(unormToFloat(c, bits), expected) << bits << " bits, code " << c;
@@ -65,7 +66,7 @@ TEST(Unorm, EveryCodeDecodesToItsQuotient) {
 // random values.
 TEST(Unorm, EncodesToTheNearestCodeOfTheFloatProduct) {
     std::mt19937 rng(11);
-    for (const int bits : {2, 8, 10, 16}) {
+    for (const int bits : {1, 2, 8, 10, 16, 24}) {
         const std::uint32_t top = (1u << bits) - 1u;
         const std::vector<double> values = unormValues(bits);
         const auto check = [&](float f) {
@@ -87,7 +88,9 @@ TEST(Unorm, EncodesToTheNearestCodeOfTheFloatProduct) {
             }
             ASSERT_EQ(floatToUnorm(f, bits), expected) << bits << " bits, f " << f;
         };
-        for (std::uint32_t c = 0; c < top; ++c) {
+        // Every midpoint up to 16 bits; at 24 bits (D24) every 997th.
+        const std::uint32_t stride = bits <= 16 ? 1u : 997u;
+        for (std::uint32_t c = 0; c < top; c += stride) {
             const float mid = float((double(c) + 0.5) / double(top));
             for (float f : {below(below(mid)), below(mid), mid, above(mid), above(above(mid))})
                 check(f);
@@ -100,6 +103,8 @@ TEST(Unorm, EncodesToTheNearestCodeOfTheFloatProduct) {
     // to 32768.
     EXPECT_EQ(floatToUnorm(0.5f, 8), 128u);
     EXPECT_EQ(floatToUnorm(0.5f, 16), 32768u);
+    EXPECT_EQ(floatToUnorm(0.5f, 1), 0u);   // 0.5 is a tie: to even, where ties away give 1
+    EXPECT_EQ(floatToUnorm(0.75f, 2), 2u);  // 2.25: no tie, the nearest
     EXPECT_EQ(floatToUnorm(kNaN, 8), 0u);
 }
 
@@ -210,8 +215,9 @@ long double oetf(long double v) {
 TEST(Srgb, EveryCodeDecodesToTheEotfAndBack) {
     for (int c = 0; c < 256; ++c) {
         const float got = srgb8ToLinear(std::uint8_t(c));
-        ASSERT_NEAR(double(got), double(eotf(c / 255.0L)), 1e-7 * double(eotf(c / 255.0L)) + 1e-12)
-            << c;
+        // Rounded once: the float nearest to the EOTF (in long double here), which the double
+        // the implementation rounds from is close enough to give.
+        ASSERT_EQ(got, float(eotf(c / 255.0L))) << c;
         ASSERT_EQ(linearToSrgb8(got), c) << c;
     }
 }
