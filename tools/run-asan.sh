@@ -29,7 +29,7 @@ export LSAN_OPTIONS="suppressions=$PWD/tools/lsan.supp:print_suppressions=0"
 export OITREF_FUZZ_ITERATIONS="${OITREF_ASAN_FUZZ_ITERATIONS:-100}"
 # One more job than cores: the command-line and fault tests wait on child processes and sleeps.
 # The hairball's registry validation (every strategy on it) is left to the Release run: under
-# the sanitizers it alone takes 125 s of the CI's 30 minutes, and every strategy's code runs
+# the sanitizers it alone takes 125 s of the CI's 45 minutes, and every strategy's code runs
 # here on the other catalogue scenes.
 ctest --test-dir build-asan --output-on-failure -j"$(($(nproc) + 1))" \
     -E 'GeneratorBeyondUlimit|OutOfMemoryIsExitOne|RegistryValidation.EveryStrategyKeepsItsClass/hairball'
