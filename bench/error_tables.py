@@ -13,7 +13,6 @@ The first form runs `oitref validate --json` per scene (and keeps the documents 
 Each scene is validated at SIZE x SIZE (the recorded regression figures of
 tests/reference/recorded_errors.h are at 128x128). Every registered strategy is listed, with
 its default options."""
-import argparse
 import datetime
 import glob
 import json
@@ -21,7 +20,7 @@ import os
 import platform
 import sys
 
-from validate_table import rows_of, validate_doc
+from validate_table import rows_of, run_arguments, validate_doc
 
 SCENES = ["planes", "planes:order=f2b", "cyclic-triangles", "intersecting", "three-objects",
           "three-objects:two_sided=true", "three-objects:teapot_material=checker", "half-moon",
@@ -59,11 +58,7 @@ def cpu():
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--oitref", default="build/app/oitref")
-    ap.add_argument("--size", type=int, default=256)
-    ap.add_argument("--threads", type=int, default=2)
-    ap.add_argument("--scenes", nargs="*", default=SCENES)
+    ap = run_arguments(SCENES)
     ap.add_argument("--save", help="keep each scene's results JSON in this folder")
     ap.add_argument("--from", dest="source", help="read the results JSON kept in this folder")
     args = ap.parse_args()

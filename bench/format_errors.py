@@ -8,13 +8,12 @@ targets and with narrower ones, as the markdown tables of docs/format-errors.md.
 
 Both runs of a row are judged against the same ground truth; the difference between them is the
 storage's."""
-import argparse
 import datetime
 import platform
 import sys
 
 from error_tables import SCENES, cpu
-from validate_table import rows_of, validate_doc
+from validate_table import rows_of, run_arguments, validate_doc
 
 # (name, strategies, options of the narrower run): McGuire & Bavoil 2013's WBOIT targets, and
 # depth peeling's depth buffers in the fixed-point formats GPUs offer.
@@ -27,11 +26,7 @@ VARIANTS = [
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--oitref", default="build/app/oitref")
-    ap.add_argument("--size", type=int, default=256)
-    ap.add_argument("--threads", type=int, default=2)
-    ap.add_argument("--scenes", nargs="*", default=SCENES)
+    ap = run_arguments(SCENES)
     args = ap.parse_args()
     print(f"""# What the storage formats cost
 

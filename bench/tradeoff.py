@@ -12,7 +12,6 @@ memory per pixel a GPU implementation of that frame needs (`B/pixel`, Strategy::
 The CSV has every point; one SVG per scene plots mean abs error (log) against memory per pixel
 (log) and against frame time, a line through each parameter sweep. Times are comparable only
 within one run on one machine. --from-csv redraws the SVGs from the CSV without measuring."""
-import argparse
 import colorsys
 import csv
 import json
@@ -21,7 +20,7 @@ import os
 import subprocess
 import sys
 
-from validate_table import validate
+from validate_table import run_arguments, validate
 
 SCENES = ["deep", "hairball", "engine"]
 
@@ -156,11 +155,7 @@ def read_csv(path):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--oitref", default="build/app/oitref")
-    ap.add_argument("--size", type=int, default=256)
-    ap.add_argument("--threads", type=int, default=2)
-    ap.add_argument("--scenes", nargs="*", default=SCENES)
+    ap = run_arguments(SCENES)
     ap.add_argument("--csv", default="bench/results/tradeoff.csv")
     ap.add_argument("--svg-dir", default="bench/results")
     ap.add_argument("--from-csv", action="store_true",

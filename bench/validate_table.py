@@ -1,6 +1,7 @@
 """Running `oitref validate` and reading its results document (`--json`, docs/results-schema.md):
 one row per strategy, with the figures of its main table (frame 0), for the scripts that
 tabulate or plot them."""
+import argparse
 import json
 import os
 import subprocess
@@ -32,6 +33,17 @@ def rows_of(doc):
                      "ssim": None if f["ssim"] is None else figure(f["ssim"]["luminance"]),
                      "flip": figure(f["flip"]), "result": s["result"]})
     return rows
+
+
+def run_arguments(scenes):
+    """The argument parser of the scripts that validate scenes: --oitref, --size, --threads and
+    --scenes (default `scenes`)."""
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--oitref", default="build/app/oitref")
+    ap.add_argument("--size", type=int, default=256)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--scenes", nargs="*", default=scenes)
+    return ap
 
 
 def validate_doc(oitref, scene, size, threads, strategy="all", extra=()):
